@@ -1,0 +1,37 @@
+//! A small ECS game engine with Direct3D 9's fixed-function lighting and shader-stage model,
+//! exact against an f64 reference, running on wgpu (headless on a CPU rasteriser too).
+//!
+//! Conventions (D3D9's): left-handed, y up, the camera looks along +z; matrices in files are
+//! row-vector (`v * World * View * Proj`, see [`d3d_matrix`]); lighting runs in camera
+//! space; NDC depth 0..1; clockwise front faces; D3D9 pixel centres; colours are unbounded
+//! floats in, saturated out, written to 8-bit UNORM without sRGB encoding.
+
+pub mod camera;
+pub mod d3d_matrix;
+pub mod error;
+pub mod image_io;
+pub mod light;
+pub mod material;
+pub mod mesh;
+pub mod primitives;
+pub mod reference;
+pub mod render;
+pub mod render_states;
+pub mod scene;
+pub mod shader_program;
+pub mod transform;
+
+pub use camera::{Camera, Projection};
+pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
+pub use error::{RenderError, ShaderError};
+pub use light::{Light, LightKind};
+pub use material::{Material, MaterialSource};
+pub use mesh::{Mesh, MeshData, Vertex};
+pub use render::{GpuContext, ProbedVertex, Renderer};
+pub use render_states::{CompareFunc, CullMode, RenderStates, ShadeMode};
+pub use scene::{load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time};
+pub use shader_program::{ProgramId, ProgramLibrary, ShaderProgram};
+pub use transform::Transform;
+
+pub use glam;
+pub use hecs;

@@ -1,0 +1,126 @@
+//! `Light`: a D3DLIGHT9 as an ECS component.
+
+use glam::{Vec3, Vec4};
+use serde::{Deserialize, Serialize};
+
+/// The three D3D9 light types (`D3DLIGHTTYPE`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LightKind {
+    /// `D3DLIGHT_POINT`: radiates from `position` in all directions, attenuated and ranged.
+    Point,
+    /// `D3DLIGHT_SPOT`: a point light restricted to a cone around `direction`.
+    Spot,
+    /// `D3DLIGHT_DIRECTIONAL` (D3D9's default): parallel rays along `direction`, no attenuation.
+    #[default]
+    Directional,
+}
+
+/// A D3D9 light (`D3DLIGHT9`), field for field.
+///
+/// Positions and directions are in **world space**; the renderer transforms them by the view
+/// matrix into camera space, where D3D9 evaluates lighting. Colours are unbounded floats:
+/// negative ("dark") lights and values above 1 are legal; only the lit vertex colours saturate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Light type. Default: [`LightKind::Directional`].
+    pub kind: LightKind,
+    /// Diffuse colour `Ld` (r, g, b, a). Default: (1, 1, 1, 0), as D3D9's default light.
+    pub diffuse: Vec4,
+    /// Specular colour `Ls`. Default: 0.
+    pub specular: Vec4,
+    /// Ambient colour `La`. Default: 0.
+    pub ambient: Vec4,
+    /// Position in world units (point and spot lights). Default: origin.
+    pub position: Vec3,
+    /// Direction the light points in, world space (spot and directional lights; need not be
+    /// unit length, must not be zero). Default: (0, 0, 1).
+    pub direction: Vec3,
+    /// Distance in camera-space units beyond which the light has no effect, `0..`.
+    /// A vertex at exactly `range` is still lit. Default: 0 (lights nothing: a load warning).
+    pub range: f32,
+    /// Spot falloff exponent between the inner and outer cone, any finite value (negative
+    /// values give a spot factor above 1 that is clamped to 1, as DXVK). Default: 0.
+    pub falloff: f32,
+    /// Constant attenuation `att0`, `0..`. Default: 0.
+    pub attenuation0: f32,
+    /// Linear attenuation `att1` (per unit distance), `0..`. Default: 0.
+    pub attenuation1: f32,
+    /// Quadratic attenuation `att2` (per squared unit distance), `0..`. Default: 0.
+    pub attenuation2: f32,
+    /// Umbra (inner cone) FULL angle in radians, `0..=phi`. Default: 0.
+    pub theta: f32,
+    /// Penumbra (outer cone) FULL angle in radians, `theta..=pi`. Default: 0.
+    pub phi: f32,
+}
+
+impl Light {
+    /// D3D9's default diffuse colour for a light: (1, 1, 1, 0).
+    pub const DEFAULT_DIFFUSE: Vec4 = Vec4::new(1.0, 1.0, 1.0, 0.0);
+    /// D3D9's default light direction: +z, the way the default camera looks.
+    pub const DEFAULT_DIRECTION: Vec3 = Vec3::Z;
+
+    /// A directional light shining along `direction` with the given diffuse colour.
+    pub fn directional(direction: Vec3, diffuse: Vec4) -> Self {
+        Self {
+            direction,
+            diffuse,
+            ..Self::default()
+        }
+    }
+
+    /// A point light at `position` with range and attenuation (constant, linear, quadratic).
+    pub fn point(position: Vec3, diffuse: Vec4, range: f32, attenuation: [f32; 3]) -> Self {
+        Self {
+            kind: LightKind::Point,
+            position,
+            diffuse,
+            range,
+            attenuation0: attenuation[0],
+            attenuation1: attenuation[1],
+            attenuation2: attenuation[2],
+            ..Self::default()
+        }
+    }
+
+    /// A spot light; `theta`/`phi` are full cone angles in radians.
+    #[allow(clippy::too_many_arguments)] // reason: mirrors the D3DLIGHT9 spot parameters one to one
+    pub fn spot(
+        position: Vec3,
+        direction: Vec3,
+        diffuse: Vec4,
+        range: f32,
+        attenuation: [f32; 3],
+        theta: f32,
+        phi: f32,
+        falloff: f32,
+    ) -> Self {
+        Self {
+            kind: LightKind::Spot,
+            direction,
+            theta,
+            phi,
+            falloff,
+            ..Self::point(position, diffuse, range, attenuation)
+        }
+    }
+}
+
+impl Default for Light {
+    fn default() -> Self {
+        Self {
+            kind: LightKind::Directional,
+            diffuse: Self::DEFAULT_DIFFUSE,
+            specular: Vec4::ZERO,
+            ambient: Vec4::ZERO,
+            position: Vec3::ZERO,
+            direction: Self::DEFAULT_DIRECTION,
+            range: 0.0,
+            falloff: 0.0,
+            attenuation0: 0.0,
+            attenuation1: 0.0,
+            attenuation2: 0.0,
+            theta: 0.0,
+            phi: 0.0,
+        }
+    }
+}

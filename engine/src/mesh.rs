@@ -1,0 +1,132 @@
+//! `Mesh`: a shared vertex stream (D3D9 vertex buffer + index buffer) for entities to draw.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use glam::{Vec2, Vec3, Vec4};
+
+/// One vertex of the engine's single vertex layout. Absent streams are stored as zeros and
+/// flagged on the [`MeshData`], so the shaders know to fall back (D3D9's FVF semantics).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vertex {
+    /// Object-space position.
+    pub position: Vec3,
+    /// Object-space normal (not necessarily unit length; D3D9 uses it as given).
+    pub normal: Vec3,
+    /// `D3DFVF_DIFFUSE` colour1 (unbounded floats).
+    pub color1: Vec4,
+    /// `D3DFVF_SPECULAR` colour2 (unbounded floats).
+    pub color2: Vec4,
+    /// Texture coordinate set 0.
+    pub texcoord: Vec2,
+}
+
+impl Vertex {
+    /// A vertex with position and normal, no colours.
+    pub fn new(position: Vec3, normal: Vec3) -> Self {
+        Self {
+            position,
+            normal,
+            ..Self::default()
+        }
+    }
+}
+
+/// Vertex and index data of a mesh, immutable once built; share it through [`Mesh`].
+#[derive(Debug)]
+pub struct MeshData {
+    id: u64,
+    /// The vertices.
+    pub vertices: Vec<Vertex>,
+    /// Triangle list indices, three per triangle, clockwise front faces.
+    pub indices: Vec<u32>,
+    /// Whether the stream carries colour1 (diffuse). When false, `color1` is ignored.
+    pub has_color1: bool,
+    /// Whether the stream carries colour2 (specular). When false, `color2` is ignored.
+    pub has_color2: bool,
+}
+
+static NEXT_MESH_ID: AtomicU64 = AtomicU64::new(1);
+
+impl MeshData {
+    /// Builds mesh data from vertices and triangle-list indices.
+    pub fn new(vertices: Vec<Vertex>, indices: Vec<u32>, has_color1: bool, has_color2: bool) -> Self {
+        Self {
+            id: NEXT_MESH_ID.fetch_add(1, Ordering::Relaxed),
+            vertices,
+            indices,
+            has_color1,
+            has_color2,
+        }
+    }
+
+    /// A process-unique id, used to cache the GPU upload of shared meshes.
+    pub fn id(&self) -> u64 {
+        self.id
+    }
+
+    /// Sets colour1 on every vertex and marks the stream present.
+    pub fn with_color1(mut self, color: Vec4) -> Self {
+        self.vertices.iter_mut().for_each(|v| v.color1 = color);
+        self.has_color1 = true;
+        self
+    }
+
+    /// Sets colour2 on every vertex and marks the stream present.
+    pub fn with_color2(mut self, color: Vec4) -> Self {
+        self.vertices.iter_mut().for_each(|v| v.color2 = color);
+        self.has_color2 = true;
+        self
+    }
+
+    /// Object-space bounding sphere (centre, radius) of the vertices.
+    pub fn bounding_sphere(&self) -> (Vec3, f32) {
+        if self.vertices.is_empty() {
+            return (Vec3::ZERO, 0.0);
+        }
+        let (min, max) = self.vertices.iter().fold(
+            (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+            |(lo, hi), v| (lo.min(v.position), hi.max(v.position)),
+        );
+        let centre = (min + max) * 0.5;
+        let radius = self
+            .vertices
+            .iter()
+            .map(|v| v.position.distance(centre))
+            .fold(0.0, f32::max);
+        (centre, radius)
+    }
+}
+
+/// The mesh component: a cheap, shared handle to [`MeshData`]. Many entities may draw one
+/// mesh; it is uploaded to the GPU once.
+#[derive(Clone, Debug)]
+pub struct Mesh(pub Arc<MeshData>);
+
+impl Mesh {
+    /// Wraps mesh data in a shared handle.
+    pub fn new(data: MeshData) -> Self {
+        Self(Arc::new(data))
+    }
+}
+
+impl std::ops::Deref for Mesh {
+    type Target = MeshData;
+    fn deref(&self) -> &MeshData {
+        &self.0
+    }
+}
+
+/// Converts a triangle strip's vertex order into triangle-list indices with D3D9's winding
+/// rule (odd triangles swap their first two vertices so all keep the strip's winding).
+pub fn strip_to_list(vertex_count: u32) -> Vec<u32> {
+    let mut out = Vec::new();
+    for i in 0..vertex_count.saturating_sub(2) {
+        if i % 2 == 0 {
+            out.extend_from_slice(&[i, i + 1, i + 2]);
+        } else {
+            out.extend_from_slice(&[i + 1, i, i + 2]);
+        }
+    }
+    out
+}

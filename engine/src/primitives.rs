@@ -1,0 +1,105 @@
+//! Built-in meshes: subdivided grid, cube and UV sphere, all with clockwise front faces
+//! (D3D9's convention) as seen from outside / from -z for the grid.
+
+use glam::{Vec2, Vec3};
+
+use crate::mesh::{MeshData, Vertex};
+
+/// A `columns x rows`-cell grid in the xy plane, `width x height` units, centred on the
+/// origin, facing -z (towards the default camera), normal (0, 0, -1).
+/// `columns, rows >= 1`.
+pub fn grid(columns: u32, rows: u32, width: f32, height: f32) -> MeshData {
+    let (columns, rows) = (columns.max(1), rows.max(1));
+    let mut vertices = Vec::with_capacity(((columns + 1) * (rows + 1)) as usize);
+    for j in 0..=rows {
+        for i in 0..=columns {
+            let u = i as f32 / columns as f32;
+            let v = j as f32 / rows as f32;
+            let position = Vec3::new((u - 0.5) * width, (v - 0.5) * height, 0.0);
+            vertices.push(Vertex {
+                texcoord: Vec2::new(u, 1.0 - v),
+                ..Vertex::new(position, Vec3::NEG_Z)
+            });
+        }
+    }
+    let stride = columns + 1;
+    let mut indices = Vec::with_capacity((columns * rows * 6) as usize);
+    for j in 0..rows {
+        for i in 0..columns {
+            let a = j * stride + i; // bottom left
+            let b = a + 1; // bottom right
+            let c = a + stride; // top left
+            let d = c + 1; // top right
+            // Clockwise seen from -z with y up: a -> c -> d, a -> d -> b.
+            indices.extend_from_slice(&[a, c, d, a, d, b]);
+        }
+    }
+    MeshData::new(vertices, indices, false, false)
+}
+
+/// An axis-aligned cube of edge `size` centred on the origin, 24 vertices with flat normals.
+pub fn cube(size: f32) -> MeshData {
+    let h = size * 0.5;
+    // (normal, tangent u, tangent v) with u x v = -normal in a left-handed, clockwise sense.
+    let faces = [
+        (Vec3::NEG_Z, Vec3::X, Vec3::Y),
+        (Vec3::Z, Vec3::NEG_X, Vec3::Y),
+        (Vec3::X, Vec3::Z, Vec3::Y),
+        (Vec3::NEG_X, Vec3::NEG_Z, Vec3::Y),
+        (Vec3::Y, Vec3::X, Vec3::Z),
+        (Vec3::NEG_Y, Vec3::X, Vec3::NEG_Z),
+    ];
+    let mut vertices = Vec::with_capacity(24);
+    let mut indices = Vec::with_capacity(36);
+    for (normal, u, v) in faces {
+        let base = vertices.len() as u32;
+        for (su, sv) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
+            let position = (normal + u * su + v * sv) * h;
+            vertices.push(Vertex {
+                texcoord: Vec2::new((su + 1.0) * 0.5, (1.0 - sv) * 0.5),
+                ..Vertex::new(position, normal)
+            });
+        }
+        // Seen from outside (looking along -normal), u points right and v up: clockwise is
+        // bottom-left -> top-left -> top-right.
+        indices.extend_from_slice(&[base, base + 2, base + 3, base, base + 3, base + 1]);
+    }
+    MeshData::new(vertices, indices, false, false)
+}
+
+/// A UV sphere of `radius` with `rings >= 2` latitude bands and `segments >= 3` longitude
+/// slices; poles on the y axis, unit normals pointing outwards.
+pub fn uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
+    let (rings, segments) = (rings.max(2), segments.max(3));
+    let mut vertices = Vec::new();
+    for r in 0..=rings {
+        let polar = std::f32::consts::PI * r as f32 / rings as f32; // 0 at +y
+        for s in 0..=segments {
+            let azimuth = std::f32::consts::TAU * s as f32 / segments as f32;
+            let n = Vec3::new(polar.sin() * azimuth.cos(), polar.cos(), polar.sin() * azimuth.sin());
+            vertices.push(Vertex {
+                texcoord: Vec2::new(s as f32 / segments as f32, r as f32 / rings as f32),
+                ..Vertex::new(n * radius, n)
+            });
+        }
+    }
+    let stride = segments + 1;
+    let mut indices = Vec::new();
+    for r in 0..rings {
+        for s in 0..segments {
+            let a = r * stride + s; // upper ring
+            let b = a + 1;
+            let c = a + stride; // lower ring
+            let d = c + 1;
+            // Azimuth grows from +x towards +z; seen from outside that runs right to left,
+            // so clockwise is a -> b -> c (upper, upper-next, lower).
+            if r != 0 {
+                indices.extend_from_slice(&[a, b, c]);
+            }
+            if r != rings - 1 {
+                indices.extend_from_slice(&[b, d, c]);
+            }
+        }
+    }
+    MeshData::new(vertices, indices, false, false)
+}

@@ -1,0 +1,78 @@
+//! The f64 CPU reference of the engine's equations, independent of the GPU path.
+
+pub mod lighting;
+
+use glam::{DMat4, DVec3, DVec4};
+
+use crate::light::Light;
+use crate::material::Material;
+use crate::mesh::Mesh;
+use crate::render::extract::active_camera;
+use crate::scene::Scene;
+use crate::transform::Transform;
+
+pub use lighting::{light_vertex, RefLight, RefVertex};
+
+/// The lights of a scene in camera space (entity order, as the renderer uploads them).
+pub fn scene_lights(scene: &Scene, view_from_world: &DMat4) -> Vec<RefLight> {
+    let mut lights: Vec<(hecs::Entity, Light)> = scene.world.query::<(hecs::Entity, &Light)>().iter().map(|(e, l)| (e, *l)).collect();
+    lights.sort_by_key(|(e, _)| e.id());
+    lights
+        .iter()
+        .map(|(_, l)| lighting::light_to_view(l, view_from_world))
+        .collect()
+}
+
+/// Camera-space position as the shader computes it (divided by w unless w is 0).
+pub fn view_position(view_from_object: &DMat4, position: DVec3) -> DVec3 {
+    let p = *view_from_object * position.extend(1.0);
+    if p.w != 0.0 {
+        return p.truncate() / p.w;
+    }
+    p.truncate()
+}
+
+/// Lit (colour0, colour1) of every vertex of `entity`'s mesh, in f64. `None` if the entity
+/// has no mesh or the scene no camera.
+pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, DVec4)>> {
+    let camera = active_camera(&scene.world)?;
+    let view_from_world = camera.view_from_world.as_dmat4();
+    let lights = scene_lights(scene, &view_from_world);
+    let mesh = scene.world.get::<&Mesh>(entity).ok()?;
+    let world_from_object = scene
+        .world
+        .get::<&Transform>(entity)
+        .map(|t| t.world_from_object)
+        .unwrap_or(glam::Mat4::IDENTITY)
+        .as_dmat4();
+    let material = scene.world.get::<&Material>(entity).map(|m| *m).unwrap_or_default();
+    let view_from_object = view_from_world * world_from_object;
+    let normal_from_object = lighting::normal_matrix(&view_from_object);
+    Some(
+        mesh.vertices
+            .iter()
+            .map(|vtx| {
+                let input = RefVertex {
+                    position: view_position(&view_from_object, vtx.position.as_dvec3()),
+                    normal: normal_from_object * vtx.normal.as_dvec3(),
+                    color1: if mesh.has_color1 { vtx.color1.as_dvec4() } else { DVec4::ONE },
+                    color2: if mesh.has_color2 { vtx.color2.as_dvec4() } else { DVec4::ZERO },
+                    has_color1: mesh.has_color1,
+                    has_color2: mesh.has_color2,
+                };
+                light_vertex(&input, &material, &scene.states, &lights)
+            })
+            .collect(),
+    )
+}
+
+/// The default texture stages' pixel colour from the two interpolated vertex colours:
+/// rgb = saturate(colour0 + colour1 when SPECULARENABLE), alpha = colour0's.
+pub fn pixel_color(color0: DVec4, color1: DVec4, specular_enable: bool) -> DVec4 {
+    let rgb = if specular_enable {
+        color0.truncate() + color1.truncate()
+    } else {
+        color0.truncate()
+    };
+    lighting::saturate(rgb.extend(color0.w))
+}

@@ -1,0 +1,53 @@
+//! `GpuContext`: the wgpu instance, adapter, device and queue, created headless.
+
+use crate::error::RenderError;
+
+/// A wgpu device and queue. Headless: no surface is needed (lavapipe works where no GPU is).
+pub struct GpuContext {
+    /// The adapter in use.
+    pub adapter: wgpu::Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+}
+
+impl GpuContext {
+    /// Creates a device on the first adapter wgpu offers through Vulkan or GL (Mesa's
+    /// llvmpipe/lavapipe on a machine without a GPU). `WGPU_BACKEND` may narrow the choice.
+    pub fn headless() -> Result<Self, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        if std::env::var_os("WGPU_BACKEND").is_none() {
+            desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
+        }
+        let instance = wgpu::Instance::new(desc);
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
+            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        Self::from_adapter(adapter)
+    }
+
+    /// Creates the device on a given adapter, with the adapter's own limits.
+    pub fn from_adapter(adapter: wgpu::Adapter) -> Result<Self, RenderError> {
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("engine device"),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::Device(e.to_string()))?;
+        Ok(Self { adapter, device, queue })
+    }
+
+    /// A one-line description of the adapter (name, backend, driver).
+    pub fn describe(&self) -> String {
+        let info = self.adapter.get_info();
+        format!("{} ({:?}, {} {})", info.name, info.backend, info.driver, info.driver_info)
+    }
+
+    /// Blocks until all submitted GPU work has finished.
+    pub fn wait_idle(&self) -> Result<(), RenderError> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| RenderError::Gpu(e.to_string()))
+    }
+}

@@ -1,0 +1,102 @@
+// The engine's shader interface, shared by every program (prepended to each program body).
+// Its structs have #[repr(C)] twins in render/raw.rs; keep both in step.
+
+const FLT_MAX: f32 = 3.40282347e38;
+const FLT_MIN_POSITIVE: f32 = 1.17549435e-38;
+
+// Frame.flags bits: the render states that change the lighting code path.
+const STATE_LIGHTING: u32 = 1u;
+const STATE_SPECULAR_ENABLE: u32 = 2u;
+const STATE_LOCAL_VIEWER: u32 = 4u;
+const STATE_NORMALIZE_NORMALS: u32 = 8u;
+
+// Draw.flags bits: which vertex colour streams the mesh carries.
+const HAS_COLOR1: u32 = 1u;
+const HAS_COLOR2: u32 = 2u;
+
+// Light.kind values.
+const LIGHT_POINT: u32 = 1u;
+const LIGHT_SPOT: u32 = 2u;
+const LIGHT_DIRECTIONAL: u32 = 3u;
+
+struct Frame {
+    global_ambient: vec4<f32>,
+    // width, height, 1/width, 1/height of the target in pixels
+    viewport: vec4<f32>,
+    light_count: u32,
+    flags: u32,
+    // 1 when the pixel-centre fix-up (D3D9 half-pixel offset) applies
+    pixel_center_fixup: u32,
+    _pad: u32,
+};
+
+struct Draw {
+    clip_from_object: mat4x4<f32>,
+    view_from_object: mat4x4<f32>,
+    // upper 3x3 of the inverse transpose of view_from_object (columns; w unused)
+    normal_from_object: mat4x4<f32>,
+    diffuse: vec4<f32>,
+    ambient: vec4<f32>,
+    specular: vec4<f32>,
+    emissive: vec4<f32>,
+    power: f32,
+    flags: u32,
+    // effective material sources, 2 bits each: diffuse, specular, ambient, emissive
+    // (0 material, 1 colour1, 2 colour2)
+    sources: u32,
+    _pad: u32,
+};
+
+struct Light {
+    diffuse: vec4<f32>,
+    specular: vec4<f32>,
+    ambient: vec4<f32>,
+    // camera space
+    position: vec4<f32>,
+    // camera space, unit length
+    direction: vec4<f32>,
+    range: f32,
+    falloff: f32,
+    att0: f32,
+    att1: f32,
+    att2: f32,
+    cos_half_theta: f32,
+    cos_half_phi: f32,
+    kind: u32,
+};
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(1) var<storage, read> lights: array<Light>;
+@group(1) @binding(0) var<uniform> draw: Draw;
+
+struct VertexInput {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color1: vec4<f32>,
+    @location(3) color2: vec4<f32>,
+    @location(4) texcoord: vec2<f32>,
+    @builtin(vertex_index) index: u32,
+};
+
+// D3D9 samples pixels at integer coordinates, wgpu at +0.5: shift by half a pixel right
+// and down, as Wine and DXVK do.
+fn d3d9_pixel_center(clip: vec4<f32>) -> vec4<f32> {
+    if (frame.pixel_center_fixup == 0u) {
+        return clip;
+    }
+    return vec4<f32>(
+        clip.x + clip.w * frame.viewport.z,
+        clip.y - clip.w * frame.viewport.w,
+        clip.z,
+        clip.w,
+    );
+}
+
+// Clip position of vertex `index` as a point covering texel (index % width, index / width)
+// of the probe target, so each vertex's outputs land in their own texel.
+fn probe_position(index: u32) -> vec4<f32> {
+    let width = u32(frame.viewport.x);
+    let x = f32(index % width) + 0.5;
+    let y = f32(index / width) + 0.5;
+    return vec4<f32>(x * frame.viewport.z * 2.0 - 1.0, 1.0 - y * frame.viewport.w * 2.0, 0.5, 1.0);
+}

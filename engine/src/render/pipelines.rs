@@ -1,0 +1,249 @@
+//! `PipelineCache`: shader modules and render pipelines, built on first use and cached by
+//! the features that force a separate pipeline.
+
+use std::collections::HashMap;
+
+use crate::error::RenderError;
+use crate::render::raw::VertexRaw;
+use crate::render::shaders;
+use crate::render_states::{CompareFunc, CullMode, RenderStates, ShadeMode};
+use crate::shader_program::{ProgramId, ProgramLibrary};
+
+/// The colour target format of the main pass: 8-bit UNORM, no sRGB encode (as D3D9).
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Depth buffer format.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// Format of the vertex-probe targets (exact f32 vertex outputs).
+pub const PROBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+
+/// Which pipeline: everything that cannot change without rebuilding it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PipelineKey {
+    /// Program.
+    pub program: ProgramId,
+    /// Shade mode (interpolation variant).
+    pub shade: ShadeMode,
+    /// Probe pipeline (point list into float targets) instead of the main pass.
+    pub probe: bool,
+    /// Cull mode.
+    pub cull: CullMode,
+    /// Depth test on.
+    pub z_enable: bool,
+    /// Depth write on.
+    pub z_write: bool,
+    /// Depth compare.
+    pub z_func: CompareFunc,
+}
+
+impl PipelineKey {
+    /// The main-pass key for a program under the scene's states.
+    pub fn main(program: ProgramId, states: &RenderStates) -> Self {
+        Self {
+            program,
+            shade: states.shade_mode,
+            probe: false,
+            cull: states.cull_mode,
+            z_enable: states.z_enable,
+            z_write: states.z_write,
+            z_func: states.z_func,
+        }
+    }
+}
+
+/// Bind group layouts shared by every program.
+pub struct Layouts {
+    /// Group 0: frame uniform + light storage.
+    pub frame: wgpu::BindGroupLayout,
+    /// Group 1: per-draw uniform at a dynamic offset.
+    pub draw: wgpu::BindGroupLayout,
+    /// The pipeline layout.
+    pub pipeline: wgpu::PipelineLayout,
+}
+
+impl Layouts {
+    /// Creates the layouts.
+    pub fn new(device: &wgpu::Device) -> Self {
+        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let frame = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: vf,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: vf,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: true },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let draw = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("draw"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: vf,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: true,
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<crate::render::raw::DrawRaw>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("engine"),
+            bind_group_layouts: &[Some(&frame), Some(&draw)],
+            immediate_size: 0,
+        });
+        Self { frame, draw, pipeline }
+    }
+}
+
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2
+];
+
+fn compare(f: CompareFunc) -> wgpu::CompareFunction {
+    match f {
+        CompareFunc::Never => wgpu::CompareFunction::Never,
+        CompareFunc::Less => wgpu::CompareFunction::Less,
+        CompareFunc::Equal => wgpu::CompareFunction::Equal,
+        CompareFunc::LessEqual => wgpu::CompareFunction::LessEqual,
+        CompareFunc::Greater => wgpu::CompareFunction::Greater,
+        CompareFunc::NotEqual => wgpu::CompareFunction::NotEqual,
+        CompareFunc::GreaterEqual => wgpu::CompareFunction::GreaterEqual,
+        CompareFunc::Always => wgpu::CompareFunction::Always,
+    }
+}
+
+/// Caches shader modules per (program, shade mode) and pipelines per [`PipelineKey`].
+#[derive(Default)]
+pub struct PipelineCache {
+    modules: HashMap<(ProgramId, ShadeMode), (wgpu::ShaderModule, bool)>,
+    pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
+}
+
+impl PipelineCache {
+    /// Number of pipelines built so far.
+    pub fn len(&self) -> usize {
+        self.pipelines.len()
+    }
+
+    /// True when no pipeline was built yet.
+    pub fn is_empty(&self) -> bool {
+        self.pipelines.is_empty()
+    }
+
+    fn module(
+        &mut self,
+        device: &wgpu::Device,
+        programs: &ProgramLibrary,
+        program: ProgramId,
+        shade: ShadeMode,
+    ) -> Result<(wgpu::ShaderModule, bool), RenderError> {
+        if let Some(m) = self.modules.get(&(program, shade)) {
+            return Ok(m.clone());
+        }
+        let source = programs.get(program).ok_or(RenderError::UnknownProgram(program.0))?;
+        let naga_module = shaders::validate_variant(source, shade)?;
+        let has_probe = shaders::has_probe(&naga_module);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&source.name),
+            source: wgpu::ShaderSource::Wgsl(shaders::compose(&source.wgsl, shade).into()),
+        });
+        self.modules.insert((program, shade), (module.clone(), has_probe));
+        Ok((module, has_probe))
+    }
+
+    /// The pipeline for `key`, built on first use.
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        layouts: &Layouts,
+        programs: &ProgramLibrary,
+        key: PipelineKey,
+    ) -> Result<wgpu::RenderPipeline, RenderError> {
+        if let Some(p) = self.pipelines.get(&key) {
+            return Ok(p.clone());
+        }
+        let (module, has_probe) = self.module(device, programs, key.program, key.shade)?;
+        if key.probe && !has_probe {
+            return Err(RenderError::Gpu(format!(
+                "program {} has no vs_probe/fs_probe entry points",
+                key.program.0
+            )));
+        }
+        let buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<VertexRaw>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &VERTEX_ATTRIBUTES,
+        })];
+        let probe_targets = [
+            Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
+            Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
+        ];
+        let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
+        let (vs, fs, targets, topology): (_, _, &[Option<wgpu::ColorTargetState>], _) = if key.probe {
+            ("vs_probe", "fs_probe", &probe_targets, wgpu::PrimitiveTopology::PointList)
+        } else {
+            ("vs_main", "fs_main", &main_targets, wgpu::PrimitiveTopology::TriangleList)
+        };
+        let cull_mode = match key.cull {
+            CullMode::None => None,
+            CullMode::Ccw => Some(wgpu::Face::Back),
+            CullMode::Cw => Some(wgpu::Face::Front),
+        };
+        let depth_stencil = (!key.probe).then(|| wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(key.z_enable && key.z_write),
+            depth_compare: Some(if key.z_enable {
+                compare(key.z_func)
+            } else {
+                wgpu::CompareFunction::Always
+            }),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(&format!("program {} {:?}{}", key.program.0, key.shade, if key.probe { " probe" } else { "" })),
+            layout: Some(&layouts.pipeline),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some(vs),
+                compilation_options: Default::default(),
+                buffers: &buffers,
+            },
+            primitive: wgpu::PrimitiveState {
+                topology,
+                // D3D9's front faces are clockwise.
+                front_face: wgpu::FrontFace::Cw,
+                cull_mode: if key.probe { None } else { cull_mode },
+                ..Default::default()
+            },
+            depth_stencil,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some(fs),
+                compilation_options: Default::default(),
+                targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        self.pipelines.insert(key, pipeline.clone());
+        Ok(pipeline)
+    }
+}

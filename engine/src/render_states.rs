@@ -1,0 +1,107 @@
+//! `RenderStates`: the D3D9 render states the engine honours, as a scene resource.
+
+use glam::Vec4;
+use serde::{Deserialize, Serialize};
+
+use crate::material::MaterialSource;
+
+/// `D3DRS_CULLMODE`. D3D9's front faces are clockwise on screen.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum CullMode {
+    /// `D3DCULL_NONE`: draw both windings.
+    None,
+    /// `D3DCULL_CW`: cull triangles that are clockwise on screen (the front faces).
+    Cw,
+    /// `D3DCULL_CCW` (default): cull counter-clockwise triangles (the back faces).
+    #[default]
+    Ccw,
+}
+
+/// `D3DRS_SHADEMODE`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum ShadeMode {
+    /// `D3DSHADE_FLAT`: every pixel of a triangle takes its first vertex's colours.
+    Flat,
+    /// `D3DSHADE_GOURAUD` (default): colours interpolated across the triangle.
+    #[default]
+    Gouraud,
+}
+
+/// `D3DCMPFUNC` for the depth test.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum CompareFunc {
+    /// Never passes.
+    Never,
+    /// Passes if the incoming depth is less.
+    Less,
+    /// Passes if equal.
+    Equal,
+    /// `D3DCMP_LESSEQUAL` (default).
+    #[default]
+    LessEqual,
+    /// Passes if greater.
+    Greater,
+    /// Passes if not equal.
+    NotEqual,
+    /// Passes if greater or equal.
+    GreaterEqual,
+    /// Always passes.
+    Always,
+}
+
+/// The render states of a scene, with D3D9's defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderStates {
+    /// `D3DRS_LIGHTING` (default on): fixed-function vertex lighting.
+    pub lighting: bool,
+    /// `D3DRS_AMBIENT` global ambient colour `Ga` (default 0).
+    pub ambient: Vec4,
+    /// `D3DRS_SPECULARENABLE` (default off): compute and add the specular colour.
+    pub specular_enable: bool,
+    /// `D3DRS_LOCALVIEWER` (default on): camera-relative halfway vectors.
+    pub local_viewer: bool,
+    /// `D3DRS_COLORVERTEX` (default on): vertex colours may feed the material sources.
+    pub color_vertex: bool,
+    /// `D3DRS_NORMALIZENORMALS` (default off): renormalise camera-space normals.
+    pub normalize_normals: bool,
+    /// `D3DRS_DIFFUSEMATERIALSOURCE` (default colour1).
+    pub diffuse_source: MaterialSource,
+    /// `D3DRS_SPECULARMATERIALSOURCE` (default colour2).
+    pub specular_source: MaterialSource,
+    /// `D3DRS_AMBIENTMATERIALSOURCE` (default material).
+    pub ambient_source: MaterialSource,
+    /// `D3DRS_EMISSIVEMATERIALSOURCE` (default material).
+    pub emissive_source: MaterialSource,
+    /// `D3DRS_CULLMODE` (default CCW).
+    pub cull_mode: CullMode,
+    /// `D3DRS_ZENABLE` (default on).
+    pub z_enable: bool,
+    /// `D3DRS_ZWRITEENABLE` (default on).
+    pub z_write: bool,
+    /// `D3DRS_ZFUNC` (default less-equal).
+    pub z_func: CompareFunc,
+    /// `D3DRS_SHADEMODE` (default Gouraud).
+    pub shade_mode: ShadeMode,
+}
+
+impl Default for RenderStates {
+    fn default() -> Self {
+        Self {
+            lighting: true,
+            ambient: Vec4::ZERO,
+            specular_enable: false,
+            local_viewer: true,
+            color_vertex: true,
+            normalize_normals: false,
+            diffuse_source: MaterialSource::Color1,
+            specular_source: MaterialSource::Color2,
+            ambient_source: MaterialSource::Material,
+            emissive_source: MaterialSource::Material,
+            cull_mode: CullMode::Ccw,
+            z_enable: true,
+            z_write: true,
+            z_func: CompareFunc::LessEqual,
+            shade_mode: ShadeMode::Gouraud,
+        }
+    }
+}

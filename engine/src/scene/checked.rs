@@ -1,0 +1,79 @@
+//! Field validators used while deserializing scene files, so an out-of-domain value is
+//! reported at its own line and column with its field path.
+
+use serde::de::Error;
+use serde::{Deserialize, Deserializer};
+
+fn finite_or_err<E: Error>(x: f32, what: &str) -> Result<f32, E> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(E::custom(format!("{what} must be a finite number (got {x})")))
+    }
+}
+
+/// Any finite f32.
+pub fn finite<'de, D: Deserializer<'de>>(d: D) -> Result<f32, D::Error> {
+    finite_or_err(f32::deserialize(d)?, "value")
+}
+
+/// A finite f32 `>= 0`.
+pub fn non_negative<'de, D: Deserializer<'de>>(d: D) -> Result<f32, D::Error> {
+    let x = finite_or_err(f32::deserialize(d)?, "value")?;
+    if x < 0.0 {
+        return Err(D::Error::custom(format!("must be >= 0 (got {x})")));
+    }
+    Ok(x)
+}
+
+/// A finite f32 `> 0`.
+pub fn positive<'de, D: Deserializer<'de>>(d: D) -> Result<f32, D::Error> {
+    let x = finite_or_err(f32::deserialize(d)?, "value")?;
+    if x <= 0.0 {
+        return Err(D::Error::custom(format!("must be > 0 (got {x})")));
+    }
+    Ok(x)
+}
+
+/// A cone angle in radians, `0..=pi`.
+pub fn cone_angle<'de, D: Deserializer<'de>>(d: D) -> Result<f32, D::Error> {
+    let x = finite_or_err(f32::deserialize(d)?, "angle")?;
+    if !(0.0..=std::f32::consts::PI).contains(&x) {
+        return Err(D::Error::custom(format!(
+            "cone angle must be in 0..=pi radians (got {x})"
+        )));
+    }
+    Ok(x)
+}
+
+fn all_finite<E: Error, const N: usize>(v: [f32; N]) -> Result<[f32; N], E> {
+    for x in v {
+        finite_or_err::<E>(x, "every component")?;
+    }
+    Ok(v)
+}
+
+/// Three finite components.
+pub fn finite3<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 3], D::Error> {
+    all_finite(<[f32; 3]>::deserialize(d)?)
+}
+
+/// Four finite components (colours: unbounded but finite).
+pub fn finite4<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 4], D::Error> {
+    all_finite(<[f32; 4]>::deserialize(d)?)
+}
+
+/// A 4x4 matrix of 16 finite elements `_11 .. _44`.
+pub fn matrix<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 16], D::Error> {
+    let v = Vec::<f32>::deserialize(d)?;
+    let m: [f32; 16] = v
+        .as_slice()
+        .try_into()
+        .map_err(|_| D::Error::custom(format!("a matrix has 16 elements _11.._44 (got {})", v.len())))?;
+    all_finite(m)
+}
+
+/// Optional four finite components.
+pub fn finite4_opt<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f32; 4]>, D::Error> {
+    Option::<[f32; 4]>::deserialize(d)?.map(all_finite).transpose()
+}

@@ -1,0 +1,357 @@
+//! The scene file format (RON). Every field may be omitted and takes D3D9's default.
+//! See the README's "Scene files" section for a full example.
+
+use serde::Deserialize;
+
+use super::checked;
+use crate::light::LightKind;
+use crate::material::MaterialSource;
+use crate::render_states::{CompareFunc, CullMode, ShadeMode};
+
+/// A whole scene file.
+#[derive(Debug, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct SceneFile {
+    /// Default render size (width, height) in pixels.
+    pub size: Option<(u32, u32)>,
+    /// Clear colour.
+    #[serde(deserialize_with = "checked::finite4")]
+    pub clear_color: [f32; 4],
+    /// Render states.
+    pub states: StatesFile,
+    /// The camera.
+    pub camera: CameraFile,
+    /// Lights (any number: more than D3D9's 8 is an engine extension).
+    pub lights: Vec<LightFile>,
+    /// Drawn objects.
+    pub objects: Vec<ObjectFile>,
+}
+
+/// Render states, D3D9 defaults.
+#[derive(Debug, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[allow(missing_docs)] // reason: each field is the D3DRS_* state of the same name
+pub struct StatesFile {
+    pub lighting: bool,
+    #[serde(deserialize_with = "checked::finite4")]
+    pub ambient: [f32; 4],
+    pub specular_enable: bool,
+    pub local_viewer: bool,
+    pub color_vertex: bool,
+    pub normalize_normals: bool,
+    pub diffuse_source: MaterialSource,
+    pub specular_source: MaterialSource,
+    pub ambient_source: MaterialSource,
+    pub emissive_source: MaterialSource,
+    pub cull_mode: CullMode,
+    pub z_enable: bool,
+    pub z_write: bool,
+    pub z_func: CompareFunc,
+    pub shade_mode: ShadeMode,
+}
+
+impl Default for StatesFile {
+    fn default() -> Self {
+        let d = crate::render_states::RenderStates::default();
+        Self {
+            lighting: d.lighting,
+            ambient: d.ambient.to_array(),
+            specular_enable: d.specular_enable,
+            local_viewer: d.local_viewer,
+            color_vertex: d.color_vertex,
+            normalize_normals: d.normalize_normals,
+            diffuse_source: d.diffuse_source,
+            specular_source: d.specular_source,
+            ambient_source: d.ambient_source,
+            emissive_source: d.emissive_source,
+            cull_mode: d.cull_mode,
+            z_enable: d.z_enable,
+            z_write: d.z_write,
+            z_func: d.z_func,
+            shade_mode: d.shade_mode,
+        }
+    }
+}
+
+fn up() -> [f32; 3] {
+    [0.0, 1.0, 0.0]
+}
+fn fov() -> f32 {
+    60.0
+}
+fn near() -> f32 {
+    0.1
+}
+fn far() -> f32 {
+    100.0
+}
+
+/// The camera. Default: identity view and projection (D3D9's default).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum CameraFile {
+    /// Perspective camera at `eye` looking at `target`; `fov_y_deg` in degrees.
+    LookAt {
+        /// Eye position, world units.
+        #[serde(deserialize_with = "checked::finite3")]
+        eye: [f32; 3],
+        /// Point looked at.
+        #[serde(deserialize_with = "checked::finite3")]
+        target: [f32; 3],
+        /// Up direction (default +y).
+        #[serde(default = "up", deserialize_with = "checked::finite3")]
+        up: [f32; 3],
+        /// Vertical field of view, degrees, (0, 180). Default 60.
+        #[serde(default = "fov", deserialize_with = "checked::positive")]
+        fov_y_deg: f32,
+        /// Near plane (default 0.1).
+        #[serde(default = "near", deserialize_with = "checked::positive")]
+        near: f32,
+        /// Far plane (default 100).
+        #[serde(default = "far", deserialize_with = "checked::positive")]
+        far: f32,
+    },
+    /// Orthographic camera, `height` world units tall.
+    Ortho {
+        /// Eye position.
+        #[serde(deserialize_with = "checked::finite3")]
+        eye: [f32; 3],
+        /// Point looked at.
+        #[serde(deserialize_with = "checked::finite3")]
+        target: [f32; 3],
+        /// Up direction.
+        #[serde(default = "up", deserialize_with = "checked::finite3")]
+        up: [f32; 3],
+        /// View volume height.
+        #[serde(deserialize_with = "checked::positive")]
+        height: f32,
+        /// Near plane.
+        #[serde(default = "near", deserialize_with = "checked::finite")]
+        near: f32,
+        /// Far plane.
+        #[serde(default = "far", deserialize_with = "checked::finite")]
+        far: f32,
+    },
+    /// Explicit D3D9 matrices, row-vector convention, `_11 .. _44`.
+    Matrices {
+        /// View matrix.
+        #[serde(deserialize_with = "checked::matrix")]
+        view: [f32; 16],
+        /// Projection matrix.
+        #[serde(deserialize_with = "checked::matrix")]
+        projection: [f32; 16],
+    },
+}
+
+const IDENTITY: [f32; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+impl Default for CameraFile {
+    fn default() -> Self {
+        Self::Matrices {
+            view: IDENTITY,
+            projection: IDENTITY,
+        }
+    }
+}
+
+/// A D3DLIGHT9. Defaults: directional, diffuse (1,1,1,0), direction (0,0,1), all else 0.
+#[derive(Debug, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[allow(missing_docs)] // reason: each field is the D3DLIGHT9 member of the same name (see `Light`)
+pub struct LightFile {
+    pub kind: LightKind,
+    #[serde(deserialize_with = "checked::finite4")]
+    pub diffuse: [f32; 4],
+    #[serde(deserialize_with = "checked::finite4")]
+    pub specular: [f32; 4],
+    #[serde(deserialize_with = "checked::finite4")]
+    pub ambient: [f32; 4],
+    #[serde(deserialize_with = "checked::finite3")]
+    pub position: [f32; 3],
+    #[serde(deserialize_with = "checked::finite3")]
+    pub direction: [f32; 3],
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub range: f32,
+    #[serde(deserialize_with = "checked::finite")]
+    pub falloff: f32,
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub attenuation0: f32,
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub attenuation1: f32,
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub attenuation2: f32,
+    #[serde(deserialize_with = "checked::cone_angle")]
+    pub theta: f32,
+    #[serde(deserialize_with = "checked::cone_angle")]
+    pub phi: f32,
+}
+
+impl Default for LightFile {
+    fn default() -> Self {
+        let d = crate::light::Light::default();
+        Self {
+            kind: d.kind,
+            diffuse: d.diffuse.to_array(),
+            specular: d.specular.to_array(),
+            ambient: d.ambient.to_array(),
+            position: d.position.to_array(),
+            direction: d.direction.to_array(),
+            range: d.range,
+            falloff: d.falloff,
+            attenuation0: d.attenuation0,
+            attenuation1: d.attenuation1,
+            attenuation2: d.attenuation2,
+            theta: d.theta,
+            phi: d.phi,
+        }
+    }
+}
+
+/// A D3DMATERIAL9, all zero by default.
+#[derive(Debug, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+#[allow(missing_docs)] // reason: each field is the D3DMATERIAL9 member of the same name
+pub struct MaterialFile {
+    #[serde(deserialize_with = "checked::finite4")]
+    pub diffuse: [f32; 4],
+    #[serde(deserialize_with = "checked::finite4")]
+    pub ambient: [f32; 4],
+    #[serde(deserialize_with = "checked::finite4")]
+    pub specular: [f32; 4],
+    #[serde(deserialize_with = "checked::finite4")]
+    pub emissive: [f32; 4],
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub power: f32,
+}
+
+/// How vertices are assembled into triangles.
+#[derive(Debug, Deserialize, Default, Clone, Copy, PartialEq, Eq)]
+pub enum Topology {
+    /// Three indices per triangle.
+    #[default]
+    TriangleList,
+    /// D3DPT_TRIANGLESTRIP over the vertices in order (indices must be omitted).
+    TriangleStrip,
+}
+
+/// The mesh of an object.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum MeshFile {
+    /// Subdivided grid in the xy plane facing -z.
+    Grid {
+        /// Cells along x (>= 1).
+        columns: u32,
+        /// Cells along y (>= 1).
+        rows: u32,
+        /// Width in world units.
+        #[serde(deserialize_with = "checked::positive")]
+        width: f32,
+        /// Height in world units.
+        #[serde(deserialize_with = "checked::positive")]
+        height: f32,
+    },
+    /// Axis-aligned cube.
+    Cube {
+        /// Edge length.
+        #[serde(deserialize_with = "checked::positive")]
+        size: f32,
+    },
+    /// UV sphere.
+    Sphere {
+        /// Radius.
+        #[serde(deserialize_with = "checked::positive")]
+        radius: f32,
+        /// Latitude bands (>= 2).
+        rings: u32,
+        /// Longitude slices (>= 3).
+        segments: u32,
+    },
+    /// Explicit vertex streams, as a D3D9 vertex buffer would hold them.
+    Vertices {
+        /// Positions.
+        positions: Vec<[f32; 3]>,
+        /// Normals (absent: zero normals, as a D3DFVF without D3DFVF_NORMAL).
+        #[serde(default)]
+        normals: Option<Vec<[f32; 3]>>,
+        /// Diffuse colours (D3DFVF_DIFFUSE).
+        #[serde(default)]
+        color1: Option<Vec<[f32; 4]>>,
+        /// Specular colours (D3DFVF_SPECULAR).
+        #[serde(default)]
+        color2: Option<Vec<[f32; 4]>>,
+        /// Indices (omit for a strip or a list in vertex order).
+        #[serde(default)]
+        indices: Option<Vec<u32>>,
+        /// Topology.
+        #[serde(default)]
+        topology: Topology,
+    },
+}
+
+/// An object's world transform.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum TransformFile {
+    /// Scale, then rotate (Euler degrees about x, then y, then z), then translate.
+    Trs {
+        /// Translation.
+        #[serde(default, deserialize_with = "checked::finite3")]
+        translation: [f32; 3],
+        /// Rotation in degrees.
+        #[serde(default, deserialize_with = "checked::finite3")]
+        rotation_deg: [f32; 3],
+        /// Scale (default 1).
+        #[serde(default = "unit_scale", deserialize_with = "checked::finite3")]
+        scale: [f32; 3],
+    },
+    /// A D3D9 world matrix, `_11 .. _44`.
+    Matrix(#[serde(deserialize_with = "checked::matrix")] [f32; 16]),
+}
+
+fn unit_scale() -> [f32; 3] {
+    [1.0; 3]
+}
+
+impl Default for TransformFile {
+    fn default() -> Self {
+        Self::Matrix(IDENTITY)
+    }
+}
+
+/// Built-in programs by name, or a WGSL file relative to the scene file.
+#[derive(Debug, Deserialize, Default, Clone, PartialEq, Eq)]
+pub enum ProgramFile {
+    /// D3D9 fixed-function lighting.
+    #[default]
+    FixedFunction,
+    /// Unlit vertex colour.
+    Unlit,
+    /// A custom WGSL program body (path relative to the scene file).
+    Wgsl(String),
+}
+
+/// A drawn object.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectFile {
+    /// Its mesh.
+    pub mesh: MeshFile,
+    /// Constant colour1 for every vertex of a built-in mesh.
+    #[serde(default, deserialize_with = "checked::finite4_opt")]
+    pub color1: Option<[f32; 4]>,
+    /// Constant colour2 for every vertex of a built-in mesh.
+    #[serde(default, deserialize_with = "checked::finite4_opt")]
+    pub color2: Option<[f32; 4]>,
+    /// Material.
+    #[serde(default)]
+    pub material: MaterialFile,
+    /// World transform.
+    #[serde(default)]
+    pub transform: TransformFile,
+    /// Program.
+    #[serde(default)]
+    pub program: ProgramFile,
+}

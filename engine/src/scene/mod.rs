@@ -1,0 +1,11 @@
+//! Scenes: the world container, and the RON scene-file format with its loader.
+
+pub mod checked;
+pub mod error;
+pub mod file;
+pub mod load;
+pub mod world;
+
+pub use error::{SceneError, SceneWarning};
+pub use load::{load_scene_file, load_scene_str, LoadedScene};
+pub use world::{Scene, Time};
