@@ -1,1 +1,47 @@
+//! Shared helpers for the scene tests: a GPU that must exist, pixel access, tolerances.
 
+use engine::glam::{DVec4, Vec4};
+use engine::Renderer;
+
+/// A headless renderer. No adapter is a test failure (CI installs lavapipe); set
+/// `ENGINE_ALLOW_NO_GPU=1` to turn it into a loud skip on a machine without one.
+pub fn renderer() -> Option<Renderer> {
+    match Renderer::headless() {
+        Ok(r) => Some(r),
+        Err(e) if std::env::var("ENGINE_ALLOW_NO_GPU").as_deref() == Ok("1") && std::env::var("CI").as_deref() != Ok("true") => {
+            eprintln!("SKIPPED (ENGINE_ALLOW_NO_GPU=1): {e}");
+            None
+        }
+        Err(e) => panic!("no GPU adapter: {e}. Install mesa-vulkan-drivers (see README)."),
+    }
+}
+
+/// The workspace root.
+pub fn root() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+/// A D3DCOLOR (0xAARRGGBB) as an RGBA float colour.
+pub fn d3dcolor(argb: u32) -> Vec4 {
+    let c = |shift: u32| ((argb >> shift) & 0xff) as f32 / 255.0;
+    Vec4::new(c(16), c(8), c(0), c(24))
+}
+
+/// The pixel at (x, y) as 0x00RRGGBB, as Wine's `getPixelColor` returns it.
+pub fn pixel(img: &image::RgbaImage, x: u32, y: u32) -> u32 {
+    let p = img.get_pixel(x, y).0;
+    ((p[0] as u32) << 16) | ((p[1] as u32) << 8) | p[2] as u32
+}
+
+/// Wine's `color_match`: every channel within `max_diff` LSB.
+pub fn color_match(a: u32, b: u32, max_diff: u32) -> bool {
+    (0..4).all(|i| {
+        let (x, y) = ((a >> (i * 8)) & 0xff, (b >> (i * 8)) & 0xff);
+        x.abs_diff(y) <= max_diff
+    })
+}
+
+/// Largest per-channel absolute difference between f32 GPU output and the f64 reference.
+pub fn max_abs_diff(gpu: Vec4, reference: DVec4) -> f64 {
+    (gpu.as_dvec4() - reference).abs().max_element()
+}
