@@ -9,6 +9,7 @@ use crate::material::Material;
 use crate::mesh::Mesh;
 use crate::render::extract::active_camera;
 use crate::scene::Scene;
+use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
 
 pub use lighting::{light_vertex, RefLight, RefVertex};
@@ -32,8 +33,10 @@ pub fn view_position(view_from_object: &DMat4, position: DVec3) -> DVec3 {
     p.truncate()
 }
 
-/// Lit (colour0, colour1) of every vertex of `entity`'s mesh, in f64. `None` if the entity
-/// has no mesh or the scene no camera.
+/// Vertex outputs (colour0, colour1) of every vertex of `entity`'s mesh in f64, for the
+/// built-in programs (fixed function: D3D9 lighting; unlit: colour1 or material diffuse,
+/// colour1 output 0). `None` if the entity has no mesh, the scene no camera, or the
+/// entity uses a custom program (which has no reference here).
 pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, DVec4)>> {
     let camera = active_camera(&scene.world)?;
     let view_from_world = camera.view_from_world.as_dmat4();
@@ -46,6 +49,17 @@ pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, D
         .unwrap_or(glam::Mat4::IDENTITY)
         .as_dmat4();
     let material = scene.world.get::<&Material>(entity).map(|m| *m).unwrap_or_default();
+    let program = scene.world.get::<&ShaderProgram>(entity).map(|p| *p).unwrap_or_default();
+    if program == ShaderProgram::UNLIT {
+        let colour = |v: &crate::mesh::Vertex| {
+            let c = if mesh.has_color1 { v.color1 } else { material.diffuse };
+            (lighting::saturate(c.as_dvec4()), DVec4::ZERO)
+        };
+        return Some(mesh.vertices.iter().map(colour).collect());
+    }
+    if program != ShaderProgram::FIXED_FUNCTION {
+        return None;
+    }
     let view_from_object = view_from_world * world_from_object;
     let normal_from_object = lighting::normal_matrix(&view_from_object);
     Some(
