@@ -1,0 +1,61 @@
+//! Two shader programs in one scene (fixed function + unlit), and a user WGSL program,
+//! proving `ShaderProgram` is open.
+
+use engine::glam::{Vec3, Vec4};
+use engine::{load_scene_file, Camera, Material, Mesh, Scene, ShaderProgram, Transform};
+use scene_tests::{pixel, renderer, root};
+
+#[test]
+fn fixed_function_and_unlit_in_one_scene() {
+    let Some(mut r) = renderer() else { return };
+    let loaded = load_scene_file(root().join("assets/scenes/two_programs.ron")).unwrap();
+    let img = r.render(&loaded.scene, 320, 240).unwrap();
+    assert_eq!(r.stats().draws, 2);
+    // The unlit quad's centre: colour1 (1, 0.5, 0) exactly, 0.5 -> 128 (round to nearest).
+    let quad_centre = {
+        let cam = engine::render::extract::active_camera(&loaded.scene.world).unwrap();
+        let clip = cam.clip_from_view(320.0 / 240.0) * cam.view_from_world * Vec3::new(1.3, 0.0, 0.0).extend(1.0);
+        let ndc = clip.truncate() / clip.w;
+        (((ndc.x + 1.0) * 160.0).round() as u32, ((1.0 - ndc.y) * 120.0).round() as u32)
+    };
+    assert_eq!(pixel(&img, quad_centre.0, quad_centre.1), 0xff8000);
+    // The lit sphere is somewhere bluish, and never the unlit colour.
+    let lit = pixel(&img, 80, 120);
+    assert!(lit & 0xff > 0x20 && lit != 0xff8000, "sphere pixel 0x{lit:06x}");
+}
+
+#[test]
+fn custom_wgsl_program_draws() {
+    let Some(mut r) = renderer() else { return };
+    let mut scene = Scene::new();
+    scene.world.spawn((Camera::default(),));
+    let body = r#"
+struct VertexOutput { @builtin(position) position: vec4<f32> };
+@vertex fn vs_main(input: VertexInput) -> VertexOutput {
+    return VertexOutput(d3d9_pixel_center(draw.clip_from_object * vec4<f32>(input.position, 1.0)));
+}
+@fragment fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+    return vec4<f32>(0.0, 1.0, 1.0, 1.0) * draw.emissive.x;
+}
+"#;
+    let program = scene.programs.register_wgsl("cyan", body).unwrap();
+    let quad = engine::primitives::grid(1, 1, 2.0, 2.0);
+    let material = Material {
+        emissive: Vec4::ONE,
+        ..Default::default()
+    };
+    scene.world.spawn((Mesh::new(quad), material, Transform::from_translation(Vec3::new(0.0, 0.0, 0.5)), program));
+    let img = r.render(&scene, 32, 32).unwrap();
+    assert_eq!(pixel(&img, 16, 16), 0x00ffff);
+    assert_ne!(program, ShaderProgram::FIXED_FUNCTION);
+}
+
+#[test]
+fn broken_wgsl_is_a_clear_error_with_its_line() {
+    let mut scene = Scene::new();
+    let body = "@vertex fn vs_main(input: VertexInput) -> @builtin(position) vec4<f32> {\n    return vec4<f32>(input.nope, 1.0);\n}\n@fragment fn fs_main() -> @location(0) vec4<f32> { return vec4<f32>(1.0); }\n";
+    let err = scene.programs.register_wgsl("broken.wgsl", body).unwrap_err();
+    let text = err.to_string();
+    assert!(text.contains("broken.wgsl"), "{text}");
+    assert_eq!(err.line, 2, "{text}");
+}
