@@ -1,0 +1,78 @@
+//! Bad scene files: clear errors naming file, line:column and field; warnings for faithful
+//! defaults that render black; the CLI exits non-zero and writes no PNG.
+
+use engine::load_scene_str;
+
+fn err(src: &str) -> engine::SceneError {
+    match load_scene_str(src, "bad.ron") {
+        Ok(_) => panic!("scene should not load:\n{src}"),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn syntax_error_names_line_and_column() {
+    let e = err("(\n    lights: [\n        (kind: Spot,, range: 1.0),\n    ],\n)\n");
+    assert_eq!(e.file.to_str(), Some("bad.ron"));
+    assert_eq!(e.line, 3, "{e}");
+    assert!(e.column > 1, "{e}");
+}
+
+#[test]
+fn out_of_domain_values_name_their_field_and_line() {
+    for (src, field, line) in [
+        ("(\n  lights: [\n    (kind: Point,\n     range: -1.0),\n  ],\n)", "lights[0].range", 4),
+        ("(\n  lights: [(), (\n     attenuation1: -0.5)],\n)", "lights[1].attenuation1", 3),
+        ("(\n  lights: [(kind: Spot, phi: 4.0)],\n)", "lights[0].phi", 2),
+        ("(\n  lights: [(diffuse: (1.0, NaN, 0.0, 1.0))],\n)", "lights[0].diffuse", 2),
+        ("(\n  lights: [(position: (inf, 0.0, 0.0))],\n)", "lights[0].position", 2),
+        ("(\n  objects: [(mesh: Cube(size: 1.0),\n    material: (power: -2.0))],\n)", "objects[0].material.power", 3),
+    ] {
+        let e = err(src);
+        assert_eq!(e.field, field, "{e}");
+        assert_eq!(e.line, line, "{e}");
+        let shown = e.to_string();
+        assert!(shown.starts_with(&format!("bad.ron:{line}:")), "{shown}");
+        assert!(shown.contains(field), "{shown}");
+    }
+}
+
+#[test]
+fn theta_greater_than_phi_points_at_theta() {
+    let src = "(\n  lights: [\n    (kind: Spot, direction: (0.0, 0.0, 1.0), range: 5.0,\n     theta: 1.0,\n     phi: 0.5),\n  ],\n)\n";
+    let e = err(src);
+    assert_eq!(e.field, "lights[0].theta");
+    assert_eq!(e.line, 4, "{e}");
+    assert!(e.message.contains("phi"), "{e}");
+}
+
+#[test]
+fn unknown_field_and_bad_mesh_are_errors() {
+    let e = err("(\n  lights: [(rnage: 1.0)],\n)");
+    assert_eq!(e.line, 2, "{e}");
+    assert!(e.message.contains("rnage"), "{e}");
+    let e = err("(\n  objects: [\n    (mesh: Vertices(positions: [(0.0, 0.0, 0.0)], indices: [0, 1, 2])),\n  ],\n)");
+    assert_eq!(e.field, "objects[0].indices", "{e}");
+    assert_eq!(e.line, 3, "{e}");
+    let e = err("(\n  objects: [(mesh: Vertices(positions: [(0.0, 0.0, 0.0)], color1: [])),\n  ],\n)");
+    assert_eq!(e.field, "objects[0].color1", "{e}");
+}
+
+#[test]
+fn zero_direction_spot_is_an_error() {
+    let e = err("(\n  lights: [(kind: Spot, range: 1.0, direction: (0.0, 0.0, 0.0))],\n)");
+    assert_eq!(e.field, "lights[0].direction", "{e}");
+}
+
+#[test]
+fn faithful_black_defaults_load_with_warnings() {
+    let loaded = load_scene_str("(\n  lights: [(kind: Point)],\n  objects: [(mesh: Cube(size: 1.0))],\n)", "w.ron").unwrap();
+    let fields: Vec<&str> = loaded.warnings.iter().map(|w| w.field.as_str()).collect();
+    assert_eq!(fields, vec!["lights[0].range", "objects[0].material"]);
+}
+
+#[test]
+fn missing_file_is_an_error_naming_it() {
+    let e = engine::load_scene_file("does/not/exist.ron").err().unwrap();
+    assert!(e.to_string().starts_with("does/not/exist.ron"), "{e}");
+}
