@@ -42,7 +42,14 @@ pub struct Camera {
 
 impl Camera {
     /// A perspective camera at `eye` looking at `target` (left-handed, `D3DXMatrixLookAtLH`).
-    pub fn look_at_perspective(eye: Vec3, target: Vec3, up: Vec3, fov_y: f32, near: f32, far: f32) -> Self {
+    pub fn look_at_perspective(
+        eye: Vec3,
+        target: Vec3,
+        up: Vec3,
+        fov_y: f32,
+        near: f32,
+        far: f32,
+    ) -> Self {
         Self {
             view_from_world: Mat4::look_at_lh(eye, target, up),
             projection: Projection::Perspective { fov_y, near, far },
@@ -60,7 +67,9 @@ impl Camera {
     /// `clip_from_view` for a target of the given aspect ratio (width / height).
     pub fn clip_from_view(&self, aspect: f32) -> Mat4 {
         match self.projection {
-            Projection::Perspective { fov_y, near, far } => Mat4::perspective_lh(fov_y, aspect, near, far),
+            Projection::Perspective { fov_y, near, far } => {
+                Mat4::perspective_lh(fov_y, aspect, near, far)
+            }
             Projection::Orthographic { height, near, far } => {
                 let half_h = height * 0.5;
                 let half_w = half_h * aspect;

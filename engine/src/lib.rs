@@ -29,7 +29,9 @@ pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, Vertex};
 pub use render::{GpuContext, ProbedVertex, Renderer};
 pub use render_states::{CompareFunc, CullMode, RenderStates, ShadeMode};
-pub use scene::{load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time};
+pub use scene::{
+    load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
+};
 pub use shader_program::{ProgramId, ProgramLibrary, ShaderProgram};
 pub use transform::Transform;
 

@@ -50,7 +50,12 @@ static NEXT_MESH_ID: AtomicU64 = AtomicU64::new(1);
 
 impl MeshData {
     /// Builds mesh data from vertices and triangle-list indices.
-    pub fn new(vertices: Vec<Vertex>, indices: Vec<u32>, has_color1: bool, has_color2: bool) -> Self {
+    pub fn new(
+        vertices: Vec<Vertex>,
+        indices: Vec<u32>,
+        has_color1: bool,
+        has_color2: bool,
+    ) -> Self {
         Self {
             id: NEXT_MESH_ID.fetch_add(1, Ordering::Relaxed),
             vertices,

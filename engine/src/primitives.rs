@@ -30,7 +30,7 @@ pub fn grid(columns: u32, rows: u32, width: f32, height: f32) -> MeshData {
             let b = a + 1; // bottom right
             let c = a + stride; // top left
             let d = c + 1; // top right
-            // Clockwise seen from -z with y up: a -> c -> d, a -> d -> b.
+                           // Clockwise seen from -z with y up: a -> c -> d, a -> d -> b.
             indices.extend_from_slice(&[a, c, d, a, d, b]);
         }
     }
@@ -76,7 +76,11 @@ pub fn uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
         let polar = std::f32::consts::PI * r as f32 / rings as f32; // 0 at +y
         for s in 0..=segments {
             let azimuth = std::f32::consts::TAU * s as f32 / segments as f32;
-            let n = Vec3::new(polar.sin() * azimuth.cos(), polar.cos(), polar.sin() * azimuth.sin());
+            let n = Vec3::new(
+                polar.sin() * azimuth.cos(),
+                polar.cos(),
+                polar.sin() * azimuth.sin(),
+            );
             vertices.push(Vertex {
                 texcoord: Vec2::new(s as f32 / segments as f32, r as f32 / rings as f32),
                 ..Vertex::new(n * radius, n)
@@ -102,4 +106,29 @@ pub fn uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
         }
     }
     MeshData::new(vertices, indices, false, false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// In D3D9's left-handed space a clockwise front face has cross(b - a, c - a) pointing
+    /// along its outward normal (towards the viewer).
+    fn assert_clockwise_outward(mesh: &MeshData) {
+        for t in mesh.indices.chunks(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| mesh.vertices[i as usize]);
+            let face = (b.position - a.position).cross(c.position - a.position);
+            let normal = a.normal + b.normal + c.normal;
+            assert!(face.dot(normal) > 0.0, "triangle {t:?} winds the wrong way");
+        }
+    }
+
+    #[test]
+    fn builtins_wind_clockwise_seen_from_outside() {
+        assert_clockwise_outward(&grid(3, 2, 2.0, 1.0));
+        assert_clockwise_outward(&cube(1.0));
+        assert_clockwise_outward(&uv_sphere(1.0, 6, 8));
+        assert_eq!(grid(3, 2, 2.0, 1.0).vertices.len(), 12);
+        assert_eq!(cube(1.0).indices.len(), 36);
+    }
 }

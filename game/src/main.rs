@@ -20,9 +20,17 @@ struct RenderArgs {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
-    let (w, h) = s.split_once(['x', 'X']).context("--size must look like 640x480")?;
-    let w: u32 = w.trim().parse().context("--size width must be a positive integer")?;
-    let h: u32 = h.trim().parse().context("--size height must be a positive integer")?;
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .context("--size must look like 640x480")?;
+    let w: u32 = w
+        .trim()
+        .parse()
+        .context("--size width must be a positive integer")?;
+    let h: u32 = h
+        .trim()
+        .parse()
+        .context("--size height must be a positive integer")?;
     if w == 0 || h == 0 {
         bail!("--size must be at least 1x1");
     }
@@ -36,7 +44,9 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--out" | "-o" => out = Some(PathBuf::from(it.next().context("--out needs a file name")?)),
+            "--out" | "-o" => {
+                out = Some(PathBuf::from(it.next().context("--out needs a file name")?))
+            }
             "--size" => size = Some(parse_size(it.next().context("--size needs WxH")?)?),
             s if s.starts_with('-') => bail!("unknown option {s}\n{USAGE}"),
             s => {

@@ -8,7 +8,10 @@ use engine::Renderer;
 pub fn renderer() -> Option<Renderer> {
     match Renderer::headless() {
         Ok(r) => Some(r),
-        Err(e) if std::env::var("ENGINE_ALLOW_NO_GPU").as_deref() == Ok("1") && std::env::var("CI").as_deref() != Ok("true") => {
+        Err(e)
+            if std::env::var("ENGINE_ALLOW_NO_GPU").as_deref() == Ok("1")
+                && std::env::var("CI").as_deref() != Ok("true") =>
+        {
             eprintln!("SKIPPED (ENGINE_ALLOW_NO_GPU=1): {e}");
             None
         }
@@ -18,7 +21,10 @@ pub fn renderer() -> Option<Renderer> {
 
 /// The workspace root.
 pub fn root() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 /// A D3DCOLOR (0xAARRGGBB) as an RGBA float colour.

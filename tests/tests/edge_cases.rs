@@ -5,7 +5,11 @@ use engine::glam::{Vec3, Vec4};
 use engine::{Camera, Light, Material, Mesh, MeshData, Scene, Transform, Vertex};
 use scene_tests::{max_abs_diff, renderer};
 
-fn scene_with(lights: Vec<Light>, vertices: Vec<Vertex>, material: Material) -> (Scene, hecs::Entity) {
+fn scene_with(
+    lights: Vec<Light>,
+    vertices: Vec<Vertex>,
+    material: Material,
+) -> (Scene, hecs::Entity) {
     let mut scene = Scene::new();
     scene.world.spawn((Camera::default(),));
     for l in lights {
@@ -13,7 +17,9 @@ fn scene_with(lights: Vec<Light>, vertices: Vec<Vertex>, material: Material) -> 
     }
     let n = vertices.len() as u32;
     let mesh = MeshData::new(vertices, (0..n / 3 * 3).collect(), false, false);
-    let e = scene.world.spawn((Mesh::new(mesh), material, Transform::IDENTITY));
+    let e = scene
+        .world
+        .spawn((Mesh::new(mesh), material, Transform::IDENTITY));
     (scene, e)
 }
 
@@ -22,8 +28,14 @@ fn probe(scene: &Scene, e: hecs::Entity) -> Option<Vec<(Vec4, Vec4)>> {
     let gpu = r.probe_vertices(scene, e).unwrap();
     let reference = engine::reference::light_entity(scene, e).unwrap();
     for (g, (c0, c1)) in gpu.iter().zip(&reference) {
-        assert!(g.color0.is_finite() && g.color1.is_finite(), "GPU produced {g:?}");
-        assert!(c0.is_finite() && c1.is_finite(), "reference produced {c0:?} {c1:?}");
+        assert!(
+            g.color0.is_finite() && g.color1.is_finite(),
+            "GPU produced {g:?}"
+        );
+        assert!(
+            c0.is_finite() && c1.is_finite(),
+            "reference produced {c0:?} {c1:?}"
+        );
         let err = max_abs_diff(g.color0, *c0).max(max_abs_diff(g.color1, *c1));
         assert!(err <= 1e-4, "gpu {g:?} vs reference {c0:?} {c1:?}");
     }
@@ -45,7 +57,11 @@ fn all_zero_attenuation_two_lights_zero_channel_stays_finite() {
         ambient: Vec4::new(0.0, 0.0, 1.0, 0.0),
         ..Default::default()
     };
-    let verts = vec![facing(Vec3::new(-1.0, -1.0, 1.0)), facing(Vec3::new(-1.0, 1.0, 1.0)), facing(Vec3::new(1.0, 1.0, 1.0))];
+    let verts = vec![
+        facing(Vec3::new(-1.0, -1.0, 1.0)),
+        facing(Vec3::new(-1.0, 1.0, 1.0)),
+        facing(Vec3::new(1.0, 1.0, 1.0)),
+    ];
     let (scene, e) = scene_with(vec![l, l], verts, material);
     let Some(out) = probe(&scene, e) else { return };
     for (c0, _) in out {
@@ -64,7 +80,11 @@ fn vertex_at_light_position_gets_no_direction() {
         ambient: Vec4::ONE,
         ..Default::default()
     };
-    let verts = vec![facing(Vec3::new(0.0, 0.0, 1.0)), facing(Vec3::new(1.0, 0.0, 1.0)), facing(Vec3::new(0.0, 1.0, 1.0))];
+    let verts = vec![
+        facing(Vec3::new(0.0, 0.0, 1.0)),
+        facing(Vec3::new(1.0, 0.0, 1.0)),
+        facing(Vec3::new(0.0, 1.0, 1.0)),
+    ];
     let (mut scene, e) = scene_with(vec![l], verts, material);
     scene.states.specular_enable = true;
     let Some(out) = probe(&scene, e) else { return };
@@ -77,7 +97,16 @@ fn theta_equal_phi_is_a_hard_edge() {
     // Spot straight down +z from the origin with theta = phi = 60 degrees: inside the
     // 30-degree half angle the factor is 1, outside 0, and no division by zero happens.
     let half = 30f32.to_radians();
-    let spot = Light::spot(Vec3::ZERO, Vec3::Z, Vec4::ONE, 100.0, [1.0, 0.0, 0.0], 2.0 * half, 2.0 * half, 1.0);
+    let spot = Light::spot(
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec4::ONE,
+        100.0,
+        [1.0, 0.0, 0.0],
+        2.0 * half,
+        2.0 * half,
+        1.0,
+    );
     let material = Material {
         diffuse: Vec4::ONE,
         ..Default::default()
@@ -85,7 +114,10 @@ fn theta_equal_phi_is_a_hard_edge() {
     // Angles 10 and 50 degrees off axis, at distance 1 on the z = cos plane facing the light.
     let at = |deg: f32| {
         let a = deg.to_radians();
-        Vertex::new(Vec3::new(a.sin(), 0.0, a.cos()), Vec3::new(-a.sin(), 0.0, -a.cos()))
+        Vertex::new(
+            Vec3::new(a.sin(), 0.0, a.cos()),
+            Vec3::new(-a.sin(), 0.0, -a.cos()),
+        )
     };
     let (scene, e) = scene_with(vec![spot], vec![at(10.0), at(50.0), at(29.0)], material);
     let Some(out) = probe(&scene, e) else { return };
@@ -96,13 +128,25 @@ fn theta_equal_phi_is_a_hard_edge() {
 
 #[test]
 fn negative_falloff_clamps_spot_factor_to_one() {
-    let spot = Light::spot(Vec3::ZERO, Vec3::Z, Vec4::splat(0.5), 100.0, [1.0, 0.0, 0.0], 0.2, 1.6, -3.0);
+    let spot = Light::spot(
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec4::splat(0.5),
+        100.0,
+        [1.0, 0.0, 0.0],
+        0.2,
+        1.6,
+        -3.0,
+    );
     let material = Material {
         diffuse: Vec4::ONE,
         ..Default::default()
     };
     let a = 0.5f32; // between the half angles 0.1 and 0.8
-    let v = Vertex::new(Vec3::new(a.sin(), 0.0, a.cos()), Vec3::new(-a.sin(), 0.0, -a.cos()));
+    let v = Vertex::new(
+        Vec3::new(a.sin(), 0.0, a.cos()),
+        Vec3::new(-a.sin(), 0.0, -a.cos()),
+    );
     let (scene, e) = scene_with(vec![spot], vec![v, v, v], material);
     let Some(out) = probe(&scene, e) else { return };
     // ((rho - cos phi/2) / (cos theta/2 - cos phi/2))^-3 > 1 is clamped to 1: 0.5 * N.L(=1).
@@ -138,7 +182,17 @@ fn scaled_world_changes_brightness_unless_normalized() {
     };
     let v = facing(Vec3::new(0.0, 0.0, 1.0));
     let (mut scene, e) = scene_with(vec![l], vec![v, v, v], material);
-    scene.world.insert_one(e, Transform::from_scale_rotation_translation(Vec3::splat(2.0), Default::default(), Vec3::ZERO)).unwrap();
+    scene
+        .world
+        .insert_one(
+            e,
+            Transform::from_scale_rotation_translation(
+                Vec3::splat(2.0),
+                Default::default(),
+                Vec3::ZERO,
+            ),
+        )
+        .unwrap();
     let Some(out) = probe(&scene, e) else { return };
     assert!((out[0].0.x - 0.5).abs() <= 1e-6);
     scene.states.normalize_normals = true;
@@ -158,7 +212,13 @@ fn lighting_off_passes_colours_through_with_defaults() {
         .with_color2(Vec4::new(0.0, 0.25, 0.0, 0.0));
     scene.world.insert_one(e, Mesh::new(mesh)).unwrap();
     let Some(out) = probe(&scene, e) else { return };
-    assert_eq!(out[0], (Vec4::new(1.0, 0.5, 0.0, 1.0), Vec4::new(0.0, 0.25, 0.0, 0.0)));
+    assert_eq!(
+        out[0],
+        (
+            Vec4::new(1.0, 0.5, 0.0, 1.0),
+            Vec4::new(0.0, 0.25, 0.0, 0.0)
+        )
+    );
 }
 
 #[test]
@@ -168,7 +228,15 @@ fn point_light_at_exact_range_is_lit_beyond_is_not() {
         diffuse: Vec4::ONE,
         ..Default::default()
     };
-    let (scene, e) = scene_with(vec![l], vec![facing(Vec3::new(0.0, 0.0, 2.0)), facing(Vec3::new(0.0, 0.0, 2.5)), facing(Vec3::new(0.0, 0.0, 1.0))], material);
+    let (scene, e) = scene_with(
+        vec![l],
+        vec![
+            facing(Vec3::new(0.0, 0.0, 2.0)),
+            facing(Vec3::new(0.0, 0.0, 2.5)),
+            facing(Vec3::new(0.0, 0.0, 1.0)),
+        ],
+        material,
+    );
     let Some(out) = probe(&scene, e) else { return };
     assert!((out[0].0.x - 1.0).abs() <= 1e-6);
     assert_eq!(out[1].0.x, 0.0);

@@ -14,14 +14,22 @@ fn fixed_function_and_unlit_in_one_scene() {
     // The unlit quad's centre: colour1 (1, 0.5, 0) exactly, 0.5 -> 128 (round to nearest).
     let quad_centre = {
         let cam = engine::render::extract::active_camera(&loaded.scene.world).unwrap();
-        let clip = cam.clip_from_view(320.0 / 240.0) * cam.view_from_world * Vec3::new(1.3, 0.0, 0.0).extend(1.0);
+        let clip = cam.clip_from_view(320.0 / 240.0)
+            * cam.view_from_world
+            * Vec3::new(1.3, 0.0, 0.0).extend(1.0);
         let ndc = clip.truncate() / clip.w;
-        (((ndc.x + 1.0) * 160.0).round() as u32, ((1.0 - ndc.y) * 120.0).round() as u32)
+        (
+            ((ndc.x + 1.0) * 160.0).round() as u32,
+            ((1.0 - ndc.y) * 120.0).round() as u32,
+        )
     };
     assert_eq!(pixel(&img, quad_centre.0, quad_centre.1), 0xff8000);
     // The lit sphere is somewhere bluish, and never the unlit colour.
     let lit = pixel(&img, 80, 120);
-    assert!(lit & 0xff > 0x20 && lit != 0xff8000, "sphere pixel 0x{lit:06x}");
+    assert!(
+        lit & 0xff > 0x20 && lit != 0xff8000,
+        "sphere pixel 0x{lit:06x}"
+    );
 }
 
 #[test]
@@ -44,7 +52,12 @@ struct VertexOutput { @builtin(position) position: vec4<f32> };
         emissive: Vec4::ONE,
         ..Default::default()
     };
-    scene.world.spawn((Mesh::new(quad), material, Transform::from_translation(Vec3::new(0.0, 0.0, 0.5)), program));
+    scene.world.spawn((
+        Mesh::new(quad),
+        material,
+        Transform::from_translation(Vec3::new(0.0, 0.0, 0.5)),
+        program,
+    ));
     let img = r.render(&scene, 32, 32).unwrap();
     assert_eq!(pixel(&img, 16, 16), 0x00ffff);
     assert_ne!(program, ShaderProgram::FIXED_FUNCTION);
@@ -54,7 +67,10 @@ struct VertexOutput { @builtin(position) position: vec4<f32> };
 fn broken_wgsl_is_a_clear_error_with_its_line() {
     let mut scene = Scene::new();
     let body = "@vertex fn vs_main(input: VertexInput) -> @builtin(position) vec4<f32> {\n    return vec4<f32>(input.nope, 1.0);\n}\n@fragment fn fs_main() -> @location(0) vec4<f32> { return vec4<f32>(1.0); }\n";
-    let err = scene.programs.register_wgsl("broken.wgsl", body).unwrap_err();
+    let err = scene
+        .programs
+        .register_wgsl("broken.wgsl", body)
+        .unwrap_err();
     let text = err.to_string();
     assert!(text.contains("broken.wgsl"), "{text}");
     assert_eq!(err.line, 2, "{text}");

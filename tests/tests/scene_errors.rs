@@ -21,12 +21,36 @@ fn syntax_error_names_line_and_column() {
 #[test]
 fn out_of_domain_values_name_their_field_and_line() {
     for (src, field, line) in [
-        ("(\n  lights: [\n    (kind: Point,\n     range: -1.0),\n  ],\n)", "lights[0].range", 4),
-        ("(\n  lights: [(), (\n     attenuation1: -0.5)],\n)", "lights[1].attenuation1", 3),
-        ("(\n  lights: [(kind: Spot, phi: 4.0)],\n)", "lights[0].phi", 2),
-        ("(\n  lights: [(diffuse: (1.0, NaN, 0.0, 1.0))],\n)", "lights[0].diffuse", 2),
-        ("(\n  lights: [(position: (inf, 0.0, 0.0))],\n)", "lights[0].position", 2),
-        ("(\n  objects: [(mesh: Cube(size: 1.0),\n    material: (power: -2.0))],\n)", "objects[0].material.power", 3),
+        (
+            "(\n  lights: [\n    (kind: Point,\n     range: -1.0),\n  ],\n)",
+            "lights[0].range",
+            4,
+        ),
+        (
+            "(\n  lights: [(), (\n     attenuation1: -0.5)],\n)",
+            "lights[1].attenuation1",
+            3,
+        ),
+        (
+            "(\n  lights: [(kind: Spot, phi: 4.0)],\n)",
+            "lights[0].phi",
+            2,
+        ),
+        (
+            "(\n  lights: [(diffuse: (1.0, NaN, 0.0, 1.0))],\n)",
+            "lights[0].diffuse",
+            2,
+        ),
+        (
+            "(\n  lights: [(position: (inf, 0.0, 0.0))],\n)",
+            "lights[0].position",
+            2,
+        ),
+        (
+            "(\n  objects: [(mesh: Cube(size: 1.0),\n    material: (power: -2.0))],\n)",
+            "objects[0].material.power",
+            3,
+        ),
     ] {
         let e = err(src);
         assert_eq!(e.field, field, "{e}");
@@ -54,7 +78,8 @@ fn unknown_field_and_bad_mesh_are_errors() {
     let e = err("(\n  objects: [\n    (mesh: Vertices(positions: [(0.0, 0.0, 0.0)], indices: [0, 1, 2])),\n  ],\n)");
     assert_eq!(e.field, "objects[0].indices", "{e}");
     assert_eq!(e.line, 3, "{e}");
-    let e = err("(\n  objects: [(mesh: Vertices(positions: [(0.0, 0.0, 0.0)], color1: [])),\n  ],\n)");
+    let e =
+        err("(\n  objects: [(mesh: Vertices(positions: [(0.0, 0.0, 0.0)], color1: [])),\n  ],\n)");
     assert_eq!(e.field, "objects[0].color1", "{e}");
 }
 
@@ -66,7 +91,11 @@ fn zero_direction_spot_is_an_error() {
 
 #[test]
 fn faithful_black_defaults_load_with_warnings() {
-    let loaded = load_scene_str("(\n  lights: [(kind: Point)],\n  objects: [(mesh: Cube(size: 1.0))],\n)", "w.ron").unwrap();
+    let loaded = load_scene_str(
+        "(\n  lights: [(kind: Point)],\n  objects: [(mesh: Cube(size: 1.0))],\n)",
+        "w.ron",
+    )
+    .unwrap();
     let fields: Vec<&str> = loaded.warnings.iter().map(|w| w.field.as_str()).collect();
     assert_eq!(fields, vec!["lights[0].range", "objects[0].material"]);
 }

@@ -13,15 +13,25 @@ const BOUND: f64 = 1e-4;
 
 /// Max |gpu - reference| over every vertex of every mesh entity of the scene.
 fn scene_error(r: &mut Renderer, scene: &Scene) -> f64 {
-    let entities: Vec<hecs::Entity> = scene.world.query::<(hecs::Entity, &Mesh)>().iter().map(|(e, _)| e).collect();
+    let entities: Vec<hecs::Entity> = scene
+        .world
+        .query::<(hecs::Entity, &Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .collect();
     let mut worst = 0.0f64;
     for e in entities {
         let gpu = r.probe_vertices(scene, e).unwrap();
         let reference = engine::reference::light_entity(scene, e).unwrap();
         assert_eq!(gpu.len(), reference.len());
         for (g, (c0, c1)) in gpu.iter().zip(&reference) {
-            assert!(g.color0.is_finite() && g.color1.is_finite(), "non-finite GPU output");
-            worst = worst.max(max_abs_diff(g.color0, *c0)).max(max_abs_diff(g.color1, *c1));
+            assert!(
+                g.color0.is_finite() && g.color1.is_finite(),
+                "non-finite GPU output"
+            );
+            worst = worst
+                .max(max_abs_diff(g.color0, *c0))
+                .max(max_abs_diff(g.color1, *c1));
         }
     }
     worst
@@ -47,8 +57,15 @@ fn example_and_wine_scenes_match_reference() {
     for file in files {
         let loaded = load_scene_file(&file).unwrap_or_else(|e| panic!("{e}"));
         let err = scene_error(&mut r, &loaded.scene);
-        println!("{:<40} max |gpu - f64| = {err:.3e}", file.file_name().unwrap().to_string_lossy());
-        assert!(err <= BOUND, "{}: max error {err:e} > {BOUND:e}", file.display());
+        println!(
+            "{:<40} max |gpu - f64| = {err:.3e}",
+            file.file_name().unwrap().to_string_lossy()
+        );
+        assert!(
+            err <= BOUND,
+            "{}: max error {err:e} > {BOUND:e}",
+            file.display()
+        );
         overall = overall.max(err);
     }
     println!("overall max error {overall:.3e} (bound {BOUND:e})");
@@ -70,7 +87,12 @@ fn many_lights_scene(n: usize) -> Scene {
     for i in 0..n {
         let a = i as f32 * 2.399; // golden angle spreads the lights around the sphere
         let pos = Vec3::new(a.cos() * 2.5, (i as f32 * 0.37).sin() * 2.0, a.sin() * 2.5);
-        let colour = engine::glam::Vec4::new(0.3 + 0.1 * (i % 3) as f32, 0.25, 0.2 + 0.05 * (i % 4) as f32, 1.0) * (8.0 / n.max(8) as f32);
+        let colour = engine::glam::Vec4::new(
+            0.3 + 0.1 * (i % 3) as f32,
+            0.25,
+            0.2 + 0.05 * (i % 4) as f32,
+            1.0,
+        ) * (8.0 / n.max(8) as f32);
         let mut light = match i % 3 {
             0 => Light::point(pos, colour, 6.0, [0.5, 0.2, 0.05]),
             1 => Light::spot(pos, -pos, colour, 8.0, [1.0, 0.0, 0.1], 0.4, 0.9, 1.5),
@@ -78,7 +100,10 @@ fn many_lights_scene(n: usize) -> Scene {
         };
         light.specular = colour;
         light.ambient = colour * 0.1;
-        assert!(matches!(light.kind, LightKind::Point | LightKind::Spot | LightKind::Directional));
+        assert!(matches!(
+            light.kind,
+            LightKind::Point | LightKind::Spot | LightKind::Directional
+        ));
         scene.world.spawn((light,));
     }
     scene.world.spawn((

@@ -4,12 +4,14 @@
 //! tolerance (exact where Wine compares with ==, 1 LSB per channel where it uses
 //! `color_match(.., 1)`).
 
-use engine::{load_scene_file, Mesh, MeshData, MaterialSource, Renderer, Scene};
+use engine::{load_scene_file, MaterialSource, Mesh, MeshData, Renderer, Scene};
 use scene_tests::{color_match, pixel, renderer, root};
 
 fn wine_scene(name: &str) -> Scene {
     let path = root().join("tests/scenes/wine").join(name);
-    load_scene_file(&path).unwrap_or_else(|e| panic!("{e}")).scene
+    load_scene_file(&path)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .scene
 }
 
 fn render(r: &mut Renderer, scene: &Scene) -> image::RgbaImage {
@@ -30,9 +32,19 @@ fn check(img: &image::RgbaImage, case: &str, expected: &[(u32, u32, u32)], toler
 fn lighting_test_unlit_and_unlit_quads() {
     let Some(mut r) = renderer() else { return };
     let img = render(&mut r, &wine_scene("lighting_off.ron"));
-    check(&img, "unlit", &[(160, 360, 0xff0000), (480, 360, 0x0000ff)], 0);
+    check(
+        &img,
+        "unlit",
+        &[(160, 360, 0xff0000), (480, 360, 0x0000ff)],
+        0,
+    );
     let img = render(&mut r, &wine_scene("lighting_on_no_lights.ron"));
-    check(&img, "lit, no lights", &[(160, 120, 0x000000), (480, 120, 0x000000)], 0);
+    check(
+        &img,
+        "lit, no lights",
+        &[(160, 120, 0x000000), (480, 120, 0x000000)],
+        0,
+    );
 }
 
 #[test]
@@ -63,8 +75,13 @@ const GRID: [(u32, u32); 9] = [
 
 fn grid_expect(corner: u32, edge: u32, centre: u32) -> Vec<(u32, u32, u32)> {
     let grey = |v: u32| v * 0x010101;
-    let values = [corner, edge, corner, edge, centre, edge, corner, edge, corner];
-    GRID.iter().zip(values).map(|(&(x, y), v)| (x, y, grey(v))).collect()
+    let values = [
+        corner, edge, corner, edge, centre, edge, corner, edge, corner,
+    ];
+    GRID.iter()
+        .zip(values)
+        .map(|(&(x, y), v)| (x, y, grey(v)))
+        .collect()
 }
 
 #[test]
@@ -107,7 +124,9 @@ fn test_color_vertex() {
         (true, false, true, C2, M, 0x0000c0),
         (false, false, true, C1, C2, 0x0000c0),
     ];
-    for (i, (diffuse, specular, color_vertex, ambient, emissive, want)) in cases.into_iter().enumerate() {
+    for (i, (diffuse, specular, color_vertex, ambient, emissive, want)) in
+        cases.into_iter().enumerate()
+    {
         let mut scene = wine_scene("color_vertex.ron");
         scene.states.color_vertex = color_vertex;
         scene.states.ambient_source = ambient;
@@ -126,7 +145,12 @@ fn test_color_vertex() {
         let mesh = MeshData::new(vertices, old.indices.clone(), diffuse, specular);
         scene.world.insert_one(entity, Mesh::new(mesh)).unwrap();
         let img = render(&mut r, &scene);
-        check(&img, &format!("color_vertex case {i}"), &[(320, 240, want)], 1);
+        check(
+            &img,
+            &format!("color_vertex case {i}"),
+            &[(320, 240, want)],
+            1,
+        );
     }
 }
 
@@ -137,14 +161,24 @@ fn test_lighting_matrices() {
     check(
         &img,
         "view identity",
-        &[(320, 240, 0x939100), (10, 430, 0x040400), (320, 10, 0xb5a600), (630, 430, 0xeafb00)],
+        &[
+            (320, 240, 0x939100),
+            (10, 430, 0x040400),
+            (320, 10, 0xb5a600),
+            (630, 430, 0xeafb00),
+        ],
         1,
     );
     let img = render(&mut r, &wine_scene("lighting_matrices_translated.ron"));
     check(
         &img,
         "view translated",
-        &[(320, 240, 0x1d1c00), (10, 430, 0x000000), (320, 10, 0x3f3d00), (630, 430, 0x000000)],
+        &[
+            (320, 240, 0x1d1c00),
+            (10, 430, 0x000000),
+            (320, 10, 0x3f3d00),
+            (630, 430, 0x000000),
+        ],
         1,
     );
 }

@@ -167,7 +167,8 @@ pub fn light_vertex(
     if states.normalize_normals {
         n = normalize_or_zero(n);
     }
-    let src = |s: MaterialSource| s.resolve(states.color_vertex, vertex.has_color1, vertex.has_color2);
+    let src =
+        |s: MaterialSource| s.resolve(states.color_vertex, vertex.has_color1, vertex.has_color2);
     let cd = pick_source(src(states.diffuse_source), d4(material.diffuse), c1, c2);
     let cs = pick_source(src(states.specular_source), d4(material.specular), c1, c2);
     let ca = pick_source(src(states.ambient_source), d4(material.ambient), c1, c2);
@@ -196,7 +197,8 @@ pub fn light_vertex(
             };
             let n_dot_h = n.dot(h).clamp(0.0, 1.0);
             if n_dot_h > 0.0 {
-                specular = finite4(specular + finite4(light.specular * (n_dot_h.powf(power) * scale)));
+                specular =
+                    finite4(specular + finite4(light.specular * (n_dot_h.powf(power) * scale)));
             }
         }
     }
@@ -211,4 +213,100 @@ pub fn light_vertex(
 /// Clamp each channel to [0, 1].
 pub fn saturate(x: DVec4) -> DVec4 {
     x.clamp(DVec4::ZERO, DVec4::ONE)
+}
+
+#[cfg(test)]
+mod tests {
+    //! Hand-derived values for each equation.
+    use super::*;
+
+    fn point(att: [f64; 3], range: f64) -> RefLight {
+        RefLight {
+            kind: LightKind::Point,
+            diffuse: DVec4::ONE,
+            specular: DVec4::ONE,
+            ambient: DVec4::ZERO,
+            position: DVec3::ZERO,
+            direction: DVec3::Z,
+            range,
+            falloff: 0.0,
+            att,
+            cos_half_theta: 1.0,
+            cos_half_phi: 1.0,
+        }
+    }
+
+    #[test]
+    fn attenuation_is_constant_linear_quadratic() {
+        // 1 / (1 + 0.5 * 2 + 0.25 * 4) = 1/3
+        assert!((attenuation(&point([1.0, 0.5, 0.25], 10.0), 2.0) - 1.0 / 3.0).abs() < 1e-15);
+        assert_eq!(attenuation(&point([1.0, 0.0, 0.0], 2.0), 2.0), 1.0); // d == range is lit
+        assert_eq!(attenuation(&point([1.0, 0.0, 0.0], 2.0), 2.0 + 1e-9), 0.0);
+        assert_eq!(attenuation(&point([0.0, 0.0, 0.0], 2.0), 1.0), FLT_MAX); // 1/0 clamps
+        let mut d = point([0.0; 3], 0.0);
+        d.kind = LightKind::Directional;
+        assert_eq!(attenuation(&d, 1e30), 1.0);
+    }
+
+    #[test]
+    fn spot_factor_between_the_cones() {
+        let mut s = point([1.0, 0.0, 0.0], 10.0);
+        s.kind = LightKind::Spot;
+        s.cos_half_theta = 0.9;
+        s.cos_half_phi = 0.5;
+        s.falloff = 2.0;
+        // rho = 0.7 -> ((0.7 - 0.5) / (0.9 - 0.5))^2 = 0.25; l points back along -direction.
+        let l = DVec3::new((1.0f64 - 0.49).sqrt(), 0.0, -0.7);
+        assert!((spot_factor(&s, l) - 0.25).abs() < 1e-12);
+        assert_eq!(spot_factor(&s, DVec3::new(0.0, 0.0, -1.0)), 1.0);
+        assert_eq!(spot_factor(&s, DVec3::new(1.0, 0.0, 0.0)), 0.0);
+        s.falloff = -1.0;
+        assert_eq!(spot_factor(&s, l), 1.0); // 2^1 clamped
+    }
+
+    #[test]
+    fn wine_local_viewer_specular_value() {
+        // Vertex (-0.5, 0.5, 1), N = (0,0,-1), directional light along +z, P = 30:
+        // norm(-V) = (0.408248, -0.408248, -0.816497); + L = (.., -1.816497), length 1.906041;
+        // N.H = 0.953022, ^30 = 0.236085 -> 60.20 / 255, Wine's 0x3c after rounding.
+        let light = RefLight {
+            kind: LightKind::Directional,
+            ..point([0.0; 3], 0.0)
+        };
+        let vertex = RefVertex {
+            position: DVec3::new(-0.5, 0.5, 1.0),
+            normal: DVec3::new(0.0, 0.0, -1.0),
+            color1: DVec4::ONE,
+            color2: DVec4::ZERO,
+            has_color1: false,
+            has_color2: false,
+        };
+        let material = Material {
+            specular: glam::Vec4::ONE,
+            power: 30.0,
+            ..Default::default()
+        };
+        let states = RenderStates {
+            specular_enable: true,
+            ..Default::default()
+        };
+        let (_, spec) = light_vertex(&vertex, &material, &states, &[light]);
+        assert!((spec.x * 255.0 - 60.20).abs() < 0.01, "{}", spec.x * 255.0);
+        let non_local = RenderStates {
+            local_viewer: false,
+            ..states
+        };
+        let (_, spec) = light_vertex(&vertex, &material, &non_local, &[light]);
+        assert_eq!(spec.x, 1.0); // H = norm(L + (0,0,-1)) = N
+    }
+
+    #[test]
+    fn normal_matrix_of_scale_and_singular() {
+        let m = normal_matrix(&DMat4::from_scale(DVec3::splat(2.0)));
+        assert!((m * DVec3::Z - DVec3::Z * 0.5).length() < 1e-15);
+        let singular = DMat4::from_cols_array(&[
+            1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.5, 1.0,
+        ]);
+        assert_eq!(normal_matrix(&singular), DMat3::from_mat4(singular));
+    }
 }

@@ -16,7 +16,12 @@ pub use lighting::{light_vertex, RefLight, RefVertex};
 
 /// The lights of a scene in camera space (entity order, as the renderer uploads them).
 pub fn scene_lights(scene: &Scene, view_from_world: &DMat4) -> Vec<RefLight> {
-    let mut lights: Vec<(hecs::Entity, Light)> = scene.world.query::<(hecs::Entity, &Light)>().iter().map(|(e, l)| (e, *l)).collect();
+    let mut lights: Vec<(hecs::Entity, Light)> = scene
+        .world
+        .query::<(hecs::Entity, &Light)>()
+        .iter()
+        .map(|(e, l)| (e, *l))
+        .collect();
     lights.sort_by_key(|(e, _)| e.id());
     lights
         .iter()
@@ -48,11 +53,23 @@ pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, D
         .map(|t| t.world_from_object)
         .unwrap_or(glam::Mat4::IDENTITY)
         .as_dmat4();
-    let material = scene.world.get::<&Material>(entity).map(|m| *m).unwrap_or_default();
-    let program = scene.world.get::<&ShaderProgram>(entity).map(|p| *p).unwrap_or_default();
+    let material = scene
+        .world
+        .get::<&Material>(entity)
+        .map(|m| *m)
+        .unwrap_or_default();
+    let program = scene
+        .world
+        .get::<&ShaderProgram>(entity)
+        .map(|p| *p)
+        .unwrap_or_default();
     if program == ShaderProgram::UNLIT {
         let colour = |v: &crate::mesh::Vertex| {
-            let c = if mesh.has_color1 { v.color1 } else { material.diffuse };
+            let c = if mesh.has_color1 {
+                v.color1
+            } else {
+                material.diffuse
+            };
             (lighting::saturate(c.as_dvec4()), DVec4::ZERO)
         };
         return Some(mesh.vertices.iter().map(colour).collect());
@@ -69,8 +86,16 @@ pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, D
                 let input = RefVertex {
                     position: view_position(&view_from_object, vtx.position.as_dvec3()),
                     normal: normal_from_object * vtx.normal.as_dvec3(),
-                    color1: if mesh.has_color1 { vtx.color1.as_dvec4() } else { DVec4::ONE },
-                    color2: if mesh.has_color2 { vtx.color2.as_dvec4() } else { DVec4::ZERO },
+                    color1: if mesh.has_color1 {
+                        vtx.color1.as_dvec4()
+                    } else {
+                        DVec4::ONE
+                    },
+                    color2: if mesh.has_color2 {
+                        vtx.color2.as_dvec4()
+                    } else {
+                        DVec4::ZERO
+                    },
                     has_color1: mesh.has_color1,
                     has_color2: mesh.has_color2,
                 };

@@ -43,7 +43,11 @@ pub struct ExtractedFrame {
 
 /// The active camera: the `Camera` entity with the lowest id.
 pub fn active_camera(world: &hecs::World) -> Option<Camera> {
-    let mut cams: Vec<(hecs::Entity, Camera)> = world.query::<(hecs::Entity, &Camera)>().iter().map(|(e, c)| (e, *c)).collect();
+    let mut cams: Vec<(hecs::Entity, Camera)> = world
+        .query::<(hecs::Entity, &Camera)>()
+        .iter()
+        .map(|(e, c)| (e, *c))
+        .collect();
     cams.sort_by_key(|(e, _)| e.id());
     cams.first().map(|(_, c)| *c)
 }
@@ -64,7 +68,9 @@ pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
 /// Camera-space GPU form of a light.
 pub fn light_to_raw(light: &Light, view_from_world: &Mat4) -> LightRaw {
     let position = *view_from_world * light.position.extend(1.0);
-    let direction = view_from_world.transform_vector3(light.direction).normalize_or_zero();
+    let direction = view_from_world
+        .transform_vector3(light.direction)
+        .normalize_or_zero();
     LightRaw {
         diffuse: light.diffuse.to_array(),
         specular: light.specular.to_array(),
@@ -92,7 +98,10 @@ fn mat(m: &Mat4) -> [[f32; 4]; 4] {
 
 /// Packs the effective material sources of a mesh under the given states.
 pub fn packed_sources(states: &RenderStates, has_color1: bool, has_color2: bool) -> u32 {
-    let r = |s: crate::material::MaterialSource| s.resolve(states.color_vertex, has_color1, has_color2).index();
+    let r = |s: crate::material::MaterialSource| {
+        s.resolve(states.color_vertex, has_color1, has_color2)
+            .index()
+    };
     r(states.diffuse_source)
         | (r(states.specular_source) << 2)
         | (r(states.ambient_source) << 4)
@@ -101,7 +110,12 @@ pub fn packed_sources(states: &RenderStates, has_color1: bool, has_color2: bool)
 
 /// Extracts the frame for a `width x height` target. Entities need `Mesh`; `Transform`
 /// defaults to identity, `Material` to D3D9's zero material, `ShaderProgram` to fixed function.
-pub fn extract(scene: &Scene, width: u32, height: u32, pixel_center_fixup: bool) -> Result<ExtractedFrame, RenderError> {
+pub fn extract(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    pixel_center_fixup: bool,
+) -> Result<ExtractedFrame, RenderError> {
     let camera = active_camera(&scene.world).ok_or(RenderError::NoCamera)?;
     let view_from_world = camera.view_from_world;
     let clip_from_view = camera.clip_from_view(width as f32 / height as f32);
@@ -116,15 +130,20 @@ pub fn extract(scene: &Scene, width: u32, height: u32, pixel_center_fixup: bool)
     lights.sort_by_key(|(e, _)| e.id());
 
     let mut draws = Vec::new();
-    let mut query = scene
-        .world
-        .query::<(hecs::Entity, &Mesh, Option<&Transform>, Option<&Material>, Option<&ShaderProgram>)>();
+    let mut query = scene.world.query::<(
+        hecs::Entity,
+        &Mesh,
+        Option<&Transform>,
+        Option<&Material>,
+        Option<&ShaderProgram>,
+    )>();
     for (entity, mesh, transform, material, program) in query.iter() {
         let world_from_object = transform.copied().unwrap_or_default().world_from_object;
         let material = material.copied().unwrap_or_default();
         let view_from_object = view_from_world * world_from_object;
         let normal = Mat4::from_mat3(normal_matrix(&view_from_object));
-        let flags = if mesh.has_color1 { HAS_COLOR1 } else { 0 } | if mesh.has_color2 { HAS_COLOR2 } else { 0 };
+        let flags = if mesh.has_color1 { HAS_COLOR1 } else { 0 }
+            | if mesh.has_color2 { HAS_COLOR2 } else { 0 };
         draws.push(ExtractedDraw {
             entity,
             mesh: mesh.0.clone(),
@@ -158,7 +177,12 @@ pub fn extract(scene: &Scene, width: u32, height: u32, pixel_center_fixup: bool)
     Ok(ExtractedFrame {
         frame: FrameRaw {
             global_ambient: states.ambient.to_array(),
-            viewport: [width as f32, height as f32, 1.0 / width as f32, 1.0 / height as f32],
+            viewport: [
+                width as f32,
+                height as f32,
+                1.0 / width as f32,
+                1.0 / height as f32,
+            ],
             light_count: lights.len() as u32,
             flags,
             pixel_center_fixup: pixel_center_fixup as u32,

@@ -21,8 +21,9 @@ impl GpuContext {
             desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
         }
         let instance = wgpu::Instance::new(desc);
-        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
-            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let adapter =
+            pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
+                .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
         Self::from_adapter(adapter)
     }
 
@@ -34,13 +35,20 @@ impl GpuContext {
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
-        Ok(Self { adapter, device, queue })
+        Ok(Self {
+            adapter,
+            device,
+            queue,
+        })
     }
 
     /// A one-line description of the adapter (name, backend, driver).
     pub fn describe(&self) -> String {
         let info = self.adapter.get_info();
-        format!("{} ({:?}, {} {})", info.name, info.backend, info.driver, info.driver_info)
+        format!(
+            "{} ({:?}, {} {})",
+            info.name, info.backend, info.driver, info.driver_info
+        )
     }
 
     /// Blocks until all submitted GPU work has finished.

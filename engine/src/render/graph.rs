@@ -33,9 +33,12 @@ pub enum GraphError {
     UnknownOutput(ResourceId),
 }
 
+/// The code that records one pass.
+type Record<'a, C> = Box<dyn FnOnce(&mut C) + 'a>;
+
 /// A render graph over a context `C` (e.g. a `wgpu::CommandEncoder`).
 pub struct RenderGraph<'a, C> {
-    passes: Vec<(PassDesc, Box<dyn FnOnce(&mut C) + 'a>)>,
+    passes: Vec<(PassDesc, Record<'a, C>)>,
     imported: HashSet<ResourceId>,
 }
 
@@ -88,7 +91,11 @@ impl<'a, C> RenderGraph<'a, C> {
     }
 
     /// Runs the passes needed for `outputs` and returns the names of those that ran.
-    pub fn execute(self, ctx: &mut C, outputs: &[ResourceId]) -> Result<Vec<&'static str>, GraphError> {
+    pub fn execute(
+        self,
+        ctx: &mut C,
+        outputs: &[ResourceId],
+    ) -> Result<Vec<&'static str>, GraphError> {
         let order = self.schedule(outputs)?;
         let mut ran = Vec::with_capacity(order.len());
         let mut order = order.into_iter().peekable();
@@ -126,8 +133,12 @@ mod tests {
         let mut log = Vec::new();
         let mut g: RenderGraph<Vec<&str>> = RenderGraph::new();
         g.add_pass(pass("main", &[], &["color", "depth"]), |l| l.push("main"));
-        g.add_pass(pass("depth_debug", &["depth"], &["debug_view"]), |l| l.push("depth_debug"));
-        g.add_pass(pass("readback", &["color"], &["image"]), |l| l.push("readback"));
+        g.add_pass(pass("depth_debug", &["depth"], &["debug_view"]), |l| {
+            l.push("depth_debug")
+        });
+        g.add_pass(pass("readback", &["color"], &["image"]), |l| {
+            l.push("readback")
+        });
         let ran = g.execute(&mut log, &["image"]).unwrap();
         assert_eq!(ran, vec!["main", "readback"]);
         assert_eq!(log, vec!["main", "readback"]);
@@ -158,6 +169,9 @@ mod tests {
         g.import("color");
         g.add_pass(pass("readback", &["color"], &["image"]), |_| {});
         assert_eq!(g.schedule(&["image"]).unwrap(), vec![0]);
-        assert_eq!(g.schedule(&["nothing"]), Err(GraphError::UnknownOutput("nothing")));
+        assert_eq!(
+            g.schedule(&["nothing"]),
+            Err(GraphError::UnknownOutput("nothing"))
+        );
     }
 }

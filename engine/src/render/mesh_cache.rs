@@ -42,18 +42,27 @@ impl MeshCache {
         let gpu = Arc::new(GpuMesh {
             vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("mesh vertices"),
-                contents: if vertex_bytes.is_empty() { &pad } else { vertex_bytes },
+                contents: if vertex_bytes.is_empty() {
+                    &pad
+                } else {
+                    vertex_bytes
+                },
                 usage: wgpu::BufferUsages::VERTEX,
             }),
             indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("mesh indices"),
-                contents: if index_bytes.is_empty() { &pad[..4] } else { index_bytes },
+                contents: if index_bytes.is_empty() {
+                    &pad[..4]
+                } else {
+                    index_bytes
+                },
                 usage: wgpu::BufferUsages::INDEX,
             }),
             index_count: mesh.indices.len() as u32,
             vertex_count: mesh.vertices.len() as u32,
         });
-        self.meshes.insert(mesh.id(), (Arc::downgrade(mesh), gpu.clone()));
+        self.meshes
+            .insert(mesh.id(), (Arc::downgrade(mesh), gpu.clone()));
         gpu
     }
 

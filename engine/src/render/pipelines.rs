@@ -97,7 +97,9 @@ impl Layouts {
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
                     has_dynamic_offset: true,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<crate::render::raw::DrawRaw>() as u64),
+                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<
+                        crate::render::raw::DrawRaw,
+                    >() as u64),
                 },
                 count: None,
             }],
@@ -107,7 +109,11 @@ impl Layouts {
             bind_group_layouts: &[Some(&frame), Some(&draw)],
             immediate_size: 0,
         });
-        Self { frame, draw, pipeline }
+        Self {
+            frame,
+            draw,
+            pipeline,
+        }
     }
 }
 
@@ -156,14 +162,17 @@ impl PipelineCache {
         if let Some(m) = self.modules.get(&(program, shade)) {
             return Ok(m.clone());
         }
-        let source = programs.get(program).ok_or(RenderError::UnknownProgram(program.0))?;
+        let source = programs
+            .get(program)
+            .ok_or(RenderError::UnknownProgram(program.0))?;
         let naga_module = shaders::validate_variant(source, shade)?;
         let has_probe = shaders::has_probe(&naga_module);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(&source.name),
             source: wgpu::ShaderSource::Wgsl(shaders::compose(&source.wgsl, shade).into()),
         });
-        self.modules.insert((program, shade), (module.clone(), has_probe));
+        self.modules
+            .insert((program, shade), (module.clone(), has_probe));
         Ok((module, has_probe))
     }
 
@@ -195,10 +204,21 @@ impl PipelineCache {
             Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
         ];
         let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
-        let (vs, fs, targets, topology): (_, _, &[Option<wgpu::ColorTargetState>], _) = if key.probe {
-            ("vs_probe", "fs_probe", &probe_targets, wgpu::PrimitiveTopology::PointList)
+        let (vs, fs, targets, topology): (_, _, &[Option<wgpu::ColorTargetState>], _) = if key.probe
+        {
+            (
+                "vs_probe",
+                "fs_probe",
+                &probe_targets,
+                wgpu::PrimitiveTopology::PointList,
+            )
         } else {
-            ("vs_main", "fs_main", &main_targets, wgpu::PrimitiveTopology::TriangleList)
+            (
+                "vs_main",
+                "fs_main",
+                &main_targets,
+                wgpu::PrimitiveTopology::TriangleList,
+            )
         };
         let cull_mode = match key.cull {
             CullMode::None => None,
@@ -217,7 +237,12 @@ impl PipelineCache {
             bias: wgpu::DepthBiasState::default(),
         });
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(&format!("program {} {:?}{}", key.program.0, key.shade, if key.probe { " probe" } else { "" })),
+            label: Some(&format!(
+                "program {} {:?}{}",
+                key.program.0,
+                key.shade,
+                if key.probe { " probe" } else { "" }
+            )),
             layout: Some(&layouts.pipeline),
             vertex: wgpu::VertexState {
                 module: &module,

@@ -9,7 +9,9 @@ use crate::render::extract::{extract, ExtractedFrame};
 use crate::render::gpu::GpuContext;
 use crate::render::graph::{PassDesc, RenderGraph};
 use crate::render::mesh_cache::{GpuMesh, MeshCache};
-use crate::render::pipelines::{Layouts, PipelineCache, PipelineKey, COLOR_FORMAT, DEPTH_FORMAT, PROBE_FORMAT};
+use crate::render::pipelines::{
+    Layouts, PipelineCache, PipelineKey, COLOR_FORMAT, DEPTH_FORMAT, PROBE_FORMAT,
+};
 use crate::render::raw::{DrawRaw, FrameRaw, LightRaw};
 use crate::render::readback::ReadbackBuffer;
 use crate::render::targets::{TargetDesc, TargetPool};
@@ -47,7 +49,12 @@ struct GrowBuffer {
 }
 
 impl GrowBuffer {
-    fn new(device: &wgpu::Device, label: &'static str, capacity: u64, usage: wgpu::BufferUsages) -> Self {
+    fn new(
+        device: &wgpu::Device,
+        label: &'static str,
+        capacity: u64,
+        usage: wgpu::BufferUsages,
+    ) -> Self {
         let usage = usage | wgpu::BufferUsages::COPY_DST;
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(label),
@@ -107,7 +114,12 @@ impl Renderer {
             mapped_at_creation: false,
         });
         let lights = GrowBuffer::new(device, "lights", 8 * 112, wgpu::BufferUsages::STORAGE);
-        let draws = GrowBuffer::new(device, "draws", 64 * DRAW_STRIDE, wgpu::BufferUsages::UNIFORM);
+        let draws = GrowBuffer::new(
+            device,
+            "draws",
+            64 * DRAW_STRIDE,
+            wgpu::BufferUsages::UNIFORM,
+        );
         Self {
             gpu,
             layouts,
@@ -163,11 +175,16 @@ impl Renderer {
         let queue = &self.gpu.queue;
         queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&frame.frame));
         let light_bytes: &[u8] = bytemuck::cast_slice(&frame.lights);
-        let mut regroup = self.lights.reserve(device, light_bytes.len().max(std::mem::size_of::<LightRaw>()) as u64);
+        let mut regroup = self.lights.reserve(
+            device,
+            light_bytes.len().max(std::mem::size_of::<LightRaw>()) as u64,
+        );
         if !light_bytes.is_empty() {
             queue.write_buffer(&self.lights.buffer, 0, light_bytes);
         }
-        regroup |= self.draws.reserve(device, (frame.draws.len().max(1) as u64) * DRAW_STRIDE);
+        regroup |= self
+            .draws
+            .reserve(device, (frame.draws.len().max(1) as u64) * DRAW_STRIDE);
         if regroup || self.frame_group.is_none() {
             self.frame_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("frame"),
@@ -200,7 +217,8 @@ impl Renderer {
         let mut prepared = Vec::new();
         for (i, draw) in frame.draws.iter().enumerate() {
             let start = i * DRAW_STRIDE as usize;
-            staged[start..start + std::mem::size_of::<DrawRaw>()].copy_from_slice(bytemuck::bytes_of(&draw.raw));
+            staged[start..start + std::mem::size_of::<DrawRaw>()]
+                .copy_from_slice(bytemuck::bytes_of(&draw.raw));
             if only.is_some_and(|e| e != draw.entity) {
                 continue;
             }
@@ -208,7 +226,9 @@ impl Renderer {
                 probe,
                 ..PipelineKey::main(draw.program.0, &frame.states)
             };
-            let pipeline = self.pipelines.get(device, &self.layouts, &scene.programs, key)?;
+            let pipeline = self
+                .pipelines
+                .get(device, &self.layouts, &scene.programs, key)?;
             prepared.push(PreparedDraw {
                 mesh: self.meshes.get(device, &draw.mesh),
                 pipeline,
@@ -223,9 +243,17 @@ impl Renderer {
     }
 
     /// Renders `scene` into a `width x height` RGBA8 image (UNORM, no sRGB encode).
-    pub fn render(&mut self, scene: &Scene, width: u32, height: u32) -> Result<image::RgbaImage, RenderError> {
+    pub fn render(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<image::RgbaImage, RenderError> {
         self.check_size(width, height)?;
-        let scope = self.gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
         let frame = extract(scene, width, height, true)?;
         let prepared = self.prepare(scene, &frame, false, None)?;
         let device = self.gpu.device.clone();
@@ -252,7 +280,9 @@ impl Renderer {
         let frame_group = self.frame_group.clone().expect("prepared");
         let draw_group = self.draw_group.clone().expect("prepared");
 
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("frame"),
+        });
         let mut graph: RenderGraph<wgpu::CommandEncoder> = RenderGraph::new();
         graph.add_pass(
             PassDesc {
@@ -307,7 +337,9 @@ impl Renderer {
             },
             |encoder| readback.record(encoder, &color_tex),
         );
-        let passes = graph.execute(&mut encoder, &["image"]).map_err(|e| RenderError::Gpu(e.to_string()))?;
+        let passes = graph
+            .execute(&mut encoder, &["image"])
+            .map_err(|e| RenderError::Gpu(e.to_string()))?;
         self.gpu.queue.submit([encoder.finish()]);
         let pixels = readback.finish(&device)?;
         if let Some(err) = pollster::block_on(scope.pop()) {
@@ -324,7 +356,11 @@ impl Renderer {
 
     /// Runs `entity`'s vertex stage over every vertex of its mesh and returns the exact f32
     /// outputs (a point list into two Rgba32Float targets, one texel per vertex).
-    pub fn probe_vertices(&mut self, scene: &Scene, entity: hecs::Entity) -> Result<Vec<ProbedVertex>, RenderError> {
+    pub fn probe_vertices(
+        &mut self,
+        scene: &Scene,
+        entity: hecs::Entity,
+    ) -> Result<Vec<ProbedVertex>, RenderError> {
         let count = scene
             .world
             .get::<&crate::mesh::Mesh>(entity)
@@ -336,7 +372,10 @@ impl Renderer {
         let width = count.min(1024);
         let height = count.div_ceil(width);
         self.check_size(width, height)?;
-        let scope = self.gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
         let frame = extract(scene, width, height, false)?;
         let prepared = self.prepare(scene, &frame, true, Some(entity))?;
         let device = self.gpu.device.clone();
@@ -360,7 +399,9 @@ impl Renderer {
         ];
         let frame_group = self.frame_group.clone().expect("prepared");
         let draw_group = self.draw_group.clone().expect("prepared");
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("probe") });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("probe"),
+        });
         let mut graph: RenderGraph<wgpu::CommandEncoder> = RenderGraph::new();
         graph.add_pass(
             PassDesc {

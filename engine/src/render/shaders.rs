@@ -38,7 +38,8 @@ pub fn compose(body: &str, mode: ShadeMode) -> String {
         ShadeMode::Gouraud => "@interpolate(perspective, center)",
         ShadeMode::Flat => "@interpolate(flat)",
     };
-    let mut out = String::with_capacity(INTERFACE_WGSL.len() + LIGHTING_WGSL.len() + body.len() + 2);
+    let mut out =
+        String::with_capacity(INTERFACE_WGSL.len() + LIGHTING_WGSL.len() + body.len() + 2);
     out.push_str(INTERFACE_WGSL);
     if !INTERFACE_WGSL.ends_with('\n') {
         out.push('\n');
@@ -52,7 +53,10 @@ pub fn compose(body: &str, mode: ShadeMode) -> String {
 }
 
 /// Parses and validates one variant; on error the line refers to the program body.
-pub fn validate_variant(source: &ProgramSource, mode: ShadeMode) -> Result<naga::Module, ShaderError> {
+pub fn validate_variant(
+    source: &ProgramSource,
+    mode: ShadeMode,
+) -> Result<naga::Module, ShaderError> {
     let text = compose(&source.wgsl, mode);
     let err = |line: u32, column: u32, message: String| {
         let prelude = prelude_lines();
@@ -103,4 +107,53 @@ pub fn has_probe(module: &naga::Module) -> bool {
     ["vs_probe", "fs_probe"]
         .iter()
         .all(|name| module.entry_points.iter().any(|ep| ep.name == *name))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shader_program::ProgramLibrary;
+
+    #[test]
+    fn every_builtin_program_variant_validates() {
+        let library = ProgramLibrary::new();
+        let mut count = 0;
+        for (_, source) in library.iter() {
+            for mode in SHADE_MODES {
+                let module = validate_variant(source, mode).unwrap_or_else(|e| panic!("{e}"));
+                assert!(
+                    has_probe(&module),
+                    "{} lacks probe entry points",
+                    source.name
+                );
+                count += 1;
+            }
+        }
+        assert_eq!(count, 4);
+    }
+
+    #[test]
+    fn uniform_structs_match_their_rust_twins() {
+        use crate::render::raw::{DrawRaw, FrameRaw, LightRaw};
+        let module = validate_variant(
+            ProgramLibrary::new()
+                .get(crate::ShaderProgram::FIXED_FUNCTION.0)
+                .unwrap(),
+            ShadeMode::Gouraud,
+        )
+        .unwrap();
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).unwrap();
+        let size_of = |name: &str| {
+            let (handle, _) = module
+                .types
+                .iter()
+                .find(|(_, t)| t.name.as_deref() == Some(name))
+                .unwrap();
+            layouter[handle].size as usize
+        };
+        assert_eq!(size_of("Frame"), std::mem::size_of::<FrameRaw>());
+        assert_eq!(size_of("Draw"), std::mem::size_of::<DrawRaw>());
+        assert_eq!(size_of("Light"), std::mem::size_of::<LightRaw>());
+    }
 }

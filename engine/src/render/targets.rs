@@ -25,28 +25,34 @@ pub struct TargetPool {
 
 impl TargetPool {
     /// The texture for `desc`, created on first use.
-    pub fn get(&mut self, device: &wgpu::Device, desc: TargetDesc) -> (wgpu::Texture, wgpu::TextureView) {
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        desc: TargetDesc,
+    ) -> (wgpu::Texture, wgpu::TextureView) {
         let allocations = &mut self.allocations;
-        self.targets.entry(desc).or_insert_with(|| {
-            *allocations += 1;
-            let texture = device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(desc.name),
-                size: wgpu::Extent3d {
-                    width: desc.width,
-                    height: desc.height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: desc.format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            });
-            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-            (texture, view)
-        })
-        .clone()
+        self.targets
+            .entry(desc)
+            .or_insert_with(|| {
+                *allocations += 1;
+                let texture = device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some(desc.name),
+                    size: wgpu::Extent3d {
+                        width: desc.width,
+                        height: desc.height,
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: desc.format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                    view_formats: &[],
+                });
+                let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+                (texture, view)
+            })
+            .clone()
     }
 
     /// How many textures were ever created (stays flat when frames reuse targets).

@@ -8,7 +8,9 @@ fn finite_or_err<E: Error>(x: f32, what: &str) -> Result<f32, E> {
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(E::custom(format!("{what} must be a finite number (got {x})")))
+        Err(E::custom(format!(
+            "{what} must be a finite number (got {x})"
+        )))
     }
 }
 
@@ -66,14 +68,18 @@ pub fn finite4<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 4], D::Error> {
 /// A 4x4 matrix of 16 finite elements `_11 .. _44`.
 pub fn matrix<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 16], D::Error> {
     let v = Vec::<f32>::deserialize(d)?;
-    let m: [f32; 16] = v
-        .as_slice()
-        .try_into()
-        .map_err(|_| D::Error::custom(format!("a matrix has 16 elements _11.._44 (got {})", v.len())))?;
+    let m: [f32; 16] = v.as_slice().try_into().map_err(|_| {
+        D::Error::custom(format!(
+            "a matrix has 16 elements _11.._44 (got {})",
+            v.len()
+        ))
+    })?;
     all_finite(m)
 }
 
 /// Optional four finite components.
 pub fn finite4_opt<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f32; 4]>, D::Error> {
-    Option::<[f32; 4]>::deserialize(d)?.map(all_finite).transpose()
+    Option::<[f32; 4]>::deserialize(d)?
+        .map(all_finite)
+        .transpose()
 }

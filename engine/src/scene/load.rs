@@ -43,7 +43,10 @@ pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, SceneError
 fn line_col(src: &str, offset: usize) -> (usize, usize) {
     let before = &src[..offset.min(src.len())];
     let line = before.matches('\n').count() + 1;
-    let column = before.rfind('\n').map_or(before.len(), |nl| before.len() - nl - 1) + 1;
+    let column = before
+        .rfind('\n')
+        .map_or(before.len(), |nl| before.len() - nl - 1)
+        + 1;
     (line, column)
 }
 
@@ -51,7 +54,10 @@ fn offset_of(src: &str, line: usize, column: usize) -> usize {
     let mut off = 0;
     for (i, l) in src.split_inclusive('\n').enumerate() {
         if i + 1 == line {
-            return off + l.char_indices().nth(column.saturating_sub(1)).map_or(l.len(), |(b, _)| b);
+            return off
+                + l.char_indices()
+                    .nth(column.saturating_sub(1))
+                    .map_or(l.len(), |(b, _)| b);
         }
         off += l.len();
     }
@@ -64,7 +70,8 @@ fn locate_field(src: &str, before: usize, name: &str) -> Option<(usize, usize)> 
     let hay = &src[..before.min(src.len())];
     let mut end = hay.len();
     while let Some(i) = hay[..end].rfind(name) {
-        let boundary_before = i == 0 || !hay.as_bytes()[i - 1].is_ascii_alphanumeric() && hay.as_bytes()[i - 1] != b'_';
+        let boundary_before = i == 0
+            || !hay.as_bytes()[i - 1].is_ascii_alphanumeric() && hay.as_bytes()[i - 1] != b'_';
         let rest = hay[i + name.len()..].trim_start();
         if boundary_before && rest.starts_with(':') {
             return Some(line_col(src, i));
@@ -116,7 +123,8 @@ impl Ctx<'_> {
     /// An error about `field` (last path segment `name`) of list element `list[index]`.
     fn field_error(&self, list: &str, index: usize, name: &str, message: String) -> SceneError {
         let end = locate_element(self.src, list, index).unwrap_or(self.src.len());
-        let (line, column) = locate_field(self.src, end, name).unwrap_or_else(|| line_col(self.src, end));
+        let (line, column) =
+            locate_field(self.src, end, name).unwrap_or_else(|| line_col(self.src, end));
         SceneError {
             file: self.file.clone(),
             line,
@@ -144,8 +152,10 @@ fn parse(src: &str, file: &Path) -> Result<SceneFile, SceneError> {
         message: e.code.to_string(),
     };
     // `Some(..)` may be omitted around optional values (RON's implicit_some extension).
-    let options = ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let mut de = ron::Deserializer::from_str_with_options(src, &options).map_err(|e| spanned(e, String::new()))?;
+    let options =
+        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+    let mut de = ron::Deserializer::from_str_with_options(src, &options)
+        .map_err(|e| spanned(e, String::new()))?;
     let value: SceneFile = match serde_path_to_error::deserialize(&mut de) {
         Ok(v) => v,
         Err(e) => {
@@ -155,7 +165,8 @@ fn parse(src: &str, file: &Path) -> Result<SceneFile, SceneError> {
             return Err(spanned(de.span_error(inner), field));
         }
     };
-    de.end().map_err(|e| spanned(de.span_error(e), String::new()))?;
+    de.end()
+        .map_err(|e| spanned(de.span_error(e), String::new()))?;
     Ok(value)
 }
 
@@ -199,9 +210,20 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         } => {
             check_camera(ctx, eye, target, near, far)?;
             if fov_y_deg >= 180.0 {
-                return Err(camera_error(ctx, "fov_y_deg", format!("must be in (0, 180) degrees (got {fov_y_deg})")));
+                return Err(camera_error(
+                    ctx,
+                    "fov_y_deg",
+                    format!("must be in (0, 180) degrees (got {fov_y_deg})"),
+                ));
             }
-            Camera::look_at_perspective(v3(eye), v3(target), v3(up), fov_y_deg.to_radians(), near, far)
+            Camera::look_at_perspective(
+                v3(eye),
+                v3(target),
+                v3(up),
+                fov_y_deg.to_radians(),
+                near,
+                far,
+            )
         }
         CameraFile::Ortho {
             eye,
@@ -245,11 +267,19 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
                 "lights",
                 i,
                 "theta",
-                format!("theta ({}) must not exceed phi ({})", light.theta, light.phi),
+                format!(
+                    "theta ({}) must not exceed phi ({})",
+                    light.theta, light.phi
+                ),
             ));
         }
         if light.kind != LightKind::Point && light.direction == Vec3::ZERO {
-            return Err(ctx.field_error("lights", i, "direction", "a spot or directional light needs a non-zero direction".into()));
+            return Err(ctx.field_error(
+                "lights",
+                i,
+                "direction",
+                "a spot or directional light needs a non-zero direction".into(),
+            ));
         }
         if light.kind != LightKind::Directional && light.range == 0.0 {
             warnings.push(SceneWarning {
@@ -276,8 +306,14 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
             ProgramFile::Unlit => ShaderProgram::UNLIT,
             ProgramFile::Wgsl(rel) => {
                 let path = base.join(rel);
-                let wgsl = std::fs::read_to_string(&path)
-                    .map_err(|e| ctx.field_error("objects", i, "program", format!("cannot read {}: {e}", path.display())))?;
+                let wgsl = std::fs::read_to_string(&path).map_err(|e| {
+                    ctx.field_error(
+                        "objects",
+                        i,
+                        "program",
+                        format!("cannot read {}: {e}", path.display()),
+                    )
+                })?;
                 scene
                     .programs
                     .register_wgsl(&path.display().to_string(), &wgsl)
@@ -285,10 +321,15 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
             }
         };
         let uses_vertex_colour = scene.states.color_vertex && (mesh.has_color1 || mesh.has_color2);
-        if scene.states.lighting && program == ShaderProgram::FIXED_FUNCTION && material.is_black() && !uses_vertex_colour {
+        if scene.states.lighting
+            && program == ShaderProgram::FIXED_FUNCTION
+            && material.is_black()
+            && !uses_vertex_colour
+        {
             warnings.push(SceneWarning {
                 field: format!("objects[{i}].material"),
-                message: "all material colours are 0 (the D3D9 default): this object renders black".into(),
+                message: "all material colours are 0 (the D3D9 default): this object renders black"
+                    .into(),
             });
         }
         let transform = match o.transform {
@@ -306,7 +347,9 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
                 )
             }
         };
-        scene.world.spawn((Mesh::new(mesh), material, transform, program));
+        scene
+            .world
+            .spawn((Mesh::new(mesh), material, transform, program));
     }
     for w in &warnings {
         log::warn!("{}: {w}", ctx.file.display());
@@ -319,9 +362,13 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
 }
 
 fn camera_error(ctx: &Ctx, name: &str, message: String) -> SceneError {
-    let end = locate_field(ctx.src, ctx.src.len(), "camera").map_or(ctx.src.len(), |(l, c)| offset_of(ctx.src, l, c));
-    let search_end = ctx.src[end..].find("lights").map_or(ctx.src.len(), |i| end + i);
-    let (line, column) = locate_field(ctx.src, search_end, name).unwrap_or_else(|| line_col(ctx.src, end));
+    let end = locate_field(ctx.src, ctx.src.len(), "camera")
+        .map_or(ctx.src.len(), |(l, c)| offset_of(ctx.src, l, c));
+    let search_end = ctx.src[end..]
+        .find("lights")
+        .map_or(ctx.src.len(), |i| end + i);
+    let (line, column) =
+        locate_field(ctx.src, search_end, name).unwrap_or_else(|| line_col(ctx.src, end));
     SceneError {
         file: ctx.file.clone(),
         line,
@@ -331,12 +378,26 @@ fn camera_error(ctx: &Ctx, name: &str, message: String) -> SceneError {
     }
 }
 
-fn check_camera(ctx: &Ctx, eye: [f32; 3], target: [f32; 3], near: f32, far: f32) -> Result<(), SceneError> {
+fn check_camera(
+    ctx: &Ctx,
+    eye: [f32; 3],
+    target: [f32; 3],
+    near: f32,
+    far: f32,
+) -> Result<(), SceneError> {
     if eye == target {
-        return Err(camera_error(ctx, "target", "target must differ from eye".into()));
+        return Err(camera_error(
+            ctx,
+            "target",
+            "target must differ from eye".into(),
+        ));
     }
     if near >= far {
-        return Err(camera_error(ctx, "far", format!("far ({far}) must exceed near ({near})")));
+        return Err(camera_error(
+            ctx,
+            "far",
+            format!("far ({far}) must exceed near ({near})"),
+        ));
     }
     Ok(())
 }
@@ -351,14 +412,24 @@ fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneErro
             height,
         } => {
             if *columns == 0 || *rows == 0 {
-                return Err(err("mesh", "a grid needs columns >= 1 and rows >= 1".into()));
+                return Err(err(
+                    "mesh",
+                    "a grid needs columns >= 1 and rows >= 1".into(),
+                ));
             }
             primitives::grid(*columns, *rows, *width, *height)
         }
         MeshFile::Cube { size } => primitives::cube(*size),
-        MeshFile::Sphere { radius, rings, segments } => {
+        MeshFile::Sphere {
+            radius,
+            rings,
+            segments,
+        } => {
             if *rings < 2 || *segments < 3 {
-                return Err(err("mesh", "a sphere needs rings >= 2 and segments >= 3".into()));
+                return Err(err(
+                    "mesh",
+                    "a sphere needs rings >= 2 and segments >= 3".into(),
+                ));
             }
             primitives::uv_sphere(*radius, *rings, *segments)
         }
@@ -382,28 +453,47 @@ fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneErro
             ] {
                 if let Some(len) = len {
                     if len != n {
-                        return Err(err(name, format!("has {len} entries but there are {n} positions")));
+                        return Err(err(
+                            name,
+                            format!("has {len} entries but there are {n} positions"),
+                        ));
                     }
                 }
             }
             let all_finite = normals.iter().flatten().all(|v| finite(v))
-                && color1.iter().chain(color2.iter()).flatten().all(|v| finite(v));
+                && color1
+                    .iter()
+                    .chain(color2.iter())
+                    .flatten()
+                    .all(|v| finite(v));
             if !all_finite {
                 return Err(err("mesh", "normals and colours must be finite".into()));
             }
             let indices = match (topology, indices) {
                 (Topology::TriangleStrip, None) => strip_to_list(n as u32),
                 (Topology::TriangleStrip, Some(_)) => {
-                    return Err(err("indices", "a TriangleStrip takes its vertices in order; omit indices".into()))
+                    return Err(err(
+                        "indices",
+                        "a TriangleStrip takes its vertices in order; omit indices".into(),
+                    ))
                 }
                 (Topology::TriangleList, Some(ix)) => ix.clone(),
                 (Topology::TriangleList, None) => (0..n as u32).collect(),
             };
             if indices.len() % 3 != 0 {
-                return Err(err("indices", format!("a triangle list needs a multiple of 3 indices (got {})", indices.len())));
+                return Err(err(
+                    "indices",
+                    format!(
+                        "a triangle list needs a multiple of 3 indices (got {})",
+                        indices.len()
+                    ),
+                ));
             }
             if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
-                return Err(err("indices", format!("index {bad} is out of range for {n} vertices")));
+                return Err(err(
+                    "indices",
+                    format!("index {bad} is out of range for {n} vertices"),
+                ));
             }
             let vertices = (0..n)
                 .map(|k| Vertex {
