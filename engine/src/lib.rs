@@ -37,3 +37,7 @@ pub use transform::Transform;
 
 pub use glam;
 pub use hecs;
+
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+mod readme {}
