@@ -1,5 +1,7 @@
 //! Shared helpers for the scene tests: a GPU that must exist, pixel access, tolerances.
 
+pub mod raster;
+
 use engine::glam::{DVec4, Vec4};
 use engine::Renderer;
 

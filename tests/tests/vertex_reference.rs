@@ -132,3 +132,28 @@ fn one_eight_and_sixty_four_lights_match_reference() {
         assert_eq!(r.stats().lights, n);
     }
 }
+
+#[test]
+fn eight_bit_images_match_the_cpu_raster_of_the_reference() {
+    // Gouraud scenes only (flat shading's provoking vertex is checked in render_states.rs).
+    let Some(mut r) = renderer() else { return };
+    for file in scene_files("assets/scenes") {
+        let loaded = load_scene_file(&file).unwrap();
+        if loaded.scene.states.shade_mode != engine::ShadeMode::Gouraud {
+            continue;
+        }
+        let (w, h) = loaded.size.unwrap_or((320, 240));
+        let img = r.render(&loaded.scene, w, h).unwrap();
+        let d = scene_tests::raster::compare_with_reference(&loaded.scene, &img);
+        println!(
+            "{:<24} {} px compared, max {} LSB, {} over 1 LSB, {} silhouette px skipped",
+            file.file_name().unwrap().to_string_lossy(),
+            d.compared,
+            d.max_lsb,
+            d.over_one_lsb,
+            d.silhouette
+        );
+        assert!(d.compared > (w * h) as usize / 2, "{d:?}");
+        assert_eq!(d.over_one_lsb, 0, "{}: {d:?}", file.display());
+    }
+}

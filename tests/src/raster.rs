@@ -1,0 +1,170 @@
+//! A small f64 CPU rasteriser for checking 8-bit GPU images against the reference: D3D9
+//! pixel centres (integer coordinates), perspective-correct interpolation of the two
+//! reference vertex colours, LESSEQUAL depth, culling by screen winding. Pixels within one
+//! pixel of a silhouette edge (an edge only one drawn triangle has) are reported apart,
+//! since coverage there legitimately differs by rounding.
+
+use std::collections::HashMap;
+
+use engine::glam::{DVec2, DVec4, Mat4};
+use engine::{CullMode, Mesh, Scene, Transform};
+
+/// Result of comparing a GPU image with the CPU raster.
+#[derive(Debug, Default)]
+pub struct RasterDiff {
+    /// Pixels compared away from silhouettes.
+    pub compared: usize,
+    /// Of those, pixels off by more than 1 LSB in some channel.
+    pub over_one_lsb: usize,
+    /// Largest channel difference (LSB) away from silhouettes.
+    pub max_lsb: u32,
+    /// Pixels within one pixel of a silhouette edge (not compared).
+    pub silhouette: usize,
+}
+
+fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let t = ((p - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
+    (a + ab * t - p).length()
+}
+
+/// Rasterises the fixed-function and unlit entities of `scene` on the CPU (Gouraud only)
+/// and compares with `image` pixel by pixel.
+pub fn compare_with_reference(scene: &Scene, image: &image::RgbaImage) -> RasterDiff {
+    let (w, h) = (image.width() as usize, image.height() as usize);
+    let camera = engine::render::extract::active_camera(&scene.world).unwrap();
+    let clip_from_world =
+        (camera.clip_from_view(w as f32 / h as f32) * camera.view_from_world).as_dmat4();
+    let clear = scene.clear_color.as_dvec4().clamp(DVec4::ZERO, DVec4::ONE);
+    let mut colour = vec![clear; w * h];
+    let mut depth = vec![1.0f64; w * h];
+    let mut near_silhouette = vec![false; w * h];
+    let mut entities: Vec<(hecs::Entity, Mesh, Mat4)> = scene
+        .world
+        .query::<(hecs::Entity, &Mesh, Option<&Transform>)>()
+        .iter()
+        .map(|(e, m, t)| {
+            (
+                e,
+                m.clone(),
+                t.copied().unwrap_or_default().world_from_object,
+            )
+        })
+        .collect();
+    entities.sort_by_key(|(e, _, _)| e.id());
+    for (e, mesh, world) in entities {
+        let Some(lit) = engine::reference::light_entity(scene, e) else {
+            continue;
+        };
+        let clip_from_object = clip_from_world * world.as_dmat4();
+        let clip: Vec<DVec4> = mesh
+            .vertices
+            .iter()
+            .map(|v| clip_from_object * v.position.as_dvec3().extend(1.0))
+            .collect();
+        let screen = |c: DVec4| {
+            DVec2::new(
+                (c.x / c.w + 1.0) * 0.5 * w as f64,
+                (1.0 - c.y / c.w) * 0.5 * h as f64,
+            )
+        };
+        let mut drawn = Vec::new();
+        for t in mesh.indices.chunks(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| i as usize);
+            if clip[a].w <= 0.0 || clip[b].w <= 0.0 || clip[c].w <= 0.0 {
+                continue; // behind the eye: the example scenes have none
+            }
+            let (pa, pb, pc) = (screen(clip[a]), screen(clip[b]), screen(clip[c]));
+            let area = (pb - pa).perp_dot(pc - pa); // > 0: clockwise on screen (y down)
+            let culled = match scene.states.cull_mode {
+                CullMode::None => false,
+                CullMode::Ccw => area < 0.0,
+                CullMode::Cw => area > 0.0,
+            };
+            if !culled && area != 0.0 {
+                drawn.push([a, b, c]);
+            }
+        }
+        let mut edge_count: HashMap<(usize, usize), u32> = HashMap::new();
+        for t in &drawn {
+            for (i, j) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                *edge_count.entry((i.min(j), i.max(j))).or_default() += 1;
+            }
+        }
+        for t in &drawn {
+            let p = t.map(|i| screen(clip[i]));
+            let area = (p[1] - p[0]).perp_dot(p[2] - p[0]);
+            let min = p[0].min(p[1]).min(p[2]).floor().max(DVec2::ZERO);
+            let max = p[0]
+                .max(p[1])
+                .max(p[2])
+                .ceil()
+                .min(DVec2::new(w as f64 - 1.0, h as f64 - 1.0));
+            for y in min.y as usize..=max.y as usize {
+                for x in min.x as usize..=max.x as usize {
+                    let q = DVec2::new(x as f64, y as f64);
+                    for (i, j) in [(0, 1), (1, 2), (2, 0)] {
+                        let key = (t[i].min(t[j]), t[i].max(t[j]));
+                        if edge_count[&key] == 1 && edge_distance(q, p[i], p[j]) < 1.0 {
+                            near_silhouette[y * w + x] = true;
+                        }
+                    }
+                    let l0 = (p[2] - p[1]).perp_dot(q - p[1]) / area;
+                    let l1 = (p[0] - p[2]).perp_dot(q - p[2]) / area;
+                    let l2 = 1.0 - l0 - l1;
+                    if l0 < 0.0 || l1 < 0.0 || l2 < 0.0 {
+                        continue;
+                    }
+                    let inv_w = [l0, l1, l2]
+                        .iter()
+                        .zip(t)
+                        .map(|(l, &v)| l / clip[v].w)
+                        .sum::<f64>();
+                    let z = [l0, l1, l2]
+                        .iter()
+                        .zip(t)
+                        .map(|(l, &v)| l * clip[v].z / clip[v].w)
+                        .sum::<f64>();
+                    let idx = y * w + x;
+                    if scene.states.z_enable && z > depth[idx] {
+                        continue;
+                    }
+                    if scene.states.z_enable && scene.states.z_write {
+                        depth[idx] = z;
+                    }
+                    let interp = |f: &dyn Fn(usize) -> DVec4| {
+                        [l0, l1, l2]
+                            .iter()
+                            .zip(t)
+                            .map(|(l, &v)| f(v) * (l / clip[v].w))
+                            .sum::<DVec4>()
+                            / inv_w
+                    };
+                    let c0 = interp(&|v| lit[v].0);
+                    let c1 = interp(&|v| lit[v].1);
+                    colour[idx] =
+                        engine::reference::pixel_color(c0, c1, scene.states.specular_enable);
+                }
+            }
+        }
+    }
+    let mut diff = RasterDiff::default();
+    for (idx, c) in colour.iter().enumerate() {
+        if near_silhouette[idx] {
+            diff.silhouette += 1;
+            continue;
+        }
+        let px = image.get_pixel((idx % w) as u32, (idx / w) as u32).0;
+        let want = (*c * 255.0).round();
+        let lsb = (0..3)
+            .map(|ch| (px[ch] as f64 - want[ch]).abs() as u32)
+            .max()
+            .unwrap();
+        diff.compared += 1;
+        diff.max_lsb = diff.max_lsb.max(lsb);
+        if lsb > 1 {
+            diff.over_one_lsb += 1;
+        }
+    }
+    diff
+}
