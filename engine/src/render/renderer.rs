@@ -102,6 +102,32 @@ struct PreparedDraw {
     offset: u32,
 }
 
+/// Uploaded draws with the bind groups they are recorded with.
+struct Prepared {
+    draws: Vec<PreparedDraw>,
+    frame_group: wgpu::BindGroup,
+    draw_group: wgpu::BindGroup,
+}
+
+impl Prepared {
+    /// Records every draw: indexed triangles for the main pass, all vertices as points for
+    /// the probe.
+    fn record(&self, pass: &mut wgpu::RenderPass<'_>, indexed: bool) {
+        pass.set_bind_group(0, &self.frame_group, &[]);
+        for d in &self.draws {
+            pass.set_pipeline(&d.pipeline);
+            pass.set_bind_group(1, &self.draw_group, &[d.offset]);
+            pass.set_vertex_buffer(0, d.mesh.vertices.slice(..));
+            if indexed {
+                pass.set_index_buffer(d.mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
+            } else {
+                pass.draw(0..d.mesh.vertex_count, 0..1);
+            }
+        }
+    }
+}
+
 impl Renderer {
     /// A renderer on the given device.
     pub fn new(gpu: GpuContext) -> Self {
@@ -170,7 +196,7 @@ impl Renderer {
         frame: &ExtractedFrame,
         probe: bool,
         only: Option<hecs::Entity>,
-    ) -> Result<Vec<PreparedDraw>, RenderError> {
+    ) -> Result<Prepared, RenderError> {
         let device = &self.gpu.device;
         let queue = &self.gpu.queue;
         queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&frame.frame));
@@ -239,7 +265,16 @@ impl Renderer {
             queue.write_buffer(&self.draws.buffer, 0, &staged);
         }
         self.meshes.prune();
-        Ok(prepared)
+        let (Some(frame_group), Some(draw_group)) =
+            (self.frame_group.clone(), self.draw_group.clone())
+        else {
+            unreachable!("bind groups are created above whenever missing");
+        };
+        Ok(Prepared {
+            draws: prepared,
+            frame_group,
+            draw_group,
+        })
     }
 
     /// Renders `scene` into a `width x height` RGBA8 image (UNORM, no sRGB encode).
@@ -277,8 +312,6 @@ impl Renderer {
         );
         let readback = ReadbackBuffer::new(&device, width, height, 4);
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
-        let frame_group = self.frame_group.clone().expect("prepared");
-        let draw_group = self.draw_group.clone().expect("prepared");
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
@@ -319,14 +352,7 @@ impl Renderer {
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                pass.set_bind_group(0, &frame_group, &[]);
-                for d in &prepared {
-                    pass.set_pipeline(&d.pipeline);
-                    pass.set_bind_group(1, &draw_group, &[d.offset]);
-                    pass.set_vertex_buffer(0, d.mesh.vertices.slice(..));
-                    pass.set_index_buffer(d.mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
-                }
+                prepared.record(&mut pass, true);
             },
         );
         graph.add_pass(
@@ -397,8 +423,6 @@ impl Renderer {
             ReadbackBuffer::new(&device, width, height, 16),
             ReadbackBuffer::new(&device, width, height, 16),
         ];
-        let frame_group = self.frame_group.clone().expect("prepared");
-        let draw_group = self.draw_group.clone().expect("prepared");
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("probe"),
         });
@@ -432,13 +456,7 @@ impl Renderer {
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                pass.set_bind_group(0, &frame_group, &[]);
-                for d in &prepared {
-                    pass.set_pipeline(&d.pipeline);
-                    pass.set_bind_group(1, &draw_group, &[d.offset]);
-                    pass.set_vertex_buffer(0, d.mesh.vertices.slice(..));
-                    pass.draw(0..d.mesh.vertex_count, 0..1);
-                }
+                prepared.record(&mut pass, false);
             },
         );
         graph.add_pass(
