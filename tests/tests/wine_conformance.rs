@@ -137,8 +137,8 @@ fn test_color_vertex() {
             (e, m.0.clone())
         };
         let mut vertices = old.vertices.clone();
-        for v in &mut vertices {
-            if !diffuse && specular {
+        if !diffuse && specular {
+            for v in &mut vertices {
                 v.color2 = v.color1;
             }
         }
