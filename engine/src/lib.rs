@@ -27,8 +27,8 @@ pub use error::{RenderError, ShaderError};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, Vertex};
-pub use render::{GpuContext, ProbedVertex, Renderer};
-pub use render_states::{CompareFunc, CullMode, RenderStates, ShadeMode};
+pub use render::{GBuffer, GpuContext, ProbedVertex, Renderer};
+pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
 };

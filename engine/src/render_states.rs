@@ -27,6 +27,19 @@ pub enum ShadeMode {
     Gouraud,
 }
 
+/// Where the lighting equations are evaluated (an engine extension; D3D9 has per-vertex only).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum LightingMode {
+    /// D3D9 (default): light each vertex, interpolate the lit colours.
+    #[default]
+    PerVertex,
+    /// Light each pixel with the same equations, from the interpolated camera-space
+    /// position, normal and vertex colours. The interpolated normal is renormalised to the
+    /// interpolated length of the vertex normals, so unit normals stay unit and D3D9's
+    /// scaled-normal behaviour (NORMALIZENORMALS off) carries over.
+    PerPixel,
+}
+
 /// `D3DCMPFUNC` for the depth test.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum CompareFunc {
@@ -82,6 +95,8 @@ pub struct RenderStates {
     pub z_func: CompareFunc,
     /// `D3DRS_SHADEMODE` (default Gouraud).
     pub shade_mode: ShadeMode,
+    /// Lighting frequency (engine extension, default per-vertex as D3D9).
+    pub lighting_mode: LightingMode,
 }
 
 impl Default for RenderStates {
@@ -102,6 +117,7 @@ impl Default for RenderStates {
             z_write: true,
             z_func: CompareFunc::LessEqual,
             shade_mode: ShadeMode::Gouraud,
+            lighting_mode: LightingMode::PerVertex,
         }
     }
 }

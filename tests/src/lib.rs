@@ -29,6 +29,17 @@ pub fn root() -> std::path::PathBuf {
         .to_path_buf()
 }
 
+/// The `.ron` scene files in `dir` (relative to the workspace root), sorted.
+pub fn scene_files(dir: &str) -> Vec<std::path::PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(root().join(dir))
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+        .collect();
+    files.sort();
+    files
+}
+
 /// A D3DCOLOR (0xAARRGGBB) as an RGBA float colour.
 pub fn d3dcolor(argb: u32) -> Vec4 {
     let c = |shift: u32| ((argb >> shift) & 0xff) as f32 / 255.0;

@@ -1,13 +1,16 @@
 //! A small f64 CPU rasteriser for checking 8-bit GPU images against the reference: D3D9
-//! pixel centres (integer coordinates), perspective-correct interpolation of the two
-//! reference vertex colours, LESSEQUAL depth, culling by screen winding. Pixels within one
-//! pixel of a silhouette edge (an edge only one drawn triangle has) are reported apart,
-//! since coverage there legitimately differs by rounding.
+//! pixel centres (integer coordinates), perspective-correct interpolation, LESSEQUAL depth,
+//! culling by screen winding. Per-vertex lighting interpolates the two reference vertex
+//! colours; per-pixel lighting interpolates camera-space position, normal (and its length)
+//! and the vertex colours, and lights each pixel in f64. Pixels within one pixel of a
+//! silhouette edge (an edge only one drawn triangle has) are reported apart, since coverage
+//! there legitimately differs by rounding.
 
 use std::collections::HashMap;
 
-use engine::glam::{DVec2, DVec4, Mat4};
-use engine::{CullMode, Mesh, Scene, Transform};
+use engine::glam::{DVec2, DVec3, DVec4, Mat4};
+use engine::reference::{self, RefVertex};
+use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
 /// Result of comparing a GPU image with the CPU raster.
 #[derive(Debug, Default)]
@@ -18,20 +21,94 @@ pub struct RasterDiff {
     pub over_one_lsb: usize,
     /// Largest channel difference (LSB) away from silhouettes.
     pub max_lsb: u32,
+    /// Root mean square of the per-channel (rgb) difference in LSB, away from silhouettes.
+    pub rms_lsb: f64,
     /// Pixels within one pixel of a silhouette edge (not compared).
     pub silhouette: usize,
 }
 
-fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    let ab = b - a;
-    let t = ((p - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
-    (a + ab * t - p).length()
+/// The f64 reference image of a scene.
+#[derive(Clone, Debug)]
+pub struct RefImage {
+    /// Width in pixels.
+    pub width: usize,
+    /// Height in pixels.
+    pub height: usize,
+    /// Colour per pixel in [0, 1], row-major.
+    pub colour: Vec<DVec4>,
+    /// Pixels within one pixel of a silhouette edge.
+    pub near_silhouette: Vec<bool>,
 }
 
-/// Rasterises the fixed-function and unlit entities of `scene` on the CPU (Gouraud only)
-/// and compares with `image` pixel by pixel.
+impl RefImage {
+    /// Compares an 8-bit GPU image (rgb) with this reference.
+    pub fn compare(&self, image: &image::RgbaImage) -> RasterDiff {
+        let mut diff = RasterDiff::default();
+        let mut sum_sq = 0.0;
+        for (idx, c) in self.colour.iter().enumerate() {
+            if self.near_silhouette[idx] {
+                diff.silhouette += 1;
+                continue;
+            }
+            let px = image
+                .get_pixel((idx % self.width) as u32, (idx / self.width) as u32)
+                .0;
+            let want = (*c * 255.0).round();
+            let mut lsb = 0;
+            for ch in 0..3 {
+                let d = (px[ch] as f64 - want[ch]).abs();
+                sum_sq += d * d;
+                lsb = lsb.max(d as u32);
+            }
+            diff.compared += 1;
+            diff.max_lsb = diff.max_lsb.max(lsb);
+            if lsb > 1 {
+                diff.over_one_lsb += 1;
+            }
+        }
+        diff.rms_lsb = (sum_sq / (3 * diff.compared.max(1)) as f64).sqrt();
+        diff
+    }
+
+    /// Largest and RMS per-channel (rgb) difference to `other` in [0, 1] units, away from
+    /// both images' silhouettes.
+    pub fn difference(&self, other: &RefImage) -> (f64, f64) {
+        let (mut max, mut sum_sq, mut n) = (0.0f64, 0.0, 0usize);
+        for i in 0..self.colour.len() {
+            if self.near_silhouette[i] || other.near_silhouette[i] {
+                continue;
+            }
+            let d = (self.colour[i] - other.colour[i]).truncate().abs();
+            max = max.max(d.max_element());
+            sum_sq += d.length_squared();
+            n += 3;
+        }
+        (max, (sum_sq / n.max(1) as f64).sqrt())
+    }
+}
+
+/// Rasterises the fixed-function and unlit entities of `scene` on the CPU and compares with
+/// `image` pixel by pixel.
 pub fn compare_with_reference(scene: &Scene, image: &image::RgbaImage) -> RasterDiff {
-    let (w, h) = (image.width() as usize, image.height() as usize);
+    rasterize(scene, image.width() as usize, image.height() as usize).compare(image)
+}
+
+/// What each vertex of an entity carries into the raster.
+enum Shading {
+    /// Lit colours per vertex.
+    PerVertex(Vec<(DVec4, DVec4)>),
+    /// Lighting inputs per vertex.
+    PerPixel(reference::EntityInputs),
+}
+
+/// The f64 reference image of the fixed-function and unlit entities of `scene`.
+pub fn rasterize(scene: &Scene, w: usize, h: usize) -> RefImage {
+    fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+        let ab = b - a;
+        let t = ((p - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
+        (a + ab * t - p).length()
+    }
+
     let camera = engine::render::extract::active_camera(&scene.world).unwrap();
     let clip_from_world =
         (camera.clip_from_view(w as f32 / h as f32) * camera.view_from_world).as_dmat4();
@@ -52,8 +129,16 @@ pub fn compare_with_reference(scene: &Scene, image: &image::RgbaImage) -> Raster
         })
         .collect();
     entities.sort_by_key(|(e, _, _)| e.id());
+    let per_pixel = scene.states.lighting_mode == LightingMode::PerPixel;
     for (e, mesh, world) in entities {
-        let Some(lit) = engine::reference::light_entity(scene, e) else {
+        let Some(inputs) = reference::entity_inputs(scene, e) else {
+            continue;
+        };
+        let shading = if per_pixel && inputs.program == ShaderProgram::FIXED_FUNCTION {
+            Shading::PerPixel(inputs)
+        } else if let Some(lit) = reference::light_entity(scene, e) {
+            Shading::PerVertex(lit)
+        } else {
             continue;
         };
         let clip_from_object = clip_from_world * world.as_dmat4();
@@ -140,31 +225,31 @@ pub fn compare_with_reference(scene: &Scene, image: &image::RgbaImage) -> Raster
                             .sum::<DVec4>()
                             / inv_w
                     };
-                    let c0 = interp(&|v| lit[v].0);
-                    let c1 = interp(&|v| lit[v].1);
-                    colour[idx] =
-                        engine::reference::pixel_color(c0, c1, scene.states.specular_enable);
+                    let (c0, c1) = match &shading {
+                        Shading::PerVertex(lit) => (interp(&|v| lit[v].0), interp(&|v| lit[v].1)),
+                        Shading::PerPixel(inputs) => {
+                            let vx = &inputs.vertices;
+                            let p = interp(&|v| vx[v].position.extend(0.0)).truncate();
+                            let n = interp(&|v| vx[v].normal.extend(vx[v].normal.length()));
+                            let pixel = RefVertex {
+                                position: p,
+                                normal: DVec3::new(n.x, n.y, n.z),
+                                color1: interp(&|v| vx[v].color1),
+                                color2: interp(&|v| vx[v].color2),
+                                ..vx[0]
+                            };
+                            reference::light_pixel(inputs, &scene.states, &pixel, n.w)
+                        }
+                    };
+                    colour[idx] = reference::pixel_color(c0, c1, scene.states.specular_enable);
                 }
             }
         }
     }
-    let mut diff = RasterDiff::default();
-    for (idx, c) in colour.iter().enumerate() {
-        if near_silhouette[idx] {
-            diff.silhouette += 1;
-            continue;
-        }
-        let px = image.get_pixel((idx % w) as u32, (idx / w) as u32).0;
-        let want = (*c * 255.0).round();
-        let lsb = (0..3)
-            .map(|ch| (px[ch] as f64 - want[ch]).abs() as u32)
-            .max()
-            .unwrap();
-        diff.compared += 1;
-        diff.max_lsb = diff.max_lsb.max(lsb);
-        if lsb > 1 {
-            diff.over_one_lsb += 1;
-        }
+    RefImage {
+        width: w,
+        height: h,
+        colour,
+        near_silhouette,
     }
-    diff
 }

@@ -7,7 +7,7 @@
 
 use engine::glam::Vec3;
 use engine::{load_scene_file, Light, LightKind, Material, Mesh, Renderer, Scene, Transform};
-use scene_tests::{max_abs_diff, renderer, root};
+use scene_tests::{max_abs_diff, renderer, scene_files};
 
 const BOUND: f64 = 1e-4;
 
@@ -35,16 +35,6 @@ fn scene_error(r: &mut Renderer, scene: &Scene) -> f64 {
         }
     }
     worst
-}
-
-fn scene_files(dir: &str) -> Vec<std::path::PathBuf> {
-    let mut files: Vec<_> = std::fs::read_dir(root().join(dir))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
-        .collect();
-    files.sort();
-    files
 }
 
 #[test]

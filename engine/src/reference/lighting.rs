@@ -95,6 +95,12 @@ pub fn normalize_or_zero(v: DVec3) -> DVec3 {
     DVec3::ZERO
 }
 
+/// Shader: `pixel_normal`: the interpolated normal renormalised to the interpolated length
+/// of the vertex normals (clamped to f32's range as the shader).
+pub fn pixel_normal(n: DVec3, length: f64) -> DVec3 {
+    normalize_or_zero(n) * length.min(FLT_MAX)
+}
+
 /// Shader: `attenuation`.
 pub fn attenuation(light: &RefLight, d: f64) -> f64 {
     if light.kind == LightKind::Directional {

@@ -8,6 +8,7 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::mesh::Mesh;
 use crate::render::extract::active_camera;
+use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
@@ -38,11 +39,22 @@ pub fn view_position(view_from_object: &DMat4, position: DVec3) -> DVec3 {
     p.truncate()
 }
 
-/// Vertex outputs (colour0, colour1) of every vertex of `entity`'s mesh in f64, for the
-/// built-in programs (fixed function: D3D9 lighting; unlit: colour1 or material diffuse,
-/// colour1 output 0). `None` if the entity has no mesh, the scene no camera, or the
-/// entity uses a custom program (which has no reference here).
-pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, DVec4)>> {
+/// What the built-in programs see of one entity, in f64.
+#[derive(Clone, Debug)]
+pub struct EntityInputs {
+    /// The entity's program.
+    pub program: ShaderProgram,
+    /// Its material (D3D9's zero material when absent).
+    pub material: Material,
+    /// The scene's lights in camera space.
+    pub lights: Vec<RefLight>,
+    /// Per vertex: camera-space position and normal, colours defaulted when absent.
+    pub vertices: Vec<RefVertex>,
+}
+
+/// The f64 lighting inputs of every vertex of `entity`'s mesh. `None` if the entity has no
+/// mesh or the scene no camera.
+pub fn entity_inputs(scene: &Scene, entity: hecs::Entity) -> Option<EntityInputs> {
     let camera = active_camera(&scene.world)?;
     let view_from_world = camera.view_from_world.as_dmat4();
     let lights = scene_lights(scene, &view_from_world);
@@ -63,46 +75,75 @@ pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, D
         .get::<&ShaderProgram>(entity)
         .map(|p| *p)
         .unwrap_or_default();
-    if program == ShaderProgram::UNLIT {
-        let colour = |v: &crate::mesh::Vertex| {
-            let c = if mesh.has_color1 {
-                v.color1
-            } else {
-                material.diffuse
-            };
-            (lighting::saturate(c.as_dvec4()), DVec4::ZERO)
-        };
-        return Some(mesh.vertices.iter().map(colour).collect());
-    }
-    if program != ShaderProgram::FIXED_FUNCTION {
-        return None;
-    }
     let view_from_object = view_from_world * world_from_object;
     let normal_from_object = lighting::normal_matrix(&view_from_object);
+    let vertices = mesh
+        .vertices
+        .iter()
+        .map(|vtx| RefVertex {
+            position: view_position(&view_from_object, vtx.position.as_dvec3()),
+            normal: normal_from_object * vtx.normal.as_dvec3(),
+            color1: if mesh.has_color1 {
+                vtx.color1.as_dvec4()
+            } else {
+                DVec4::ONE
+            },
+            color2: if mesh.has_color2 {
+                vtx.color2.as_dvec4()
+            } else {
+                DVec4::ZERO
+            },
+            has_color1: mesh.has_color1,
+            has_color2: mesh.has_color2,
+        })
+        .collect();
+    Some(EntityInputs {
+        program,
+        material,
+        lights,
+        vertices,
+    })
+}
+
+/// Vertex outputs (colour0, colour1) of every vertex of `entity`'s mesh in f64, for the
+/// built-in programs (fixed function: D3D9 lighting; unlit: colour1 or material diffuse,
+/// colour1 output 0). `None` if the entity has no mesh, the scene no camera, or the
+/// entity uses a custom program (which has no reference here).
+pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, DVec4)>> {
+    let inputs = entity_inputs(scene, entity)?;
+    if inputs.program == ShaderProgram::UNLIT {
+        let diffuse = inputs.material.diffuse.as_dvec4();
+        let colour = |v: &RefVertex| {
+            let c = if v.has_color1 { v.color1 } else { diffuse };
+            (lighting::saturate(c), DVec4::ZERO)
+        };
+        return Some(inputs.vertices.iter().map(colour).collect());
+    }
+    if inputs.program != ShaderProgram::FIXED_FUNCTION {
+        return None;
+    }
     Some(
-        mesh.vertices
+        inputs
+            .vertices
             .iter()
-            .map(|vtx| {
-                let input = RefVertex {
-                    position: view_position(&view_from_object, vtx.position.as_dvec3()),
-                    normal: normal_from_object * vtx.normal.as_dvec3(),
-                    color1: if mesh.has_color1 {
-                        vtx.color1.as_dvec4()
-                    } else {
-                        DVec4::ONE
-                    },
-                    color2: if mesh.has_color2 {
-                        vtx.color2.as_dvec4()
-                    } else {
-                        DVec4::ZERO
-                    },
-                    has_color1: mesh.has_color1,
-                    has_color2: mesh.has_color2,
-                };
-                light_vertex(&input, &material, &scene.states, &lights)
-            })
+            .map(|v| light_vertex(v, &inputs.material, &scene.states, &inputs.lights))
             .collect(),
     )
+}
+
+/// Per-pixel lighting of one fragment (shader: `lit_pixel`): the interpolated inputs with
+/// the normal renormalised to the interpolated length `normal_length`.
+pub fn light_pixel(
+    inputs: &EntityInputs,
+    states: &RenderStates,
+    interpolated: &RefVertex,
+    normal_length: f64,
+) -> (DVec4, DVec4) {
+    let pixel = RefVertex {
+        normal: lighting::pixel_normal(interpolated.normal, normal_length),
+        ..*interpolated
+    };
+    light_vertex(&pixel, &inputs.material, states, &inputs.lights)
 }
 
 /// The default texture stages' pixel colour from the two interpolated vertex colours:

@@ -159,11 +159,14 @@ pub fn extract(
                 power: material.power,
                 flags,
                 sources: packed_sources(&states, mesh.has_color1, mesh.has_color2),
-                _pad: 0,
+                id: 0,
             },
         });
     }
     draws.sort_by_key(|d| d.entity.id());
+    for (i, d) in draws.iter_mut().enumerate() {
+        d.raw.id = i as u32;
+    }
 
     let flags = [
         (states.lighting, STATE_LIGHTING),

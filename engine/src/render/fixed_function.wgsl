@@ -1,11 +1,6 @@
-// The fixed-function program: D3D9 vertex lighting, then the default texture stages
-// (diffuse + specular when SPECULARENABLE, saturated; alpha from the diffuse colour).
-
-struct VertexOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @COLOR_INTERP color0: vec4<f32>,
-    @location(1) @COLOR_INTERP color1: vec4<f32>,
-};
+// The fixed-function program: D3D9 lighting, per vertex (D3D9) or per pixel (PER_PIXEL, the
+// engine's extension: the same equations on interpolated inputs), then the default texture
+// stages (diffuse + specular when SPECULARENABLE, saturated; alpha from the diffuse colour).
 
 fn lit(input: VertexInput) -> LitVertex {
     return d3d9_light_vertex(
@@ -16,6 +11,89 @@ fn lit(input: VertexInput) -> LitVertex {
     );
 }
 
+// D3D9's default texture stages without a texture: colour0 (+ colour1), saturated.
+fn texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
+    var rgb = color0.rgb;
+    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
+        rgb = rgb + color1.rgb;
+    }
+    return saturate(vec4<f32>(rgb, color0.a));
+}
+
+#if PER_PIXEL
+struct VertexOutput {
+    @builtin(position) position: vec4<f32>,
+    // camera-space position
+    @location(0) @COLOR_INTERP view_position: vec3<f32>,
+    // camera-space normal as transformed (xyz) and its length (w)
+    @location(1) @COLOR_INTERP view_normal: vec4<f32>,
+    // vertex colours, defaulted when absent
+    @location(2) @COLOR_INTERP color1: vec4<f32>,
+    @location(3) @COLOR_INTERP color2: vec4<f32>,
+};
+
+@vertex
+fn vs_main(input: VertexInput) -> VertexOutput {
+    let n = view_normal(input.normal);
+    let clip = draw.clip_from_object * vec4<f32>(input.position, 1.0);
+    return VertexOutput(
+        d3d9_pixel_center(clip),
+        view_position(input.position),
+        vec4<f32>(n, min(length(n), FLT_MAX)),
+        vertex_color1(input),
+        vertex_color2(input),
+    );
+}
+
+// The interpolated normal, renormalised to the interpolated length of the vertex normals:
+// unit normals stay unit, scaled normals keep D3D9's scaled lighting (NORMALIZENORMALS off).
+fn pixel_normal(n: vec4<f32>) -> vec3<f32> {
+    return normalize_or_zero(n.xyz) * min(n.w, FLT_MAX);
+}
+
+fn lit_pixel(input: VertexOutput) -> LitVertex {
+    return d3d9_light_vertex(
+        input.view_position,
+        pixel_normal(input.view_normal),
+        input.color1,
+        input.color2,
+    );
+}
+
+@fragment
+fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+    let l = lit_pixel(input);
+    return texture_stages(l.color0, l.color1);
+}
+
+// G-buffer passes (checked against the f64 reference per pixel): two Rgba32Float targets each.
+struct GBufferTargets {
+    @location(0) a: vec4<f32>,
+    @location(1) b: vec4<f32>,
+};
+
+@fragment
+fn fs_gbuffer0(input: VertexOutput) -> GBufferTargets {
+    return GBufferTargets(vec4<f32>(input.view_position, f32(draw.id)), input.view_normal);
+}
+
+@fragment
+fn fs_gbuffer1(input: VertexOutput) -> GBufferTargets {
+    return GBufferTargets(input.color1, input.color2);
+}
+
+@fragment
+fn fs_gbuffer2(input: VertexOutput) -> GBufferTargets {
+    let l = lit_pixel(input);
+    return GBufferTargets(l.color0, l.color1);
+}
+#else
+struct VertexOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @COLOR_INTERP color0: vec4<f32>,
+    @location(1) @COLOR_INTERP color1: vec4<f32>,
+};
+
 @vertex
 fn vs_main(input: VertexInput) -> VertexOutput {
     let l = lit(input);
@@ -25,12 +103,9 @@ fn vs_main(input: VertexInput) -> VertexOutput {
 
 @fragment
 fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
-    var rgb = input.color0.rgb;
-    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
-        rgb = rgb + input.color1.rgb;
-    }
-    return saturate(vec4<f32>(rgb, input.color0.a));
+    return texture_stages(input.color0, input.color1);
 }
+#endif
 
 struct ProbeOutput {
     @builtin(position) position: vec4<f32>,

@@ -44,7 +44,8 @@ struct Draw {
     // effective material sources, 2 bits each: diffuse, specular, ambient, emissive
     // (0 material, 1 colour1, 2 colour2)
     sources: u32,
-    _pad: u32,
+    // index of this draw in the frame (written into G-buffer pixels)
+    id: u32,
 };
 
 struct Light {

@@ -2,15 +2,20 @@
 //! describe a scene; game code uses the components and [`Renderer`].
 
 pub mod extract;
+pub mod gbuffer;
 pub mod gpu;
 pub mod graph;
+pub mod grow_buffer;
 pub mod mesh_cache;
 pub mod pipelines;
+pub mod probe;
 pub mod raw;
 pub mod readback;
 pub mod renderer;
 pub mod shaders;
 pub mod targets;
 
+pub use gbuffer::GBuffer;
 pub use gpu::GpuContext;
-pub use renderer::{FrameStats, ProbedVertex, Renderer};
+pub use probe::ProbedVertex;
+pub use renderer::{FrameStats, Renderer};

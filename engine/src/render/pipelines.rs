@@ -5,8 +5,8 @@ use std::collections::HashMap;
 
 use crate::error::RenderError;
 use crate::render::raw::VertexRaw;
-use crate::render::shaders;
-use crate::render_states::{CompareFunc, CullMode, RenderStates, ShadeMode};
+use crate::render::shaders::{self, Variant};
+use crate::render_states::{CompareFunc, CullMode, LightingMode, RenderStates};
 use crate::shader_program::{ProgramId, ProgramLibrary};
 
 /// The colour target format of the main pass: 8-bit UNORM, no sRGB encode (as D3D9).
@@ -16,15 +16,29 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Format of the vertex-probe targets (exact f32 vertex outputs).
 pub const PROBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 
+/// What a pipeline renders into.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum PassKind {
+    /// The main pass: triangles into the RGBA8 colour target with depth.
+    #[default]
+    Main,
+    /// The vertex probe: every vertex as a point into two Rgba32Float targets.
+    Probe,
+    /// G-buffer pass 0, 1 or 2: triangles with depth into two Rgba32Float targets
+    /// (0: camera-space position + draw id, normal + length; 1: colour1, colour2;
+    /// 2: the lit colour0, colour1).
+    GBuffer(u8),
+}
+
 /// Which pipeline: everything that cannot change without rebuilding it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PipelineKey {
     /// Program.
     pub program: ProgramId,
-    /// Shade mode (interpolation variant).
-    pub shade: ShadeMode,
-    /// Probe pipeline (point list into float targets) instead of the main pass.
-    pub probe: bool,
+    /// Shader variant.
+    pub variant: Variant,
+    /// Target and entry points.
+    pub pass: PassKind,
     /// Cull mode.
     pub cull: CullMode,
     /// Depth test on.
@@ -40,8 +54,11 @@ impl PipelineKey {
     pub fn main(program: ProgramId, states: &RenderStates) -> Self {
         Self {
             program,
-            shade: states.shade_mode,
-            probe: false,
+            variant: Variant {
+                shade: states.shade_mode,
+                lighting: states.lighting_mode,
+            },
+            pass: PassKind::Main,
             cull: states.cull_mode,
             z_enable: states.z_enable,
             z_write: states.z_write,
@@ -134,10 +151,10 @@ fn compare(f: CompareFunc) -> wgpu::CompareFunction {
     }
 }
 
-/// Caches shader modules per (program, shade mode) and pipelines per [`PipelineKey`].
+/// Caches shader modules per (program, variant) and pipelines per [`PipelineKey`].
 #[derive(Default)]
 pub struct PipelineCache {
-    modules: HashMap<(ProgramId, ShadeMode), (wgpu::ShaderModule, bool)>,
+    modules: HashMap<(ProgramId, Variant), (wgpu::ShaderModule, naga::Module)>,
     pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
 }
 
@@ -157,23 +174,38 @@ impl PipelineCache {
         device: &wgpu::Device,
         programs: &ProgramLibrary,
         program: ProgramId,
-        shade: ShadeMode,
-    ) -> Result<(wgpu::ShaderModule, bool), RenderError> {
-        if let Some(m) = self.modules.get(&(program, shade)) {
-            return Ok(m.clone());
+        variant: Variant,
+    ) -> Result<&(wgpu::ShaderModule, naga::Module), RenderError> {
+        if !self.modules.contains_key(&(program, variant)) {
+            let source = programs
+                .get(program)
+                .ok_or(RenderError::UnknownProgram(program.0))?;
+            let naga_module = shaders::validate_variant(source, variant)?;
+            // validate_variant composed the same text without error.
+            let text =
+                shaders::compose(&source.wgsl, variant).map_err(|e| RenderError::Gpu(e.message))?;
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(&format!("{} {}", source.name, variant.name())),
+                source: wgpu::ShaderSource::Wgsl(text.into()),
+            });
+            self.modules
+                .insert((program, variant), (module, naga_module));
         }
-        let source = programs
-            .get(program)
-            .ok_or(RenderError::UnknownProgram(program.0))?;
-        let naga_module = shaders::validate_variant(source, shade)?;
-        let has_probe = shaders::has_probe(&naga_module);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(&source.name),
-            source: wgpu::ShaderSource::Wgsl(shaders::compose(&source.wgsl, shade).into()),
-        });
-        self.modules
-            .insert((program, shade), (module.clone(), has_probe));
-        Ok((module, has_probe))
+        Ok(&self.modules[&(program, variant)])
+    }
+
+    /// Whether `program`'s `variant` has the entry points `pass` needs.
+    pub fn supports(
+        &mut self,
+        device: &wgpu::Device,
+        programs: &ProgramLibrary,
+        program: ProgramId,
+        variant: Variant,
+        pass: PassKind,
+    ) -> Result<bool, RenderError> {
+        let (_, naga_module) = self.module(device, programs, program, variant)?;
+        let (vs, fs) = entry_points(pass);
+        Ok(shaders::has_entry_points(naga_module, &[vs, fs]))
     }
 
     /// The pipeline for `key`, built on first use.
@@ -187,13 +219,16 @@ impl PipelineCache {
         if let Some(p) = self.pipelines.get(&key) {
             return Ok(p.clone());
         }
-        let (module, has_probe) = self.module(device, programs, key.program, key.shade)?;
-        if key.probe && !has_probe {
+        let (vs, fs) = entry_points(key.pass);
+        let (module, naga_module) = self.module(device, programs, key.program, key.variant)?;
+        if !shaders::has_entry_points(naga_module, &[vs, fs]) {
             return Err(RenderError::Gpu(format!(
-                "program {} has no vs_probe/fs_probe entry points",
-                key.program.0
+                "program {} ({}) has no {vs}/{fs} entry points",
+                key.program.0,
+                key.variant.name()
             )));
         }
+        let module = module.clone();
         let buffers = [Some(wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<VertexRaw>() as u64,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -204,28 +239,18 @@ impl PipelineCache {
             Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
         ];
         let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
-        let (vs, fs, targets, topology): (_, _, &[Option<wgpu::ColorTargetState>], _) = if key.probe
-        {
-            (
-                "vs_probe",
-                "fs_probe",
-                &probe_targets,
-                wgpu::PrimitiveTopology::PointList,
-            )
-        } else {
-            (
-                "vs_main",
-                "fs_main",
-                &main_targets,
-                wgpu::PrimitiveTopology::TriangleList,
-            )
+        let probe = key.pass == PassKind::Probe;
+        let (targets, topology): (&[Option<wgpu::ColorTargetState>], _) = match key.pass {
+            PassKind::Main => (&main_targets, wgpu::PrimitiveTopology::TriangleList),
+            PassKind::Probe => (&probe_targets, wgpu::PrimitiveTopology::PointList),
+            PassKind::GBuffer(_) => (&probe_targets, wgpu::PrimitiveTopology::TriangleList),
         };
         let cull_mode = match key.cull {
             CullMode::None => None,
             CullMode::Ccw => Some(wgpu::Face::Back),
             CullMode::Cw => Some(wgpu::Face::Front),
         };
-        let depth_stencil = (!key.probe).then(|| wgpu::DepthStencilState {
+        let depth_stencil = (!probe).then(|| wgpu::DepthStencilState {
             format: DEPTH_FORMAT,
             depth_write_enabled: Some(key.z_enable && key.z_write),
             depth_compare: Some(if key.z_enable {
@@ -238,10 +263,10 @@ impl PipelineCache {
         });
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(&format!(
-                "program {} {:?}{}",
+                "program {} {} {:?}",
                 key.program.0,
-                key.shade,
-                if key.probe { " probe" } else { "" }
+                key.variant.name(),
+                key.pass
             )),
             layout: Some(&layouts.pipeline),
             vertex: wgpu::VertexState {
@@ -254,7 +279,7 @@ impl PipelineCache {
                 topology,
                 // D3D9's front faces are clockwise.
                 front_face: wgpu::FrontFace::Cw,
-                cull_mode: if key.probe { None } else { cull_mode },
+                cull_mode: if probe { None } else { cull_mode },
                 ..Default::default()
             },
             depth_stencil,
@@ -271,4 +296,22 @@ impl PipelineCache {
         self.pipelines.insert(key, pipeline.clone());
         Ok(pipeline)
     }
+}
+
+/// Vertex and fragment entry points of a pass kind.
+pub fn entry_points(pass: PassKind) -> (&'static str, &'static str) {
+    match pass {
+        PassKind::Main => ("vs_main", "fs_main"),
+        PassKind::Probe => ("vs_probe", "fs_probe"),
+        PassKind::GBuffer(i) => (
+            "vs_main",
+            shaders::GBUFFER_ENTRY_POINTS[(i as usize).min(2)],
+        ),
+    }
+}
+
+/// The per-pixel variant of `key` (G-buffer passes always light per pixel).
+pub fn per_pixel(mut key: PipelineKey) -> PipelineKey {
+    key.variant.lighting = LightingMode::PerPixel;
+    key
 }

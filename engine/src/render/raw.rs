@@ -57,8 +57,8 @@ pub struct DrawRaw {
     pub flags: u32,
     /// Effective material sources, 2 bits each: diffuse, specular, ambient, emissive.
     pub sources: u32,
-    /// Padding.
-    pub _pad: u32,
+    /// Index of this draw in the frame (G-buffer pixels name their draw with it).
+    pub id: u32,
 }
 
 /// Twin of WGSL `Light` (storage, 112 bytes).

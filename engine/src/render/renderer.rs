@@ -8,9 +8,10 @@ use crate::error::RenderError;
 use crate::render::extract::{extract, ExtractedFrame};
 use crate::render::gpu::GpuContext;
 use crate::render::graph::{PassDesc, RenderGraph};
+use crate::render::grow_buffer::GrowBuffer;
 use crate::render::mesh_cache::{GpuMesh, MeshCache};
 use crate::render::pipelines::{
-    Layouts, PipelineCache, PipelineKey, COLOR_FORMAT, DEPTH_FORMAT, PROBE_FORMAT,
+    Layouts, PassKind, PipelineCache, PipelineKey, COLOR_FORMAT, DEPTH_FORMAT,
 };
 use crate::render::raw::{DrawRaw, FrameRaw, LightRaw};
 use crate::render::readback::ReadbackBuffer;
@@ -19,7 +20,7 @@ use crate::scene::Scene;
 
 /// Byte stride between per-draw uniform blocks (DrawRaw rounded up to the 256-byte
 /// dynamic-offset alignment).
-const DRAW_STRIDE: u64 = 512;
+pub(crate) const DRAW_STRIDE: u64 = 512;
 
 /// What the last frame did.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -32,90 +33,43 @@ pub struct FrameStats {
     pub passes: Vec<&'static str>,
 }
 
-/// The lit colours of one vertex, exactly as the vertex stage output them.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ProbedVertex {
-    /// Diffuse output colour0 (saturated).
-    pub color0: Vec4,
-    /// Specular output colour1 (saturated).
-    pub color1: Vec4,
-}
-
-struct GrowBuffer {
-    buffer: wgpu::Buffer,
-    capacity: u64,
-    usage: wgpu::BufferUsages,
-    label: &'static str,
-}
-
-impl GrowBuffer {
-    fn new(
-        device: &wgpu::Device,
-        label: &'static str,
-        capacity: u64,
-        usage: wgpu::BufferUsages,
-    ) -> Self {
-        let usage = usage | wgpu::BufferUsages::COPY_DST;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some(label),
-            size: capacity,
-            usage,
-            mapped_at_creation: false,
-        });
-        Self {
-            buffer,
-            capacity,
-            usage,
-            label,
-        }
-    }
-
-    /// Makes room for `size` bytes; returns true when the buffer was replaced.
-    fn reserve(&mut self, device: &wgpu::Device, size: u64) -> bool {
-        if size <= self.capacity {
-            return false;
-        }
-        *self = Self::new(device, self.label, size.next_power_of_two(), self.usage);
-        true
-    }
-}
-
 /// Renders scenes headless into images (and probes vertex outputs for tests).
 pub struct Renderer {
     /// The device this renderer draws with.
     pub gpu: GpuContext,
     layouts: Layouts,
-    pipelines: PipelineCache,
+    pub(crate) pipelines: PipelineCache,
     meshes: MeshCache,
-    targets: TargetPool,
+    pub(crate) targets: TargetPool,
     frame: wgpu::Buffer,
     lights: GrowBuffer,
     draws: GrowBuffer,
     frame_group: Option<wgpu::BindGroup>,
     draw_group: Option<wgpu::BindGroup>,
-    stats: FrameStats,
+    pub(crate) stats: FrameStats,
 }
 
 struct PreparedDraw {
     mesh: Arc<GpuMesh>,
-    pipeline: wgpu::RenderPipeline,
+    /// One pipeline per pass kind asked of `prepare`, in that order.
+    pipelines: Vec<wgpu::RenderPipeline>,
     offset: u32,
 }
 
 /// Uploaded draws with the bind groups they are recorded with.
-struct Prepared {
+pub(crate) struct Prepared {
     draws: Vec<PreparedDraw>,
     frame_group: wgpu::BindGroup,
     draw_group: wgpu::BindGroup,
 }
 
 impl Prepared {
-    /// Records every draw: indexed triangles for the main pass, all vertices as points for
-    /// the probe.
-    fn record(&self, pass: &mut wgpu::RenderPass<'_>, indexed: bool) {
+    /// Records every draw with its pipeline for pass kind number `kind`: indexed triangles,
+    /// or all vertices as points when `indexed` is false (the probe).
+    pub(crate) fn record(&self, pass: &mut wgpu::RenderPass<'_>, kind: usize, indexed: bool) {
         pass.set_bind_group(0, &self.frame_group, &[]);
         for d in &self.draws {
-            pass.set_pipeline(&d.pipeline);
+            pass.set_pipeline(&d.pipelines[kind]);
             pass.set_bind_group(1, &self.draw_group, &[d.offset]);
             pass.set_vertex_buffer(0, d.mesh.vertices.slice(..));
             if indexed {
@@ -181,7 +135,7 @@ impl Renderer {
         self.meshes.uploads()
     }
 
-    fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
+    pub(crate) fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
         let max = self.gpu.device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
@@ -189,12 +143,14 @@ impl Renderer {
         Ok(())
     }
 
-    /// Uploads frame, lights and draws, returning the prepared draws (all when `only` is None).
-    fn prepare(
+    /// Uploads frame, lights and draws, returning the prepared draws (all when `only` is
+    /// None) with a pipeline for each of `passes`, made from the draw's main key by `key_for`.
+    pub(crate) fn prepare(
         &mut self,
         scene: &Scene,
         frame: &ExtractedFrame,
-        probe: bool,
+        passes: &[PassKind],
+        key_for: fn(PipelineKey) -> PipelineKey,
         only: Option<hecs::Entity>,
     ) -> Result<Prepared, RenderError> {
         let device = &self.gpu.device;
@@ -248,16 +204,21 @@ impl Renderer {
             if only.is_some_and(|e| e != draw.entity) {
                 continue;
             }
-            let key = PipelineKey {
-                probe,
-                ..PipelineKey::main(draw.program.0, &frame.states)
-            };
-            let pipeline = self
-                .pipelines
-                .get(device, &self.layouts, &scene.programs, key)?;
+            let main = key_for(PipelineKey::main(draw.program.0, &frame.states));
+            let pipelines = passes
+                .iter()
+                .map(|&pass| {
+                    self.pipelines.get(
+                        device,
+                        &self.layouts,
+                        &scene.programs,
+                        PipelineKey { pass, ..main },
+                    )
+                })
+                .collect::<Result<Vec<_>, _>>()?;
             prepared.push(PreparedDraw {
                 mesh: self.meshes.get(device, &draw.mesh),
-                pipeline,
+                pipelines,
                 offset: start as u32,
             });
         }
@@ -284,13 +245,35 @@ impl Renderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
+        self.run_frame(scene, width, height, true)?
+            .ok_or_else(|| RenderError::Gpu("the readback pass did not run".into()))
+    }
+
+    /// Renders `scene` into the offscreen target without reading it back, and returns once
+    /// the GPU has finished (`device.poll` waits): the frame to time in benchmarks.
+    pub fn render_and_wait(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<(), RenderError> {
+        self.run_frame(scene, width, height, false).map(|_| ())
+    }
+
+    fn run_frame(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        read_back: bool,
+    ) -> Result<Option<image::RgbaImage>, RenderError> {
         self.check_size(width, height)?;
         let scope = self
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
         let frame = extract(scene, width, height, true)?;
-        let prepared = self.prepare(scene, &frame, false, None)?;
+        let prepared = self.prepare(scene, &frame, &[PassKind::Main], |k| k, None)?;
         let device = self.gpu.device.clone();
         let (color_tex, color_view) = self.targets.get(
             &device,
@@ -310,7 +293,7 @@ impl Renderer {
                 format: DEPTH_FORMAT,
             },
         );
-        let readback = ReadbackBuffer::new(&device, width, height, 4);
+        let readback = read_back.then(|| ReadbackBuffer::new(&device, width, height, 4));
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -352,7 +335,7 @@ impl Renderer {
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                prepared.record(&mut pass, true);
+                prepared.record(&mut pass, 0, true);
             },
         );
         graph.add_pass(
@@ -361,13 +344,25 @@ impl Renderer {
                 reads: vec!["color"],
                 writes: vec!["image"],
             },
-            |encoder| readback.record(encoder, &color_tex),
+            |encoder| {
+                if let Some(rb) = &readback {
+                    rb.record(encoder, &color_tex);
+                }
+            },
         );
+        let outputs: &[&str] = if read_back { &["image"] } else { &["color"] };
         let passes = graph
-            .execute(&mut encoder, &["image"])
+            .execute(&mut encoder, outputs)
             .map_err(|e| RenderError::Gpu(e.to_string()))?;
         self.gpu.queue.submit([encoder.finish()]);
-        let pixels = readback.finish(&device)?;
+        let pixels = if let Some(rb) = readback {
+            Some(rb.finish(&device)?)
+        } else {
+            device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| RenderError::Gpu(e.to_string()))?;
+            None
+        };
         if let Some(err) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(err.to_string()));
         }
@@ -376,119 +371,11 @@ impl Renderer {
             lights: frame.lights.len(),
             passes,
         };
-        image::RgbaImage::from_raw(width, height, pixels.data)
-            .ok_or_else(|| RenderError::Gpu("readback size mismatch".into()))
-    }
-
-    /// Runs `entity`'s vertex stage over every vertex of its mesh and returns the exact f32
-    /// outputs (a point list into two Rgba32Float targets, one texel per vertex).
-    pub fn probe_vertices(
-        &mut self,
-        scene: &Scene,
-        entity: hecs::Entity,
-    ) -> Result<Vec<ProbedVertex>, RenderError> {
-        let count = scene
-            .world
-            .get::<&crate::mesh::Mesh>(entity)
-            .map(|m| m.vertices.len() as u32)
-            .map_err(|_| RenderError::Gpu("probed entity has no Mesh".into()))?;
-        if count == 0 {
-            return Ok(Vec::new());
-        }
-        let width = count.min(1024);
-        let height = count.div_ceil(width);
-        self.check_size(width, height)?;
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
-        let frame = extract(scene, width, height, false)?;
-        let prepared = self.prepare(scene, &frame, true, Some(entity))?;
-        let device = self.gpu.device.clone();
-        let targets: Vec<_> = ["probe_color0", "probe_color1"]
-            .into_iter()
-            .map(|name| {
-                self.targets.get(
-                    &device,
-                    TargetDesc {
-                        name,
-                        width,
-                        height,
-                        format: PROBE_FORMAT,
-                    },
-                )
+        pixels
+            .map(|p| {
+                image::RgbaImage::from_raw(width, height, p.data)
+                    .ok_or_else(|| RenderError::Gpu("readback size mismatch".into()))
             })
-            .collect();
-        let readbacks = [
-            ReadbackBuffer::new(&device, width, height, 16),
-            ReadbackBuffer::new(&device, width, height, 16),
-        ];
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("probe"),
-        });
-        let mut graph: RenderGraph<wgpu::CommandEncoder> = RenderGraph::new();
-        graph.add_pass(
-            PassDesc {
-                name: "probe",
-                reads: vec![],
-                writes: vec!["probe_color0", "probe_color1"],
-            },
-            |encoder| {
-                let attachments: Vec<_> = targets
-                    .iter()
-                    .map(|(_, view)| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })
-                    })
-                    .collect();
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("probe"),
-                    color_attachments: &attachments,
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                prepared.record(&mut pass, false);
-            },
-        );
-        graph.add_pass(
-            PassDesc {
-                name: "probe_readback",
-                reads: vec!["probe_color0", "probe_color1"],
-                writes: vec!["probe_data"],
-            },
-            |encoder| {
-                for (rb, (tex, _)) in readbacks.iter().zip(&targets) {
-                    rb.record(encoder, tex);
-                }
-            },
-        );
-        graph
-            .execute(&mut encoder, &["probe_data"])
-            .map_err(|e| RenderError::Gpu(e.to_string()))?;
-        self.gpu.queue.submit([encoder.finish()]);
-        let [a, b] = readbacks;
-        let (a, b) = (a.finish(&device)?, b.finish(&device)?);
-        if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(err.to_string()));
-        }
-        let texels = |data: &[u8], i: usize| -> Vec4 {
-            let f: [f32; 4] = bytemuck::pod_read_unaligned(&data[i * 16..i * 16 + 16]);
-            Vec4::from_array(f)
-        };
-        Ok((0..count as usize)
-            .map(|i| ProbedVertex {
-                color0: texels(&a.data, i),
-                color1: texels(&b.data, i),
-            })
-            .collect())
+            .transpose()
     }
 }

@@ -6,7 +6,7 @@ use serde::Deserialize;
 use super::checked;
 use crate::light::LightKind;
 use crate::material::MaterialSource;
-use crate::render_states::{CompareFunc, CullMode, ShadeMode};
+use crate::render_states::{CompareFunc, CullMode, LightingMode, ShadeMode};
 
 /// A whole scene file.
 #[derive(Debug, Deserialize, Default)]
@@ -48,6 +48,8 @@ pub struct StatesFile {
     pub z_write: bool,
     pub z_func: CompareFunc,
     pub shade_mode: ShadeMode,
+    /// Engine extension: `PerVertex` (D3D9, default) or `PerPixel`.
+    pub lighting_mode: LightingMode,
 }
 
 impl Default for StatesFile {
@@ -69,6 +71,7 @@ impl Default for StatesFile {
             z_write: d.z_write,
             z_func: d.z_func,
             shade_mode: d.shade_mode,
+            lighting_mode: d.lighting_mode,
         }
     }
 }

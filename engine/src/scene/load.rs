@@ -197,6 +197,7 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         z_write: s.z_write,
         z_func: s.z_func,
         shade_mode: s.shade_mode,
+        lighting_mode: s.lighting_mode,
     };
     scene.clear_color = v4(file.clear_color);
     let camera = match file.camera {

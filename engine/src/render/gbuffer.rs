@@ -1,0 +1,106 @@
+//! The G-buffer: per-pixel lighting's exact inputs and outputs, read back as f32, so tests
+//! can evaluate the same equations in f64 per pixel without a CPU rasteriser.
+
+use glam::{Vec3, Vec4};
+
+use crate::error::RenderError;
+use crate::render::extract::extract;
+use crate::render::pipelines::{self, PassKind};
+use crate::render::probe::{texel, FloatPass};
+use crate::render::renderer::Renderer;
+use crate::scene::Scene;
+
+/// Per-pixel lighting inputs and outputs of one frame, row-major, `width * height` each.
+#[derive(Clone, Debug)]
+pub struct GBuffer {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The entity whose fragment is visible at each pixel (`None`: background).
+    pub entity: Vec<Option<hecs::Entity>>,
+    /// Interpolated camera-space position.
+    pub view_position: Vec<Vec3>,
+    /// Interpolated camera-space normal (xyz, as transformed) and interpolated length of the
+    /// vertex normals (w).
+    pub view_normal: Vec<Vec4>,
+    /// Interpolated vertex colour1 (white where the mesh has none).
+    pub color1: Vec<Vec4>,
+    /// Interpolated vertex colour2 (black where the mesh has none).
+    pub color2: Vec<Vec4>,
+    /// The lit colour0 the fragment computed (saturated).
+    pub lit0: Vec<Vec4>,
+    /// The lit colour1 (specular) the fragment computed (saturated).
+    pub lit1: Vec<Vec4>,
+}
+
+impl Renderer {
+    /// Renders the per-pixel G-buffer of `scene` at `width x height` (three passes over
+    /// the same geometry with the scene's depth test, so each pixel shows the same fragment
+    /// in all three). Every drawn program needs the `fs_gbuffer0..2` entry points in its
+    /// per-pixel variant (the fixed-function program has them).
+    pub fn gbuffer(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<GBuffer, RenderError> {
+        self.check_size(width, height)?;
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
+        let frame = extract(scene, width, height, true)?;
+        let kinds = [
+            PassKind::GBuffer(0),
+            PassKind::GBuffer(1),
+            PassKind::GBuffer(2),
+        ];
+        let prepared = self.prepare(scene, &frame, &kinds, pipelines::per_pixel, None)?;
+        let mut out = Vec::new();
+        for (kind, label) in ["gbuffer0", "gbuffer1", "gbuffer2"].into_iter().enumerate() {
+            out.push(self.float_pass(FloatPass {
+                label,
+                width,
+                height,
+                prepared: &prepared,
+                kind,
+                triangles: true,
+                // position.w = -1 marks the background
+                clear: wgpu::Color {
+                    r: 0.0,
+                    g: 0.0,
+                    b: 0.0,
+                    a: -1.0,
+                },
+            })?);
+        }
+        if let Some(err) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Gpu(err.to_string()));
+        }
+        let n = (width * height) as usize;
+        let column = |pass: usize, target: usize| -> Vec<Vec4> {
+            (0..n).map(|i| texel(&out[pass][target], i)).collect()
+        };
+        let position = column(0, 0);
+        let entity = position
+            .iter()
+            .map(|p| {
+                (p.w >= 0.0)
+                    .then(|| frame.draws.get(p.w as usize).map(|d| d.entity))
+                    .flatten()
+            })
+            .collect();
+        Ok(GBuffer {
+            width,
+            height,
+            entity,
+            view_position: position.iter().map(|p| p.truncate()).collect(),
+            view_normal: column(0, 1),
+            color1: column(1, 0),
+            color2: column(1, 1),
+            lit0: column(2, 0),
+            lit1: column(2, 1),
+        })
+    }
+}
