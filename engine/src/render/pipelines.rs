@@ -176,7 +176,8 @@ impl PipelineCache {
         program: ProgramId,
         variant: Variant,
     ) -> Result<&(wgpu::ShaderModule, naga::Module), RenderError> {
-        if !self.modules.contains_key(&(program, variant)) {
+        use std::collections::hash_map::Entry;
+        if let Entry::Vacant(slot) = self.modules.entry((program, variant)) {
             let source = programs
                 .get(program)
                 .ok_or(RenderError::UnknownProgram(program.0))?;
@@ -188,8 +189,7 @@ impl PipelineCache {
                 label: Some(&format!("{} {}", source.name, variant.name())),
                 source: wgpu::ShaderSource::Wgsl(text.into()),
             });
-            self.modules
-                .insert((program, variant), (module, naga_module));
+            slot.insert((module, naga_module));
         }
         Ok(&self.modules[&(program, variant)])
     }
