@@ -6,9 +6,11 @@
 //! space; NDC depth 0..1; clockwise front faces; D3D9 pixel centres; colours are unbounded
 //! floats in, saturated out, written to 8-bit UNORM without sRGB encoding.
 
+mod base64;
 pub mod camera;
 pub mod d3d_matrix;
 pub mod error;
+pub mod gltf_import;
 pub mod image_io;
 pub mod light;
 pub mod material;
@@ -24,6 +26,7 @@ pub mod transform;
 pub use camera::{Camera, Projection};
 pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
 pub use error::{RenderError, ShaderError};
+pub use gltf_import::{load_gltf, GltfError, GltfModel, GltfPart};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, Vertex};

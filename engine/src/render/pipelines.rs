@@ -194,20 +194,6 @@ impl PipelineCache {
         Ok(&self.modules[&(program, variant)])
     }
 
-    /// Whether `program`'s `variant` has the entry points `pass` needs.
-    pub fn supports(
-        &mut self,
-        device: &wgpu::Device,
-        programs: &ProgramLibrary,
-        program: ProgramId,
-        variant: Variant,
-        pass: PassKind,
-    ) -> Result<bool, RenderError> {
-        let (_, naga_module) = self.module(device, programs, program, variant)?;
-        let (vs, fs) = entry_points(pass);
-        Ok(shaders::has_entry_points(naga_module, &[vs, fs]))
-    }
-
     /// The pipeline for `key`, built on first use.
     pub fn get(
         &mut self,

@@ -292,6 +292,12 @@ pub enum MeshFile {
         #[serde(default)]
         topology: Topology,
     },
+    /// Every primitive of a glTF 2.0 file (`.gltf` or `.glb`), node transforms applied,
+    /// converted to the engine's left-handed, clockwise convention.
+    Gltf {
+        /// Path relative to the scene file.
+        path: String,
+    },
 }
 
 /// An object's world transform.

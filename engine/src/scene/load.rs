@@ -6,12 +6,12 @@ use glam::{EulerRot, Mat4, Quat, Vec3, Vec4};
 
 use super::error::{SceneError, SceneWarning};
 use super::file::*;
+use super::mesh_file::build_mesh;
 use crate::camera::{Camera, Projection};
 use crate::d3d_matrix::mat4_from_d3d;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
-use crate::mesh::{strip_to_list, Mesh, MeshData, Vertex};
-use crate::primitives;
+use crate::mesh::Mesh;
 use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
@@ -114,14 +114,20 @@ fn locate_element(src: &str, key: &str, index: usize) -> Option<usize> {
     element_start
 }
 
-struct Ctx<'a> {
-    src: &'a str,
-    file: PathBuf,
+pub(super) struct Ctx<'a> {
+    pub(super) src: &'a str,
+    pub(super) file: PathBuf,
 }
 
 impl Ctx<'_> {
     /// An error about `field` (last path segment `name`) of list element `list[index]`.
-    fn field_error(&self, list: &str, index: usize, name: &str, message: String) -> SceneError {
+    pub(super) fn field_error(
+        &self,
+        list: &str,
+        index: usize,
+        name: &str,
+        message: String,
+    ) -> SceneError {
         let end = locate_element(self.src, list, index).unwrap_or(self.src.len());
         let (line, column) =
             locate_field(self.src, end, name).unwrap_or_else(|| line_col(self.src, end));
@@ -401,118 +407,4 @@ fn check_camera(
         ));
     }
     Ok(())
-}
-
-fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneError> {
-    let err = |name: &str, msg: String| ctx.field_error("objects", i, name, msg);
-    let mut mesh = match &o.mesh {
-        MeshFile::Grid {
-            columns,
-            rows,
-            width,
-            height,
-        } => {
-            if *columns == 0 || *rows == 0 {
-                return Err(err(
-                    "mesh",
-                    "a grid needs columns >= 1 and rows >= 1".into(),
-                ));
-            }
-            primitives::grid(*columns, *rows, *width, *height)
-        }
-        MeshFile::Cube { size } => primitives::cube(*size),
-        MeshFile::Sphere {
-            radius,
-            rings,
-            segments,
-        } => {
-            if *rings < 2 || *segments < 3 {
-                return Err(err(
-                    "mesh",
-                    "a sphere needs rings >= 2 and segments >= 3".into(),
-                ));
-            }
-            primitives::uv_sphere(*radius, *rings, *segments)
-        }
-        MeshFile::Vertices {
-            positions,
-            normals,
-            color1,
-            color2,
-            indices,
-            topology,
-        } => {
-            let n = positions.len();
-            let finite = |vals: &[f32]| vals.iter().all(|x| x.is_finite());
-            if !positions.iter().all(|p| finite(p)) {
-                return Err(err("positions", "every component must be finite".into()));
-            }
-            for (name, len) in [
-                ("normals", normals.as_ref().map(Vec::len)),
-                ("color1", color1.as_ref().map(Vec::len)),
-                ("color2", color2.as_ref().map(Vec::len)),
-            ] {
-                if let Some(len) = len {
-                    if len != n {
-                        return Err(err(
-                            name,
-                            format!("has {len} entries but there are {n} positions"),
-                        ));
-                    }
-                }
-            }
-            let all_finite = normals.iter().flatten().all(|v| finite(v))
-                && color1
-                    .iter()
-                    .chain(color2.iter())
-                    .flatten()
-                    .all(|v| finite(v));
-            if !all_finite {
-                return Err(err("mesh", "normals and colours must be finite".into()));
-            }
-            let indices = match (topology, indices) {
-                (Topology::TriangleStrip, None) => strip_to_list(n as u32),
-                (Topology::TriangleStrip, Some(_)) => {
-                    return Err(err(
-                        "indices",
-                        "a TriangleStrip takes its vertices in order; omit indices".into(),
-                    ))
-                }
-                (Topology::TriangleList, Some(ix)) => ix.clone(),
-                (Topology::TriangleList, None) => (0..n as u32).collect(),
-            };
-            if indices.len() % 3 != 0 {
-                return Err(err(
-                    "indices",
-                    format!(
-                        "a triangle list needs a multiple of 3 indices (got {})",
-                        indices.len()
-                    ),
-                ));
-            }
-            if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
-                return Err(err(
-                    "indices",
-                    format!("index {bad} is out of range for {n} vertices"),
-                ));
-            }
-            let vertices = (0..n)
-                .map(|k| Vertex {
-                    position: v3(positions[k]),
-                    normal: normals.as_ref().map_or(Vec3::ZERO, |v| v3(v[k])),
-                    color1: color1.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
-                    color2: color2.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
-                    texcoord: glam::Vec2::ZERO,
-                })
-                .collect();
-            MeshData::new(vertices, indices, color1.is_some(), color2.is_some())
-        }
-    };
-    if let Some(c) = o.color1 {
-        mesh = mesh.with_color1(v4(c));
-    }
-    if let Some(c) = o.color2 {
-        mesh = mesh.with_color2(v4(c));
-    }
-    Ok(mesh)
 }

@@ -4,6 +4,7 @@ pub mod checked;
 pub mod error;
 pub mod file;
 pub mod load;
+mod mesh_file;
 pub mod world;
 
 pub use error::{SceneError, SceneWarning};

@@ -1,0 +1,139 @@
+//! Building an object's mesh from its scene-file description.
+
+use std::path::Path;
+
+use glam::{Vec3, Vec4};
+
+use super::error::SceneError;
+use super::file::{MeshFile, ObjectFile, Topology};
+use super::load::Ctx;
+use crate::mesh::{strip_to_list, MeshData, Vertex};
+use crate::primitives;
+
+fn v3(a: [f32; 3]) -> Vec3 {
+    Vec3::from_array(a)
+}
+
+fn v4(a: [f32; 4]) -> Vec4 {
+    Vec4::from_array(a)
+}
+
+pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneError> {
+    let err = |name: &str, msg: String| ctx.field_error("objects", i, name, msg);
+    let mut mesh = match &o.mesh {
+        MeshFile::Grid {
+            columns,
+            rows,
+            width,
+            height,
+        } => {
+            if *columns == 0 || *rows == 0 {
+                return Err(err(
+                    "mesh",
+                    "a grid needs columns >= 1 and rows >= 1".into(),
+                ));
+            }
+            primitives::grid(*columns, *rows, *width, *height)
+        }
+        MeshFile::Cube { size } => primitives::cube(*size),
+        MeshFile::Sphere {
+            radius,
+            rings,
+            segments,
+        } => {
+            if *rings < 2 || *segments < 3 {
+                return Err(err(
+                    "mesh",
+                    "a sphere needs rings >= 2 and segments >= 3".into(),
+                ));
+            }
+            primitives::uv_sphere(*radius, *rings, *segments)
+        }
+        MeshFile::Vertices {
+            positions,
+            normals,
+            color1,
+            color2,
+            indices,
+            topology,
+        } => {
+            let n = positions.len();
+            let finite = |vals: &[f32]| vals.iter().all(|x| x.is_finite());
+            if !positions.iter().all(|p| finite(p)) {
+                return Err(err("positions", "every component must be finite".into()));
+            }
+            for (name, len) in [
+                ("normals", normals.as_ref().map(Vec::len)),
+                ("color1", color1.as_ref().map(Vec::len)),
+                ("color2", color2.as_ref().map(Vec::len)),
+            ] {
+                if let Some(len) = len {
+                    if len != n {
+                        return Err(err(
+                            name,
+                            format!("has {len} entries but there are {n} positions"),
+                        ));
+                    }
+                }
+            }
+            let all_finite = normals.iter().flatten().all(|v| finite(v))
+                && color1
+                    .iter()
+                    .chain(color2.iter())
+                    .flatten()
+                    .all(|v| finite(v));
+            if !all_finite {
+                return Err(err("mesh", "normals and colours must be finite".into()));
+            }
+            let indices = match (topology, indices) {
+                (Topology::TriangleStrip, None) => strip_to_list(n as u32),
+                (Topology::TriangleStrip, Some(_)) => {
+                    return Err(err(
+                        "indices",
+                        "a TriangleStrip takes its vertices in order; omit indices".into(),
+                    ))
+                }
+                (Topology::TriangleList, Some(ix)) => ix.clone(),
+                (Topology::TriangleList, None) => (0..n as u32).collect(),
+            };
+            if indices.len() % 3 != 0 {
+                return Err(err(
+                    "indices",
+                    format!(
+                        "a triangle list needs a multiple of 3 indices (got {})",
+                        indices.len()
+                    ),
+                ));
+            }
+            if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
+                return Err(err(
+                    "indices",
+                    format!("index {bad} is out of range for {n} vertices"),
+                ));
+            }
+            let vertices = (0..n)
+                .map(|k| Vertex {
+                    position: v3(positions[k]),
+                    normal: normals.as_ref().map_or(Vec3::ZERO, |v| v3(v[k])),
+                    color1: color1.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
+                    color2: color2.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
+                    texcoord: glam::Vec2::ZERO,
+                })
+                .collect();
+            MeshData::new(vertices, indices, color1.is_some(), color2.is_some())
+        }
+        MeshFile::Gltf { path } => {
+            let base = ctx.file.parent().unwrap_or(Path::new(""));
+            crate::gltf_import::load_gltf(base.join(path))
+                .map_err(|e| err("mesh", e.to_string()))?
+                .merged()
+        }
+    };
+    if let Some(c) = o.color1 {
+        mesh = mesh.with_color1(v4(c));
+    }
+    if let Some(c) = o.color2 {
+        mesh = mesh.with_color2(v4(c));
+    }
+    Ok(mesh)
+}
