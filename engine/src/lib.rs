@@ -11,6 +11,7 @@ pub mod camera;
 pub mod d3d_matrix;
 pub mod error;
 pub mod gltf_import;
+pub mod golden;
 pub mod image_io;
 pub mod light;
 pub mod material;

@@ -1,7 +1,7 @@
 //! The sample game's binary. For now it has the headless `render` subcommand:
 //!
 //! ```text
-//! game render SCENE.ron --out FILE.png [--size WxH]
+//! game render SCENE.ron --out FILE.png [--size WxH] [--lighting per-vertex|per-pixel]
 //! ```
 
 use std::path::PathBuf;
@@ -10,13 +10,15 @@ use std::process::ExitCode;
 use anyhow::{bail, Context, Result};
 
 const USAGE: &str = "usage:
-  game render SCENE.ron --out FILE.png [--size WxH]
-      Renders a scene file headless (no display needed) and writes a PNG.";
+  game render SCENE.ron --out FILE.png [--size WxH] [--lighting per-vertex|per-pixel]
+      Renders a scene file headless (no display needed) and writes a PNG.
+      --lighting overrides the scene's lighting_mode (default: the scene's, per-vertex).";
 
 struct RenderArgs {
     scene: PathBuf,
     out: PathBuf,
     size: Option<(u32, u32)>,
+    lighting: Option<engine::LightingMode>,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
@@ -41,6 +43,7 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
     let mut scene = None;
     let mut out = None;
     let mut size = None;
+    let mut lighting = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -48,6 +51,13 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
                 out = Some(PathBuf::from(it.next().context("--out needs a file name")?))
             }
             "--size" => size = Some(parse_size(it.next().context("--size needs WxH")?)?),
+            "--lighting" => {
+                lighting = Some(match it.next().map(String::as_str) {
+                    Some("per-vertex") => engine::LightingMode::PerVertex,
+                    Some("per-pixel") => engine::LightingMode::PerPixel,
+                    _ => bail!("--lighting must be per-vertex or per-pixel"),
+                })
+            }
             s if s.starts_with('-') => bail!("unknown option {s}\n{USAGE}"),
             s => {
                 if scene.replace(PathBuf::from(s)).is_some() {
@@ -60,11 +70,15 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
         scene: scene.with_context(|| format!("no scene file given\n{USAGE}"))?,
         out: out.with_context(|| format!("--out FILE.png is required\n{USAGE}"))?,
         size,
+        lighting,
     })
 }
 
 fn render(args: RenderArgs) -> Result<()> {
-    let loaded = engine::load_scene_file(&args.scene)?;
+    let mut loaded = engine::load_scene_file(&args.scene)?;
+    if let Some(mode) = args.lighting {
+        loaded.scene.states.lighting_mode = mode;
+    }
     for w in &loaded.warnings {
         eprintln!("{}: {w}", args.scene.display());
     }

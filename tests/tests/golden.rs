@@ -1,0 +1,40 @@
+//! Golden images of every example scene (and the per-pixel forms of the per-pixel scenes).
+//!
+//! Tolerance: 2 LSB per channel, with at most 0.1 % of the pixels beyond it (edge pixels
+//! whose coverage rounds differently on another rasteriser). The goldens were made on
+//! llvmpipe (Mesa 22.3.6, LLVM 15.0.6) through Vulkan; see tests/golden/README.md.
+//! Regenerate with `ENGINE_UPDATE_GOLDEN=1 cargo test -p scene-tests --test golden`.
+
+use engine::golden::{self, Tolerance};
+use engine::LightingMode;
+use scene_tests::{renderer, root, scene_files};
+
+#[test]
+fn every_example_scene_matches_its_golden_image() {
+    let Some(mut r) = renderer() else { return };
+    println!("adapter: {}", r.gpu.describe());
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for file in scene_files("assets/scenes") {
+        let loaded = engine::load_scene_file(&file).unwrap();
+        let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
+        let (w, h) = loaded.size.unwrap_or((320, 240));
+        let mut variants = vec![(stem.clone(), LightingMode::PerVertex)];
+        if stem.starts_with("pixel_") {
+            variants.push((format!("{stem}-per_pixel"), LightingMode::PerPixel));
+        }
+        for (name, mode) in variants {
+            let mut scene = engine::load_scene_file(&file).unwrap().scene;
+            scene.states.lighting_mode = mode;
+            let path = root().join("tests/golden").join(format!("{name}.png"));
+            let tol = Tolerance::with_outlier_fraction(2, 0.001, w, h);
+            match golden::check_scene(&mut r, &scene, w, h, &path, tol) {
+                Ok(report) => println!("{report}"),
+                Err(e) => failures.push(e.to_string()),
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 11, "only {checked} goldens checked");
+    assert!(failures.is_empty(), "\n{}", failures.join("\n"));
+}
