@@ -44,6 +44,7 @@ pub struct MeshData {
     pub has_color1: bool,
     /// Whether the stream carries colour2 (specular). When false, `color2` is ignored.
     pub has_color2: bool,
+    bounds: std::sync::OnceLock<(Vec3, f32)>,
 }
 
 static NEXT_MESH_ID: AtomicU64 = AtomicU64::new(1);
@@ -62,6 +63,7 @@ impl MeshData {
             indices,
             has_color1,
             has_color2,
+            bounds: std::sync::OnceLock::new(),
         }
     }
 
@@ -84,8 +86,12 @@ impl MeshData {
         self
     }
 
-    /// Object-space bounding sphere (centre, radius) of the vertices.
+    /// Object-space bounding sphere (centre, radius) of the vertices, computed once.
     pub fn bounding_sphere(&self) -> (Vec3, f32) {
+        *self.bounds.get_or_init(|| self.compute_bounds())
+    }
+
+    fn compute_bounds(&self) -> (Vec3, f32) {
         if self.vertices.is_empty() {
             return (Vec3::ZERO, 0.0);
         }

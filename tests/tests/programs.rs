@@ -38,12 +38,12 @@ fn custom_wgsl_program_draws() {
     let mut scene = Scene::new();
     scene.world.spawn((Camera::default(),));
     let body = r#"
-struct VertexOutput { @builtin(position) position: vec4<f32> };
+struct VertexOutput { @builtin(position) position: vec4<f32>, @location(0) @interpolate(flat) instance: u32 };
 @vertex fn vs_main(input: VertexInput) -> VertexOutput {
-    return VertexOutput(d3d9_pixel_center(draw.clip_from_object * vec4<f32>(input.position, 1.0)));
+    return VertexOutput(d3d9_pixel_center(clip_position(input.instance, input.position)), input.instance);
 }
 @fragment fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
-    return vec4<f32>(0.0, 1.0, 1.0, 1.0) * draw.emissive.x;
+    return vec4<f32>(0.0, 1.0, 1.0, 1.0) * material_of(input.instance).emissive.x;
 }
 "#;
     let program = scene.programs.register_wgsl("cyan", body).unwrap();

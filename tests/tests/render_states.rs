@@ -107,7 +107,11 @@ fn targets_and_shared_meshes_are_allocated_once() {
     );
     assert_eq!(r.mesh_uploads(), 1);
     assert_eq!(r.stats().passes, vec!["main", "readback"]);
-    assert_eq!(r.stats().draws, 10);
+    assert_eq!(r.stats().draws, 1, "one instanced draw");
+    assert_eq!(r.stats().instances, 10);
+    r.options = engine::RenderOptions::NAIVE;
+    r.render(&scene, 48, 48).unwrap();
+    assert_eq!(r.stats().draws, 10, "naive: one draw per entity");
 }
 
 #[test]

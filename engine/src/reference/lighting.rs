@@ -185,13 +185,15 @@ pub fn light_vertex(
     let mut diffuse = DVec4::ZERO;
     let mut specular = DVec4::ZERO;
     for light in lights {
-        let (l, d) = if light.kind == LightKind::Directional {
-            (-light.direction, 0.0)
-        } else {
+        let mut l = -light.direction;
+        let mut d = 0.0;
+        if light.kind != LightKind::Directional {
             let to_light = light.position - v;
-            (normalize_or_zero(to_light), to_light.length())
-        };
-        let scale = attenuation(light, d) * spot_factor(light, l);
+            d = to_light.length();
+            l = normalize_or_zero(to_light);
+        }
+        let mut scale = attenuation(light, d);
+        scale *= spot_factor(light, l);
         ambient = finite4(ambient + finite4(light.ambient * scale));
         let n_dot_l = n.dot(l).clamp(0.0, 1.0);
         diffuse = finite4(diffuse + finite4(light.diffuse * (n_dot_l * scale)));

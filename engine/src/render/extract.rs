@@ -15,26 +15,35 @@ use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
 
-/// One drawable, ready for upload.
-pub struct ExtractedDraw {
+/// One drawable as the world holds it this frame.
+pub struct ExtractedObject {
     /// The entity it came from.
     pub entity: hecs::Entity,
     /// Shared mesh data.
     pub mesh: Arc<MeshData>,
     /// Which program draws it.
     pub program: ShaderProgram,
-    /// Its uniform block.
-    pub raw: DrawRaw,
+    /// Its world transform (column vectors).
+    pub world_from_object: Mat4,
+    /// Its material (D3D9's zero material when absent).
+    pub material: Material,
 }
 
 /// Everything one frame needs, detached from the world.
 pub struct ExtractedFrame {
     /// Frame uniform block.
     pub frame: FrameRaw,
-    /// Lights in camera space.
+    /// Lights in camera space, in entity order.
     pub lights: Vec<LightRaw>,
     /// Drawables, in entity order.
-    pub draws: Vec<ExtractedDraw>,
+    pub objects: Vec<ExtractedObject>,
+    /// Camera from world.
+    pub view_from_world: Mat4,
+    /// Clip from camera (for frustum planes).
+    pub clip_from_view: Mat4,
+    /// True when the view is not rigid: instances then carry camera-space matrices (exact
+    /// for any view), false when they carry world matrices (reused while the camera moves).
+    pub camera_space_instances: bool,
     /// Render states.
     pub states: RenderStates,
     /// Clear colour.
@@ -92,7 +101,8 @@ pub fn light_to_raw(light: &Light, view_from_world: &Mat4) -> LightRaw {
     }
 }
 
-fn mat(m: &Mat4) -> [[f32; 4]; 4] {
+/// Column-major array form of a matrix.
+pub fn mat(m: &Mat4) -> [[f32; 4]; 4] {
     m.to_cols_array_2d()
 }
 
@@ -106,6 +116,15 @@ pub fn packed_sources(states: &RenderStates, has_color1: bool, has_color2: bool)
         | (r(states.specular_source) << 2)
         | (r(states.ambient_source) << 4)
         | (r(states.emissive_source) << 6)
+}
+
+/// Whether `m` is a rotation plus translation (columns orthonormal within 1e-5, last row
+/// (0, 0, 0, 1)): then world-space normal matrices compose exactly with the view's.
+pub fn is_rigid(m: &Mat4) -> bool {
+    let affine = m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0;
+    let r = Mat3::from_mat4(*m);
+    let rtr = r.transpose() * r;
+    affine && rtr.abs_diff_eq(Mat3::IDENTITY, 1e-5)
 }
 
 /// Extracts the frame for a `width x height` target. Entities need `Mesh`; `Transform`
@@ -129,7 +148,6 @@ pub fn extract(
         .collect();
     lights.sort_by_key(|(e, _)| e.id());
 
-    let mut draws = Vec::new();
     let mut query = scene.world.query::<(
         hecs::Entity,
         &Mesh,
@@ -137,37 +155,29 @@ pub fn extract(
         Option<&Material>,
         Option<&ShaderProgram>,
     )>();
-    for (entity, mesh, transform, material, program) in query.iter() {
-        let world_from_object = transform.copied().unwrap_or_default().world_from_object;
-        let material = material.copied().unwrap_or_default();
-        let view_from_object = view_from_world * world_from_object;
-        let normal = Mat4::from_mat3(normal_matrix(&view_from_object));
-        let flags = if mesh.has_color1 { HAS_COLOR1 } else { 0 }
-            | if mesh.has_color2 { HAS_COLOR2 } else { 0 };
-        draws.push(ExtractedDraw {
-            entity,
-            mesh: mesh.0.clone(),
-            program: program.copied().unwrap_or_default(),
-            raw: DrawRaw {
-                clip_from_object: mat(&(clip_from_view * view_from_object)),
-                view_from_object: mat(&view_from_object),
-                normal_from_object: mat(&normal),
-                diffuse: material.diffuse.to_array(),
-                ambient: material.ambient.to_array(),
-                specular: material.specular.to_array(),
-                emissive: material.emissive.to_array(),
-                power: material.power,
-                flags,
-                sources: packed_sources(&states, mesh.has_color1, mesh.has_color2),
-                id: 0,
+    let mut objects: Vec<ExtractedObject> = query
+        .iter()
+        .map(
+            |(entity, mesh, transform, material, program)| ExtractedObject {
+                entity,
+                mesh: mesh.0.clone(),
+                program: program.copied().unwrap_or_default(),
+                world_from_object: transform.map_or(Mat4::IDENTITY, |t| t.world_from_object),
+                material: material.copied().unwrap_or_default(),
             },
-        });
-    }
-    draws.sort_by_key(|d| d.entity.id());
-    for (i, d) in draws.iter_mut().enumerate() {
-        d.raw.id = i as u32;
-    }
+        )
+        .collect();
+    objects.sort_unstable_by_key(|o| o.entity.id());
 
+    let camera_space_instances = !is_rigid(&view_from_world);
+    let (view, normal_view) = if camera_space_instances {
+        (Mat4::IDENTITY, Mat4::IDENTITY)
+    } else {
+        (
+            view_from_world,
+            Mat4::from_mat3(normal_matrix(&view_from_world)),
+        )
+    };
     let flags = [
         (states.lighting, STATE_LIGHTING),
         (states.specular_enable, STATE_SPECULAR_ENABLE),
@@ -179,6 +189,9 @@ pub fn extract(
     .fold(0, |acc, (_, bit)| acc | bit);
     Ok(ExtractedFrame {
         frame: FrameRaw {
+            view_from_world: mat(&view),
+            clip_from_world: mat(&(clip_from_view * view)),
+            normal_view_from_world: mat(&normal_view),
             global_ambient: states.ambient.to_array(),
             viewport: [
                 width as f32,
@@ -192,7 +205,10 @@ pub fn extract(
             _pad: 0,
         },
         lights: lights.into_iter().map(|(_, l)| l).collect(),
-        draws,
+        objects,
+        view_from_world,
+        clip_from_view,
+        camera_space_instances,
         states,
         clear_color: scene.clear_color,
     })

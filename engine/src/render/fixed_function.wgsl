@@ -4,8 +4,9 @@
 
 fn lit(input: VertexInput) -> LitVertex {
     return d3d9_light_vertex(
-        view_position(input.position),
-        view_normal(input.normal),
+        input.instance,
+        view_position(input.instance, input.position),
+        view_normal(input.instance, input.normal),
         vertex_color1(input),
         vertex_color2(input),
     );
@@ -30,18 +31,20 @@ struct VertexOutput {
     // vertex colours, defaulted when absent
     @location(2) @COLOR_INTERP color1: vec4<f32>,
     @location(3) @COLOR_INTERP color2: vec4<f32>,
+    @location(4) @interpolate(flat) instance: u32,
 };
 
 @vertex
 fn vs_main(input: VertexInput) -> VertexOutput {
-    let n = view_normal(input.normal);
-    let clip = draw.clip_from_object * vec4<f32>(input.position, 1.0);
+    let n = view_normal(input.instance, input.normal);
+    let clip = clip_position(input.instance, input.position);
     return VertexOutput(
         d3d9_pixel_center(clip),
-        view_position(input.position),
+        view_position(input.instance, input.position),
         vec4<f32>(n, min(length(n), FLT_MAX)),
         vertex_color1(input),
         vertex_color2(input),
+        input.instance,
     );
 }
 
@@ -53,6 +56,7 @@ fn pixel_normal(n: vec4<f32>) -> vec3<f32> {
 
 fn lit_pixel(input: VertexOutput) -> LitVertex {
     return d3d9_light_vertex(
+        input.instance,
         input.view_position,
         pixel_normal(input.view_normal),
         input.color1,
@@ -74,7 +78,7 @@ struct GBufferTargets {
 
 @fragment
 fn fs_gbuffer0(input: VertexOutput) -> GBufferTargets {
-    return GBufferTargets(vec4<f32>(input.view_position, f32(draw.id)), input.view_normal);
+    return GBufferTargets(vec4<f32>(input.view_position, f32(instances[input.instance].id)), input.view_normal);
 }
 
 @fragment
@@ -97,7 +101,7 @@ struct VertexOutput {
 @vertex
 fn vs_main(input: VertexInput) -> VertexOutput {
     let l = lit(input);
-    let clip = draw.clip_from_object * vec4<f32>(input.position, 1.0);
+    let clip = clip_position(input.instance, input.position);
     return VertexOutput(d3d9_pixel_center(clip), l.color0, l.color1);
 }
 
@@ -121,7 +125,7 @@ struct ProbeTargets {
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {
     let l = lit(input);
-    return ProbeOutput(probe_position(input.index), l.color0, l.color1);
+    return ProbeOutput(probe_position(input), l.color0, l.color1);
 }
 
 @fragment

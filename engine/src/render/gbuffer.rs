@@ -87,7 +87,7 @@ impl Renderer {
             .iter()
             .map(|p| {
                 (p.w >= 0.0)
-                    .then(|| frame.draws.get(p.w as usize).map(|d| d.entity))
+                    .then(|| prepared.entities.get(p.w as usize).copied())
                     .flatten()
             })
             .collect();

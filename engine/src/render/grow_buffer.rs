@@ -40,4 +40,9 @@ impl GrowBuffer {
         *self = Self::new(device, self.label, size.next_power_of_two(), self.usage);
         true
     }
+
+    /// Current capacity in bytes.
+    pub fn capacity(&self) -> u64 {
+        self.capacity
+    }
 }

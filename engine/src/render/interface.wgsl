@@ -1,5 +1,8 @@
 // The engine's shader interface, shared by every program (prepended to each program body).
 // Its structs have #[repr(C)] twins in render/raw.rs; keep both in step.
+//
+// Draws are instanced: each instance (one entity) has its transform, material index, mesh
+// colour flags and light list in storage buffers, indexed by @builtin(instance_index).
 
 const FLT_MAX: f32 = 3.40282347e38;
 const FLT_MIN_POSITIVE: f32 = 1.17549435e-38;
@@ -10,7 +13,7 @@ const STATE_SPECULAR_ENABLE: u32 = 2u;
 const STATE_LOCAL_VIEWER: u32 = 4u;
 const STATE_NORMALIZE_NORMALS: u32 = 8u;
 
-// Draw.flags bits: which vertex colour streams the mesh carries.
+// Instance.flags bits: which vertex colour streams the mesh carries.
 const HAS_COLOR1: u32 = 1u;
 const HAS_COLOR2: u32 = 2u;
 
@@ -20,6 +23,11 @@ const LIGHT_SPOT: u32 = 2u;
 const LIGHT_DIRECTIONAL: u32 = 3u;
 
 struct Frame {
+    // camera from world (identity when instances are already in camera space)
+    view_from_world: mat4x4<f32>,
+    clip_from_world: mat4x4<f32>,
+    // upper 3x3 of the inverse transpose of view_from_world (w row/column zero)
+    normal_view_from_world: mat4x4<f32>,
     global_ambient: vec4<f32>,
     // width, height, 1/width, 1/height of the target in pixels
     viewport: vec4<f32>,
@@ -30,22 +38,34 @@ struct Frame {
     _pad: u32,
 };
 
-struct Draw {
-    clip_from_object: mat4x4<f32>,
-    view_from_object: mat4x4<f32>,
-    // upper 3x3 of the inverse transpose of view_from_object (columns; w unused)
+struct Instance {
+    world_from_object: mat4x4<f32>,
+    // upper 3x3 of the inverse transpose of world_from_object (w row/column zero)
     normal_from_object: mat4x4<f32>,
+    material: u32,
+    flags: u32,
+    // effective material sources, 2 bits each: diffuse, specular, ambient, emissive
+    // (0 material, 1 colour1, 2 colour2)
+    sources: u32,
+    // this instance's lights: light_indices[light_offset .. light_offset + light_count]
+    light_offset: u32,
+    light_count: u32,
+    // index of this instance in the frame (written into G-buffer pixels)
+    id: u32,
+    // first vertex of the mesh in the shared vertex buffer
+    base_vertex: u32,
+    _pad: u32,
+};
+
+struct MaterialData {
     diffuse: vec4<f32>,
     ambient: vec4<f32>,
     specular: vec4<f32>,
     emissive: vec4<f32>,
     power: f32,
-    flags: u32,
-    // effective material sources, 2 bits each: diffuse, specular, ambient, emissive
-    // (0 material, 1 colour1, 2 colour2)
-    sources: u32,
-    // index of this draw in the frame (written into G-buffer pixels)
-    id: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 };
 
 struct Light {
@@ -68,7 +88,9 @@ struct Light {
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<storage, read> lights: array<Light>;
-@group(1) @binding(0) var<uniform> draw: Draw;
+@group(0) @binding(2) var<storage, read> instances: array<Instance>;
+@group(0) @binding(3) var<storage, read> materials: array<MaterialData>;
+@group(0) @binding(4) var<storage, read> light_indices: array<u32>;
 
 struct VertexInput {
     @location(0) position: vec3<f32>,
@@ -77,7 +99,18 @@ struct VertexInput {
     @location(3) color2: vec4<f32>,
     @location(4) texcoord: vec2<f32>,
     @builtin(vertex_index) index: u32,
+    @builtin(instance_index) instance: u32,
 };
+
+// The material of the instance being drawn.
+fn material_of(instance: u32) -> MaterialData {
+    return materials[instances[instance].material];
+}
+
+// Clip-space position of an object-space point of `instance`.
+fn clip_position(instance: u32, position: vec3<f32>) -> vec4<f32> {
+    return frame.clip_from_world * (instances[instance].world_from_object * vec4<f32>(position, 1.0));
+}
 
 // D3D9 samples pixels at integer coordinates, wgpu at +0.5: shift by half a pixel right
 // and down, as Wine and DXVK do.
@@ -93,9 +126,11 @@ fn d3d9_pixel_center(clip: vec4<f32>) -> vec4<f32> {
     );
 }
 
-// Clip position of vertex `index` as a point covering texel (index % width, index / width)
-// of the probe target, so each vertex's outputs land in their own texel.
-fn probe_position(index: u32) -> vec4<f32> {
+// Clip position of vertex `index` (counted from the mesh's first vertex) as a point
+// covering texel (index % width, index / width) of the probe target, so each vertex's
+// outputs land in their own texel.
+fn probe_position(input: VertexInput) -> vec4<f32> {
+    let index = input.index - instances[input.instance].base_vertex;
     let width = u32(frame.viewport.x);
     let x = f32(index % width) + 0.5;
     let y = f32(index / width) + 0.5;

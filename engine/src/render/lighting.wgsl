@@ -1,5 +1,11 @@
 // D3D9 fixed-function vertex lighting in camera space.
 // Mirrored line for line by reference/lighting.rs (f64); keep both in step.
+//
+// Specialisation (see shaders.rs): `#if` features drop code a pipeline's draws cannot
+// reach. LIT: lighting on; SPECULAR: SPECULARENABLE; ATTENUATION: some point or spot
+// light; SPOT: some spot light; DYNAMIC: vertex colours and material sources read from the
+// instance at run time (else COLOR1 / COLOR2 and the @SOURCES constant are fixed per
+// pipeline). With every feature on, this is the unspecialised shader.
 
 // Clamp to the finite f32 range so sums never reach inf and inf * 0 never makes NaN.
 fn finite4(x: vec4<f32>) -> vec4<f32> {
@@ -63,42 +69,54 @@ struct LitVertex {
     color1: vec4<f32>,
 };
 
-// Lights one vertex. `v` camera-space position, `n` camera-space normal (as transformed,
-// not renormalised unless NORMALIZENORMALS), `c1`/`c2` the vertex colours (already
-// defaulted when absent).
-fn d3d9_light_vertex(v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>) -> LitVertex {
+// Lights one vertex of `instance`. `v` camera-space position, `n` camera-space normal (as
+// transformed, not renormalised unless NORMALIZENORMALS), `c1`/`c2` the vertex colours
+// (already defaulted when absent).
+fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>) -> LitVertex {
+#if !LIT
+    return LitVertex(saturate(c1), saturate(c2));
+#else
     if ((frame.flags & STATE_LIGHTING) == 0u) {
         return LitVertex(saturate(c1), saturate(c2));
     }
+    let inst = instances[instance];
+    let mat = materials[inst.material];
     var n = n_in;
     if ((frame.flags & STATE_NORMALIZE_NORMALS) != 0u) {
         n = normalize_or_zero(n);
     }
-    let cd = pick_source(draw.sources & 3u, draw.diffuse, c1, c2);
-    let cs = pick_source((draw.sources >> 2u) & 3u, draw.specular, c1, c2);
-    let ca = pick_source((draw.sources >> 4u) & 3u, draw.ambient, c1, c2);
-    let ce = pick_source((draw.sources >> 6u) & 3u, draw.emissive, c1, c2);
+    let sources = @SOURCES;
+    let cd = pick_source(sources & 3u, mat.diffuse, c1, c2);
+    let cs = pick_source((sources >> 2u) & 3u, mat.specular, c1, c2);
+    let ca = pick_source((sources >> 4u) & 3u, mat.ambient, c1, c2);
+    let ce = pick_source((sources >> 6u) & 3u, mat.emissive, c1, c2);
     let specular_enabled = (frame.flags & STATE_SPECULAR_ENABLE) != 0u;
     let local_viewer = (frame.flags & STATE_LOCAL_VIEWER) != 0u;
 
     var ambient = vec4<f32>(0.0);
     var diffuse = vec4<f32>(0.0);
     var specular = vec4<f32>(0.0);
-    for (var i = 0u; i < frame.light_count; i = i + 1u) {
-        let light = lights[i];
-        var l = vec3<f32>(0.0);
+    for (var k = 0u; k < inst.light_count; k = k + 1u) {
+        let light = lights[light_indices[inst.light_offset + k]];
+        var l = -light.direction.xyz;
         var d = 0.0;
-        if (light.kind == LIGHT_DIRECTIONAL) {
-            l = -light.direction.xyz;
-        } else {
+#if ATTENUATION
+        if (light.kind != LIGHT_DIRECTIONAL) {
             let to_light = light.position.xyz - v;
             d = length(to_light);
             l = normalize_or_zero(to_light);
         }
-        let scale = attenuation(light, d) * spot_factor(light, l);
+        var scale = attenuation(light, d);
+#else
+        var scale = 1.0;
+#endif
+#if SPOT
+        scale = scale * spot_factor(light, l);
+#endif
         ambient = finite4(ambient + finite4(light.ambient * scale));
         let n_dot_l = clamp(dot(n, l), 0.0, 1.0);
         diffuse = finite4(diffuse + finite4(light.diffuse * (n_dot_l * scale)));
+#if SPECULAR
         if (specular_enabled && n_dot_l > 0.0) {
             var h = vec3<f32>(0.0);
             if (local_viewer) {
@@ -108,9 +126,10 @@ fn d3d9_light_vertex(v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>
             }
             let n_dot_h = clamp(dot(n, h), 0.0, 1.0);
             if (n_dot_h > 0.0) {
-                specular = finite4(specular + finite4(light.specular * (pow(n_dot_h, draw.power) * scale)));
+                specular = finite4(specular + finite4(light.specular * (pow(n_dot_h, mat.power) * scale)));
             }
         }
+#endif
     }
     var color0 = finite4(ce + finite4(ca * frame.global_ambient));
     color0 = finite4(color0 + finite4(ca * ambient));
@@ -118,32 +137,52 @@ fn d3d9_light_vertex(v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>
     color0.w = cd.w;
     let color1 = finite4(cs * specular);
     return LitVertex(saturate(color0), saturate(color1));
+#endif
 }
 
-// Camera-space position and normal of a vertex (D3D9: position divided by w as Wine does).
-fn view_position(position: vec3<f32>) -> vec3<f32> {
-    let p = draw.view_from_object * vec4<f32>(position, 1.0);
+// Camera-space position of a vertex (D3D9: divided by w as Wine does).
+fn view_position(instance: u32, position: vec3<f32>) -> vec3<f32> {
+    let world = instances[instance].world_from_object * vec4<f32>(position, 1.0);
+    let p = frame.view_from_world * world;
     if (p.w != 0.0) {
         return p.xyz / p.w;
     }
     return p.xyz;
 }
 
-fn view_normal(normal: vec3<f32>) -> vec3<f32> {
-    return (draw.normal_from_object * vec4<f32>(normal, 0.0)).xyz;
+// Camera-space normal: the world normal matrix, then the view's.
+fn view_normal(instance: u32, normal: vec3<f32>) -> vec3<f32> {
+    let world = instances[instance].normal_from_object * vec4<f32>(normal, 0.0);
+    return (frame.normal_view_from_world * world).xyz;
 }
 
 // The vertex colours with D3D9's defaults for absent streams: colour1 white, colour2 black.
 fn vertex_color1(input: VertexInput) -> vec4<f32> {
-    if ((draw.flags & HAS_COLOR1) != 0u) {
+#if DYNAMIC
+    if ((instances[input.instance].flags & HAS_COLOR1) != 0u) {
         return input.color1;
     }
     return vec4<f32>(1.0);
+#else
+#if COLOR1
+    return input.color1;
+#else
+    return vec4<f32>(1.0);
+#endif
+#endif
 }
 
 fn vertex_color2(input: VertexInput) -> vec4<f32> {
-    if ((draw.flags & HAS_COLOR2) != 0u) {
+#if DYNAMIC
+    if ((instances[input.instance].flags & HAS_COLOR2) != 0u) {
         return input.color2;
     }
     return vec4<f32>(0.0);
+#else
+#if COLOR2
+    return input.color2;
+#else
+    return vec4<f32>(0.0);
+#endif
+#endif
 }

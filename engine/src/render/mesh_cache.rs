@@ -1,78 +1,185 @@
-//! `MeshCache`: GPU vertex and index buffers of shared meshes, uploaded once per mesh.
+//! `MeshCache`: every mesh's vertices and indices in one shared vertex buffer and one shared
+//! index buffer, uploaded once per mesh (static geometry is never re-sent). Draws address a
+//! mesh by its slot (base vertex, index range). Space of dropped meshes is reclaimed by
+//! compaction when it exceeds the live data; growth re-packs every live mesh.
 
 use std::collections::HashMap;
 use std::sync::{Arc, Weak};
 
-use wgpu::util::DeviceExt;
-
 use crate::mesh::MeshData;
+use crate::render::grow_buffer::GrowBuffer;
 use crate::render::raw::VertexRaw;
 
-/// A mesh's GPU buffers.
-pub struct GpuMesh {
-    /// Vertex buffer ([`crate::mesh::Vertex`] layout).
-    pub vertices: wgpu::Buffer,
-    /// u32 index buffer.
-    pub indices: wgpu::Buffer,
-    /// Number of indices.
-    pub index_count: u32,
-    /// Number of vertices.
+const VERTEX_SIZE: u64 = std::mem::size_of::<VertexRaw>() as u64;
+
+/// Where a mesh lives in the shared buffers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshSlot {
+    /// First vertex in the vertex buffer.
+    pub base_vertex: u32,
+    /// Vertex count.
     pub vertex_count: u32,
+    /// First index in the index buffer.
+    pub first_index: u32,
+    /// Index count.
+    pub index_count: u32,
 }
 
-/// Uploads each [`MeshData`] once; entries are dropped when the last handle is.
-#[derive(Default)]
+/// The shared buffers and which mesh is where.
 pub struct MeshCache {
-    meshes: HashMap<u64, (Weak<MeshData>, Arc<GpuMesh>)>,
+    /// Shared vertex buffer.
+    pub vertices: GrowBuffer,
+    /// Shared u32 index buffer.
+    pub indices: GrowBuffer,
+    slots: HashMap<u64, (Weak<MeshData>, MeshSlot)>,
+    next_vertex: u32,
+    next_index: u32,
     uploads: usize,
+    relocations: usize,
 }
 
 impl MeshCache {
-    /// The GPU buffers of `mesh`, uploading on first use.
-    pub fn get(&mut self, device: &wgpu::Device, mesh: &Arc<MeshData>) -> Arc<GpuMesh> {
-        if let Some((_, gpu)) = self.meshes.get(&mesh.id()) {
-            return gpu.clone();
+    /// Empty shared buffers.
+    pub fn new(device: &wgpu::Device) -> Self {
+        Self {
+            vertices: GrowBuffer::new(
+                device,
+                "mesh vertices",
+                1024 * VERTEX_SIZE,
+                wgpu::BufferUsages::VERTEX,
+            ),
+            indices: GrowBuffer::new(device, "mesh indices", 4096 * 4, wgpu::BufferUsages::INDEX),
+            slots: HashMap::new(),
+            next_vertex: 0,
+            next_index: 0,
+            uploads: 0,
+            relocations: 0,
         }
-        self.uploads += 1;
-        // An empty buffer is not allowed; pad empty meshes with one zero element.
-        let raw: Vec<VertexRaw> = mesh.vertices.iter().map(VertexRaw::from).collect();
-        let vertex_bytes: &[u8] = bytemuck::cast_slice(&raw);
-        let index_bytes: &[u8] = bytemuck::cast_slice(&mesh.indices);
-        let pad = [0u8; 64];
-        let gpu = Arc::new(GpuMesh {
-            vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("mesh vertices"),
-                contents: if vertex_bytes.is_empty() {
-                    &pad
-                } else {
-                    vertex_bytes
-                },
-                usage: wgpu::BufferUsages::VERTEX,
-            }),
-            indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("mesh indices"),
-                contents: if index_bytes.is_empty() {
-                    &pad[..4]
-                } else {
-                    index_bytes
-                },
-                usage: wgpu::BufferUsages::INDEX,
-            }),
-            index_count: mesh.indices.len() as u32,
+    }
+
+    fn write(&self, queue: &wgpu::Queue, mesh: &MeshData, slot: MeshSlot) {
+        if slot.vertex_count > 0 {
+            let raw: Vec<VertexRaw> = mesh.vertices.iter().map(VertexRaw::from).collect();
+            queue.write_buffer(
+                &self.vertices.buffer,
+                slot.base_vertex as u64 * VERTEX_SIZE,
+                bytemuck::cast_slice(&raw),
+            );
+        }
+        if slot.index_count > 0 {
+            queue.write_buffer(
+                &self.indices.buffer,
+                slot.first_index as u64 * 4,
+                bytemuck::cast_slice(&mesh.indices),
+            );
+        }
+    }
+
+    /// Makes every mesh of `meshes` resident (uploading new ones). Returns true when the
+    /// shared buffers were replaced (bind groups and earlier slots are then stale).
+    pub fn ensure<'a>(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        meshes: impl Iterator<Item = &'a Arc<MeshData>>,
+    ) -> bool {
+        let mut new: Vec<Arc<MeshData>> = Vec::new();
+        let mut seen = std::collections::HashSet::new();
+        for mesh in meshes {
+            if !self.slots.contains_key(&mesh.id()) && seen.insert(mesh.id()) {
+                new.push(mesh.clone());
+            }
+        }
+        if new.is_empty() {
+            return false;
+        }
+        let need_v: u64 =
+            new.iter().map(|m| m.vertices.len() as u64).sum::<u64>() + self.next_vertex as u64;
+        let need_i: u64 =
+            new.iter().map(|m| m.indices.len() as u64).sum::<u64>() + self.next_index as u64;
+        let mut replaced = false;
+        if need_v * VERTEX_SIZE > self.vertices.capacity() || need_i * 4 > self.indices.capacity() {
+            // Grow (with room to spare) and re-pack the live meshes.
+            let live: Vec<Arc<MeshData>> = self
+                .slots
+                .values()
+                .filter_map(|(w, _)| w.upgrade())
+                .collect();
+            let live_v: u64 = live.iter().map(|m| m.vertices.len() as u64).sum();
+            let live_i: u64 = live.iter().map(|m| m.indices.len() as u64).sum();
+            let total_v = live_v + need_v - self.next_vertex as u64;
+            let total_i = live_i + need_i - self.next_index as u64;
+            self.vertices
+                .reserve(device, (total_v * 2).max(1) * VERTEX_SIZE);
+            self.indices.reserve(device, (total_i * 2).max(1) * 4);
+            self.slots.clear();
+            self.next_vertex = 0;
+            self.next_index = 0;
+            self.relocations += 1;
+            for mesh in &live {
+                self.place(queue, mesh);
+            }
+            replaced = true;
+        }
+        for mesh in &new {
+            self.place(queue, mesh);
+            self.uploads += 1;
+        }
+        replaced
+    }
+
+    fn place(&mut self, queue: &wgpu::Queue, mesh: &Arc<MeshData>) {
+        let slot = MeshSlot {
+            base_vertex: self.next_vertex,
             vertex_count: mesh.vertices.len() as u32,
-        });
-        self.meshes
-            .insert(mesh.id(), (Arc::downgrade(mesh), gpu.clone()));
-        gpu
+            first_index: self.next_index,
+            index_count: mesh.indices.len() as u32,
+        };
+        self.next_vertex += slot.vertex_count;
+        self.next_index += slot.index_count;
+        self.write(queue, mesh, slot);
+        self.slots.insert(mesh.id(), (Arc::downgrade(mesh), slot));
     }
 
-    /// Drops buffers whose mesh no longer exists.
-    pub fn prune(&mut self) {
-        self.meshes.retain(|_, (weak, _)| weak.strong_count() > 0);
+    /// The slot of a resident mesh.
+    pub fn slot(&self, mesh: &MeshData) -> Option<MeshSlot> {
+        self.slots.get(&mesh.id()).map(|(_, s)| *s)
     }
 
-    /// How many uploads happened in total.
+    /// Forgets meshes that no longer exist; compacts (re-packs) when their space exceeds the
+    /// live data. Returns true when the buffers were rewritten (slots moved).
+    pub fn prune(&mut self, queue: &wgpu::Queue) -> bool {
+        self.slots.retain(|_, (weak, _)| weak.strong_count() > 0);
+        let live: u64 = self
+            .slots
+            .values()
+            .map(|(_, s)| s.vertex_count as u64)
+            .sum();
+        if (self.next_vertex as u64) < 2 * live + 4096 {
+            return false;
+        }
+        let live: Vec<Arc<MeshData>> = self
+            .slots
+            .values()
+            .filter_map(|(w, _)| w.upgrade())
+            .collect();
+        self.slots.clear();
+        self.next_vertex = 0;
+        self.next_index = 0;
+        self.relocations += 1;
+        for mesh in &live {
+            self.place(queue, mesh);
+        }
+        true
+    }
+
+    /// How many meshes were uploaded in total (re-packing does not count).
     pub fn uploads(&self) -> usize {
         self.uploads
+    }
+
+    /// How many times the live meshes were re-packed (growth or compaction).
+    pub fn relocations(&self) -> usize {
+        self.relocations
     }
 }

@@ -1,13 +1,16 @@
 //! The render side: extract -> prepare -> graph passes on wgpu. Nothing here is needed to
 //! describe a scene; game code uses the components and [`Renderer`].
 
+pub mod batch;
 pub mod extract;
+pub(crate) mod fast_hash;
 pub mod gbuffer;
 pub mod gpu;
 pub mod graph;
 pub mod grow_buffer;
 pub mod mesh_cache;
 pub mod pipelines;
+pub mod prepare;
 pub mod probe;
 pub mod raw;
 pub mod readback;
@@ -15,7 +18,9 @@ pub mod renderer;
 pub mod shaders;
 pub mod targets;
 
+pub use batch::RenderOptions;
 pub use gbuffer::GBuffer;
 pub use gpu::GpuContext;
+pub use prepare::PreparedFrame;
 pub use probe::ProbedVertex;
 pub use renderer::{FrameStats, Renderer};

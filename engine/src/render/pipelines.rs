@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use crate::error::RenderError;
 use crate::render::raw::VertexRaw;
-use crate::render::shaders::{self, Variant};
+use crate::render::shaders::{self, Features, Variant};
 use crate::render_states::{CompareFunc, CullMode, LightingMode, RenderStates};
 use crate::shader_program::{ProgramId, ProgramLibrary};
 
@@ -50,13 +50,14 @@ pub struct PipelineKey {
 }
 
 impl PipelineKey {
-    /// The main-pass key for a program under the scene's states.
-    pub fn main(program: ProgramId, states: &RenderStates) -> Self {
+    /// The main-pass key for a program with `features` under the scene's states.
+    pub fn main(program: ProgramId, features: Features, states: &RenderStates) -> Self {
         Self {
             program,
             variant: Variant {
                 shade: states.shade_mode,
                 lighting: states.lighting_mode,
+                features,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
@@ -67,12 +68,10 @@ impl PipelineKey {
     }
 }
 
-/// Bind group layouts shared by every program.
+/// The bind group layout shared by every program.
 pub struct Layouts {
-    /// Group 0: frame uniform + light storage.
+    /// Group 0: frame uniform; light, instance, material and light-index storage.
     pub frame: wgpu::BindGroupLayout,
-    /// Group 1: per-draw uniform at a dynamic offset.
-    pub draw: wgpu::BindGroupLayout,
     /// The pipeline layout.
     pub pipeline: wgpu::PipelineLayout,
 }
@@ -81,6 +80,16 @@ impl Layouts {
     /// Creates the layouts.
     pub fn new(device: &wgpu::Device) -> Self {
         let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let storage = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: vf,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
         let frame = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame"),
             entries: &[
@@ -94,43 +103,18 @@ impl Layouts {
                     },
                     count: None,
                 },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: vf,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Storage { read_only: true },
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
+                storage(1),
+                storage(2),
+                storage(3),
+                storage(4),
             ],
-        });
-        let draw = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("draw"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: vf,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: true,
-                    min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<
-                        crate::render::raw::DrawRaw,
-                    >() as u64),
-                },
-                count: None,
-            }],
         });
         let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("engine"),
-            bind_group_layouts: &[Some(&frame), Some(&draw)],
+            bind_group_layouts: &[Some(&frame)],
             immediate_size: 0,
         });
-        Self {
-            frame,
-            draw,
-            pipeline,
-        }
+        Self { frame, pipeline }
     }
 }
 

@@ -7,8 +7,9 @@ use crate::error::RenderError;
 use crate::render::extract::extract;
 use crate::render::graph::{PassDesc, RenderGraph};
 use crate::render::pipelines::{PassKind, DEPTH_FORMAT, PROBE_FORMAT};
+use crate::render::prepare::PreparedFrame;
 use crate::render::readback::{Readback, ReadbackBuffer};
-use crate::render::renderer::{Prepared, Renderer};
+use crate::render::renderer::Renderer;
 use crate::render::targets::TargetDesc;
 use crate::scene::Scene;
 
@@ -32,7 +33,7 @@ pub(crate) struct FloatPass<'a> {
     pub label: &'static str,
     pub width: u32,
     pub height: u32,
-    pub prepared: &'a Prepared,
+    pub prepared: &'a PreparedFrame,
     /// Index into the pass kinds `prepare` was given.
     pub kind: usize,
     /// Triangles with the scene's depth test (G-buffer) or points without (probe).

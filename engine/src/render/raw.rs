@@ -2,10 +2,16 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// Twin of WGSL `Frame` (uniform, 48 bytes).
+/// Twin of WGSL `Frame` (uniform, 240 bytes).
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 pub struct FrameRaw {
+    /// Camera from world (identity when instances are in camera space), column-major.
+    pub view_from_world: [[f32; 4]; 4],
+    /// Clip from world, column-major.
+    pub clip_from_world: [[f32; 4]; 4],
+    /// Upper 3x3 of the inverse transpose of `view_from_world` (w row/column zero).
+    pub normal_view_from_world: [[f32; 4]; 4],
     /// Global ambient colour `Ga`.
     pub global_ambient: [f32; 4],
     /// width, height, 1/width, 1/height in pixels.
@@ -28,41 +34,57 @@ pub const STATE_SPECULAR_ENABLE: u32 = 2;
 pub const STATE_LOCAL_VIEWER: u32 = 4;
 /// `Frame.flags`: NORMALIZENORMALS.
 pub const STATE_NORMALIZE_NORMALS: u32 = 8;
-/// `Draw.flags`: mesh has colour1.
+/// `Instance.flags`: mesh has colour1.
 pub const HAS_COLOR1: u32 = 1;
-/// `Draw.flags`: mesh has colour2.
+/// `Instance.flags`: mesh has colour2.
 pub const HAS_COLOR2: u32 = 2;
 
-/// Twin of WGSL `Draw` (uniform, 272 bytes; bound at 256-byte aligned dynamic offsets).
-#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+/// Twin of WGSL `Instance` (storage, 160 bytes): one drawn entity.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
-pub struct DrawRaw {
-    /// `clip_from_object`, column-major.
-    pub clip_from_object: [[f32; 4]; 4],
-    /// `view_from_object`, column-major.
-    pub view_from_object: [[f32; 4]; 4],
-    /// Normal matrix (upper 3x3 used), column-major.
+pub struct InstanceRaw {
+    /// `world_from_object` (or `view_from_object` in camera-space mode), column-major.
+    pub world_from_object: [[f32; 4]; 4],
+    /// Its normal matrix: upper 3x3 of the inverse transpose (w row/column zero).
     pub normal_from_object: [[f32; 4]; 4],
-    /// Material diffuse.
-    pub diffuse: [f32; 4],
-    /// Material ambient.
-    pub ambient: [f32; 4],
-    /// Material specular.
-    pub specular: [f32; 4],
-    /// Material emissive.
-    pub emissive: [f32; 4],
-    /// Material power.
-    pub power: f32,
+    /// Index into the material buffer.
+    pub material: u32,
     /// `HAS_COLOR*` bits.
     pub flags: u32,
     /// Effective material sources, 2 bits each: diffuse, specular, ambient, emissive.
     pub sources: u32,
-    /// Index of this draw in the frame (G-buffer pixels name their draw with it).
+    /// First entry of this instance's light list in the light-index buffer.
+    pub light_offset: u32,
+    /// Number of lights in the list.
+    pub light_count: u32,
+    /// Index of this instance in the frame.
     pub id: u32,
+    /// First vertex of the mesh in the shared vertex buffer.
+    pub base_vertex: u32,
+    /// Padding.
+    pub _pad: u32,
+}
+
+/// Twin of WGSL `MaterialData` (storage, 80 bytes).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+#[repr(C)]
+pub struct MaterialRaw {
+    /// Diffuse.
+    pub diffuse: [f32; 4],
+    /// Ambient.
+    pub ambient: [f32; 4],
+    /// Specular.
+    pub specular: [f32; 4],
+    /// Emissive.
+    pub emissive: [f32; 4],
+    /// Power.
+    pub power: f32,
+    /// Padding.
+    pub _pad: [u32; 3],
 }
 
 /// Twin of WGSL `Light` (storage, 112 bytes).
-#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
 pub struct LightRaw {
     /// Diffuse colour.
@@ -127,9 +149,11 @@ mod tests {
 
     #[test]
     fn sizes_and_alignment_match_wgsl() {
-        // WGSL sizes: Frame = 2*16 + 4*4; Draw = 3*64 + 4*16 + 16; Light = 5*16 + 8*4.
-        assert_eq!(std::mem::size_of::<FrameRaw>(), 48);
-        assert_eq!(std::mem::size_of::<DrawRaw>(), 272);
+        // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 32; Material = 4*16 + 16;
+        // Light = 5*16 + 8*4.
+        assert_eq!(std::mem::size_of::<FrameRaw>(), 240);
+        assert_eq!(std::mem::size_of::<InstanceRaw>(), 160);
+        assert_eq!(std::mem::size_of::<MaterialRaw>(), 80);
         assert_eq!(std::mem::size_of::<LightRaw>(), 112);
         assert_eq!(std::mem::size_of::<VertexRaw>(), 64);
         assert_eq!(std::mem::align_of::<FrameRaw>(), 4);

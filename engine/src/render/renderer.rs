@@ -1,26 +1,20 @@
 //! `Renderer`: uploads an extracted frame and runs the render graph (main pass, readback).
 
-use std::sync::Arc;
-
 use glam::Vec4;
 
 use crate::error::RenderError;
-use crate::render::extract::{extract, ExtractedFrame};
+use crate::render::batch::RenderOptions;
+use crate::render::extract::extract;
 use crate::render::gpu::GpuContext;
 use crate::render::graph::{PassDesc, RenderGraph};
 use crate::render::grow_buffer::GrowBuffer;
-use crate::render::mesh_cache::{GpuMesh, MeshCache};
-use crate::render::pipelines::{
-    Layouts, PassKind, PipelineCache, PipelineKey, COLOR_FORMAT, DEPTH_FORMAT,
-};
-use crate::render::raw::{DrawRaw, FrameRaw, LightRaw};
+use crate::render::mesh_cache::MeshCache;
+use crate::render::pipelines::{Layouts, PassKind, PipelineCache, COLOR_FORMAT, DEPTH_FORMAT};
+use crate::render::prepare::{Mirror, PreparedFrame};
+use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
 use crate::render::readback::ReadbackBuffer;
 use crate::render::targets::{TargetDesc, TargetPool};
 use crate::scene::Scene;
-
-/// Byte stride between per-draw uniform blocks (DrawRaw rounded up to the 256-byte
-/// dynamic-offset alignment).
-pub(crate) const DRAW_STRIDE: u64 = 512;
 
 /// What the last frame did.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -29,57 +23,57 @@ pub struct FrameStats {
     pub draws: usize,
     /// Lights uploaded.
     pub lights: usize,
+    /// Instances (entities drawn, after frustum culling).
+    pub instances: usize,
+    /// Instances whose data was (re)written to the GPU this frame.
+    pub instances_uploaded: usize,
+    /// Objects skipped by frustum culling.
+    pub frustum_culled: usize,
+    /// Light-list entries over all instances (lights evaluated per vertex or pixel).
+    pub light_refs: usize,
     /// Graph passes that ran, in order.
     pub passes: Vec<&'static str>,
+    /// CPU seconds: extracting from the world.
+    pub extract_seconds: f64,
+    /// CPU seconds: batching (grouping, culling, instance data).
+    pub batch_seconds: f64,
+    /// CPU seconds: uploading changes and building pipelines/draws.
+    pub upload_seconds: f64,
+}
+
+/// The GPU buffers a frame binds.
+pub(crate) struct FrameBuffers {
+    pub(crate) frame: wgpu::Buffer,
+    pub(crate) lights: GrowBuffer,
+    pub(crate) instances: GrowBuffer,
+    pub(crate) materials: GrowBuffer,
+    pub(crate) light_indices: GrowBuffer,
+}
+
+/// CPU mirrors of the storage buffers (for change detection).
+#[derive(Default)]
+pub(crate) struct Mirrors {
+    pub(crate) lights: Mirror<LightRaw>,
+    pub(crate) instances: Mirror<InstanceRaw>,
+    pub(crate) materials: Mirror<MaterialRaw>,
+    pub(crate) light_indices: Mirror<u32>,
 }
 
 /// Renders scenes headless into images (and probes vertex outputs for tests).
 pub struct Renderer {
     /// The device this renderer draws with.
     pub gpu: GpuContext,
-    layouts: Layouts,
+    /// Which optimisations frames use (all by default).
+    pub options: RenderOptions,
+    pub(crate) layouts: Layouts,
     pub(crate) pipelines: PipelineCache,
-    meshes: MeshCache,
+    pub(crate) meshes: MeshCache,
     pub(crate) targets: TargetPool,
-    frame: wgpu::Buffer,
-    lights: GrowBuffer,
-    draws: GrowBuffer,
-    frame_group: Option<wgpu::BindGroup>,
-    draw_group: Option<wgpu::BindGroup>,
+    pub(crate) buffers: FrameBuffers,
+    pub(crate) mirrors: Mirrors,
+    pub(crate) bind_group: Option<wgpu::BindGroup>,
     pub(crate) stats: FrameStats,
-}
-
-struct PreparedDraw {
-    mesh: Arc<GpuMesh>,
-    /// One pipeline per pass kind asked of `prepare`, in that order.
-    pipelines: Vec<wgpu::RenderPipeline>,
-    offset: u32,
-}
-
-/// Uploaded draws with the bind groups they are recorded with.
-pub(crate) struct Prepared {
-    draws: Vec<PreparedDraw>,
-    frame_group: wgpu::BindGroup,
-    draw_group: wgpu::BindGroup,
-}
-
-impl Prepared {
-    /// Records every draw with its pipeline for pass kind number `kind`: indexed triangles,
-    /// or all vertices as points when `indexed` is false (the probe).
-    pub(crate) fn record(&self, pass: &mut wgpu::RenderPass<'_>, kind: usize, indexed: bool) {
-        pass.set_bind_group(0, &self.frame_group, &[]);
-        for d in &self.draws {
-            pass.set_pipeline(&d.pipelines[kind]);
-            pass.set_bind_group(1, &self.draw_group, &[d.offset]);
-            pass.set_vertex_buffer(0, d.mesh.vertices.slice(..));
-            if indexed {
-                pass.set_index_buffer(d.mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..d.mesh.index_count, 0, 0..1);
-            } else {
-                pass.draw(0..d.mesh.vertex_count, 0..1);
-            }
-        }
-    }
+    last: Option<PreparedFrame>,
 }
 
 impl Renderer {
@@ -87,31 +81,32 @@ impl Renderer {
     pub fn new(gpu: GpuContext) -> Self {
         let device = &gpu.device;
         let layouts = Layouts::new(device);
-        let frame = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("frame"),
-            size: std::mem::size_of::<FrameRaw>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let lights = GrowBuffer::new(device, "lights", 8 * 112, wgpu::BufferUsages::STORAGE);
-        let draws = GrowBuffer::new(
-            device,
-            "draws",
-            64 * DRAW_STRIDE,
-            wgpu::BufferUsages::UNIFORM,
-        );
+        let storage = wgpu::BufferUsages::STORAGE;
+        let buffers = FrameBuffers {
+            frame: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("frame"),
+                size: std::mem::size_of::<FrameRaw>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            lights: GrowBuffer::new(device, "lights", 8 * 112, storage),
+            instances: GrowBuffer::new(device, "instances", 64 * 160, storage),
+            materials: GrowBuffer::new(device, "materials", 16 * 80, storage),
+            light_indices: GrowBuffer::new(device, "light indices", 256 * 4, storage),
+        };
+        let meshes = MeshCache::new(device);
         Self {
             gpu,
+            options: RenderOptions::default(),
             layouts,
             pipelines: PipelineCache::default(),
-            meshes: MeshCache::default(),
+            meshes,
             targets: TargetPool::default(),
-            frame,
-            lights,
-            draws,
-            frame_group: None,
-            draw_group: None,
+            buffers,
+            mirrors: Mirrors::default(),
+            bind_group: None,
             stats: FrameStats::default(),
+            last: None,
         }
     }
 
@@ -135,6 +130,11 @@ impl Renderer {
         self.meshes.uploads()
     }
 
+    /// Pipelines built so far (one per distinct feature key and state).
+    pub fn pipeline_count(&self) -> usize {
+        self.pipelines.len()
+    }
+
     pub(crate) fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
         let max = self.gpu.device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
@@ -143,99 +143,38 @@ impl Renderer {
         Ok(())
     }
 
-    /// Uploads frame, lights and draws, returning the prepared draws (all when `only` is
-    /// None) with a pipeline for each of `passes`, made from the draw's main key by `key_for`.
-    pub(crate) fn prepare(
+    /// The last main-pass frame, ready to record again (for a bare wgpu baseline that
+    /// draws exactly the engine's buffers), with its colour and depth target views.
+    pub fn last_frame(
         &mut self,
-        scene: &Scene,
-        frame: &ExtractedFrame,
-        passes: &[PassKind],
-        key_for: fn(PipelineKey) -> PipelineKey,
-        only: Option<hecs::Entity>,
-    ) -> Result<Prepared, RenderError> {
-        let device = &self.gpu.device;
-        let queue = &self.gpu.queue;
-        queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&frame.frame));
-        let light_bytes: &[u8] = bytemuck::cast_slice(&frame.lights);
-        let mut regroup = self.lights.reserve(
-            device,
-            light_bytes.len().max(std::mem::size_of::<LightRaw>()) as u64,
+        width: u32,
+        height: u32,
+    ) -> Option<(&PreparedFrame, wgpu::TextureView, wgpu::TextureView)> {
+        let device = self.gpu.device.clone();
+        let (_, color) = self.targets.get(
+            &device,
+            TargetDesc {
+                name: "color",
+                width,
+                height,
+                format: COLOR_FORMAT,
+            },
         );
-        if !light_bytes.is_empty() {
-            queue.write_buffer(&self.lights.buffer, 0, light_bytes);
-        }
-        regroup |= self
-            .draws
-            .reserve(device, (frame.draws.len().max(1) as u64) * DRAW_STRIDE);
-        if regroup || self.frame_group.is_none() {
-            self.frame_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("frame"),
-                layout: &self.layouts.frame,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: self.frame.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: self.lights.buffer.as_entire_binding(),
-                    },
-                ],
-            }));
-            self.draw_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("draw"),
-                layout: &self.layouts.draw,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                        buffer: &self.draws.buffer,
-                        offset: 0,
-                        size: wgpu::BufferSize::new(std::mem::size_of::<DrawRaw>() as u64),
-                    }),
-                }],
-            }));
-        }
-        let mut staged = vec![0u8; frame.draws.len() * DRAW_STRIDE as usize];
-        let mut prepared = Vec::new();
-        for (i, draw) in frame.draws.iter().enumerate() {
-            let start = i * DRAW_STRIDE as usize;
-            staged[start..start + std::mem::size_of::<DrawRaw>()]
-                .copy_from_slice(bytemuck::bytes_of(&draw.raw));
-            if only.is_some_and(|e| e != draw.entity) {
-                continue;
-            }
-            let main = key_for(PipelineKey::main(draw.program.0, &frame.states));
-            let pipelines = passes
-                .iter()
-                .map(|&pass| {
-                    self.pipelines.get(
-                        device,
-                        &self.layouts,
-                        &scene.programs,
-                        PipelineKey { pass, ..main },
-                    )
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            prepared.push(PreparedDraw {
-                mesh: self.meshes.get(device, &draw.mesh),
-                pipelines,
-                offset: start as u32,
-            });
-        }
-        if !staged.is_empty() {
-            queue.write_buffer(&self.draws.buffer, 0, &staged);
-        }
-        self.meshes.prune();
-        let (Some(frame_group), Some(draw_group)) =
-            (self.frame_group.clone(), self.draw_group.clone())
-        else {
-            unreachable!("bind groups are created above whenever missing");
-        };
-        Ok(Prepared {
-            draws: prepared,
-            frame_group,
-            draw_group,
-        })
+        let (_, depth) = self.targets.get(
+            &device,
+            TargetDesc {
+                name: "depth",
+                width,
+                height,
+                format: DEPTH_FORMAT,
+            },
+        );
+        self.last.as_ref().map(|f| (f, color, depth))
+    }
+
+    /// Total mesh re-packs of the shared vertex buffer (growth or compaction).
+    pub fn mesh_relocations(&self) -> usize {
+        self.meshes.relocations()
     }
 
     /// Renders `scene` into a `width x height` RGBA8 image (UNORM, no sRGB encode).
@@ -272,7 +211,9 @@ impl Renderer {
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
+        let t0 = std::time::Instant::now();
         let frame = extract(scene, width, height, true)?;
+        self.stats.extract_seconds = t0.elapsed().as_secs_f64();
         let prepared = self.prepare(scene, &frame, &[PassKind::Main], |k| k, None)?;
         let device = self.gpu.device.clone();
         let (color_tex, color_view) = self.targets.get(
@@ -366,11 +307,10 @@ impl Renderer {
         if let Some(err) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(err.to_string()));
         }
-        self.stats = FrameStats {
-            draws: frame.draws.len(),
-            lights: frame.lights.len(),
-            passes,
-        };
+        self.stats.draws = prepared.draws.len();
+        self.stats.lights = frame.lights.len();
+        self.stats.passes = passes;
+        self.last = Some(prepared);
         pixels
             .map(|p| {
                 image::RgbaImage::from_raw(width, height, p.data)

@@ -25,6 +25,68 @@ pub const SHADE_MODES: [ShadeMode; 2] = [ShadeMode::Gouraud, ShadeMode::Flat];
 /// Every lighting mode a program is built for.
 pub const LIGHTING_MODES: [LightingMode; 2] = [LightingMode::PerVertex, LightingMode::PerPixel];
 
+/// Which code a pipeline's shader contains (specialisation). [`Features::ALL`] is the
+/// unspecialised shader: every code path, with colours and sources read at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Features {
+    /// `LIT`: the lighting code (else colours pass through, as LIGHTING off).
+    pub lit: bool,
+    /// `SPECULAR`: the specular term.
+    pub specular: bool,
+    /// `ATTENUATION`: point/spot light vectors, distance and attenuation.
+    pub attenuation: bool,
+    /// `SPOT`: the spot factor.
+    pub spot: bool,
+    /// `DYNAMIC`: vertex colour presence and material sources read per instance at run time.
+    pub dynamic: bool,
+    /// `COLOR1` (when not dynamic): the mesh has colour1.
+    pub color1: bool,
+    /// `COLOR2` (when not dynamic): the mesh has colour2.
+    pub color2: bool,
+    /// Packed material sources (when not dynamic), 2 bits each as `Instance.sources`.
+    pub sources: u32,
+}
+
+impl Features {
+    /// Every feature, resolved at run time.
+    pub const ALL: Features = Features {
+        lit: true,
+        specular: true,
+        attenuation: true,
+        spot: true,
+        dynamic: true,
+        color1: false,
+        color2: false,
+        sources: 0,
+    };
+
+    /// The canonical form: fields that cannot change the code are zeroed, so equal code
+    /// has equal keys.
+    pub fn normalized(mut self) -> Self {
+        if self.dynamic {
+            self.color1 = false;
+            self.color2 = false;
+            self.sources = 0;
+        }
+        if !self.lit {
+            self.specular = false;
+            self.attenuation = false;
+            self.spot = false;
+            self.sources = 0;
+        }
+        if !self.attenuation {
+            self.spot = false; // a spot light implies attenuation code
+        }
+        self
+    }
+}
+
+impl Default for Features {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
 /// One compiled form of a program: everything that changes its WGSL text.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Variant {
@@ -32,42 +94,123 @@ pub struct Variant {
     pub shade: ShadeMode,
     /// Per-vertex or per-pixel lighting (`#if PER_PIXEL` in program bodies).
     pub lighting: LightingMode,
+    /// Specialisation features.
+    pub features: Features,
 }
 
 impl Variant {
-    /// Every variant, in a fixed order.
+    /// Every shade x lighting mode with all features: the variants any program is built in.
     pub fn all() -> impl Iterator<Item = Variant> {
         SHADE_MODES.into_iter().flat_map(|shade| {
-            LIGHTING_MODES
-                .into_iter()
-                .map(move |lighting| Variant { shade, lighting })
+            LIGHTING_MODES.into_iter().map(move |lighting| Variant {
+                shade,
+                lighting,
+                features: Features::ALL,
+            })
         })
+    }
+
+    /// Every variant the fixed-function program can be specialised to: [`Variant::all`]
+    /// plus each reachable feature set (spot implies attenuation; sources only name
+    /// colours the mesh has; nothing else matters when unlit).
+    pub fn reachable_fixed_function() -> Vec<Variant> {
+        let mut out: Vec<Variant> = Self::all().collect();
+        let mut feature_sets = std::collections::HashSet::new();
+        for lit in [false, true] {
+            for specular in [false, true] {
+                for (attenuation, spot) in [(false, false), (true, false), (true, true)] {
+                    for (color1, color2) in
+                        [(false, false), (true, false), (false, true), (true, true)]
+                    {
+                        let choices: Vec<u32> = [(0, true), (1, color1), (2, color2)]
+                            .iter()
+                            .filter(|(_, ok)| *ok)
+                            .map(|(v, _)| *v)
+                            .collect();
+                        for code in 0..choices.len().pow(4) {
+                            let mut sources = 0;
+                            let mut c = code;
+                            for slot in 0..4 {
+                                sources |= choices[c % choices.len()] << (2 * slot);
+                                c /= choices.len();
+                            }
+                            feature_sets.insert(
+                                Features {
+                                    lit,
+                                    specular,
+                                    attenuation,
+                                    spot,
+                                    dynamic: false,
+                                    color1,
+                                    color2,
+                                    sources,
+                                }
+                                .normalized(),
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        for features in feature_sets {
+            for base in Self::all() {
+                out.push(Variant { features, ..base });
+            }
+        }
+        out
     }
 
     /// Whether feature `name` is on in this variant (unknown names are an error).
     pub fn feature(&self, name: &str) -> Option<bool> {
-        match name {
-            "PER_PIXEL" => Some(self.lighting == LightingMode::PerPixel),
-            "FLAT" => Some(self.shade == ShadeMode::Flat),
-            _ => None,
-        }
+        let f = &self.features;
+        Some(match name {
+            "PER_PIXEL" => self.lighting == LightingMode::PerPixel,
+            "FLAT" => self.shade == ShadeMode::Flat,
+            "LIT" => f.lit,
+            "SPECULAR" => f.specular,
+            "ATTENUATION" => f.attenuation,
+            "SPOT" => f.spot,
+            "DYNAMIC" => f.dynamic,
+            "COLOR1" => f.color1,
+            "COLOR2" => f.color2,
+            _ => return None,
+        })
     }
 
     /// Short name for labels and errors, e.g. `gouraud/per-pixel`.
     pub fn name(&self) -> String {
-        format!(
+        let f = &self.features;
+        let mut name = format!(
             "{}/{}",
             variant_name(self.shade),
             match self.lighting {
                 LightingMode::PerVertex => "per-vertex",
                 LightingMode::PerPixel => "per-pixel",
             }
-        )
+        );
+        if *f != Features::ALL {
+            for (on, tag) in [
+                (f.lit, "lit"),
+                (f.specular, "spec"),
+                (f.attenuation, "atten"),
+                (f.spot, "spot"),
+                (f.color1, "c1"),
+                (f.color2, "c2"),
+            ] {
+                if on {
+                    name.push('+');
+                    name.push_str(tag);
+                }
+            }
+            name.push_str(&format!("/src{:02x}", f.sources));
+        }
+        name
     }
 }
 
 fn prelude_lines() -> u32 {
-    (INTERFACE_WGSL.lines().count() + LIGHTING_WGSL.lines().count()) as u32
+    // preprocess() ends every line with a newline; the prelude is joined with one more.
+    (INTERFACE_WGSL.lines().count() + 1 + LIGHTING_WGSL.lines().count()) as u32
 }
 
 /// Short name of a shade mode.
@@ -141,19 +284,25 @@ pub fn compose(body: &str, variant: Variant) -> Result<String, PreprocessError> 
         ShadeMode::Gouraud => "@interpolate(perspective, center)",
         ShadeMode::Flat => "@interpolate(flat)",
     };
+    let prelude =
+        preprocess(&format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}"), variant).map_err(|e| {
+            PreprocessError {
+                line: 0,
+                message: format!("engine prelude line {}: {}", e.line, e.message),
+            }
+        })?;
     let body = preprocess(body, variant)?;
-    let mut out =
-        String::with_capacity(INTERFACE_WGSL.len() + LIGHTING_WGSL.len() + body.len() + 2);
-    out.push_str(INTERFACE_WGSL);
-    if !INTERFACE_WGSL.ends_with('\n') {
-        out.push('\n');
-    }
-    out.push_str(LIGHTING_WGSL);
-    if !LIGHTING_WGSL.ends_with('\n') {
-        out.push('\n');
-    }
-    out.push_str(&body.replace("@COLOR_INTERP", interp));
-    Ok(out)
+    let mut out = String::with_capacity(prelude.len() + body.len());
+    out.push_str(&prelude);
+    out.push_str(&body);
+    let sources = if variant.features.dynamic {
+        "inst.sources".to_string()
+    } else {
+        format!("{}u", variant.features.sources)
+    };
+    Ok(out
+        .replace("@COLOR_INTERP", interp)
+        .replace("@SOURCES", &sources))
 }
 
 /// Parses and validates one variant; on error the line refers to the program body.
@@ -257,7 +406,7 @@ mod tests {
 
     #[test]
     fn uniform_structs_match_their_rust_twins() {
-        use crate::render::raw::{DrawRaw, FrameRaw, LightRaw};
+        use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
         let module = validate_variant(
             ProgramLibrary::new()
                 .get(crate::ShaderProgram::FIXED_FUNCTION.0)
@@ -276,7 +425,8 @@ mod tests {
             layouter[handle].size as usize
         };
         assert_eq!(size_of("Frame"), std::mem::size_of::<FrameRaw>());
-        assert_eq!(size_of("Draw"), std::mem::size_of::<DrawRaw>());
+        assert_eq!(size_of("Instance"), std::mem::size_of::<InstanceRaw>());
+        assert_eq!(size_of("MaterialData"), std::mem::size_of::<MaterialRaw>());
         assert_eq!(size_of("Light"), std::mem::size_of::<LightRaw>());
     }
 
@@ -288,6 +438,7 @@ mod tests {
                 Variant {
                     shade: ShadeMode::Gouraud,
                     lighting,
+                    features: Features::ALL,
                 },
             )
         };
@@ -321,5 +472,44 @@ mod tests {
             pp("#pragma x", LightingMode::PerVertex).unwrap_err().line,
             1
         );
+    }
+
+    #[test]
+    fn every_reachable_fixed_function_variant_validates() {
+        let library = ProgramLibrary::new();
+        let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
+        let variants = Variant::reachable_fixed_function();
+        let start = std::time::Instant::now();
+        for v in &variants {
+            validate_variant(source, *v).unwrap_or_else(|e| panic!("{}: {e}", v.name()));
+        }
+        println!(
+            "{} fixed-function variants validated in {:.1} s",
+            variants.len(),
+            start.elapsed().as_secs_f64()
+        );
+        // 2 shade x 2 lighting x (all-features + 7 lit feature sets x sources + unlit colours)
+        assert!(variants.len() > 1000, "{}", variants.len());
+        // Specialisation removes code: no specular or spot text when off.
+        let lean = Variant {
+            features: Features {
+                lit: true,
+                specular: false,
+                attenuation: false,
+                spot: false,
+                dynamic: false,
+                color1: false,
+                color2: false,
+                sources: 0,
+            },
+            ..Variant::default()
+        };
+        let text = compose(&source.wgsl, lean).unwrap();
+        let body = &text[text.find("fn d3d9_light_vertex").unwrap()..];
+        let body = &body[..body.find("fn view_position").unwrap()];
+        assert!(!body.contains("spot_factor(") && !body.contains("pow(n_dot_h"));
+        assert!(!body.contains("attenuation(light"));
+        let full = compose(&source.wgsl, Variant::default()).unwrap();
+        assert!(full.contains("scale = scale * spot_factor(light, l)"));
     }
 }

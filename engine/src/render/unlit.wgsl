@@ -7,15 +7,15 @@ struct VertexOutput {
 };
 
 fn unlit_color(input: VertexInput) -> vec4<f32> {
-    if ((draw.flags & HAS_COLOR1) != 0u) {
+    if ((instances[input.instance].flags & HAS_COLOR1) != 0u) {
         return saturate(input.color1);
     }
-    return saturate(draw.diffuse);
+    return saturate(material_of(input.instance).diffuse);
 }
 
 @vertex
 fn vs_main(input: VertexInput) -> VertexOutput {
-    let clip = draw.clip_from_object * vec4<f32>(input.position, 1.0);
+    let clip = clip_position(input.instance, input.position);
     return VertexOutput(d3d9_pixel_center(clip), unlit_color(input));
 }
 
@@ -36,7 +36,7 @@ struct ProbeTargets {
 
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {
-    return ProbeOutput(probe_position(input.index), unlit_color(input));
+    return ProbeOutput(probe_position(input), unlit_color(input));
 }
 
 @fragment

@@ -1,0 +1,269 @@
+//! Prepare: batch the extracted frame, make its meshes resident, and upload only what
+//! changed since the last frame.
+//!
+//! Change detection: the renderer keeps a CPU mirror of what each storage buffer holds.
+//! Each frame's instance, material, light-index and light arrays are compared with the
+//! mirror element by element, and only the differing runs are written. An entity whose
+//! `Transform` or `Material` changed re-uploads its own instance; adding or removing an
+//! entity shifts (and so re-uploads) the instances after it in draw order; a moving camera
+//! re-uploads nothing but the frame uniform and the lights (instances are in world space
+//! unless the view is not rigid). Meshes upload once, when first drawn.
+
+use std::ops::Range;
+use std::time::Instant;
+
+use crate::error::RenderError;
+use crate::render::batch::{batch, RenderOptions};
+use crate::render::extract::ExtractedFrame;
+use crate::render::grow_buffer::GrowBuffer;
+use crate::render::mesh_cache::MeshSlot;
+use crate::render::pipelines::{PassKind, PipelineKey};
+use crate::render::renderer::Renderer;
+use crate::scene::Scene;
+
+/// One recorded draw: a pipeline per pass kind, the mesh slot, the instance range.
+pub struct PreparedDraw {
+    /// One pipeline per pass kind asked of `prepare`, in that order.
+    pub pipelines: Vec<wgpu::RenderPipeline>,
+    /// Where the mesh is in the shared buffers.
+    pub slot: MeshSlot,
+    /// Instances drawn.
+    pub instances: Range<u32>,
+}
+
+/// A frame ready to record: everything a bare wgpu loop needs to draw it.
+pub struct PreparedFrame {
+    /// The draws, in order.
+    pub draws: Vec<PreparedDraw>,
+    /// Group 0 (frame, lights, instances, materials, light indices).
+    pub bind_group: wgpu::BindGroup,
+    /// The shared vertex buffer.
+    pub vertex_buffer: wgpu::Buffer,
+    /// The shared index buffer (u32).
+    pub index_buffer: wgpu::Buffer,
+    /// The entity of each instance.
+    pub entities: Vec<hecs::Entity>,
+}
+
+impl PreparedFrame {
+    /// Records every draw with its pipeline for pass kind number `kind`: indexed triangles,
+    /// or all vertices as points when `indexed` is false (the probe).
+    pub fn record(&self, pass: &mut wgpu::RenderPass<'_>, kind: usize, indexed: bool) {
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        if indexed {
+            pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        }
+        for d in &self.draws {
+            pass.set_pipeline(&d.pipelines[kind]);
+            let s = d.slot;
+            if indexed {
+                pass.draw_indexed(
+                    s.first_index..s.first_index + s.index_count,
+                    s.base_vertex as i32,
+                    d.instances.clone(),
+                );
+            } else {
+                pass.draw(
+                    s.base_vertex..s.base_vertex + s.vertex_count,
+                    d.instances.clone(),
+                );
+            }
+        }
+    }
+}
+
+/// CPU copies of what the storage buffers hold.
+#[derive(Default)]
+pub(crate) struct Mirror<T> {
+    data: Vec<T>,
+}
+
+impl<T: bytemuck::Pod + PartialEq> Mirror<T> {
+    /// Writes the runs of `new` that differ from the mirror (everything when `full`);
+    /// returns the number of elements written.
+    pub(crate) fn upload(
+        &mut self,
+        queue: &wgpu::Queue,
+        buffer: &GrowBuffer,
+        new: &[T],
+        full: bool,
+    ) -> usize {
+        let size = std::mem::size_of::<T>() as u64;
+        let mut written = 0;
+        let mut i = 0;
+        while i < new.len() {
+            let differs = |k: usize| full || k >= self.data.len() || self.data[k] != new[k];
+            if !differs(i) {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            // extend the run across gaps of up to 4 equal elements
+            let mut end = i + 1;
+            let mut k = i + 1;
+            while k < new.len() && k < end + 5 {
+                if differs(k) {
+                    end = k + 1;
+                }
+                k += 1;
+            }
+            queue.write_buffer(
+                &buffer.buffer,
+                start as u64 * size,
+                bytemuck::cast_slice(&new[start..end]),
+            );
+            written += end - start;
+            i = end;
+        }
+        self.data.clear();
+        self.data.extend_from_slice(new);
+        written
+    }
+}
+
+impl Renderer {
+    /// Batches and uploads `frame`, returning its draws with a pipeline for each of
+    /// `passes` (made from each draw's main key by `key_for`); `only` keeps just that
+    /// entity's instance (the vertex probe).
+    pub(crate) fn prepare(
+        &mut self,
+        scene: &Scene,
+        frame: &ExtractedFrame,
+        passes: &[PassKind],
+        key_for: fn(PipelineKey) -> PipelineKey,
+        only: Option<hecs::Entity>,
+    ) -> Result<PreparedFrame, RenderError> {
+        let t0 = Instant::now();
+        let options = if only.is_some() {
+            RenderOptions {
+                frustum_culling: false,
+                ..self.options
+            }
+        } else {
+            self.options
+        };
+        let mut b = batch(frame, options, |program, features| {
+            PipelineKey::main(program.0, features, &frame.states)
+        });
+        let t1 = Instant::now();
+        let device = self.gpu.device.clone();
+        let queue = self.gpu.queue.clone();
+        let mut rebind = self.meshes.prune(&queue);
+        rebind |= self
+            .meshes
+            .ensure(&device, &queue, b.draws.iter().map(|d| &d.mesh));
+        let mut slots = Vec::with_capacity(b.draws.len());
+        for d in &b.draws {
+            let slot = self
+                .meshes
+                .slot(&d.mesh)
+                .ok_or_else(|| RenderError::Gpu("mesh not resident after upload".into()))?;
+            for i in d.instances.clone() {
+                b.instances[i as usize].base_vertex = slot.base_vertex;
+            }
+            slots.push(slot);
+        }
+        let bufs = &mut self.buffers;
+        let mut grew = [false; 4];
+        grew[0] = bufs.lights.reserve(&device, bytes_of_len(&frame.lights));
+        grew[1] = bufs.instances.reserve(&device, bytes_of_len(&b.instances));
+        grew[2] = bufs.materials.reserve(&device, bytes_of_len(&b.materials));
+        grew[3] = bufs
+            .light_indices
+            .reserve(&device, bytes_of_len(&b.light_indices));
+        rebind |= grew.iter().any(|g| *g);
+        queue.write_buffer(&bufs.frame, 0, bytemuck::bytes_of(&frame.frame));
+        let m = &mut self.mirrors;
+        m.lights
+            .upload(&queue, &bufs.lights, &frame.lights, grew[0]);
+        let uploaded = m
+            .instances
+            .upload(&queue, &bufs.instances, &b.instances, grew[1]);
+        m.materials
+            .upload(&queue, &bufs.materials, &b.materials, grew[2]);
+        m.light_indices
+            .upload(&queue, &bufs.light_indices, &b.light_indices, grew[3]);
+        if rebind || self.bind_group.is_none() {
+            self.bind_group = Some(self.create_bind_group());
+        }
+        let bind_group = self
+            .bind_group
+            .clone()
+            .ok_or_else(|| RenderError::Gpu("no bind group".into()))?;
+
+        let mut draws = Vec::new();
+        for (d, slot) in b.draws.iter().zip(&slots) {
+            let instances = match only {
+                None => d.instances.clone(),
+                Some(entity) => match d
+                    .instances
+                    .clone()
+                    .find(|&i| b.entities[i as usize] == entity)
+                {
+                    Some(i) => i..i + 1,
+                    None => continue,
+                },
+            };
+            let main = key_for(d.key);
+            let pipelines = passes
+                .iter()
+                .map(|&pass| {
+                    self.pipelines.get(
+                        &device,
+                        &self.layouts,
+                        &scene.programs,
+                        PipelineKey { pass, ..main },
+                    )
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            draws.push(PreparedDraw {
+                pipelines,
+                slot: *slot,
+                instances,
+            });
+        }
+        let t2 = Instant::now();
+        self.stats.instances = b.instances.len();
+        self.stats.instances_uploaded = uploaded;
+        self.stats.frustum_culled = b.frustum_culled;
+        self.stats.light_refs = b.light_refs;
+        self.stats.batch_seconds = (t1 - t0).as_secs_f64();
+        self.stats.upload_seconds = (t2 - t1).as_secs_f64();
+        Ok(PreparedFrame {
+            draws,
+            bind_group,
+            vertex_buffer: self.meshes.vertices.buffer.clone(),
+            index_buffer: self.meshes.indices.buffer.clone(),
+            entities: b.entities,
+        })
+    }
+
+    fn create_bind_group(&self) -> wgpu::BindGroup {
+        let bufs = &self.buffers;
+        fn entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry {
+                binding,
+                resource: buffer.as_entire_binding(),
+            }
+        }
+        self.gpu
+            .device
+            .create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("frame"),
+                layout: &self.layouts.frame,
+                entries: &[
+                    entry(0, &bufs.frame),
+                    entry(1, &bufs.lights.buffer),
+                    entry(2, &bufs.instances.buffer),
+                    entry(3, &bufs.materials.buffer),
+                    entry(4, &bufs.light_indices.buffer),
+                ],
+            })
+    }
+}
+
+/// Byte length of a slice, at least one element (storage bindings may not be empty).
+fn bytes_of_len<T>(v: &[T]) -> u64 {
+    (v.len().max(1) * std::mem::size_of::<T>()) as u64
+}
