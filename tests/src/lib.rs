@@ -1,5 +1,6 @@
 //! Shared helpers for the scene tests: a GPU that must exist, pixel access, tolerances.
 
+pub mod bench_scenes;
 pub mod raster;
 
 use engine::glam::{DVec4, Vec4};

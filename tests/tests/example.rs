@@ -25,7 +25,11 @@ fn minimal_lit_example_renders_with_shared_meshes_and_time() {
     assert_eq!(scene.time.seconds, 2.0);
 
     let image = r.render(&scene, 320, 240).unwrap();
-    assert_eq!(r.stats().draws, 2, "25 spheres in one instanced draw, plus the floor");
+    assert_eq!(
+        r.stats().draws,
+        2,
+        "25 spheres in one instanced draw, plus the floor"
+    );
     assert_eq!(r.stats().instances, 26);
     assert_eq!(
         r.mesh_uploads(),
