@@ -41,6 +41,8 @@ pub use transform::Transform;
 
 pub use glam;
 pub use hecs;
+/// The wgpu the engine renders with (for bare-wgpu code beside the engine).
+pub use wgpu;
 
 #[cfg(doctest)]
 #[doc = include_str!("../../README.md")]

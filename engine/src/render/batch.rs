@@ -12,11 +12,10 @@
 //! range adds exactly 0) and frustum culling by bounding sphere (planes widened by the
 //! half-pixel offset).
 
-use std::collections::HashMap;
 use std::ops::Range;
 use std::sync::Arc;
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use crate::mesh::MeshData;
 use crate::render::extract::{mat, normal_matrix, packed_sources, ExtractedFrame};
@@ -115,13 +114,16 @@ fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(Vec3, f32)> 
         return None;
     }
     let (centre, radius) = mesh.bounding_sphere();
-    let scale = view_from_object
+    let scale2 = view_from_object
         .x_axis
         .truncate()
-        .length()
-        .max(view_from_object.y_axis.truncate().length())
-        .max(view_from_object.z_axis.truncate().length());
-    Some((view_from_object.transform_point3(centre), radius * scale))
+        .length_squared()
+        .max(view_from_object.y_axis.truncate().length_squared())
+        .max(view_from_object.z_axis.truncate().length_squared());
+    Some((
+        view_from_object.transform_point3(centre),
+        radius * scale2.sqrt(),
+    ))
 }
 
 /// Frustum planes (camera space, unnormalised `a x + b y + c z + d >= 0` inside) of
@@ -139,185 +141,393 @@ fn frustum_planes(clip_from_view: &Mat4, margin: Vec3) -> [Vec4; 6] {
     ]
 }
 
-fn outside(planes: &[Vec4; 6], centre: Vec3, radius: f32) -> bool {
-    planes.iter().any(|p| {
+/// Planes scaled to unit normals (degenerate planes become always-inside).
+fn normalized(planes: [Vec4; 6]) -> [Vec4; 6] {
+    planes.map(|p| {
         let len = p.truncate().length();
-        len > 0.0 && p.truncate().dot(centre) + p.w < -radius * len * (1.0 + 1e-4) - 1e-6 * len
+        if len > 0.0 && len.is_finite() {
+            p / len
+        } else {
+            Vec4::new(0.0, 0.0, 0.0, 1.0)
+        }
     })
 }
 
-/// Builds the frame's instanced draws. `main_key` gives the pipeline key of a program
-/// with a feature set.
-pub fn batch(
-    frame: &ExtractedFrame,
-    options: RenderOptions,
-    main_key: impl Fn(ShaderProgram, Features) -> PipelineKey,
-) -> Batch {
-    let states = &frame.states;
-    let lights = &frame.lights;
-    let scene_features = Features {
-        lit: states.lighting,
-        specular: states.specular_enable,
-        attenuation: lights.iter().any(|l| l.kind != 3),
-        spot: lights.iter().any(|l| l.kind == 2),
-        dynamic: false,
-        color1: false,
-        color2: false,
-        sources: 0,
-    };
-    let width = frame.frame.viewport[0].max(1.0);
-    let height = frame.frame.viewport[1].max(1.0);
-    let planes = frustum_planes(
-        &frame.clip_from_view,
-        Vec3::new(3.0 / width, 3.0 / height, 1e-6),
-    );
-    let mut out = Batch {
-        light_indices: (0..lights.len() as u32).collect(),
-        ..Default::default()
-    };
-    let mut materials: FastMap<[u32; 17], u32> = FastMap::default();
-    let mut lists: FastMap<Vec<u32>, u32> = FastMap::default();
-    let mut keys: HashMap<(ShaderProgram, bool, bool), (u32, PipelineKey)> = HashMap::new();
-    let mut list = Vec::with_capacity(lights.len());
-    // (sort key, instance) for every object drawn
-    let mut staged: Vec<(u64, InstanceRaw, usize, u32)> = Vec::with_capacity(frame.objects.len());
-    let mut mesh_rank: FastMap<u64, u32> = FastMap::default();
-    for (index, object) in frame.objects.iter().enumerate() {
-        let mesh = &object.mesh;
-        let view_from_object = frame.view_from_world * object.world_from_object;
-        let sphere = view_sphere(&view_from_object, mesh);
-        if options.frustum_culling {
-            if let Some((centre, radius)) = sphere {
-                if outside(&planes, centre, radius) {
-                    out.frustum_culled += 1;
-                    continue;
-                }
+fn outside(planes: &[Vec4; 6], centre: Vec3, radius: f32) -> bool {
+    planes
+        .iter()
+        .any(|p| p.truncate().dot(centre) + p.w < -radius * (1.0 + 1e-4) - 1e-6)
+}
+
+/// Lights sorted by camera-space x, for culling by a sweep: an object tests only the
+/// point and spot lights whose x lies within its radius plus the largest reach.
+struct LightSweep {
+    /// (x, reach, index) of point and spot lights, by x.
+    local: Vec<(f32, f32, u32)>,
+    /// Positions by light index.
+    positions: Vec<Vec3>,
+    /// Directional lights (always kept).
+    directional: Vec<u32>,
+    max_reach: f32,
+}
+
+impl LightSweep {
+    fn new(lights: &[crate::render::raw::LightRaw]) -> Self {
+        let mut local = Vec::new();
+        let mut directional = Vec::new();
+        let mut max_reach = 0.0f32;
+        let positions = lights
+            .iter()
+            .map(|l| Vec3::from_slice(&l.position[..3]))
+            .collect::<Vec<_>>();
+        for (i, l) in lights.iter().enumerate() {
+            if l.kind == 3 {
+                directional.push(i as u32);
+            } else {
+                // D3D9 lights a vertex at d <= range; the margin covers f32 rounding.
+                let reach = l.range * (1.0 + 1e-5) + 1e-5;
+                max_reach = max_reach.max(reach);
+                local.push((positions[i].x, reach, i as u32));
             }
         }
-        let (light_offset, light_count) = match sphere {
-            Some((centre, radius)) if options.light_culling => {
-                list.clear();
-                for (i, l) in lights.iter().enumerate() {
-                    let reach = l.kind == 3 || {
-                        let d = Vec3::from_slice(&l.position[..3]).distance(centre);
-                        d - radius <= l.range * (1.0 + 1e-5) + 1e-5
-                    };
-                    if reach {
-                        list.push(i as u32);
+        local.sort_by(|a, b| a.0.total_cmp(&b.0));
+        Self {
+            local,
+            positions,
+            directional,
+            max_reach,
+        }
+    }
+
+    /// The indices (ascending, as the unculled order, so sums match bit for bit) of the
+    /// lights reaching the sphere. `mask` is scratch: one bit per light.
+    fn reaching(&self, centre: Vec3, radius: f32, mask: &mut Vec<u64>, out: &mut Vec<u32>) {
+        mask.clear();
+        mask.resize(self.positions.len().div_ceil(64), 0);
+        for &i in &self.directional {
+            mask[i as usize / 64] |= 1 << (i % 64);
+        }
+        let lo = centre.x - radius - self.max_reach;
+        let hi = centre.x + radius + self.max_reach;
+        let start = self.local.partition_point(|l| l.0 < lo);
+        for &(x, reach, i) in &self.local[start..] {
+            if x > hi {
+                break;
+            }
+            let r = reach + radius;
+            if self.positions[i as usize].distance_squared(centre) <= r * r {
+                mask[i as usize / 64] |= 1 << (i % 64);
+            }
+        }
+        out.clear();
+        for (w, &word) in mask.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                out.push(w as u32 * 64 + bits.trailing_zeros());
+                bits &= bits - 1;
+            }
+        }
+    }
+}
+
+/// Per-object facts gathered in the first pass (sorted by index, so never moved).
+#[derive(Clone, Copy)]
+struct Staged {
+    object: u32,
+    group: u32,
+    material: u32,
+    light_offset: u32,
+    light_count: u32,
+    normal: Mat3,
+    rank: u32,
+    sources: u32,
+}
+
+/// What the batcher derived for an entity last time, reused while its world matrix, mesh
+/// and the view are unchanged (change detection by comparison with these copies).
+#[derive(Clone)]
+struct Derived {
+    entity: u64,
+    world: Mat4,
+    mesh: u64,
+    view: Mat4,
+    camera_space: bool,
+    sphere: Option<(Vec3, f32)>,
+    normal: Mat3,
+}
+
+/// The batching system, with scratch storage reused across frames (no per-frame
+/// allocation once sizes settle).
+#[derive(Default)]
+pub struct Batcher {
+    out: Batch,
+    order: Vec<(u64, u32)>,
+    staged: Vec<Staged>,
+    materials: FastMap<[u32; 17], u32>,
+    lists: FastMap<Vec<u32>, u32>,
+    keys: FastMap<(u32, bool, bool), (u32, PipelineKey)>,
+    group_keys: Vec<PipelineKey>,
+    mesh_rank: FastMap<u64, u32>,
+    list: Vec<u32>,
+    mask: Vec<u64>,
+    /// Indexed by entity id (dense in hecs), so the walk in entity order is sequential.
+    derived: Vec<Derived>,
+    /// Entities whose derived data was recomputed in the last batch.
+    pub recomputed: usize,
+}
+
+fn material_bits(m: &crate::material::Material) -> [u32; 17] {
+    let mut bits = [0u32; 17];
+    for (slot, colour) in [m.diffuse, m.ambient, m.specular, m.emissive]
+        .iter()
+        .enumerate()
+    {
+        for (c, v) in colour.to_array().iter().enumerate() {
+            bits[slot * 4 + c] = v.to_bits();
+        }
+    }
+    bits[16] = m.power.to_bits();
+    bits
+}
+
+impl Batcher {
+    /// Builds the frame's instanced draws. `main_key` gives the pipeline key of a program
+    /// with a feature set.
+    pub fn batch(
+        &mut self,
+        frame: &ExtractedFrame,
+        options: RenderOptions,
+        main_key: impl Fn(ShaderProgram, Features) -> PipelineKey,
+    ) -> &Batch {
+        let states = &frame.states;
+        let lights = &frame.lights;
+        let scene_features = Features {
+            lit: states.lighting,
+            specular: states.specular_enable,
+            attenuation: lights.iter().any(|l| l.kind != 3),
+            spot: lights.iter().any(|l| l.kind == 2),
+            dynamic: false,
+            color1: false,
+            color2: false,
+            sources: 0,
+        };
+        let width = frame.frame.viewport[0].max(1.0);
+        let height = frame.frame.viewport[1].max(1.0);
+        let planes = normalized(frustum_planes(
+            &frame.clip_from_view,
+            Vec3::new(3.0 / width, 3.0 / height, 1e-6),
+        ));
+        let sweep = LightSweep::new(lights);
+        let out = &mut self.out;
+        out.instances.clear();
+        out.entities.clear();
+        out.materials.clear();
+        out.draws.clear();
+        out.light_indices.clear();
+        out.light_indices.extend(0..lights.len() as u32);
+        out.frustum_culled = 0;
+        out.light_refs = 0;
+        self.order.clear();
+        self.staged.clear();
+        self.materials.clear();
+        self.lists.clear();
+        self.keys.clear();
+        self.group_keys.clear();
+        self.mesh_rank.clear();
+        // Runs of equal materials, groups and meshes skip their maps.
+        let mut last_material: Option<(crate::material::Material, u32)> = None;
+        let mut last_group: Option<((u32, bool, bool), u32, u32)> = None;
+        let mut last_rank: Option<(u64, u32)> = None;
+        self.recomputed = 0;
+        for (index, object) in frame.objects.iter().enumerate() {
+            let mesh = &object.mesh;
+            let slot = object.entity.id() as usize;
+            if slot >= self.derived.len() {
+                self.derived.resize(
+                    (slot + 1).next_power_of_two(),
+                    Derived {
+                        entity: 0,
+                        world: Mat4::NAN,
+                        mesh: 0,
+                        view: Mat4::NAN,
+                        camera_space: false,
+                        sphere: None,
+                        normal: Mat3::IDENTITY,
+                    },
+                );
+            }
+            let bits = object.entity.to_bits().get();
+            let derived = &mut self.derived[slot];
+            if derived.entity != bits
+                || derived.world != object.world_from_object
+                || derived.mesh != mesh.id()
+                || derived.view != frame.view_from_world
+                || derived.camera_space != frame.camera_space_instances
+            {
+                let view_from_object = frame.view_from_world * object.world_from_object;
+                let instance_from = if frame.camera_space_instances {
+                    view_from_object
+                } else {
+                    object.world_from_object
+                };
+                *derived = Derived {
+                    entity: bits,
+                    world: object.world_from_object,
+                    mesh: mesh.id(),
+                    view: frame.view_from_world,
+                    camera_space: frame.camera_space_instances,
+                    sphere: view_sphere(&view_from_object, mesh),
+                    normal: normal_matrix(&instance_from),
+                };
+                self.recomputed += 1;
+            }
+            let (sphere, normal) = (derived.sphere, derived.normal);
+            if options.frustum_culling {
+                if let Some((centre, radius)) = sphere {
+                    if outside(&planes, centre, radius) {
+                        out.frustum_culled += 1;
+                        continue;
                     }
                 }
-                if list.len() == lights.len() {
-                    (0, lights.len() as u32)
-                } else {
-                    let next = out.light_indices.len() as u32;
-                    let offset = *lists.entry(list.clone()).or_insert_with(|| {
-                        out.light_indices.extend_from_slice(&list);
+            }
+            let (light_offset, light_count) = match sphere {
+                Some((centre, radius)) if options.light_culling => {
+                    sweep.reaching(centre, radius, &mut self.mask, &mut self.list);
+                    let list = &self.list;
+                    if list.len() == lights.len() {
+                        (0, lights.len() as u32)
+                    } else if let Some(&offset) = self.lists.get(list) {
+                        (offset, list.len() as u32)
+                    } else {
+                        let offset = out.light_indices.len() as u32;
+                        out.light_indices.extend_from_slice(list);
+                        self.lists.insert(list.clone(), offset);
+                        (offset, list.len() as u32)
+                    }
+                }
+                _ => (0, lights.len() as u32),
+            };
+            out.light_refs += light_count as usize;
+            // Runs of equal materials skip the map (materials are validated finite, so
+            // float equality is bit equality up to the sign of zero, which lights alike).
+            let material = match last_material {
+                Some((m, i)) if m == object.material => i,
+                _ => {
+                    let next = out.materials.len() as u32;
+                    let bits = material_bits(&object.material);
+                    let i = *self.materials.entry(bits).or_insert_with(|| {
+                        out.materials.push(material_raw(&object.material));
                         next
                     });
-                    (offset, list.len() as u32)
+                    last_material = Some((object.material, i));
+                    i
                 }
-            }
-            _ => (0, lights.len() as u32),
-        };
-        out.light_refs += light_count as usize;
-        let m = &object.material;
-        let mut bits = [0u32; 17];
-        for (slot, colour) in [m.diffuse, m.ambient, m.specular, m.emissive]
-            .iter()
-            .enumerate()
-        {
-            for (c, v) in colour.to_array().iter().enumerate() {
-                bits[slot * 4 + c] = v.to_bits();
-            }
-        }
-        bits[16] = m.power.to_bits();
-        let next = out.materials.len() as u32;
-        let material = *materials.entry(bits).or_insert_with(|| {
-            out.materials.push(material_raw(m));
-            next
-        });
-        let (c1, c2) = (mesh.has_color1, mesh.has_color2);
-        let next_group = keys.len() as u32;
-        let (group, _) = *keys.entry((object.program, c1, c2)).or_insert_with(|| {
-            let features =
-                if options.specialisation && object.program == ShaderProgram::FIXED_FUNCTION {
-                    Features {
-                        color1: c1,
-                        color2: c2,
-                        sources: packed_sources(states, c1, c2),
-                        ..scene_features
-                    }
-                } else {
-                    Features::ALL
-                };
-            (next_group, main_key(object.program, features.normalized()))
-        });
-        let next_rank = mesh_rank.len() as u32;
-        let rank = *mesh_rank.entry(mesh.id()).or_insert(next_rank);
-        let instance_from = if frame.camera_space_instances {
-            view_from_object
-        } else {
-            object.world_from_object
-        };
-        let sort_key = if !options.batching {
-            index as u64
-        } else if states.z_enable {
-            ((group as u64) << 56) | ((rank as u64) << 32) | index as u64
-        } else {
-            index as u64 // painter's order: merge only consecutive runs below
-        };
-        staged.push((
-            sort_key,
-            InstanceRaw {
-                world_from_object: mat(&instance_from),
-                normal_from_object: mat(&Mat4::from_mat3(normal_matrix(&instance_from))),
+            };
+            let (c1, c2) = (mesh.has_color1, mesh.has_color2);
+            let next_group = self.group_keys.len() as u32;
+            let group_keys = &mut self.group_keys;
+            let group_id = (object.program.0 .0, c1, c2);
+            let (group, sources) = match last_group {
+                Some((id, g, src)) if id == group_id => (g, src),
+                _ => {
+                    let (g, _) = *self.keys.entry(group_id).or_insert_with(|| {
+                        let features = if options.specialisation
+                            && object.program == ShaderProgram::FIXED_FUNCTION
+                        {
+                            Features {
+                                color1: c1,
+                                color2: c2,
+                                sources: packed_sources(states, c1, c2),
+                                ..scene_features
+                            }
+                        } else {
+                            Features::ALL
+                        };
+                        let key = main_key(object.program, features.normalized());
+                        group_keys.push(key);
+                        (next_group, key)
+                    });
+                    let src = packed_sources(states, c1, c2);
+                    last_group = Some((group_id, g, src));
+                    (g, src)
+                }
+            };
+            let rank = match last_rank {
+                Some((id, r)) if id == mesh.id() => r,
+                _ => {
+                    let next_rank = self.mesh_rank.len() as u32;
+                    let r = *self.mesh_rank.entry(mesh.id()).or_insert(next_rank);
+                    last_rank = Some((mesh.id(), r));
+                    r
+                }
+            };
+            let sort_key = if options.batching && states.z_enable {
+                ((group as u64) << 56) | ((rank as u64) << 32) | index as u64
+            } else {
+                // naive, or painter's order: merge only consecutive runs below
+                index as u64
+            };
+            self.order.push((sort_key, self.staged.len() as u32));
+            self.staged.push(Staged {
+                object: index as u32,
+                group,
                 material,
-                flags: if c1 { HAS_COLOR1 } else { 0 } | if c2 { HAS_COLOR2 } else { 0 },
-                sources: packed_sources(states, c1, c2),
                 light_offset,
                 light_count,
-                id: 0,
+                normal,
+                rank,
+                sources,
+            });
+        }
+
+        if !self.order.is_sorted_by_key(|(k, _)| *k) {
+            self.order.sort_unstable_by_key(|(k, _)| *k);
+        }
+        out.instances.reserve(self.order.len());
+        out.entities.reserve(self.order.len());
+        let mut last_draw: Option<(u32, u32)> = None;
+        for &(_, at) in &self.order {
+            let st = self.staged[at as usize];
+            let object = &frame.objects[st.object as usize];
+            let i = out.instances.len() as u32;
+            let same = options.batching && last_draw == Some((st.group, st.rank));
+            match out.draws.last_mut() {
+                Some(d) if same => d.instances.end = i + 1,
+                _ => out.draws.push(DrawItem {
+                    key: self.group_keys[st.group as usize],
+                    mesh: object.mesh.clone(),
+                    instances: i..i + 1,
+                }),
+            }
+            last_draw = Some((st.group, st.rank));
+            let instance_from = if frame.camera_space_instances {
+                frame.view_from_world * object.world_from_object
+            } else {
+                object.world_from_object
+            };
+            let (c1, c2) = (object.mesh.has_color1, object.mesh.has_color2);
+            out.instances.push(InstanceRaw {
+                world_from_object: mat(&instance_from),
+                normal_from_object: mat(&Mat4::from_mat3(st.normal)),
+                material: st.material,
+                flags: if c1 { HAS_COLOR1 } else { 0 } | if c2 { HAS_COLOR2 } else { 0 },
+                sources: st.sources,
+                light_offset: st.light_offset,
+                light_count: st.light_count,
+                id: i,
                 base_vertex: 0,
                 _pad: 0,
-            },
-            index,
-            group,
-        ));
-    }
-    staged.sort_unstable_by_key(|(k, _, _, _)| *k);
-    let key_of: Vec<PipelineKey> = {
-        let mut v = vec![None; keys.len()];
-        for (group, key) in keys.values() {
-            v[*group as usize] = Some(*key);
-        }
-        v.into_iter().flatten().collect()
-    };
-    out.instances.reserve(staged.len());
-    out.entities.reserve(staged.len());
-    for (_, mut instance, index, group) in staged {
-        let object = &frame.objects[index];
-        let i = out.instances.len() as u32;
-        instance.id = i;
-        let same = options.batching
-            && out.draws.last().is_some_and(|d: &DrawItem| {
-                d.key == key_of[group as usize] && Arc::ptr_eq(&d.mesh, &object.mesh)
             });
-        if same {
-            if let Some(d) = out.draws.last_mut() {
-                d.instances.end = i + 1;
-            }
-        } else {
-            out.draws.push(DrawItem {
-                key: key_of[group as usize],
-                mesh: object.mesh.clone(),
-                instances: i..i + 1,
-            });
+            out.entities.push(object.entity);
         }
-        out.instances.push(instance);
-        out.entities.push(object.entity);
+        if out.materials.is_empty() {
+            out.materials.push(MaterialRaw::default());
+        }
+        &self.out
     }
-    if out.materials.is_empty() {
-        out.materials.push(MaterialRaw::default());
+
+    /// The last batch, mutable (prepare fills in mesh base vertices).
+    pub fn last_mut(&mut self) -> &mut Batch {
+        &mut self.out
     }
-    out
 }

@@ -30,6 +30,7 @@ pub struct ExtractedObject {
 }
 
 /// Everything one frame needs, detached from the world.
+#[derive(Default)]
 pub struct ExtractedFrame {
     /// Frame uniform block.
     pub frame: FrameRaw,
@@ -64,6 +65,22 @@ pub fn active_camera(world: &hecs::World) -> Option<Camera> {
 /// Normal matrix: upper 3x3 of the inverse transpose of the full 4x4 `view_from_object`.
 /// A singular matrix is used unchanged (as Wine does), so normals never become NaN.
 pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
+    let m = view_from_object;
+    if m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0 {
+        // Affine: the upper 3x3 of the 4x4 inverse transpose is the 3x3's inverse transpose.
+        let m3 = Mat3::from_mat4(*m);
+        if m3 == Mat3::IDENTITY {
+            return m3;
+        }
+        let det = m3.determinant();
+        if det != 0.0 && det.is_finite() {
+            let inv_t = m3.inverse().transpose();
+            if inv_t.is_finite() {
+                return inv_t;
+            }
+        }
+        return m3;
+    }
     let det = view_from_object.determinant();
     if det != 0.0 && det.is_finite() {
         let inv_t = view_from_object.inverse().transpose();
@@ -135,6 +152,19 @@ pub fn extract(
     height: u32,
     pixel_center_fixup: bool,
 ) -> Result<ExtractedFrame, RenderError> {
+    let mut frame = ExtractedFrame::default();
+    extract_into(scene, width, height, pixel_center_fixup, &mut frame)?;
+    Ok(frame)
+}
+
+/// [`extract`] into `out`, reusing its allocations (the renderer keeps one across frames).
+pub fn extract_into(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    pixel_center_fixup: bool,
+    out: &mut ExtractedFrame,
+) -> Result<(), RenderError> {
     let camera = active_camera(&scene.world).ok_or(RenderError::NoCamera)?;
     let view_from_world = camera.view_from_world;
     let clip_from_view = camera.clip_from_view(width as f32 / height as f32);
@@ -167,7 +197,11 @@ pub fn extract(
             },
         )
         .collect();
-    objects.sort_unstable_by_key(|o| o.entity.id());
+    // Entity order (creation order, ids reused after despawn). hecs iterates a world built
+    // in order already sorted, so check before sorting.
+    if !objects.is_sorted_by_key(|o| o.entity.id()) {
+        objects.sort_unstable_by_key(|o| o.entity.id());
+    }
 
     let camera_space_instances = !is_rigid(&view_from_world);
     let (view, normal_view) = if camera_space_instances {
@@ -187,7 +221,7 @@ pub fn extract(
     .iter()
     .filter(|(on, _)| *on)
     .fold(0, |acc, (_, bit)| acc | bit);
-    Ok(ExtractedFrame {
+    *out = ExtractedFrame {
         frame: FrameRaw {
             view_from_world: mat(&view),
             clip_from_world: mat(&(clip_from_view * view)),
@@ -211,5 +245,6 @@ pub fn extract(
         camera_space_instances,
         states,
         clear_color: scene.clear_color,
-    })
+    };
+    Ok(())
 }

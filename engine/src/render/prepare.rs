@@ -13,7 +13,7 @@ use std::ops::Range;
 use std::time::Instant;
 
 use crate::error::RenderError;
-use crate::render::batch::{batch, RenderOptions};
+use crate::render::batch::{Batch, RenderOptions};
 use crate::render::extract::ExtractedFrame;
 use crate::render::grow_buffer::GrowBuffer;
 use crate::render::mesh_cache::MeshSlot;
@@ -143,9 +143,27 @@ impl Renderer {
         } else {
             self.options
         };
-        let mut b = batch(frame, options, |program, features| {
+        // The batcher's scratch is reused across frames; take it out while self is borrowed.
+        let mut batcher = std::mem::take(&mut self.batcher);
+        batcher.batch(frame, options, |program, features| {
             PipelineKey::main(program.0, features, &frame.states)
         });
+        let result = self.upload_batch(scene, frame, batcher.last_mut(), passes, key_for, only, t0);
+        self.batcher = batcher;
+        result
+    }
+
+    #[allow(clippy::too_many_arguments)] // reason: the private second half of `prepare`
+    fn upload_batch(
+        &mut self,
+        scene: &Scene,
+        frame: &ExtractedFrame,
+        b: &mut Batch,
+        passes: &[PassKind],
+        key_for: fn(PipelineKey) -> PipelineKey,
+        only: Option<hecs::Entity>,
+        t0: Instant,
+    ) -> Result<PreparedFrame, RenderError> {
         let t1 = Instant::now();
         let device = self.gpu.device.clone();
         let queue = self.gpu.queue.clone();
@@ -235,7 +253,7 @@ impl Renderer {
             bind_group,
             vertex_buffer: self.meshes.vertices.buffer.clone(),
             index_buffer: self.meshes.indices.buffer.clone(),
-            entities: b.entities,
+            entities: b.entities.clone(),
         })
     }
 

@@ -3,8 +3,8 @@
 use glam::Vec4;
 
 use crate::error::RenderError;
-use crate::render::batch::RenderOptions;
-use crate::render::extract::extract;
+use crate::render::batch::{Batcher, RenderOptions};
+use crate::render::extract::{extract_into, ExtractedFrame};
 use crate::render::gpu::GpuContext;
 use crate::render::graph::{PassDesc, RenderGraph};
 use crate::render::grow_buffer::GrowBuffer;
@@ -73,6 +73,8 @@ pub struct Renderer {
     pub(crate) mirrors: Mirrors,
     pub(crate) bind_group: Option<wgpu::BindGroup>,
     pub(crate) stats: FrameStats,
+    pub(crate) batcher: Batcher,
+    frame_scratch: ExtractedFrame,
     last: Option<PreparedFrame>,
 }
 
@@ -106,6 +108,8 @@ impl Renderer {
             mirrors: Mirrors::default(),
             bind_group: None,
             stats: FrameStats::default(),
+            batcher: Batcher::default(),
+            frame_scratch: ExtractedFrame::default(),
             last: None,
         }
     }
@@ -212,9 +216,14 @@ impl Renderer {
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
         let t0 = std::time::Instant::now();
-        let frame = extract(scene, width, height, true)?;
+        let mut frame = std::mem::take(&mut self.frame_scratch);
+        extract_into(scene, width, height, true, &mut frame)?;
         self.stats.extract_seconds = t0.elapsed().as_secs_f64();
-        let prepared = self.prepare(scene, &frame, &[PassKind::Main], |k| k, None)?;
+        let prepared = self.prepare(scene, &frame, &[PassKind::Main], |k| k, None);
+        let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
+        let light_count = frame.lights.len();
+        self.frame_scratch = frame;
+        let prepared = prepared?;
         let device = self.gpu.device.clone();
         let (color_tex, color_view) = self.targets.get(
             &device,
@@ -235,7 +244,6 @@ impl Renderer {
             },
         );
         let readback = read_back.then(|| ReadbackBuffer::new(&device, width, height, 4));
-        let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
@@ -308,7 +316,7 @@ impl Renderer {
             return Err(RenderError::Gpu(err.to_string()));
         }
         self.stats.draws = prepared.draws.len();
-        self.stats.lights = frame.lights.len();
+        self.stats.lights = light_count;
         self.stats.passes = passes;
         self.last = Some(prepared);
         pixels

@@ -1,0 +1,261 @@
+//! Batching, specialisation and culling against the naive path, on the three bench scenes.
+//!
+//! Per scene and configuration: draws per frame, GPU frame time (median of 25 frames, each
+//! timed until `device.poll` reports the GPU finished, after 3 warm-up frames), engine CPU
+//! time per frame (extract + batch + upload, median), and the max pixel difference from the
+//! naive path. Then: the optimised frame against a bare wgpu loop that records the same
+//! buffers with the same pipelines (no ECS, no graph), and the engine's ECS systems against
+//! a raw hecs query loop that writes the same instance data.
+//!
+//! `cargo bench -p scene-tests --bench batching` (also writes target/bench/batching.md).
+
+use std::collections::HashMap;
+use std::time::Instant;
+
+use engine::glam::Mat4;
+use engine::render::extract::{extract_into, normal_matrix, packed_sources};
+use engine::render::raw::InstanceRaw;
+use engine::wgpu;
+use engine::{Material, Mesh, RenderOptions, Renderer, Scene, Transform};
+use scene_tests::bench_scenes;
+
+const W: u32 = 640;
+const H: u32 = 360;
+const FRAMES: usize = 25;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// (frame ms, engine CPU ms) medians.
+fn time_frames(r: &mut Renderer, scene: &Scene) -> (f64, f64) {
+    for _ in 0..3 {
+        r.render_and_wait(scene, W, H).unwrap();
+    }
+    let mut frame = Vec::new();
+    let mut cpu = Vec::new();
+    for _ in 0..FRAMES {
+        let t = Instant::now();
+        r.render_and_wait(scene, W, H).unwrap();
+        frame.push(t.elapsed().as_secs_f64() * 1e3);
+        let s = r.stats();
+        cpu.push((s.extract_seconds + s.batch_seconds + s.upload_seconds) * 1e3);
+    }
+    (median(frame), median(cpu))
+}
+
+fn max_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
+    a.pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| (0..4).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap())
+        .max()
+        .unwrap()
+}
+
+/// A bare wgpu loop: the engine's last prepared frame recorded straight into a pass, one
+/// frame, ms.
+fn bare_frame_ms(r: &mut Renderer) -> f64 {
+    let device = r.gpu.device.clone();
+    let queue = r.gpu.queue.clone();
+    let (frame, color, depth) = r.last_frame(W, H).expect("a frame was rendered");
+    let once = || {
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("bare"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &color,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            frame.record(&mut pass, 0, true);
+        }
+        queue.submit([encoder.finish()]);
+        device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+    };
+    let t = Instant::now();
+    once();
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+/// A raw hecs loop writing the same per-instance data (matrices, normal matrix, flags,
+/// sources, material index), no grouping or culling. One run, ms.
+fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
+    let states = scene.states;
+    {
+        let t = Instant::now();
+        out.clear();
+        let mut materials: HashMap<[u32; 17], u32> = HashMap::new();
+        for (mesh, transform, material) in
+            scene.world.query::<(&Mesh, &Transform, &Material)>().iter()
+        {
+            let m = transform.world_from_object;
+            let mut bits = [0u32; 17];
+            for (slot, c) in [
+                material.diffuse,
+                material.ambient,
+                material.specular,
+                material.emissive,
+            ]
+            .iter()
+            .enumerate()
+            {
+                for (k, v) in c.to_array().iter().enumerate() {
+                    bits[slot * 4 + k] = v.to_bits();
+                }
+            }
+            bits[16] = material.power.to_bits();
+            let next = materials.len() as u32;
+            let index = *materials.entry(bits).or_insert(next);
+            out.push(InstanceRaw {
+                world_from_object: m.to_cols_array_2d(),
+                normal_from_object: Mat4::from_mat3(normal_matrix(&m)).to_cols_array_2d(),
+                material: index,
+                flags: mesh.has_color1 as u32 | (mesh.has_color2 as u32) << 1,
+                sources: packed_sources(&states, mesh.has_color1, mesh.has_color2),
+                light_offset: 0,
+                light_count: 0,
+                id: out.len() as u32,
+                base_vertex: 0,
+                _pad: 0,
+            });
+        }
+        std::hint::black_box(&out);
+        t.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+/// Engine ECS systems alone (extract + batch), one run, ms.
+fn systems_ms(
+    scene: &Scene,
+    batcher: &mut engine::render::batch::Batcher,
+    frame: &mut engine::render::extract::ExtractedFrame,
+    options: RenderOptions,
+) -> f64 {
+    let t = Instant::now();
+    extract_into(scene, W, H, true, frame).unwrap();
+    let frame = &*frame;
+    let b = batcher.batch(frame, options, |p, f| {
+        engine::render::pipelines::PipelineKey::main(p.0, f, &frame.states)
+    });
+    std::hint::black_box(&b);
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+fn main() {
+    let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
+    let mut out = String::new();
+    let mut line = |s: String| {
+        println!("{s}");
+        out.push_str(&s);
+        out.push('\n');
+    };
+    line(format!(
+        "adapter: {}; {W}x{H}; medians of {FRAMES} frames\n",
+        r.gpu.describe()
+    ));
+    let alone = |f: fn(&mut RenderOptions)| {
+        let mut o = RenderOptions::NAIVE;
+        f(&mut o);
+        o
+    };
+    let configs = [
+        ("naive", RenderOptions::NAIVE),
+        ("batching only", alone(|o| o.batching = true)),
+        ("specialisation only", alone(|o| o.specialisation = true)),
+        ("light culling only", alone(|o| o.light_culling = true)),
+        ("frustum culling only", alone(|o| o.frustum_culling = true)),
+        ("optimised (all)", RenderOptions::OPTIMISED),
+    ];
+    let mut baselines = Vec::new();
+    for (name, scene) in bench_scenes::all(1.0) {
+        line(format!("\n### {name}\n"));
+        line("| path | draws/frame | frame ms | engine CPU ms | speed-up | max diff vs naive (LSB) |".into());
+        line("|---|---|---|---|---|---|".into());
+        r.options = RenderOptions::NAIVE;
+        let naive_img = r.render(&scene, W, H).unwrap();
+        let mut naive_ms = 0.0;
+        for (what, options) in configs {
+            r.options = options;
+            let img = r.render(&scene, W, H).unwrap();
+            let draws = r.stats().draws;
+            let (frame_ms, cpu_ms) = time_frames(&mut r, &scene);
+            if what == "naive" {
+                naive_ms = frame_ms;
+            }
+            line(format!(
+                "| {what} | {draws} | {frame_ms:.2} | {cpu_ms:.2} | {:.2}x | {} |",
+                naive_ms / frame_ms,
+                max_diff(&naive_img, &img)
+            ));
+        }
+        // Interleaved (engine, bare, engine, ...) so drift on this noisy machine cancels.
+        r.options = RenderOptions::OPTIMISED;
+        let (mut engine_t, mut bare_t, mut sys_t, mut raw_t) = (vec![], vec![], vec![], vec![]);
+        let mut same_work_t = vec![];
+        let same_work = RenderOptions {
+            light_culling: false,
+            frustum_culling: false,
+            ..RenderOptions::OPTIMISED
+        };
+        let mut batcher = engine::render::batch::Batcher::default();
+        let mut raw_out = Vec::new();
+        let mut frame = Default::default();
+        for i in 0..FRAMES + 3 {
+            let t = Instant::now();
+            r.render_and_wait(&scene, W, H).unwrap();
+            let e = t.elapsed().as_secs_f64() * 1e3;
+            let b = bare_frame_ms(&mut r);
+            let s = systems_ms(&scene, &mut batcher, &mut frame, RenderOptions::OPTIMISED);
+            let s2 = systems_ms(&scene, &mut batcher, &mut frame, same_work);
+            let w = raw_loop_ms(&scene, &mut raw_out);
+            if i >= 3 {
+                same_work_t.push(s2);
+                engine_t.push(e);
+                bare_t.push(b);
+                sys_t.push(s);
+                raw_t.push(w);
+            }
+        }
+        baselines.push((
+            name,
+            median(engine_t),
+            median(bare_t),
+            median(sys_t),
+            median(same_work_t),
+            median(raw_t),
+        ));
+    }
+    line("\n### Against bare wgpu and a raw hecs loop\n".into());
+    line("Engine systems = extract + batch (CPU). \"Same work\" leaves out light and frustum culling, which the raw loop does not do.\n".into());
+    line("| scene | engine frame ms | bare wgpu ms | ratio (target <= 1.10) | raw hecs loop ms | systems, same work ms | ratio (target <= 1.5) | systems, all optimisations ms | ratio |".into());
+    line("|---|---|---|---|---|---|---|---|---|".into());
+    for (name, engine_ms, bare, systems, same, raw) in baselines {
+        line(format!(
+            "| {name} | {engine_ms:.2} | {bare:.2} | {:.3} | {raw:.3} | {same:.3} | {:.2} | {systems:.3} | {:.2} |",
+            engine_ms / bare,
+            same / raw,
+            systems / raw
+        ));
+    }
+    let dir = scene_tests::root().join("target/bench");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("batching.md"), out).unwrap();
+}
