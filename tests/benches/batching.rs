@@ -28,23 +28,6 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// (frame ms, engine CPU ms) medians.
-fn time_frames(r: &mut Renderer, scene: &Scene) -> (f64, f64) {
-    for _ in 0..3 {
-        r.render_and_wait(scene, W, H).unwrap();
-    }
-    let mut frame = Vec::new();
-    let mut cpu = Vec::new();
-    for _ in 0..FRAMES {
-        let t = Instant::now();
-        r.render_and_wait(scene, W, H).unwrap();
-        frame.push(t.elapsed().as_secs_f64() * 1e3);
-        let s = r.stats();
-        cpu.push((s.extract_seconds + s.batch_seconds + s.upload_seconds) * 1e3);
-    }
-    (median(frame), median(cpu))
-}
-
 fn max_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
     a.pixels()
         .zip(b.pixels())
@@ -189,21 +172,44 @@ fn main() {
         line(format!("\n### {name}\n"));
         line("| path | draws/frame | frame ms | engine CPU ms | speed-up | max diff vs naive (LSB) |".into());
         line("|---|---|---|---|---|---|".into());
-        r.options = RenderOptions::NAIVE;
-        let naive_img = r.render(&scene, W, H).unwrap();
-        let mut naive_ms = 0.0;
-        for (what, options) in configs {
-            r.options = options;
-            let img = r.render(&scene, W, H).unwrap();
-            let draws = r.stats().draws;
-            let (frame_ms, cpu_ms) = time_frames(&mut r, &scene);
-            if what == "naive" {
-                naive_ms = frame_ms;
+        // One renderer per configuration on the same device, frames taken round-robin, so
+        // the machine's drift spreads over all configurations alike.
+        let mut renderers: Vec<Renderer> = configs
+            .iter()
+            .map(|(_, options)| {
+                let mut rr = Renderer::new(r.gpu.clone());
+                rr.options = *options;
+                rr
+            })
+            .collect();
+        let images: Vec<image::RgbaImage> = renderers
+            .iter_mut()
+            .map(|rr| rr.render(&scene, W, H).unwrap())
+            .collect();
+        let draws: Vec<usize> = renderers.iter().map(|rr| rr.stats().draws).collect();
+        let mut frame_t = vec![Vec::new(); configs.len()];
+        let mut cpu_t = vec![Vec::new(); configs.len()];
+        for round in 0..FRAMES + 3 {
+            for (k, rr) in renderers.iter_mut().enumerate() {
+                let t = Instant::now();
+                rr.render_and_wait(&scene, W, H).unwrap();
+                let ms = t.elapsed().as_secs_f64() * 1e3;
+                let s = rr.stats();
+                if round >= 3 {
+                    frame_t[k].push(ms);
+                    cpu_t[k].push((s.extract_seconds + s.batch_seconds + s.upload_seconds) * 1e3);
+                }
             }
+        }
+        let naive_ms = median(frame_t[0].clone());
+        for (k, (what, _)) in configs.iter().enumerate() {
+            let frame_ms = median(frame_t[k].clone());
             line(format!(
-                "| {what} | {draws} | {frame_ms:.2} | {cpu_ms:.2} | {:.2}x | {} |",
+                "| {what} | {} | {frame_ms:.2} | {:.2} | {:.2}x | {} |",
+                draws[k],
+                median(cpu_t[k].clone()),
                 naive_ms / frame_ms,
-                max_diff(&naive_img, &img)
+                max_diff(&images[0], &images[k])
             ));
         }
         // Interleaved (engine, bare, engine, ...) so drift on this noisy machine cancels.

@@ -3,6 +3,8 @@
 use crate::error::RenderError;
 
 /// A wgpu device and queue. Headless: no surface is needed (lavapipe works where no GPU is).
+/// Cloning shares the device (several renderers may draw with one).
+#[derive(Clone)]
 pub struct GpuContext {
     /// The adapter in use.
     pub adapter: wgpu::Adapter,
