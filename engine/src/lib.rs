@@ -23,6 +23,7 @@ pub mod render_states;
 pub mod scene;
 pub mod shader_program;
 pub mod transform;
+pub mod water;
 
 pub use camera::{Camera, Projection};
 pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
@@ -38,6 +39,7 @@ pub use scene::{
 };
 pub use shader_program::{ProgramId, ProgramLibrary, ShaderProgram};
 pub use transform::Transform;
+pub use water::{SinCos, WaterWaves, WaveSource};
 
 pub use glam;
 pub use hecs;

@@ -37,6 +37,29 @@ pub fn grid(columns: u32, rows: u32, width: f32, height: f32) -> MeshData {
     MeshData::new(vertices, indices, false, false)
 }
 
+/// A square grid for [`crate::ShaderProgram::RIPPLE`]: `cells x cells` quads over
+/// `size x size` world units, the seed's vertex format (Ripple.vsh reads the grid position
+/// (x, z) from v0.xy and rebuilds y itself): positions are (x, z, 0). Front faces up once
+/// the program maps (x, z) to (x, y, z).
+pub fn ripple_grid(cells: u32, size: f32) -> MeshData {
+    grid(cells, cells, size, size)
+}
+
+/// A flat square grid in the xz plane facing +y (`cells x cells` quads over `size x size`),
+/// for [`crate::ShaderProgram::WATER`] to displace.
+pub fn water_grid(cells: u32, size: f32) -> MeshData {
+    let flat = grid(cells, cells, size, size);
+    let vertices = flat
+        .vertices
+        .iter()
+        .map(|v| Vertex {
+            texcoord: v.texcoord,
+            ..Vertex::new(Vec3::new(v.position.x, 0.0, v.position.y), Vec3::Y)
+        })
+        .collect();
+    MeshData::new(vertices, flat.indices.clone(), false, false)
+}
+
 /// An axis-aligned cube of edge `size` centred on the origin, 24 vertices with flat normals.
 pub fn cube(size: f32) -> MeshData {
     let h = size * 0.5;

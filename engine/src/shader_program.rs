@@ -19,6 +19,11 @@ impl ShaderProgram {
     pub const FIXED_FUNCTION: Self = Self(ProgramId(0));
     /// Unlit vertex colour: colour1 if the mesh has it, else the material's diffuse colour.
     pub const UNLIT: Self = Self(ProgramId(1));
+    /// The seed's `Ripple.vsh`, exactly (unlit; see [`crate::water`]).
+    pub const RIPPLE: Self = Self(ProgramId(2));
+    /// Lit water: damped travelling waves from [`crate::water::WaterWaves`], analytic
+    /// normals, D3D9 fixed-function lighting (see [`crate::water`]).
+    pub const WATER: Self = Self(ProgramId(3));
 }
 
 impl Default for ShaderProgram {
@@ -63,7 +68,21 @@ impl ProgramLibrary {
                 wgsl: shaders::UNLIT_WGSL.into(),
             },
         );
-        Self { programs, next: 2 }
+        programs.insert(
+            ShaderProgram::RIPPLE.0,
+            ProgramSource {
+                name: "ripple".into(),
+                wgsl: shaders::RIPPLE_WGSL.into(),
+            },
+        );
+        programs.insert(
+            ShaderProgram::WATER.0,
+            ProgramSource {
+                name: "water".into(),
+                wgsl: shaders::WATER_WGSL.into(),
+            },
+        );
+        Self { programs, next: 4 }
     }
 
     /// Registers a custom WGSL program after validating every variant with naga.

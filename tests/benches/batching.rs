@@ -117,7 +117,10 @@ fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
                 light_count: 0,
                 id: out.len() as u32,
                 base_vertex: 0,
-                _pad: 0,
+                sincos: 0,
+                wave_offset: 0,
+                wave_count: 0,
+                _pad: [0; 2],
             });
         }
         std::hint::black_box(&out);

@@ -107,9 +107,9 @@ fn is_affine(m: &Mat4) -> bool {
     m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
 }
 
-/// Camera-space bounding sphere of an object, `None` when `view_from_object` is not affine
-/// (a projective matrix has no bounded image to test).
-fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(Vec3, f32)> {
+/// Camera-space bounding sphere of an object (centre, radius, largest axis scale), `None`
+/// when `view_from_object` is not affine (a projective matrix has no bounded image).
+fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(Vec3, f32, f32)> {
     if !is_affine(view_from_object) {
         return None;
     }
@@ -120,9 +120,11 @@ fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(Vec3, f32)> 
         .length_squared()
         .max(view_from_object.y_axis.truncate().length_squared())
         .max(view_from_object.z_axis.truncate().length_squared());
+    let scale = scale2.sqrt();
     Some((
         view_from_object.transform_point3(centre),
-        radius * scale2.sqrt(),
+        radius * scale,
+        scale,
     ))
 }
 
@@ -252,7 +254,7 @@ struct Derived {
     mesh: u64,
     view: Mat4,
     camera_space: bool,
-    sphere: Option<(Vec3, f32)>,
+    sphere: Option<(Vec3, f32, f32)>,
     normal: Mat3,
 }
 
@@ -381,7 +383,11 @@ impl Batcher {
                 };
                 self.recomputed += 1;
             }
-            let (sphere, normal) = (derived.sphere, derived.normal);
+            // Programs that move vertices (water) grow the bounds by their reach.
+            let sphere = derived
+                .sphere
+                .map(|(c, r, scale)| (c, r + object.bounds_growth * scale));
+            let normal = derived.normal;
             if options.frustum_culling {
                 if let Some((centre, radius)) = sphere {
                     if outside(&planes, centre, radius) {
@@ -516,7 +522,10 @@ impl Batcher {
                 light_count: st.light_count,
                 id: i,
                 base_vertex: 0,
-                _pad: 0,
+                sincos: object.sincos,
+                wave_offset: object.wave_offset,
+                wave_count: object.wave_count,
+                _pad: [0; 2],
             });
             out.entities.push(object.entity);
         }

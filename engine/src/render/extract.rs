@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use glam::{Mat3, Mat4, Vec4};
+use glam::{DMat4, DVec3, Mat3, Mat4, Vec4};
 
 use crate::camera::Camera;
 use crate::error::RenderError;
@@ -14,6 +14,7 @@ use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
+use crate::water::{SinCos, WaterWaves};
 
 /// One drawable as the world holds it this frame.
 pub struct ExtractedObject {
@@ -27,6 +28,14 @@ pub struct ExtractedObject {
     pub world_from_object: Mat4,
     /// Its material (D3D9's zero material when absent).
     pub material: Material,
+    /// `SINCOS_*` mode (water programs).
+    pub sincos: u32,
+    /// First of its wave sources in [`ExtractedFrame::waves`].
+    pub wave_offset: u32,
+    /// Number of wave sources.
+    pub wave_count: u32,
+    /// How far the program may move vertices from the mesh (bounds grow by it).
+    pub bounds_growth: f32,
 }
 
 /// Everything one frame needs, detached from the world.
@@ -38,7 +47,9 @@ pub struct ExtractedFrame {
     pub lights: Vec<LightRaw>,
     /// Drawables, in entity order.
     pub objects: Vec<ExtractedObject>,
-    /// Camera from world.
+    /// Wave sources of the water entities, in object space, phases wrapped in f64.
+    pub waves: Vec<WaveRaw>,
+    /// Camera from world (relative to the render origin, see [`RENDER_ORIGIN_CELL`]).
     pub view_from_world: Mat4,
     /// Clip from camera (for frustum planes).
     pub clip_from_view: Mat4,
@@ -93,7 +104,8 @@ pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
 
 /// Camera-space GPU form of a light.
 pub fn light_to_raw(light: &Light, view_from_world: &Mat4) -> LightRaw {
-    let position = *view_from_world * light.position.extend(1.0);
+    // f64: a light far from the world origin keeps its camera-space precision.
+    let position = (view_from_world.as_dmat4() * light.position.as_dvec3().extend(1.0)).as_vec4();
     let direction = view_from_world
         .transform_vector3(light.direction)
         .normalize_or_zero();
@@ -157,6 +169,12 @@ pub fn extract(
     Ok(frame)
 }
 
+/// Side of the cells the render origin snaps to (world units): instance matrices and the
+/// view are expressed relative to the origin cell nearest the camera (computed in f64), so a
+/// scene 1e6 units from the world origin renders with small f32 coordinates, and a camera
+/// moving within one cell changes no instance.
+pub const RENDER_ORIGIN_CELL: f64 = 1024.0;
+
 /// [`extract`] into `out`, reusing its allocations (the renderer keeps one across frames).
 pub fn extract_into(
     scene: &Scene,
@@ -166,44 +184,99 @@ pub fn extract_into(
     out: &mut ExtractedFrame,
 ) -> Result<(), RenderError> {
     let camera = active_camera(&scene.world).ok_or(RenderError::NoCamera)?;
-    let view_from_world = camera.view_from_world;
     let clip_from_view = camera.clip_from_view(width as f32 / height as f32);
     let states = scene.states;
+    let time = scene.time.seconds;
 
     let mut lights: Vec<(hecs::Entity, LightRaw)> = scene
         .world
         .query::<(hecs::Entity, &Light)>()
         .iter()
-        .map(|(e, l)| (e, light_to_raw(l, &view_from_world)))
+        .map(|(e, l)| (e, light_to_raw(l, &camera.view_from_world)))
         .collect();
     lights.sort_by_key(|(e, _)| e.id());
 
+    let camera_space_instances = !is_rigid(&camera.view_from_world);
+    let view64 = camera.view_from_world.as_dmat4();
+    let origin = if camera_space_instances {
+        DVec3::ZERO
+    } else {
+        let eye = view64.inverse().w_axis.truncate();
+        (eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL
+    };
+    let shifted = origin != DVec3::ZERO;
+    // view relative to the origin: V * T(origin), in f64
+    let view_from_world = if shifted {
+        (view64 * DMat4::from_translation(origin)).as_mat4()
+    } else {
+        camera.view_from_world
+    };
+
+    let mut objects = std::mem::take(&mut out.objects);
+    objects.clear();
+    let mut waves = std::mem::take(&mut out.waves);
+    waves.clear();
     let mut query = scene.world.query::<(
         hecs::Entity,
         &Mesh,
         Option<&Transform>,
         Option<&Material>,
         Option<&ShaderProgram>,
+        Option<&WaterWaves>,
+        Option<&SinCos>,
     )>();
-    let mut objects: Vec<ExtractedObject> = query
-        .iter()
-        .map(
-            |(entity, mesh, transform, material, program)| ExtractedObject {
-                entity,
-                mesh: mesh.0.clone(),
-                program: program.copied().unwrap_or_default(),
-                world_from_object: transform.map_or(Mat4::IDENTITY, |t| t.world_from_object),
-                material: material.copied().unwrap_or_default(),
-            },
-        )
-        .collect();
+    for (entity, mesh, transform, material, program, water, sincos) in query.iter() {
+        let mut world = transform.map_or(Mat4::IDENTITY, |t| t.world_from_object);
+        if shifted {
+            world = (DMat4::from_translation(-origin) * world.as_dmat4()).as_mat4();
+        }
+        let program = program.copied().unwrap_or_default();
+        let (wave_offset, wave_count, mut bounds_growth) = match water {
+            Some(w) => {
+                let offset = waves.len() as u32;
+                waves.extend(
+                    w.sources
+                        .iter()
+                        .take(WaterWaves::MAX_SOURCES)
+                        .map(|s| WaveRaw {
+                            a: [
+                                s.position.x,
+                                s.position.y,
+                                s.amplitude_at(time) as f32,
+                                s.wavenumber,
+                            ],
+                            b: [s.phase_at(time) as f32, s.spatial_damping, 0.0, 0.0],
+                        }),
+                );
+                (
+                    offset,
+                    waves.len() as u32 - offset,
+                    w.max_displacement(time),
+                )
+            }
+            None => (0, 0, 0.0),
+        };
+        if program == ShaderProgram::RIPPLE {
+            bounds_growth = bounds_growth.max(0.05); // Ripple.vsh's height scale c7.w
+        }
+        objects.push(ExtractedObject {
+            entity,
+            mesh: mesh.0.clone(),
+            program,
+            world_from_object: world,
+            material: material.copied().unwrap_or_default(),
+            sincos: sincos.copied().unwrap_or_default().index(),
+            wave_offset,
+            wave_count,
+            bounds_growth,
+        });
+    }
     // Entity order (creation order, ids reused after despawn). hecs iterates a world built
     // in order already sorted, so check before sorting.
     if !objects.is_sorted_by_key(|o| o.entity.id()) {
         objects.sort_unstable_by_key(|o| o.entity.id());
     }
 
-    let camera_space_instances = !is_rigid(&view_from_world);
     let (view, normal_view) = if camera_space_instances {
         (Mat4::IDENTITY, Mat4::IDENTITY)
     } else {
@@ -236,10 +309,11 @@ pub fn extract_into(
             light_count: lights.len() as u32,
             flags,
             pixel_center_fixup: pixel_center_fixup as u32,
-            _pad: 0,
+            time: time as f32,
         },
         lights: lights.into_iter().map(|(_, l)| l).collect(),
         objects,
+        waves,
         view_from_world,
         clip_from_view,
         camera_space_instances,

@@ -35,7 +35,8 @@ struct Frame {
     flags: u32,
     // 1 when the pixel-centre fix-up (D3D9 half-pixel offset) applies
     pixel_center_fixup: u32,
-    _pad: u32,
+    // scene time in seconds (Ripple.vsh's c4.x)
+    time: f32,
 };
 
 struct Instance {
@@ -54,7 +55,20 @@ struct Instance {
     id: u32,
     // first vertex of the mesh in the shared vertex buffer
     base_vertex: u32,
-    _pad: u32,
+    // SINCOS_* mode of the water programs
+    sincos: u32,
+    // this instance's wave sources: waves[wave_offset .. wave_offset + wave_count]
+    wave_offset: u32,
+    wave_count: u32,
+    _pad0: u32,
+    _pad1: u32,
+};
+
+// One damped travelling wave in the instance's object space: a = (x, z, amplitude now,
+// wavenumber), b = (phase now wrapped to [-pi, pi), spatial damping, 0, 0).
+struct Wave {
+    a: vec4<f32>,
+    b: vec4<f32>,
 };
 
 struct MaterialData {
@@ -91,6 +105,7 @@ struct Light {
 @group(0) @binding(2) var<storage, read> instances: array<Instance>;
 @group(0) @binding(3) var<storage, read> materials: array<MaterialData>;
 @group(0) @binding(4) var<storage, read> light_indices: array<u32>;
+@group(0) @binding(5) var<storage, read> waves: array<Wave>;
 
 struct VertexInput {
     @location(0) position: vec3<f32>,

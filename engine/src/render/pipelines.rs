@@ -70,7 +70,7 @@ impl PipelineKey {
 
 /// The bind group layout shared by every program.
 pub struct Layouts {
-    /// Group 0: frame uniform; light, instance, material and light-index storage.
+    /// Group 0: frame uniform; light, instance, material, light-index and wave storage.
     pub frame: wgpu::BindGroupLayout,
     /// The pipeline layout.
     pub pipeline: wgpu::PipelineLayout,
@@ -107,6 +107,7 @@ impl Layouts {
                 storage(2),
                 storage(3),
                 storage(4),
+                storage(5),
             ],
         });
         let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {

@@ -183,7 +183,7 @@ impl Renderer {
             slots.push(slot);
         }
         let bufs = &mut self.buffers;
-        let mut grew = [false; 4];
+        let mut grew = [false; 5];
         grew[0] = bufs.lights.reserve(&device, bytes_of_len(&frame.lights));
         grew[1] = bufs.instances.reserve(&device, bytes_of_len(&b.instances));
         grew[2] = bufs.materials.reserve(&device, bytes_of_len(&b.materials));
@@ -202,6 +202,7 @@ impl Renderer {
             .upload(&queue, &bufs.materials, &b.materials, grew[2]);
         m.light_indices
             .upload(&queue, &bufs.light_indices, &b.light_indices, grew[3]);
+        m.waves.upload(&queue, &bufs.waves, &frame.waves, grew[4]);
         if rebind || self.bind_group.is_none() {
             self.bind_group = Some(self.create_bind_group());
         }
@@ -276,6 +277,7 @@ impl Renderer {
                     entry(2, &bufs.instances.buffer),
                     entry(3, &bufs.materials.buffer),
                     entry(4, &bufs.light_indices.buffer),
+                    entry(5, &bufs.waves.buffer),
                 ],
             })
     }

@@ -22,8 +22,8 @@ pub struct FrameRaw {
     pub flags: u32,
     /// 1 to apply D3D9's half-pixel offset.
     pub pixel_center_fixup: u32,
-    /// Padding.
-    pub _pad: u32,
+    /// Scene time, seconds (Ripple.vsh's c4.x).
+    pub time: f32,
 }
 
 /// `Frame.flags`: LIGHTING.
@@ -39,7 +39,7 @@ pub const HAS_COLOR1: u32 = 1;
 /// `Instance.flags`: mesh has colour2.
 pub const HAS_COLOR2: u32 = 2;
 
-/// Twin of WGSL `Instance` (storage, 160 bytes): one drawn entity.
+/// Twin of WGSL `Instance` (storage, 176 bytes): one drawn entity.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
 pub struct InstanceRaw {
@@ -61,8 +61,24 @@ pub struct InstanceRaw {
     pub id: u32,
     /// First vertex of the mesh in the shared vertex buffer.
     pub base_vertex: u32,
+    /// `SINCOS_*` mode of the water programs.
+    pub sincos: u32,
+    /// First wave source in the wave buffer.
+    pub wave_offset: u32,
+    /// Number of wave sources.
+    pub wave_count: u32,
     /// Padding.
-    pub _pad: u32,
+    pub _pad: [u32; 2],
+}
+
+/// Twin of WGSL `Wave` (storage, 32 bytes): one wave source in object space.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+#[repr(C)]
+pub struct WaveRaw {
+    /// x, z, amplitude now, wavenumber.
+    pub a: [f32; 4],
+    /// phase now (wrapped), spatial damping, 0, 0.
+    pub b: [f32; 4],
 }
 
 /// Twin of WGSL `MaterialData` (storage, 80 bytes).
@@ -149,10 +165,11 @@ mod tests {
 
     #[test]
     fn sizes_and_alignment_match_wgsl() {
-        // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 32; Material = 4*16 + 16;
+        // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 48; Material = 4*16 + 16;
         // Light = 5*16 + 8*4.
         assert_eq!(std::mem::size_of::<FrameRaw>(), 240);
-        assert_eq!(std::mem::size_of::<InstanceRaw>(), 160);
+        assert_eq!(std::mem::size_of::<InstanceRaw>(), 176);
+        assert_eq!(std::mem::size_of::<WaveRaw>(), 32);
         assert_eq!(std::mem::size_of::<MaterialRaw>(), 80);
         assert_eq!(std::mem::size_of::<LightRaw>(), 112);
         assert_eq!(std::mem::size_of::<VertexRaw>(), 64);

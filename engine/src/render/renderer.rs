@@ -11,7 +11,7 @@ use crate::render::grow_buffer::GrowBuffer;
 use crate::render::mesh_cache::MeshCache;
 use crate::render::pipelines::{Layouts, PassKind, PipelineCache, COLOR_FORMAT, DEPTH_FORMAT};
 use crate::render::prepare::{Mirror, PreparedFrame};
-use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
+use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
 use crate::render::readback::ReadbackBuffer;
 use crate::render::targets::{TargetDesc, TargetPool};
 use crate::scene::Scene;
@@ -48,6 +48,7 @@ pub(crate) struct FrameBuffers {
     pub(crate) instances: GrowBuffer,
     pub(crate) materials: GrowBuffer,
     pub(crate) light_indices: GrowBuffer,
+    pub(crate) waves: GrowBuffer,
 }
 
 /// CPU mirrors of the storage buffers (for change detection).
@@ -57,6 +58,7 @@ pub(crate) struct Mirrors {
     pub(crate) instances: Mirror<InstanceRaw>,
     pub(crate) materials: Mirror<MaterialRaw>,
     pub(crate) light_indices: Mirror<u32>,
+    pub(crate) waves: Mirror<WaveRaw>,
 }
 
 /// Renders scenes headless into images (and probes vertex outputs for tests).
@@ -92,9 +94,10 @@ impl Renderer {
                 mapped_at_creation: false,
             }),
             lights: GrowBuffer::new(device, "lights", 8 * 112, storage),
-            instances: GrowBuffer::new(device, "instances", 64 * 160, storage),
+            instances: GrowBuffer::new(device, "instances", 64 * 176, storage),
             materials: GrowBuffer::new(device, "materials", 16 * 80, storage),
             light_indices: GrowBuffer::new(device, "light indices", 256 * 4, storage),
+            waves: GrowBuffer::new(device, "waves", 16 * 32, storage),
         };
         let meshes = MeshCache::new(device);
         Self {

@@ -15,6 +15,12 @@ use crate::shader_program::ProgramSource;
 pub const INTERFACE_WGSL: &str = include_str!("interface.wgsl");
 /// D3D9 fixed-function lighting helpers.
 pub const LIGHTING_WGSL: &str = include_str!("lighting.wgsl");
+/// sin/cos modes of the water programs (part of the prelude).
+pub const SINCOS_WGSL: &str = include_str!("sincos.wgsl");
+/// The Ripple.vsh program body.
+pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
+/// The lit water program body.
+pub const WATER_WGSL: &str = include_str!("water.wgsl");
 /// The fixed-function program body.
 pub const FIXED_FUNCTION_WGSL: &str = include_str!("fixed_function.wgsl");
 /// The unlit vertex-colour program body.
@@ -210,7 +216,11 @@ impl Variant {
 
 fn prelude_lines() -> u32 {
     // preprocess() ends every line with a newline; the prelude is joined with one more.
-    (INTERFACE_WGSL.lines().count() + 1 + LIGHTING_WGSL.lines().count()) as u32
+    (INTERFACE_WGSL.lines().count()
+        + 1
+        + LIGHTING_WGSL.lines().count()
+        + 1
+        + SINCOS_WGSL.lines().count()) as u32
 }
 
 /// Short name of a shade mode.
@@ -284,13 +294,14 @@ pub fn compose(body: &str, variant: Variant) -> Result<String, PreprocessError> 
         ShadeMode::Gouraud => "@interpolate(perspective, center)",
         ShadeMode::Flat => "@interpolate(flat)",
     };
-    let prelude =
-        preprocess(&format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}"), variant).map_err(|e| {
-            PreprocessError {
-                line: 0,
-                message: format!("engine prelude line {}: {}", e.line, e.message),
-            }
-        })?;
+    let prelude = preprocess(
+        &format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}"),
+        variant,
+    )
+    .map_err(|e| PreprocessError {
+        line: 0,
+        message: format!("engine prelude line {}: {}", e.line, e.message),
+    })?;
     let body = preprocess(body, variant)?;
     let mut out = String::with_capacity(prelude.len() + body.len());
     out.push_str(&prelude);
@@ -401,7 +412,7 @@ mod tests {
                 count += 1;
             }
         }
-        assert_eq!(count, 8);
+        assert_eq!(count, 16);
     }
 
     #[test]

@@ -1,0 +1,129 @@
+// Lit water: a flat grid (object xz plane) displaced along object y by damped travelling
+// waves, with analytic normals, then D3D9's fixed-function lighting per vertex or per pixel.
+// Mirrored in f64 by reference/water.rs.
+
+struct Surface {
+    position: vec3<f32>,
+    normal: vec3<f32>,
+};
+
+// height = sum a * exp(-alpha d) * sin(k d + phase); normal = normalize(-dh/dx, 1, -dh/dz).
+fn water_surface(instance: u32, p: vec3<f32>) -> Surface {
+    let inst = instances[instance];
+    var h = 0.0;
+    var gx = 0.0;
+    var gz = 0.0;
+    for (var i = 0u; i < inst.wave_count; i = i + 1u) {
+        let w = waves[inst.wave_offset + i];
+        let dx = p.x - w.a.x;
+        let dz = p.z - w.a.y;
+        let d = sqrt(dx * dx + dz * dz);
+        let envelope = w.a.z * exp(-w.b.y * d);
+        let sc = sincos(inst.sincos, w.a.w * d + w.b.x);
+        h = h + envelope * sc.x;
+        // d/dd of envelope * sin; the d = 0 vertex is the cone's tip: no slope from it
+        if (d > 0.0) {
+            let slope = envelope * (w.a.w * sc.y - w.b.y * sc.x) / d;
+            gx = gx + slope * dx;
+            gz = gz + slope * dz;
+        }
+    }
+    return Surface(vec3<f32>(p.x, p.y + h, p.z), normalize(vec3<f32>(-gx, 1.0, -gz)));
+}
+
+fn water_texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
+    var rgb = color0.rgb;
+    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
+        rgb = rgb + color1.rgb;
+    }
+    return saturate(vec4<f32>(rgb, color0.a));
+}
+
+fn water_lit(input: VertexInput, s: Surface) -> LitVertex {
+    return d3d9_light_vertex(
+        input.instance,
+        view_position(input.instance, s.position),
+        view_normal(input.instance, s.normal),
+        vertex_color1(input),
+        vertex_color2(input),
+    );
+}
+
+#if PER_PIXEL
+struct VertexOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @COLOR_INTERP view_position: vec3<f32>,
+    @location(1) @COLOR_INTERP view_normal: vec4<f32>,
+    @location(2) @COLOR_INTERP color1: vec4<f32>,
+    @location(3) @COLOR_INTERP color2: vec4<f32>,
+    @location(4) @interpolate(flat) instance: u32,
+};
+
+@vertex
+fn vs_main(input: VertexInput) -> VertexOutput {
+    let s = water_surface(input.instance, input.position);
+    let n = view_normal(input.instance, s.normal);
+    return VertexOutput(
+        d3d9_pixel_center(clip_position(input.instance, s.position)),
+        view_position(input.instance, s.position),
+        vec4<f32>(n, min(length(n), FLT_MAX)),
+        vertex_color1(input),
+        vertex_color2(input),
+        input.instance,
+    );
+}
+
+@fragment
+fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+    let l = d3d9_light_vertex(
+        input.instance,
+        input.view_position,
+        normalize_or_zero(input.view_normal.xyz) * min(input.view_normal.w, FLT_MAX),
+        input.color1,
+        input.color2,
+    );
+    return water_texture_stages(l.color0, l.color1);
+}
+#else
+struct VertexOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @COLOR_INTERP color0: vec4<f32>,
+    @location(1) @COLOR_INTERP color1: vec4<f32>,
+};
+
+@vertex
+fn vs_main(input: VertexInput) -> VertexOutput {
+    let s = water_surface(input.instance, input.position);
+    let l = water_lit(input, s);
+    return VertexOutput(d3d9_pixel_center(clip_position(input.instance, s.position)), l.color0, l.color1);
+}
+
+@fragment
+fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+    return water_texture_stages(input.color0, input.color1);
+}
+#endif
+
+struct ProbeOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @interpolate(flat) color0: vec4<f32>,
+    @location(1) @interpolate(flat) color1: vec4<f32>,
+};
+
+struct ProbeTargets {
+    @location(0) color0: vec4<f32>,
+    @location(1) color1: vec4<f32>,
+};
+
+// Probe: colour0 = the lit diffuse colour, colour1 = (height, object normal).
+@vertex
+fn vs_probe(input: VertexInput) -> ProbeOutput {
+    let s = water_surface(input.instance, input.position);
+    let l = water_lit(input, s);
+    return ProbeOutput(probe_position(input), l.color0, vec4<f32>(s.position.y - input.position.y, s.normal));
+}
+
+@fragment
+fn fs_probe(input: ProbeOutput) -> ProbeTargets {
+    return ProbeTargets(input.color0, input.color1);
+}
