@@ -20,7 +20,8 @@ use std::path::{Path, PathBuf};
 
 use crate::image_io::save_png;
 
-/// Set to `1` to write the rendered images as the new goldens instead of comparing.
+/// Set to `1` to write the rendered images as the new goldens where they no longer match
+/// (a golden still within tolerance is kept).
 pub const UPDATE_ENV: &str = "ENGINE_UPDATE_GOLDEN";
 
 /// How far an image may be from its golden.
@@ -156,6 +157,10 @@ pub fn compare(
         message,
     };
     if update {
+        // Keep a golden the image still matches, so regenerating does not churn files.
+        if let Ok(report) = compare(image, golden, tolerance, false) {
+            return Ok(report);
+        }
         save_png(image, golden).map_err(|e| io(e.to_string()))?;
         return Ok(Report {
             golden: golden.to_path_buf(),

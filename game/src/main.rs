@@ -2,6 +2,7 @@
 //!
 //! ```text
 //! game render SCENE.ron --out FILE.png [--size WxH] [--lighting per-vertex|per-pixel]
+//!     [--time SECONDS]
 //! ```
 
 use std::path::PathBuf;
@@ -11,14 +12,17 @@ use anyhow::{bail, Context, Result};
 
 const USAGE: &str = "usage:
   game render SCENE.ron --out FILE.png [--size WxH] [--lighting per-vertex|per-pixel]
+              [--time SECONDS]
       Renders a scene file headless (no display needed) and writes a PNG.
-      --lighting overrides the scene's lighting_mode (default: the scene's, per-vertex).";
+      --lighting overrides the scene's lighting_mode (default: the scene's, per-vertex).
+      --time sets the scene time in seconds (water and ripple scenes animate with it).";
 
 struct RenderArgs {
     scene: PathBuf,
     out: PathBuf,
     size: Option<(u32, u32)>,
     lighting: Option<engine::LightingMode>,
+    time: Option<f64>,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
@@ -44,6 +48,7 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
     let mut out = None;
     let mut size = None;
     let mut lighting = None;
+    let mut time = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -51,6 +56,17 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
                 out = Some(PathBuf::from(it.next().context("--out needs a file name")?))
             }
             "--size" => size = Some(parse_size(it.next().context("--size needs WxH")?)?),
+            "--time" => {
+                let t: f64 = it
+                    .next()
+                    .context("--time needs seconds")?
+                    .parse()
+                    .context("--time must be a number of seconds")?;
+                if !t.is_finite() {
+                    bail!("--time must be finite");
+                }
+                time = Some(t);
+            }
             "--lighting" => {
                 lighting = Some(match it.next().map(String::as_str) {
                     Some("per-vertex") => engine::LightingMode::PerVertex,
@@ -71,6 +87,7 @@ fn parse_render(args: &[String]) -> Result<RenderArgs> {
         out: out.with_context(|| format!("--out FILE.png is required\n{USAGE}"))?,
         size,
         lighting,
+        time,
     })
 }
 
@@ -78,6 +95,9 @@ fn render(args: RenderArgs) -> Result<()> {
     let mut loaded = engine::load_scene_file(&args.scene)?;
     if let Some(mode) = args.lighting {
         loaded.scene.states.lighting_mode = mode;
+    }
+    if let Some(t) = args.time {
+        loaded.scene.time.seconds = t;
     }
     for w in &loaded.warnings {
         eprintln!("{}: {w}", args.scene.display());

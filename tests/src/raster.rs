@@ -8,8 +8,8 @@
 
 use std::collections::HashMap;
 
-use engine::glam::{DVec2, DVec3, DVec4, Mat4};
-use engine::reference::{self, RefVertex};
+use engine::glam::{DMat4, DVec2, DVec3, DVec4, Mat4};
+use engine::reference::{self, water, RefVertex};
 use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
 /// Result of comparing a GPU image with the CPU raster.
@@ -101,8 +101,86 @@ enum Shading {
     PerPixel(reference::EntityInputs),
 }
 
-/// The f64 reference image of the fixed-function and unlit entities of `scene`.
+/// The f64 reference image of the built-in programs' entities of `scene` (the water
+/// programs with the seed's sin/cos series, as the GPU's default mode).
 pub fn rasterize(scene: &Scene, w: usize, h: usize) -> RefImage {
+    rasterize_with(scene, w, h, false)
+}
+
+/// Clip positions and shading of one entity, or `None` for a program without a reference.
+/// `exact`: the water programs use the true sin/cos (the ideal surface) instead of the seed's
+/// series.
+fn entity_raster_inputs(
+    scene: &Scene,
+    e: hecs::Entity,
+    mesh: &Mesh,
+    world: Mat4,
+    clip_from_world: &DMat4,
+    exact: bool,
+) -> Option<(Vec<DVec4>, Shading)> {
+    let per_pixel = scene.states.lighting_mode == LightingMode::PerPixel;
+    let clip_from_object = *clip_from_world * world.as_dmat4();
+    let program = scene
+        .world
+        .get::<&ShaderProgram>(e)
+        .map(|p| *p)
+        .unwrap_or_default();
+    let t = scene.time.seconds;
+    if program == ShaderProgram::RIPPLE {
+        let (clip, lit) = mesh
+            .vertices
+            .iter()
+            .map(|v| {
+                let (x, z) = (v.position.x as f64, v.position.y as f64);
+                let (height, c, _) = water::ripple_vertex(x, z, t, exact);
+                let c = c.clamp(0.0, 1.0);
+                (
+                    clip_from_object * DVec4::new(x, height, z, 1.0),
+                    (DVec4::splat(c), DVec4::ZERO),
+                )
+            })
+            .unzip();
+        return Some((clip, Shading::PerVertex(lit)));
+    }
+    if program == ShaderProgram::WATER {
+        let waves = scene.world.get::<&engine::WaterWaves>(e).ok()?.clone();
+        let mut inputs = water::water_inputs(scene, e, exact)?;
+        let clip = mesh
+            .vertices
+            .iter()
+            .map(|v| {
+                let (p, _) = water::water_surface(&waves, t, v.position.as_dvec3(), exact);
+                clip_from_object * p.extend(1.0)
+            })
+            .collect();
+        if per_pixel {
+            return Some((clip, Shading::PerPixel(inputs)));
+        }
+        let lit = inputs
+            .vertices
+            .drain(..)
+            .map(|v| {
+                engine::reference::light_vertex(&v, &inputs.material, &scene.states, &inputs.lights)
+            })
+            .collect();
+        return Some((clip, Shading::PerVertex(lit)));
+    }
+    let inputs = reference::entity_inputs(scene, e)?;
+    let clip = mesh
+        .vertices
+        .iter()
+        .map(|v| clip_from_object * v.position.as_dvec3().extend(1.0))
+        .collect();
+    let shading = if per_pixel && inputs.program == ShaderProgram::FIXED_FUNCTION {
+        Shading::PerPixel(inputs)
+    } else {
+        Shading::PerVertex(reference::light_entity(scene, e)?)
+    };
+    Some((clip, shading))
+}
+
+/// [`rasterize`], choosing exact (`true`) or seed sin/cos for the water programs.
+pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImage {
     fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
         let ab = b - a;
         let t = ((p - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
@@ -129,24 +207,12 @@ pub fn rasterize(scene: &Scene, w: usize, h: usize) -> RefImage {
         })
         .collect();
     entities.sort_by_key(|(e, _, _)| e.id());
-    let per_pixel = scene.states.lighting_mode == LightingMode::PerPixel;
     for (e, mesh, world) in entities {
-        let Some(inputs) = reference::entity_inputs(scene, e) else {
+        let Some((clip, shading)) =
+            entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact)
+        else {
             continue;
         };
-        let shading = if per_pixel && inputs.program == ShaderProgram::FIXED_FUNCTION {
-            Shading::PerPixel(inputs)
-        } else if let Some(lit) = reference::light_entity(scene, e) {
-            Shading::PerVertex(lit)
-        } else {
-            continue;
-        };
-        let clip_from_object = clip_from_world * world.as_dmat4();
-        let clip: Vec<DVec4> = mesh
-            .vertices
-            .iter()
-            .map(|v| clip_from_object * v.position.as_dvec3().extend(1.0))
-            .collect();
         let screen = |c: DVec4| {
             DVec2::new(
                 (c.x / c.w + 1.0) * 0.5 * w as f64,

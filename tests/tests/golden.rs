@@ -20,7 +20,7 @@ fn every_example_scene_matches_its_golden_image() {
         let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
         let (w, h) = loaded.size.unwrap_or((320, 240));
         let mut variants = vec![(stem.clone(), LightingMode::PerVertex)];
-        if stem.starts_with("pixel_") {
+        if stem.starts_with("pixel_") || stem == "water" {
             variants.push((format!("{stem}-per_pixel"), LightingMode::PerPixel));
         }
         for (name, mode) in variants {

@@ -22,7 +22,9 @@ fn scene_error(r: &mut Renderer, scene: &Scene) -> f64 {
     let mut worst = 0.0f64;
     for e in entities {
         let gpu = r.probe_vertices(scene, e).unwrap();
-        let reference = engine::reference::light_entity(scene, e).unwrap();
+        let Some(reference) = engine::reference::light_entity(scene, e) else {
+            continue; // the water programs probe other outputs (tests/water.rs)
+        };
         assert_eq!(gpu.len(), reference.len());
         for (g, (c0, c1)) in gpu.iter().zip(&reference) {
             assert!(

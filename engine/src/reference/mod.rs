@@ -1,6 +1,8 @@
 //! The f64 CPU reference of the engine's equations, independent of the GPU path.
 
 pub mod lighting;
+pub mod sincos;
+pub mod water;
 
 use glam::{DMat4, DVec3, DVec4};
 

@@ -83,3 +83,21 @@ pub fn finite4_opt<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f32; 4]>, 
         .map(all_finite)
         .transpose()
 }
+
+/// Two finite floats.
+pub fn finite2<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 2], D::Error> {
+    let v = <[f32; 2]>::deserialize(d)?;
+    for x in v {
+        finite_or_err::<D::Error>(x, "a finite number")?;
+    }
+    Ok(v)
+}
+
+/// A finite f64 (times in seconds).
+pub fn finite64<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    let x = f64::deserialize(d)?;
+    if !x.is_finite() {
+        return Err(D::Error::custom(format!("{x} is not finite")));
+    }
+    Ok(x)
+}

@@ -25,6 +25,9 @@ pub struct SceneFile {
     pub lights: Vec<LightFile>,
     /// Drawn objects.
     pub objects: Vec<ObjectFile>,
+    /// Scene time in seconds (what animated programs such as the water draw at).
+    #[serde(deserialize_with = "checked::finite64")]
+    pub time: f64,
 }
 
 /// Render states, D3D9 defaults.
@@ -292,6 +295,22 @@ pub enum MeshFile {
         #[serde(default)]
         topology: Topology,
     },
+    /// Ripple.vsh's grid: (x, z) in the position's x and y.
+    RippleGrid {
+        /// Quads per side (>= 1).
+        cells: u32,
+        /// Side length, world units.
+        #[serde(deserialize_with = "checked::positive")]
+        size: f32,
+    },
+    /// A flat xz grid facing +y for the lit water to displace.
+    WaterGrid {
+        /// Quads per side (>= 1).
+        cells: u32,
+        /// Side length, world units.
+        #[serde(deserialize_with = "checked::positive")]
+        size: f32,
+    },
     /// Every primitive of a glTF 2.0 file (`.gltf` or `.glb`), node transforms applied,
     /// converted to the engine's left-handed, clockwise convention.
     Gltf {
@@ -338,8 +357,51 @@ pub enum ProgramFile {
     FixedFunction,
     /// Unlit vertex colour.
     Unlit,
+    /// The seed's Ripple.vsh (use a `RippleGrid` mesh).
+    Ripple,
+    /// Lit water displaced by `waves` (use a `WaterGrid` mesh).
+    Water,
     /// A custom WGSL program body (path relative to the scene file).
     Wgsl(String),
+}
+
+/// A wave source of a water object (see `engine::WaveSource`; defaults from there).
+#[derive(Debug, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[allow(missing_docs)] // reason: each field is the WaveSource field of the same name
+pub struct WaveFile {
+    #[serde(deserialize_with = "checked::finite2")]
+    pub position: [f32; 2],
+    #[serde(deserialize_with = "checked::finite")]
+    pub amplitude: f32,
+    #[serde(deserialize_with = "checked::positive")]
+    pub wavenumber: f32,
+    #[serde(deserialize_with = "checked::finite")]
+    pub angular_frequency: f32,
+    #[serde(deserialize_with = "checked::finite")]
+    pub phase: f32,
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub spatial_damping: f32,
+    #[serde(deserialize_with = "checked::non_negative")]
+    pub temporal_damping: f32,
+    #[serde(deserialize_with = "checked::finite64")]
+    pub start_time: f64,
+}
+
+impl Default for WaveFile {
+    fn default() -> Self {
+        let d = crate::water::WaveSource::default();
+        Self {
+            position: d.position.to_array(),
+            amplitude: d.amplitude,
+            wavenumber: d.wavenumber,
+            angular_frequency: d.angular_frequency,
+            phase: d.phase,
+            spatial_damping: d.spatial_damping,
+            temporal_damping: d.temporal_damping,
+            start_time: d.start_time,
+        }
+    }
 }
 
 /// A drawn object.
@@ -363,4 +425,10 @@ pub struct ObjectFile {
     /// Program.
     #[serde(default)]
     pub program: ProgramFile,
+    /// Wave sources (water objects).
+    #[serde(default)]
+    pub waves: Vec<WaveFile>,
+    /// sin/cos mode of the water programs.
+    #[serde(default)]
+    pub sincos: crate::water::SinCos,
 }

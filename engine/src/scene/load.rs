@@ -206,6 +206,7 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         lighting_mode: s.lighting_mode,
     };
     scene.clear_color = v4(file.clear_color);
+    scene.time.seconds = file.time;
     let camera = match file.camera {
         CameraFile::LookAt {
             eye,
@@ -311,6 +312,8 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         let program = match &o.program {
             ProgramFile::FixedFunction => ShaderProgram::FIXED_FUNCTION,
             ProgramFile::Unlit => ShaderProgram::UNLIT,
+            ProgramFile::Ripple => ShaderProgram::RIPPLE,
+            ProgramFile::Water => ShaderProgram::WATER,
             ProgramFile::Wgsl(rel) => {
                 let path = base.join(rel);
                 let wgsl = std::fs::read_to_string(&path).map_err(|e| {
@@ -354,9 +357,25 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
                 )
             }
         };
-        scene
+        let entity = scene
             .world
-            .spawn((Mesh::new(mesh), material, transform, program));
+            .spawn((Mesh::new(mesh), material, transform, program, o.sincos));
+        if !o.waves.is_empty() {
+            let mut waves = crate::water::WaterWaves::default();
+            for w in &o.waves {
+                waves.add(crate::water::WaveSource {
+                    position: glam::Vec2::from_array(w.position),
+                    amplitude: w.amplitude,
+                    wavenumber: w.wavenumber,
+                    angular_frequency: w.angular_frequency,
+                    phase: w.phase,
+                    spatial_damping: w.spatial_damping,
+                    temporal_damping: w.temporal_damping,
+                    start_time: w.start_time,
+                });
+            }
+            let _ = scene.world.insert_one(entity, waves);
+        }
     }
     for w in &warnings {
         log::warn!("{}: {w}", ctx.file.display());

@@ -122,6 +122,16 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
                 .collect();
             MeshData::new(vertices, indices, color1.is_some(), color2.is_some())
         }
+        MeshFile::RippleGrid { cells, size } | MeshFile::WaterGrid { cells, size } => {
+            if *cells == 0 || *cells > 2048 {
+                return Err(err("mesh", "a grid needs 1..=2048 cells per side".into()));
+            }
+            if matches!(o.mesh, MeshFile::RippleGrid { .. }) {
+                primitives::ripple_grid(*cells, *size)
+            } else {
+                primitives::water_grid(*cells, *size)
+            }
+        }
         MeshFile::Gltf { path } => {
             let base = ctx.file.parent().unwrap_or(Path::new(""));
             crate::gltf_import::load_gltf(base.join(path))
