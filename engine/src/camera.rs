@@ -1,6 +1,6 @@
 //! `Camera`: the view and projection (D3D9's `D3DTS_VIEW` and `D3DTS_PROJECTION`).
 
-use glam::{Mat4, Vec3};
+use glam::{DMat4, DVec3, Mat4, Vec3};
 
 use crate::d3d_matrix::{mat4_from_d3d, D3dMatrix};
 
@@ -31,11 +31,18 @@ pub enum Projection {
 }
 
 /// The camera: a view matrix plus a projection. One entity with a `Camera` is the active one.
+///
+/// A world point `p` is at `view_from_world * (p - origin)` in camera space. `origin` is f64
+/// so a camera far from the world origin keeps its precision: the look-at constructors put
+/// the eye there and keep `view_from_world` a rotation. Use [`Camera::view_from_world_f64`]
+/// for the complete transform.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
-    /// `view_from_world` (glam form). Lighting happens in this camera space: eye at origin,
-    /// looking along +z, y up.
+    /// `view_from_world` relative to `origin` (glam form). Lighting happens in this camera
+    /// space: eye at origin, looking along +z, y up.
     pub view_from_world: Mat4,
+    /// World position (f64) the view is relative to; 0 for explicit matrices.
+    pub origin: DVec3,
     /// The projection.
     pub projection: Projection,
 }
@@ -50,16 +57,38 @@ impl Camera {
         near: f32,
         far: f32,
     ) -> Self {
+        Self::look_at(
+            eye,
+            target,
+            up,
+            Projection::Perspective { fov_y, near, far },
+        )
+    }
+
+    /// A camera at `eye` looking at `target` with any projection (origin = eye).
+    pub fn look_at(eye: Vec3, target: Vec3, up: Vec3, projection: Projection) -> Self {
         Self {
-            view_from_world: Mat4::look_at_lh(eye, target, up),
-            projection: Projection::Perspective { fov_y, near, far },
+            view_from_world: Mat4::look_at_lh(Vec3::ZERO, target - eye, up),
+            origin: eye.as_dvec3(),
+            projection,
         }
+    }
+
+    /// The complete `view_from_world` in f64 (origin applied).
+    pub fn view_from_world_f64(&self) -> DMat4 {
+        self.view_from_world.as_dmat4() * DMat4::from_translation(-self.origin)
+    }
+
+    /// The complete `view_from_world` in f32 (loses precision far from the world origin).
+    pub fn view_matrix(&self) -> Mat4 {
+        self.view_from_world_f64().as_mat4()
     }
 
     /// Explicit D3D9 matrices (row-vector convention), as Wine's conformance tests set them.
     pub fn from_d3d(view: &D3dMatrix, projection: &D3dMatrix) -> Self {
         Self {
             view_from_world: mat4_from_d3d(view),
+            origin: DVec3::ZERO,
             projection: Projection::Matrix(mat4_from_d3d(projection)),
         }
     }
@@ -85,6 +114,7 @@ impl Default for Camera {
     fn default() -> Self {
         Self {
             view_from_world: Mat4::IDENTITY,
+            origin: DVec3::ZERO,
             projection: Projection::Matrix(Mat4::IDENTITY),
         }
     }

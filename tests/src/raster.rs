@@ -189,7 +189,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
 
     let camera = engine::render::extract::active_camera(&scene.world).unwrap();
     let clip_from_world =
-        (camera.clip_from_view(w as f32 / h as f32) * camera.view_from_world).as_dmat4();
+        camera.clip_from_view(w as f32 / h as f32).as_dmat4() * camera.view_from_world_f64();
     let clear = scene.clear_color.as_dvec4().clamp(DVec4::ZERO, DVec4::ONE);
     let mut colour = vec![clear; w * h];
     let mut depth = vec![1.0f64; w * h];

@@ -15,7 +15,7 @@ fn fixed_function_and_unlit_in_one_scene() {
     let quad_centre = {
         let cam = engine::render::extract::active_camera(&loaded.scene.world).unwrap();
         let clip = cam.clip_from_view(320.0 / 240.0)
-            * cam.view_from_world
+            * cam.view_matrix()
             * Vec3::new(1.3, 0.0, 0.0).extend(1.0);
         let ndc = clip.truncate() / clip.w;
         (

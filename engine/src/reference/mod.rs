@@ -58,7 +58,7 @@ pub struct EntityInputs {
 /// mesh or the scene no camera.
 pub fn entity_inputs(scene: &Scene, entity: hecs::Entity) -> Option<EntityInputs> {
     let camera = active_camera(&scene.world)?;
-    let view_from_world = camera.view_from_world.as_dmat4();
+    let view_from_world = camera.view_from_world_f64();
     let lights = scene_lights(scene, &view_from_world);
     let mesh = scene.world.get::<&Mesh>(entity).ok()?;
     let world_from_object = scene

@@ -66,7 +66,7 @@ pub fn water_inputs(scene: &Scene, entity: hecs::Entity, exact: bool) -> Option<
         .map(|t| t.world_from_object)
         .unwrap_or(glam::Mat4::IDENTITY)
         .as_dmat4();
-    let view_from_object = camera.view_from_world.as_dmat4() * world;
+    let view_from_object = camera.view_from_world_f64() * world;
     let normal_from_object = lighting::normal_matrix(&view_from_object);
     for (v, vtx) in inputs.vertices.iter_mut().zip(&mesh.vertices) {
         let (p, n) = water_surface(&waves, scene.time.seconds, vtx.position.as_dvec3(), exact);

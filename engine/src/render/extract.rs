@@ -103,11 +103,12 @@ pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
 }
 
 /// Camera-space GPU form of a light.
-pub fn light_to_raw(light: &Light, view_from_world: &Mat4) -> LightRaw {
+pub fn light_to_raw(light: &Light, view_from_world: &DMat4) -> LightRaw {
     // f64: a light far from the world origin keeps its camera-space precision.
-    let position = (view_from_world.as_dmat4() * light.position.as_dvec3().extend(1.0)).as_vec4();
+    let position = (*view_from_world * light.position.as_dvec3().extend(1.0)).as_vec4();
     let direction = view_from_world
-        .transform_vector3(light.direction)
+        .transform_vector3(light.direction.as_dvec3())
+        .as_vec3()
         .normalize_or_zero();
     LightRaw {
         diffuse: light.diffuse.to_array(),
@@ -188,16 +189,16 @@ pub fn extract_into(
     let states = scene.states;
     let time = scene.time.seconds;
 
+    let view64 = camera.view_from_world_f64();
     let mut lights: Vec<(hecs::Entity, LightRaw)> = scene
         .world
         .query::<(hecs::Entity, &Light)>()
         .iter()
-        .map(|(e, l)| (e, light_to_raw(l, &camera.view_from_world)))
+        .map(|(e, l)| (e, light_to_raw(l, &view64)))
         .collect();
     lights.sort_by_key(|(e, _)| e.id());
 
     let camera_space_instances = !is_rigid(&camera.view_from_world);
-    let view64 = camera.view_from_world.as_dmat4();
     let origin = if camera_space_instances {
         DVec3::ZERO
     } else {
@@ -205,12 +206,8 @@ pub fn extract_into(
         (eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL
     };
     let shifted = origin != DVec3::ZERO;
-    // view relative to the origin: V * T(origin), in f64
-    let view_from_world = if shifted {
-        (view64 * DMat4::from_translation(origin)).as_mat4()
-    } else {
-        camera.view_from_world
-    };
+    // view relative to the render origin: V * T(origin), in f64
+    let view_from_world = (view64 * DMat4::from_translation(origin)).as_mat4();
 
     let mut objects = std::mem::take(&mut out.objects);
     objects.clear();

@@ -2,13 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use glam::{EulerRot, Mat4, Quat, Vec3, Vec4};
+use glam::{EulerRot, Quat, Vec3, Vec4};
 
 use super::error::{SceneError, SceneWarning};
 use super::file::*;
 use super::mesh_file::build_mesh;
 use crate::camera::{Camera, Projection};
-use crate::d3d_matrix::mat4_from_d3d;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
 use crate::mesh::Mesh;
@@ -242,15 +241,14 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
             far,
         } => {
             check_camera(ctx, eye, target, near, far)?;
-            Camera {
-                view_from_world: Mat4::look_at_lh(v3(eye), v3(target), v3(up)),
-                projection: Projection::Orthographic { height, near, far },
-            }
+            Camera::look_at(
+                v3(eye),
+                v3(target),
+                v3(up),
+                Projection::Orthographic { height, near, far },
+            )
         }
-        CameraFile::Matrices { view, projection } => Camera {
-            view_from_world: mat4_from_d3d(&view),
-            projection: Projection::Matrix(mat4_from_d3d(&projection)),
-        },
+        CameraFile::Matrices { view, projection } => Camera::from_d3d(&view, &projection),
     };
     scene.world.spawn((camera,));
 

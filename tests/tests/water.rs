@@ -1,0 +1,236 @@
+//! The water programs on the GPU: each sin/cos mode's error bound (measured on the GPU's
+//! own outputs), Ripple.vsh against its f64 reference, the d = 0 vertex, stability at
+//! t = 1e6 s and 1e6 units from the origin, and culling bounds that include the waves.
+
+use engine::glam::{DVec3, Mat4, Vec2, Vec3, Vec4};
+use engine::reference::water::{ripple_vertex, water_surface};
+use engine::{
+    primitives, Camera, Light, LightKind, Material, Mesh, RenderOptions, Scene, ShaderProgram,
+    SinCos, Transform, WaterWaves, WaveSource,
+};
+use scene_tests::renderer;
+
+fn camera(eye: Vec3, target: Vec3) -> Camera {
+    Camera::look_at_perspective(eye, target, Vec3::Y, 50f32.to_radians(), 0.1, 100.0)
+}
+
+fn ripple_scene(time: f64, mode: SinCos) -> (Scene, hecs::Entity) {
+    let mut scene = Scene::new();
+    scene.time.seconds = time;
+    scene
+        .world
+        .spawn((camera(Vec3::new(0.0, 2.0, -2.5), Vec3::ZERO),));
+    let e = scene.world.spawn((
+        Mesh::new(primitives::ripple_grid(64, 2.0)),
+        ShaderProgram::RIPPLE,
+        mode,
+        Transform::default(),
+    ));
+    (scene, e)
+}
+
+#[test]
+fn every_sincos_mode_meets_its_bound_on_the_gpu() {
+    let Some(mut r) = renderer() else { return };
+    // d reaches sqrt(2): theta = d * 9 sweeps 0 .. 12.7 (the wrap is exercised twice).
+    let bounds = [
+        (SinCos::SeedTaylor, 0.0753, 0.2116),
+        (SinCos::RangeReduced, 4e-6, 4e-6),
+        (SinCos::Native, 1.0 / 2048.0, 1.0 / 2048.0),
+    ];
+    for (mode, sin_bound, cos_bound) in bounds {
+        let (scene, e) = ripple_scene(9.0, mode);
+        let out = r.probe_vertices(&scene, e).unwrap();
+        let (mut es, mut ec) = (0.0f64, 0.0f64);
+        for v in &out {
+            let theta = v.color1.w as f64;
+            es = es.max((v.color1.y as f64 - theta.sin()).abs());
+            ec = ec.max((v.color1.z as f64 - theta.cos()).abs());
+            assert!(
+                v.color0.is_finite() && v.color1.is_finite(),
+                "{mode:?}: NaN/inf"
+            );
+        }
+        println!(
+            "{mode:?}: max sin error {es:.3e}, cos {ec:.3e} over {} vertices",
+            out.len()
+        );
+        assert!(
+            es <= sin_bound && ec <= cos_bound,
+            "{mode:?}: {es:e} {ec:e}"
+        );
+    }
+}
+
+#[test]
+fn ripple_matches_its_f64_reference_and_d0_is_finite() {
+    let Some(mut r) = renderer() else { return };
+    let (scene, e) = ripple_scene(12.0, SinCos::SeedTaylor);
+    let out = r.probe_vertices(&scene, e).unwrap();
+    let mesh = scene.world.get::<&Mesh>(e).unwrap().clone();
+    let (mut eh, mut ec) = (0.0f64, 0.0f64);
+    let mut saw_centre = false;
+    for (v, vtx) in out.iter().zip(&mesh.vertices) {
+        let (x, z) = (vtx.position.x as f64, vtx.position.y as f64);
+        let (height, colour, _) = ripple_vertex(x, z, 12.0, false);
+        eh = eh.max((v.color1.x as f64 - height).abs());
+        ec = ec.max((v.color0.x as f64 - colour.clamp(0.0, 1.0)).abs());
+        if x == 0.0 && z == 0.0 {
+            saw_centre = true;
+            // d = 0: rsq(0) = FLT_MAX, so theta = 0, sin 0, cos 1, colour 0
+            assert_eq!(v.color1.w, 0.0);
+            assert_eq!(v.color0.x, 0.0);
+        }
+    }
+    println!("Ripple.vsh vs f64 seed reference: height {eh:.2e}, colour {ec:.2e}");
+    assert!(saw_centre, "the grid has its d = 0 vertex");
+    // f32 theta = d * t carries ~1e-6 relative error; the series' slope is <= ~3 near pi.
+    assert!(eh <= 1e-5 && ec <= 1e-4, "{eh:e} {ec:e}");
+}
+
+fn water_scene(time: f64, mode: SinCos, offset: Vec3) -> (Scene, hecs::Entity) {
+    let mut scene = Scene::new();
+    scene.time.seconds = time;
+    scene.states.ambient = Vec4::splat(0.1);
+    scene.states.specular_enable = true;
+    scene
+        .world
+        .spawn((camera(offset + Vec3::new(0.0, 3.0, -5.0), offset),));
+    scene.world.spawn((Light {
+        kind: LightKind::Point,
+        diffuse: Vec4::ONE,
+        specular: Vec4::ONE,
+        position: offset + Vec3::new(1.0, 2.0, 0.0),
+        range: 20.0,
+        attenuation0: 1.0,
+        ..Default::default()
+    },));
+    let mut waves = WaterWaves::default();
+    waves.add(WaveSource {
+        position: Vec2::new(0.0, 0.0),
+        amplitude: 0.15,
+        wavenumber: 5.0,
+        angular_frequency: 3.7,
+        temporal_damping: 0.0, // keeps its amplitude at t = 1e6
+        ..Default::default()
+    });
+    waves.add(WaveSource {
+        position: Vec2::new(0.0, 0.0), // on a vertex: the d = 0 case
+        amplitude: 0.05,
+        wavenumber: 9.0,
+        angular_frequency: 6.1,
+        phase: 0.4,
+        temporal_damping: 0.0,
+        ..Default::default()
+    });
+    let e = scene.world.spawn((
+        Mesh::new(primitives::water_grid(32, 6.0)),
+        ShaderProgram::WATER,
+        mode,
+        waves,
+        Material {
+            diffuse: Vec4::new(0.2, 0.4, 0.7, 1.0),
+            ambient: Vec4::ONE,
+            specular: Vec4::ONE,
+            power: 30.0,
+            ..Default::default()
+        },
+        Transform::from_translation(offset),
+    ));
+    (scene, e)
+}
+
+/// Max height and normal error of the GPU's displaced vertices against the exact surface.
+fn surface_error(r: &mut engine::Renderer, scene: &Scene, e: hecs::Entity) -> (f64, f64) {
+    let out = r.probe_vertices(scene, e).unwrap();
+    let mesh = scene.world.get::<&Mesh>(e).unwrap().clone();
+    let waves = scene.world.get::<&WaterWaves>(e).unwrap().clone();
+    let (mut eh, mut en) = (0.0f64, 0.0f64);
+    for (v, vtx) in out.iter().zip(&mesh.vertices) {
+        assert!(
+            v.color0.is_finite() && v.color1.is_finite(),
+            "NaN/inf output"
+        );
+        let (p, n) = water_surface(&waves, scene.time.seconds, vtx.position.as_dvec3(), true);
+        eh = eh.max((v.color1.x as f64 - p.y).abs());
+        let gpu_n = DVec3::new(v.color1.y as f64, v.color1.z as f64, v.color1.w as f64);
+        en = en.max((gpu_n - n).abs().max_element());
+    }
+    (eh, en)
+}
+
+#[test]
+fn water_is_as_accurate_at_a_million_seconds_as_at_one() {
+    let Some(mut r) = renderer() else { return };
+    for mode in [SinCos::RangeReduced, SinCos::Native] {
+        let (s1, e1) = water_scene(1.0, mode, Vec3::ZERO);
+        let (h1, n1) = surface_error(&mut r, &s1, e1);
+        let (s6, e6) = water_scene(1e6, mode, Vec3::ZERO);
+        let (h6, n6) = surface_error(&mut r, &s6, e6);
+        println!("{mode:?}: t = 1 s: height {h1:.2e}, normal {n1:.2e}; t = 1e6 s: height {h6:.2e}, normal {n6:.2e}");
+        // The bound at t = 1 for this mode (amplitude 0.2 x sin/cos error, slope x k):
+        let (hb, nb) = if mode == SinCos::RangeReduced {
+            (2e-6, 2e-5)
+        } else {
+            (2e-4, 2e-3)
+        };
+        assert!(h1 <= hb && n1 <= nb, "{mode:?} t=1: {h1:e} {n1:e}");
+        assert!(h6 <= hb && n6 <= nb, "{mode:?} t=1e6: {h6:e} {n6:e}");
+    }
+}
+
+#[test]
+fn water_a_million_units_from_the_origin_does_not_jitter() {
+    let Some(mut r) = renderer() else { return };
+    let (near, _) = water_scene(2.0, SinCos::RangeReduced, Vec3::ZERO);
+    let (far, _) = water_scene(2.0, SinCos::RangeReduced, Vec3::new(1e6, 0.0, -1e6));
+    let a = r.render(&near, 160, 120).unwrap();
+    let b = r.render(&far, 160, 120).unwrap();
+    let worst = a
+        .pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| (0..3).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap())
+        .max()
+        .unwrap();
+    let lit = a.pixels().filter(|p| p.0[2] > 40).count();
+    println!("1e6 units out: max diff {worst} LSB over {lit} water pixels");
+    assert!(lit > 2000);
+    assert!(worst <= 1, "{worst} LSB");
+}
+
+#[test]
+fn culling_bounds_include_the_wave_amplitude() {
+    let Some(mut r) = renderer() else { return };
+    // Camera looks along +z; the flat grid lies just below the frustum's bottom plane.
+    let build = |amplitude: f32| {
+        let mut scene = Scene::new();
+        scene
+            .world
+            .spawn((camera(Vec3::ZERO, Vec3::new(0.0, 0.0, 1.0)),));
+        let mut waves = WaterWaves::default();
+        waves.add(WaveSource {
+            amplitude,
+            temporal_damping: 0.0,
+            ..Default::default()
+        });
+        scene.world.spawn((
+            Mesh::new(primitives::water_grid(8, 2.0)),
+            ShaderProgram::WATER,
+            waves,
+            Material::default(),
+            Transform {
+                world_from_object: Mat4::from_translation(Vec3::new(0.0, -7.0, 10.0)),
+            },
+        ));
+        scene
+    };
+    r.options = RenderOptions::OPTIMISED;
+    r.render(&build(0.0), 64, 64).unwrap();
+    assert_eq!(r.stats().frustum_culled, 1, "flat: outside");
+    r.render(&build(1.5), 64, 64).unwrap();
+    assert_eq!(
+        r.stats().frustum_culled,
+        0,
+        "waves may reach into view: drawn"
+    );
+}
