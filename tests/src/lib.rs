@@ -1,6 +1,7 @@
 //! Shared helpers for the scene tests: a GPU that must exist, pixel access, tolerances.
 
 pub mod bench_scenes;
+pub mod plot;
 pub mod raster;
 
 use engine::glam::{DVec4, Vec4};

@@ -1,0 +1,138 @@
+//! Run time against error for the lit water: sin/cos mode x grid resolution x lighting mode.
+//!
+//! Per point: GPU frame time (median of 15 frames, each timed until `device.poll` reports the
+//! GPU finished, after 3 warm-up frames); the 8-bit image's error against the f64 reference
+//! image (max and RMS per channel in LSB, away from silhouettes); and the vertex stage's max
+//! height and normal error against the exact surface (vertex probe). The reference image is
+//! the exact surface (true sin/cos, f64) on the finest grid (512 x 512 cells), lit per pixel
+//! in f64 by the CPU raster. Writes a table (stdout and target/bench/water.md) and a plot of
+//! RMS error against frame time with the Pareto front (target/bench/water_pareto.png:
+//! colour = sin/cos mode: black seed Taylor, blue range-reduced, green native; filled =
+//! per-pixel, hollow = per-vertex; the red line joins the Pareto front).
+//!
+//! `cargo bench -p scene-tests --bench water`
+
+use std::time::Instant;
+
+use engine::glam::DVec3;
+use engine::reference::water::water_surface;
+use engine::{primitives, LightingMode, Mesh, Renderer, Scene, SinCos, WaterWaves};
+use scene_tests::plot::{pareto_front, save_pareto_plot, Point};
+use scene_tests::raster::rasterize_with;
+
+const W: u32 = 640;
+const H: u32 = 360;
+const SIZES: [u32; 6] = [16, 32, 64, 128, 256, 512];
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn scene(cells: u32, mode: SinCos, lighting: LightingMode) -> (Scene, hecs::Entity) {
+    let path = scene_tests::root().join("assets/scenes/water.ron");
+    let mut scene = engine::load_scene_file(path).unwrap().scene;
+    scene.states.lighting_mode = lighting;
+    let water = scene
+        .world
+        .query::<(hecs::Entity, &WaterWaves)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
+    scene
+        .world
+        .insert(
+            water,
+            (Mesh::new(primitives::water_grid(cells, 10.0)), mode),
+        )
+        .unwrap();
+    (scene, water)
+}
+
+fn main() {
+    let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
+    let mut out = String::new();
+    let mut line = |s: String| {
+        println!("{s}");
+        out.push_str(&s);
+        out.push('\n');
+    };
+    let t = Instant::now();
+    let (reference_scene, _) = scene(512, SinCos::RangeReduced, LightingMode::PerPixel);
+    let reference = rasterize_with(&reference_scene, W as usize, H as usize, true);
+    line(format!(
+        "adapter: {}; {W}x{H}; reference: exact surface, 512x512 cells, per-pixel, f64 ({:.1} s)\n",
+        r.gpu.describe(),
+        t.elapsed().as_secs_f64()
+    ));
+    line("| sin/cos | cells | lighting | frame ms | max err (LSB) | RMS err (LSB) | max height err | max normal err | Pareto |".into());
+    line("|---|---|---|---|---|---|---|---|---|".into());
+    let mut rows = Vec::new();
+    let mut points = Vec::new();
+    for mode in SinCos::ALL {
+        for cells in SIZES {
+            for lighting in [LightingMode::PerVertex, LightingMode::PerPixel] {
+                let (s, water) = scene(cells, mode, lighting);
+                for _ in 0..3 {
+                    r.render_and_wait(&s, W, H).unwrap();
+                }
+                let frame_ms = median(
+                    (0..15)
+                        .map(|_| {
+                            let t = Instant::now();
+                            r.render_and_wait(&s, W, H).unwrap();
+                            t.elapsed().as_secs_f64() * 1e3
+                        })
+                        .collect(),
+                );
+                let image = r.render(&s, W, H).unwrap();
+                let diff = reference.compare(&image);
+                let probed = r.probe_vertices(&s, water).unwrap();
+                let mesh = s.world.get::<&Mesh>(water).unwrap().clone();
+                let waves = s.world.get::<&WaterWaves>(water).unwrap().clone();
+                let (mut eh, mut en) = (0.0f64, 0.0f64);
+                for (v, vtx) in probed.iter().zip(&mesh.vertices) {
+                    let (p, n) =
+                        water_surface(&waves, s.time.seconds, vtx.position.as_dvec3(), true);
+                    eh = eh.max((v.color1.x as f64 - p.y).abs());
+                    let g = DVec3::new(v.color1.y as f64, v.color1.z as f64, v.color1.w as f64);
+                    en = en.max((g - n).abs().max_element());
+                }
+                points.push(Point {
+                    x: frame_ms,
+                    y: diff.rms_lsb.max(1e-3),
+                    colour: match mode {
+                        SinCos::SeedTaylor => [0, 0, 0],
+                        SinCos::RangeReduced => [0, 90, 220],
+                        SinCos::Native => [0, 160, 60],
+                    },
+                    filled: lighting == LightingMode::PerPixel,
+                });
+                rows.push((
+                    mode,
+                    cells,
+                    lighting,
+                    frame_ms,
+                    diff.max_lsb,
+                    diff.rms_lsb,
+                    eh,
+                    en,
+                ));
+            }
+        }
+    }
+    let front = pareto_front(&points);
+    for (i, (mode, cells, lighting, ms, max, rms, eh, en)) in rows.iter().enumerate() {
+        line(format!(
+            "| {mode:?} | {cells}x{cells} | {lighting:?} | {ms:.2} | {max} | {rms:.3} | {eh:.2e} | {en:.2e} | {} |",
+            if front.contains(&i) { "yes" } else { "" }
+        ));
+    }
+    let dir = scene_tests::root().join("target/bench");
+    std::fs::create_dir_all(&dir).unwrap();
+    let plot = dir.join("water_pareto.png");
+    save_pareto_plot(&points, &plot).unwrap();
+    line(format!("\nplot: {}", plot.display()));
+    std::fs::write(dir.join("water.md"), out).unwrap();
+}
