@@ -6,6 +6,8 @@
 //! space; NDC depth 0..1; clockwise front faces; D3D9 pixel centres; colours are unbounded
 //! floats in, saturated out, written to 8-bit UNORM without sRGB encoding.
 
+pub mod app;
+pub mod audio;
 mod base64;
 pub mod camera;
 pub mod d3d_matrix;
@@ -16,6 +18,7 @@ pub mod image_io;
 pub mod light;
 pub mod material;
 pub mod mesh;
+pub mod overlay;
 pub mod primitives;
 pub mod reference;
 pub mod render;
@@ -32,7 +35,7 @@ pub use gltf_import::{load_gltf, GltfError, GltfModel, GltfPart};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, Vertex};
-pub use render::{GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
+pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,

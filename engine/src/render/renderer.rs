@@ -3,6 +3,7 @@
 use glam::Vec4;
 
 use crate::error::RenderError;
+use crate::overlay::{Font, OverlayPass, OverlayText};
 use crate::render::batch::{Batcher, RenderOptions};
 use crate::render::extract::{extract_into, ExtractedFrame};
 use crate::render::gpu::GpuContext;
@@ -11,6 +12,7 @@ use crate::render::grow_buffer::GrowBuffer;
 use crate::render::mesh_cache::MeshCache;
 use crate::render::pipelines::{Layouts, PassKind, PipelineCache, COLOR_FORMAT, DEPTH_FORMAT};
 use crate::render::prepare::{Mirror, PreparedFrame};
+use crate::render::present::PresentPass;
 use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
 use crate::render::readback::ReadbackBuffer;
 use crate::render::targets::{TargetDesc, TargetPool};
@@ -77,6 +79,8 @@ pub struct Renderer {
     pub(crate) stats: FrameStats,
     pub(crate) batcher: Batcher,
     frame_scratch: ExtractedFrame,
+    overlay_pass: Option<OverlayPass>,
+    present_pass: PresentPass,
     last: Option<PreparedFrame>,
 }
 
@@ -113,6 +117,8 @@ impl Renderer {
             stats: FrameStats::default(),
             batcher: Batcher::default(),
             frame_scratch: ExtractedFrame::default(),
+            overlay_pass: None,
+            present_pass: PresentPass::default(),
             last: None,
         }
     }
@@ -191,8 +197,16 @@ impl Renderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
-        self.run_frame(scene, width, height, true)?
-            .ok_or_else(|| RenderError::Gpu("the readback pass did not run".into()))
+        self.render_frame(
+            scene,
+            width,
+            height,
+            FrameRequest {
+                read_back: true,
+                ..Default::default()
+            },
+        )?
+        .ok_or_else(|| RenderError::Gpu("the readback pass did not run".into()))
     }
 
     /// Renders `scene` into the offscreen target without reading it back, and returns once
@@ -203,15 +217,18 @@ impl Renderer {
         width: u32,
         height: u32,
     ) -> Result<(), RenderError> {
-        self.run_frame(scene, width, height, false).map(|_| ())
+        self.render_frame(scene, width, height, FrameRequest::default())
+            .map(|_| ())
     }
 
-    fn run_frame(
+    /// Renders one frame: the scene, then the overlay text if any; then presents it onto a
+    /// surface view and/or reads it back. Without `read_back` it waits until the GPU is done.
+    pub fn render_frame(
         &mut self,
         scene: &Scene,
         width: u32,
         height: u32,
-        read_back: bool,
+        request: FrameRequest<'_>,
     ) -> Result<Option<image::RgbaImage>, RenderError> {
         self.check_size(width, height)?;
         let scope = self
@@ -246,7 +263,24 @@ impl Renderer {
                 format: DEPTH_FORMAT,
             },
         );
-        let readback = read_back.then(|| ReadbackBuffer::new(&device, width, height, 4));
+        let readback = request
+            .read_back
+            .then(|| ReadbackBuffer::new(&device, width, height, 4));
+        let overlay = match request.overlay {
+            Some((font, text)) if !text.lines.is_empty() => {
+                if self.overlay_pass.is_none() {
+                    self.overlay_pass = Some(OverlayPass::new(&device, COLOR_FORMAT)?);
+                }
+                self.overlay_pass
+                    .as_ref()
+                    .and_then(|p| p.prepare(&device, font, text, width, height))
+            }
+            _ => None,
+        };
+        let overlay_pass = self.overlay_pass.as_ref();
+        let mut present_error = None;
+        let present_pass = &mut self.present_pass;
+        let present_target = request.present;
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
@@ -290,10 +324,22 @@ impl Renderer {
                 prepared.record(&mut pass, 0, true);
             },
         );
+        // The final image: the scene, with the overlay drawn over it when there is one.
+        let final_name = if overlay.is_some() { "frame" } else { "color" };
+        if let (Some(ov), Some(pass)) = (&overlay, overlay_pass) {
+            graph.add_pass(
+                PassDesc {
+                    name: "overlay",
+                    reads: vec!["color"],
+                    writes: vec!["frame"],
+                },
+                |encoder| pass.record(encoder, &color_view, ov),
+            );
+        }
         graph.add_pass(
             PassDesc {
                 name: "readback",
-                reads: vec!["color"],
+                reads: vec![final_name],
                 writes: vec!["image"],
             },
             |encoder| {
@@ -302,17 +348,49 @@ impl Renderer {
                 }
             },
         );
-        let outputs: &[&str] = if read_back { &["image"] } else { &["color"] };
+        if present_target.is_some() {
+            graph.add_pass(
+                PassDesc {
+                    name: "present",
+                    reads: vec![final_name],
+                    writes: vec!["surface"],
+                },
+                |encoder| {
+                    if let Some((view, format)) = present_target {
+                        if let Err(e) =
+                            present_pass.record(&device, encoder, &color_view, view, format)
+                        {
+                            present_error = Some(e);
+                        }
+                    }
+                },
+            );
+        }
+        let mut outputs: Vec<&str> = Vec::new();
+        if request.read_back {
+            outputs.push("image");
+        }
+        if request.present.is_some() {
+            outputs.push("surface");
+        }
+        if outputs.is_empty() {
+            outputs.push(final_name);
+        }
         let passes = graph
-            .execute(&mut encoder, outputs)
+            .execute(&mut encoder, &outputs)
             .map_err(|e| RenderError::Gpu(e.to_string()))?;
+        if let Some(e) = present_error {
+            return Err(e);
+        }
         self.gpu.queue.submit([encoder.finish()]);
         let pixels = if let Some(rb) = readback {
             Some(rb.finish(&device)?)
-        } else {
+        } else if request.present.is_none() {
             device
                 .poll(wgpu::PollType::wait_indefinitely())
                 .map_err(|e| RenderError::Gpu(e.to_string()))?;
+            None
+        } else {
             None
         };
         if let Some(err) = pollster::block_on(scope.pop()) {
@@ -329,4 +407,15 @@ impl Renderer {
             })
             .transpose()
     }
+}
+
+/// What a frame produces besides the colour target.
+#[derive(Clone, Copy, Default)]
+pub struct FrameRequest<'a> {
+    /// Text drawn over the scene with this font.
+    pub overlay: Option<(&'a Font, &'a OverlayText)>,
+    /// A surface view (and its format) to present the frame onto, same size as the frame.
+    pub present: Option<(&'a wgpu::TextureView, wgpu::TextureFormat)>,
+    /// Read the frame back as an image (includes the overlay).
+    pub read_back: bool,
 }

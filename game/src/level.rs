@@ -1,0 +1,237 @@
+//! Building a level's scene through the engine's public API: water, lighthouse, rocks,
+//! harbour, lights.
+
+use std::path::Path;
+
+use engine::glam::{Quat, Vec2, Vec3, Vec4};
+use engine::{
+    primitives, Camera, Light, LightKind, Material, Mesh, Scene, ShaderProgram, SinCos, Transform,
+    WaterWaves, WaveSource,
+};
+
+use crate::rng::Rng;
+
+/// Where things are (world units; the sea is the y = 0 plane, boats come from +z).
+pub const LIGHTHOUSE: Vec3 = Vec3::new(-8.0, 0.0, -15.0);
+/// The lamp at the top of the lighthouse.
+pub const LAMP: Vec3 = Vec3::new(-8.0, 7.5, -15.0);
+/// Centre of the harbour mouth boats must reach.
+pub const HARBOUR: Vec2 = Vec2::new(0.0, -13.0);
+/// Half-width of the harbour mouth.
+pub const HARBOUR_HALF_WIDTH: f32 = 3.5;
+/// Half-size of the sea.
+pub const SEA: f32 = 20.0;
+
+/// A rock boats must avoid.
+#[derive(Clone, Copy, Debug)]
+pub struct Rock {
+    /// Centre on the water.
+    pub position: Vec2,
+    /// Collision radius.
+    pub radius: f32,
+}
+
+/// The entities a level's systems update.
+pub struct Level {
+    /// Which level (1 or 2).
+    pub number: u32,
+    /// The scene.
+    pub scene: Scene,
+    /// The water surface.
+    pub water: hecs::Entity,
+    /// The lighthouse beam (the player's spot light).
+    pub beam: hecs::Entity,
+    /// Harbour lamps that sweep by themselves (level 2).
+    pub lamps: Vec<(hecs::Entity, Vec3, f32)>,
+    /// Rocks.
+    pub rocks: Vec<Rock>,
+    /// The boat mesh (one upload, many boats).
+    pub boat_mesh: Mesh,
+}
+
+fn material(rgb: [f32; 3], spec: f32, power: f32) -> Material {
+    let c = Vec4::new(rgb[0], rgb[1], rgb[2], 1.0);
+    Material {
+        diffuse: c,
+        ambient: c,
+        specular: Vec4::splat(spec),
+        power,
+        ..Default::default()
+    }
+}
+
+/// Builds level `number` (1: open sea under the moon; 2: a cove lit by spot lights).
+pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String> {
+    let mut scene = Scene::new();
+    scene.states.specular_enable = true;
+    scene.states.lighting_mode = engine::LightingMode::PerPixel;
+    scene.clear_color = Vec4::new(0.01, 0.01, 0.03, 1.0);
+    scene.states.ambient = if number == 1 {
+        Vec4::new(0.05, 0.06, 0.09, 1.0)
+    } else {
+        Vec4::new(0.02, 0.02, 0.03, 1.0)
+    };
+    scene.world.spawn((Camera::look_at_perspective(
+        Vec3::new(0.0, 17.0, -31.0),
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec3::Y,
+        48f32.to_radians(),
+        0.5,
+        200.0,
+    ),));
+    if number == 1 {
+        scene.world.spawn((Light {
+            kind: LightKind::Directional,
+            diffuse: Vec4::new(0.12, 0.14, 0.2, 1.0),
+            specular: Vec4::new(0.3, 0.3, 0.4, 1.0),
+            direction: Vec3::new(0.4, -0.6, -0.7),
+            ..Default::default()
+        },));
+    }
+    let beam = scene.world.spawn((Light {
+        kind: LightKind::Spot,
+        diffuse: Vec4::new(1.0, 0.95, 0.75, 1.0),
+        specular: Vec4::ONE,
+        position: LAMP,
+        direction: Vec3::new(0.3, -0.3, 1.0).normalize(),
+        range: 45.0,
+        attenuation0: 0.6,
+        attenuation1: 0.01,
+        theta: 0.25,
+        phi: 0.55,
+        falloff: 1.0,
+        ..Default::default()
+    },));
+    let mut lamps = Vec::new();
+    if number == 2 {
+        for (i, (x, colour)) in [
+            (-12.0, [1.0, 0.4, 0.3]),
+            (0.0, [0.4, 1.0, 0.5]),
+            (12.0, [0.4, 0.6, 1.0]),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let position = Vec3::new(x, 6.0, 8.0 + i as f32 * 3.0);
+            let e = scene.world.spawn((Light {
+                kind: LightKind::Spot,
+                diffuse: Vec4::new(colour[0], colour[1], colour[2], 1.0),
+                specular: Vec4::splat(0.8),
+                position,
+                direction: Vec3::NEG_Y,
+                range: 25.0,
+                attenuation0: 0.8,
+                theta: 0.3,
+                phi: 0.7,
+                falloff: 1.0,
+                ..Default::default()
+            },));
+            lamps.push((e, position, i as f32 * 2.1));
+        }
+    }
+    let mut waves = WaterWaves::default();
+    // a long swell from far away, always there
+    waves.add(WaveSource {
+        position: Vec2::new(-60.0, 80.0),
+        amplitude: 0.18,
+        wavenumber: 0.9,
+        angular_frequency: 1.1,
+        spatial_damping: 0.0,
+        temporal_damping: 0.0,
+        ..Default::default()
+    });
+    let water = scene.world.spawn((
+        Mesh::new(primitives::water_grid(80, SEA * 2.0)),
+        ShaderProgram::WATER,
+        SinCos::RangeReduced,
+        waves,
+        material([0.08, 0.2, 0.32], 0.9, 60.0),
+        Transform::default(),
+    ));
+    // the lighthouse: an island, a tower and a lamp room
+    let rock = Mesh::new(primitives::uv_sphere(1.0, 8, 14));
+    let cube = Mesh::new(primitives::cube(1.0));
+    scene.world.spawn((
+        rock.clone(),
+        material([0.25, 0.23, 0.22], 0.1, 8.0),
+        Transform::from_scale_rotation_translation(
+            Vec3::new(3.0, 1.2, 3.0),
+            Quat::IDENTITY,
+            LIGHTHOUSE,
+        ),
+    ));
+    scene.world.spawn((
+        cube.clone(),
+        material([0.85, 0.85, 0.8], 0.3, 20.0),
+        Transform::from_scale_rotation_translation(
+            Vec3::new(1.2, 7.0, 1.2),
+            Quat::IDENTITY,
+            LIGHTHOUSE + Vec3::new(0.0, 3.5, 0.0),
+        ),
+    ));
+    scene.world.spawn((
+        cube.clone(),
+        Material {
+            emissive: Vec4::new(1.0, 0.9, 0.5, 1.0),
+            ..material([0.8, 0.2, 0.15], 0.5, 20.0)
+        },
+        Transform::from_scale_rotation_translation(Vec3::new(1.5, 1.0, 1.5), Quat::IDENTITY, LAMP),
+    ));
+    // harbour walls either side of the mouth
+    for side in [-1.0f32, 1.0] {
+        scene.world.spawn((
+            cube.clone(),
+            material([0.35, 0.3, 0.28], 0.1, 8.0),
+            Transform::from_scale_rotation_translation(
+                Vec3::new(6.0, 1.0, 1.0),
+                Quat::IDENTITY,
+                Vec3::new(
+                    HARBOUR.x + side * (HARBOUR_HALF_WIDTH + 3.0),
+                    0.3,
+                    HARBOUR.y - 1.0,
+                ),
+            ),
+        ));
+    }
+    let count = if number == 1 { 6 } else { 9 };
+    let mut rocks = Vec::new();
+    while rocks.len() < count {
+        let position = Vec2::new(rng.range(-14.0, 14.0), rng.range(-6.0, 11.0));
+        let radius = rng.range(0.7, 1.3);
+        // keep the straight lane x ~ 0 clear in level 1 so a first boat can make it
+        if number == 1 && position.x.abs() < 2.5 {
+            continue;
+        }
+        if rocks
+            .iter()
+            .any(|r: &Rock| r.position.distance(position) < r.radius + radius + 2.0)
+        {
+            continue;
+        }
+        scene.world.spawn((
+            rock.clone(),
+            material([0.3, 0.28, 0.27], 0.2, 10.0),
+            Transform::from_scale_rotation_translation(
+                Vec3::new(radius, radius * 0.7, radius),
+                Quat::from_rotation_y(rng.range(0.0, 6.0)),
+                Vec3::new(position.x, 0.0, position.y),
+            ),
+        ));
+        rocks.push(Rock { position, radius });
+    }
+    let boat = assets.join("meshes/boat.glb");
+    let boat_mesh = Mesh::new(
+        engine::load_gltf(&boat)
+            .map_err(|e| e.to_string())?
+            .merged(),
+    );
+    Ok(Level {
+        number,
+        scene,
+        water,
+        beam,
+        lamps,
+        rocks,
+        boat_mesh,
+    })
+}

@@ -1,0 +1,215 @@
+//! The game played end to end: headless scripted play (deterministic, checks the game state
+//! and a golden screenshot), both levels, input errors, and the windowed game under Xvfb.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn game() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_game"));
+    c.current_dir(root());
+    c
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("engine-play-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn state(out: &Path) -> std::collections::HashMap<String, String> {
+    let text = std::fs::read_to_string(out.join("state.txt")).unwrap();
+    text.split_whitespace()
+        .filter_map(|kv| kv.split_once('='))
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
+}
+
+fn play_headless(out: &Path, extra: &[&str]) -> std::process::Output {
+    let run = game()
+        .args(["play", "--headless", "--size", "640x360", "--out"])
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    run
+}
+
+#[test]
+fn scripted_headless_play_guides_a_boat_deterministically() {
+    let script = root().join("game/tests/scripts/guide.txt");
+    let args = [
+        "--frames",
+        "1000",
+        "--screenshot-every",
+        "500",
+        "--script",
+        script.to_str().unwrap(),
+    ];
+    let (a, b) = (temp_dir("a"), temp_dir("b"));
+    for out in [&a, &b] {
+        let run = play_headless(out, &args);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+    }
+    let s = state(&a);
+    println!("state: {s:?}");
+    assert_eq!(s["steps"], "1000");
+    assert!(
+        s["saved"].parse::<u32>().unwrap() >= 1,
+        "a boat made it home"
+    );
+    assert!(
+        s["guided"].parse::<u32>().unwrap() >= 1,
+        "it was guided by the beam"
+    );
+    assert!(
+        s["ripples"].parse::<u32>().unwrap() >= 1,
+        "the stone started a ripple"
+    );
+    assert_eq!(s["score"], s["saved"]);
+    // Same script, same seed: byte-identical state and screenshots.
+    assert_eq!(
+        std::fs::read(a.join("state.txt")).unwrap(),
+        std::fs::read(b.join("state.txt")).unwrap()
+    );
+    for shot in ["frame-00500.png", "frame-01000.png"] {
+        assert_eq!(
+            std::fs::read(a.join(shot)).unwrap(),
+            std::fs::read(b.join(shot)).unwrap(),
+            "{shot} differs between runs"
+        );
+    }
+    let image = image::open(a.join("frame-00500.png")).unwrap().to_rgba8();
+    let golden = root().join("tests/golden/game-level1-00500.png");
+    let tolerance = engine::golden::Tolerance::with_outlier_fraction(2, 0.002, 640, 360);
+    let report =
+        engine::golden::check(&image, &golden, tolerance).unwrap_or_else(|e| panic!("{e}"));
+    println!("{report}");
+}
+
+#[test]
+fn level_two_plays_and_the_night_can_end() {
+    let out = temp_dir("level2");
+    // No input: boats wander unguided onto rocks or out to sea; three losses end the night.
+    let run = play_headless(&out, &["--level", "2", "--frames", "5400", "--seed", "3"]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let s = state(&out);
+    println!("state: {s:?}");
+    assert_eq!(s["level"], "2");
+    assert!(s["spawned"].parse::<u32>().unwrap() >= 3);
+    assert!(
+        s["lost"].parse::<u32>().unwrap() >= 1,
+        "unguided boats are lost"
+    );
+}
+
+#[test]
+fn bad_scripts_and_options_are_clear_errors() {
+    let out = temp_dir("bad");
+    let script = out.join("bad.txt");
+    std::fs::write(&script, "1 key_down Space\n2 dance wildly\n").unwrap();
+    let run = play_headless(&out, &["--script", script.to_str().unwrap()]);
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("bad.txt:2:") && stderr.contains("dance"),
+        "{stderr}"
+    );
+    let run = play_headless(&out, &["--level", "7"]);
+    assert!(!run.status.success());
+    assert!(String::from_utf8_lossy(&run.stderr).contains("--level"));
+}
+
+#[test]
+fn without_a_display_the_game_says_how_to_play_headless() {
+    let run = game()
+        .arg("play")
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("--headless"), "{stderr}");
+}
+
+fn find_xvfb() -> Option<PathBuf> {
+    std::env::var_os("PATH").and_then(|paths| {
+        std::env::split_paths(&paths)
+            .map(|p| p.join("Xvfb"))
+            .find(|p| p.is_file())
+    })
+}
+
+#[test]
+fn windowed_game_under_xvfb_renders_and_quits_on_scripted_escape() {
+    let Some(xvfb) = find_xvfb() else {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "Xvfb is missing (tests/run-all.sh installs xvfb)"
+        );
+        eprintln!("SKIPPED: no Xvfb on this machine (apt install xvfb)");
+        return;
+    };
+    let display = format!(":{}", 40 + std::process::id() % 200);
+    let mut server = Command::new(xvfb)
+        .args([
+            display.as_str(),
+            "-screen",
+            "0",
+            "1280x720x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(800));
+    let dir = temp_dir("xvfb");
+    let script = dir.join("esc.txt");
+    std::fs::write(&script, "90 key_down Escape\n").unwrap();
+    let run = game()
+        .args(["play", "--size", "640x360", "--script"])
+        .arg(&script)
+        .env("DISPLAY", &display)
+        .env_remove("WAYLAND_DISPLAY")
+        .output();
+    let _ = server.kill();
+    let _ = server.wait();
+    let run = run.unwrap();
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "stdout: {stdout}\nstderr: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    let frames: u64 = stdout
+        .split("rendered ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(0);
+    println!("{stdout}");
+    assert!(frames > 0, "frames were rendered: {stdout}");
+    assert!(
+        stdout.contains("in 91 steps"),
+        "quit on the scripted Esc: {stdout}"
+    );
+}
