@@ -14,10 +14,7 @@ use engine::{LightingMode, Renderer, Scene};
 use scene_tests::raster::{rasterize, RefImage};
 use scene_tests::scene_files;
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+use scene_tests::median;
 
 fn gpu_ms(r: &mut Renderer, scene: &Scene, w: u32, h: u32) -> f64 {
     for _ in 0..3 {

@@ -23,17 +23,10 @@ const W: u32 = 640;
 const H: u32 = 360;
 const FRAMES: usize = 25;
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+use scene_tests::median;
 
 fn max_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    a.pixels()
-        .zip(b.pixels())
-        .map(|(p, q)| (0..4).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap())
-        .max()
-        .unwrap()
+    scene_tests::max_lsb_diff(a, b, 4)
 }
 
 /// A bare wgpu loop: the engine's last prepared frame recorded straight into a pass, one

@@ -24,10 +24,7 @@ const W: u32 = 640;
 const H: u32 = 360;
 const SIZES: [u32; 6] = [16, 32, 64, 128, 256, 512];
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+use scene_tests::median;
 
 fn scene(cells: u32, mode: SinCos, lighting: LightingMode) -> (Scene, hecs::Entity) {
     let path = scene_tests::root().join("assets/scenes/water.ron");

@@ -42,6 +42,27 @@ pub fn scene_files(dir: &str) -> Vec<std::path::PathBuf> {
     files
 }
 
+/// Median of a sample (benchmarks report medians).
+pub fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Largest per-channel difference (LSB) between two images of the same size, over `channels`
+/// (3: rgb, 4: rgba).
+pub fn max_lsb_diff(a: &image::RgbaImage, b: &image::RgbaImage, channels: usize) -> u8 {
+    a.pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| {
+            (0..channels)
+                .map(|c| p.0[c].abs_diff(q.0[c]))
+                .max()
+                .unwrap_or(0)
+        })
+        .max()
+        .unwrap_or(0)
+}
+
 /// A D3DCOLOR (0xAARRGGBB) as an RGBA float colour.
 pub fn d3dcolor(argb: u32) -> Vec4 {
     let c = |shift: u32| ((argb >> shift) & 0xff) as f32 / 255.0;

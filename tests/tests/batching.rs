@@ -12,11 +12,7 @@ const W: u32 = 160;
 const H: u32 = 120;
 
 fn max_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    a.pixels()
-        .zip(b.pixels())
-        .map(|(p, q)| (0..4).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap())
-        .max()
-        .unwrap()
+    scene_tests::max_lsb_diff(a, b, 4)
 }
 
 fn render_with(r: &mut Renderer, scene: &Scene, options: RenderOptions) -> image::RgbaImage {

@@ -56,12 +56,7 @@ fn gltf_cube_shows_the_same_faces_as_the_builtin_cube() {
             .unwrap();
         // Same faces, same normals: only the diagonal split of each face may differ, which
         // cannot change flat-normal lighting, so the images agree to 1 LSB.
-        let worst = a
-            .pixels()
-            .zip(b.pixels())
-            .map(|(p, q)| (0..3).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap())
-            .max()
-            .unwrap();
+        let worst = scene_tests::max_lsb_diff(&a, &b, 3);
         let lit = a.pixels().filter(|p| p.0[0] > 10).count();
         println!("eye {eye}: max diff {worst} LSB, {lit} cube pixels");
         assert!(worst <= 1, "eye {eye}: {worst} LSB");

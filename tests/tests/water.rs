@@ -186,12 +186,7 @@ fn water_a_million_units_from_the_origin_does_not_jitter() {
     let (far, _) = water_scene(2.0, SinCos::RangeReduced, Vec3::new(1e6, 0.0, -1e6));
     let a = r.render(&near, 160, 120).unwrap();
     let b = r.render(&far, 160, 120).unwrap();
-    let worst = a
-        .pixels()
-        .zip(b.pixels())
-        .map(|(p, q)| (0..3).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap())
-        .max()
-        .unwrap();
+    let worst = scene_tests::max_lsb_diff(&a, &b, 3);
     let lit = a.pixels().filter(|p| p.0[2] > 40).count();
     println!("1e6 units out: max diff {worst} LSB over {lit} water pixels");
     assert!(lit > 2000);

@@ -23,15 +23,7 @@ pub struct PreparedOverlay {
 
 /// Validates the overlay shader with naga (CPU).
 pub fn validate() -> Result<naga::Module, String> {
-    let module =
-        naga::front::wgsl::parse_str(OVERLAY_WGSL).map_err(|e| e.emit_to_string(OVERLAY_WGSL))?;
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::default(),
-    )
-    .validate(&module)
-    .map_err(|e| e.emit_to_string(OVERLAY_WGSL))?;
-    Ok(module)
+    crate::render::shaders::validate_wgsl(OVERLAY_WGSL)
 }
 
 impl OverlayPass {

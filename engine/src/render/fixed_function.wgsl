@@ -12,15 +12,6 @@ fn lit(input: VertexInput) -> LitVertex {
     );
 }
 
-// D3D9's default texture stages without a texture: colour0 (+ colour1), saturated.
-fn texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
-    var rgb = color0.rgb;
-    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
-        rgb = rgb + color1.rgb;
-    }
-    return saturate(vec4<f32>(rgb, color0.a));
-}
-
 #if PER_PIXEL
 struct VertexOutput {
     @builtin(position) position: vec4<f32>,
@@ -46,12 +37,6 @@ fn vs_main(input: VertexInput) -> VertexOutput {
         vertex_color2(input),
         input.instance,
     );
-}
-
-// The interpolated normal, renormalised to the interpolated length of the vertex normals:
-// unit normals stay unit, scaled normals keep D3D9's scaled lighting (NORMALIZENORMALS off).
-fn pixel_normal(n: vec4<f32>) -> vec3<f32> {
-    return normalize_or_zero(n.xyz) * min(n.w, FLT_MAX);
 }
 
 fn lit_pixel(input: VertexOutput) -> LitVertex {
@@ -110,17 +95,6 @@ fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
     return texture_stages(input.color0, input.color1);
 }
 #endif
-
-struct ProbeOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @interpolate(flat) color0: vec4<f32>,
-    @location(1) @interpolate(flat) color1: vec4<f32>,
-};
-
-struct ProbeTargets {
-    @location(0) color0: vec4<f32>,
-    @location(1) color1: vec4<f32>,
-};
 
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {

@@ -117,6 +117,18 @@ struct VertexInput {
     @builtin(instance_index) instance: u32,
 };
 
+// The vertex probe's outputs: one point per vertex, two float targets (vs_probe/fs_probe).
+struct ProbeOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @interpolate(flat) color0: vec4<f32>,
+    @location(1) @interpolate(flat) color1: vec4<f32>,
+};
+
+struct ProbeTargets {
+    @location(0) color0: vec4<f32>,
+    @location(1) color1: vec4<f32>,
+};
+
 // The material of the instance being drawn.
 fn material_of(instance: u32) -> MaterialData {
     return materials[instances[instance].material];

@@ -140,6 +140,21 @@ fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>
 #endif
 }
 
+// D3D9's default texture stages without a texture: colour0 (+ colour1), saturated.
+fn texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
+    var rgb = color0.rgb;
+    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
+        rgb = rgb + color1.rgb;
+    }
+    return saturate(vec4<f32>(rgb, color0.a));
+}
+
+// Per-pixel lighting's normal: the interpolated normal renormalised to the interpolated
+// length of the vertex normals (unit stays unit; scaled normals keep D3D9's scaling).
+fn pixel_normal(n: vec4<f32>) -> vec3<f32> {
+    return normalize_or_zero(n.xyz) * min(n.w, FLT_MAX);
+}
+
 // Camera-space position of a vertex (D3D9: divided by w as Wine does).
 fn view_position(instance: u32, position: vec3<f32>) -> vec3<f32> {
     let world = instances[instance].world_from_object * vec4<f32>(position, 1.0);

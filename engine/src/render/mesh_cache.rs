@@ -112,13 +112,7 @@ impl MeshCache {
             self.vertices
                 .reserve(device, (total_v * 2).max(1) * VERTEX_SIZE);
             self.indices.reserve(device, (total_i * 2).max(1) * 4);
-            self.slots.clear();
-            self.next_vertex = 0;
-            self.next_index = 0;
-            self.relocations += 1;
-            for mesh in &live {
-                self.place(queue, mesh);
-            }
+            self.repack(queue, &live);
             replaced = true;
         }
         for mesh in &new {
@@ -163,14 +157,19 @@ impl MeshCache {
             .values()
             .filter_map(|(w, _)| w.upgrade())
             .collect();
+        self.repack(queue, &live);
+        true
+    }
+
+    /// Writes `live` again from the start of the buffers (growth or compaction).
+    fn repack(&mut self, queue: &wgpu::Queue, live: &[Arc<MeshData>]) {
         self.slots.clear();
         self.next_vertex = 0;
         self.next_index = 0;
         self.relocations += 1;
-        for mesh in &live {
+        for mesh in live {
             self.place(queue, mesh);
         }
-        true
     }
 
     /// How many meshes were uploaded in total (re-packing does not count).

@@ -10,15 +10,7 @@ pub const PRESENT_WGSL: &str = include_str!("present.wgsl");
 
 /// Validates the present shader with naga (CPU).
 pub fn validate() -> Result<naga::Module, String> {
-    let module =
-        naga::front::wgsl::parse_str(PRESENT_WGSL).map_err(|e| e.emit_to_string(PRESENT_WGSL))?;
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::default(),
-    )
-    .validate(&module)
-    .map_err(|e| e.emit_to_string(PRESENT_WGSL))?;
-    Ok(module)
+    crate::render::shaders::validate_wgsl(PRESENT_WGSL)
 }
 
 /// Present pipelines, one per surface format.

@@ -163,26 +163,30 @@ impl Renderer {
         width: u32,
         height: u32,
     ) -> Option<(&PreparedFrame, wgpu::TextureView, wgpu::TextureView)> {
-        let device = self.gpu.device.clone();
-        let (_, color) = self.targets.get(
-            &device,
-            TargetDesc {
-                name: "color",
-                width,
-                height,
-                format: COLOR_FORMAT,
-            },
-        );
-        let (_, depth) = self.targets.get(
-            &device,
-            TargetDesc {
-                name: "depth",
-                width,
-                height,
-                format: DEPTH_FORMAT,
-            },
-        );
+        let ((_, color), (_, depth)) = self.main_targets(width, height);
         self.last.as_ref().map(|f| (f, color, depth))
+    }
+
+    /// The main pass's colour and depth targets at this size (allocated once, reused).
+    fn main_targets(
+        &mut self,
+        width: u32,
+        height: u32,
+    ) -> (
+        (wgpu::Texture, wgpu::TextureView),
+        (wgpu::Texture, wgpu::TextureView),
+    ) {
+        let device = self.gpu.device.clone();
+        let target = |name, format| TargetDesc {
+            name,
+            width,
+            height,
+            format,
+        };
+        (
+            self.targets.get(&device, target("color", COLOR_FORMAT)),
+            self.targets.get(&device, target("depth", DEPTH_FORMAT)),
+        )
     }
 
     /// Total mesh re-packs of the shared vertex buffer (growth or compaction).
@@ -245,24 +249,7 @@ impl Renderer {
         self.frame_scratch = frame;
         let prepared = prepared?;
         let device = self.gpu.device.clone();
-        let (color_tex, color_view) = self.targets.get(
-            &device,
-            TargetDesc {
-                name: "color",
-                width,
-                height,
-                format: COLOR_FORMAT,
-            },
-        );
-        let (_, depth_view) = self.targets.get(
-            &device,
-            TargetDesc {
-                name: "depth",
-                width,
-                height,
-                format: DEPTH_FORMAT,
-            },
-        );
+        let ((color_tex, color_view), (_, depth_view)) = self.main_targets(width, height);
         let readback = request
             .read_back
             .then(|| ReadbackBuffer::new(&device, width, height, 4));

@@ -54,17 +54,6 @@ fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
     return input.color;
 }
 
-struct ProbeOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @interpolate(flat) color0: vec4<f32>,
-    @location(1) @interpolate(flat) color1: vec4<f32>,
-};
-
-struct ProbeTargets {
-    @location(0) color0: vec4<f32>,
-    @location(1) color1: vec4<f32>,
-};
-
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {
     let r = ripple(input);

@@ -364,6 +364,19 @@ pub fn validate_variant(
     Ok(module)
 }
 
+/// Parses and validates a standalone WGSL module (engine passes such as the overlay and
+/// present shaders); the error is naga's report with the source line.
+pub fn validate_wgsl(text: &str) -> Result<naga::Module, String> {
+    let module = naga::front::wgsl::parse_str(text).map_err(|e| e.emit_to_string(text))?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    )
+    .validate(&module)
+    .map_err(|e| e.emit_to_string(text))?;
+    Ok(module)
+}
+
 /// Validates every variant of a program.
 pub fn validate_program(source: &ProgramSource) -> Result<(), ShaderError> {
     for variant in Variant::all() {

@@ -24,22 +24,12 @@ fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
     return input.color;
 }
 
-struct ProbeOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @interpolate(flat) color0: vec4<f32>,
-};
-
-struct ProbeTargets {
-    @location(0) color0: vec4<f32>,
-    @location(1) color1: vec4<f32>,
-};
-
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {
-    return ProbeOutput(probe_position(input), unlit_color(input));
+    return ProbeOutput(probe_position(input), unlit_color(input), vec4<f32>(0.0));
 }
 
 @fragment
 fn fs_probe(input: ProbeOutput) -> ProbeTargets {
-    return ProbeTargets(input.color0, vec4<f32>(0.0));
+    return ProbeTargets(input.color0, input.color1);
 }

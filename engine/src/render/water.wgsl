@@ -31,14 +31,6 @@ fn water_surface(instance: u32, p: vec3<f32>) -> Surface {
     return Surface(vec3<f32>(p.x, p.y + h, p.z), normalize(vec3<f32>(-gx, 1.0, -gz)));
 }
 
-fn water_texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
-    var rgb = color0.rgb;
-    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
-        rgb = rgb + color1.rgb;
-    }
-    return saturate(vec4<f32>(rgb, color0.a));
-}
-
 fn water_lit(input: VertexInput, s: Surface) -> LitVertex {
     return d3d9_light_vertex(
         input.instance,
@@ -78,11 +70,11 @@ fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
     let l = d3d9_light_vertex(
         input.instance,
         input.view_position,
-        normalize_or_zero(input.view_normal.xyz) * min(input.view_normal.w, FLT_MAX),
+        pixel_normal(input.view_normal),
         input.color1,
         input.color2,
     );
-    return water_texture_stages(l.color0, l.color1);
+    return texture_stages(l.color0, l.color1);
 }
 #else
 struct VertexOutput {
@@ -100,20 +92,9 @@ fn vs_main(input: VertexInput) -> VertexOutput {
 
 @fragment
 fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
-    return water_texture_stages(input.color0, input.color1);
+    return texture_stages(input.color0, input.color1);
 }
 #endif
-
-struct ProbeOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @interpolate(flat) color0: vec4<f32>,
-    @location(1) @interpolate(flat) color1: vec4<f32>,
-};
-
-struct ProbeTargets {
-    @location(0) color0: vec4<f32>,
-    @location(1) color1: vec4<f32>,
-};
 
 // Probe: colour0 = the lit diffuse colour, colour1 = (height, object normal).
 @vertex
