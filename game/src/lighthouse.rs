@@ -8,7 +8,7 @@ use engine::app::{Game, Key, MouseButton, Step};
 use engine::glam::{DVec3, Quat, Vec2, Vec3, Vec4};
 use engine::overlay::OverlayText;
 use engine::reference::lighting::{attenuation, light_to_view, spot_factor};
-use engine::{Light, LightKind, Material, Scene, Transform, WaterWaves, WaveSource};
+use engine::{Light, LightKind, LightingMode, Material, Scene, Transform, WaterWaves, WaveSource};
 
 use crate::level::{self, Level, HARBOUR, HARBOUR_HALF_WIDTH, LAMP, SEA};
 use crate::rng::Rng;
@@ -398,6 +398,13 @@ impl Game for Lighthouse {
             }
             return;
         }
+        if input.just_pressed(Key::Char('L')) {
+            let states = &mut self.level.scene.states;
+            states.lighting_mode = match states.lighting_mode {
+                LightingMode::PerVertex => LightingMode::PerPixel,
+                LightingMode::PerPixel => LightingMode::PerVertex,
+            };
+        }
         for (key, level) in [(Key::Char('1'), 1), (Key::Char('2'), 2)] {
             if input.just_pressed(key) {
                 self.restart(level);
@@ -458,8 +465,15 @@ impl Game for Lighthouse {
         );
         text.line(
             format!(
-                "BEAM THETA {:.2} PHI {:.2} RANGE {:.0} FALLOFF {:.1}",
-                beam.theta, beam.phi, beam.range, beam.falloff
+                "BEAM THETA {:.2} PHI {:.2} RANGE {:.0} FALLOFF {:.1}   LIGHTING {} (L)",
+                beam.theta,
+                beam.phi,
+                beam.range,
+                beam.falloff,
+                match self.level.scene.states.lighting_mode {
+                    LightingMode::PerVertex => "PER VERTEX",
+                    LightingMode::PerPixel => "PER PIXEL",
+                }
             ),
             (8.0 * s, 30.0 * s),
             s,

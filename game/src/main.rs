@@ -148,7 +148,7 @@ fn parse_play(args: &[String]) -> Result<PlayArgs> {
         script: None,
         screenshot_every: None,
         out: PathBuf::from("out/play"),
-        size: (1280, 720),
+        size: (960, 540),
         level: 1,
         seed: 1,
     };
