@@ -158,8 +158,10 @@ pub fn compare(
     };
     if update {
         // Keep a golden the image still matches, so regenerating does not churn files.
-        if let Ok(report) = compare(image, golden, tolerance, false) {
-            return Ok(report);
+        if let Ok((report, _)) = measure(image, golden, tolerance) {
+            if report.outliers <= tolerance.max_outliers {
+                return Ok(report);
+            }
         }
         save_png(image, golden).map_err(|e| io(e.to_string()))?;
         return Ok(Report {
@@ -169,11 +171,36 @@ pub fn compare(
             updated: true,
         });
     }
+    let (report, diff) = measure(image, golden, tolerance)?;
+    if report.outliers <= tolerance.max_outliers {
+        return Ok(report);
+    }
+    let (actual_path, diff_path) = (sibling(golden, "actual"), sibling(golden, "diff"));
+    save_png(image, &actual_path).map_err(|e| io(e.to_string()))?;
+    save_png(&diff, &diff_path).map_err(|e| io(e.to_string()))?;
+    Err(GoldenError::Mismatch {
+        report,
+        allowed_lsb: tolerance.max_lsb,
+        allowed_outliers: tolerance.max_outliers,
+        actual: actual_path,
+        diff: diff_path,
+    })
+}
+
+/// Compares without writing anything: the report and the amplified difference image.
+fn measure(
+    image: &image::RgbaImage,
+    golden: &Path,
+    tolerance: Tolerance,
+) -> Result<(Report, image::RgbaImage), GoldenError> {
     if !golden.exists() {
         return Err(GoldenError::Missing(golden.to_path_buf()));
     }
     let want = image::open(golden)
-        .map_err(|e| io(format!("cannot decode: {e}")))?
+        .map_err(|e| GoldenError::Io {
+            path: golden.to_path_buf(),
+            message: format!("cannot decode: {e}"),
+        })?
         .to_rgba8();
     if want.dimensions() != image.dimensions() {
         return Err(GoldenError::Size {
@@ -202,19 +229,7 @@ pub fn compare(
         outliers,
         updated: false,
     };
-    if outliers <= tolerance.max_outliers {
-        return Ok(report);
-    }
-    let (actual_path, diff_path) = (sibling(golden, "actual"), sibling(golden, "diff"));
-    save_png(image, &actual_path).map_err(|e| io(e.to_string()))?;
-    save_png(&diff, &diff_path).map_err(|e| io(e.to_string()))?;
-    Err(GoldenError::Mismatch {
-        report,
-        allowed_lsb: tolerance.max_lsb,
-        allowed_outliers: tolerance.max_outliers,
-        actual: actual_path,
-        diff: diff_path,
-    })
+    Ok((report, diff))
 }
 
 /// Renders `scene` at `width x height` with `renderer` and checks it against `golden`.
@@ -269,5 +284,15 @@ mod tests {
             Tolerance::with_outlier_fraction(2, 0.001, 320, 240).max_outliers,
             76
         );
+        // Updating keeps a golden that still matches and rewrites one that does not,
+        // without leaving actual/diff files behind.
+        std::fs::remove_file(dir.join("g-actual.png")).unwrap();
+        std::fs::remove_file(dir.join("g-diff.png")).unwrap();
+        let kept = compare(&image(11), &golden, Tolerance::default(), true).unwrap();
+        assert!(!kept.updated);
+        let rewritten = compare(&image(50), &golden, Tolerance::default(), true).unwrap();
+        assert!(rewritten.updated);
+        assert!(!dir.join("g-actual.png").exists() && !dir.join("g-diff.png").exists());
+        assert_eq!(compare(&image(50), &golden, Tolerance::default(), false).unwrap().max_lsb, 0);
     }
 }
