@@ -293,6 +293,11 @@ mod tests {
         let rewritten = compare(&image(50), &golden, Tolerance::default(), true).unwrap();
         assert!(rewritten.updated);
         assert!(!dir.join("g-actual.png").exists() && !dir.join("g-diff.png").exists());
-        assert_eq!(compare(&image(50), &golden, Tolerance::default(), false).unwrap().max_lsb, 0);
+        assert_eq!(
+            compare(&image(50), &golden, Tolerance::default(), false)
+                .unwrap()
+                .max_lsb,
+            0
+        );
     }
 }

@@ -252,10 +252,45 @@ struct Derived {
     entity: u64,
     world: Mat4,
     mesh: u64,
-    view: Mat4,
-    camera_space: bool,
+    generation: u64,
     sphere: Option<(Vec3, f32, f32)>,
     normal: Mat3,
+}
+
+/// Orders the staged objects for drawing: grouped by (group, mesh rank), entity order
+/// within a group, by a counting sort (the number of groups is small); else entity order.
+fn group_order(
+    order: &mut Vec<(u64, u32)>,
+    staged: &[Staged],
+    counts: &mut Vec<u32>,
+    (groups, ranks): (usize, usize),
+    grouped: bool,
+) {
+    let ranks = ranks.max(1);
+    let buckets = groups.max(1) * ranks;
+    if !grouped || buckets > 4 * staged.len() + 64 {
+        if !order.is_sorted_by_key(|(k, _)| *k) {
+            order.sort_unstable_by_key(|(k, _)| *k);
+        }
+        return;
+    }
+    counts.clear();
+    counts.resize(buckets + 1, 0);
+    for st in staged {
+        counts[st.group as usize * ranks + st.rank as usize + 1] += 1;
+    }
+    for b in 1..counts.len() {
+        counts[b] += counts[b - 1];
+    }
+    // Staged objects are in entity order, so placing them in turn keeps that order inside
+    // each bucket (the sort is stable).
+    order.clear();
+    order.resize(staged.len(), (0, 0));
+    for (i, st) in staged.iter().enumerate() {
+        let slot = &mut counts[st.group as usize * ranks + st.rank as usize];
+        order[*slot as usize] = (0, i as u32);
+        *slot += 1;
+    }
 }
 
 /// The batching system, with scratch storage reused across frames (no per-frame
@@ -272,6 +307,10 @@ pub struct Batcher {
     mesh_rank: FastMap<u64, u32>,
     list: Vec<u32>,
     mask: Vec<u64>,
+    counts: Vec<u32>,
+    last_view: Mat4,
+    last_camera_space: bool,
+    view_generation: u64,
     /// Indexed by entity id (dense in hecs), so the walk in entity order is sequential.
     derived: Vec<Derived>,
     /// Entities whose derived data was recomputed in the last batch.
@@ -337,9 +376,27 @@ impl Batcher {
         self.group_keys.clear();
         self.mesh_rank.clear();
         // Runs of equal materials, groups and meshes skip their maps.
-        let mut last_material: Option<(crate::material::Material, u32)> = None;
+        // A few recent materials and meshes (ids start at 1, NaN never matches) skip the maps.
+        let mut recent_materials = [(
+            crate::material::Material {
+                power: f32::NAN,
+                ..Default::default()
+            },
+            0u32,
+        ); 8];
         let mut last_group: Option<((u32, bool, bool), u32, u32)> = None;
-        let mut last_rank: Option<(u64, u32)> = None;
+        let mut recent_meshes = [(0u64, 0u32); 4];
+        // Derived data is valid for the view it was made with: a view change starts a new
+        // generation (generation 0 is never current, so fresh slots always recompute).
+        if self.view_generation == 0
+            || self.last_view != frame.view_from_world
+            || self.last_camera_space != frame.camera_space_instances
+        {
+            self.view_generation += 1;
+            self.last_view = frame.view_from_world;
+            self.last_camera_space = frame.camera_space_instances;
+        }
+        let generation = self.view_generation;
         self.recomputed = 0;
         for (index, object) in frame.objects.iter().enumerate() {
             let mesh = &object.mesh;
@@ -351,8 +408,7 @@ impl Batcher {
                         entity: 0,
                         world: Mat4::NAN,
                         mesh: 0,
-                        view: Mat4::NAN,
-                        camera_space: false,
+                        generation: 0,
                         sphere: None,
                         normal: Mat3::IDENTITY,
                     },
@@ -363,8 +419,7 @@ impl Batcher {
             if derived.entity != bits
                 || derived.world != object.world_from_object
                 || derived.mesh != mesh.id()
-                || derived.view != frame.view_from_world
-                || derived.camera_space != frame.camera_space_instances
+                || derived.generation != generation
             {
                 let view_from_object = frame.view_from_world * object.world_from_object;
                 let instance_from = if frame.camera_space_instances {
@@ -376,8 +431,7 @@ impl Batcher {
                     entity: bits,
                     world: object.world_from_object,
                     mesh: mesh.id(),
-                    view: frame.view_from_world,
-                    camera_space: frame.camera_space_instances,
+                    generation,
                     sphere: view_sphere(&view_from_object, mesh),
                     normal: normal_matrix(&instance_from),
                 };
@@ -416,16 +470,17 @@ impl Batcher {
             out.light_refs += light_count as usize;
             // Runs of equal materials skip the map (materials are validated finite, so
             // float equality is bit equality up to the sign of zero, which lights alike).
-            let material = match last_material {
-                Some((m, i)) if m == object.material => i,
-                _ => {
+            let material = match recent_materials.iter().find(|(m, _)| *m == object.material) {
+                Some((_, i)) => *i,
+                None => {
                     let next = out.materials.len() as u32;
                     let bits = material_bits(&object.material);
                     let i = *self.materials.entry(bits).or_insert_with(|| {
                         out.materials.push(material_raw(&object.material));
                         next
                     });
-                    last_material = Some((object.material, i));
+                    recent_materials.rotate_right(1);
+                    recent_materials[0] = (object.material, i);
                     i
                 }
             };
@@ -458,12 +513,13 @@ impl Batcher {
                     (g, src)
                 }
             };
-            let rank = match last_rank {
-                Some((id, r)) if id == mesh.id() => r,
-                _ => {
+            let rank = match recent_meshes.iter().find(|(id, _)| *id == mesh.id()) {
+                Some((_, r)) => *r,
+                None => {
                     let next_rank = self.mesh_rank.len() as u32;
                     let r = *self.mesh_rank.entry(mesh.id()).or_insert(next_rank);
-                    last_rank = Some((mesh.id(), r));
+                    recent_meshes.rotate_right(1);
+                    recent_meshes[0] = (mesh.id(), r);
                     r
                 }
             };
@@ -486,9 +542,13 @@ impl Batcher {
             });
         }
 
-        if !self.order.is_sorted_by_key(|(k, _)| *k) {
-            self.order.sort_unstable_by_key(|(k, _)| *k);
-        }
+        group_order(
+            &mut self.order,
+            &self.staged,
+            &mut self.counts,
+            (self.group_keys.len(), self.mesh_rank.len()),
+            options.batching && states.z_enable,
+        );
         out.instances.reserve(self.order.len());
         out.entities.reserve(self.order.len());
         let mut last_draw: Option<(u32, u32)> = None;
