@@ -130,10 +130,9 @@ fn moving_changing_adding_and_removing_upload_only_what_changed() {
     r.options = RenderOptions::OPTIMISED;
     r.render(&scene, W, H).unwrap();
     let first = r.stats().instances_uploaded;
-    assert_eq!(
-        first,
-        r.stats().instances,
-        "the first frame uploads every instance"
+    assert!(
+        first >= r.stats().instances,
+        "the first frame uploads every instance slot"
     );
     r.render(&scene, W, H).unwrap();
     assert_eq!(
@@ -166,12 +165,15 @@ fn moving_changing_adding_and_removing_upload_only_what_changed() {
     let naive = render_with(&mut r, &scene, RenderOptions::NAIVE);
     assert!(max_diff(&img, &naive) <= 1);
 
-    // Remove one entity and add another: the result still equals the naive picture.
+    // Remove the last entity of a bucket and add one with a shared mesh: it lands at the end
+    // of its bucket's range, so only a few slots are written.
     r.options = RenderOptions::OPTIMISED;
     r.render(&scene, W, H).unwrap();
-    scene.world.despawn(entities[10]).unwrap();
+    let last = *entities.last().unwrap();
+    let shared: Mesh = (*scene.world.get::<&Mesh>(entities[0]).unwrap()).clone();
+    scene.world.despawn(last).unwrap();
     scene.world.spawn((
-        Mesh::new(primitives::cube(0.8)),
+        shared,
         Material {
             diffuse: Vec4::ONE,
             ambient: Vec4::ONE,
@@ -180,11 +182,33 @@ fn moving_changing_adding_and_removing_upload_only_what_changed() {
         Transform::from_translation(Vec3::new(0.0, 1.0, -10.0)),
     ));
     let img = r.render(&scene, W, H).unwrap();
+    let uploaded = r.stats().instances_uploaded;
+    println!("remove last + add (shared mesh): {uploaded} instance slots uploaded");
+    assert!(uploaded <= 4, "{uploaded}");
+    let naive = render_with(&mut r, &scene, RenderOptions::NAIVE);
+    assert!(max_diff(&img, &naive) <= 1);
+
+    // Remove one from the middle and add one with a new mesh: its bucket's tail shifts and
+    // the new bucket gets its own range; the picture still equals the naive path.
+    r.options = RenderOptions::OPTIMISED;
+    r.render(&scene, W, H).unwrap();
+    scene.world.despawn(entities[2000]).unwrap();
+    scene.world.spawn((
+        Mesh::new(primitives::cube(0.8)),
+        Material {
+            diffuse: Vec4::ONE,
+            ambient: Vec4::ONE,
+            ..Default::default()
+        },
+        Transform::from_translation(Vec3::new(2.0, 1.0, -10.0)),
+    ));
+    let img = r.render(&scene, W, H).unwrap();
     println!(
-        "after add + remove: {} instances uploaded, {} meshes uploaded",
+        "remove middle + add (new mesh): {} instance slots uploaded, {} meshes uploaded",
         r.stats().instances_uploaded,
         r.mesh_uploads()
     );
+    assert!(r.stats().instances_uploaded < 400);
     let naive = render_with(&mut r, &scene, RenderOptions::NAIVE);
     assert!(max_diff(&img, &naive) <= 1);
     assert_ne!(

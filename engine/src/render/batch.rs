@@ -78,7 +78,7 @@ pub struct DrawItem {
 pub struct Batch {
     /// Per-instance data, in draw order (`base_vertex` filled in at upload).
     pub instances: Vec<InstanceRaw>,
-    /// The entity of each instance.
+    /// The entity of each instance (`Entity::DANGLING` for unused slots).
     pub entities: Vec<hecs::Entity>,
     /// Distinct materials.
     pub materials: Vec<MaterialRaw>,
@@ -90,6 +90,8 @@ pub struct Batch {
     pub frustum_culled: usize,
     /// Light-list entries over all instances (lights x objects actually evaluated).
     pub light_refs: usize,
+    /// Instances drawn (the instance array also holds unused slots of bucket ranges).
+    pub drawn: usize,
 }
 
 fn material_raw(m: &crate::material::Material) -> MaterialRaw {
@@ -257,39 +259,95 @@ struct Derived {
     normal: Mat3,
 }
 
-/// Orders the staged objects for drawing: grouped by (group, mesh rank), entity order
-/// within a group, by a counting sort (the number of groups is small); else entity order.
+/// Marks an unused instance slot in the draw order.
+const HOLE: u32 = u32::MAX;
+
+/// Where a (pipeline, mesh) bucket's instances live, kept across frames.
+#[derive(Clone, Copy, Debug)]
+struct BucketSlot {
+    base: u32,
+    capacity: u32,
+}
+
+/// Orders the staged objects for drawing.
+///
+/// Grouped: by (group, mesh rank), entity order inside a bucket (a stable counting sort;
+/// the number of buckets is small). Each bucket owns a range of instance slots with slack,
+/// kept from frame to frame while its count fits, so removing an entity shifts only the
+/// rest of its own bucket and adding one at the end of a bucket shifts nothing; unused
+/// slots are `HOLE`. A new or outgrown bucket gets a new range after the others; ranges are
+/// compacted when they hold more than twice what is drawn.
+/// Not grouped: entity order.
 fn group_order(
     order: &mut Vec<(u64, u32)>,
     staged: &[Staged],
     counts: &mut Vec<u32>,
-    (groups, ranks): (usize, usize),
+    slots: &mut FastMap<(PipelineKey, u64), BucketSlot>,
+    (group_keys, rank_meshes): (&[PipelineKey], &[u64]),
     grouped: bool,
 ) {
-    let ranks = ranks.max(1);
-    let buckets = groups.max(1) * ranks;
+    let ranks = rank_meshes.len().max(1);
+    let buckets = group_keys.len().max(1) * ranks;
     if !grouped || buckets > 4 * staged.len() + 64 {
         if !order.is_sorted_by_key(|(k, _)| *k) {
             order.sort_unstable_by_key(|(k, _)| *k);
         }
         return;
     }
+    let dense = |st: &Staged| st.group as usize * ranks + st.rank as usize;
+    // The persistent id of dense bucket b: its group's pipeline key and its mesh's id.
+    let id = |b: usize| (group_keys[b / ranks], rank_meshes[b % ranks]);
     counts.clear();
-    counts.resize(buckets + 1, 0);
+    counts.resize(buckets, 0);
     for st in staged {
-        counts[st.group as usize * ranks + st.rank as usize + 1] += 1;
+        counts[dense(st)] += 1;
     }
-    for b in 1..counts.len() {
-        counts[b] += counts[b - 1];
+    // Keep every bucket that still fits where it is; a new or outgrown bucket gets a fresh
+    // range after the others. When the ranges hold more than twice what is drawn, compact.
+    let drawn: u32 = counts.iter().sum();
+    let end = slots
+        .values()
+        .map(|s| s.base + s.capacity)
+        .max()
+        .unwrap_or(0);
+    if end > 2 * drawn + 64 {
+        slots.clear();
     }
-    // Staged objects are in entity order, so placing them in turn keeps that order inside
-    // each bucket (the sort is stable).
+    let mut next = slots
+        .values()
+        .map(|s| s.base + s.capacity)
+        .max()
+        .unwrap_or(0);
+    for (b, &count) in counts.iter().enumerate() {
+        if count > 0 && slots.get(&id(b)).is_none_or(|s| s.capacity < count) {
+            let capacity = count + count / 4 + 4;
+            slots.insert(
+                id(b),
+                BucketSlot {
+                    base: next,
+                    capacity,
+                },
+            );
+            next += capacity;
+        }
+    }
+    let len = slots
+        .values()
+        .map(|s| s.base + s.capacity)
+        .max()
+        .unwrap_or(0);
+    // Reuse `counts` as each bucket's next free slot.
+    for (b, count) in counts.iter_mut().enumerate() {
+        if *count > 0 {
+            *count = slots[&id(b)].base;
+        }
+    }
     order.clear();
-    order.resize(staged.len(), (0, 0));
+    order.resize(len as usize, (0, HOLE));
     for (i, st) in staged.iter().enumerate() {
-        let slot = &mut counts[st.group as usize * ranks + st.rank as usize];
-        order[*slot as usize] = (0, i as u32);
-        *slot += 1;
+        let next = &mut counts[dense(st)];
+        order[*next as usize] = (0, i as u32);
+        *next += 1;
     }
 }
 
@@ -308,6 +366,8 @@ pub struct Batcher {
     list: Vec<u32>,
     mask: Vec<u64>,
     counts: Vec<u32>,
+    bucket_slots: FastMap<(PipelineKey, u64), BucketSlot>,
+    rank_meshes: Vec<u64>,
     last_view: Mat4,
     last_camera_space: bool,
     view_generation: u64,
@@ -368,6 +428,7 @@ impl Batcher {
         out.light_indices.extend(0..lights.len() as u32);
         out.frustum_culled = 0;
         out.light_refs = 0;
+        out.drawn = 0;
         self.order.clear();
         self.staged.clear();
         self.materials.clear();
@@ -542,17 +603,30 @@ impl Batcher {
             });
         }
 
+        self.rank_meshes.clear();
+        self.rank_meshes.resize(self.mesh_rank.len(), 0);
+        for (&mesh, &rank) in &self.mesh_rank {
+            self.rank_meshes[rank as usize] = mesh;
+        }
         group_order(
             &mut self.order,
             &self.staged,
             &mut self.counts,
-            (self.group_keys.len(), self.mesh_rank.len()),
+            &mut self.bucket_slots,
+            (&self.group_keys, &self.rank_meshes),
             options.batching && states.z_enable,
         );
         out.instances.reserve(self.order.len());
         out.entities.reserve(self.order.len());
         let mut last_draw: Option<(u32, u32)> = None;
         for &(_, at) in &self.order {
+            if at == HOLE {
+                // an unused slot of a bucket's range: never drawn
+                out.instances.push(InstanceRaw::default());
+                out.entities.push(hecs::Entity::DANGLING);
+                last_draw = None;
+                continue;
+            }
             let st = self.staged[at as usize];
             let object = &frame.objects[st.object as usize];
             let i = out.instances.len() as u32;
@@ -588,6 +662,7 @@ impl Batcher {
                 _pad: [0; 2],
             });
             out.entities.push(object.entity);
+            out.drawn += 1;
         }
         if out.materials.is_empty() {
             out.materials.push(MaterialRaw::default());

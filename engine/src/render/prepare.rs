@@ -243,7 +243,7 @@ impl Renderer {
             });
         }
         let t2 = Instant::now();
-        self.stats.instances = b.instances.len();
+        self.stats.instances = b.drawn;
         self.stats.instances_uploaded = uploaded;
         self.stats.frustum_culled = b.frustum_culled;
         self.stats.light_refs = b.light_refs;
