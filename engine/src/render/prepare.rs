@@ -4,10 +4,11 @@
 //! Change detection: the renderer keeps a CPU mirror of what each storage buffer holds.
 //! Each frame's instance, material, light-index and light arrays are compared with the
 //! mirror element by element, and only the differing runs are written. An entity whose
-//! `Transform` or `Material` changed re-uploads its own instance; adding or removing an
-//! entity shifts (and so re-uploads) the instances after it in draw order; a moving camera
-//! re-uploads nothing but the frame uniform and the lights (instances are in world space
-//! unless the view is not rigid). Meshes upload once, when first drawn.
+//! `Transform` or `Material` changed re-uploads its own instance; the batcher keeps each
+//! bucket's instance range in place across frames (see `batch::group_order`), so adding an
+//! entity at a bucket's end writes one slot and removing one shifts only the rest of its
+//! bucket; a moving camera re-uploads nothing but the frame uniform and the lights
+//! (instances are in world space unless the view is not rigid). Meshes upload once.
 
 use std::ops::Range;
 use std::time::Instant;
