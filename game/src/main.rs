@@ -215,7 +215,12 @@ fn config(p: &PlayArgs, assets: &std::path::Path) -> Result<engine::app::AppConf
             .map(engine::app::Script::load)
             .transpose()?,
         max_steps: p.frames,
-        screenshot_dir: PathBuf::from("screenshots"),
+        // F12 writes into the output folder when headless, else into ./screenshots
+        screenshot_dir: if p.headless {
+            p.out.clone()
+        } else {
+            PathBuf::from("screenshots")
+        },
         ..Default::default()
     })
 }

@@ -101,6 +101,29 @@ fn scripted_headless_play_guides_a_boat_deterministically() {
 }
 
 #[test]
+fn the_screenshot_key_writes_a_png_and_says_where() {
+    let out = temp_dir("shot");
+    let script = out.join("shot.txt");
+    std::fs::write(&script, "30 key_down F12\n31 key_up F12\n40 key_down F12\n").unwrap();
+    let run = play_headless(
+        &out,
+        &["--frames", "60", "--script", script.to_str().unwrap()],
+    );
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    for n in ["0000", "0001"] {
+        let path = out.join(format!("screenshot-{n}.png"));
+        assert!(stdout.contains(&path.display().to_string()), "{stdout}");
+        let img = image::open(&path).unwrap();
+        assert_eq!((img.width(), img.height()), (640, 360));
+    }
+}
+
+#[test]
 fn level_two_plays_and_the_night_can_end() {
     let out = temp_dir("level2");
     // No input: boats wander unguided onto rocks or out to sea; three losses end the night.
