@@ -68,7 +68,7 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
     scene.states.ambient = if number == 1 {
         Vec4::new(0.05, 0.06, 0.09, 1.0)
     } else {
-        Vec4::new(0.02, 0.02, 0.03, 1.0)
+        Vec4::new(0.035, 0.035, 0.05, 1.0)
     };
     scene.world.spawn((Camera::look_at_perspective(
         Vec3::new(0.0, 17.0, -31.0),
@@ -111,17 +111,17 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         .into_iter()
         .enumerate()
         {
-            let position = Vec3::new(x, 6.0, 8.0 + i as f32 * 3.0);
+            let position = Vec3::new(x, 9.0, 6.0 + i as f32 * 3.0);
             let e = scene.world.spawn((Light {
                 kind: LightKind::Spot,
                 diffuse: Vec4::new(colour[0], colour[1], colour[2], 1.0),
                 specular: Vec4::splat(0.8),
                 position,
                 direction: Vec3::NEG_Y,
-                range: 25.0,
-                attenuation0: 0.8,
-                theta: 0.3,
-                phi: 0.7,
+                range: 30.0,
+                attenuation0: 0.6,
+                theta: 0.6,
+                phi: 1.2,
                 falloff: 1.0,
                 ..Default::default()
             },));
@@ -161,7 +161,10 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
     ));
     scene.world.spawn((
         cube.clone(),
-        material([0.85, 0.85, 0.8], 0.3, 20.0),
+        Material {
+            emissive: Vec4::new(0.12, 0.12, 0.13, 1.0),
+            ..material([0.85, 0.85, 0.8], 0.3, 20.0)
+        },
         Transform::from_scale_rotation_translation(
             Vec3::new(1.2, 7.0, 1.2),
             Quat::IDENTITY,
