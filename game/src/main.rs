@@ -20,7 +20,7 @@ mod rng;
 
 const USAGE: &str = "usage:
   game [play] [--headless] [--frames N] [--script FILE] [--screenshot-every K] [--out DIR]
-              [--size WxH] [--level 1|2] [--seed S]
+              [--size WxH] [--level 1|2] [--seed S] [--assets DIR]
       Plays Lighthouse keeper in a window (Esc quits). --headless runs the same game loop
       without a window or audio device, with scripted input, writing screenshots every K
       frames and the final state (state.txt) into DIR (default out/play).
@@ -139,6 +139,7 @@ struct PlayArgs {
     size: (u32, u32),
     level: u32,
     seed: u64,
+    assets: Option<PathBuf>,
 }
 
 fn parse_play(args: &[String]) -> Result<PlayArgs> {
@@ -151,6 +152,7 @@ fn parse_play(args: &[String]) -> Result<PlayArgs> {
         size: (960, 540),
         level: 1,
         seed: 1,
+        assets: None,
     };
     let mut it = args.iter();
     let number = |v: Option<&String>, what: &str| -> Result<u64> {
@@ -177,13 +179,21 @@ fn parse_play(args: &[String]) -> Result<PlayArgs> {
                 }
             }
             "--seed" => p.seed = number(it.next(), "--seed")?,
+            "--assets" => {
+                p.assets = Some(PathBuf::from(
+                    it.next().context("--assets needs a directory")?,
+                ))
+            }
             other => bail!("unknown option {other}\n{USAGE}"),
         }
     }
     Ok(p)
 }
 
-fn assets() -> PathBuf {
+fn assets(chosen: Option<&PathBuf>) -> PathBuf {
+    if let Some(dir) = chosen {
+        return dir.clone();
+    }
     // Run from the repository root (cargo run) or next to an installed assets/ folder.
     let here = PathBuf::from("assets");
     if here.is_dir() {
@@ -226,7 +236,7 @@ fn config(p: &PlayArgs, assets: &std::path::Path) -> Result<engine::app::AppConf
 }
 
 fn play(p: PlayArgs) -> Result<()> {
-    let assets = assets();
+    let assets = assets(p.assets.as_ref());
     check_assets(&assets)?;
     let mut game =
         lighthouse::Lighthouse::new(p.level, p.seed, &assets).map_err(anyhow::Error::msg)?;
@@ -291,7 +301,7 @@ fn fps(args: &[String]) -> Result<()> {
             other => bail!("unknown option {other}\n{USAGE}"),
         }
     }
-    let assets = assets();
+    let assets = assets(None);
     check_assets(&assets)?;
     let mut renderer = engine::Renderer::headless()?;
     let font = engine::overlay::Font::load(assets.join("fonts/font5x7.png"))?;

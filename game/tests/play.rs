@@ -160,6 +160,64 @@ fn bad_scripts_and_options_are_clear_errors() {
     assert!(String::from_utf8_lossy(&run.stderr).contains("--level"));
 }
 
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_dir(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
+}
+
+#[test]
+fn missing_or_broken_assets_are_clear_errors() {
+    let dir = temp_dir("assets");
+    let assets = dir.join("assets");
+    copy_dir(&root().join("assets"), &assets);
+    std::fs::remove_file(assets.join("fonts/font5x7.png")).unwrap();
+    let run = play_headless(
+        &dir,
+        &["--assets", assets.to_str().unwrap(), "--frames", "5"],
+    );
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("font5x7.png"), "{stderr}");
+    std::fs::copy(
+        root().join("assets/fonts/font5x7.png"),
+        assets.join("fonts/font5x7.png"),
+    )
+    .unwrap();
+    std::fs::write(assets.join("audio/bell.wav"), b"RIFF....WAVEjunk").unwrap();
+    let run = play_headless(
+        &dir,
+        &["--assets", assets.to_str().unwrap(), "--frames", "5"],
+    );
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("bell.wav") && stderr.contains("not a playable sound"),
+        "{stderr}"
+    );
+    std::fs::copy(
+        root().join("assets/audio/bell.wav"),
+        assets.join("audio/bell.wav"),
+    )
+    .unwrap();
+    let glb = std::fs::read(assets.join("meshes/boat.glb")).unwrap();
+    std::fs::write(assets.join("meshes/boat.glb"), &glb[..glb.len() / 2]).unwrap();
+    let run = play_headless(
+        &dir,
+        &["--assets", assets.to_str().unwrap(), "--frames", "5"],
+    );
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("boat.glb"), "{stderr}");
+}
+
 #[test]
 fn without_a_display_the_game_says_how_to_play_headless() {
     let run = game()
