@@ -18,10 +18,19 @@ impl GpuContext {
     /// Creates a device on the first adapter wgpu offers through Vulkan or GL (Mesa's
     /// llvmpipe/lavapipe on a machine without a GPU). `WGPU_BACKEND` may narrow the choice.
     pub fn headless() -> Result<Self, RenderError> {
+        let backends = if std::env::var_os("WGPU_BACKEND").is_none() {
+            wgpu::Backends::VULKAN | wgpu::Backends::GL
+        } else {
+            wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all())
+        };
+        Self::headless_on(backends)
+    }
+
+    /// A headless device on one of `backends` (e.g. `wgpu::Backends::GL` to check the GL
+    /// path: lavapipe's Vulkan and llvmpipe's GL give the same images).
+    pub fn headless_on(backends: wgpu::Backends) -> Result<Self, RenderError> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
-        if std::env::var_os("WGPU_BACKEND").is_none() {
-            desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL;
-        }
+        desc.backends = backends;
         let instance = wgpu::Instance::new(desc);
         let adapter =
             pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))

@@ -23,6 +23,10 @@ pub struct MeshSlot {
     pub first_index: u32,
     /// Index count.
     pub index_count: u32,
+    /// First index of the copy for flat shading (each triangle rotated so its first vertex
+    /// comes last, for backends whose provoking vertex is the last: GL); `first_index` when
+    /// no copy is kept.
+    pub flat_first_index: u32,
 }
 
 /// The shared buffers and which mesh is where.
@@ -36,11 +40,14 @@ pub struct MeshCache {
     next_index: u32,
     uploads: usize,
     relocations: usize,
+    /// Keep a rotated index copy per mesh (see [`MeshSlot::flat_first_index`]).
+    rotate_for_flat: bool,
 }
 
 impl MeshCache {
-    /// Empty shared buffers.
-    pub fn new(device: &wgpu::Device) -> Self {
+    /// Empty shared buffers; `rotate_for_flat` keeps the rotated index copies flat shading
+    /// needs where the provoking vertex is the last one (GL).
+    pub fn new(device: &wgpu::Device, rotate_for_flat: bool) -> Self {
         Self {
             vertices: GrowBuffer::new(
                 device,
@@ -54,6 +61,7 @@ impl MeshCache {
             next_index: 0,
             uploads: 0,
             relocations: 0,
+            rotate_for_flat,
         }
     }
 
@@ -72,6 +80,19 @@ impl MeshCache {
                 slot.first_index as u64 * 4,
                 bytemuck::cast_slice(&mesh.indices),
             );
+            if slot.flat_first_index != slot.first_index {
+                // D3D9's flat colour is the first vertex's; GL takes the last one's.
+                let rotated: Vec<u32> = mesh
+                    .indices
+                    .chunks_exact(3)
+                    .flat_map(|t| [t[1], t[2], t[0]])
+                    .collect();
+                queue.write_buffer(
+                    &self.indices.buffer,
+                    slot.flat_first_index as u64 * 4,
+                    bytemuck::cast_slice(&rotated),
+                );
+            }
         }
     }
 
@@ -95,8 +116,12 @@ impl MeshCache {
         }
         let need_v: u64 =
             new.iter().map(|m| m.vertices.len() as u64).sum::<u64>() + self.next_vertex as u64;
-        let need_i: u64 =
-            new.iter().map(|m| m.indices.len() as u64).sum::<u64>() + self.next_index as u64;
+        let copies = if self.rotate_for_flat { 2 } else { 1 };
+        let need_i: u64 = new
+            .iter()
+            .map(|m| copies * m.indices.len() as u64)
+            .sum::<u64>()
+            + self.next_index as u64;
         let mut replaced = false;
         if need_v * VERTEX_SIZE > self.vertices.capacity() || need_i * 4 > self.indices.capacity() {
             // Grow (with room to spare) and re-pack the live meshes.
@@ -106,7 +131,7 @@ impl MeshCache {
                 .filter_map(|(w, _)| w.upgrade())
                 .collect();
             let live_v: u64 = live.iter().map(|m| m.vertices.len() as u64).sum();
-            let live_i: u64 = live.iter().map(|m| m.indices.len() as u64).sum();
+            let live_i: u64 = live.iter().map(|m| copies * m.indices.len() as u64).sum();
             let total_v = live_v + need_v - self.next_vertex as u64;
             let total_i = live_i + need_i - self.next_index as u64;
             self.vertices
@@ -123,14 +148,17 @@ impl MeshCache {
     }
 
     fn place(&mut self, queue: &wgpu::Queue, mesh: &Arc<MeshData>) {
+        let index_count = mesh.indices.len() as u32;
+        let rotate = self.rotate_for_flat && index_count % 3 == 0 && index_count > 0;
         let slot = MeshSlot {
             base_vertex: self.next_vertex,
             vertex_count: mesh.vertices.len() as u32,
             first_index: self.next_index,
-            index_count: mesh.indices.len() as u32,
+            index_count,
+            flat_first_index: self.next_index + if rotate { index_count } else { 0 },
         };
         self.next_vertex += slot.vertex_count;
-        self.next_index += slot.index_count;
+        self.next_index += if rotate { 2 * index_count } else { index_count };
         self.write(queue, mesh, slot);
         self.slots.insert(mesh.id(), (Arc::downgrade(mesh), slot));
     }

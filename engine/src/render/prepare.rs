@@ -181,6 +181,10 @@ impl Renderer {
             for i in d.instances.clone() {
                 b.instances[i as usize].base_vertex = slot.base_vertex;
             }
+            let mut slot = slot;
+            if frame.states.shade_mode == crate::render_states::ShadeMode::Flat {
+                slot.first_index = slot.flat_first_index;
+            }
             slots.push(slot);
         }
         let bufs = &mut self.buffers;

@@ -103,7 +103,9 @@ impl Renderer {
             light_indices: GrowBuffer::new(device, "light indices", 256 * 4, storage),
             waves: GrowBuffer::new(device, "waves", 16 * 32, storage),
         };
-        let meshes = MeshCache::new(device);
+        // GL's provoking vertex is the last, D3D9's (and Vulkan's) the first.
+        let rotate_for_flat = gpu.adapter.get_info().backend == wgpu::Backend::Gl;
+        let meshes = MeshCache::new(device, rotate_for_flat);
         Self {
             gpu,
             options: RenderOptions::default(),
