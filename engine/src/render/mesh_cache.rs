@@ -149,7 +149,7 @@ impl MeshCache {
 
     fn place(&mut self, queue: &wgpu::Queue, mesh: &Arc<MeshData>) {
         let index_count = mesh.indices.len() as u32;
-        let rotate = self.rotate_for_flat && index_count % 3 == 0 && index_count > 0;
+        let rotate = self.rotate_for_flat && index_count.is_multiple_of(3) && index_count > 0;
         let slot = MeshSlot {
             base_vertex: self.next_vertex,
             vertex_count: mesh.vertices.len() as u32,
