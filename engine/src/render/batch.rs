@@ -21,7 +21,7 @@ use crate::mesh::MeshData;
 use crate::render::extract::{mat, normal_matrix, packed_sources, ExtractedFrame};
 use crate::render::fast_hash::FastMap;
 use crate::render::pipelines::PipelineKey;
-use crate::render::raw::{InstanceRaw, MaterialRaw, HAS_COLOR1, HAS_COLOR2};
+use crate::render::raw::{InstanceRaw, HAS_COLOR1, HAS_COLOR2};
 use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
 
@@ -80,8 +80,6 @@ pub struct Batch {
     pub instances: Vec<InstanceRaw>,
     /// The entity of each instance (`Entity::DANGLING` for unused slots).
     pub entities: Vec<hecs::Entity>,
-    /// Distinct materials.
-    pub materials: Vec<MaterialRaw>,
     /// Light lists (indices into the frame's lights); the full list comes first.
     pub light_indices: Vec<u32>,
     /// The draws.
@@ -94,16 +92,6 @@ pub struct Batch {
     pub drawn: usize,
 }
 
-fn material_raw(m: &crate::material::Material) -> MaterialRaw {
-    MaterialRaw {
-        diffuse: m.diffuse.to_array(),
-        ambient: m.ambient.to_array(),
-        specular: m.specular.to_array(),
-        emissive: m.emissive.to_array(),
-        power: m.power,
-        _pad: [0; 3],
-    }
-}
 
 fn is_affine(m: &Mat4) -> bool {
     m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
@@ -242,7 +230,6 @@ struct Staged {
     material: u32,
     light_offset: u32,
     light_count: u32,
-    normal: Mat3,
     rank: u32,
     sources: u32,
 }
@@ -358,7 +345,6 @@ pub struct Batcher {
     out: Batch,
     order: Vec<(u64, u32)>,
     staged: Vec<Staged>,
-    materials: FastMap<[u32; 17], u32>,
     lists: FastMap<Vec<u32>, u32>,
     keys: FastMap<(u32, bool, bool), (u32, PipelineKey)>,
     group_keys: Vec<PipelineKey>,
@@ -377,19 +363,6 @@ pub struct Batcher {
     pub recomputed: usize,
 }
 
-fn material_bits(m: &crate::material::Material) -> [u32; 17] {
-    let mut bits = [0u32; 17];
-    for (slot, colour) in [m.diffuse, m.ambient, m.specular, m.emissive]
-        .iter()
-        .enumerate()
-    {
-        for (c, v) in colour.to_array().iter().enumerate() {
-            bits[slot * 4 + c] = v.to_bits();
-        }
-    }
-    bits[16] = m.power.to_bits();
-    bits
-}
 
 impl Batcher {
     /// Builds the frame's instanced draws. `main_key` gives the pipeline key of a program
@@ -422,7 +395,6 @@ impl Batcher {
         let out = &mut self.out;
         out.instances.clear();
         out.entities.clear();
-        out.materials.clear();
         out.draws.clear();
         out.light_indices.clear();
         out.light_indices.extend(0..lights.len() as u32);
@@ -431,20 +403,11 @@ impl Batcher {
         out.drawn = 0;
         self.order.clear();
         self.staged.clear();
-        self.materials.clear();
         self.lists.clear();
         self.keys.clear();
         self.group_keys.clear();
         self.mesh_rank.clear();
-        // Runs of equal materials, groups and meshes skip their maps.
-        // A few recent materials and meshes (ids start at 1, NaN never matches) skip the maps.
-        let mut recent_materials = [(
-            crate::material::Material {
-                power: f32::NAN,
-                ..Default::default()
-            },
-            0u32,
-        ); 8];
+        // Runs of equal groups and recent meshes skip their maps (mesh ids start at 1).
         let mut last_group: Option<((u32, bool, bool), u32, u32)> = None;
         let mut recent_meshes = [(0u64, 0u32); 4];
         // Derived data is valid for the view it was made with: a view change starts a new
@@ -502,7 +465,6 @@ impl Batcher {
             let sphere = derived
                 .sphere
                 .map(|(c, r, scale)| (c, r + object.bounds_growth * scale));
-            let normal = derived.normal;
             if options.frustum_culling {
                 if let Some((centre, radius)) = sphere {
                     if outside(&planes, centre, radius) {
@@ -529,22 +491,7 @@ impl Batcher {
                 _ => (0, lights.len() as u32),
             };
             out.light_refs += light_count as usize;
-            // Runs of equal materials skip the map (materials are validated finite, so
-            // float equality is bit equality up to the sign of zero, which lights alike).
-            let material = match recent_materials.iter().find(|(m, _)| *m == object.material) {
-                Some((_, i)) => *i,
-                None => {
-                    let next = out.materials.len() as u32;
-                    let bits = material_bits(&object.material);
-                    let i = *self.materials.entry(bits).or_insert_with(|| {
-                        out.materials.push(material_raw(&object.material));
-                        next
-                    });
-                    recent_materials.rotate_right(1);
-                    recent_materials[0] = (object.material, i);
-                    i
-                }
-            };
+            let material = object.material;
             let (c1, c2) = (mesh.has_color1, mesh.has_color2);
             let next_group = self.group_keys.len() as u32;
             let group_keys = &mut self.group_keys;
@@ -597,7 +544,6 @@ impl Batcher {
                 material,
                 light_offset,
                 light_count,
-                normal,
                 rank,
                 sources,
             });
@@ -648,7 +594,9 @@ impl Batcher {
             let (c1, c2) = (object.mesh.has_color1, object.mesh.has_color2);
             out.instances.push(InstanceRaw {
                 world_from_object: mat(&instance_from),
-                normal_from_object: mat(&Mat4::from_mat3(st.normal)),
+                normal_from_object: mat(&Mat4::from_mat3(
+                    self.derived[object.entity.id() as usize].normal,
+                )),
                 material: st.material,
                 flags: if c1 { HAS_COLOR1 } else { 0 } | if c2 { HAS_COLOR2 } else { 0 },
                 sources: st.sources,
@@ -663,9 +611,6 @@ impl Batcher {
             });
             out.entities.push(object.entity);
             out.drawn += 1;
-        }
-        if out.materials.is_empty() {
-            out.materials.push(MaterialRaw::default());
         }
         &self.out
     }

@@ -13,6 +13,7 @@ use crate::render::raw::*;
 use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
+use crate::render::fast_hash::FastMap;
 use crate::transform::Transform;
 use crate::water::{SinCos, WaterWaves};
 
@@ -26,8 +27,9 @@ pub struct ExtractedObject {
     pub program: ShaderProgram,
     /// Its world transform (column vectors).
     pub world_from_object: Mat4,
-    /// Its material (D3D9's zero material when absent).
-    pub material: Material,
+    /// Index of its material (D3D9's zero material when absent) in
+    /// [`ExtractedFrame::materials`].
+    pub material: u32,
     /// `SINCOS_*` mode (water programs).
     pub sincos: u32,
     /// First of its wave sources in [`ExtractedFrame::waves`].
@@ -49,6 +51,10 @@ pub struct ExtractedFrame {
     pub objects: Vec<ExtractedObject>,
     /// Wave sources of the water entities, in object space, phases wrapped in f64.
     pub waves: Vec<WaveRaw>,
+    /// The distinct materials of the drawn entities (at least one).
+    pub materials: Vec<MaterialRaw>,
+    /// Material bits -> index (dedupe scratch, reused across frames).
+    material_index: FastMap<[u32; 17], u32>,
     /// Camera from world (relative to the render origin, see [`RENDER_ORIGIN_CELL`]).
     pub view_from_world: Mat4,
     /// Clip from camera (for frustum planes).
@@ -148,6 +154,33 @@ pub fn packed_sources(states: &RenderStates, has_color1: bool, has_color2: bool)
         | (r(states.emissive_source) << 6)
 }
 
+/// GPU form of a material.
+pub fn material_raw(m: &crate::material::Material) -> MaterialRaw {
+    MaterialRaw {
+        diffuse: m.diffuse.to_array(),
+        ambient: m.ambient.to_array(),
+        specular: m.specular.to_array(),
+        emissive: m.emissive.to_array(),
+        power: m.power,
+        _pad: [0; 3],
+    }
+}
+
+/// A material's exact bits (dedupe key).
+pub fn material_bits(m: &crate::material::Material) -> [u32; 17] {
+    let mut bits = [0u32; 17];
+    for (slot, colour) in [m.diffuse, m.ambient, m.specular, m.emissive]
+        .iter()
+        .enumerate()
+    {
+        for (c, v) in colour.to_array().iter().enumerate() {
+            bits[slot * 4 + c] = v.to_bits();
+        }
+    }
+    bits[16] = m.power.to_bits();
+    bits
+}
+
 /// Whether `m` is a rotation plus translation (columns orthonormal within 1e-5, last row
 /// (0, 0, 0, 1)): then world-space normal matrices compose exactly with the view's.
 pub fn is_rigid(m: &Mat4) -> bool {
@@ -213,6 +246,19 @@ pub fn extract_into(
     objects.clear();
     let mut waves = std::mem::take(&mut out.waves);
     waves.clear();
+    let mut materials = std::mem::take(&mut out.materials);
+    materials.clear();
+    let mut material_index = std::mem::take(&mut out.material_index);
+    material_index.clear();
+    // A few recent materials skip the map (materials are validated finite, so float
+    // equality is bit equality up to the sign of zero, which lights alike; NaN never matches).
+    let mut recent = [(
+        Material {
+            power: f32::NAN,
+            ..Default::default()
+        },
+        0u32,
+    ); 8];
     let mut query = scene.world.query::<(
         hecs::Entity,
         &Mesh,
@@ -261,7 +307,22 @@ pub fn extract_into(
             mesh: mesh.0.clone(),
             program,
             world_from_object: world,
-            material: material.copied().unwrap_or_default(),
+            material: {
+                let m = material.copied().unwrap_or_default();
+                match recent.iter().find(|(r, _)| *r == m) {
+                    Some((_, i)) => *i,
+                    None => {
+                        let next = materials.len() as u32;
+                        let i = *material_index.entry(material_bits(&m)).or_insert_with(|| {
+                            materials.push(material_raw(&m));
+                            next
+                        });
+                        recent.rotate_right(1);
+                        recent[0] = (m, i);
+                        i
+                    }
+                }
+            },
             sincos: sincos.copied().unwrap_or_default().index(),
             wave_offset,
             wave_count,
@@ -311,6 +372,12 @@ pub fn extract_into(
         lights: lights.into_iter().map(|(_, l)| l).collect(),
         objects,
         waves,
+        materials: if materials.is_empty() {
+            vec![MaterialRaw::default()]
+        } else {
+            materials
+        },
+        material_index,
         view_from_world,
         clip_from_view,
         camera_space_instances,

@@ -191,7 +191,7 @@ impl Renderer {
         let mut grew = [false; 5];
         grew[0] = bufs.lights.reserve(&device, bytes_of_len(&frame.lights));
         grew[1] = bufs.instances.reserve(&device, bytes_of_len(&b.instances));
-        grew[2] = bufs.materials.reserve(&device, bytes_of_len(&b.materials));
+        grew[2] = bufs.materials.reserve(&device, bytes_of_len(&frame.materials));
         grew[3] = bufs
             .light_indices
             .reserve(&device, bytes_of_len(&b.light_indices));
@@ -204,7 +204,7 @@ impl Renderer {
             .instances
             .upload(&queue, &bufs.instances, &b.instances, grew[1]);
         m.materials
-            .upload(&queue, &bufs.materials, &b.materials, grew[2]);
+            .upload(&queue, &bufs.materials, &frame.materials, grew[2]);
         m.light_indices
             .upload(&queue, &bufs.light_indices, &b.light_indices, grew[3]);
         m.waves.upload(&queue, &bufs.waves, &frame.waves, grew[4]);
