@@ -92,7 +92,6 @@ pub struct Batch {
     pub drawn: usize,
 }
 
-
 fn is_affine(m: &Mat4) -> bool {
     m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
 }
@@ -363,7 +362,6 @@ pub struct Batcher {
     pub recomputed: usize,
 }
 
-
 impl Batcher {
     /// Builds the frame's instanced draws. `main_key` gives the pipeline key of a program
     /// with a feature set.
@@ -423,7 +421,7 @@ impl Batcher {
         let generation = self.view_generation;
         self.recomputed = 0;
         for (index, object) in frame.objects.iter().enumerate() {
-            let mesh = &object.mesh;
+            let mesh = &frame.meshes[object.mesh as usize];
             let slot = object.entity.id() as usize;
             if slot >= self.derived.len() {
                 self.derived.resize(
@@ -581,7 +579,7 @@ impl Batcher {
                 Some(d) if same => d.instances.end = i + 1,
                 _ => out.draws.push(DrawItem {
                     key: self.group_keys[st.group as usize],
-                    mesh: object.mesh.clone(),
+                    mesh: frame.meshes[object.mesh as usize].clone(),
                     instances: i..i + 1,
                 }),
             }
@@ -591,7 +589,8 @@ impl Batcher {
             } else {
                 object.world_from_object
             };
-            let (c1, c2) = (object.mesh.has_color1, object.mesh.has_color2);
+            let mesh = &frame.meshes[object.mesh as usize];
+            let (c1, c2) = (mesh.has_color1, mesh.has_color2);
             out.instances.push(InstanceRaw {
                 world_from_object: mat(&instance_from),
                 normal_from_object: mat(&Mat4::from_mat3(

@@ -9,11 +9,11 @@ use crate::error::RenderError;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
 use crate::mesh::{Mesh, MeshData};
+use crate::render::fast_hash::FastMap;
 use crate::render::raw::*;
 use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
-use crate::render::fast_hash::FastMap;
 use crate::transform::Transform;
 use crate::water::{SinCos, WaterWaves};
 
@@ -21,8 +21,8 @@ use crate::water::{SinCos, WaterWaves};
 pub struct ExtractedObject {
     /// The entity it came from.
     pub entity: hecs::Entity,
-    /// Shared mesh data.
-    pub mesh: Arc<MeshData>,
+    /// Index of its mesh in [`ExtractedFrame::meshes`].
+    pub mesh: u32,
     /// Which program draws it.
     pub program: ShaderProgram,
     /// Its world transform (column vectors).
@@ -51,10 +51,14 @@ pub struct ExtractedFrame {
     pub objects: Vec<ExtractedObject>,
     /// Wave sources of the water entities, in object space, phases wrapped in f64.
     pub waves: Vec<WaveRaw>,
+    /// The distinct meshes of the drawn entities.
+    pub meshes: Vec<Arc<MeshData>>,
     /// The distinct materials of the drawn entities (at least one).
     pub materials: Vec<MaterialRaw>,
     /// Material bits -> index (dedupe scratch, reused across frames).
     material_index: FastMap<[u32; 17], u32>,
+    /// Mesh id -> index (dedupe scratch).
+    mesh_index: FastMap<u64, u32>,
     /// Camera from world (relative to the render origin, see [`RENDER_ORIGIN_CELL`]).
     pub view_from_world: Mat4,
     /// Clip from camera (for frustum planes).
@@ -246,6 +250,12 @@ pub fn extract_into(
     objects.clear();
     let mut waves = std::mem::take(&mut out.waves);
     waves.clear();
+    let mut meshes = std::mem::take(&mut out.meshes);
+    meshes.clear();
+    let mut mesh_index = std::mem::take(&mut out.mesh_index);
+    mesh_index.clear();
+    // recent meshes by address: a hit needs no reference-count traffic
+    let mut recent_meshes = [(std::ptr::null::<MeshData>(), 0u32); 4];
     let mut materials = std::mem::take(&mut out.materials);
     materials.clear();
     let mut material_index = std::mem::take(&mut out.material_index);
@@ -304,7 +314,22 @@ pub fn extract_into(
         }
         objects.push(ExtractedObject {
             entity,
-            mesh: mesh.0.clone(),
+            mesh: {
+                let ptr = Arc::as_ptr(&mesh.0);
+                match recent_meshes.iter().find(|(p, _)| *p == ptr) {
+                    Some((_, i)) => *i,
+                    None => {
+                        let next = meshes.len() as u32;
+                        let i = *mesh_index.entry(mesh.id()).or_insert_with(|| {
+                            meshes.push(mesh.0.clone());
+                            next
+                        });
+                        recent_meshes.rotate_right(1);
+                        recent_meshes[0] = (ptr, i);
+                        i
+                    }
+                }
+            },
             program,
             world_from_object: world,
             material: {
@@ -372,6 +397,8 @@ pub fn extract_into(
         lights: lights.into_iter().map(|(_, l)| l).collect(),
         objects,
         waves,
+        meshes,
+        mesh_index,
         materials: if materials.is_empty() {
             vec![MaterialRaw::default()]
         } else {

@@ -191,7 +191,9 @@ impl Renderer {
         let mut grew = [false; 5];
         grew[0] = bufs.lights.reserve(&device, bytes_of_len(&frame.lights));
         grew[1] = bufs.instances.reserve(&device, bytes_of_len(&b.instances));
-        grew[2] = bufs.materials.reserve(&device, bytes_of_len(&frame.materials));
+        grew[2] = bufs
+            .materials
+            .reserve(&device, bytes_of_len(&frame.materials));
         grew[3] = bufs
             .light_indices
             .reserve(&device, bytes_of_len(&b.light_indices));
