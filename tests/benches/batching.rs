@@ -164,6 +164,7 @@ fn main() {
         ("optimised (all)", RenderOptions::OPTIMISED),
     ];
     let mut baselines = Vec::new();
+    let mut quiet = Vec::new();
     for (name, scene) in bench_scenes::all(1.0) {
         line(format!("\n### {name}\n"));
         line("| path | draws/frame | frame ms | engine CPU ms | speed-up | max diff vs naive (LSB) |".into());
@@ -236,6 +237,13 @@ fn main() {
                 raw_t.push(w);
             }
         }
+        // The ECS side again in a quiet CPU-only loop (no GPU frames between: warm caches).
+        let (mut quiet_sys, mut quiet_raw) = (vec![], vec![]);
+        for _ in 0..60 {
+            quiet_sys.push(systems_ms(&scene, &mut batcher, &mut frame, same_work));
+            quiet_raw.push(raw_loop_ms(&scene, &mut raw_out));
+        }
+        quiet.push((name, median(quiet_sys), median(quiet_raw)));
         baselines.push((
             name,
             median(engine_t),
@@ -255,6 +263,15 @@ fn main() {
             engine_ms / bare,
             same / raw,
             systems / raw
+        ));
+    }
+    line("\nThe same-work ECS comparison in a quiet CPU-only loop (60 alternating runs, warm caches):\n".into());
+    line("| scene | systems, same work ms | raw hecs loop ms | ratio (target <= 1.5) |".into());
+    line("|---|---|---|---|".into());
+    for (name, sys, raw) in quiet {
+        line(format!(
+            "| {name} | {sys:.3} | {raw:.3} | {:.2} |",
+            sys / raw
         ));
     }
     let dir = scene_tests::root().join("target/bench");
