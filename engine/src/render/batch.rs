@@ -18,7 +18,7 @@ use std::sync::Arc;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use crate::mesh::MeshData;
-use crate::render::extract::{mat, normal_matrix, packed_sources, ExtractedFrame};
+use crate::render::extract::{is_affine, mat, normal_matrix, packed_sources, ExtractedFrame};
 use crate::render::fast_hash::FastMap;
 use crate::render::pipelines::PipelineKey;
 use crate::render::raw::{InstanceRaw, HAS_COLOR1, HAS_COLOR2};
@@ -90,10 +90,6 @@ pub struct Batch {
     pub light_refs: usize,
     /// Instances drawn (the instance array also holds unused slots of bucket ranges).
     pub drawn: usize,
-}
-
-fn is_affine(m: &Mat4) -> bool {
-    m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
 }
 
 /// Camera-space bounding sphere of an object (centre, radius, largest axis scale), `None`

@@ -83,11 +83,16 @@ pub fn active_camera(world: &hecs::World) -> Option<Camera> {
     cams.first().map(|(_, c)| *c)
 }
 
+/// Whether `m`'s last row is (0, 0, 0, 1): no projective part.
+pub fn is_affine(m: &Mat4) -> bool {
+    m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
+}
+
 /// Normal matrix: upper 3x3 of the inverse transpose of the full 4x4 `view_from_object`.
 /// A singular matrix is used unchanged (as Wine does), so normals never become NaN.
 pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
     let m = view_from_object;
-    if m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0 {
+    if is_affine(m) {
         // Affine: the upper 3x3 of the 4x4 inverse transpose is the 3x3's inverse transpose.
         let m3 = Mat3::from_mat4(*m);
         if m3 == Mat3::IDENTITY {
@@ -188,10 +193,9 @@ pub fn material_bits(m: &crate::material::Material) -> [u32; 17] {
 /// Whether `m` is a rotation plus translation (columns orthonormal within 1e-5, last row
 /// (0, 0, 0, 1)): then world-space normal matrices compose exactly with the view's.
 pub fn is_rigid(m: &Mat4) -> bool {
-    let affine = m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0;
     let r = Mat3::from_mat4(*m);
     let rtr = r.transpose() * r;
-    affine && rtr.abs_diff_eq(Mat3::IDENTITY, 1e-5)
+    is_affine(m) && rtr.abs_diff_eq(Mat3::IDENTITY, 1e-5)
 }
 
 /// Extracts the frame for a `width x height` target. Entities need `Mesh`; `Transform`
