@@ -146,14 +146,13 @@ impl Lighthouse {
             .unwrap_or_default()
     }
 
-    /// How strongly the beam lights a point on the water (D3D9 attenuation x spot factor).
-    fn beam_at(&self, p: Vec2) -> f64 {
-        let beam = self.beam();
-        let l = light_to_view(&beam, &engine::glam::DMat4::IDENTITY);
+    /// How strongly `beam` (world space) lights a point on the water (D3D9 attenuation x
+    /// spot factor).
+    fn beam_at(l: &engine::reference::RefLight, p: Vec2) -> f64 {
         let point = DVec3::new(p.x as f64, 0.3, p.y as f64);
         let to_light = l.position - point;
         let d = to_light.length();
-        attenuation(&l, d) * spot_factor(&l, to_light / d.max(1e-9))
+        attenuation(l, d) * spot_factor(l, to_light / d.max(1e-9))
     }
 
     fn spawn_boat(&mut self) {
@@ -210,10 +209,11 @@ impl Lighthouse {
 
     fn steer(&mut self, dt: f32) {
         let mut outcomes = Vec::new();
+        let beam = light_to_view(&self.beam(), &engine::glam::DMat4::IDENTITY);
         let lit: Vec<bool> = self
             .boats
             .iter()
-            .map(|b| self.beam_at(b.position) > 0.05)
+            .map(|b| Self::beam_at(&beam, b.position) > 0.05)
             .collect();
         for (i, boat) in self.boats.iter_mut().enumerate() {
             // heading 0 = towards -z (home); positive turns towards +x
@@ -350,18 +350,14 @@ impl Lighthouse {
 
     fn place_boats(&mut self) {
         let time = self.time;
-        let waves = self
-            .level
-            .scene
-            .world
-            .get::<&WaterWaves>(self.level.water)
-            .map(|w| (*w).clone())
-            .unwrap_or_default();
+        let world = &self.level.scene.world;
+        let Ok(waves) = world.get::<&WaterWaves>(self.level.water) else {
+            return;
+        };
         for boat in &self.boats {
             let p = DVec3::new(boat.position.x as f64, 0.0, boat.position.y as f64);
             let (surface, _) = engine::reference::water::water_surface(&waves, time, p, true);
             let at = Vec3::new(boat.position.x, surface.y as f32, boat.position.y);
-            let world = &mut self.level.scene.world;
             if let Ok(mut t) = world.get::<&mut Transform>(boat.entity) {
                 *t = Transform::from_scale_rotation_translation(
                     Vec3::splat(1.8),
@@ -379,12 +375,6 @@ impl Lighthouse {
 impl Game for Lighthouse {
     fn update(&mut self, step: &mut Step<'_>) {
         if step.step == 0 {
-            for name in SOUNDS {
-                let path = self.assets.join(format!("audio/{name}.wav"));
-                if let Err(e) = step.audio.load(name, &path) {
-                    eprintln!("{e}");
-                }
-            }
             step.audio.play_loop("waves", 0.35);
         }
         let dt = step.dt;

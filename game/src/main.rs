@@ -202,18 +202,6 @@ fn assets(chosen: Option<&PathBuf>) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets")
 }
 
-/// Checks every asset the game needs before opening anything, so a missing or broken file
-/// is one clear error.
-fn check_assets(assets: &std::path::Path) -> Result<()> {
-    let mut audio = engine::audio::Audio::silent();
-    for name in lighthouse::SOUNDS {
-        audio.load(name, assets.join(format!("audio/{name}.wav")))?;
-    }
-    engine::overlay::Font::load(assets.join("fonts/font5x7.png"))?;
-    engine::load_gltf(assets.join("meshes/boat.glb"))?;
-    Ok(())
-}
-
 fn config(p: &PlayArgs, assets: &std::path::Path) -> Result<engine::app::AppConfig> {
     Ok(engine::app::AppConfig {
         title: "Lighthouse keeper".into(),
@@ -225,6 +213,10 @@ fn config(p: &PlayArgs, assets: &std::path::Path) -> Result<engine::app::AppConf
             .map(engine::app::Script::load)
             .transpose()?,
         max_steps: p.frames,
+        sounds: lighthouse::SOUNDS
+            .iter()
+            .map(|name| (name.to_string(), assets.join(format!("audio/{name}.wav"))))
+            .collect(),
         // F12 writes into the output folder when headless, else into ./screenshots
         screenshot_dir: if p.headless {
             p.out.clone()
@@ -237,7 +229,7 @@ fn config(p: &PlayArgs, assets: &std::path::Path) -> Result<engine::app::AppConf
 
 fn play(p: PlayArgs) -> Result<()> {
     let assets = assets(p.assets.as_ref());
-    check_assets(&assets)?;
+    // The boat mesh loads here; the font and sounds load before the window or device opens.
     let mut game =
         lighthouse::Lighthouse::new(p.level, p.seed, &assets).map_err(anyhow::Error::msg)?;
     if p.headless {
@@ -302,7 +294,6 @@ fn fps(args: &[String]) -> Result<()> {
         }
     }
     let assets = assets(None);
-    check_assets(&assets)?;
     let mut renderer = engine::Renderer::headless()?;
     let font = engine::overlay::Font::load(assets.join("fonts/font5x7.png"))?;
     let sizes = match size {

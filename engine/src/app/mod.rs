@@ -63,6 +63,8 @@ pub struct AppConfig {
     pub max_steps: Option<u64>,
     /// Where the screenshot key writes.
     pub screenshot_dir: PathBuf,
+    /// Sounds (name, WAV file) loaded before anything opens; games play them by name.
+    pub sounds: Vec<(String, PathBuf)>,
 }
 
 impl Default for AppConfig {
@@ -76,6 +78,7 @@ impl Default for AppConfig {
             script: None,
             max_steps: None,
             screenshot_dir: PathBuf::from("screenshots"),
+            sounds: Vec::new(),
         }
     }
 }
@@ -95,6 +98,9 @@ pub enum AppError {
     /// Writing a file failed.
     #[error(transparent)]
     Image(#[from] crate::error::ImageError),
+    /// A sound could not be loaded.
+    #[error(transparent)]
+    Audio(#[from] crate::audio::AudioError),
 }
 
 /// Engine-side state shared by both runners: input, script, overlay toggles, timing.
@@ -111,8 +117,12 @@ pub(crate) struct Driver {
 }
 
 impl Driver {
-    pub fn new(config: AppConfig, audio: Audio) -> Result<Self, AppError> {
+    /// Loads the font and the sounds: every asset error comes before a window or device.
+    pub fn new(config: AppConfig, mut audio: Audio) -> Result<Self, AppError> {
         let font = Font::load(&config.font)?;
+        for (name, path) in &config.sounds {
+            audio.load(name, path)?;
+        }
         Ok(Self {
             input: Input::with_window_size(config.size),
             audio,
@@ -231,8 +241,8 @@ pub fn run_headless<G: Game>(
     out: &Path,
 ) -> Result<HeadlessReport, AppError> {
     let (w, h) = config.size;
-    let mut renderer = Renderer::headless()?;
     let mut driver = Driver::new(config, Audio::silent())?;
+    let mut renderer = Renderer::headless()?;
     let mut report = HeadlessReport::default();
     while driver.step < frames && !driver.quit {
         let shot_key = driver.step(game);

@@ -308,12 +308,12 @@ impl<G: Game> ApplicationHandler for App<'_, G> {
 /// Runs `game` in a window until Esc, the window closes, the game quits or the config's
 /// step limit. Audio opens the default device (silent, with one log line, if none).
 pub fn run_windowed<G: Game>(game: &mut G, config: AppConfig) -> Result<WindowReport, AppError> {
+    let driver = Driver::new(config, Audio::open())?;
     let event_loop = EventLoop::new().map_err(|e| {
         AppError::Window(format!(
             "cannot open a window ({e}); without a display use `play --headless`"
         ))
     })?;
-    let driver = Driver::new(config, Audio::open())?;
     let now = Instant::now();
     let mut app = App {
         game,
