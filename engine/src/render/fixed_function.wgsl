@@ -3,54 +3,17 @@
 // stages (diffuse + specular when SPECULARENABLE, saturated; alpha from the diffuse colour).
 
 fn lit(input: VertexInput) -> LitVertex {
-    return d3d9_light_vertex(
-        input.instance,
-        view_position(input.instance, input.position),
-        view_normal(input.instance, input.normal),
-        vertex_color1(input),
-        vertex_color2(input),
-    );
+    return light_object_vertex(input, input.position, input.normal);
 }
 
 #if PER_PIXEL
-struct VertexOutput {
-    @builtin(position) position: vec4<f32>,
-    // camera-space position
-    @location(0) @COLOR_INTERP view_position: vec3<f32>,
-    // camera-space normal as transformed (xyz) and its length (w)
-    @location(1) @COLOR_INTERP view_normal: vec4<f32>,
-    // vertex colours, defaulted when absent
-    @location(2) @COLOR_INTERP color1: vec4<f32>,
-    @location(3) @COLOR_INTERP color2: vec4<f32>,
-    @location(4) @interpolate(flat) instance: u32,
-};
-
 @vertex
-fn vs_main(input: VertexInput) -> VertexOutput {
-    let n = view_normal(input.instance, input.normal);
-    let clip = clip_position(input.instance, input.position);
-    return VertexOutput(
-        d3d9_pixel_center(clip),
-        view_position(input.instance, input.position),
-        vec4<f32>(n, min(length(n), FLT_MAX)),
-        vertex_color1(input),
-        vertex_color2(input),
-        input.instance,
-    );
-}
-
-fn lit_pixel(input: VertexOutput) -> LitVertex {
-    return d3d9_light_vertex(
-        input.instance,
-        input.view_position,
-        pixel_normal(input.view_normal),
-        input.color1,
-        input.color2,
-    );
+fn vs_main(input: VertexInput) -> PixelVertex {
+    return pixel_vertex(input, input.position, input.normal);
 }
 
 @fragment
-fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
     let l = lit_pixel(input);
     return texture_stages(l.color0, l.color1);
 }
@@ -62,17 +25,17 @@ struct GBufferTargets {
 };
 
 @fragment
-fn fs_gbuffer0(input: VertexOutput) -> GBufferTargets {
+fn fs_gbuffer0(input: PixelVertex) -> GBufferTargets {
     return GBufferTargets(vec4<f32>(input.view_position, f32(instances[input.instance].id)), input.view_normal);
 }
 
 @fragment
-fn fs_gbuffer1(input: VertexOutput) -> GBufferTargets {
+fn fs_gbuffer1(input: PixelVertex) -> GBufferTargets {
     return GBufferTargets(input.color1, input.color2);
 }
 
 @fragment
-fn fs_gbuffer2(input: VertexOutput) -> GBufferTargets {
+fn fs_gbuffer2(input: PixelVertex) -> GBufferTargets {
     let l = lit_pixel(input);
     return GBufferTargets(l.color0, l.color1);
 }

@@ -201,3 +201,48 @@ fn vertex_color2(input: VertexInput) -> vec4<f32> {
 #endif
 #endif
 }
+
+// D3D9 lighting of an object-space vertex `position` / `normal` of `input`'s instance (the
+// programs pass the mesh's, or a displaced surface's).
+fn light_object_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitVertex {
+    return d3d9_light_vertex(
+        input.instance,
+        view_position(input.instance, position),
+        view_normal(input.instance, normal),
+        vertex_color1(input),
+        vertex_color2(input),
+    );
+}
+
+#if PER_PIXEL
+// Per-pixel lighting's vertex outputs: what the fragment stage lights.
+struct PixelVertex {
+    @builtin(position) position: vec4<f32>,
+    // camera-space position
+    @location(0) @COLOR_INTERP view_position: vec3<f32>,
+    // camera-space normal as transformed (xyz) and its length (w)
+    @location(1) @COLOR_INTERP view_normal: vec4<f32>,
+    // vertex colours, defaulted when absent
+    @location(2) @COLOR_INTERP color1: vec4<f32>,
+    @location(3) @COLOR_INTERP color2: vec4<f32>,
+    @location(4) @interpolate(flat) instance: u32,
+};
+
+// The per-pixel outputs of an object-space vertex `position` / `normal` of `input`'s instance.
+fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> PixelVertex {
+    let n = view_normal(input.instance, normal);
+    return PixelVertex(
+        d3d9_pixel_center(clip_position(input.instance, position)),
+        view_position(input.instance, position),
+        vec4<f32>(n, min(length(n), FLT_MAX)),
+        vertex_color1(input),
+        vertex_color2(input),
+        input.instance,
+    );
+}
+
+// D3D9 lighting of one fragment from the interpolated inputs.
+fn lit_pixel(v: PixelVertex) -> LitVertex {
+    return d3d9_light_vertex(v.instance, v.view_position, pixel_normal(v.view_normal), v.color1, v.color2);
+}
+#endif

@@ -32,48 +32,19 @@ fn water_surface(instance: u32, p: vec3<f32>) -> Surface {
 }
 
 fn water_lit(input: VertexInput, s: Surface) -> LitVertex {
-    return d3d9_light_vertex(
-        input.instance,
-        view_position(input.instance, s.position),
-        view_normal(input.instance, s.normal),
-        vertex_color1(input),
-        vertex_color2(input),
-    );
+    return light_object_vertex(input, s.position, s.normal);
 }
 
 #if PER_PIXEL
-struct VertexOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @COLOR_INTERP view_position: vec3<f32>,
-    @location(1) @COLOR_INTERP view_normal: vec4<f32>,
-    @location(2) @COLOR_INTERP color1: vec4<f32>,
-    @location(3) @COLOR_INTERP color2: vec4<f32>,
-    @location(4) @interpolate(flat) instance: u32,
-};
-
 @vertex
-fn vs_main(input: VertexInput) -> VertexOutput {
+fn vs_main(input: VertexInput) -> PixelVertex {
     let s = water_surface(input.instance, input.position);
-    let n = view_normal(input.instance, s.normal);
-    return VertexOutput(
-        d3d9_pixel_center(clip_position(input.instance, s.position)),
-        view_position(input.instance, s.position),
-        vec4<f32>(n, min(length(n), FLT_MAX)),
-        vertex_color1(input),
-        vertex_color2(input),
-        input.instance,
-    );
+    return pixel_vertex(input, s.position, s.normal);
 }
 
 @fragment
-fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
-    let l = d3d9_light_vertex(
-        input.instance,
-        input.view_position,
-        pixel_normal(input.view_normal),
-        input.color1,
-        input.color2,
-    );
+fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
+    let l = lit_pixel(input);
     return texture_stages(l.color0, l.color1);
 }
 #else
