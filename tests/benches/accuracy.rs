@@ -44,12 +44,8 @@ fn reference(scene: &Scene, w: u32, h: u32) -> (RefImage, f64) {
 
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
-    let mut out = String::new();
-    let mut line = |s: String| {
-        println!("{s}");
-        out.push_str(&s);
-        out.push('\n');
-    };
+    let mut report = scene_tests::BenchReport::default();
+    let mut line = |s: String| report.line(s);
     line(format!("adapter: {}\n", r.gpu.describe()));
     line("| scene | resolution | mode | GPU frame ms | f64 reference ms | max err (LSB) | RMS err (LSB) |".into());
     line("|---|---|---|---|---|---|---|".into());
@@ -84,7 +80,5 @@ fn main() {
     for (name, max, rms) in mode_gap {
         line(format!("| {name} | {max:.4} | {rms:.5} |"));
     }
-    let dir = scene_tests::root().join("target/bench");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("accuracy.md"), out).unwrap();
+    report.save("accuracy.md");
 }

@@ -140,12 +140,8 @@ fn systems_ms(
 
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
-    let mut out = String::new();
-    let mut line = |s: String| {
-        println!("{s}");
-        out.push_str(&s);
-        out.push('\n');
-    };
+    let mut report = scene_tests::BenchReport::default();
+    let mut line = |s: String| report.line(s);
     line(format!(
         "adapter: {}; {W}x{H}; medians of {FRAMES} frames\n",
         r.gpu.describe()
@@ -274,7 +270,5 @@ fn main() {
             sys / raw
         ));
     }
-    let dir = scene_tests::root().join("target/bench");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("batching.md"), out).unwrap();
+    report.save("batching.md");
 }

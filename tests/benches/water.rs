@@ -49,12 +49,8 @@ fn scene(cells: u32, mode: SinCos, lighting: LightingMode) -> (Scene, hecs::Enti
 
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
-    let mut out = String::new();
-    let mut line = |s: String| {
-        println!("{s}");
-        out.push_str(&s);
-        out.push('\n');
-    };
+    let mut report = scene_tests::BenchReport::default();
+    let mut line = |s: String| report.line(s);
     let t = Instant::now();
     let (reference_scene, _) = scene(512, SinCos::RangeReduced, LightingMode::PerPixel);
     let reference = rasterize_with(&reference_scene, W as usize, H as usize, true);
@@ -126,10 +122,8 @@ fn main() {
             if front.contains(&i) { "yes" } else { "" }
         ));
     }
-    let dir = scene_tests::root().join("target/bench");
-    std::fs::create_dir_all(&dir).unwrap();
-    let plot = dir.join("water_pareto.png");
+    let plot = scene_tests::BenchReport::dir().join("water_pareto.png");
     save_pareto_plot(&points, &plot).unwrap();
     line(format!("\nplot: {}", plot.display()));
-    std::fs::write(dir.join("water.md"), out).unwrap();
+    report.save("water.md");
 }

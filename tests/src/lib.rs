@@ -42,6 +42,34 @@ pub fn scene_files(dir: &str) -> Vec<std::path::PathBuf> {
     files
 }
 
+/// A benchmark's printed report: each line goes to stdout and is kept for the file.
+#[derive(Default)]
+pub struct BenchReport {
+    text: String,
+}
+
+impl BenchReport {
+    /// Prints `s` and keeps it.
+    pub fn line(&mut self, s: String) {
+        println!("{s}");
+        self.text.push_str(&s);
+        self.text.push('\n');
+    }
+
+    /// Where benchmarks write their outputs: `target/bench/` (created).
+    pub fn dir() -> std::path::PathBuf {
+        let dir = root().join("target/bench");
+        std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        dir
+    }
+
+    /// Writes the kept lines to `target/bench/NAME`.
+    pub fn save(&self, name: &str) {
+        let path = Self::dir().join(name);
+        std::fs::write(&path, &self.text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    }
+}
+
 /// Median of a sample (benchmarks report medians).
 pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
