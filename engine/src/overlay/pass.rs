@@ -4,6 +4,7 @@ use wgpu::util::DeviceExt;
 
 use super::{layout, Font, OverlayText};
 use crate::error::RenderError;
+use crate::render::shaders::{simple_pipeline, SimplePipeline};
 
 /// The overlay shader.
 pub const OVERLAY_WGSL: &str = include_str!("overlay.wgsl");
@@ -21,67 +22,37 @@ pub struct PreparedOverlay {
     bind_group: wgpu::BindGroup,
 }
 
-/// Validates the overlay shader with naga (CPU).
-pub fn validate() -> Result<naga::Module, String> {
-    crate::render::shaders::validate_wgsl(OVERLAY_WGSL)
-}
-
 impl OverlayPass {
     /// Builds the pipeline for `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
-        validate().map_err(|e| RenderError::Gpu(format!("overlay shader: {e}")))?;
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("overlay"),
-            source: wgpu::ShaderSource::Wgsl(OVERLAY_WGSL.into()),
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("overlay"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("overlay"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
         let attributes = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("overlay"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
+        let (pipeline, layout) = simple_pipeline(
+            device,
+            SimplePipeline {
+                label: "overlay",
+                wgsl: OVERLAY_WGSL,
+                entry: wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
                 buffers: &[Some(wgpu::VertexBufferLayout {
                     array_stride: 24,
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &attributes,
                 })],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
+                target: wgpu::ColorTargetState {
                     format,
                     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
                     write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+                },
+            },
+        )?;
         Ok(Self { pipeline, layout })
     }
 
@@ -162,6 +133,6 @@ impl OverlayPass {
 mod tests {
     #[test]
     fn overlay_shader_validates() {
-        super::validate().unwrap();
+        crate::render::shaders::validate_wgsl(super::OVERLAY_WGSL).unwrap();
     }
 }

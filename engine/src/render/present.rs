@@ -4,14 +4,10 @@
 use std::collections::HashMap;
 
 use crate::error::RenderError;
+use crate::render::shaders::{simple_pipeline, SimplePipeline};
 
 /// The present shader.
 pub const PRESENT_WGSL: &str = include_str!("present.wgsl");
-
-/// Validates the present shader with naga (CPU).
-pub fn validate() -> Result<naga::Module, String> {
-    crate::render::shaders::validate_wgsl(PRESENT_WGSL)
-}
 
 /// Present pipelines, one per surface format.
 #[derive(Default)]
@@ -26,51 +22,26 @@ impl PresentPass {
         format: wgpu::TextureFormat,
     ) -> Result<&(wgpu::RenderPipeline, wgpu::BindGroupLayout), RenderError> {
         if let std::collections::hash_map::Entry::Vacant(slot) = self.pipelines.entry(format) {
-            validate().map_err(|e| RenderError::Gpu(format!("present shader: {e}")))?;
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("present"),
-                source: wgpu::ShaderSource::Wgsl(PRESENT_WGSL.into()),
-            });
-            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("present"),
-                entries: &[wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
+            let built = simple_pipeline(
+                device,
+                SimplePipeline {
+                    label: "present",
+                    wgsl: PRESENT_WGSL,
+                    entry: wgpu::BindGroupLayoutEntry {
+                        binding: 0,
+                        visibility: wgpu::ShaderStages::FRAGMENT,
+                        ty: wgpu::BindingType::Texture {
+                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                            view_dimension: wgpu::TextureViewDimension::D2,
+                            multisampled: false,
+                        },
+                        count: None,
                     },
-                    count: None,
-                }],
-            });
-            let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("present"),
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
-            });
-            let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("present"),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
                     buffers: &[],
+                    target: wgpu::ColorTargetState::from(format),
                 },
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
-                multisample: wgpu::MultisampleState::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs_main"),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState::from(format))],
-                }),
-                multiview_mask: None,
-                cache: None,
-            });
-            slot.insert((pipeline, layout));
+            )?;
+            slot.insert(built);
         }
         self.pipelines
             .get(&format)
@@ -122,6 +93,6 @@ impl PresentPass {
 mod tests {
     #[test]
     fn present_shader_validates() {
-        super::validate().unwrap();
+        crate::render::shaders::validate_wgsl(super::PRESENT_WGSL).unwrap();
     }
 }
