@@ -2,10 +2,6 @@
 // engine's extension: the same equations on interpolated inputs), then the default texture
 // stages (diffuse + specular when SPECULARENABLE, saturated; alpha from the diffuse colour).
 
-fn lit(input: VertexInput) -> LitVertex {
-    return light_object_vertex(input, input.position, input.normal);
-}
-
 #if PER_PIXEL
 @vertex
 fn vs_main(input: VertexInput) -> PixelVertex {
@@ -40,28 +36,20 @@ fn fs_gbuffer2(input: PixelVertex) -> GBufferTargets {
     return GBufferTargets(l.color0, l.color1);
 }
 #else
-struct VertexOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @COLOR_INTERP color0: vec4<f32>,
-    @location(1) @COLOR_INTERP color1: vec4<f32>,
-};
-
 @vertex
-fn vs_main(input: VertexInput) -> VertexOutput {
-    let l = lit(input);
-    let clip = clip_position(input.instance, input.position);
-    return VertexOutput(d3d9_pixel_center(clip), l.color0, l.color1);
+fn vs_main(input: VertexInput) -> LitOutput {
+    return lit_output(input, input.position, input.normal);
 }
 
 @fragment
-fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+fn fs_main(input: LitOutput) -> @location(0) vec4<f32> {
     return texture_stages(input.color0, input.color1);
 }
 #endif
 
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {
-    let l = lit(input);
+    let l = light_object_vertex(input, input.position, input.normal);
     return ProbeOutput(probe_position(input), l.color0, l.color1);
 }
 

@@ -214,6 +214,21 @@ fn light_object_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32
     );
 }
 
+#if !PER_PIXEL
+// Per-vertex (D3D9) lighting's vertex outputs: the two lit colours, interpolated.
+struct LitOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @COLOR_INTERP color0: vec4<f32>,
+    @location(1) @COLOR_INTERP color1: vec4<f32>,
+};
+
+// The per-vertex outputs of an object-space vertex `position` / `normal` of `input`'s instance.
+fn lit_output(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitOutput {
+    let l = light_object_vertex(input, position, normal);
+    return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1);
+}
+#endif
+
 #if PER_PIXEL
 // Per-pixel lighting's vertex outputs: what the fragment stage lights.
 struct PixelVertex {

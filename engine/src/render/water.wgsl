@@ -31,10 +31,6 @@ fn water_surface(instance: u32, p: vec3<f32>) -> Surface {
     return Surface(vec3<f32>(p.x, p.y + h, p.z), normalize(vec3<f32>(-gx, 1.0, -gz)));
 }
 
-fn water_lit(input: VertexInput, s: Surface) -> LitVertex {
-    return light_object_vertex(input, s.position, s.normal);
-}
-
 #if PER_PIXEL
 @vertex
 fn vs_main(input: VertexInput) -> PixelVertex {
@@ -48,21 +44,14 @@ fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
     return texture_stages(l.color0, l.color1);
 }
 #else
-struct VertexOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @COLOR_INTERP color0: vec4<f32>,
-    @location(1) @COLOR_INTERP color1: vec4<f32>,
-};
-
 @vertex
-fn vs_main(input: VertexInput) -> VertexOutput {
+fn vs_main(input: VertexInput) -> LitOutput {
     let s = water_surface(input.instance, input.position);
-    let l = water_lit(input, s);
-    return VertexOutput(d3d9_pixel_center(clip_position(input.instance, s.position)), l.color0, l.color1);
+    return lit_output(input, s.position, s.normal);
 }
 
 @fragment
-fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+fn fs_main(input: LitOutput) -> @location(0) vec4<f32> {
     return texture_stages(input.color0, input.color1);
 }
 #endif
@@ -71,7 +60,7 @@ fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
 @vertex
 fn vs_probe(input: VertexInput) -> ProbeOutput {
     let s = water_surface(input.instance, input.position);
-    let l = water_lit(input, s);
+    let l = light_object_vertex(input, s.position, s.normal);
     return ProbeOutput(probe_position(input), l.color0, vec4<f32>(s.position.y - input.position.y, s.normal));
 }
 
