@@ -43,9 +43,57 @@ pub enum RenderError {
     /// The scene references a program that is not in its library.
     #[error("entity uses shader program {0} which is not registered")]
     UnknownProgram(u32),
-    /// wgpu reported a validation or out-of-memory error.
-    #[error("GPU error: {0}")]
-    Gpu(String),
+    /// A pipeline key names a program source the scene's library does not hold.
+    #[error("no program with source hash {0:016x} in the scene's library")]
+    UnknownProgramSource(u64),
+    /// A program's `#if` / `#else` / `#endif` lines are malformed.
+    #[error("shader `{program}` ({variant}): preprocessor: line {line}: {message}")]
+    Preprocess {
+        /// Program name.
+        program: String,
+        /// Which variant.
+        variant: String,
+        /// 1-based line in the program body (0: the engine prelude).
+        line: u32,
+        /// What is wrong.
+        message: String,
+    },
+    /// A pass needs entry points the program does not define.
+    #[error("shader `{program}` ({variant}) has no {entry_points} entry points")]
+    MissingEntryPoints {
+        /// Program name.
+        program: String,
+        /// Which variant.
+        variant: String,
+        /// The vertex/fragment entry points the pass needs, e.g. `vs_probe/fs_probe`.
+        entry_points: String,
+    },
+    /// An engine pass shader (overlay, present) failed naga validation.
+    #[error("{pass} shader: {message}")]
+    PassShader {
+        /// The pass.
+        pass: String,
+        /// naga's report.
+        message: String,
+    },
+    /// The entity asked for (vertex probe) has no `Mesh`.
+    #[error("entity {0} has no Mesh")]
+    MissingMesh(String),
+    /// wgpu reported a validation error for the frame.
+    #[error("wgpu validation error: {0}")]
+    Validation(String),
+    /// Waiting for the GPU, or mapping a readback buffer, failed.
+    #[error("GPU readback failed: {0}")]
+    Readback(String),
+    /// The window surface reported a validation error.
+    #[error("surface validation error")]
+    Surface,
+    /// The render graph could not schedule the frame's passes.
+    #[error("render graph: {0}")]
+    Graph(#[from] crate::render::graph::GraphError),
+    /// An internal invariant of the renderer did not hold (a bug: please report it).
+    #[error("internal renderer error: {0}")]
+    Internal(&'static str),
     /// The scene has no camera entity.
     #[error("the scene has no Camera")]
     NoCamera,

@@ -162,7 +162,7 @@ fn load_buffers(gltf: &gltf::Gltf, dir: &Path) -> Result<Vec<Vec<u8>>, String> {
                     let (_, payload) = rest.split_once(";base64,").ok_or_else(|| {
                         format!("buffer {}: data URI is not base64", buffer.index())
                     })?;
-                    crate::base64::decode(payload)
+                    decode_base64(payload)
                         .map_err(|e| format!("buffer {}: bad base64 ({e})", buffer.index()))?
                 } else {
                     let file = dir.join(uri);
@@ -335,4 +335,46 @@ pub fn computed_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
         }
     }
     normals.iter().map(|n| n.normalize_or_zero()).collect()
+}
+
+/// Decodes a data URI's base64 payload (standard alphabet, padding optional, ASCII
+/// whitespace ignored as RFC 2397 URIs in JSON may wrap).
+fn decode_base64(payload: &str) -> Result<Vec<u8>, base64::DecodeError> {
+    use base64::engine::{general_purpose::GeneralPurpose, DecodePaddingMode};
+    use base64::Engine;
+    const ENGINE: GeneralPurpose = GeneralPurpose::new(
+        &base64::alphabet::STANDARD,
+        base64::engine::GeneralPurposeConfig::new()
+            .with_decode_padding_mode(DecodePaddingMode::Indifferent),
+    );
+    let compact: String = payload
+        .chars()
+        .filter(|c| !c.is_ascii_whitespace())
+        .collect();
+    ENGINE.decode(compact)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decode_base64;
+
+    #[test]
+    fn data_uri_base64_follows_rfc4648() {
+        for (plain, coded) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+            ("fo", "Zm8"), // padding is optional
+        ] {
+            assert_eq!(decode_base64(coded).unwrap(), plain.as_bytes(), "{coded}");
+        }
+        assert_eq!(decode_base64("Zm9v\nYmFy").unwrap(), b"foobar");
+        assert!(decode_base64("Zm9v!").is_err());
+        assert!(decode_base64("Z").is_err());
+        assert!(decode_base64("Zg==Zg").is_err());
+    }
 }

@@ -8,7 +8,6 @@
 
 pub mod app;
 pub mod audio;
-mod base64;
 pub mod camera;
 pub mod d3d_matrix;
 pub mod error;
@@ -20,6 +19,7 @@ pub mod material;
 pub mod mesh;
 pub mod overlay;
 pub mod primitives;
+pub mod program_library;
 pub mod reference;
 pub mod render;
 pub mod render_states;
@@ -35,12 +35,13 @@ pub use gltf_import::{load_gltf, GltfError, GltfModel, GltfPart};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, Vertex};
+pub use program_library::{ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
 };
-pub use shader_program::{ProgramId, ProgramLibrary, ShaderProgram};
+pub use shader_program::{ProgramId, ShaderProgram};
 pub use transform::Transform;
 pub use water::{SinCos, WaterWaves, WaveSource};
 

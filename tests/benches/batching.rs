@@ -132,7 +132,8 @@ fn systems_ms(
     extract_into(scene, W, H, true, frame).unwrap();
     let frame = &*frame;
     let b = batcher.batch(frame, options, |p, f| {
-        engine::render::pipelines::PipelineKey::main(p.0, f, &frame.states)
+        let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
+        engine::render::pipelines::PipelineKey::main(hash, f, &frame.states)
     });
     std::hint::black_box(&b);
     t.elapsed().as_secs_f64() * 1e3

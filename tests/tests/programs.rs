@@ -63,6 +63,57 @@ struct VertexOutput { @builtin(position) position: vec4<f32>, @location(0) @inte
     assert_ne!(program, ShaderProgram::FIXED_FUNCTION);
 }
 
+/// A scene with one quad drawn by a user program that writes `rgb` (WGSL literal).
+fn solid_colour_scene(rgb: &str) -> Scene {
+    let mut scene = Scene::new();
+    scene.world.spawn((Camera::default(),));
+    let body = format!(
+        r#"
+struct VertexOutput {{ @builtin(position) position: vec4<f32> }};
+@vertex fn vs_main(input: VertexInput) -> VertexOutput {{
+    return VertexOutput(d3d9_pixel_center(clip_position(input.instance, input.position)));
+}}
+@fragment fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {{
+    return vec4<f32>({rgb}, 1.0);
+}}
+"#
+    );
+    let program = scene.programs.register_wgsl("solid", &body).unwrap();
+    scene.world.spawn((
+        Mesh::new(engine::primitives::grid(1, 1, 2.0, 2.0)),
+        Transform::from_translation(Vec3::new(0.0, 0.0, 0.5)),
+        program,
+    ));
+    scene
+}
+
+/// Regression: modules were cached by (ProgramId, variant), and ids are per scene, so the
+/// second scene's program (the same id, other source) drew with the first one's shader.
+#[test]
+fn two_scenes_with_their_own_programs_on_one_renderer() {
+    let Some(mut r) = renderer() else { return };
+    let red = solid_colour_scene("1.0, 0.0, 0.0");
+    let green = solid_colour_scene("0.0, 1.0, 0.0");
+    for _ in 0..2 {
+        assert_eq!(pixel(&r.render(&red, 32, 32).unwrap(), 16, 16), 0xff0000);
+        assert_eq!(pixel(&r.render(&green, 32, 32).unwrap(), 16, 16), 0x00ff00);
+    }
+    // Equal programs share one module: a third scene with the red source adds none.
+    let modules = r.shader_module_count();
+    let red_again = solid_colour_scene("1.0, 0.0, 0.0");
+    assert_eq!(
+        pixel(&r.render(&red_again, 32, 32).unwrap(), 16, 16),
+        0xff0000
+    );
+    assert_eq!(r.shader_module_count(), modules);
+    // Dropping a scene lets its modules go: after frames of the red scene only, evicting
+    // what the last frame did not use drops the green module.
+    drop(green);
+    assert_eq!(r.evict_unused_shaders(0), 1);
+    assert_eq!(r.shader_module_count(), modules - 1);
+    assert_eq!(pixel(&r.render(&red, 32, 32).unwrap(), 16, 16), 0xff0000);
+}
+
 #[test]
 fn broken_wgsl_is_a_clear_error_with_its_line() {
     let mut scene = Scene::new();

@@ -229,3 +229,57 @@ fn culling_bounds_include_the_wave_amplitude() {
         "waves may reach into view: drawn"
     );
 }
+
+/// Regression: the wave array did not grow (its "grew" flag was never set), so a water
+/// entity with `WaterWaves::MAX_SOURCES` sources (1024 bytes into a 512-byte buffer) failed
+/// to render. Now every storage array grows through one type; check the full array is
+/// uploaded by comparing the displaced surface with the exact one, on one renderer that
+/// first drew a scene with two sources.
+#[test]
+fn water_with_the_most_sources_renders_exactly() {
+    let Some(mut r) = renderer() else { return };
+    let (small, _) = water_scene(1.0, SinCos::RangeReduced, Vec3::ZERO);
+    r.render(&small, 160, 120).unwrap();
+    let (mut scene, e) = water_scene(1.0, SinCos::RangeReduced, Vec3::ZERO);
+    {
+        let mut waves = scene.world.get::<&mut WaterWaves>(e).unwrap();
+        for i in 0..WaterWaves::MAX_SOURCES {
+            let t = i as f32 / WaterWaves::MAX_SOURCES as f32;
+            waves.add(WaveSource {
+                position: Vec2::new(3.0 * (6.3 * t).cos(), 3.0 * (6.3 * t).sin()),
+                amplitude: 0.01,
+                wavenumber: 2.0 + 6.0 * t,
+                angular_frequency: 1.0 + 4.0 * t,
+                phase: t,
+                temporal_damping: 0.0,
+                ..Default::default()
+            });
+        }
+        assert_eq!(waves.sources.len(), WaterWaves::MAX_SOURCES);
+    }
+    // a second water entity: 64 sources in the frame's array
+    let second = {
+        let waves = scene.world.get::<&WaterWaves>(e).unwrap().clone();
+        (
+            Mesh::new(primitives::water_grid(8, 2.0)),
+            ShaderProgram::WATER,
+            SinCos::RangeReduced,
+            waves,
+            Transform::from_translation(Vec3::new(4.0, 0.0, 0.0)),
+        )
+    };
+    scene.world.spawn(second);
+    let img = r.render(&scene, 160, 120).unwrap();
+    assert!(img.pixels().any(|p| p.0[2] > 40), "the water is drawn");
+    let (h, n) = surface_error(&mut r, &scene, e);
+    println!(
+        "{} sources: height {h:.2e}, normal {n:.2e}",
+        WaterWaves::MAX_SOURCES
+    );
+    // The range-reduced bound of the two-source scene (2e-6 height for amplitudes summing
+    // to 0.2, 2e-5 normal for amplitude x wavenumber summing to 1.2) scaled to these sums:
+    // heights add 32 x 0.01, slopes 32 x 0.01 x (2..8).
+    let (sum_a, sum_ak) = (0.32, 0.01 * (2.0 + 8.0) / 2.0 * 32.0);
+    assert!(h <= 2e-6 * sum_a / 0.2, "height {h:e}");
+    assert!(n <= 2e-5 * sum_ak / 1.2, "normal {n:e}");
+}

@@ -190,9 +190,7 @@ impl<G: Game> App<'_, G> {
                 g.surface.configure(&g.renderer.gpu.device, &g.config);
                 return Ok(());
             }
-            wgpu::CurrentSurfaceTexture::Validation => {
-                return Err(RenderError::Gpu("surface validation error".into()).into())
-            }
+            wgpu::CurrentSurfaceTexture::Validation => return Err(RenderError::Surface.into()),
         };
         let (w, h) = (g.config.width, g.config.height);
         let view = texture.texture.create_view(&Default::default());

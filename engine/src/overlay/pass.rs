@@ -4,7 +4,7 @@ use wgpu::util::DeviceExt;
 
 use super::{layout, Font, OverlayText};
 use crate::error::RenderError;
-use crate::render::shaders::{simple_pipeline, SimplePipeline};
+use crate::render::simple_pipeline::{simple_pipeline, SimplePipeline};
 
 /// The overlay shader.
 pub const OVERLAY_WGSL: &str = include_str!("overlay.wgsl");

@@ -3,11 +3,42 @@
 
 use crate::water::SinCos;
 
+/// `PI` of `sincos.wgsl`.
+pub const PI: f32 = std::f32::consts::PI;
+/// `TWO_PI` of `sincos.wgsl`.
+pub const TWO_PI: f32 = std::f32::consts::TAU;
+/// `INV_TWO_PI` of `sincos.wgsl`.
+pub const INV_TWO_PI: f32 = 0.159_154_94; // 1/(2 pi) rounded to f32
+/// `TWO_OVER_PI` of `sincos.wgsl`.
+pub const TWO_OVER_PI: f32 = std::f32::consts::FRAC_2_PI;
+/// `PIO2_HI` of `sincos.wgsl`: pi/2 to 8 significant bits, so `q * PIO2_HI` is exact for
+/// |q| < 2^16.
+pub const PIO2_HI: f32 = 1.570_312_5;
+/// `PIO2_LO` of `sincos.wgsl`: pi/2 - `PIO2_HI`, rounded to f32.
+pub const PIO2_LO: f32 = 4.838_267_9e-4;
+
+/// Every `const` of `sincos.wgsl` with its mirror here (a test checks that the WGSL values
+/// are these, bit for bit).
+pub const WGSL_CONSTANTS: [(&str, f32); 6] = [
+    ("PI", PI),
+    ("TWO_PI", TWO_PI),
+    ("INV_TWO_PI", INV_TWO_PI),
+    ("TWO_OVER_PI", TWO_OVER_PI),
+    ("PIO2_HI", PIO2_HI),
+    ("PIO2_LO", PIO2_LO),
+];
+
 /// Shader: `wrap_pi` in f32.
 pub fn wrap_pi(theta: f32) -> f32 {
-    use std::f32::consts::PI;
-    let t = (theta + PI) * (0.5 / PI);
-    (t - t.floor()) * (2.0 * PI) - PI
+    let t = (theta + PI) * INV_TWO_PI;
+    (t - t.floor()) * TWO_PI - PI
+}
+
+/// Shader: the Cody-Waite reduction of `sincos_reduced`: the quadrant count `q` (an
+/// integer) and `r = theta - q * pi/2` in f32.
+pub fn reduce(theta: f32) -> (f32, f32) {
+    let q = (theta * TWO_OVER_PI).round();
+    (q, (theta - q * PIO2_HI) - q * PIO2_LO)
 }
 
 /// Shader: `sincos(mode, theta)` in f32 (up to the GPU's own rounding and fused ops).
@@ -21,8 +52,7 @@ pub fn sincos_f32(mode: SinCos, theta: f32) -> (f32, f32) {
             (s, c)
         }
         SinCos::RangeReduced => {
-            let q = (theta * std::f32::consts::FRAC_2_PI).round();
-            let r = (theta - q * 1.5703125) - q * 4.837_868e-4;
+            let (q, r) = reduce(theta);
             let r2 = r * r;
             let s = r * (1.0 + r2 * (-1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0))));
             let c =
@@ -55,6 +85,59 @@ pub fn seed_sincos_f64(theta: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn constants_are_the_wgsl_ones_bit_for_bit() {
+        let module = naga::front::wgsl::parse_str(crate::render::shaders::SINCOS_WGSL).unwrap();
+        let mut seen = 0;
+        for (_, c) in module.constants.iter() {
+            let name = c.name.as_deref().unwrap_or("");
+            let naga::Expression::Literal(naga::Literal::F32(wgsl)) =
+                module.global_expressions[c.init]
+            else {
+                continue;
+            };
+            let (_, mirror) = WGSL_CONSTANTS
+                .iter()
+                .find(|(n, _)| *n == name)
+                .unwrap_or_else(|| panic!("sincos.wgsl const {name} has no mirror"));
+            assert_eq!(
+                wgsl.to_bits(),
+                mirror.to_bits(),
+                "{name}: {wgsl} vs {mirror}"
+            );
+            seen += 1;
+        }
+        assert_eq!(seen, WGSL_CONSTANTS.len());
+        // and the split is pi/2 to f32 precision: the true value of pi/2 - PIO2_HI
+        let lo = std::f64::consts::FRAC_PI_2 - PIO2_HI as f64;
+        assert!((lo - PIO2_LO as f64).abs() <= lo * f32::EPSILON as f64 / 2.0);
+    }
+
+    #[test]
+    fn reduced_argument_matches_f64() {
+        // r = (theta - q*HI) - q*LO: theta - q*HI is exact (q*HI is exact and, for
+        // |theta| >= 2, within a factor 2 of theta: Sterbenz); rounding q*LO costs
+        // <= |q| * LO * 2^-24, representing pi/2 as HI + LO <= |q| * 2^-36 (half an ulp of
+        // LO), the final subtraction <= |r| * 2^-24. A wrong LO by d adds |q| * d.
+        let mut worst = 0.0f64;
+        for i in 0..2_000_000 {
+            let theta = -6000.0 + i as f32 * 0.006_000_3;
+            let (q, r) = reduce(theta);
+            let exact = theta as f64 - q as f64 * std::f64::consts::FRAC_PI_2;
+            let q = q.abs() as f64;
+            let bound = q * (PIO2_LO as f64 * 2f64.powi(-24) + 2f64.powi(-36))
+                + (r.abs() as f64) * 2f64.powi(-24)
+                + 1e-30;
+            let err = (r as f64 - exact).abs();
+            assert!(
+                err <= bound,
+                "theta {theta}: r {r} vs {exact} ({err:e} > {bound:e})"
+            );
+            worst = worst.max(err);
+        }
+        assert!(worst > 0.0);
+    }
 
     /// Max |mode - exact| over theta in [-pi, pi) for sin and cos.
     fn measured(mode: SinCos) -> (f64, f64) {

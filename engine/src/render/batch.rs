@@ -19,11 +19,11 @@ use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use crate::mesh::MeshData;
 use crate::render::extract::{is_affine, mat, normal_matrix, packed_sources, ExtractedFrame};
-use crate::render::fast_hash::FastMap;
 use crate::render::pipelines::PipelineKey;
 use crate::render::raw::{InstanceRaw, HAS_COLOR1, HAS_COLOR2};
 use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
+use rustc_hash::FxHashMap;
 
 /// Which optimisations a frame uses. [`RenderOptions::default`] turns all on; every
 /// combination renders the same picture (within 1/255, tested).
@@ -264,7 +264,7 @@ fn group_order(
     order: &mut Vec<(u64, u32)>,
     staged: &[Staged],
     counts: &mut Vec<u32>,
-    slots: &mut FastMap<(PipelineKey, u64), BucketSlot>,
+    slots: &mut FxHashMap<(PipelineKey, u64), BucketSlot>,
     (group_keys, rank_meshes): (&[PipelineKey], &[u64]),
     grouped: bool,
 ) {
@@ -340,14 +340,14 @@ pub struct Batcher {
     out: Batch,
     order: Vec<(u64, u32)>,
     staged: Vec<Staged>,
-    lists: FastMap<Vec<u32>, u32>,
-    keys: FastMap<(u32, bool, bool), (u32, PipelineKey)>,
+    lists: FxHashMap<Vec<u32>, u32>,
+    keys: FxHashMap<(u32, bool, bool), (u32, PipelineKey)>,
     group_keys: Vec<PipelineKey>,
-    mesh_rank: FastMap<u64, u32>,
+    mesh_rank: FxHashMap<u64, u32>,
     list: Vec<u32>,
     mask: Vec<u64>,
     counts: Vec<u32>,
-    bucket_slots: FastMap<(PipelineKey, u64), BucketSlot>,
+    bucket_slots: FxHashMap<(PipelineKey, u64), BucketSlot>,
     rank_meshes: Vec<u64>,
     last_view: Mat4,
     last_camera_space: bool,

@@ -9,13 +9,13 @@ use crate::error::RenderError;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
 use crate::mesh::{Mesh, MeshData};
-use crate::render::fast_hash::FastMap;
 use crate::render::raw::*;
 use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
 use crate::water::{SinCos, WaterWaves};
+use rustc_hash::FxHashMap;
 
 /// One drawable as the world holds it this frame.
 pub struct ExtractedObject {
@@ -56,9 +56,9 @@ pub struct ExtractedFrame {
     /// The distinct materials of the drawn entities (at least one).
     pub materials: Vec<MaterialRaw>,
     /// Material bits -> index (dedupe scratch, reused across frames).
-    material_index: FastMap<[u32; 17], u32>,
+    material_index: FxHashMap<[u32; 17], u32>,
     /// Mesh id -> index (dedupe scratch).
-    mesh_index: FastMap<u64, u32>,
+    mesh_index: FxHashMap<u64, u32>,
     /// Camera from world (relative to the render origin, see [`RENDER_ORIGIN_CELL`]).
     pub view_from_world: Mat4,
     /// Clip from camera (for frustum planes).

@@ -76,7 +76,7 @@ impl Renderer {
             })?);
         }
         if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(err.to_string()));
+            return Err(RenderError::Validation(err.to_string()));
         }
         let n = (width * height) as usize;
         let column = |pass: usize, target: usize| -> Vec<Vec4> {

@@ -67,6 +67,6 @@ impl GpuContext {
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map(|_| ())
-            .map_err(|e| RenderError::Gpu(e.to_string()))
+            .map_err(|e| RenderError::Readback(e.to_string()))
     }
 }

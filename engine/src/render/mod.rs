@@ -3,12 +3,13 @@
 
 pub mod batch;
 pub mod extract;
-pub(crate) mod fast_hash;
+pub mod frame_bindings;
 pub mod gbuffer;
 pub mod gpu;
 pub mod graph;
 pub mod grow_buffer;
 pub mod mesh_cache;
+pub mod pipeline_cache;
 pub mod pipelines;
 pub mod prepare;
 pub mod present;
@@ -17,6 +18,8 @@ pub mod raw;
 pub mod readback;
 pub mod renderer;
 pub mod shaders;
+pub mod simple_pipeline;
+pub mod storage_array;
 pub mod targets;
 
 pub use batch::RenderOptions;

@@ -1,13 +1,11 @@
-//! `PipelineCache`: shader modules and render pipelines, built on first use and cached by
-//! the features that force a separate pipeline.
+//! Pipeline keys, the shared layouts and the render-pipeline descriptor of every engine
+//! program pass (the cache that builds them on first use is `pipeline_cache`).
 
-use std::collections::HashMap;
-
-use crate::error::RenderError;
+use crate::program_library::SourceHash;
+use crate::render::frame_bindings::FrameBindings;
 use crate::render::raw::VertexRaw;
 use crate::render::shaders::{self, Features, Variant};
 use crate::render_states::{CompareFunc, CullMode, LightingMode, RenderStates};
-use crate::shader_program::{ProgramId, ProgramLibrary};
 
 /// The colour target format of the main pass: 8-bit UNORM, no sRGB encode (as D3D9).
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -33,8 +31,8 @@ pub enum PassKind {
 /// Which pipeline: everything that cannot change without rebuilding it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PipelineKey {
-    /// Program.
-    pub program: ProgramId,
+    /// The program's source (the same program in two libraries has the same key).
+    pub program: SourceHash,
     /// Shader variant.
     pub variant: Variant,
     /// Target and entry points.
@@ -51,7 +49,7 @@ pub struct PipelineKey {
 
 impl PipelineKey {
     /// The main-pass key for a program with `features` under the scene's states.
-    pub fn main(program: ProgramId, features: Features, states: &RenderStates) -> Self {
+    pub fn main(program: SourceHash, features: Features, states: &RenderStates) -> Self {
         Self {
             program,
             variant: Variant {
@@ -79,37 +77,7 @@ pub struct Layouts {
 impl Layouts {
     /// Creates the layouts.
     pub fn new(device: &wgpu::Device) -> Self {
-        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
-        let storage = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: vf,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let frame = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("frame"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: vf,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-                storage(1),
-                storage(2),
-                storage(3),
-                storage(4),
-                storage(5),
-            ],
-        });
+        let frame = FrameBindings::layout(device);
         let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("engine"),
             bind_group_layouts: &[Some(&frame)],
@@ -136,137 +104,79 @@ fn compare(f: CompareFunc) -> wgpu::CompareFunction {
     }
 }
 
-/// Caches shader modules per (program, variant) and pipelines per [`PipelineKey`].
-#[derive(Default)]
-pub struct PipelineCache {
-    modules: HashMap<(ProgramId, Variant), (wgpu::ShaderModule, naga::Module)>,
-    pipelines: HashMap<PipelineKey, wgpu::RenderPipeline>,
-}
-
-impl PipelineCache {
-    /// Number of pipelines built so far.
-    pub fn len(&self) -> usize {
-        self.pipelines.len()
-    }
-
-    /// True when no pipeline was built yet.
-    pub fn is_empty(&self) -> bool {
-        self.pipelines.is_empty()
-    }
-
-    fn module(
-        &mut self,
-        device: &wgpu::Device,
-        programs: &ProgramLibrary,
-        program: ProgramId,
-        variant: Variant,
-    ) -> Result<&(wgpu::ShaderModule, naga::Module), RenderError> {
-        use std::collections::hash_map::Entry;
-        if let Entry::Vacant(slot) = self.modules.entry((program, variant)) {
-            let source = programs
-                .get(program)
-                .ok_or(RenderError::UnknownProgram(program.0))?;
-            let naga_module = shaders::validate_variant(source, variant)?;
-            // validate_variant composed the same text without error.
-            let text =
-                shaders::compose(&source.wgsl, variant).map_err(|e| RenderError::Gpu(e.message))?;
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(&format!("{} {}", source.name, variant.name())),
-                source: wgpu::ShaderSource::Wgsl(text.into()),
-            });
-            slot.insert((module, naga_module));
-        }
-        Ok(&self.modules[&(program, variant)])
-    }
-
-    /// The pipeline for `key`, built on first use.
-    pub fn get(
-        &mut self,
-        device: &wgpu::Device,
-        layouts: &Layouts,
-        programs: &ProgramLibrary,
-        key: PipelineKey,
-    ) -> Result<wgpu::RenderPipeline, RenderError> {
-        if let Some(p) = self.pipelines.get(&key) {
-            return Ok(p.clone());
-        }
-        let (vs, fs) = entry_points(key.pass);
-        let (module, naga_module) = self.module(device, programs, key.program, key.variant)?;
-        if !shaders::has_entry_points(naga_module, &[vs, fs]) {
-            return Err(RenderError::Gpu(format!(
-                "program {} ({}) has no {vs}/{fs} entry points",
-                key.program.0,
-                key.variant.name()
-            )));
-        }
-        let module = module.clone();
-        let buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<VertexRaw>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &VERTEX_ATTRIBUTES,
-        })];
-        let probe_targets = [
-            Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
-            Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
-        ];
-        let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
-        let probe = key.pass == PassKind::Probe;
-        let (targets, topology): (&[Option<wgpu::ColorTargetState>], _) = match key.pass {
-            PassKind::Main => (&main_targets, wgpu::PrimitiveTopology::TriangleList),
-            PassKind::Probe => (&probe_targets, wgpu::PrimitiveTopology::PointList),
-            PassKind::GBuffer(_) => (&probe_targets, wgpu::PrimitiveTopology::TriangleList),
-        };
-        let cull_mode = match key.cull {
-            CullMode::None => None,
-            CullMode::Ccw => Some(wgpu::Face::Back),
-            CullMode::Cw => Some(wgpu::Face::Front),
-        };
-        let depth_stencil = (!probe).then(|| wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(key.z_enable && key.z_write),
-            depth_compare: Some(if key.z_enable {
-                compare(key.z_func)
-            } else {
-                wgpu::CompareFunction::Always
-            }),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(&format!(
-                "program {} {} {:?}",
-                key.program.0,
-                key.variant.name(),
-                key.pass
-            )),
-            layout: Some(&layouts.pipeline),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some(vs),
-                compilation_options: Default::default(),
-                buffers: &buffers,
-            },
-            primitive: wgpu::PrimitiveState {
-                topology,
-                // D3D9's front faces are clockwise.
-                front_face: wgpu::FrontFace::Cw,
-                cull_mode: if probe { None } else { cull_mode },
-                ..Default::default()
-            },
-            depth_stencil,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some(fs),
-                compilation_options: Default::default(),
-                targets,
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        self.pipelines.insert(key, pipeline.clone());
-        Ok(pipeline)
-    }
+/// Builds the render pipeline of `key` from its validated `module`.
+pub fn build_pipeline(
+    device: &wgpu::Device,
+    layouts: &Layouts,
+    module: &wgpu::ShaderModule,
+    key: PipelineKey,
+) -> wgpu::RenderPipeline {
+    let (vs, fs) = entry_points(key.pass);
+    let buffers = [Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<VertexRaw>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &VERTEX_ATTRIBUTES,
+    })];
+    let probe_targets = [
+        Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
+        Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
+    ];
+    let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
+    let probe = key.pass == PassKind::Probe;
+    let (targets, topology): (&[Option<wgpu::ColorTargetState>], _) = match key.pass {
+        PassKind::Main => (&main_targets, wgpu::PrimitiveTopology::TriangleList),
+        PassKind::Probe => (&probe_targets, wgpu::PrimitiveTopology::PointList),
+        PassKind::GBuffer(_) => (&probe_targets, wgpu::PrimitiveTopology::TriangleList),
+    };
+    let cull_mode = match key.cull {
+        CullMode::None => None,
+        CullMode::Ccw => Some(wgpu::Face::Back),
+        CullMode::Cw => Some(wgpu::Face::Front),
+    };
+    let depth_stencil = (!probe).then(|| wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(key.z_enable && key.z_write),
+        depth_compare: Some(if key.z_enable {
+            compare(key.z_func)
+        } else {
+            wgpu::CompareFunction::Always
+        }),
+        stencil: wgpu::StencilState::default(),
+        bias: wgpu::DepthBiasState::default(),
+    });
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(&format!(
+            "program {:016x} {} {:?}",
+            key.program.0,
+            key.variant.name(),
+            key.pass
+        )),
+        layout: Some(&layouts.pipeline),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some(vs),
+            compilation_options: Default::default(),
+            buffers: &buffers,
+        },
+        primitive: wgpu::PrimitiveState {
+            topology,
+            // D3D9's front faces are clockwise.
+            front_face: wgpu::FrontFace::Cw,
+            cull_mode: if probe { None } else { cull_mode },
+            ..Default::default()
+        },
+        depth_stencil,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some(fs),
+            compilation_options: Default::default(),
+            targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    pipeline
 }
 
 /// Vertex and fragment entry points of a pass kind.

@@ -1,9 +1,9 @@
 //! Prepare: batch the extracted frame, make its meshes resident, and upload only what
 //! changed since the last frame.
 //!
-//! Change detection: the renderer keeps a CPU mirror of what each storage buffer holds.
-//! Each frame's instance, material, light-index and light arrays are compared with the
-//! mirror element by element, and only the differing runs are written. An entity whose
+//! Change detection: every storage array of bind group 0 (`frame_bindings`) keeps a CPU
+//! mirror of what its buffer holds; each frame's array is compared with the mirror element
+//! by element, and only the differing runs are written (`storage_array`). An entity whose
 //! `Transform` or `Material` changed re-uploads its own instance; the batcher keeps each
 //! bucket's instance range in place across frames (see `batch::group_order`), so adding an
 //! entity at a bucket's end writes one slot and removing one shifts only the rest of its
@@ -14,9 +14,10 @@ use std::ops::Range;
 use std::time::Instant;
 
 use crate::error::RenderError;
+use crate::program_library::SourceHash;
 use crate::render::batch::{Batch, RenderOptions};
 use crate::render::extract::ExtractedFrame;
-use crate::render::grow_buffer::GrowBuffer;
+use crate::render::frame_bindings::FrameArrayData;
 use crate::render::mesh_cache::MeshSlot;
 use crate::render::pipelines::{PassKind, PipelineKey};
 use crate::render::renderer::Renderer;
@@ -74,55 +75,6 @@ impl PreparedFrame {
     }
 }
 
-/// CPU copies of what the storage buffers hold.
-#[derive(Default)]
-pub(crate) struct Mirror<T> {
-    data: Vec<T>,
-}
-
-impl<T: bytemuck::Pod + PartialEq> Mirror<T> {
-    /// Writes the runs of `new` that differ from the mirror (everything when `full`);
-    /// returns the number of elements written.
-    pub(crate) fn upload(
-        &mut self,
-        queue: &wgpu::Queue,
-        buffer: &GrowBuffer,
-        new: &[T],
-        full: bool,
-    ) -> usize {
-        let size = std::mem::size_of::<T>() as u64;
-        let mut written = 0;
-        let mut i = 0;
-        while i < new.len() {
-            let differs = |k: usize| full || k >= self.data.len() || self.data[k] != new[k];
-            if !differs(i) {
-                i += 1;
-                continue;
-            }
-            let start = i;
-            // extend the run across gaps of up to 4 equal elements
-            let mut end = i + 1;
-            let mut k = i + 1;
-            while k < new.len() && k < end + 5 {
-                if differs(k) {
-                    end = k + 1;
-                }
-                k += 1;
-            }
-            queue.write_buffer(
-                &buffer.buffer,
-                start as u64 * size,
-                bytemuck::cast_slice(&new[start..end]),
-            );
-            written += end - start;
-            i = end;
-        }
-        self.data.clear();
-        self.data.extend_from_slice(new);
-        written
-    }
-}
-
 impl Renderer {
     /// Batches and uploads `frame`, returning its draws with a pipeline for each of
     /// `passes` (made from each draw's main key by `key_for`); `only` keeps just that
@@ -145,11 +97,20 @@ impl Renderer {
             self.options
         };
         // The batcher's scratch is reused across frames; take it out while self is borrowed.
+        self.pipelines.begin_frame();
         let mut batcher = std::mem::take(&mut self.batcher);
+        let unknown = std::cell::Cell::new(None);
         batcher.batch(frame, options, |program, features| {
-            PipelineKey::main(program.0, features, &frame.states)
+            let hash = scene.programs.hash(program.0).unwrap_or_else(|| {
+                unknown.set(Some(program.0 .0));
+                SourceHash(0)
+            });
+            PipelineKey::main(hash, features, &frame.states)
         });
-        let result = self.upload_batch(scene, frame, batcher.last_mut(), passes, key_for, only, t0);
+        let result = match unknown.get() {
+            Some(id) => Err(RenderError::UnknownProgram(id)),
+            None => self.upload_batch(scene, frame, batcher.last_mut(), passes, key_for, only, t0),
+        };
         self.batcher = batcher;
         result
     }
@@ -177,7 +138,7 @@ impl Renderer {
             let slot = self
                 .meshes
                 .slot(&d.mesh)
-                .ok_or_else(|| RenderError::Gpu("mesh not resident after upload".into()))?;
+                .ok_or_else(|| RenderError::Internal("mesh not resident after upload"))?;
             for i in d.instances.clone() {
                 b.instances[i as usize].base_vertex = slot.base_vertex;
             }
@@ -187,36 +148,29 @@ impl Renderer {
             }
             slots.push(slot);
         }
-        let bufs = &mut self.buffers;
-        let mut grew = [false; 5];
-        grew[0] = bufs.lights.reserve(&device, bytes_of_len(&frame.lights));
-        grew[1] = bufs.instances.reserve(&device, bytes_of_len(&b.instances));
-        grew[2] = bufs
-            .materials
-            .reserve(&device, bytes_of_len(&frame.materials));
-        grew[3] = bufs
-            .light_indices
-            .reserve(&device, bytes_of_len(&b.light_indices));
-        rebind |= grew.iter().any(|g| *g);
-        queue.write_buffer(&bufs.frame, 0, bytemuck::bytes_of(&frame.frame));
-        let m = &mut self.mirrors;
-        m.lights
-            .upload(&queue, &bufs.lights, &frame.lights, grew[0]);
-        let uploaded = m
-            .instances
-            .upload(&queue, &bufs.instances, &b.instances, grew[1]);
-        m.materials
-            .upload(&queue, &bufs.materials, &frame.materials, grew[2]);
-        m.light_indices
-            .upload(&queue, &bufs.light_indices, &b.light_indices, grew[3]);
-        m.waves.upload(&queue, &bufs.waves, &frame.waves, grew[4]);
-        if rebind || self.bind_group.is_none() {
-            self.bind_group = Some(self.create_bind_group());
-        }
-        let bind_group = self
-            .bind_group
-            .clone()
-            .ok_or_else(|| RenderError::Gpu("no bind group".into()))?;
+        let bindings = &mut self.bindings;
+        queue.write_buffer(&bindings.frame, 0, bytemuck::bytes_of(&frame.frame));
+        let uploads = bindings.arrays.upload(
+            &device,
+            &queue,
+            FrameArrayData {
+                lights: &frame.lights,
+                instances: &b.instances,
+                materials: &frame.materials,
+                light_indices: &b.light_indices,
+                waves: &frame.waves,
+            },
+        );
+        rebind |= uploads.any_grew();
+        let uploaded = uploads.instances.written;
+        let bind_group = match &self.bind_group {
+            Some(group) if !rebind => group.clone(),
+            _ => {
+                let group = bindings.bind_group(&device, &self.layouts.frame);
+                self.bind_group = Some(group.clone());
+                group
+            }
+        };
 
         let mut draws = Vec::new();
         for (d, slot) in b.draws.iter().zip(&slots) {
@@ -264,33 +218,4 @@ impl Renderer {
             entities: b.entities.clone(),
         })
     }
-
-    fn create_bind_group(&self) -> wgpu::BindGroup {
-        let bufs = &self.buffers;
-        fn entry(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
-            wgpu::BindGroupEntry {
-                binding,
-                resource: buffer.as_entire_binding(),
-            }
-        }
-        self.gpu
-            .device
-            .create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("frame"),
-                layout: &self.layouts.frame,
-                entries: &[
-                    entry(0, &bufs.frame),
-                    entry(1, &bufs.lights.buffer),
-                    entry(2, &bufs.instances.buffer),
-                    entry(3, &bufs.materials.buffer),
-                    entry(4, &bufs.light_indices.buffer),
-                    entry(5, &bufs.waves.buffer),
-                ],
-            })
-    }
-}
-
-/// Byte length of a slice, at least one element (storage bindings may not be empty).
-fn bytes_of_len<T>(v: &[T]) -> u64 {
-    (v.len().max(1) * std::mem::size_of::<T>()) as u64
 }

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 
 use crate::error::RenderError;
-use crate::render::shaders::{simple_pipeline, SimplePipeline};
+use crate::render::simple_pipeline::{simple_pipeline, SimplePipeline};
 
 /// The present shader.
 pub const PRESENT_WGSL: &str = include_str!("present.wgsl");
@@ -45,7 +45,7 @@ impl PresentPass {
         }
         self.pipelines
             .get(&format)
-            .ok_or_else(|| RenderError::Gpu("present pipeline missing".into()))
+            .ok_or_else(|| RenderError::Internal("present pipeline missing"))
     }
 
     /// Records the copy of `source` onto `target` (same size).

@@ -136,9 +136,7 @@ impl Renderer {
                 }
             },
         );
-        graph
-            .execute(&mut encoder, &["float_data"])
-            .map_err(|e| RenderError::Gpu(e.to_string()))?;
+        graph.execute(&mut encoder, &["float_data"])?;
         self.gpu.queue.submit([encoder.finish()]);
         let [a, b] = readbacks;
         Ok([a.finish(&device)?, b.finish(&device)?])
@@ -155,7 +153,7 @@ impl Renderer {
             .world
             .get::<&crate::mesh::Mesh>(entity)
             .map(|m| m.vertices.len() as u32)
-            .map_err(|_| RenderError::Gpu("probed entity has no Mesh".into()))?;
+            .map_err(|_| RenderError::MissingMesh(format!("{entity:?}")))?;
         if count == 0 {
             return Ok(Vec::new());
         }
@@ -178,7 +176,7 @@ impl Renderer {
             clear: wgpu::Color::TRANSPARENT,
         })?;
         if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(err.to_string()));
+            return Err(RenderError::Validation(err.to_string()));
         }
         Ok((0..count as usize)
             .map(|i| ProbedVertex {

@@ -78,17 +78,17 @@ impl ReadbackBuffer {
         });
         device
             .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Gpu(e.to_string()))?;
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
         rx.recv()
-            .map_err(|e| RenderError::Gpu(e.to_string()))?
-            .map_err(|e| RenderError::Gpu(e.to_string()))?;
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
         let row = (self.width * self.bytes_per_texel) as usize;
         let mut data = Vec::with_capacity(row * self.height as usize);
         {
             let mapped = self
                 .buffer
                 .get_mapped_range(..)
-                .map_err(|e| RenderError::Gpu(e.to_string()))?;
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
             for y in 0..self.height as usize {
                 let start = y * self.padded_row as usize;
                 data.extend_from_slice(&mapped[start..start + row]);

@@ -6,14 +6,14 @@ use crate::error::RenderError;
 use crate::overlay::{Font, OverlayPass, OverlayText};
 use crate::render::batch::{Batcher, RenderOptions};
 use crate::render::extract::{extract_into, ExtractedFrame};
+use crate::render::frame_bindings::FrameBindings;
 use crate::render::gpu::GpuContext;
 use crate::render::graph::{PassDesc, RenderGraph};
-use crate::render::grow_buffer::GrowBuffer;
 use crate::render::mesh_cache::MeshCache;
-use crate::render::pipelines::{Layouts, PassKind, PipelineCache, COLOR_FORMAT, DEPTH_FORMAT};
-use crate::render::prepare::{Mirror, PreparedFrame};
+use crate::render::pipeline_cache::PipelineCache;
+use crate::render::pipelines::{Layouts, PassKind, COLOR_FORMAT, DEPTH_FORMAT};
+use crate::render::prepare::PreparedFrame;
 use crate::render::present::PresentPass;
-use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
 use crate::render::readback::ReadbackBuffer;
 use crate::render::targets::{TargetDesc, TargetPool};
 use crate::scene::Scene;
@@ -43,26 +43,6 @@ pub struct FrameStats {
     pub upload_seconds: f64,
 }
 
-/// The GPU buffers a frame binds.
-pub(crate) struct FrameBuffers {
-    pub(crate) frame: wgpu::Buffer,
-    pub(crate) lights: GrowBuffer,
-    pub(crate) instances: GrowBuffer,
-    pub(crate) materials: GrowBuffer,
-    pub(crate) light_indices: GrowBuffer,
-    pub(crate) waves: GrowBuffer,
-}
-
-/// CPU mirrors of the storage buffers (for change detection).
-#[derive(Default)]
-pub(crate) struct Mirrors {
-    pub(crate) lights: Mirror<LightRaw>,
-    pub(crate) instances: Mirror<InstanceRaw>,
-    pub(crate) materials: Mirror<MaterialRaw>,
-    pub(crate) light_indices: Mirror<u32>,
-    pub(crate) waves: Mirror<WaveRaw>,
-}
-
 /// Renders scenes headless into images (and probes vertex outputs for tests).
 pub struct Renderer {
     /// The device this renderer draws with.
@@ -73,8 +53,7 @@ pub struct Renderer {
     pub(crate) pipelines: PipelineCache,
     pub(crate) meshes: MeshCache,
     pub(crate) targets: TargetPool,
-    pub(crate) buffers: FrameBuffers,
-    pub(crate) mirrors: Mirrors,
+    pub(crate) bindings: FrameBindings,
     pub(crate) bind_group: Option<wgpu::BindGroup>,
     pub(crate) stats: FrameStats,
     pub(crate) batcher: Batcher,
@@ -89,20 +68,7 @@ impl Renderer {
     pub fn new(gpu: GpuContext) -> Self {
         let device = &gpu.device;
         let layouts = Layouts::new(device);
-        let storage = wgpu::BufferUsages::STORAGE;
-        let buffers = FrameBuffers {
-            frame: device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("frame"),
-                size: std::mem::size_of::<FrameRaw>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }),
-            lights: GrowBuffer::new(device, "lights", 8 * 112, storage),
-            instances: GrowBuffer::new(device, "instances", 64 * 176, storage),
-            materials: GrowBuffer::new(device, "materials", 16 * 80, storage),
-            light_indices: GrowBuffer::new(device, "light indices", 256 * 4, storage),
-            waves: GrowBuffer::new(device, "waves", 16 * 32, storage),
-        };
+        let bindings = FrameBindings::new(device);
         // GL's provoking vertex is the last, D3D9's (and Vulkan's) the first.
         let rotate_for_flat = gpu.adapter.get_info().backend == wgpu::Backend::Gl;
         let meshes = MeshCache::new(device, rotate_for_flat);
@@ -113,8 +79,7 @@ impl Renderer {
             pipelines: PipelineCache::default(),
             meshes,
             targets: TargetPool::default(),
-            buffers,
-            mirrors: Mirrors::default(),
+            bindings,
             bind_group: None,
             stats: FrameStats::default(),
             batcher: Batcher::default(),
@@ -145,9 +110,23 @@ impl Renderer {
         self.meshes.uploads()
     }
 
-    /// Pipelines built so far (one per distinct feature key and state).
+    /// Pipelines cached (one per distinct composed shader and state).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.len()
+    }
+
+    /// Shader modules cached (one per distinct composed WGSL source: equal programs in
+    /// different scenes share one).
+    pub fn shader_module_count(&self) -> usize {
+        self.pipelines.module_count()
+    }
+
+    /// Drops the pipelines and shader modules no frame used in the last `max_age_frames`
+    /// frames (0: keep only those of the last frame), e.g. after a scene with its own
+    /// programs is dropped; returns the number of modules dropped. Frames also do this
+    /// themselves for entries unused for `pipeline_cache::EVICT_AFTER_FRAMES`.
+    pub fn evict_unused_shaders(&mut self, max_age_frames: u64) -> usize {
+        self.pipelines.evict_unused(max_age_frames)
     }
 
     pub(crate) fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
@@ -212,7 +191,7 @@ impl Renderer {
                 ..Default::default()
             },
         )?
-        .ok_or_else(|| RenderError::Gpu("the readback pass did not run".into()))
+        .ok_or_else(|| RenderError::Internal("the readback pass did not run"))
     }
 
     /// Renders `scene` into the offscreen target without reading it back, and returns once
@@ -365,9 +344,7 @@ impl Renderer {
         if outputs.is_empty() {
             outputs.push(final_name);
         }
-        let passes = graph
-            .execute(&mut encoder, &outputs)
-            .map_err(|e| RenderError::Gpu(e.to_string()))?;
+        let passes = graph.execute(&mut encoder, &outputs)?;
         if let Some(e) = present_error {
             return Err(e);
         }
@@ -377,13 +354,13 @@ impl Renderer {
         } else if request.present.is_none() {
             device
                 .poll(wgpu::PollType::wait_indefinitely())
-                .map_err(|e| RenderError::Gpu(e.to_string()))?;
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
             None
         } else {
             None
         };
         if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Gpu(err.to_string()));
+            return Err(RenderError::Validation(err.to_string()));
         }
         self.stats.draws = prepared.draws.len();
         self.stats.lights = light_count;
@@ -392,7 +369,7 @@ impl Renderer {
         pixels
             .map(|p| {
                 image::RgbaImage::from_raw(width, height, p.data)
-                    .ok_or_else(|| RenderError::Gpu("readback size mismatch".into()))
+                    .ok_or_else(|| RenderError::Internal("readback size mismatch"))
             })
             .transpose()
     }

@@ -2,8 +2,8 @@
 
 use glam::Vec4;
 
+use crate::program_library::ProgramLibrary;
 use crate::render_states::RenderStates;
-use crate::shader_program::ProgramLibrary;
 
 /// Elapsed simulation time, seconds, for programs that animate.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

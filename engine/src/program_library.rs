@@ -1,0 +1,149 @@
+//! `ProgramLibrary`: the programs a scene can draw with (the built-in ones plus user WGSL),
+//! each identified by the hash of its source, so a renderer drawing several scenes never
+//! mixes up two programs that happen to have the same [`ProgramId`] in different libraries.
+//!
+//! Registering validates every variant on the CPU with naga (`render::shaders`), so a
+//! broken program fails when it is registered, naming its line and column.
+
+use std::hash::{Hash, Hasher};
+
+use crate::error::ShaderError;
+use crate::render::shaders;
+use crate::shader_program::{ProgramId, ShaderProgram};
+
+/// A program's WGSL body. It is appended to the engine's shared interface (bind groups,
+/// vertex input, lighting helpers: `render/interface.wgsl`) and must define `vs_main` and
+/// `fs_main` entry points, plus `vs_probe`/`fs_probe` if vertex outputs are to be probed.
+#[derive(Clone, Debug)]
+pub struct ProgramSource {
+    /// Name used in error messages and labels.
+    pub name: String,
+    /// WGSL source of the program body.
+    pub wgsl: String,
+}
+
+/// The identity of a program's source: a 64-bit hash of its WGSL body. Equal bodies have
+/// equal hashes in every library, so renderers cache shader modules by it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct SourceHash(pub u64);
+
+impl SourceHash {
+    /// The hash of `text` (SipHash with fixed keys: equal for equal text in every library).
+    pub fn of(text: &str) -> Self {
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        text.hash(&mut h);
+        Self(h.finish())
+    }
+}
+
+/// The built-in programs, in [`ProgramId`] order: (name, WGSL body).
+const BUILT_INS: [(&str, &str); 4] = [
+    ("fixed_function", shaders::FIXED_FUNCTION_WGSL),
+    ("unlit", shaders::UNLIT_WGSL),
+    ("ripple", shaders::RIPPLE_WGSL),
+    ("water", shaders::WATER_WGSL),
+];
+
+/// All programs a scene can draw with. Built-ins are always present, at the ids of the
+/// [`ShaderProgram`] constants; user programs follow in registration order.
+#[derive(Clone, Debug)]
+pub struct ProgramLibrary {
+    programs: Vec<(ProgramSource, SourceHash)>,
+}
+
+impl ProgramLibrary {
+    /// A library with the built-in programs.
+    pub fn new() -> Self {
+        let programs = BUILT_INS
+            .iter()
+            .map(|(name, wgsl)| {
+                let source = ProgramSource {
+                    name: (*name).into(),
+                    wgsl: (*wgsl).into(),
+                };
+                (source, SourceHash::of(wgsl))
+            })
+            .collect();
+        Self { programs }
+    }
+
+    /// Registers a custom WGSL program after validating every variant with naga.
+    /// Errors name the program, line and column.
+    pub fn register_wgsl(&mut self, name: &str, wgsl: &str) -> Result<ShaderProgram, ShaderError> {
+        let source = ProgramSource {
+            name: name.into(),
+            wgsl: wgsl.into(),
+        };
+        shaders::validate_program(&source)?;
+        let id = ProgramId(self.programs.len() as u32);
+        self.programs.push((source, SourceHash::of(wgsl)));
+        Ok(ShaderProgram(id))
+    }
+
+    /// The source of a program, if registered.
+    pub fn get(&self, id: ProgramId) -> Option<&ProgramSource> {
+        self.programs.get(id.0 as usize).map(|(s, _)| s)
+    }
+
+    /// The source hash of a program, if registered.
+    pub fn hash(&self, id: ProgramId) -> Option<SourceHash> {
+        self.programs.get(id.0 as usize).map(|(_, h)| *h)
+    }
+
+    /// The program whose source has this hash, if any.
+    pub fn by_hash(&self, hash: SourceHash) -> Option<&ProgramSource> {
+        self.programs
+            .iter()
+            .find(|(_, h)| *h == hash)
+            .map(|(s, _)| s)
+    }
+
+    /// All registered programs, in id order.
+    pub fn iter(&self) -> impl Iterator<Item = (ProgramId, &ProgramSource)> {
+        self.programs
+            .iter()
+            .enumerate()
+            .map(|(i, (s, _))| (ProgramId(i as u32), s))
+    }
+}
+
+impl Default for ProgramLibrary {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn built_ins_sit_at_their_component_ids() {
+        let lib = ProgramLibrary::new();
+        for (program, name) in [
+            (ShaderProgram::FIXED_FUNCTION, "fixed_function"),
+            (ShaderProgram::UNLIT, "unlit"),
+            (ShaderProgram::RIPPLE, "ripple"),
+            (ShaderProgram::WATER, "water"),
+        ] {
+            assert_eq!(lib.get(program.0).unwrap().name, name);
+            let hash = lib.hash(program.0).unwrap();
+            assert_eq!(lib.by_hash(hash).unwrap().name, name);
+        }
+        assert!(lib.get(ProgramId(4)).is_none());
+    }
+
+    #[test]
+    fn equal_sources_hash_equal_across_libraries_and_different_ones_do_not() {
+        let body = shaders::UNLIT_WGSL;
+        let mut a = ProgramLibrary::new();
+        let mut b = ProgramLibrary::new();
+        let pa = a.register_wgsl("mine", body).unwrap();
+        let other = format!("{body}\n// a comment makes it another source\n");
+        let pb_other = b.register_wgsl("theirs", &other).unwrap();
+        let pb = b.register_wgsl("same", body).unwrap();
+        assert_eq!(pa.0, pb_other.0, "the same id in both libraries");
+        assert_ne!(a.hash(pa.0), b.hash(pb_other.0));
+        assert_eq!(a.hash(pa.0), b.hash(pb.0));
+    }
+}

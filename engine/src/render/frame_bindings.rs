@@ -1,0 +1,206 @@
+//! Bind group 0 of every engine program: the frame uniform at binding 0 and one
+//! [`StorageArray`] per line of the `frame_arrays!` table below. The layout, the bind group,
+//! the per-frame data and the upload are all generated from that one table, so adding an
+//! array is one line there (plus its `var<storage>` in `interface.wgsl`, which a test checks).
+
+use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
+use crate::render::storage_array::{StorageArray, Upload};
+
+/// Binding of the frame uniform ([`FrameRaw`]).
+pub const FRAME_UNIFORM_BINDING: u32 = 0;
+
+macro_rules! frame_arrays {
+    ($( $(#[$doc:meta])* $field:ident: $ty:ty = binding $binding:literal, initial $initial:literal; )*) => {
+        /// The storage arrays of bind group 0.
+        pub struct FrameArrays {
+            $( $(#[$doc])* pub $field: StorageArray<$ty>, )*
+        }
+
+        /// One frame's contents of every array (a struct literal, so none can be left out).
+        #[derive(Clone, Copy)]
+        pub struct FrameArrayData<'a> {
+            $( $(#[$doc])* pub $field: &'a [$ty], )*
+        }
+
+        /// What each array's upload did this frame.
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+        pub struct FrameArrayUploads {
+            $( $(#[$doc])* pub $field: Upload, )*
+        }
+
+        impl FrameArrays {
+            /// Every array: (binding, label, element size in bytes), in table order.
+            pub const TABLE: &'static [(u32, &'static str, usize)] = &[
+                $( ($binding, stringify!($field), std::mem::size_of::<$ty>()), )*
+            ];
+
+            /// Every array at its initial capacity.
+            pub fn new(device: &wgpu::Device) -> Self {
+                Self {
+                    $( $field: StorageArray::new(device, stringify!($field), $binding, $initial), )*
+                }
+            }
+
+            /// Uploads every array's changes (see [`StorageArray::upload`]).
+            pub fn upload(
+                &mut self,
+                device: &wgpu::Device,
+                queue: &wgpu::Queue,
+                data: FrameArrayData<'_>,
+            ) -> FrameArrayUploads {
+                FrameArrayUploads {
+                    $( $field: self.$field.upload(device, queue, data.$field), )*
+                }
+            }
+
+            /// The bind-group entries of every array.
+            pub fn entries(&self) -> Vec<wgpu::BindGroupEntry<'_>> {
+                vec![$( self.$field.entry(), )*]
+            }
+        }
+
+        impl FrameArrayUploads {
+            /// Whether any buffer was replaced (the bind group must be rebuilt).
+            pub fn any_grew(&self) -> bool {
+                false $( || self.$field.grew )*
+            }
+        }
+    };
+}
+
+frame_arrays! {
+    /// Lights of the frame, in camera space.
+    lights: LightRaw = binding 1, initial 8;
+    /// One per drawn entity.
+    instances: InstanceRaw = binding 2, initial 64;
+    /// The frame's distinct materials.
+    materials: MaterialRaw = binding 3, initial 16;
+    /// Per-instance light lists (indices into `lights`).
+    light_indices: u32 = binding 4, initial 256;
+    /// Wave sources of every water entity (at most `WaterWaves::MAX_SOURCES` each).
+    waves: WaveRaw = binding 5, initial 16;
+}
+
+/// The GPU side of bind group 0: the frame uniform and the storage arrays.
+pub struct FrameBindings {
+    /// The frame uniform.
+    pub frame: wgpu::Buffer,
+    /// The storage arrays.
+    pub arrays: FrameArrays,
+}
+
+impl FrameBindings {
+    /// The uniform and every array at its initial size.
+    pub fn new(device: &wgpu::Device) -> Self {
+        Self {
+            frame: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("frame"),
+                size: std::mem::size_of::<FrameRaw>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            arrays: FrameArrays::new(device),
+        }
+    }
+
+    /// The layout of group 0, built from the table.
+    pub fn layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+        let vf = wgpu::ShaderStages::VERTEX_FRAGMENT;
+        let buffer = |binding, ty| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: vf,
+            ty: wgpu::BindingType::Buffer {
+                ty,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let mut entries = vec![buffer(
+            FRAME_UNIFORM_BINDING,
+            wgpu::BufferBindingType::Uniform,
+        )];
+        entries.extend(FrameArrays::TABLE.iter().map(|&(binding, _, _)| {
+            buffer(
+                binding,
+                wgpu::BufferBindingType::Storage { read_only: true },
+            )
+        }));
+        device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &entries,
+        })
+    }
+
+    /// The bind group of the current buffers (rebuild after any array grew).
+    pub fn bind_group(
+        &self,
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+    ) -> wgpu::BindGroup {
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: FRAME_UNIFORM_BINDING,
+            resource: self.frame.as_entire_binding(),
+        }];
+        entries.extend(self.arrays.entries());
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout,
+            entries: &entries,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::shaders::{validate_variant, Variant};
+
+    /// The table and `interface.wgsl` agree: every array is a `var<storage, read>` of group
+    /// 0 at its binding, named as its field, with the Rust element's size as its stride;
+    /// binding 0 is the frame uniform; and nothing else is bound.
+    #[test]
+    fn table_matches_interface_wgsl() {
+        let library = crate::ProgramLibrary::new();
+        let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
+        let module = validate_variant(source, Variant::default()).unwrap();
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).unwrap();
+        let mut bound = 0;
+        for (_, var) in module.global_variables.iter() {
+            let Some(binding) = &var.binding else {
+                continue;
+            };
+            assert_eq!(binding.group, 0);
+            bound += 1;
+            let name = var.name.as_deref().unwrap_or("");
+            if binding.binding == FRAME_UNIFORM_BINDING {
+                assert_eq!(var.space, naga::AddressSpace::Uniform, "{name}");
+                assert_eq!(
+                    layouter[var.ty].size as usize,
+                    std::mem::size_of::<FrameRaw>()
+                );
+                continue;
+            }
+            let &(_, label, size) = FrameArrays::TABLE
+                .iter()
+                .find(|(b, _, _)| *b == binding.binding)
+                .unwrap_or_else(|| {
+                    panic!(
+                        "WGSL binding {} ({name}) is not in the table",
+                        binding.binding
+                    )
+                });
+            assert_eq!(label, name);
+            assert!(
+                matches!(var.space, naga::AddressSpace::Storage { .. }),
+                "{name}"
+            );
+            let naga::TypeInner::Array { stride, .. } = module.types[var.ty].inner else {
+                panic!("{name} is not an array");
+            };
+            assert_eq!(stride as usize, size, "{name}: WGSL stride vs Rust size");
+        }
+        assert_eq!(bound, 1 + FrameArrays::TABLE.len());
+    }
+}

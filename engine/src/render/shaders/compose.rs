@@ -1,0 +1,105 @@
+//! Composing a program variant's WGSL: the engine prelude (`interface.wgsl`,
+//! `lighting.wgsl`, `sincos.wgsl`) plus the program body, with `#if FEATURE` /
+//! `#if !FEATURE` / `#else` / `#endif` applied for the variant (dropped lines become empty,
+//! so line numbers in errors stay those of the source) and the `@COLOR_INTERP` and
+//! `@SOURCES` placeholders filled in.
+
+use super::variant::{feature_names, Variant};
+use super::{INTERFACE_WGSL, LIGHTING_WGSL, SINCOS_WGSL};
+use crate::render_states::ShadeMode;
+
+/// Lines of the prelude that [`compose`] puts before a program body.
+pub fn prelude_lines() -> u32 {
+    // preprocess() ends every line with a newline; the prelude is joined with one more.
+    (INTERFACE_WGSL.lines().count()
+        + 1
+        + LIGHTING_WGSL.lines().count()
+        + 1
+        + SINCOS_WGSL.lines().count()) as u32
+}
+
+/// A preprocessor error: 1-based line in the text given to [`preprocess`] and a message.
+#[derive(Debug, PartialEq)]
+pub struct PreprocessError {
+    /// 1-based line.
+    pub line: u32,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Applies `#if` / `#else` / `#endif` for `variant`; dropped and directive lines become
+/// empty so the output has the input's line numbers.
+pub fn preprocess(text: &str, variant: Variant) -> Result<String, PreprocessError> {
+    // Each open block: (line it opened on, this branch kept, some enclosing block drops).
+    let mut stack: Vec<(u32, bool, bool)> = Vec::new();
+    let mut out = String::with_capacity(text.len());
+    for (i, line) in text.lines().enumerate() {
+        let n = i as u32 + 1;
+        let err = |message: String| PreprocessError { line: n, message };
+        let dropping = stack.iter().any(|(_, keep, _)| !keep);
+        let trimmed = line.trim();
+        if let Some(rest) = trimmed.strip_prefix("#if") {
+            let cond = rest.trim();
+            let (negate, name) = match cond.strip_prefix('!') {
+                Some(name) => (true, name.trim()),
+                None => (false, cond),
+            };
+            let on = variant.feature(name).ok_or_else(|| {
+                err(format!(
+                    "unknown shader feature `{name}` (known: {})",
+                    feature_names()
+                ))
+            })?;
+            stack.push((n, on != negate, dropping));
+        } else if trimmed == "#else" {
+            let top = stack
+                .last_mut()
+                .ok_or_else(|| err("`#else` without `#if`".into()))?;
+            top.1 = !top.1;
+        } else if trimmed == "#endif" {
+            stack
+                .pop()
+                .ok_or_else(|| err("`#endif` without `#if`".into()))?;
+        } else if trimmed.starts_with('#') {
+            return Err(err(format!("unknown directive `{trimmed}`")));
+        } else if !dropping {
+            out.push_str(line);
+        }
+        out.push('\n');
+    }
+    if let Some((line, _, _)) = stack.last() {
+        return Err(PreprocessError {
+            line: *line,
+            message: "`#if` without `#endif`".into(),
+        });
+    }
+    Ok(out)
+}
+
+/// The complete WGSL module of a program variant.
+pub fn compose(body: &str, variant: Variant) -> Result<String, PreprocessError> {
+    let interp = match variant.shade {
+        ShadeMode::Gouraud => "@interpolate(perspective, center)",
+        ShadeMode::Flat => "@interpolate(flat)",
+    };
+    let prelude = preprocess(
+        &format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}"),
+        variant,
+    )
+    .map_err(|e| PreprocessError {
+        line: 0,
+        message: format!("engine prelude line {}: {}", e.line, e.message),
+    })?;
+    let body = preprocess(body, variant)?;
+    let mut out = String::with_capacity(prelude.len() + body.len());
+    out.push_str(&prelude);
+    out.push_str(&body);
+    let sources = if variant.features.dynamic {
+        "inst.sources".to_string()
+    } else {
+        format!("{}u", variant.features.sources)
+    };
+    Ok(out
+        .replace("@COLOR_INTERP", interp)
+        .replace("@SOURCES", &sources))
+}

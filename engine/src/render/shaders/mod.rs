@@ -1,0 +1,172 @@
+//! WGSL sources of the engine's programs, their variants, composition and CPU-side
+//! validation with naga.
+//!
+//! A program's module is `interface.wgsl + lighting.wgsl + sincos.wgsl + body`, specialised
+//! per [`Variant`] ([`compose`]). Every variant is parsed and validated with naga on the CPU
+//! ([`validate_variant`]), so a broken shader fails without a GPU.
+
+mod compose;
+mod validate;
+mod variant;
+
+pub use compose::{compose, prelude_lines, preprocess, PreprocessError};
+pub use validate::{
+    has_entry_points, has_probe, validate_composed, validate_program, validate_variant,
+    validate_wgsl, GBUFFER_ENTRY_POINTS, PROBE_ENTRY_POINTS,
+};
+pub use variant::{
+    feature_names, variant_name, FeatureFlag, Features, Variant, FEATURE_TABLE, LIGHTING_MODES,
+    SHADE_MODES,
+};
+
+/// The shared interface: bindings, uniform structs, vertex input.
+pub const INTERFACE_WGSL: &str = include_str!("../interface.wgsl");
+/// D3D9 fixed-function lighting helpers.
+pub const LIGHTING_WGSL: &str = include_str!("../lighting.wgsl");
+/// sin/cos modes of the water programs (part of the prelude).
+pub const SINCOS_WGSL: &str = include_str!("../sincos.wgsl");
+/// The Ripple.vsh program body.
+pub const RIPPLE_WGSL: &str = include_str!("../ripple.wgsl");
+/// The lit water program body.
+pub const WATER_WGSL: &str = include_str!("../water.wgsl");
+/// The fixed-function program body.
+pub const FIXED_FUNCTION_WGSL: &str = include_str!("../fixed_function.wgsl");
+/// The unlit vertex-colour program body.
+pub const UNLIT_WGSL: &str = include_str!("../unlit.wgsl");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::program_library::ProgramLibrary;
+    use crate::render_states::{LightingMode, ShadeMode};
+
+    #[test]
+    fn every_builtin_program_variant_validates() {
+        let library = ProgramLibrary::new();
+        let mut count = 0;
+        for (_, source) in library.iter() {
+            for variant in Variant::all() {
+                let module = validate_variant(source, variant).unwrap_or_else(|e| panic!("{e}"));
+                assert!(
+                    has_probe(&module),
+                    "{} lacks probe entry points",
+                    source.name
+                );
+                if source.name == "fixed_function" && variant.lighting == LightingMode::PerPixel {
+                    assert!(has_entry_points(&module, &GBUFFER_ENTRY_POINTS));
+                }
+                count += 1;
+            }
+        }
+        assert_eq!(count, 16);
+    }
+
+    #[test]
+    fn uniform_structs_match_their_rust_twins() {
+        use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
+        let module = validate_variant(
+            ProgramLibrary::new()
+                .get(crate::ShaderProgram::FIXED_FUNCTION.0)
+                .unwrap(),
+            Variant::default(),
+        )
+        .unwrap();
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).unwrap();
+        let size_of = |name: &str| {
+            let (handle, _) = module
+                .types
+                .iter()
+                .find(|(_, t)| t.name.as_deref() == Some(name))
+                .unwrap();
+            layouter[handle].size as usize
+        };
+        assert_eq!(size_of("Frame"), std::mem::size_of::<FrameRaw>());
+        assert_eq!(size_of("Instance"), std::mem::size_of::<InstanceRaw>());
+        assert_eq!(size_of("MaterialData"), std::mem::size_of::<MaterialRaw>());
+        assert_eq!(size_of("Light"), std::mem::size_of::<LightRaw>());
+    }
+
+    #[test]
+    fn preprocessor_keeps_line_numbers_and_reports_errors() {
+        let pp = |text: &str, lighting| {
+            preprocess(
+                text,
+                Variant {
+                    shade: ShadeMode::Gouraud,
+                    lighting,
+                    features: Features::ALL,
+                },
+            )
+        };
+        let text = "a\n#if PER_PIXEL\nb\n#else\nc\n#endif\n#if !PER_PIXEL\nd\n#endif\n";
+        assert_eq!(
+            pp(text, LightingMode::PerPixel).unwrap(),
+            "a\n\nb\n\n\n\n\n\n\n"
+        );
+        assert_eq!(
+            pp(text, LightingMode::PerVertex).unwrap(),
+            "a\n\n\n\nc\n\n\nd\n\n"
+        );
+        let nested = "#if PER_PIXEL\n#if FLAT\nx\n#else\ny\n#endif\n#endif\n";
+        assert_eq!(
+            pp(nested, LightingMode::PerVertex).unwrap(),
+            "\n\n\n\n\n\n\n"
+        );
+        assert_eq!(
+            pp(nested, LightingMode::PerPixel).unwrap(),
+            "\n\n\n\ny\n\n\n"
+        );
+        let e = pp("x\n#if SHINY\n#endif", LightingMode::PerVertex).unwrap_err();
+        assert_eq!(e.line, 2);
+        assert!(e.message.contains("SHINY"), "{}", e.message);
+        assert_eq!(
+            pp("#if FLAT\n", LightingMode::PerVertex).unwrap_err().line,
+            1
+        );
+        assert_eq!(pp("\n#endif", LightingMode::PerVertex).unwrap_err().line, 2);
+        assert_eq!(
+            pp("#pragma x", LightingMode::PerVertex).unwrap_err().line,
+            1
+        );
+    }
+
+    #[test]
+    fn every_reachable_fixed_function_variant_validates() {
+        let library = ProgramLibrary::new();
+        let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
+        let variants = Variant::reachable_fixed_function();
+        let start = std::time::Instant::now();
+        for v in &variants {
+            validate_variant(source, *v).unwrap_or_else(|e| panic!("{}: {e}", v.name()));
+        }
+        println!(
+            "{} fixed-function variants validated in {:.1} s",
+            variants.len(),
+            start.elapsed().as_secs_f64()
+        );
+        // 2 shade x 2 lighting x (all-features + 7 lit feature sets x sources + unlit colours)
+        assert!(variants.len() > 1000, "{}", variants.len());
+        // Specialisation removes code: no specular or spot text when off.
+        let lean = Variant {
+            features: Features {
+                lit: true,
+                specular: false,
+                attenuation: false,
+                spot: false,
+                dynamic: false,
+                color1: false,
+                color2: false,
+                sources: 0,
+            },
+            ..Variant::default()
+        };
+        let text = compose(&source.wgsl, lean).unwrap();
+        let body = &text[text.find("fn d3d9_light_vertex").unwrap()..];
+        let body = &body[..body.find("fn view_position").unwrap()];
+        assert!(!body.contains("spot_factor(") && !body.contains("pow(n_dot_h"));
+        assert!(!body.contains("attenuation(light"));
+        let full = compose(&source.wgsl, Variant::default()).unwrap();
+        assert!(full.contains("scale = scale * spot_factor(light, l)"));
+    }
+}

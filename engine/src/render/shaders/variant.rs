@@ -1,0 +1,255 @@
+//! Shader variants: which code a program's module is composed with (shade mode, lighting
+//! mode and the specialisation [`Features`]). Every `#if NAME` the preprocessor knows is a
+//! row of [`FEATURE_TABLE`]; the variant's name and the preprocessor both read that table.
+
+use crate::render_states::{LightingMode, ShadeMode};
+
+/// Every shade mode a program is built for.
+pub const SHADE_MODES: [ShadeMode; 2] = [ShadeMode::Gouraud, ShadeMode::Flat];
+/// Every lighting mode a program is built for.
+pub const LIGHTING_MODES: [LightingMode; 2] = [LightingMode::PerVertex, LightingMode::PerPixel];
+
+/// Which code a pipeline's shader contains (specialisation). [`Features::ALL`] is the
+/// unspecialised shader: every code path, with colours and sources read at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Features {
+    /// `LIT`: the lighting code (else colours pass through, as LIGHTING off).
+    pub lit: bool,
+    /// `SPECULAR`: the specular term.
+    pub specular: bool,
+    /// `ATTENUATION`: point/spot light vectors, distance and attenuation.
+    pub attenuation: bool,
+    /// `SPOT`: the spot factor.
+    pub spot: bool,
+    /// `DYNAMIC`: vertex colour presence and material sources read per instance at run time.
+    pub dynamic: bool,
+    /// `COLOR1` (when not dynamic): the mesh has colour1.
+    pub color1: bool,
+    /// `COLOR2` (when not dynamic): the mesh has colour2.
+    pub color2: bool,
+    /// Packed material sources (when not dynamic), 2 bits each as `Instance.sources`.
+    pub sources: u32,
+}
+
+impl Features {
+    /// Every feature, resolved at run time.
+    pub const ALL: Features = Features {
+        lit: true,
+        specular: true,
+        attenuation: true,
+        spot: true,
+        dynamic: true,
+        color1: false,
+        color2: false,
+        sources: 0,
+    };
+
+    /// The canonical form: fields that cannot change the code are zeroed, so equal code
+    /// has equal keys.
+    pub fn normalized(mut self) -> Self {
+        if self.dynamic {
+            self.color1 = false;
+            self.color2 = false;
+            self.sources = 0;
+        }
+        if !self.lit {
+            self.specular = false;
+            self.attenuation = false;
+            self.spot = false;
+            self.sources = 0;
+        }
+        if !self.attenuation {
+            self.spot = false; // a spot light implies attenuation code
+        }
+        self
+    }
+}
+
+impl Default for Features {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
+/// One compiled form of a program: everything that changes its WGSL text.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Variant {
+    /// Interpolation of the vertex outputs.
+    pub shade: ShadeMode,
+    /// Per-vertex or per-pixel lighting (`#if PER_PIXEL` in program bodies).
+    pub lighting: LightingMode,
+    /// Specialisation features.
+    pub features: Features,
+}
+
+impl Variant {
+    /// Every shade x lighting mode with all features: the variants any program is built in.
+    pub fn all() -> impl Iterator<Item = Variant> {
+        SHADE_MODES.into_iter().flat_map(|shade| {
+            LIGHTING_MODES.into_iter().map(move |lighting| Variant {
+                shade,
+                lighting,
+                features: Features::ALL,
+            })
+        })
+    }
+
+    /// Every variant the fixed-function program can be specialised to: [`Variant::all`]
+    /// plus each reachable feature set (spot implies attenuation; sources only name
+    /// colours the mesh has; nothing else matters when unlit).
+    pub fn reachable_fixed_function() -> Vec<Variant> {
+        let mut out: Vec<Variant> = Self::all().collect();
+        let mut feature_sets = std::collections::HashSet::new();
+        for lit in [false, true] {
+            for specular in [false, true] {
+                for (attenuation, spot) in [(false, false), (true, false), (true, true)] {
+                    for (color1, color2) in
+                        [(false, false), (true, false), (false, true), (true, true)]
+                    {
+                        let choices: Vec<u32> = [(0, true), (1, color1), (2, color2)]
+                            .iter()
+                            .filter(|(_, ok)| *ok)
+                            .map(|(v, _)| *v)
+                            .collect();
+                        for code in 0..choices.len().pow(4) {
+                            let mut sources = 0;
+                            let mut c = code;
+                            for slot in 0..4 {
+                                sources |= choices[c % choices.len()] << (2 * slot);
+                                c /= choices.len();
+                            }
+                            feature_sets.insert(
+                                Features {
+                                    lit,
+                                    specular,
+                                    attenuation,
+                                    spot,
+                                    dynamic: false,
+                                    color1,
+                                    color2,
+                                    sources,
+                                }
+                                .normalized(),
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        for features in feature_sets {
+            for base in Self::all() {
+                out.push(Variant { features, ..base });
+            }
+        }
+        out
+    }
+
+    /// Whether feature `name` (an `#if` name of [`FEATURE_TABLE`]) is on in this variant;
+    /// `None` for an unknown name.
+    pub fn feature(&self, name: &str) -> Option<bool> {
+        FEATURE_TABLE
+            .iter()
+            .find(|f| f.name == name)
+            .map(|f| (f.on)(self))
+    }
+
+    /// Short name for labels and errors, e.g. `gouraud/per-pixel`, or with the specialised
+    /// features `gouraud/per-vertex+lit+spec/src00`.
+    pub fn name(&self) -> String {
+        let mut name = format!(
+            "{}/{}",
+            variant_name(self.shade),
+            match self.lighting {
+                LightingMode::PerVertex => "per-vertex",
+                LightingMode::PerPixel => "per-pixel",
+            }
+        );
+        if self.features != Features::ALL {
+            for f in FEATURE_TABLE.iter().filter(|f| !f.tag.is_empty()) {
+                if (f.on)(self) {
+                    name.push('+');
+                    name.push_str(f.tag);
+                }
+            }
+            name.push_str(&format!("/src{:02x}", self.features.sources));
+        }
+        name
+    }
+}
+
+/// One `#if` name of the WGSL preprocessor.
+pub struct FeatureFlag {
+    /// The name after `#if` (`#if !NAME` negates).
+    pub name: &'static str,
+    /// Its tag in [`Variant::name`] when features are specialised ("" for the names that
+    /// are part of the shade/lighting prefix or of the all-features form).
+    pub tag: &'static str,
+    /// Whether it is on in a variant.
+    pub on: fn(&Variant) -> bool,
+}
+
+/// Every preprocessor feature name, in the order variant names list them.
+pub const FEATURE_TABLE: &[FeatureFlag] = &[
+    FeatureFlag {
+        name: "PER_PIXEL",
+        tag: "",
+        on: |v| v.lighting == LightingMode::PerPixel,
+    },
+    FeatureFlag {
+        name: "FLAT",
+        tag: "",
+        on: |v| v.shade == ShadeMode::Flat,
+    },
+    FeatureFlag {
+        name: "LIT",
+        tag: "lit",
+        on: |v| v.features.lit,
+    },
+    FeatureFlag {
+        name: "SPECULAR",
+        tag: "spec",
+        on: |v| v.features.specular,
+    },
+    FeatureFlag {
+        name: "ATTENUATION",
+        tag: "atten",
+        on: |v| v.features.attenuation,
+    },
+    FeatureFlag {
+        name: "SPOT",
+        tag: "spot",
+        on: |v| v.features.spot,
+    },
+    FeatureFlag {
+        name: "DYNAMIC",
+        tag: "",
+        on: |v| v.features.dynamic,
+    },
+    FeatureFlag {
+        name: "COLOR1",
+        tag: "c1",
+        on: |v| v.features.color1,
+    },
+    FeatureFlag {
+        name: "COLOR2",
+        tag: "c2",
+        on: |v| v.features.color2,
+    },
+];
+
+/// The known `#if` names, comma separated (for error messages).
+pub fn feature_names() -> String {
+    FEATURE_TABLE
+        .iter()
+        .map(|f| f.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Short name of a shade mode.
+pub fn variant_name(mode: ShadeMode) -> &'static str {
+    match mode {
+        ShadeMode::Gouraud => "gouraud",
+        ShadeMode::Flat => "flat",
+    }
+}

@@ -1,0 +1,137 @@
+//! `StorageArray<T>`: one read-only storage binding of the frame's bind group: a growable GPU
+//! buffer, a CPU mirror of what it holds, and a change-detected upload.
+//!
+//! Change detection: each frame's slice is compared with the mirror element by element and
+//! only the differing runs are written (runs are joined across gaps of up to
+//! [`JOIN_GAP`] equal elements, so a scattered change costs few `write_buffer` calls). When
+//! the slice no longer fits, the buffer is replaced by one twice as large (the next power of
+//! two) and everything is written; the caller must then rebuild the bind group.
+
+use crate::render::grow_buffer::GrowBuffer;
+
+/// Equal elements between two changed runs that still join them into one write.
+pub const JOIN_GAP: usize = 4;
+
+/// What one [`StorageArray::upload`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Upload {
+    /// The buffer was replaced (the bind group must be rebuilt).
+    pub grew: bool,
+    /// Elements written this frame.
+    pub written: usize,
+}
+
+/// A read-only storage buffer at `binding` of bind group 0, with a CPU mirror.
+pub struct StorageArray<T> {
+    binding: u32,
+    buffer: GrowBuffer,
+    mirror: Vec<T>,
+}
+
+impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
+    /// An array at `binding` with room for `initial_len` elements (at least one: storage
+    /// bindings may not be empty).
+    pub fn new(
+        device: &wgpu::Device,
+        label: &'static str,
+        binding: u32,
+        initial_len: usize,
+    ) -> Self {
+        let bytes = (initial_len.max(1) * std::mem::size_of::<T>()) as u64;
+        Self {
+            binding,
+            buffer: GrowBuffer::new(device, label, bytes, wgpu::BufferUsages::STORAGE),
+            mirror: Vec::new(),
+        }
+    }
+
+    /// The binding number in group 0.
+    pub fn binding(&self) -> u32 {
+        self.binding
+    }
+
+    /// The GPU buffer (replaced when it grows).
+    pub fn buffer(&self) -> &wgpu::Buffer {
+        &self.buffer.buffer
+    }
+
+    /// Capacity in elements.
+    pub fn capacity(&self) -> usize {
+        (self.buffer.capacity() / std::mem::size_of::<T>() as u64) as usize
+    }
+
+    /// The bind-group entry of this array.
+    pub fn entry(&self) -> wgpu::BindGroupEntry<'_> {
+        wgpu::BindGroupEntry {
+            binding: self.binding,
+            resource: self.buffer.buffer.as_entire_binding(),
+        }
+    }
+
+    /// Makes room for `new` (growing the buffer if needed), then writes the runs that differ
+    /// from the mirror (everything after growing) and remembers `new`.
+    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, new: &[T]) -> Upload {
+        let bytes = (new.len().max(1) * std::mem::size_of::<T>()) as u64;
+        let grew = self.buffer.reserve(device, bytes);
+        let mut written = 0;
+        for run in changed_runs(&self.mirror, new, grew) {
+            let offset = (run.start * std::mem::size_of::<T>()) as u64;
+            queue.write_buffer(
+                &self.buffer.buffer,
+                offset,
+                bytemuck::cast_slice(&new[run.clone()]),
+            );
+            written += run.len();
+        }
+        self.mirror.clear();
+        self.mirror.extend_from_slice(new);
+        Upload { grew, written }
+    }
+}
+
+/// The index runs of `new` to write: where it differs from `old` (or lies past its end),
+/// every element when `all`; runs closer than [`JOIN_GAP`] equal elements are joined.
+pub fn changed_runs<T: PartialEq>(old: &[T], new: &[T], all: bool) -> Vec<std::ops::Range<usize>> {
+    let differs = |k: usize| all || k >= old.len() || old[k] != new[k];
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    for k in (0..new.len()).filter(|&k| differs(k)) {
+        match runs.last_mut() {
+            Some(last) if k - last.end <= JOIN_GAP => last.end = k + 1,
+            _ => runs.push(k..k + 1),
+        }
+    }
+    runs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn runs_cover_exactly_the_changes_joined_across_small_gaps() {
+        let old = [0u32; 20];
+        let mut new = old;
+        new[2] = 1;
+        new[6] = 1; // gap of 3 equal elements: joined
+        new[15] = 1; // gap of 8: a new run
+        assert_eq!(changed_runs(&old, &new, false), vec![2..7, 15..16]);
+        assert_eq!(changed_runs(&old, &new, true), vec![0..20]);
+        assert!(changed_runs(&old, &old, false).is_empty());
+        // growth: elements past the old end are always written
+        assert_eq!(changed_runs(&old[..4], &[0u32; 12], false), vec![4..12]);
+        // (and joined with a change 3 equal elements before the old end)
+        assert_eq!(
+            changed_runs(&old[..10], &new[..12], false),
+            vec![2..12]
+        );
+        // gap of exactly JOIN_GAP joins, one more does not
+        let mut a = [0u32; 12];
+        a[0] = 1;
+        a[1 + JOIN_GAP] = 1;
+        assert_eq!(changed_runs(&[0; 12], &a, false), vec![0..JOIN_GAP + 2]);
+        let mut b = [0u32; 12];
+        b[0] = 1;
+        b[2 + JOIN_GAP] = 1;
+        assert_eq!(changed_runs(&[0; 12], &b, false).len(), 2);
+    }
+}
