@@ -5,19 +5,21 @@
 //! image (max and RMS per channel in LSB, away from silhouettes); and the vertex stage's max
 //! height and normal error against the exact surface (vertex probe). The reference image is
 //! the exact surface (true sin/cos, f64) on the finest grid (512 x 512 cells), lit per pixel
-//! in f64 by the CPU raster. Writes a table (stdout and target/bench/water.md) and a plot of
-//! RMS error against frame time with the Pareto front (target/bench/water_pareto.png:
-//! colour = sin/cos mode: black seed Taylor, blue range-reduced, green native; filled =
-//! per-pixel, hollow = per-vertex; the red line joins the Pareto front).
+//! in f64 by the CPU raster. Writes a table (stdout and target/bench/water.md) and a log-log
+//! plot of RMS error against frame time with the Pareto front (target/bench/water_pareto.png:
+//! one legend entry per sin/cos mode and lighting mode; colour = sin/cos mode, black seed
+//! Taylor, blue range-reduced, green native; filled = per-pixel, hollow = per-vertex; the red
+//! line joins the Pareto front; the title names the adapter).
 //!
 //! `cargo bench -p scene-tests --bench water`
 
+use std::path::PathBuf;
 use std::time::Instant;
 
 use engine::glam::DVec3;
 use engine::reference::water::water_surface;
 use engine::{primitives, LightingMode, Mesh, Renderer, Scene, SinCos, WaterWaves};
-use scene_tests::plot::{pareto_front, save_pareto_plot, Point};
+use scene_tests::plot::{pareto_front, save_pareto_plot, Labels, Series};
 use scene_tests::raster::rasterize_with;
 
 const W: u32 = 640;
@@ -45,6 +47,51 @@ fn scene(cells: u32, mode: SinCos, lighting: LightingMode) -> (Scene, hecs::Enti
         )
         .unwrap();
     (scene, water)
+}
+
+/// One plot series per sin/cos mode and lighting mode, from the measured (modes, point) pairs.
+fn plot_series(measured: &[(SinCos, LightingMode, (f64, f64))]) -> Vec<Series> {
+    let mut series = Vec::new();
+    for mode in SinCos::ALL {
+        for lighting in [LightingMode::PerVertex, LightingMode::PerPixel] {
+            let (name, colour) = match mode {
+                SinCos::SeedTaylor => ("seed Taylor", [0, 0, 0]),
+                SinCos::RangeReduced => ("range-reduced", [0, 90, 220]),
+                SinCos::Native => ("native", [0, 160, 60]),
+            };
+            let filled = lighting == LightingMode::PerPixel;
+            series.push(Series {
+                label: format!(
+                    "{name}, {}",
+                    if filled { "per-pixel" } else { "per-vertex" }
+                ),
+                colour,
+                filled,
+                points: measured
+                    .iter()
+                    .filter(|(m, l, _)| *m == mode && *l == lighting)
+                    .map(|&(_, _, p)| p)
+                    .collect(),
+            });
+        }
+    }
+    series
+}
+
+/// Writes target/bench/water_pareto.png and returns its path.
+fn save_plot(adapter: &str, measured: &[(SinCos, LightingMode, (f64, f64))]) -> PathBuf {
+    let path = scene_tests::BenchReport::dir().join("water_pareto.png");
+    let title = format!(
+        "Lit water {W}x{H}: RMS error against GPU frame time ({} grids per series)\n{adapter}",
+        SIZES.len()
+    );
+    let labels = Labels {
+        title: &title,
+        x: "GPU frame time (ms)",
+        y: "RMS error vs f64 reference (8-bit LSB)",
+    };
+    save_pareto_plot(&labels, &plot_series(measured), &path).unwrap();
+    path
 }
 
 fn main() {
@@ -92,16 +139,7 @@ fn main() {
                     let g = DVec3::new(v.color1.y as f64, v.color1.z as f64, v.color1.w as f64);
                     en = en.max((g - n).abs().max_element());
                 }
-                points.push(Point {
-                    x: frame_ms,
-                    y: diff.rms_lsb.max(1e-3),
-                    colour: match mode {
-                        SinCos::SeedTaylor => [0, 0, 0],
-                        SinCos::RangeReduced => [0, 90, 220],
-                        SinCos::Native => [0, 160, 60],
-                    },
-                    filled: lighting == LightingMode::PerPixel,
-                });
+                points.push((frame_ms, diff.rms_lsb.max(1e-3)));
                 rows.push((
                     mode,
                     cells,
@@ -122,8 +160,12 @@ fn main() {
             if front.contains(&i) { "yes" } else { "" }
         ));
     }
-    let plot = scene_tests::BenchReport::dir().join("water_pareto.png");
-    save_pareto_plot(&points, &plot).unwrap();
+    let measured: Vec<_> = rows
+        .iter()
+        .zip(&points)
+        .map(|(row, &p)| (row.0, row.2, p))
+        .collect();
+    let plot = save_plot(&r.gpu.describe(), &measured);
     line(format!("\nplot: {}", plot.display()));
     report.save("water.md");
 }
