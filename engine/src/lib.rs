@@ -6,6 +6,8 @@
 //! space; NDC depth 0..1; clockwise front faces; D3D9 pixel centres; colours are unbounded
 //! floats in, saturated out, written to 8-bit UNORM without sRGB encoding.
 
+#![warn(missing_docs)]
+
 pub mod app;
 pub mod audio;
 pub mod camera;

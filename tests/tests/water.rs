@@ -258,8 +258,8 @@ fn water_with_the_most_sources_renders_exactly() {
         assert_eq!(waves.sources.len(), WaterWaves::MAX_SOURCES);
     }
     // a second water entity: 64 sources in the frame's array
+    let waves: WaterWaves = (*scene.world.get::<&WaterWaves>(e).unwrap()).clone();
     let second = {
-        let waves = scene.world.get::<&WaterWaves>(e).unwrap().clone();
         (
             Mesh::new(primitives::water_grid(8, 2.0)),
             ShaderProgram::WATER,

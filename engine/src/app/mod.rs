@@ -260,7 +260,7 @@ pub fn run_headless<G: Game>(
                         ..Default::default()
                     },
                 )?
-                .ok_or_else(|| RenderError::Internal("the readback pass did not run"))?;
+                .ok_or(RenderError::Internal("the readback pass did not run"))?;
             if every {
                 let path = out.join(format!("frame-{:05}.png", driver.step));
                 save_png(&image, &path)?;

@@ -15,7 +15,7 @@ pub const TWO_OVER_PI: f32 = std::f32::consts::FRAC_2_PI;
 /// |q| < 2^16.
 pub const PIO2_HI: f32 = 1.570_312_5;
 /// `PIO2_LO` of `sincos.wgsl`: pi/2 - `PIO2_HI`, rounded to f32.
-pub const PIO2_LO: f32 = 4.838_267_9e-4;
+pub const PIO2_LO: f32 = 4.838_268e-4;
 
 /// Every `const` of `sincos.wgsl` with its mirror here (a test checks that the WGSL values
 /// are these, bit for bit).

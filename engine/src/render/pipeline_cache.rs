@@ -156,13 +156,13 @@ impl PipelineCache {
                 message: e.message,
             })?;
         let hash = SourceHash::of(&text);
-        if !self.modules.contains_key(&hash) {
+        if let std::collections::hash_map::Entry::Vacant(slot) = self.modules.entry(hash) {
             let naga = shaders::validate_composed(source, variant, &text)?;
             let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(&format!("{} {}", source.name, variant.name())),
                 source: wgpu::ShaderSource::Wgsl(text.into()),
             });
-            self.modules.insert(hash, CachedModule { module, naga });
+            slot.insert(CachedModule { module, naga });
         }
         self.composed.insert((program, variant), hash);
         Ok(hash)

@@ -138,7 +138,7 @@ impl Renderer {
             let slot = self
                 .meshes
                 .slot(&d.mesh)
-                .ok_or_else(|| RenderError::Internal("mesh not resident after upload"))?;
+                .ok_or(RenderError::Internal("mesh not resident after upload"))?;
             for i in d.instances.clone() {
                 b.instances[i as usize].base_vertex = slot.base_vertex;
             }

@@ -45,7 +45,7 @@ impl PresentPass {
         }
         self.pipelines
             .get(&format)
-            .ok_or_else(|| RenderError::Internal("present pipeline missing"))
+            .ok_or(RenderError::Internal("present pipeline missing"))
     }
 
     /// Records the copy of `source` onto `target` (same size).

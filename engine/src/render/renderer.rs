@@ -191,7 +191,7 @@ impl Renderer {
                 ..Default::default()
             },
         )?
-        .ok_or_else(|| RenderError::Internal("the readback pass did not run"))
+        .ok_or(RenderError::Internal("the readback pass did not run"))
     }
 
     /// Renders `scene` into the offscreen target without reading it back, and returns once
@@ -369,7 +369,7 @@ impl Renderer {
         pixels
             .map(|p| {
                 image::RgbaImage::from_raw(width, height, p.data)
-                    .ok_or_else(|| RenderError::Internal("readback size mismatch"))
+                    .ok_or(RenderError::Internal("readback size mismatch"))
             })
             .transpose()
     }

@@ -120,10 +120,7 @@ mod tests {
         // growth: elements past the old end are always written
         assert_eq!(changed_runs(&old[..4], &[0u32; 12], false), vec![4..12]);
         // (and joined with a change 3 equal elements before the old end)
-        assert_eq!(
-            changed_runs(&old[..10], &new[..12], false),
-            vec![2..12]
-        );
+        assert_eq!(changed_runs(&old[..10], &new[..12], false), vec![2..12]);
         // gap of exactly JOIN_GAP joins, one more does not
         let mut a = [0u32; 12];
         a[0] = 1;

@@ -77,8 +77,6 @@ pub fn validate_wgsl(text: &str) -> Result<naga::Module, String> {
     Ok(module)
 }
 
-/// What [`simple_pipeline`] builds: a pass shader with `vs_main` / `fs_main`, one bind
-
 /// Validates every variant of a program.
 pub fn validate_program(source: &ProgramSource) -> Result<(), ShaderError> {
     for variant in Variant::all() {
