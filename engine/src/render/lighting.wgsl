@@ -1,7 +1,7 @@
 // D3D9 fixed-function vertex lighting in camera space.
 // Mirrored line for line by reference/lighting.rs (f64); keep both in step.
 //
-// Specialisation (see shaders.rs): `#if` features drop code a pipeline's draws cannot
+// Specialisation (see shaders/variant.rs): `#if` features drop code a pipeline's draws cannot
 // reach. LIT: lighting on; SPECULAR: SPECULARENABLE; ATTENUATION: some point or spot
 // light; SPOT: some spot light; DYNAMIC: vertex colours and material sources read from the
 // instance at run time (else COLOR1 / COLOR2 and the @SOURCES constant are fixed per
