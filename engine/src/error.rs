@@ -37,7 +37,8 @@ pub enum RenderError {
         /// Largest side supported.
         max: u32,
     },
-    /// A shader failed validation.
+    /// A shader failed to preprocess, parse or validate (at registration or, for a
+    /// variant first needed by a frame, at draw time).
     #[error(transparent)]
     Shader(#[from] ShaderError),
     /// The scene references a program that is not in its library.
@@ -46,18 +47,6 @@ pub enum RenderError {
     /// A pipeline key names a program source the scene's library does not hold.
     #[error("no program with source hash {0:016x} in the scene's library")]
     UnknownProgramSource(u64),
-    /// A program's `#if` / `#else` / `#endif` lines are malformed.
-    #[error("shader `{program}` ({variant}): preprocessor: line {line}: {message}")]
-    Preprocess {
-        /// Program name.
-        program: String,
-        /// Which variant.
-        variant: String,
-        /// 1-based line in the program body (0: the engine prelude).
-        line: u32,
-        /// What is wrong.
-        message: String,
-    },
     /// A pass needs entry points the program does not define.
     #[error("shader `{program}` ({variant}) has no {entry_points} entry points")]
     MissingEntryPoints {

@@ -337,15 +337,17 @@ pub fn computed_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
     normals.iter().map(|n| n.normalize_or_zero()).collect()
 }
 
-/// Decodes a data URI's base64 payload (standard alphabet, padding optional, ASCII
-/// whitespace ignored as RFC 2397 URIs in JSON may wrap).
+/// Decodes a data URI's base64 payload (standard alphabet, padding optional, non-zero
+/// trailing bits ignored, ASCII whitespace ignored; error offsets count the payload
+/// without its whitespace).
 fn decode_base64(payload: &str) -> Result<Vec<u8>, base64::DecodeError> {
     use base64::engine::{general_purpose::GeneralPurpose, DecodePaddingMode};
     use base64::Engine;
     const ENGINE: GeneralPurpose = GeneralPurpose::new(
         &base64::alphabet::STANDARD,
         base64::engine::GeneralPurposeConfig::new()
-            .with_decode_padding_mode(DecodePaddingMode::Indifferent),
+            .with_decode_padding_mode(DecodePaddingMode::Indifferent)
+            .with_decode_allow_trailing_bits(true),
     );
     let compact: String = payload
         .chars()
@@ -373,6 +375,8 @@ mod tests {
             assert_eq!(decode_base64(coded).unwrap(), plain.as_bytes(), "{coded}");
         }
         assert_eq!(decode_base64("Zm9v\nYmFy").unwrap(), b"foobar");
+        // non-canonical trailing bits are ignored, as RFC 4648 section 3.5 allows
+        assert_eq!(decode_base64("Zh==").unwrap(), b"f");
         assert!(decode_base64("Zm9v!").is_err());
         assert!(decode_base64("Z").is_err());
         assert!(decode_base64("Zg==Zg").is_err());

@@ -28,7 +28,8 @@ pub struct ProgramSource {
 pub struct SourceHash(pub u64);
 
 impl SourceHash {
-    /// The hash of `text` (SipHash with fixed keys: equal for equal text in every library).
+    /// The hash of `text` (std's `DefaultHasher`: equal for equal text within one process,
+    /// in every library; not for persisting).
     pub fn of(text: &str) -> Self {
         let mut h = std::collections::hash_map::DefaultHasher::new();
         text.hash(&mut h);

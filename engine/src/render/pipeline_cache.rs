@@ -14,13 +14,13 @@
 
 use rustc_hash::{FxHashMap, FxHashSet};
 
-use crate::error::RenderError;
+use crate::error::{RenderError, ShaderError};
 use crate::program_library::{ProgramLibrary, SourceHash};
 use crate::render::pipelines::{build_pipeline, entry_points, Layouts, PipelineKey};
 use crate::render::shaders::{self, Variant};
 
-/// Frames an entry may go unused before [`PipelineCache::begin_frame`] evicts it
-/// (one minute at 60 frames per second).
+/// Frames (`Renderer::render_frame` calls) an entry may go unused before
+/// [`PipelineCache::begin_frame`] evicts it (one minute at 60 frames per second).
 pub const EVICT_AFTER_FRAMES: u64 = 3600;
 /// How often (in frames) [`PipelineCache::begin_frame`] looks for unused entries.
 const EVICT_EVERY_FRAMES: u64 = 600;
@@ -34,7 +34,8 @@ struct CachedPipeline {
 
 struct CachedModule {
     module: wgpu::ShaderModule,
-    naga: naga::Module,
+    /// The module's entry points (a pass needs its pair).
+    entry_points: Vec<String>,
 }
 
 /// Caches shader modules by composed source and pipelines by [`PipelineKey`].
@@ -112,7 +113,10 @@ impl PipelineCache {
             None => {
                 let module = &self.modules[&module_hash];
                 let (vs, fs) = entry_points(key.pass);
-                if !shaders::has_entry_points(&module.naga, &[vs, fs]) {
+                if ![vs, fs]
+                    .iter()
+                    .all(|e| module.entry_points.iter().any(|m| m == e))
+                {
                     let name = programs.by_hash(key.program).map(|s| s.name.clone());
                     return Err(RenderError::MissingEntryPoints {
                         program: name.unwrap_or_default(),
@@ -120,7 +124,8 @@ impl PipelineCache {
                         entry_points: format!("{vs}/{fs}"),
                     });
                 }
-                let p = build_pipeline(device, layouts, &module.module, key);
+                let label = format!("module {:016x} {:?}", module_hash.0, key.pass);
+                let p = build_pipeline(device, layouts, &module.module, key, &label);
                 self.shared.insert(shared, p.clone());
                 p
             }
@@ -148,13 +153,13 @@ impl PipelineCache {
         let source = programs
             .by_hash(program)
             .ok_or(RenderError::UnknownProgramSource(program.0))?;
-        let text =
-            shaders::compose(&source.wgsl, variant).map_err(|e| RenderError::Preprocess {
-                program: source.name.clone(),
-                variant: variant.name(),
-                line: e.line,
-                message: e.message,
-            })?;
+        let text = shaders::compose(&source.wgsl, variant).map_err(|e| ShaderError {
+            program: source.name.clone(),
+            variant: variant.name(),
+            line: e.line,
+            column: 1,
+            message: e.message,
+        })?;
         let hash = SourceHash::of(&text);
         if let std::collections::hash_map::Entry::Vacant(slot) = self.modules.entry(hash) {
             let naga = shaders::validate_composed(source, variant, &text)?;
@@ -162,7 +167,11 @@ impl PipelineCache {
                 label: Some(&format!("{} {}", source.name, variant.name())),
                 source: wgpu::ShaderSource::Wgsl(text.into()),
             });
-            slot.insert(CachedModule { module, naga });
+            let entry_points = naga.entry_points.iter().map(|e| e.name.clone()).collect();
+            slot.insert(CachedModule {
+                module,
+                entry_points,
+            });
         }
         self.composed.insert((program, variant), hash);
         Ok(hash)

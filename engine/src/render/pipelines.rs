@@ -104,12 +104,13 @@ fn compare(f: CompareFunc) -> wgpu::CompareFunction {
     }
 }
 
-/// Builds the render pipeline of `key` from its validated `module`.
+/// Builds the render pipeline of `key` (pass and states) from its validated `module`.
 pub fn build_pipeline(
     device: &wgpu::Device,
     layouts: &Layouts,
     module: &wgpu::ShaderModule,
     key: PipelineKey,
+    label: &str,
 ) -> wgpu::RenderPipeline {
     let (vs, fs) = entry_points(key.pass);
     let buffers = [Some(wgpu::VertexBufferLayout {
@@ -145,12 +146,7 @@ pub fn build_pipeline(
         bias: wgpu::DepthBiasState::default(),
     });
     let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(&format!(
-            "program {:016x} {} {:?}",
-            key.program.0,
-            key.variant.name(),
-            key.pass
-        )),
+        label: Some(label),
         layout: Some(&layouts.pipeline),
         vertex: wgpu::VertexState {
             module,

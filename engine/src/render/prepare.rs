@@ -97,7 +97,6 @@ impl Renderer {
             self.options
         };
         // The batcher's scratch is reused across frames; take it out while self is borrowed.
-        self.pipelines.begin_frame();
         let mut batcher = std::mem::take(&mut self.batcher);
         let unknown = std::cell::Cell::new(None);
         batcher.batch(frame, options, |program, features| {

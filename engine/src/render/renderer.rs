@@ -220,6 +220,7 @@ impl Renderer {
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
+        self.pipelines.begin_frame();
         let t0 = std::time::Instant::now();
         let mut frame = std::mem::take(&mut self.frame_scratch);
         extract_into(scene, width, height, true, &mut frame)?;

@@ -3,6 +3,7 @@
 
 use crate::render::shaders::validate_wgsl;
 
+/// What [`simple_pipeline`] builds: a pass shader with `vs_main` / `fs_main`, one bind
 /// group of one entry, no depth, one colour target.
 pub struct SimplePipeline<'a> {
     /// Label of the module, layouts and pipeline; also names the shader in errors.

@@ -5,7 +5,7 @@ const PI: f32 = 3.14159265;
 const TWO_PI: f32 = 6.28318531;
 const INV_TWO_PI: f32 = 0.159154943;
 const TWO_OVER_PI: f32 = 0.636619772;
-// pi/2 split so q * PIO2_HI is exact for |q| < 2^12 (Cody-Waite)
+// pi/2 split so q * PIO2_HI is exact for |q| < 2^16 (Cody-Waite; PIO2_HI has 8 bits)
 const PIO2_HI: f32 = 1.5703125;
 const PIO2_LO: f32 = 4.83826794e-4;
 

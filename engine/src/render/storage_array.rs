@@ -4,8 +4,9 @@
 //! Change detection: each frame's slice is compared with the mirror element by element and
 //! only the differing runs are written (runs are joined across gaps of up to
 //! [`JOIN_GAP`] equal elements, so a scattered change costs few `write_buffer` calls). When
-//! the slice no longer fits, the buffer is replaced by one twice as large (the next power of
-//! two) and everything is written; the caller must then rebuild the bind group.
+//! the slice no longer fits, the buffer is replaced by one of the next power of two bytes at
+//! or above what is needed, and everything is written; the caller must then rebuild the
+//! bind group.
 
 use crate::render::grow_buffer::GrowBuffer;
 
@@ -26,6 +27,7 @@ pub struct StorageArray<T> {
     binding: u32,
     buffer: GrowBuffer,
     mirror: Vec<T>,
+    runs: Vec<std::ops::Range<usize>>,
 }
 
 impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
@@ -42,6 +44,7 @@ impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
             binding,
             buffer: GrowBuffer::new(device, label, bytes, wgpu::BufferUsages::STORAGE),
             mirror: Vec::new(),
+            runs: Vec::new(),
         }
     }
 
@@ -74,7 +77,8 @@ impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
         let bytes = (new.len().max(1) * std::mem::size_of::<T>()) as u64;
         let grew = self.buffer.reserve(device, bytes);
         let mut written = 0;
-        for run in changed_runs(&self.mirror, new, grew) {
+        changed_runs(&self.mirror, new, grew, &mut self.runs);
+        for run in &self.runs {
             let offset = (run.start * std::mem::size_of::<T>()) as u64;
             queue.write_buffer(
                 &self.buffer.buffer,
@@ -91,21 +95,32 @@ impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
 
 /// The index runs of `new` to write: where it differs from `old` (or lies past its end),
 /// every element when `all`; runs closer than [`JOIN_GAP`] equal elements are joined.
-pub fn changed_runs<T: PartialEq>(old: &[T], new: &[T], all: bool) -> Vec<std::ops::Range<usize>> {
+/// `runs` is cleared first (scratch reused across frames).
+pub fn changed_runs<T: PartialEq>(
+    old: &[T],
+    new: &[T],
+    all: bool,
+    runs: &mut Vec<std::ops::Range<usize>>,
+) {
     let differs = |k: usize| all || k >= old.len() || old[k] != new[k];
-    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    runs.clear();
     for k in (0..new.len()).filter(|&k| differs(k)) {
         match runs.last_mut() {
             Some(last) if k - last.end <= JOIN_GAP => last.end = k + 1,
             _ => runs.push(k..k + 1),
         }
     }
-    runs
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn runs<T: PartialEq>(old: &[T], new: &[T], all: bool) -> Vec<std::ops::Range<usize>> {
+        let mut out = vec![0..1]; // cleared first
+        changed_runs(old, new, all, &mut out);
+        out
+    }
 
     #[test]
     fn runs_cover_exactly_the_changes_joined_across_small_gaps() {
@@ -114,21 +129,21 @@ mod tests {
         new[2] = 1;
         new[6] = 1; // gap of 3 equal elements: joined
         new[15] = 1; // gap of 8: a new run
-        assert_eq!(changed_runs(&old, &new, false), vec![2..7, 15..16]);
-        assert_eq!(changed_runs(&old, &new, true), vec![0..20]);
-        assert!(changed_runs(&old, &old, false).is_empty());
+        assert_eq!(runs(&old, &new, false), vec![2..7, 15..16]);
+        assert_eq!(runs(&old, &new, true), vec![0..20]);
+        assert!(runs(&old, &old, false).is_empty());
         // growth: elements past the old end are always written
-        assert_eq!(changed_runs(&old[..4], &[0u32; 12], false), vec![4..12]);
+        assert_eq!(runs(&old[..4], &[0u32; 12], false), vec![4..12]);
         // (and joined with a change 3 equal elements before the old end)
-        assert_eq!(changed_runs(&old[..10], &new[..12], false), vec![2..12]);
+        assert_eq!(runs(&old[..10], &new[..12], false), vec![2..12]);
         // gap of exactly JOIN_GAP joins, one more does not
         let mut a = [0u32; 12];
         a[0] = 1;
         a[1 + JOIN_GAP] = 1;
-        assert_eq!(changed_runs(&[0; 12], &a, false), vec![0..JOIN_GAP + 2]);
+        assert_eq!(runs(&[0; 12], &a, false), vec![0..JOIN_GAP + 2]);
         let mut b = [0u32; 12];
         b[0] = 1;
         b[2 + JOIN_GAP] = 1;
-        assert_eq!(changed_runs(&[0; 12], &b, false).len(), 2);
+        assert_eq!(runs(&[0; 12], &b, false).len(), 2);
     }
 }

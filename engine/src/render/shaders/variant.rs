@@ -188,53 +188,21 @@ pub struct FeatureFlag {
     pub on: fn(&Variant) -> bool,
 }
 
+const fn flag(name: &'static str, tag: &'static str, on: fn(&Variant) -> bool) -> FeatureFlag {
+    FeatureFlag { name, tag, on }
+}
+
 /// Every preprocessor feature name, in the order variant names list them.
 pub const FEATURE_TABLE: &[FeatureFlag] = &[
-    FeatureFlag {
-        name: "PER_PIXEL",
-        tag: "",
-        on: |v| v.lighting == LightingMode::PerPixel,
-    },
-    FeatureFlag {
-        name: "FLAT",
-        tag: "",
-        on: |v| v.shade == ShadeMode::Flat,
-    },
-    FeatureFlag {
-        name: "LIT",
-        tag: "lit",
-        on: |v| v.features.lit,
-    },
-    FeatureFlag {
-        name: "SPECULAR",
-        tag: "spec",
-        on: |v| v.features.specular,
-    },
-    FeatureFlag {
-        name: "ATTENUATION",
-        tag: "atten",
-        on: |v| v.features.attenuation,
-    },
-    FeatureFlag {
-        name: "SPOT",
-        tag: "spot",
-        on: |v| v.features.spot,
-    },
-    FeatureFlag {
-        name: "DYNAMIC",
-        tag: "",
-        on: |v| v.features.dynamic,
-    },
-    FeatureFlag {
-        name: "COLOR1",
-        tag: "c1",
-        on: |v| v.features.color1,
-    },
-    FeatureFlag {
-        name: "COLOR2",
-        tag: "c2",
-        on: |v| v.features.color2,
-    },
+    flag("PER_PIXEL", "", |v| v.lighting == LightingMode::PerPixel),
+    flag("FLAT", "", |v| v.shade == ShadeMode::Flat),
+    flag("LIT", "lit", |v| v.features.lit),
+    flag("SPECULAR", "spec", |v| v.features.specular),
+    flag("ATTENUATION", "atten", |v| v.features.attenuation),
+    flag("SPOT", "spot", |v| v.features.spot),
+    flag("DYNAMIC", "", |v| v.features.dynamic),
+    flag("COLOR1", "c1", |v| v.features.color1),
+    flag("COLOR2", "c2", |v| v.features.color2),
 ];
 
 /// The known `#if` names, comma separated (for error messages).
