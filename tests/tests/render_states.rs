@@ -114,6 +114,81 @@ fn targets_and_shared_meshes_are_allocated_once() {
     assert_eq!(r.stats().draws, 10, "naive: one draw per entity");
 }
 
+/// Targets of a size no frame uses any more are freed: after a resize and
+/// `aged_cache::KEEP_FRAMES` more frames, only the new size's targets remain.
+#[test]
+fn targets_of_sizes_no_longer_used_are_freed() {
+    let Some(mut r) = renderer() else { return };
+    let scene = triangle_scene();
+    r.render(&scene, 40, 30).unwrap();
+    let held = r.targets_held();
+    assert_eq!(held, 2, "colour and depth");
+    for _ in 0..=engine::render::aged_cache::KEEP_FRAMES {
+        r.render(&scene, 64, 48).unwrap();
+    }
+    assert_eq!(r.targets_held(), held, "the 40x30 targets are gone");
+    let made = r.target_allocations();
+    r.render(&scene, 64, 48).unwrap();
+    assert_eq!(r.target_allocations(), made, "the 64x48 ones are reused");
+}
+
+/// The graph dumps of a frame with an overlay and of a G-buffer frame: every pass with the
+/// versions it reads and writes, the resources and the order.
+#[test]
+fn graph_dumps_show_passes_versions_and_order() {
+    let Some(mut r) = renderer() else { return };
+    let scene = triangle_scene();
+    r.keep_graph_dump(true);
+    let font =
+        engine::overlay::Font::load(scene_tests::root().join("assets/fonts/font5x7.png")).unwrap();
+    let mut text = engine::overlay::OverlayText::default();
+    text.line("hi", (2.0, 2.0), 1.0, [1.0, 1.0, 1.0, 1.0]);
+    r.render_frame(
+        &scene,
+        32,
+        32,
+        engine::FrameRequest {
+            overlay: Some((&font, &text)),
+            read_back: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let dump = r.last_graph_dump().unwrap().to_string();
+    println!("{dump}");
+    for line in [
+        "0: main reads [] writes [color@1 depth@1] -> runs 1",
+        "1: overlay reads [color@1] writes [color@2] -> runs 2",
+        "2: readback reads [color@2] writes [image@1] -> runs 3",
+        "color: transient 32x32 Rgba8Unorm, versions 0..=2, used",
+        "order: main -> overlay -> readback",
+    ] {
+        assert!(dump.contains(line), "missing `{line}` in\n{dump}");
+    }
+    assert_eq!(r.stats().passes, vec!["main", "overlay", "readback"]);
+    // Without a readback or surface, the colour target itself is the output.
+    r.render_and_wait(&scene, 32, 32).unwrap();
+    let dump = r.last_graph_dump().unwrap().to_string();
+    assert!(
+        dump.contains("order: main\n") && dump.contains("outputs: color@1"),
+        "{dump}"
+    );
+    // The G-buffer: three passes and six copies in one graph; the passes share one depth
+    // target, written in turn.
+    r.gbuffer(&scene, 16, 16).unwrap();
+    let dump = r.last_graph_dump().unwrap().to_string();
+    println!("{dump}");
+    for line in [
+        "gbuffer0 reads [] writes [gbuffer0.0@1 gbuffer0.1@1 float_depth@1] -> runs 1",
+        "gbuffer1 reads [] writes [gbuffer1.0@1 gbuffer1.1@1 float_depth@2]",
+        "gbuffer2 reads [] writes [gbuffer2.0@1 gbuffer2.1@1 float_depth@3]",
+        "float_depth: transient 16x16 Depth32Float, versions 0..=3, used",
+    ] {
+        assert!(dump.contains(line), "missing `{line}` in\n{dump}");
+    }
+    assert_eq!(dump.matches("float_readback reads").count(), 6, "{dump}");
+}
+
 #[test]
 fn a_scene_without_camera_or_with_a_bad_size_is_an_error_not_a_panic() {
     let Some(mut r) = renderer() else { return };

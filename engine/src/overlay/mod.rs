@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 mod pass;
 
-pub use pass::OverlayPass;
+pub use pass::{OverlayPass, PreparedOverlay};
 
 /// A font or other asset could not be loaded.
 #[derive(Debug, thiserror::Error)]

@@ -1,18 +1,21 @@
 //! The overlay's GPU pass: [`super::layout`]'s triangles drawn over the colour target.
 
-use wgpu::util::DeviceExt;
-
 use super::{layout, Font, OverlayText};
 use crate::error::RenderError;
+use crate::render::grow_buffer::GrowBuffer;
 use crate::render::simple_pipeline::{simple_pipeline, SimplePipeline};
 
 /// The overlay shader.
 pub const OVERLAY_WGSL: &str = include_str!("overlay.wgsl");
 
-/// Pipeline and buffers of the overlay pass.
+/// Pipeline and buffers of the overlay pass (kept across frames: a frame writes its
+/// vertices and viewport into them, growing the vertex buffer when the text needs more).
 pub struct OverlayPass {
     pipeline: wgpu::RenderPipeline,
-    layout: wgpu::BindGroupLayout,
+    vertices: GrowBuffer,
+    uniform: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    scratch: Vec<f32>,
 }
 
 /// One frame's overlay, uploaded.
@@ -53,13 +56,40 @@ impl OverlayPass {
                 },
             },
         )?;
-        Ok(Self { pipeline, layout })
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("overlay viewport"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("overlay"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+        let vertices = GrowBuffer::new(
+            device,
+            "overlay vertices",
+            64 * 1024,
+            wgpu::BufferUsages::VERTEX,
+        );
+        Ok(Self {
+            pipeline,
+            vertices,
+            uniform,
+            bind_group,
+            scratch: Vec::new(),
+        })
     }
 
-    /// Lays out and uploads `text` for a `width x height` target.
+    /// Lays out and uploads `text` for a `width x height` target (into the kept buffers).
     pub fn prepare(
-        &self,
+        &mut self,
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         font: &Font,
         text: &OverlayText,
         width: u32,
@@ -69,33 +99,20 @@ impl OverlayPass {
         if tris.is_empty() {
             return None;
         }
-        let raw: Vec<f32> = tris
-            .iter()
-            .flat_map(|(p, c)| [p[0], p[1], c[0], c[1], c[2], c[3]])
-            .collect();
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("overlay vertices"),
-            contents: bytemuck::cast_slice(&raw),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
+        self.scratch.clear();
+        self.scratch.extend(
+            tris.iter()
+                .flat_map(|(p, c)| [p[0], p[1], c[0], c[1], c[2], c[3]]),
+        );
+        let bytes: &[u8] = bytemuck::cast_slice(&self.scratch);
+        self.vertices.reserve(device, bytes.len() as u64);
+        queue.write_buffer(&self.vertices.buffer, 0, bytes);
         let size = [width as f32, height as f32, 0.0, 0.0];
-        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("overlay viewport"),
-            contents: bytemuck::cast_slice(&size),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("overlay"),
-            layout: &self.layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
-        });
+        queue.write_buffer(&self.uniform, 0, bytemuck::cast_slice(&size));
         Some(PreparedOverlay {
-            vertices,
+            vertices: self.vertices.buffer.clone(),
             count: tris.len() as u32,
-            bind_group,
+            bind_group: self.bind_group.clone(),
         })
     }
 

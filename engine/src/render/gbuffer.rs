@@ -57,24 +57,26 @@ impl Renderer {
             PassKind::GBuffer(2),
         ];
         let prepared = self.prepare(scene, &frame, &kinds, pipelines::per_pixel, None)?;
-        let mut out = Vec::new();
-        for (kind, label) in ["gbuffer0", "gbuffer1", "gbuffer2"].into_iter().enumerate() {
-            out.push(self.float_pass(FloatPass {
-                label,
-                width,
-                height,
-                prepared: &prepared,
-                kind,
-                triangles: true,
-                // position.w = -1 marks the background
-                clear: wgpu::Color {
-                    r: 0.0,
-                    g: 0.0,
-                    b: 0.0,
-                    a: -1.0,
-                },
-            })?);
-        }
+        // position.w = -1 marks the background
+        let clear = wgpu::Color {
+            r: 0.0,
+            g: 0.0,
+            b: 0.0,
+            a: -1.0,
+        };
+        let pass = |kind: usize, label, targets| FloatPass {
+            label,
+            targets,
+            kind,
+            triangles: true,
+            clear,
+        };
+        let passes = [
+            pass(0, "gbuffer0", ["gbuffer0.0", "gbuffer0.1"]),
+            pass(1, "gbuffer1", ["gbuffer1.0", "gbuffer1.1"]),
+            pass(2, "gbuffer2", ["gbuffer2.0", "gbuffer2.1"]),
+        ];
+        let out = self.float_frame((width, height), &prepared, &passes)?;
         if let Some(err) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Validation(err.to_string()));
         }

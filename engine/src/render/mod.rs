@@ -1,6 +1,7 @@
 //! The render side: extract -> prepare -> graph passes on wgpu. Nothing here is needed to
 //! describe a scene; game code uses the components and [`Renderer`].
 
+pub mod aged_cache;
 pub mod batch;
 pub mod extract;
 pub mod frame_bindings;

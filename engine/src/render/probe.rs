@@ -5,11 +5,11 @@ use glam::Vec4;
 
 use crate::error::RenderError;
 use crate::render::extract::extract;
-use crate::render::graph::{PassDesc, RenderGraph};
+use crate::render::graph::RenderGraph;
 use crate::render::pipelines::{PassKind, DEPTH_FORMAT, PROBE_FORMAT};
 use crate::render::prepare::PreparedFrame;
 use crate::render::readback::{Readback, ReadbackBuffer};
-use crate::render::renderer::Renderer;
+use crate::render::renderer::{begin_pass, Renderer};
 use crate::render::targets::TargetDesc;
 use crate::scene::Scene;
 
@@ -28,12 +28,12 @@ pub(crate) fn texel(readback: &Readback, i: usize) -> Vec4 {
     Vec4::from_array(f)
 }
 
-/// How a float pass draws.
-pub(crate) struct FloatPass<'a> {
+/// How one float pass draws.
+pub(crate) struct FloatPass {
+    /// Pass name; its two targets are `{label}.0` / `{label}.1` in dumps.
     pub label: &'static str,
-    pub width: u32,
-    pub height: u32,
-    pub prepared: &'a PreparedFrame,
+    /// The two colour targets' names (also their readback slots).
+    pub targets: [&'static str; 2],
     /// Index into the pass kinds `prepare` was given.
     pub kind: usize,
     /// Triangles with the scene's depth test (G-buffer) or points without (probe).
@@ -43,103 +43,74 @@ pub(crate) struct FloatPass<'a> {
 }
 
 impl Renderer {
-    /// Draws `pass` into two Rgba32Float targets and reads both back.
-    pub(crate) fn float_pass(&mut self, pass: FloatPass<'_>) -> Result<[Readback; 2], RenderError> {
+    /// Draws each of `passes` into two Rgba32Float targets and reads them all back: one
+    /// graph (the passes share one depth target, written in turn), one submit.
+    pub(crate) fn float_frame(
+        &mut self,
+        (width, height): (u32, u32),
+        prepared: &PreparedFrame,
+        passes: &[FloatPass],
+    ) -> Result<Vec<[Readback; 2]>, RenderError> {
         let device = self.gpu.device.clone();
-        let (width, height) = (pass.width, pass.height);
-        let targets: Vec<_> = ["float0", "float1"]
-            .into_iter()
-            .map(|name| {
-                self.targets.get(
-                    &device,
-                    TargetDesc {
-                        name,
-                        width,
-                        height,
-                        format: PROBE_FORMAT,
-                    },
-                )
+        self.targets.begin_frame();
+        self.readbacks.begin_frame();
+        let readbacks: Vec<[ReadbackBuffer; 2]> = passes
+            .iter()
+            .map(|p| {
+                p.targets
+                    .map(|slot| self.readbacks.get(&device, slot, width, height, 16))
             })
             .collect();
-        let depth = pass.triangles.then(|| {
-            self.targets.get(
-                &device,
-                TargetDesc {
-                    name: "float_depth",
-                    width,
-                    height,
-                    format: DEPTH_FORMAT,
-                },
-            )
-        });
-        let readbacks = [
-            ReadbackBuffer::new(&device, width, height, 16),
-            ReadbackBuffer::new(&device, width, height, 16),
-        ];
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some(pass.label),
-        });
-        let mut graph: RenderGraph<wgpu::CommandEncoder> = RenderGraph::new();
-        graph.add_pass(
-            PassDesc {
-                name: pass.label,
-                reads: vec![],
-                writes: vec!["float0", "float1"],
-            },
-            |encoder| {
-                let attachments: Vec<_> = targets
-                    .iter()
-                    .map(|(_, view)| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(pass.clear),
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })
-                    })
-                    .collect();
-                let depth_attachment =
-                    depth
-                        .as_ref()
-                        .map(|(_, view)| wgpu::RenderPassDepthStencilAttachment {
-                            view,
-                            depth_ops: Some(wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(1.0),
-                                store: wgpu::StoreOp::Store,
-                            }),
-                            stencil_ops: None,
-                        });
-                let mut render_pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some(pass.label),
-                    color_attachments: &attachments,
-                    depth_stencil_attachment: depth_attachment,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
+        let target = |name, format| TargetDesc {
+            name,
+            width,
+            height,
+            format,
+        };
+        let mut graph = RenderGraph::new();
+        let mut depth = graph.create_texture("float_depth", target("float_depth", DEPTH_FORMAT));
+        let mut outputs = Vec::new();
+        for (pass, rbs) in passes.iter().zip(&readbacks) {
+            let [a, b] = pass
+                .targets
+                .map(|name| graph.create_texture(name, target(name, PROBE_FORMAT)));
+            let mut p = graph.add_pass(pass.label);
+            let colors = [p.write(a), p.write(b)];
+            let depth_used = pass.triangles.then(|| p.write(depth));
+            if let Some(d) = depth_used {
+                depth = d;
+            }
+            let (kind, triangles, clear, label) =
+                (pass.kind, pass.triangles, pass.clear, pass.label);
+            p.record(move |ctx| {
+                let mut rp = begin_pass(ctx, label, &colors, depth_used, clear);
+                prepared.record(&mut rp, kind, triangles);
+            });
+            for (color, rb) in colors.into_iter().zip(rbs) {
+                let sink = graph.import_buffer("float_data", rb.buffer());
+                let mut copy = graph.add_pass("float_readback");
+                copy.read(color);
+                let sink = copy.write_buffer(sink);
+                copy.record(move |ctx| {
+                    if let Some(texture) = ctx.texture(color) {
+                        rb.record(ctx.encoder, texture);
+                    }
                 });
-                pass.prepared
-                    .record(&mut render_pass, pass.kind, pass.triangles);
-            },
-        );
-        graph.add_pass(
-            PassDesc {
-                name: "float_readback",
-                reads: vec!["float0", "float1"],
-                writes: vec!["float_data"],
-            },
-            |encoder| {
-                for (rb, (tex, _)) in readbacks.iter().zip(&targets) {
-                    rb.record(encoder, tex);
-                }
-            },
-        );
-        graph.execute(&mut encoder, &["float_data"])?;
+                outputs.push(sink.into());
+            }
+        }
+        if self.keep_graph_dump {
+            self.graph_dump = Some(graph.dump(&outputs)?);
+        }
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("float frame"),
+        });
+        graph.execute(&device, &mut self.targets, &mut encoder, &outputs)?;
         self.gpu.queue.submit([encoder.finish()]);
-        let [a, b] = readbacks;
-        Ok([a.finish(&device)?, b.finish(&device)?])
+        readbacks
+            .iter()
+            .map(|[a, b]| Ok([a.finish(&device)?, b.finish(&device)?]))
+            .collect()
     }
 
     /// Runs `entity`'s vertex stage over every vertex of its mesh and returns the exact f32
@@ -166,15 +137,17 @@ impl Renderer {
             .push_error_scope(wgpu::ErrorFilter::Validation);
         let frame = extract(scene, width, height, false)?;
         let prepared = self.prepare(scene, &frame, &[PassKind::Probe], |k| k, Some(entity))?;
-        let [a, b] = self.float_pass(FloatPass {
+        let probe = FloatPass {
             label: "probe",
-            width,
-            height,
-            prepared: &prepared,
+            targets: ["probe.0", "probe.1"],
             kind: 0,
             triangles: false,
             clear: wgpu::Color::TRANSPARENT,
-        })?;
+        };
+        let [a, b] = self
+            .float_frame((width, height), &prepared, &[probe])?
+            .pop()
+            .ok_or(RenderError::Internal("the probe pass did not run"))?;
         if let Some(err) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Validation(err.to_string()));
         }

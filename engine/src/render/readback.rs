@@ -1,6 +1,7 @@
 //! Copying a texture back to the CPU.
 
 use crate::error::RenderError;
+use crate::render::aged_cache::AgedCache;
 
 /// A copy of a texture's texels, rows unpadded.
 pub struct Readback {
@@ -15,6 +16,7 @@ pub struct Readback {
 }
 
 /// A buffer a texture is copied into, with the padded row pitch wgpu requires.
+#[derive(Clone)]
 pub struct ReadbackBuffer {
     buffer: wgpu::Buffer,
     width: u32,
@@ -69,8 +71,14 @@ impl ReadbackBuffer {
         );
     }
 
-    /// Maps the buffer after the GPU finished and returns the unpadded texels.
-    pub fn finish(self, device: &wgpu::Device) -> Result<Readback, RenderError> {
+    /// The buffer (a graph resource the readback pass writes).
+    pub fn buffer(&self) -> &wgpu::Buffer {
+        &self.buffer
+    }
+
+    /// Maps the buffer after the GPU finished and returns the unpadded texels (the buffer
+    /// is unmapped again, ready for the next frame).
+    pub fn finish(&self, device: &wgpu::Device) -> Result<Readback, RenderError> {
         let slice = self.buffer.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {
@@ -101,5 +109,39 @@ impl ReadbackBuffer {
             bytes_per_texel: self.bytes_per_texel,
             data,
         })
+    }
+}
+
+/// Readback buffers kept across frames, one per (slot, size, texel size); sizes no frame
+/// used for a while are freed.
+#[derive(Default)]
+pub struct ReadbackPool {
+    buffers: AgedCache<(&'static str, u32, u32, u32), ReadbackBuffer>,
+}
+
+impl ReadbackPool {
+    /// Starts a frame (frees buffers unused for a while).
+    pub fn begin_frame(&mut self) {
+        self.buffers.begin_frame();
+    }
+
+    /// The buffer of `slot` for a `width x height` texture of `bytes_per_texel` texels.
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        slot: &'static str,
+        width: u32,
+        height: u32,
+        bytes_per_texel: u32,
+    ) -> ReadbackBuffer {
+        self.buffers
+            .get_or_make((slot, width, height, bytes_per_texel), || {
+                ReadbackBuffer::new(device, width, height, bytes_per_texel)
+            })
+    }
+
+    /// How many buffers were ever made (flat while frames reuse them).
+    pub fn created(&self) -> usize {
+        self.buffers.created()
     }
 }

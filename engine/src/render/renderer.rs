@@ -3,18 +3,18 @@
 use glam::Vec4;
 
 use crate::error::RenderError;
-use crate::overlay::{Font, OverlayPass, OverlayText};
+use crate::overlay::{Font, OverlayPass, OverlayText, PreparedOverlay};
 use crate::render::batch::{Batcher, RenderOptions};
 use crate::render::extract::{extract_into, ExtractedFrame};
 use crate::render::frame_bindings::FrameBindings;
 use crate::render::gpu::GpuContext;
-use crate::render::graph::{PassDesc, RenderGraph};
+use crate::render::graph::{PassContext, RenderGraph, Resource, TextureHandle};
 use crate::render::mesh_cache::MeshCache;
 use crate::render::pipeline_cache::PipelineCache;
 use crate::render::pipelines::{Layouts, PassKind, COLOR_FORMAT, DEPTH_FORMAT};
 use crate::render::prepare::PreparedFrame;
 use crate::render::present::PresentPass;
-use crate::render::readback::ReadbackBuffer;
+use crate::render::readback::{ReadbackBuffer, ReadbackPool};
 use crate::render::targets::{TargetDesc, TargetPool};
 use crate::scene::Scene;
 
@@ -58,9 +58,12 @@ pub struct Renderer {
     pub(crate) stats: FrameStats,
     pub(crate) batcher: Batcher,
     frame_scratch: ExtractedFrame,
+    pub(crate) readbacks: ReadbackPool,
     overlay_pass: Option<OverlayPass>,
     present_pass: PresentPass,
     last: Option<PreparedFrame>,
+    pub(crate) keep_graph_dump: bool,
+    pub(crate) graph_dump: Option<String>,
 }
 
 impl Renderer {
@@ -84,9 +87,12 @@ impl Renderer {
             stats: FrameStats::default(),
             batcher: Batcher::default(),
             frame_scratch: ExtractedFrame::default(),
+            readbacks: ReadbackPool::default(),
             overlay_pass: None,
             present_pass: PresentPass::default(),
             last: None,
+            keep_graph_dump: false,
+            graph_dump: None,
         }
     }
 
@@ -98,6 +104,11 @@ impl Renderer {
     /// Statistics of the last render.
     pub fn stats(&self) -> &FrameStats {
         &self.stats
+    }
+
+    /// Transient targets held now (those of sizes no recent frame used are freed).
+    pub fn targets_held(&self) -> usize {
+        self.targets.len()
     }
 
     /// Total texture allocations of transient targets (flat when frames reuse them).
@@ -231,126 +242,52 @@ impl Renderer {
         self.frame_scratch = frame;
         let prepared = prepared?;
         let device = self.gpu.device.clone();
-        let ((color_tex, color_view), (_, depth_view)) = self.main_targets(width, height);
+        self.targets.begin_frame();
+        self.readbacks.begin_frame();
         let readback = request
             .read_back
-            .then(|| ReadbackBuffer::new(&device, width, height, 4));
+            .then(|| self.readbacks.get(&device, "frame", width, height, 4));
         let overlay = match request.overlay {
             Some((font, text)) if !text.lines.is_empty() => {
                 if self.overlay_pass.is_none() {
                     self.overlay_pass = Some(OverlayPass::new(&device, COLOR_FORMAT)?);
                 }
                 self.overlay_pass
-                    .as_ref()
-                    .and_then(|p| p.prepare(&device, font, text, width, height))
+                    .as_mut()
+                    .and_then(|p| p.prepare(&device, &self.gpu.queue, font, text, width, height))
             }
             _ => None,
         };
-        let overlay_pass = self.overlay_pass.as_ref();
         let mut present_error = None;
-        let present_pass = &mut self.present_pass;
-        let present_target = request.present;
-
+        let mut graph = RenderGraph::new();
+        let outputs = main_graph(
+            &mut graph,
+            MainFrame {
+                device: &device,
+                width,
+                height,
+                clear,
+                prepared: &prepared,
+                overlay: overlay.as_ref().zip(self.overlay_pass.as_ref()),
+                readback: readback.as_ref(),
+                present: request
+                    .present
+                    .map(|(view, format)| (view, format, &mut self.present_pass)),
+                present_error: &mut present_error,
+            },
+        );
+        if self.keep_graph_dump {
+            self.graph_dump = Some(graph.dump(&outputs)?);
+        }
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
-        let mut graph: RenderGraph<wgpu::CommandEncoder> = RenderGraph::new();
-        graph.add_pass(
-            PassDesc {
-                name: "main",
-                reads: vec![],
-                writes: vec!["color", "depth"],
-            },
-            |encoder| {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("main"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &color_view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color {
-                                r: clear.x as f64,
-                                g: clear.y as f64,
-                                b: clear.z as f64,
-                                a: clear.w as f64,
-                            }),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &depth_view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                prepared.record(&mut pass, 0, true);
-            },
-        );
-        // The final image: the scene, with the overlay drawn over it when there is one.
-        let final_name = if overlay.is_some() { "frame" } else { "color" };
-        if let (Some(ov), Some(pass)) = (&overlay, overlay_pass) {
-            graph.add_pass(
-                PassDesc {
-                    name: "overlay",
-                    reads: vec!["color"],
-                    writes: vec!["frame"],
-                },
-                |encoder| pass.record(encoder, &color_view, ov),
-            );
-        }
-        graph.add_pass(
-            PassDesc {
-                name: "readback",
-                reads: vec![final_name],
-                writes: vec!["image"],
-            },
-            |encoder| {
-                if let Some(rb) = &readback {
-                    rb.record(encoder, &color_tex);
-                }
-            },
-        );
-        if present_target.is_some() {
-            graph.add_pass(
-                PassDesc {
-                    name: "present",
-                    reads: vec![final_name],
-                    writes: vec!["surface"],
-                },
-                |encoder| {
-                    if let Some((view, format)) = present_target {
-                        if let Err(e) =
-                            present_pass.record(&device, encoder, &color_view, view, format)
-                        {
-                            present_error = Some(e);
-                        }
-                    }
-                },
-            );
-        }
-        let mut outputs: Vec<&str> = Vec::new();
-        if request.read_back {
-            outputs.push("image");
-        }
-        if request.present.is_some() {
-            outputs.push("surface");
-        }
-        if outputs.is_empty() {
-            outputs.push(final_name);
-        }
-        let passes = graph.execute(&mut encoder, &outputs)?;
+        let passes = graph.execute(&device, &mut self.targets, &mut encoder, &outputs)?;
         if let Some(e) = present_error {
             return Err(e);
         }
         self.gpu.queue.submit([encoder.finish()]);
-        let pixels = if let Some(rb) = readback {
+        let pixels = if let Some(rb) = &readback {
             Some(rb.finish(&device)?)
         } else if request.present.is_none() {
             device
@@ -374,6 +311,148 @@ impl Renderer {
             })
             .transpose()
     }
+
+    /// Keep a dump of each frame's render graph (see [`Renderer::last_graph_dump`]).
+    pub fn keep_graph_dump(&mut self, on: bool) {
+        self.keep_graph_dump = on;
+        if !on {
+            self.graph_dump = None;
+        }
+    }
+
+    /// The last frame's (or G-buffer's, or probe's) render graph: passes with the resource
+    /// versions they read and write, resources, the order and what was culled; kept only
+    /// after [`Renderer::keep_graph_dump`]`(true)`.
+    pub fn last_graph_dump(&self) -> Option<&str> {
+        self.graph_dump.as_deref()
+    }
+}
+
+/// What the main frame's graph is built from.
+struct MainFrame<'a, 'e> {
+    device: &'a wgpu::Device,
+    width: u32,
+    height: u32,
+    clear: Vec4,
+    prepared: &'a PreparedFrame,
+    overlay: Option<(&'a PreparedOverlay, &'a OverlayPass)>,
+    readback: Option<&'a ReadbackBuffer>,
+    present: Option<(
+        &'a wgpu::TextureView,
+        wgpu::TextureFormat,
+        &'a mut PresentPass,
+    )>,
+    present_error: &'e mut Option<RenderError>,
+}
+
+/// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
+/// the outputs the request asks for (the colour target itself when nothing else).
+fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) -> Vec<Resource> {
+    let target = |name, format| TargetDesc {
+        name,
+        width: f.width,
+        height: f.height,
+        format,
+    };
+    let color = graph.create_texture("color", target("color", COLOR_FORMAT));
+    let depth = graph.create_texture("depth", target("depth", DEPTH_FORMAT));
+    let mut main = graph.add_pass("main");
+    let color = main.write(color);
+    let depth = main.write(depth);
+    let (clear, prepared) = (f.clear, f.prepared);
+    main.record(move |ctx| {
+        let mut pass = begin_pass(ctx, "main", &[color], Some(depth), clear_color(clear));
+        prepared.record(&mut pass, 0, true);
+    });
+    let mut color_out = color;
+    if let Some((overlay, pass)) = f.overlay {
+        let mut p = graph.add_pass("overlay");
+        color_out = p.modify(color);
+        p.record(move |ctx| pass.record(ctx.encoder, ctx.view(color_out), overlay));
+    }
+    let mut outputs = Vec::new();
+    if let Some(rb) = f.readback {
+        let image = graph.import_buffer("image", rb.buffer());
+        let mut p = graph.add_pass("readback");
+        p.read(color_out);
+        let image = p.write_buffer(image);
+        p.record(move |ctx| {
+            if let Some(texture) = ctx.texture(color_out) {
+                rb.record(ctx.encoder, texture);
+            }
+        });
+        outputs.push(image.into());
+    }
+    if let Some((view, format, present)) = f.present {
+        let surface = graph.import_texture("surface", None, view);
+        let mut p = graph.add_pass("present");
+        p.read(color_out);
+        let surface = p.write(surface);
+        let (device, error) = (f.device, f.present_error);
+        p.record(move |ctx| {
+            let source = ctx.view(color_out).clone();
+            if let Err(e) = present.record(device, ctx.encoder, &source, ctx.view(surface), format)
+            {
+                *error = Some(e);
+            }
+        });
+        outputs.push(surface.into());
+    }
+    if outputs.is_empty() {
+        outputs.push(color_out.into());
+    }
+    outputs
+}
+
+/// The clear colour of the main pass.
+fn clear_color(c: Vec4) -> wgpu::Color {
+    wgpu::Color {
+        r: c.x as f64,
+        g: c.y as f64,
+        b: c.z as f64,
+        a: c.w as f64,
+    }
+}
+
+/// Begins a render pass that clears `colors` to `clear` and `depth` to 1.
+pub(crate) fn begin_pass<'p>(
+    ctx: &'p mut PassContext<'_>,
+    label: &'static str,
+    colors: &[TextureHandle],
+    depth: Option<TextureHandle>,
+    clear: wgpu::Color,
+) -> wgpu::RenderPass<'p> {
+    let res = ctx.resources;
+    let attachments: Vec<_> = colors
+        .iter()
+        .map(|&c| {
+            Some(wgpu::RenderPassColorAttachment {
+                view: res.view(c),
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: wgpu::StoreOp::Store,
+                },
+            })
+        })
+        .collect();
+    let depth_stencil_attachment = depth.map(|d| wgpu::RenderPassDepthStencilAttachment {
+        view: res.view(d),
+        depth_ops: Some(wgpu::Operations {
+            load: wgpu::LoadOp::Clear(1.0),
+            store: wgpu::StoreOp::Store,
+        }),
+        stencil_ops: None,
+    });
+    ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &attachments,
+        depth_stencil_attachment,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 /// What a frame produces besides the colour target.
