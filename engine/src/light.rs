@@ -3,6 +3,8 @@
 use glam::{Vec3, Vec4};
 use serde::{Deserialize, Serialize};
 
+use crate::scene::checked;
+
 /// The three D3D9 light types (`D3DLIGHTTYPE`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum LightKind {
@@ -20,36 +22,54 @@ pub enum LightKind {
 /// Positions and directions are in **world space**; the renderer transforms them by the view
 /// matrix into camera space, where D3D9 evaluates lighting. Colours are unbounded floats:
 /// negative ("dark") lights and values above 1 are legal; only the lit vertex colours saturate.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// This is also a scene file's light block (`lights: [(kind: Spot, range: 5.0, ..)]`): every
+/// field may be omitted and takes its [`Default`] (D3D9's); each field is checked for its
+/// domain where it is written (see [`crate::scene::checked`]); cross-field checks
+/// (`theta <= phi`, a non-zero direction) run in the loader.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct Light {
     /// Light type. Default: [`LightKind::Directional`].
     pub kind: LightKind,
     /// Diffuse colour `Ld` (r, g, b, a). Default: (1, 1, 1, 0), as D3D9's default light.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub diffuse: Vec4,
     /// Specular colour `Ls`. Default: 0.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub specular: Vec4,
     /// Ambient colour `La`. Default: 0.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub ambient: Vec4,
     /// Position in world units (point and spot lights). Default: origin.
+    #[serde(deserialize_with = "checked::finite_vec3")]
     pub position: Vec3,
     /// Direction the light points in, world space (spot and directional lights; need not be
     /// unit length, must not be zero). Default: (0, 0, 1).
+    #[serde(deserialize_with = "checked::finite_vec3")]
     pub direction: Vec3,
     /// Distance in camera-space units beyond which the light has no effect, `0..`.
     /// A vertex at exactly `range` is still lit. Default: 0 (lights nothing: a load warning).
+    #[serde(deserialize_with = "checked::non_negative")]
     pub range: f32,
     /// Spot falloff exponent between the inner and outer cone, any finite value (negative
     /// values give a spot factor above 1 that is clamped to 1, as DXVK). Default: 0.
+    #[serde(deserialize_with = "checked::finite")]
     pub falloff: f32,
     /// Constant attenuation `att0`, `0..`. Default: 0.
+    #[serde(deserialize_with = "checked::non_negative")]
     pub attenuation0: f32,
     /// Linear attenuation `att1` (per unit distance), `0..`. Default: 0.
+    #[serde(deserialize_with = "checked::non_negative")]
     pub attenuation1: f32,
     /// Quadratic attenuation `att2` (per squared unit distance), `0..`. Default: 0.
+    #[serde(deserialize_with = "checked::non_negative")]
     pub attenuation2: f32,
     /// Umbra (inner cone) FULL angle in radians, `0..=phi`. Default: 0.
+    #[serde(deserialize_with = "checked::cone_angle")]
     pub theta: f32,
     /// Penumbra (outer cone) FULL angle in radians, `theta..=pi`. Default: 0.
+    #[serde(deserialize_with = "checked::cone_angle")]
     pub phi: f32,
 }
 

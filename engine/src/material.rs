@@ -3,19 +3,30 @@
 use glam::Vec4;
 use serde::{Deserialize, Serialize};
 
+use crate::scene::checked;
+
 /// A D3D9 material (`D3DMATERIAL9`). All colours default to (0, 0, 0, 0) and `power` to 0,
 /// as the seed's parameter tables give; an all-zero material renders black (a load warning).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+///
+/// This is also an object's `material: (..)` block in a scene file: every field may be
+/// omitted and takes its default; values are checked where they are written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct Material {
     /// Diffuse reflectance `Cd`; its alpha becomes the vertex alpha.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub diffuse: Vec4,
     /// Ambient reflectance `Ca`.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub ambient: Vec4,
     /// Specular reflectance `Cs`.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub specular: Vec4,
     /// Emitted colour `Ce`, added unlit.
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub emissive: Vec4,
     /// Specular exponent `P`, `0..` (0 gives a specular factor of 1 wherever N.L > 0 and N.H > 0).
+    #[serde(deserialize_with = "checked::non_negative")]
     pub power: f32,
 }
 

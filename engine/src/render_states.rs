@@ -4,6 +4,7 @@ use glam::Vec4;
 use serde::{Deserialize, Serialize};
 
 use crate::material::MaterialSource;
+use crate::scene::checked;
 
 /// `D3DRS_CULLMODE`. D3D9's front faces are clockwise on screen.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -63,11 +64,16 @@ pub enum CompareFunc {
 }
 
 /// The render states of a scene, with D3D9's defaults.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// This is also a scene file's `states: (..)` block: every field may be omitted and takes
+/// its [`Default`] (D3D9's).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct RenderStates {
     /// `D3DRS_LIGHTING` (default on): fixed-function vertex lighting.
     pub lighting: bool,
     /// `D3DRS_AMBIENT` global ambient colour `Ga` (default 0).
+    #[serde(deserialize_with = "checked::finite_vec4")]
     pub ambient: Vec4,
     /// `D3DRS_SPECULARENABLE` (default off): compute and add the specular colour.
     pub specular_enable: bool,

@@ -14,6 +14,8 @@
 
 use glam::Vec2;
 
+use crate::scene::checked;
+
 /// How a water program evaluates sin and cos (per entity).
 #[derive(
     Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
@@ -47,24 +49,36 @@ impl SinCos {
 /// `height = amplitude * exp(-spatial_damping * d - temporal_damping * age)
 ///           * sin(wavenumber * d - angular_frequency * age + phase)`,
 /// `d` the distance from `position` in the water's plane, `age = time - start_time`.
+///
+/// This is also a wave of an object's `waves: [..]` in a scene file: every field may be
+/// omitted and takes its [`Default`]; values are checked where they are written.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct WaveSource {
     /// Centre in the water entity's object xz plane (world units when its transform is a
     /// translation).
+    #[serde(deserialize_with = "checked::finite_vec2")]
     pub position: Vec2,
     /// Peak height, world units.
+    #[serde(deserialize_with = "checked::finite")]
     pub amplitude: f32,
     /// Radians per unit distance (k > 0).
+    #[serde(deserialize_with = "checked::positive")]
     pub wavenumber: f32,
     /// Radians per second (omega; phase speed omega / k).
+    #[serde(deserialize_with = "checked::finite")]
     pub angular_frequency: f32,
     /// Phase at d = 0, age = 0, radians.
+    #[serde(deserialize_with = "checked::finite")]
     pub phase: f32,
     /// Amplitude decay per unit distance (>= 0).
+    #[serde(deserialize_with = "checked::non_negative")]
     pub spatial_damping: f32,
     /// Amplitude decay per second of age (>= 0).
+    #[serde(deserialize_with = "checked::non_negative")]
     pub temporal_damping: f32,
     /// Scene time the wave started, seconds (f64: phases stay exact at large times).
+    #[serde(deserialize_with = "checked::finite64")]
     pub start_time: f64,
 }
 

@@ -1,6 +1,13 @@
 //! Field validators used while deserializing scene files, so an out-of-domain value is
 //! reported at its own line and column with its field path.
+//!
+//! The components' `Deserialize` derives name these with `#[serde(deserialize_with = ..)]`
+//! on each checked field: serde wraps the field's value in a per-field newtype, so an error
+//! is raised while the parser stands at that value (a `try_from` on the whole struct would
+//! report the struct's end instead). Vectors are read as `[f32; N]`, i.e. written as RON
+//! tuples `(x, y, z)` exactly as before the components carried the file format.
 
+use glam::{Vec2, Vec3, Vec4};
 use serde::de::Error;
 use serde::{Deserialize, Deserializer};
 
@@ -86,11 +93,22 @@ pub fn finite4_opt<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f32; 4]>, 
 
 /// Two finite floats.
 pub fn finite2<'de, D: Deserializer<'de>>(d: D) -> Result<[f32; 2], D::Error> {
-    let v = <[f32; 2]>::deserialize(d)?;
-    for x in v {
-        finite_or_err::<D::Error>(x, "a finite number")?;
-    }
-    Ok(v)
+    all_finite(<[f32; 2]>::deserialize(d)?)
+}
+
+/// A `Vec2` of two finite components, written `(x, y)`.
+pub fn finite_vec2<'de, D: Deserializer<'de>>(d: D) -> Result<Vec2, D::Error> {
+    finite2(d).map(Vec2::from_array)
+}
+
+/// A `Vec3` of three finite components, written `(x, y, z)`.
+pub fn finite_vec3<'de, D: Deserializer<'de>>(d: D) -> Result<Vec3, D::Error> {
+    finite3(d).map(Vec3::from_array)
+}
+
+/// A `Vec4` of four finite components, written `(x, y, z, w)` (colours: `(r, g, b, a)`).
+pub fn finite_vec4<'de, D: Deserializer<'de>>(d: D) -> Result<Vec4, D::Error> {
+    finite4(d).map(Vec4::from_array)
 }
 
 /// A finite f64 (times in seconds).

@@ -1,12 +1,20 @@
 //! The scene file format (RON). Every field may be omitted and takes D3D9's default.
 //! See the README's "Scene files" section for a full example.
+//!
+//! The render states, lights, materials and wave sources are the components themselves
+//! ([`RenderStates`], [`Light`], [`Material`], [`WaveSource`]), which derive `Deserialize`
+//! with their `Default`s and per-field domain checks: a field added to a component is a
+//! file field at once. This module holds only what has no component of its own (the camera,
+//! meshes, transforms, programs), which the loader converts.
 
+use glam::Vec4;
 use serde::Deserialize;
 
 use super::checked;
-use crate::light::LightKind;
-use crate::material::MaterialSource;
-use crate::render_states::{CompareFunc, CullMode, LightingMode, ShadeMode};
+use crate::light::Light;
+use crate::material::Material;
+use crate::render_states::RenderStates;
+use crate::water::{SinCos, WaveSource};
 
 /// A whole scene file.
 #[derive(Debug, Deserialize, Default)]
@@ -15,68 +23,19 @@ pub struct SceneFile {
     /// Default render size (width, height) in pixels.
     pub size: Option<(u32, u32)>,
     /// Clear colour.
-    #[serde(deserialize_with = "checked::finite4")]
-    pub clear_color: [f32; 4],
+    #[serde(deserialize_with = "checked::finite_vec4")]
+    pub clear_color: Vec4,
     /// Render states.
-    pub states: StatesFile,
+    pub states: RenderStates,
     /// The camera.
     pub camera: CameraFile,
     /// Lights (any number: more than D3D9's 8 is an engine extension).
-    pub lights: Vec<LightFile>,
+    pub lights: Vec<Light>,
     /// Drawn objects.
     pub objects: Vec<ObjectFile>,
     /// Scene time in seconds (what animated programs such as the water draw at).
     #[serde(deserialize_with = "checked::finite64")]
     pub time: f64,
-}
-
-/// Render states, D3D9 defaults.
-#[derive(Debug, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-#[allow(missing_docs)] // reason: each field is the D3DRS_* state of the same name
-pub struct StatesFile {
-    pub lighting: bool,
-    #[serde(deserialize_with = "checked::finite4")]
-    pub ambient: [f32; 4],
-    pub specular_enable: bool,
-    pub local_viewer: bool,
-    pub color_vertex: bool,
-    pub normalize_normals: bool,
-    pub diffuse_source: MaterialSource,
-    pub specular_source: MaterialSource,
-    pub ambient_source: MaterialSource,
-    pub emissive_source: MaterialSource,
-    pub cull_mode: CullMode,
-    pub z_enable: bool,
-    pub z_write: bool,
-    pub z_func: CompareFunc,
-    pub shade_mode: ShadeMode,
-    /// Engine extension: `PerVertex` (D3D9, default) or `PerPixel`.
-    pub lighting_mode: LightingMode,
-}
-
-impl Default for StatesFile {
-    fn default() -> Self {
-        let d = crate::render_states::RenderStates::default();
-        Self {
-            lighting: d.lighting,
-            ambient: d.ambient.to_array(),
-            specular_enable: d.specular_enable,
-            local_viewer: d.local_viewer,
-            color_vertex: d.color_vertex,
-            normalize_normals: d.normalize_normals,
-            diffuse_source: d.diffuse_source,
-            specular_source: d.specular_source,
-            ambient_source: d.ambient_source,
-            emissive_source: d.emissive_source,
-            cull_mode: d.cull_mode,
-            z_enable: d.z_enable,
-            z_write: d.z_write,
-            z_func: d.z_func,
-            shade_mode: d.shade_mode,
-            lighting_mode: d.lighting_mode,
-        }
-    }
 }
 
 fn up() -> [f32; 3] {
@@ -160,76 +119,6 @@ impl Default for CameraFile {
             projection: IDENTITY,
         }
     }
-}
-
-/// A D3DLIGHT9. Defaults: directional, diffuse (1,1,1,0), direction (0,0,1), all else 0.
-#[derive(Debug, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-#[allow(missing_docs)] // reason: each field is the D3DLIGHT9 member of the same name (see `Light`)
-pub struct LightFile {
-    pub kind: LightKind,
-    #[serde(deserialize_with = "checked::finite4")]
-    pub diffuse: [f32; 4],
-    #[serde(deserialize_with = "checked::finite4")]
-    pub specular: [f32; 4],
-    #[serde(deserialize_with = "checked::finite4")]
-    pub ambient: [f32; 4],
-    #[serde(deserialize_with = "checked::finite3")]
-    pub position: [f32; 3],
-    #[serde(deserialize_with = "checked::finite3")]
-    pub direction: [f32; 3],
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub range: f32,
-    #[serde(deserialize_with = "checked::finite")]
-    pub falloff: f32,
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub attenuation0: f32,
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub attenuation1: f32,
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub attenuation2: f32,
-    #[serde(deserialize_with = "checked::cone_angle")]
-    pub theta: f32,
-    #[serde(deserialize_with = "checked::cone_angle")]
-    pub phi: f32,
-}
-
-impl Default for LightFile {
-    fn default() -> Self {
-        let d = crate::light::Light::default();
-        Self {
-            kind: d.kind,
-            diffuse: d.diffuse.to_array(),
-            specular: d.specular.to_array(),
-            ambient: d.ambient.to_array(),
-            position: d.position.to_array(),
-            direction: d.direction.to_array(),
-            range: d.range,
-            falloff: d.falloff,
-            attenuation0: d.attenuation0,
-            attenuation1: d.attenuation1,
-            attenuation2: d.attenuation2,
-            theta: d.theta,
-            phi: d.phi,
-        }
-    }
-}
-
-/// A D3DMATERIAL9, all zero by default.
-#[derive(Debug, Deserialize, Default)]
-#[serde(default, deny_unknown_fields)]
-#[allow(missing_docs)] // reason: each field is the D3DMATERIAL9 member of the same name
-pub struct MaterialFile {
-    #[serde(deserialize_with = "checked::finite4")]
-    pub diffuse: [f32; 4],
-    #[serde(deserialize_with = "checked::finite4")]
-    pub ambient: [f32; 4],
-    #[serde(deserialize_with = "checked::finite4")]
-    pub specular: [f32; 4],
-    #[serde(deserialize_with = "checked::finite4")]
-    pub emissive: [f32; 4],
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub power: f32,
 }
 
 /// How vertices are assembled into triangles.
@@ -365,45 +254,6 @@ pub enum ProgramFile {
     Wgsl(String),
 }
 
-/// A wave source of a water object (see `engine::WaveSource`; defaults from there).
-#[derive(Debug, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-#[allow(missing_docs)] // reason: each field is the WaveSource field of the same name
-pub struct WaveFile {
-    #[serde(deserialize_with = "checked::finite2")]
-    pub position: [f32; 2],
-    #[serde(deserialize_with = "checked::finite")]
-    pub amplitude: f32,
-    #[serde(deserialize_with = "checked::positive")]
-    pub wavenumber: f32,
-    #[serde(deserialize_with = "checked::finite")]
-    pub angular_frequency: f32,
-    #[serde(deserialize_with = "checked::finite")]
-    pub phase: f32,
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub spatial_damping: f32,
-    #[serde(deserialize_with = "checked::non_negative")]
-    pub temporal_damping: f32,
-    #[serde(deserialize_with = "checked::finite64")]
-    pub start_time: f64,
-}
-
-impl Default for WaveFile {
-    fn default() -> Self {
-        let d = crate::water::WaveSource::default();
-        Self {
-            position: d.position.to_array(),
-            amplitude: d.amplitude,
-            wavenumber: d.wavenumber,
-            angular_frequency: d.angular_frequency,
-            phase: d.phase,
-            spatial_damping: d.spatial_damping,
-            temporal_damping: d.temporal_damping,
-            start_time: d.start_time,
-        }
-    }
-}
-
 /// A drawn object.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -418,7 +268,7 @@ pub struct ObjectFile {
     pub color2: Option<[f32; 4]>,
     /// Material.
     #[serde(default)]
-    pub material: MaterialFile,
+    pub material: Material,
     /// World transform.
     #[serde(default)]
     pub transform: TransformFile,
@@ -427,8 +277,8 @@ pub struct ObjectFile {
     pub program: ProgramFile,
     /// Wave sources (water objects).
     #[serde(default)]
-    pub waves: Vec<WaveFile>,
+    pub waves: Vec<WaveSource>,
     /// sin/cos mode of the water programs.
     #[serde(default)]
-    pub sincos: crate::water::SinCos,
+    pub sincos: SinCos,
 }

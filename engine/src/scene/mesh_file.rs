@@ -6,7 +6,7 @@ use glam::{Vec3, Vec4};
 
 use super::error::SceneError;
 use super::file::{MeshFile, ObjectFile, Topology};
-use super::load::Ctx;
+use super::locate::{Ctx, Step};
 use crate::mesh::{strip_to_list, MeshData, Vertex};
 use crate::primitives;
 
@@ -19,7 +19,22 @@ fn v4(a: [f32; 4]) -> Vec4 {
 }
 
 pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneError> {
-    let err = |name: &str, msg: String| ctx.field_error("objects", i, name, msg);
+    // Errors are reported as `objects[i].<name>`, located at the mesh's field `name` (at
+    // the `mesh:` key itself for errors about the whole mesh).
+    let err = |name: &str, msg: String| {
+        let path = [
+            Step::Field("objects"),
+            Step::Index(i),
+            Step::Field("mesh"),
+            Step::Field(name),
+        ];
+        let path = if name == "mesh" {
+            &path[..3]
+        } else {
+            &path[..]
+        };
+        ctx.error_at(path, format!("objects[{i}].{name}"), msg)
+    };
     let mut mesh = match &o.mesh {
         MeshFile::Grid {
             columns,

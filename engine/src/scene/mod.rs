@@ -4,8 +4,12 @@ pub mod checked;
 pub mod error;
 pub mod file;
 pub mod load;
+mod locate;
 mod mesh_file;
 pub mod world;
+
+#[cfg(test)]
+mod tests;
 
 pub use error::{SceneError, SceneWarning};
 pub use load::{load_scene_file, load_scene_str, LoadedScene};
