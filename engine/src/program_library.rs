@@ -9,18 +9,8 @@ use std::hash::{Hash, Hasher};
 
 use crate::error::ShaderError;
 use crate::render::shaders;
+pub use crate::shader_program::ProgramSource;
 use crate::shader_program::{ProgramId, ShaderProgram};
-
-/// A program's WGSL body. It is appended to the engine's shared interface (bind groups,
-/// vertex input, lighting helpers: `render/interface.wgsl`) and must define `vs_main` and
-/// `fs_main` entry points, plus `vs_probe`/`fs_probe` if vertex outputs are to be probed.
-#[derive(Clone, Debug)]
-pub struct ProgramSource {
-    /// Name used in error messages and labels.
-    pub name: String,
-    /// WGSL source of the program body.
-    pub wgsl: String,
-}
 
 /// The identity of a program's source: a 64-bit hash of its WGSL body. Equal bodies have
 /// equal hashes in every library, so renderers cache shader modules by it.

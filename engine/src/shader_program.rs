@@ -26,3 +26,14 @@ impl Default for ShaderProgram {
         Self::FIXED_FUNCTION
     }
 }
+
+/// A program's WGSL body. It is appended to the engine's shared interface (bind groups,
+/// vertex input, lighting helpers: `render/interface.wgsl`) and must define `vs_main` and
+/// `fs_main` entry points, plus `vs_probe`/`fs_probe` if vertex outputs are to be probed.
+#[derive(Clone, Debug)]
+pub struct ProgramSource {
+    /// Name used in error messages and labels.
+    pub name: String,
+    /// WGSL source of the program body.
+    pub wgsl: String,
+}

@@ -247,17 +247,7 @@ impl Renderer {
         let readback = request
             .read_back
             .then(|| self.readbacks.get(&device, "frame", width, height, 4));
-        let overlay = match request.overlay {
-            Some((font, text)) if !text.lines.is_empty() => {
-                if self.overlay_pass.is_none() {
-                    self.overlay_pass = Some(OverlayPass::new(&device, COLOR_FORMAT)?);
-                }
-                self.overlay_pass
-                    .as_mut()
-                    .and_then(|p| p.prepare(&device, &self.gpu.queue, font, text, width, height))
-            }
-            _ => None,
-        };
+        let overlay = self.prepare_overlay(request.overlay, width, height)?;
         let mut present_error = None;
         let mut graph = RenderGraph::new();
         let outputs = main_graph(
@@ -310,6 +300,26 @@ impl Renderer {
                     .ok_or(RenderError::Internal("readback size mismatch"))
             })
             .transpose()
+    }
+
+    /// Lays out and uploads the overlay text of a frame (none for empty text).
+    fn prepare_overlay(
+        &mut self,
+        overlay: Option<(&Font, &OverlayText)>,
+        width: u32,
+        height: u32,
+    ) -> Result<Option<PreparedOverlay>, RenderError> {
+        let Some((font, text)) = overlay.filter(|(_, t)| !t.lines.is_empty()) else {
+            return Ok(None);
+        };
+        let device = &self.gpu.device;
+        if self.overlay_pass.is_none() {
+            self.overlay_pass = Some(OverlayPass::new(device, COLOR_FORMAT)?);
+        }
+        Ok(self
+            .overlay_pass
+            .as_mut()
+            .and_then(|p| p.prepare(device, &self.gpu.queue, font, text, width, height)))
     }
 
     /// Keep a dump of each frame's render graph (see [`Renderer::last_graph_dump`]).

@@ -55,7 +55,32 @@ pub(super) fn compile(
     graph: &RenderGraph<'_>,
     outputs: &[Resource],
 ) -> Result<Schedule, GraphError> {
-    // needed passes: closure over read edges from the outputs
+    let (needed, roots) = needed_passes(graph, outputs)?;
+    let order = order_passes(graph, &needed, roots);
+    let culled = (0..graph.passes.len()).filter(|p| !needed[*p]).collect();
+    let mut used = FxHashSet::default();
+    let mut resources = Vec::new();
+    for &p in &order {
+        let pass = &graph.passes[p];
+        for r in pass.reads.iter().chain(&pass.writes) {
+            if used.insert(r.key().0) {
+                resources.push(r.key().0);
+            }
+        }
+    }
+    resources.sort_unstable();
+    Ok(Schedule {
+        order,
+        culled,
+        resources,
+    })
+}
+
+/// The passes the outputs need (closure over read edges) and the outputs' writers.
+fn needed_passes(
+    graph: &RenderGraph<'_>,
+    outputs: &[Resource],
+) -> Result<(Vec<bool>, Vec<usize>), GraphError> {
     let mut needed = vec![false; graph.passes.len()];
     let mut roots = Vec::new();
     let mut stack = Vec::new();
@@ -75,6 +100,11 @@ pub(super) fn compile(
             }
         }
     }
+    Ok((needed, roots))
+}
+
+/// Depth-first post-order of the needed passes from `roots` (see the module doc).
+fn order_passes(graph: &RenderGraph<'_>, needed: &[bool], roots: Vec<usize>) -> Vec<usize> {
     // readers of each version, among needed passes
     let mut readers: FxHashMap<(u32, u32), Vec<usize>> = FxHashMap::default();
     for (p, pass) in graph.passes.iter().enumerate().filter(|(p, _)| needed[*p]) {
@@ -122,23 +152,7 @@ pub(super) fn compile(
             }
         }
     }
-    let culled = (0..graph.passes.len()).filter(|p| !needed[*p]).collect();
-    let mut used = FxHashSet::default();
-    let mut resources = Vec::new();
-    for &p in &order {
-        let pass = &graph.passes[p];
-        for r in pass.reads.iter().chain(&pass.writes) {
-            if used.insert(r.key().0) {
-                resources.push(r.key().0);
-            }
-        }
-    }
-    resources.sort_unstable();
-    Ok(Schedule {
-        order,
-        culled,
-        resources,
-    })
+    order
 }
 
 fn name_of(graph: &RenderGraph<'_>, r: &Resource) -> String {

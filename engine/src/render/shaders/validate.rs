@@ -4,7 +4,7 @@
 use super::compose::{compose, prelude_lines};
 use super::variant::Variant;
 use crate::error::ShaderError;
-use crate::program_library::ProgramSource;
+use crate::shader_program::ProgramSource;
 
 /// Parses and validates one variant; on error the line refers to the program body.
 pub fn validate_variant(
