@@ -14,6 +14,7 @@ use std::time::Instant;
 
 use engine::glam::Mat4;
 use engine::render::extract::{extract_into, normal_matrix, packed_sources};
+use engine::render::prepare::FrameStaging;
 use engine::render::raw::InstanceRaw;
 use engine::wgpu;
 use engine::{Material, Mesh, RenderOptions, Renderer, Scene, Transform};
@@ -121,10 +122,11 @@ fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
     }
 }
 
-/// Engine ECS systems alone (extract + batch), one run, ms.
+/// Engine ECS systems alone (extract + batch, and the GPU forms of their output: instance,
+/// light, material arrays), one run, ms.
 fn systems_ms(
     scene: &Scene,
-    batcher: &mut engine::render::batch::Batcher,
+    (batcher, staging): (&mut engine::render::batch::Batcher, &mut FrameStaging),
     frame: &mut engine::render::extract::ExtractedFrame,
     options: RenderOptions,
 ) -> f64 {
@@ -135,7 +137,8 @@ fn systems_ms(
         let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
         engine::render::pipelines::PipelineKey::main(hash, f, &frame.states)
     });
-    std::hint::black_box(&b);
+    staging.build(frame, b, |_| 0);
+    std::hint::black_box(&staging);
     t.elapsed().as_secs_f64() * 1e3
 }
 
@@ -216,6 +219,7 @@ fn main() {
             ..RenderOptions::OPTIMISED
         };
         let mut batcher = engine::render::batch::Batcher::default();
+        let mut staging = FrameStaging::default();
         let mut raw_out = Vec::new();
         let mut frame = Default::default();
         for i in 0..FRAMES + 3 {
@@ -223,8 +227,13 @@ fn main() {
             r.render_and_wait(&scene, W, H).unwrap();
             let e = t.elapsed().as_secs_f64() * 1e3;
             let b = bare_frame_ms(&mut r);
-            let s = systems_ms(&scene, &mut batcher, &mut frame, RenderOptions::OPTIMISED);
-            let s2 = systems_ms(&scene, &mut batcher, &mut frame, same_work);
+            let s = systems_ms(
+                &scene,
+                (&mut batcher, &mut staging),
+                &mut frame,
+                RenderOptions::OPTIMISED,
+            );
+            let s2 = systems_ms(&scene, (&mut batcher, &mut staging), &mut frame, same_work);
             let w = raw_loop_ms(&scene, &mut raw_out);
             if i >= 3 {
                 same_work_t.push(s2);
@@ -237,7 +246,12 @@ fn main() {
         // The ECS side again in a quiet CPU-only loop (no GPU frames between: warm caches).
         let (mut quiet_sys, mut quiet_raw) = (vec![], vec![]);
         for _ in 0..60 {
-            quiet_sys.push(systems_ms(&scene, &mut batcher, &mut frame, same_work));
+            quiet_sys.push(systems_ms(
+                &scene,
+                (&mut batcher, &mut staging),
+                &mut frame,
+                same_work,
+            ));
             quiet_raw.push(raw_loop_ms(&scene, &mut raw_out));
         }
         quiet.push((name, median(quiet_sys), median(quiet_raw)));

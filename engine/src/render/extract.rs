@@ -1,21 +1,66 @@
-//! Extract: a system over the world that gathers what one frame draws into plain data.
+//! Extract: a system over the world that gathers what one frame draws into typed
+//! render-world data: camera-space lights, the distinct materials and meshes, the drawables
+//! and the water waves. Nothing here is in GPU form; prepare makes the `raw` structs.
 
 use std::sync::Arc;
 
-use glam::{DMat4, DVec3, Mat3, Mat4, Vec4};
+use glam::{DMat4, DVec3, Mat3, Mat4, Vec2, Vec3, Vec4};
 
 use crate::camera::Camera;
 use crate::error::RenderError;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
 use crate::mesh::{Mesh, MeshData};
-use crate::render::raw::*;
 use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
 use crate::water::{SinCos, WaterWaves};
 use rustc_hash::FxHashMap;
+
+/// A light as the frame sees it: in camera space, where D3D9 evaluates lighting.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExtractedLight {
+    /// The entity it came from.
+    pub entity: hecs::Entity,
+    /// Point, spot or directional.
+    pub kind: LightKind,
+    /// Diffuse colour.
+    pub diffuse: Vec4,
+    /// Specular colour.
+    pub specular: Vec4,
+    /// Ambient colour.
+    pub ambient: Vec4,
+    /// Camera-space position (transformed in f64).
+    pub position: Vec3,
+    /// Camera-space unit direction (zero when the world direction is zero).
+    pub direction: Vec3,
+    /// Range (camera-space units).
+    pub range: f32,
+    /// Spot falloff exponent.
+    pub falloff: f32,
+    /// Attenuation: constant, linear, quadratic.
+    pub attenuation: [f32; 3],
+    /// cos(theta / 2): the inner cone.
+    pub cos_half_theta: f32,
+    /// cos(phi / 2): the outer cone.
+    pub cos_half_phi: f32,
+}
+
+/// One wave source of a water entity, in its object space, evaluated at the frame's time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExtractedWave {
+    /// Centre in the object xz plane.
+    pub position: Vec2,
+    /// Amplitude now (computed in f64).
+    pub amplitude: f32,
+    /// Radians per unit distance.
+    pub wavenumber: f32,
+    /// Phase now, wrapped in f64.
+    pub phase: f32,
+    /// Amplitude decay per unit distance.
+    pub spatial_damping: f32,
+}
 
 /// One drawable as the world holds it this frame.
 pub struct ExtractedObject {
@@ -25,13 +70,13 @@ pub struct ExtractedObject {
     pub mesh: u32,
     /// Which program draws it.
     pub program: ShaderProgram,
-    /// Its world transform (column vectors).
+    /// Its world transform (column vectors), relative to the render origin.
     pub world_from_object: Mat4,
     /// Index of its material (D3D9's zero material when absent) in
     /// [`ExtractedFrame::materials`].
     pub material: u32,
-    /// `SINCOS_*` mode (water programs).
-    pub sincos: u32,
+    /// How the water programs evaluate sin and cos.
+    pub sincos: SinCos,
     /// First of its wave sources in [`ExtractedFrame::waves`].
     pub wave_offset: u32,
     /// Number of wave sources.
@@ -43,18 +88,24 @@ pub struct ExtractedObject {
 /// Everything one frame needs, detached from the world.
 #[derive(Default)]
 pub struct ExtractedFrame {
-    /// Frame uniform block.
-    pub frame: FrameRaw,
+    /// Target width in pixels.
+    pub width: u32,
+    /// Target height in pixels.
+    pub height: u32,
+    /// Whether D3D9's half-pixel offset is applied.
+    pub pixel_center_fixup: bool,
+    /// Scene time, seconds.
+    pub time: f64,
     /// Lights in camera space, in entity order.
-    pub lights: Vec<LightRaw>,
+    pub lights: Vec<ExtractedLight>,
     /// Drawables, in entity order.
     pub objects: Vec<ExtractedObject>,
-    /// Wave sources of the water entities, in object space, phases wrapped in f64.
-    pub waves: Vec<WaveRaw>,
+    /// Wave sources of the water entities, in object space.
+    pub waves: Vec<ExtractedWave>,
     /// The distinct meshes of the drawn entities.
     pub meshes: Vec<Arc<MeshData>>,
     /// The distinct materials of the drawn entities (at least one).
-    pub materials: Vec<MaterialRaw>,
+    pub materials: Vec<Material>,
     /// Material bits -> index (dedupe scratch, reused across frames).
     material_index: FxHashMap<[u32; 17], u32>,
     /// Mesh id -> index (dedupe scratch).
@@ -74,13 +125,11 @@ pub struct ExtractedFrame {
 
 /// The active camera: the `Camera` entity with the lowest id.
 pub fn active_camera(world: &hecs::World) -> Option<Camera> {
-    let mut cams: Vec<(hecs::Entity, Camera)> = world
+    world
         .query::<(hecs::Entity, &Camera)>()
         .iter()
-        .map(|(e, c)| (e, *c))
-        .collect();
-    cams.sort_by_key(|(e, _)| e.id());
-    cams.first().map(|(_, c)| *c)
+        .min_by_key(|(e, _)| e.id())
+        .map(|(_, c)| *c)
 }
 
 /// Whether `m`'s last row is (0, 0, 0, 1): no projective part.
@@ -117,38 +166,32 @@ pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
     Mat3::from_mat4(*view_from_object)
 }
 
-/// Camera-space GPU form of a light.
-pub fn light_to_raw(light: &Light, view_from_world: &DMat4) -> LightRaw {
-    // f64: a light far from the world origin keeps its camera-space precision.
-    let position = (*view_from_world * light.position.as_dvec3().extend(1.0)).as_vec4();
+/// A light in camera space (`view_from_world` in f64: a light far from the world origin
+/// keeps its camera-space precision).
+pub fn extract_light(
+    entity: hecs::Entity,
+    light: &Light,
+    view_from_world: &DMat4,
+) -> ExtractedLight {
+    let position = (*view_from_world * light.position.as_dvec3().extend(1.0)).truncate();
     let direction = view_from_world
         .transform_vector3(light.direction.as_dvec3())
         .as_vec3()
         .normalize_or_zero();
-    LightRaw {
-        diffuse: light.diffuse.to_array(),
-        specular: light.specular.to_array(),
-        ambient: light.ambient.to_array(),
-        position: position.to_array(),
-        direction: direction.extend(0.0).to_array(),
+    ExtractedLight {
+        entity,
+        kind: light.kind,
+        diffuse: light.diffuse,
+        specular: light.specular,
+        ambient: light.ambient,
+        position: position.as_vec3(),
+        direction,
         range: light.range,
         falloff: light.falloff,
-        att0: light.attenuation0,
-        att1: light.attenuation1,
-        att2: light.attenuation2,
+        attenuation: [light.attenuation0, light.attenuation1, light.attenuation2],
         cos_half_theta: (light.theta * 0.5).cos(),
         cos_half_phi: (light.phi * 0.5).cos(),
-        kind: match light.kind {
-            LightKind::Point => 1,
-            LightKind::Spot => 2,
-            LightKind::Directional => 3,
-        },
     }
-}
-
-/// Column-major array form of a matrix.
-pub fn mat(m: &Mat4) -> [[f32; 4]; 4] {
-    m.to_cols_array_2d()
 }
 
 /// Packs the effective material sources of a mesh under the given states.
@@ -163,20 +206,8 @@ pub fn packed_sources(states: &RenderStates, has_color1: bool, has_color2: bool)
         | (r(states.emissive_source) << 6)
 }
 
-/// GPU form of a material.
-pub fn material_raw(m: &crate::material::Material) -> MaterialRaw {
-    MaterialRaw {
-        diffuse: m.diffuse.to_array(),
-        ambient: m.ambient.to_array(),
-        specular: m.specular.to_array(),
-        emissive: m.emissive.to_array(),
-        power: m.power,
-        _pad: [0; 3],
-    }
-}
-
 /// A material's exact bits (dedupe key).
-pub fn material_bits(m: &crate::material::Material) -> [u32; 17] {
+pub fn material_bits(m: &Material) -> [u32; 17] {
     let mut bits = [0u32; 17];
     for (slot, colour) in [m.diffuse, m.ambient, m.specular, m.emissive]
         .iter()
@@ -226,19 +257,7 @@ pub fn extract_into(
     out: &mut ExtractedFrame,
 ) -> Result<(), RenderError> {
     let camera = active_camera(&scene.world).ok_or(RenderError::NoCamera)?;
-    let clip_from_view = camera.clip_from_view(width as f32 / height as f32);
-    let states = scene.states;
-    let time = scene.time.seconds;
-
     let view64 = camera.view_from_world_f64();
-    let mut lights: Vec<(hecs::Entity, LightRaw)> = scene
-        .world
-        .query::<(hecs::Entity, &Light)>()
-        .iter()
-        .map(|(e, l)| (e, light_to_raw(l, &view64)))
-        .collect();
-    lights.sort_by_key(|(e, _)| e.id());
-
     let camera_space_instances = !is_rigid(&camera.view_from_world);
     let origin = if camera_space_instances {
         DVec3::ZERO
@@ -246,33 +265,45 @@ pub fn extract_into(
         let eye = view64.inverse().w_axis.truncate();
         (eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL
     };
-    let shifted = origin != DVec3::ZERO;
+    out.width = width;
+    out.height = height;
+    out.pixel_center_fixup = pixel_center_fixup;
+    out.time = scene.time.seconds;
     // view relative to the render origin: V * T(origin), in f64
-    let view_from_world = (view64 * DMat4::from_translation(origin)).as_mat4();
+    out.view_from_world = (view64 * DMat4::from_translation(origin)).as_mat4();
+    out.clip_from_view = camera.clip_from_view(width as f32 / height as f32);
+    out.camera_space_instances = camera_space_instances;
+    out.states = scene.states;
+    out.clear_color = scene.clear_color;
+    extract_lights(&scene.world, &view64, &mut out.lights);
+    extract_objects(scene, origin, out);
+    Ok(())
+}
 
-    let mut objects = std::mem::take(&mut out.objects);
-    objects.clear();
-    let mut waves = std::mem::take(&mut out.waves);
-    waves.clear();
-    let mut meshes = std::mem::take(&mut out.meshes);
-    meshes.clear();
-    let mut mesh_index = std::mem::take(&mut out.mesh_index);
-    mesh_index.clear();
-    // recent meshes by address: a hit needs no reference-count traffic
-    let mut recent_meshes = [(std::ptr::null::<MeshData>(), 0u32); 4];
-    let mut materials = std::mem::take(&mut out.materials);
-    materials.clear();
-    let mut material_index = std::mem::take(&mut out.material_index);
-    material_index.clear();
-    // A few recent materials skip the map (materials are validated finite, so float
-    // equality is bit equality up to the sign of zero, which lights alike; NaN never matches).
-    let mut recent = [(
-        Material {
-            power: f32::NAN,
-            ..Default::default()
-        },
-        0u32,
-    ); 8];
+/// The lights in camera space, in entity order.
+fn extract_lights(world: &hecs::World, view_from_world: &DMat4, out: &mut Vec<ExtractedLight>) {
+    out.clear();
+    out.extend(
+        world
+            .query::<(hecs::Entity, &Light)>()
+            .iter()
+            .map(|(e, l)| extract_light(e, l, view_from_world)),
+    );
+    // Entity ids are unique, so an unstable sort is the entity order (and allocates nothing).
+    if !out.is_sorted_by_key(|l| l.entity.id()) {
+        out.sort_unstable_by_key(|l| l.entity.id());
+    }
+}
+
+/// The drawables, their distinct meshes and materials, and their wave sources, with world
+/// matrices made relative to `origin`.
+fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
+    let time = scene.time.seconds;
+    let shifted = origin != DVec3::ZERO;
+    out.objects.clear();
+    out.waves.clear();
+    let mut meshes = MeshInterner::new(&mut out.meshes, &mut out.mesh_index);
+    let mut materials = MaterialInterner::new(&mut out.materials, &mut out.material_index);
     let mut query = scene.world.query::<(
         hecs::Entity,
         &Mesh,
@@ -289,131 +320,133 @@ pub fn extract_into(
         }
         let program = program.copied().unwrap_or_default();
         let (wave_offset, wave_count, mut bounds_growth) = match water {
-            Some(w) => {
-                let offset = waves.len() as u32;
-                waves.extend(
-                    w.sources
-                        .iter()
-                        .take(WaterWaves::MAX_SOURCES)
-                        .map(|s| WaveRaw {
-                            a: [
-                                s.position.x,
-                                s.position.y,
-                                s.amplitude_at(time) as f32,
-                                s.wavenumber,
-                            ],
-                            b: [s.phase_at(time) as f32, s.spatial_damping, 0.0, 0.0],
-                        }),
-                );
-                (
-                    offset,
-                    waves.len() as u32 - offset,
-                    w.max_displacement(time),
-                )
-            }
+            Some(w) => extract_waves(w, time, &mut out.waves),
             None => (0, 0, 0.0),
         };
         if program == ShaderProgram::RIPPLE {
             bounds_growth = bounds_growth.max(0.05); // Ripple.vsh's height scale c7.w
         }
-        objects.push(ExtractedObject {
+        out.objects.push(ExtractedObject {
             entity,
-            mesh: {
-                let ptr = Arc::as_ptr(&mesh.0);
-                match recent_meshes.iter().find(|(p, _)| *p == ptr) {
-                    Some((_, i)) => *i,
-                    None => {
-                        let next = meshes.len() as u32;
-                        let i = *mesh_index.entry(mesh.id()).or_insert_with(|| {
-                            meshes.push(mesh.0.clone());
-                            next
-                        });
-                        recent_meshes.rotate_right(1);
-                        recent_meshes[0] = (ptr, i);
-                        i
-                    }
-                }
-            },
+            mesh: meshes.index_of(mesh),
             program,
             world_from_object: world,
-            material: {
-                let m = material.copied().unwrap_or_default();
-                match recent.iter().find(|(r, _)| *r == m) {
-                    Some((_, i)) => *i,
-                    None => {
-                        let next = materials.len() as u32;
-                        let i = *material_index.entry(material_bits(&m)).or_insert_with(|| {
-                            materials.push(material_raw(&m));
-                            next
-                        });
-                        recent.rotate_right(1);
-                        recent[0] = (m, i);
-                        i
-                    }
-                }
-            },
-            sincos: sincos.copied().unwrap_or_default().index(),
+            material: materials.index_of(material.copied().unwrap_or_default()),
+            sincos: sincos.copied().unwrap_or_default(),
             wave_offset,
             wave_count,
             bounds_growth,
         });
     }
+    if out.materials.is_empty() {
+        out.materials.push(Material::default());
+    }
     // Entity order (creation order, ids reused after despawn). hecs iterates a world built
     // in order already sorted, so check before sorting.
-    if !objects.is_sorted_by_key(|o| o.entity.id()) {
-        objects.sort_unstable_by_key(|o| o.entity.id());
+    if !out.objects.is_sorted_by_key(|o| o.entity.id()) {
+        out.objects.sort_unstable_by_key(|o| o.entity.id());
+    }
+}
+
+/// Appends the (at most [`WaterWaves::MAX_SOURCES`]) wave sources of a water entity at
+/// `time`; returns their offset, their count and how far they displace the surface.
+fn extract_waves(water: &WaterWaves, time: f64, waves: &mut Vec<ExtractedWave>) -> (u32, u32, f32) {
+    let offset = waves.len() as u32;
+    waves.extend(
+        water
+            .sources
+            .iter()
+            .take(WaterWaves::MAX_SOURCES)
+            .map(|s| ExtractedWave {
+                position: s.position,
+                amplitude: s.amplitude_at(time) as f32,
+                wavenumber: s.wavenumber,
+                phase: s.phase_at(time) as f32,
+                spatial_damping: s.spatial_damping,
+            }),
+    );
+    (
+        offset,
+        waves.len() as u32 - offset,
+        water.max_displacement(time),
+    )
+}
+
+/// Dedupes the frame's meshes by id.
+struct MeshInterner<'a> {
+    meshes: &'a mut Vec<Arc<MeshData>>,
+    index: &'a mut FxHashMap<u64, u32>,
+    /// Recent meshes by address: a hit needs no reference-count traffic.
+    recent: [(*const MeshData, u32); 4],
+}
+
+impl<'a> MeshInterner<'a> {
+    fn new(meshes: &'a mut Vec<Arc<MeshData>>, index: &'a mut FxHashMap<u64, u32>) -> Self {
+        meshes.clear();
+        index.clear();
+        Self {
+            meshes,
+            index,
+            recent: [(std::ptr::null(), 0); 4],
+        }
     }
 
-    let (view, normal_view) = if camera_space_instances {
-        (Mat4::IDENTITY, Mat4::IDENTITY)
-    } else {
-        (
-            view_from_world,
-            Mat4::from_mat3(normal_matrix(&view_from_world)),
-        )
-    };
-    let flags = [
-        (states.lighting, STATE_LIGHTING),
-        (states.specular_enable, STATE_SPECULAR_ENABLE),
-        (states.local_viewer, STATE_LOCAL_VIEWER),
-        (states.normalize_normals, STATE_NORMALIZE_NORMALS),
-    ]
-    .iter()
-    .filter(|(on, _)| *on)
-    .fold(0, |acc, (_, bit)| acc | bit);
-    *out = ExtractedFrame {
-        frame: FrameRaw {
-            view_from_world: mat(&view),
-            clip_from_world: mat(&(clip_from_view * view)),
-            normal_view_from_world: mat(&normal_view),
-            global_ambient: states.ambient.to_array(),
-            viewport: [
-                width as f32,
-                height as f32,
-                1.0 / width as f32,
-                1.0 / height as f32,
-            ],
-            light_count: lights.len() as u32,
-            flags,
-            pixel_center_fixup: pixel_center_fixup as u32,
-            time: time as f32,
-        },
-        lights: lights.into_iter().map(|(_, l)| l).collect(),
-        objects,
-        waves,
-        meshes,
-        mesh_index,
-        materials: if materials.is_empty() {
-            vec![MaterialRaw::default()]
-        } else {
-            materials
-        },
-        material_index,
-        view_from_world,
-        clip_from_view,
-        camera_space_instances,
-        states,
-        clear_color: scene.clear_color,
-    };
-    Ok(())
+    /// The index of `mesh` in the frame's meshes (added when new).
+    fn index_of(&mut self, mesh: &Mesh) -> u32 {
+        let ptr = Arc::as_ptr(&mesh.0);
+        if let Some((_, i)) = self.recent.iter().find(|(p, _)| *p == ptr) {
+            return *i;
+        }
+        let next = self.meshes.len() as u32;
+        let meshes = &mut *self.meshes;
+        let i = *self.index.entry(mesh.id()).or_insert_with(|| {
+            meshes.push(mesh.0.clone());
+            next
+        });
+        self.recent.rotate_right(1);
+        self.recent[0] = (ptr, i);
+        i
+    }
+}
+
+/// Dedupes the frame's materials by their exact bits.
+struct MaterialInterner<'a> {
+    materials: &'a mut Vec<Material>,
+    index: &'a mut FxHashMap<[u32; 17], u32>,
+    /// A few recent materials skip the map (materials are validated finite, so float
+    /// equality is bit equality up to the sign of zero, which lights alike; NaN never
+    /// matches, so the initial entries never do).
+    recent: [(Material, u32); 8],
+}
+
+impl<'a> MaterialInterner<'a> {
+    fn new(materials: &'a mut Vec<Material>, index: &'a mut FxHashMap<[u32; 17], u32>) -> Self {
+        materials.clear();
+        index.clear();
+        let never = Material {
+            power: f32::NAN,
+            ..Default::default()
+        };
+        Self {
+            materials,
+            index,
+            recent: [(never, 0); 8],
+        }
+    }
+
+    /// The index of `m` in the frame's materials (added when new).
+    fn index_of(&mut self, m: Material) -> u32 {
+        if let Some((_, i)) = self.recent.iter().find(|(r, _)| *r == m) {
+            return *i;
+        }
+        let next = self.materials.len() as u32;
+        let materials = &mut *self.materials;
+        let i = *self.index.entry(material_bits(&m)).or_insert_with(|| {
+            materials.push(m);
+            next
+        });
+        self.recent.rotate_right(1);
+        self.recent[0] = (m, i);
+        i
+    }
 }

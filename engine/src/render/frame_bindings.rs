@@ -3,6 +3,7 @@
 //! the per-frame data and the upload are all generated from that one table, so adding an
 //! array is one line there (plus its `var<storage>` in `interface.wgsl`, which a test checks).
 
+use crate::render::prepare::FrameStaging;
 use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
 use crate::render::storage_array::{StorageArray, Upload};
 
@@ -81,12 +82,15 @@ frame_arrays! {
     waves: WaveRaw = binding 5, initial 16;
 }
 
-/// The GPU side of bind group 0: the frame uniform and the storage arrays.
+/// The GPU side of bind group 0: the frame uniform and the storage arrays, with the CPU
+/// staging of what they receive.
 pub struct FrameBindings {
     /// The frame uniform.
     pub frame: wgpu::Buffer,
     /// The storage arrays.
     pub arrays: FrameArrays,
+    /// This frame's data in GPU form, built by prepare (allocations reused across frames).
+    pub staging: FrameStaging,
 }
 
 impl FrameBindings {
@@ -100,6 +104,7 @@ impl FrameBindings {
                 mapped_at_creation: false,
             }),
             arrays: FrameArrays::new(device),
+            staging: FrameStaging::default(),
         }
     }
 

@@ -83,11 +83,12 @@ impl Renderer {
             (0..n).map(|i| texel(&out[pass][target], i)).collect()
         };
         let position = column(0, 0);
+        let entities = self.instance_entities();
         let entity = position
             .iter()
             .map(|p| {
                 (p.w >= 0.0)
-                    .then(|| prepared.entities.get(p.w as usize).copied())
+                    .then(|| entities.get(p.w as usize).copied())
                     .flatten()
             })
             .collect();

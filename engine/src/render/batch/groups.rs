@@ -1,0 +1,145 @@
+//! Grouping: each object's pipeline group (program and vertex colour streams, which fix
+//! its pipeline key) and its mesh's rank (the mesh's index in first-seen order).
+
+use crate::light::LightKind;
+use crate::render::extract::{packed_sources, ExtractedFrame};
+use crate::render::pipelines::PipelineKey;
+use crate::render::shaders::Features;
+use crate::shader_program::ShaderProgram;
+use rustc_hash::FxHashMap;
+
+/// What decides an object's group: its program and whether its mesh has colour1, colour2.
+type GroupId = (ShaderProgram, bool, bool);
+
+/// The grouping stage, with its scratch (maps and lists reused across frames).
+pub(super) struct Groups {
+    /// Group of each group id.
+    groups: FxHashMap<GroupId, u32>,
+    /// The pipeline key of each group.
+    keys: Vec<PipelineKey>,
+    /// The last lookup: runs of equal groups skip the map.
+    last: Option<(GroupId, u32)>,
+    /// Packed sources by `has_color1 | has_color2 << 1`, for this frame's states.
+    sources: [u32; 4],
+    /// The frame's features before the per-mesh ones (colours, sources).
+    features: Features,
+    /// Rank of each mesh id.
+    ranks: FxHashMap<u64, u32>,
+    /// Recent (mesh id, rank) pairs skip the map (mesh ids start at 1).
+    recent: [(u64, u32); 4],
+    /// The mesh id of each rank (after [`Groups::finish_frame`]).
+    rank_meshes: Vec<u64>,
+}
+
+impl Default for Groups {
+    fn default() -> Self {
+        Self {
+            groups: FxHashMap::default(),
+            keys: Vec::new(),
+            last: None,
+            sources: [0; 4],
+            features: Features::ALL,
+            ranks: FxHashMap::default(),
+            recent: [(0, 0); 4],
+            rank_meshes: Vec::new(),
+        }
+    }
+}
+
+impl Groups {
+    /// Starts a frame: no groups or ranks yet; the scene-wide features and the packed
+    /// sources of each vertex colour combination under the frame's states.
+    pub fn begin_frame(&mut self, frame: &ExtractedFrame) {
+        self.groups.clear();
+        self.keys.clear();
+        self.last = None;
+        self.ranks.clear();
+        self.recent = [(0, 0); 4];
+        let states = &frame.states;
+        for (i, s) in self.sources.iter_mut().enumerate() {
+            *s = packed_sources(states, i & 1 != 0, i & 2 != 0);
+        }
+        let lights = &frame.lights;
+        self.features = Features {
+            lit: states.lighting,
+            specular: states.specular_enable,
+            attenuation: lights.iter().any(|l| l.kind != LightKind::Directional),
+            spot: lights.iter().any(|l| l.kind == LightKind::Spot),
+            dynamic: false,
+            color1: false,
+            color2: false,
+            sources: 0,
+        };
+    }
+
+    /// The group of an object drawn by `program` with a mesh with colour1 `c1` and colour2
+    /// `c2`, and its packed sources. A new group gets its pipeline key from `main_key`:
+    /// fixed function specialised to the mesh's streams and sources when `specialise`,
+    /// else every feature.
+    pub fn group_of(
+        &mut self,
+        program: ShaderProgram,
+        c1: bool,
+        c2: bool,
+        specialise: bool,
+        main_key: &impl Fn(ShaderProgram, Features) -> PipelineKey,
+    ) -> (u32, u32) {
+        let sources = self.sources[c1 as usize | (c2 as usize) << 1];
+        let id = (program, c1, c2);
+        if let Some((last, group)) = self.last {
+            if last == id {
+                return (group, sources);
+            }
+        }
+        let next = self.keys.len() as u32;
+        let keys = &mut self.keys;
+        let features = self.features;
+        let group = *self.groups.entry(id).or_insert_with(|| {
+            let features = if specialise && program == ShaderProgram::FIXED_FUNCTION {
+                Features {
+                    color1: c1,
+                    color2: c2,
+                    sources,
+                    ..features
+                }
+            } else {
+                Features::ALL
+            };
+            keys.push(main_key(program, features.normalized()));
+            next
+        });
+        self.last = Some((id, group));
+        (group, sources)
+    }
+
+    /// The rank of the mesh with this id (the next rank when new).
+    pub fn rank_of(&mut self, mesh: u64) -> u32 {
+        if let Some((_, rank)) = self.recent.iter().find(|(id, _)| *id == mesh) {
+            return *rank;
+        }
+        let next = self.ranks.len() as u32;
+        let rank = *self.ranks.entry(mesh).or_insert(next);
+        self.recent.rotate_right(1);
+        self.recent[0] = (mesh, rank);
+        rank
+    }
+
+    /// Ends the frame's lookups: fills the mesh id of each rank.
+    pub fn finish_frame(&mut self) {
+        self.rank_meshes.clear();
+        self.rank_meshes.resize(self.ranks.len(), 0);
+        for (&mesh, &rank) in &self.ranks {
+            self.rank_meshes[rank as usize] = mesh;
+        }
+    }
+
+    /// The pipeline key of each group.
+    pub fn keys(&self) -> &[PipelineKey] {
+        &self.keys
+    }
+
+    /// The mesh id of each rank.
+    pub fn rank_meshes(&self) -> &[u64] {
+        &self.rank_meshes
+    }
+}

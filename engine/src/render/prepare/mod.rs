@@ -1,0 +1,266 @@
+//! Prepare: batch the extracted frame, make its meshes resident, build the GPU forms of the
+//! frame (the `raw` structs are made here and nowhere else), and upload only what changed
+//! since the last frame.
+//!
+//! Data flows one way: extract -> batch -> prepare. The batch is read, never edited: the
+//! GPU instance array is built from its instances plus the mesh slot of each draw.
+//!
+//! Change detection: every storage array of bind group 0 (`frame_bindings`) keeps a CPU
+//! mirror of what its buffer holds; each frame's array is compared with the mirror element
+//! by element, and only the differing runs are written (`storage_array`). An entity whose
+//! `Transform` or `Material` changed re-uploads its own instance; the batcher keeps each
+//! bucket's instance range in place across frames (see `batch::buckets`), so adding an
+//! entity at a bucket's end writes one slot and removing one shifts only the rest of its
+//! bucket; a moving camera re-uploads nothing but the frame uniform and the lights
+//! (instances are in world space unless the view is not rigid). Meshes upload once.
+
+mod staging;
+
+use std::ops::Range;
+use std::time::Instant;
+
+use crate::error::RenderError;
+use crate::program_library::SourceHash;
+use crate::render::batch::{Batch, RenderOptions};
+use crate::render::extract::ExtractedFrame;
+use crate::render::frame_bindings::FrameBindings;
+use crate::render::mesh_cache::MeshSlot;
+use crate::render::pipelines::{PassKind, PipelineKey};
+use crate::render::renderer::Renderer;
+use crate::render_states::ShadeMode;
+use crate::scene::Scene;
+
+pub use staging::{instance_raws, FrameStaging};
+
+/// One recorded draw: the mesh slot and the instance range.
+pub struct PreparedDraw {
+    /// Where the mesh is in the shared buffers.
+    pub slot: MeshSlot,
+    /// Instances drawn.
+    pub instances: Range<u32>,
+}
+
+/// A frame ready to record: everything a bare wgpu loop needs to draw it.
+pub struct PreparedFrame {
+    /// The draws, in order.
+    pub draws: Vec<PreparedDraw>,
+    /// The pipelines: for each draw, one per pass kind asked of `prepare`, in that order
+    /// (see [`PreparedFrame::pipeline`]).
+    pub pipelines: Vec<wgpu::RenderPipeline>,
+    /// Number of pass kinds asked of `prepare` (pipelines per draw).
+    pub passes: usize,
+    /// Group 0 (frame, lights, instances, materials, light indices).
+    pub bind_group: wgpu::BindGroup,
+    /// The shared vertex buffer.
+    pub vertex_buffer: wgpu::Buffer,
+    /// The shared index buffer (u32).
+    pub index_buffer: wgpu::Buffer,
+}
+
+impl PreparedFrame {
+    /// The pipeline of draw number `draw` for pass kind number `kind`.
+    pub fn pipeline(&self, draw: usize, kind: usize) -> &wgpu::RenderPipeline {
+        &self.pipelines[draw * self.passes + kind]
+    }
+
+    /// Records every draw with its pipeline for pass kind number `kind`: indexed triangles,
+    /// or all vertices as points when `indexed` is false (the probe).
+    pub fn record(&self, pass: &mut wgpu::RenderPass<'_>, kind: usize, indexed: bool) {
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        if indexed {
+            pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        }
+        for (i, d) in self.draws.iter().enumerate() {
+            pass.set_pipeline(self.pipeline(i, kind));
+            let s = d.slot;
+            if indexed {
+                pass.draw_indexed(
+                    s.first_index..s.first_index + s.index_count,
+                    s.base_vertex as i32,
+                    d.instances.clone(),
+                );
+            } else {
+                pass.draw(
+                    s.base_vertex..s.base_vertex + s.vertex_count,
+                    d.instances.clone(),
+                );
+            }
+        }
+    }
+}
+
+impl Renderer {
+    /// Batches and uploads `frame`, returning its draws with a pipeline for each of
+    /// `passes` (made from each draw's main key by `key_for`); `only` keeps just that
+    /// entity's instance (the vertex probe).
+    pub(crate) fn prepare(
+        &mut self,
+        scene: &Scene,
+        frame: &ExtractedFrame,
+        passes: &[PassKind],
+        key_for: fn(PipelineKey) -> PipelineKey,
+        only: Option<hecs::Entity>,
+    ) -> Result<PreparedFrame, RenderError> {
+        let t0 = Instant::now();
+        let options = if only.is_some() {
+            RenderOptions {
+                frustum_culling: false,
+                ..self.options
+            }
+        } else {
+            self.options
+        };
+        // The batcher's scratch is reused across frames; take it out while self is borrowed.
+        let mut batcher = std::mem::take(&mut self.batcher);
+        let unknown = std::cell::Cell::new(None);
+        let batch = batcher.batch(frame, options, |program, features| {
+            let hash = scene.programs.hash(program.0).unwrap_or_else(|| {
+                unknown.set(Some(program.0 .0));
+                SourceHash(0)
+            });
+            PipelineKey::main(hash, features, &frame.states)
+        });
+        let result = match unknown.get() {
+            Some(id) => Err(RenderError::UnknownProgram(id)),
+            None => self.upload_batch(scene, frame, batch, (passes, key_for), only, t0),
+        };
+        self.batcher = batcher;
+        result
+    }
+
+    /// The entity of each instance slot of the last prepared frame (`Entity::DANGLING` for
+    /// unused slots): what a G-buffer's instance ids refer to.
+    pub(crate) fn instance_entities(&self) -> &[hecs::Entity] {
+        &self.batcher.last().entities
+    }
+
+    /// The second half of [`Renderer::prepare`]: meshes, uploads, bind group, pipelines.
+    fn upload_batch(
+        &mut self,
+        scene: &Scene,
+        frame: &ExtractedFrame,
+        b: &Batch,
+        (passes, key_for): (&[PassKind], fn(PipelineKey) -> PipelineKey),
+        only: Option<hecs::Entity>,
+        t0: Instant,
+    ) -> Result<PreparedFrame, RenderError> {
+        let t1 = Instant::now();
+        let (mut draws, mut rebind) = self.resident_draws(frame, b)?;
+        let FrameBindings {
+            frame: uniform,
+            arrays,
+            staging,
+        } = &mut self.bindings;
+        staging.build(frame, b, |d| draws[d].slot.base_vertex);
+        let queue = &self.gpu.queue;
+        queue.write_buffer(uniform, 0, bytemuck::bytes_of(&staging.frame));
+        let uploads = arrays.upload(&self.gpu.device, queue, staging.arrays(b));
+        rebind |= uploads.any_grew();
+        let bind_group = match &self.bind_group {
+            Some(group) if !rebind => group.clone(),
+            _ => {
+                let group = self
+                    .bindings
+                    .bind_group(&self.gpu.device, &self.layouts.frame);
+                self.bind_group = Some(group.clone());
+                group
+            }
+        };
+        let pipelines = self.select_draws(scene, b, &mut draws, (passes, key_for), only)?;
+        let t2 = Instant::now();
+        self.stats.instances = b.drawn;
+        self.stats.instances_uploaded = uploads.instances.written;
+        self.stats.frustum_culled = b.frustum_culled;
+        self.stats.light_refs = b.light_refs;
+        self.stats.batch_seconds = (t1 - t0).as_secs_f64();
+        self.stats.upload_seconds = (t2 - t1).as_secs_f64();
+        Ok(PreparedFrame {
+            draws,
+            pipelines,
+            passes: passes.len(),
+            bind_group,
+            vertex_buffer: self.meshes.vertices.buffer.clone(),
+            index_buffer: self.meshes.indices.buffer.clone(),
+        })
+    }
+
+    /// Makes the meshes of `b`'s draws resident; returns every draw with its mesh slot
+    /// (flat shading's index copy when the states ask for it), and whether the shared
+    /// buffers were replaced (the bind group must be rebuilt).
+    fn resident_draws(
+        &mut self,
+        frame: &ExtractedFrame,
+        b: &Batch,
+    ) -> Result<(Vec<PreparedDraw>, bool), RenderError> {
+        let device = &self.gpu.device;
+        let queue = &self.gpu.queue;
+        let mut rebind = self.meshes.prune(queue);
+        rebind |= self
+            .meshes
+            .ensure(device, queue, b.draws.iter().map(|d| &d.mesh));
+        let flat = frame.states.shade_mode == ShadeMode::Flat;
+        let draws = b
+            .draws
+            .iter()
+            .map(|d| {
+                let mut slot = self
+                    .meshes
+                    .slot(&d.mesh)
+                    .ok_or(RenderError::Internal("mesh not resident after upload"))?;
+                if flat {
+                    slot.first_index = slot.flat_first_index;
+                }
+                Ok(PreparedDraw {
+                    slot,
+                    instances: d.instances.clone(),
+                })
+            })
+            .collect::<Result<Vec<_>, RenderError>>()?;
+        Ok((draws, rebind))
+    }
+
+    /// Keeps the draws to record (with `only`, just that entity's instance) and returns
+    /// their pipelines, one per pass kind each.
+    fn select_draws(
+        &mut self,
+        scene: &Scene,
+        b: &Batch,
+        draws: &mut Vec<PreparedDraw>,
+        (passes, key_for): (&[PassKind], fn(PipelineKey) -> PipelineKey),
+        only: Option<hecs::Entity>,
+    ) -> Result<Vec<wgpu::RenderPipeline>, RenderError> {
+        let device = self.gpu.device.clone();
+        let mut pipelines = Vec::with_capacity(draws.len() * passes.len());
+        let mut kept = 0;
+        for (i, d) in b.draws.iter().enumerate() {
+            let instances = match only {
+                None => d.instances.clone(),
+                Some(entity) => match d
+                    .instances
+                    .clone()
+                    .find(|&i| b.entities[i as usize] == entity)
+                {
+                    Some(i) => i..i + 1,
+                    None => continue,
+                },
+            };
+            let main = key_for(d.key);
+            for &pass in passes {
+                pipelines.push(self.pipelines.get(
+                    &device,
+                    &self.layouts,
+                    &scene.programs,
+                    PipelineKey { pass, ..main },
+                )?);
+            }
+            draws[kept] = PreparedDraw {
+                slot: draws[i].slot,
+                instances,
+            };
+            kept += 1;
+        }
+        draws.truncate(kept);
+        Ok(pipelines)
+    }
+}
