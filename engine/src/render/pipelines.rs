@@ -145,7 +145,7 @@ pub fn build_pipeline(
         stencil: wgpu::StencilState::default(),
         bias: wgpu::DepthBiasState::default(),
     });
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(label),
         layout: Some(&layouts.pipeline),
         vertex: wgpu::VertexState {
@@ -171,8 +171,7 @@ pub fn build_pipeline(
         }),
         multiview_mask: None,
         cache: None,
-    });
-    pipeline
+    })
 }
 
 /// Vertex and fragment entry points of a pass kind.

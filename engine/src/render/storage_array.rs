@@ -117,7 +117,7 @@ mod tests {
     use super::*;
 
     fn runs<T: PartialEq>(old: &[T], new: &[T], all: bool) -> Vec<std::ops::Range<usize>> {
-        let mut out = vec![0..1]; // cleared first
+        let mut out = vec![7..9, 1..2]; // cleared first
         changed_runs(old, new, all, &mut out);
         out
     }
