@@ -37,7 +37,7 @@ pub use gltf_import::{load_gltf, GltfError, GltfModel, GltfPart};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, Vertex};
-pub use program_library::{ProgramLibrary, ProgramSource, SourceHash};
+pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use scene::{

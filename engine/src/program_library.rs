@@ -9,8 +9,8 @@ use std::hash::{Hash, Hasher};
 
 use crate::error::ShaderError;
 use crate::render::shaders;
-pub use crate::shader_program::ProgramSource;
 use crate::shader_program::{ProgramId, ShaderProgram};
+pub use crate::shader_program::{ProgramKind, ProgramSource};
 
 /// The identity of a program's source: a 64-bit hash of its WGSL body. Equal bodies have
 /// equal hashes in every library, so renderers cache shader modules by it.
@@ -18,6 +18,15 @@ use crate::shader_program::{ProgramId, ShaderProgram};
 pub struct SourceHash(pub u64);
 
 impl SourceHash {
+    /// The hash of a program: its kind and body (equal programs hash equal in every
+    /// library).
+    pub fn of_program(source: &ProgramSource) -> Self {
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        source.kind.hash(&mut h);
+        source.wgsl.hash(&mut h);
+        Self(h.finish())
+    }
+
     /// The hash of `text` (std's `DefaultHasher`: equal for equal text within one process,
     /// in every library; not for persisting).
     pub fn of(text: &str) -> Self {
@@ -27,12 +36,16 @@ impl SourceHash {
     }
 }
 
-/// The built-in programs, in [`ProgramId`] order: (name, WGSL body).
-const BUILT_INS: [(&str, &str); 4] = [
-    ("fixed_function", shaders::FIXED_FUNCTION_WGSL),
-    ("unlit", shaders::UNLIT_WGSL),
-    ("ripple", shaders::RIPPLE_WGSL),
-    ("water", shaders::WATER_WGSL),
+/// The built-in programs, in [`ProgramId`] order: (name, kind, WGSL body).
+const BUILT_INS: [(&str, ProgramKind, &str); 4] = [
+    (
+        "fixed_function",
+        ProgramKind::Lit,
+        shaders::FIXED_FUNCTION_WGSL,
+    ),
+    ("unlit", ProgramKind::Unlit, shaders::UNLIT_WGSL),
+    ("ripple", ProgramKind::Unlit, shaders::RIPPLE_WGSL),
+    ("water", ProgramKind::Lit, shaders::WATER_WGSL),
 ];
 
 /// All programs a scene can draw with. Built-ins are always present, at the ids of the
@@ -47,27 +60,43 @@ impl ProgramLibrary {
     pub fn new() -> Self {
         let programs = BUILT_INS
             .iter()
-            .map(|(name, wgsl)| {
+            .map(|(name, kind, wgsl)| {
                 let source = ProgramSource {
                     name: (*name).into(),
                     wgsl: (*wgsl).into(),
+                    kind: *kind,
                 };
-                (source, SourceHash::of(wgsl))
+                let hash = SourceHash::of_program(&source);
+                (source, hash)
             })
             .collect();
         Self { programs }
     }
 
-    /// Registers a custom WGSL program after validating every variant with naga.
-    /// Errors name the program, line and column.
+    /// Registers a custom WGSL program that defines its own entry points
+    /// ([`ProgramKind::Raw`]) after validating every variant with naga. Errors name the
+    /// program, line and column.
     pub fn register_wgsl(&mut self, name: &str, wgsl: &str) -> Result<ShaderProgram, ShaderError> {
+        self.register(name, ProgramKind::Raw, wgsl)
+    }
+
+    /// Registers a program body of `kind` (a lit or unlit body gets the engine's entry
+    /// points) after validating every variant with naga.
+    pub fn register(
+        &mut self,
+        name: &str,
+        kind: ProgramKind,
+        wgsl: &str,
+    ) -> Result<ShaderProgram, ShaderError> {
         let source = ProgramSource {
             name: name.into(),
             wgsl: wgsl.into(),
+            kind,
         };
         shaders::validate_program(&source)?;
         let id = ProgramId(self.programs.len() as u32);
-        self.programs.push((source, SourceHash::of(wgsl)));
+        let hash = SourceHash::of_program(&source);
+        self.programs.push((source, hash));
         Ok(ShaderProgram(id))
     }
 
@@ -129,12 +158,15 @@ mod tests {
         let body = shaders::UNLIT_WGSL;
         let mut a = ProgramLibrary::new();
         let mut b = ProgramLibrary::new();
-        let pa = a.register_wgsl("mine", body).unwrap();
+        let unlit = ProgramKind::Unlit;
+        let pa = a.register("mine", unlit, body).unwrap();
         let other = format!("{body}\n// a comment makes it another source\n");
-        let pb_other = b.register_wgsl("theirs", &other).unwrap();
-        let pb = b.register_wgsl("same", body).unwrap();
+        let pb_other = b.register("theirs", unlit, &other).unwrap();
+        let pb = b.register("same", unlit, body).unwrap();
         assert_eq!(pa.0, pb_other.0, "the same id in both libraries");
         assert_ne!(a.hash(pa.0), b.hash(pb_other.0));
         assert_eq!(a.hash(pa.0), b.hash(pb.0));
+        // the kind is part of the identity: the same body as a raw program is another one
+        assert!(b.register("raw", ProgramKind::Raw, body).is_err(), "no entry points");
     }
 }

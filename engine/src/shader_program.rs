@@ -27,13 +27,34 @@ impl Default for ShaderProgram {
     }
 }
 
+/// What a program body provides, and so which entry points the engine adds to it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ProgramKind {
+    /// Lit by D3D9's fixed-function equations: the body defines
+    /// `fn object_surface(input: VertexInput) -> ObjectSurface` (object-space position and
+    /// normal) and `fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) ->
+    /// vec4<f32>`; the engine adds `vs_main`/`fs_main` (per vertex and per pixel), the
+    /// G-buffer and the probe entry points (`render/templates/lit*.wgsl`).
+    Lit,
+    /// Unlit: the body defines `fn unlit_vertex(input: VertexInput) -> UnlitVertex` (clip
+    /// position, colour, probe value); the engine adds the entry points
+    /// (`render/templates/unlit*.wgsl`).
+    Unlit,
+    /// The body defines its own entry points: `vs_main`/`fs_main`, plus
+    /// `vs_probe`/`fs_probe` to be probed (user WGSL registered with `register_wgsl`).
+    #[default]
+    Raw,
+}
+
 /// A program's WGSL body. It is appended to the engine's shared interface (bind groups,
-/// vertex input, lighting helpers: `render/interface.wgsl`) and must define `vs_main` and
-/// `fs_main` entry points, plus `vs_probe`/`fs_probe` if vertex outputs are to be probed.
+/// vertex input, lighting helpers: `render/interface.wgsl`, `render/lighting.wgsl`), and
+/// followed by its kind's entry points.
 #[derive(Clone, Debug)]
 pub struct ProgramSource {
     /// Name used in error messages and labels.
     pub name: String,
     /// WGSL source of the program body.
     pub wgsl: String,
+    /// What the body provides.
+    pub kind: ProgramKind,
 }

@@ -126,3 +126,52 @@ fn broken_wgsl_is_a_clear_error_with_its_line() {
     assert!(text.contains("broken.wgsl"), "{text}");
     assert_eq!(err.line, 2, "{text}");
 }
+
+/// A user body of `ProgramKind::Lit` gets the engine's entry points (per vertex, per pixel,
+/// probe, G-buffer). One that lights the mesh as it is draws exactly the unspecialised
+/// fixed-function picture.
+#[test]
+fn a_user_lit_program_gets_the_engine_entry_points() {
+    let Some(mut r) = renderer() else { return };
+    let mut loaded = load_scene_file(root().join("assets/scenes/spot.ron")).unwrap();
+    let fixed = r.render(&loaded.scene, 96, 72).unwrap();
+    let body = "
+fn object_surface(input: VertexInput) -> ObjectSurface {
+    return ObjectSurface(input.position, input.normal);
+}
+fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32> {
+    return l.color1;
+}
+";
+    let program = loaded
+        .scene
+        .programs
+        .register("my_lit", engine::ProgramKind::Lit, body)
+        .unwrap();
+    let entities: Vec<hecs::Entity> = loaded
+        .scene
+        .world
+        .query::<(hecs::Entity, &Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .collect();
+    for e in entities {
+        loaded.scene.world.insert_one(e, program).unwrap();
+    }
+    r.options.specialisation = false; // a user program runs with every feature
+    let mine = r.render(&loaded.scene, 96, 72).unwrap();
+    r.options = Default::default();
+    let unspecialised = {
+        let mut s = load_scene_file(root().join("assets/scenes/spot.ron")).unwrap();
+        s.scene.states.lighting_mode = loaded.scene.states.lighting_mode;
+        let mut rr = engine::Renderer::new(r.gpu.clone());
+        rr.options.specialisation = false;
+        rr.render(&s.scene, 96, 72).unwrap()
+    };
+    assert_eq!(mine.as_raw(), unspecialised.as_raw(), "the fixed-function picture");
+    assert!(scene_tests::max_lsb_diff(&mine, &fixed, 4) <= 1);
+    // per pixel and the G-buffer too
+    loaded.scene.states.lighting_mode = engine::LightingMode::PerPixel;
+    let g = r.gbuffer(&loaded.scene, 32, 24).unwrap();
+    assert!(g.entity.iter().any(|e| e.is_some()), "the G-buffer sees the user program");
+}

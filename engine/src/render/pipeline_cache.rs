@@ -153,7 +153,7 @@ impl PipelineCache {
         let source = programs
             .by_hash(program)
             .ok_or(RenderError::UnknownProgramSource(program.0))?;
-        let text = shaders::compose(&source.wgsl, variant).map_err(|e| ShaderError {
+        let text = shaders::compose(source, variant).map_err(|e| ShaderError {
             program: source.name.clone(),
             variant: variant.name(),
             line: e.line,

@@ -1,12 +1,8 @@
 // Ripple.vsh (the seed's vs_1_1 listing, completed), instruction for instruction.
 // Constants as the seed: c0-c3 view-projection (here clip_from_world, times the entity's
 // transform, identity in the seed), c4 = (time, 0, 0.5, 1), c7 = (pi, 1/2pi, 2pi, 0.05),
-// c10 / c11 the sin / cos Taylor coefficients (in sincos.wgsl). Unlit: the colour is oD0.
-
-struct VertexOutput {
-    @builtin(position) position: vec4<f32>,
-    @location(0) @COLOR_INTERP color: vec4<f32>,
-};
+// c10 / c11 the sin / cos Taylor coefficients (in sincos.wgsl). Unlit: the colour is oD0
+// (entry points: templates/unlit.wgsl).
 
 struct Ripple {
     clip: vec4<f32>,
@@ -43,24 +39,8 @@ fn ripple(input: VertexInput) -> Ripple {
     return Ripple(clip, color, vec4<f32>(r0.y, sc.x, sc.y, theta));
 }
 
-@vertex
-fn vs_main(input: VertexInput) -> VertexOutput {
+// oPos, oD0 and (height, sin, cos, theta) for the probe
+fn unlit_vertex(input: VertexInput) -> UnlitVertex {
     let r = ripple(input);
-    return VertexOutput(d3d9_pixel_center(r.clip), saturate(r.color));
-}
-
-@fragment
-fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
-    return input.color;
-}
-
-@vertex
-fn vs_probe(input: VertexInput) -> ProbeOutput {
-    let r = ripple(input);
-    return ProbeOutput(probe_position(input), saturate(r.color), r.debug);
-}
-
-@fragment
-fn fs_probe(input: ProbeOutput) -> ProbeTargets {
-    return ProbeTargets(input.color0, input.color1);
+    return UnlitVertex(r.clip, r.color, r.debug);
 }

@@ -1,14 +1,9 @@
 // Lit water: a flat grid (object xz plane) displaced along object y by damped travelling
 // waves, with analytic normals, then D3D9's fixed-function lighting per vertex or per pixel.
-// Mirrored in f64 by reference/water.rs.
-
-struct Surface {
-    position: vec3<f32>,
-    normal: vec3<f32>,
-};
+// Mirrored in f64 by reference/water.rs. A lit program: entry points from templates/lit.wgsl.
 
 // height = sum a * exp(-alpha d) * sin(k d + phase); normal = normalize(-dh/dx, 1, -dh/dz).
-fn water_surface(instance: u32, p: vec3<f32>) -> Surface {
+fn water_surface(instance: u32, p: vec3<f32>) -> ObjectSurface {
     let inst = instances[instance];
     var h = 0.0;
     var gx = 0.0;
@@ -28,43 +23,14 @@ fn water_surface(instance: u32, p: vec3<f32>) -> Surface {
             gz = gz + slope * dz;
         }
     }
-    return Surface(vec3<f32>(p.x, p.y + h, p.z), normalize(vec3<f32>(-gx, 1.0, -gz)));
+    return ObjectSurface(vec3<f32>(p.x, p.y + h, p.z), normalize(vec3<f32>(-gx, 1.0, -gz)));
 }
 
-#if PER_PIXEL
-@vertex
-fn vs_main(input: VertexInput) -> PixelVertex {
-    let s = water_surface(input.instance, input.position);
-    return pixel_vertex(input, s.position, s.normal);
+fn object_surface(input: VertexInput) -> ObjectSurface {
+    return water_surface(input.instance, input.position);
 }
 
-@fragment
-fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
-    let l = lit_pixel(input);
-    return texture_stages(l.color0, l.color1);
-}
-#else
-@vertex
-fn vs_main(input: VertexInput) -> LitOutput {
-    let s = water_surface(input.instance, input.position);
-    return lit_output(input, s.position, s.normal);
-}
-
-@fragment
-fn fs_main(input: LitOutput) -> @location(0) vec4<f32> {
-    return texture_stages(input.color0, input.color1);
-}
-#endif
-
-// Probe: colour0 = the lit diffuse colour, colour1 = (height, object normal).
-@vertex
-fn vs_probe(input: VertexInput) -> ProbeOutput {
-    let s = water_surface(input.instance, input.position);
-    let l = light_object_vertex(input, s.position, s.normal);
-    return ProbeOutput(probe_position(input), l.color0, vec4<f32>(s.position.y - input.position.y, s.normal));
-}
-
-@fragment
-fn fs_probe(input: ProbeOutput) -> ProbeTargets {
-    return ProbeTargets(input.color0, input.color1);
+// Probe: colour1 = (height, object normal).
+fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32> {
+    return vec4<f32>(s.position.y - input.position.y, s.normal);
 }

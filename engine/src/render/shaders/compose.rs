@@ -5,8 +5,9 @@
 //! `@SOURCES` placeholders filled in.
 
 use super::variant::{feature_names, Variant};
-use super::{INTERFACE_WGSL, LIGHTING_WGSL, SINCOS_WGSL};
+use super::{templates, INTERFACE_WGSL, LIGHTING_WGSL, SINCOS_WGSL};
 use crate::render_states::ShadeMode;
+use crate::shader_program::ProgramSource;
 
 /// Lines of the prelude that [`compose`] puts before a program body.
 pub fn prelude_lines() -> u32 {
@@ -76,8 +77,9 @@ pub fn preprocess(text: &str, variant: Variant) -> Result<String, PreprocessErro
     Ok(out)
 }
 
-/// The complete WGSL module of a program variant.
-pub fn compose(body: &str, variant: Variant) -> Result<String, PreprocessError> {
+/// The complete WGSL module of a program variant: prelude, body, then its kind's entry
+/// points ([`super::templates`]; errors there name the template's line).
+pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, PreprocessError> {
     let interp = match variant.shade {
         ShadeMode::Gouraud => "@interpolate(perspective, center)",
         ShadeMode::Flat => "@interpolate(flat)",
@@ -90,10 +92,17 @@ pub fn compose(body: &str, variant: Variant) -> Result<String, PreprocessError> 
         line: 0,
         message: format!("engine prelude line {}: {}", e.line, e.message),
     })?;
-    let body = preprocess(body, variant)?;
+    let body = preprocess(&source.wgsl, variant)?;
     let mut out = String::with_capacity(prelude.len() + body.len());
     out.push_str(&prelude);
     out.push_str(&body);
+    for (name, text) in templates(source.kind) {
+        let entry_points = preprocess(text, variant).map_err(|e| PreprocessError {
+            line: 0,
+            message: format!("engine template {name} line {}: {}", e.line, e.message),
+        })?;
+        out.push_str(&entry_points);
+    }
     let sources = if variant.features.dynamic {
         "inst.sources".to_string()
     } else {

@@ -5,6 +5,8 @@
 //! per [`Variant`] ([`compose`]). Every variant is parsed and validated with naga on the CPU
 //! ([`validate_variant`]), so a broken shader fails without a GPU.
 
+use crate::shader_program::ProgramKind;
+
 mod compose;
 mod validate;
 mod variant;
@@ -33,6 +35,35 @@ pub const WATER_WGSL: &str = include_str!("../water.wgsl");
 pub const FIXED_FUNCTION_WGSL: &str = include_str!("../fixed_function.wgsl");
 /// The unlit vertex-colour program body.
 pub const UNLIT_WGSL: &str = include_str!("../unlit.wgsl");
+
+/// Entry points of lit programs ([`ProgramKind::Lit`]).
+pub const LIT_TEMPLATE_WGSL: &str = include_str!("../templates/lit.wgsl");
+/// Test-only entry points of lit programs (vertex probe, G-buffer).
+pub const LIT_TEST_TEMPLATE_WGSL: &str = include_str!("../templates/lit_test.wgsl");
+/// Entry points of unlit programs ([`ProgramKind::Unlit`]).
+pub const UNLIT_TEMPLATE_WGSL: &str = include_str!("../templates/unlit.wgsl");
+/// Test-only entry point of unlit programs (vertex probe).
+pub const UNLIT_TEST_TEMPLATE_WGSL: &str = include_str!("../templates/unlit_test.wgsl");
+/// The vertex probe's fragment stage, shared by lit and unlit programs.
+pub const PROBE_TEMPLATE_WGSL: &str = include_str!("../templates/probe.wgsl");
+
+/// What the engine appends to a body of each kind: (file name, WGSL), production entry
+/// points first, then the test-only ones.
+pub fn templates(kind: ProgramKind) -> &'static [(&'static str, &'static str)] {
+    match kind {
+        ProgramKind::Lit => &[
+            ("lit.wgsl", LIT_TEMPLATE_WGSL),
+            ("lit_test.wgsl", LIT_TEST_TEMPLATE_WGSL),
+            ("probe.wgsl", PROBE_TEMPLATE_WGSL),
+        ],
+        ProgramKind::Unlit => &[
+            ("unlit.wgsl", UNLIT_TEMPLATE_WGSL),
+            ("unlit_test.wgsl", UNLIT_TEST_TEMPLATE_WGSL),
+            ("probe.wgsl", PROBE_TEMPLATE_WGSL),
+        ],
+        ProgramKind::Raw => &[],
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -161,12 +192,12 @@ mod tests {
             },
             ..Variant::default()
         };
-        let text = compose(&source.wgsl, lean).unwrap();
+        let text = compose(source, lean).unwrap();
         let body = &text[text.find("fn d3d9_light_vertex").unwrap()..];
         let body = &body[..body.find("fn view_position").unwrap()];
         assert!(!body.contains("spot_factor(") && !body.contains("pow(n_dot_h"));
         assert!(!body.contains("attenuation(light"));
-        let full = compose(&source.wgsl, Variant::default()).unwrap();
+        let full = compose(source, Variant::default()).unwrap();
         assert!(full.contains("scale = scale * spot_factor(light, l)"));
     }
 }

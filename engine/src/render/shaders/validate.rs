@@ -11,7 +11,7 @@ pub fn validate_variant(
     source: &ProgramSource,
     variant: Variant,
 ) -> Result<naga::Module, ShaderError> {
-    let text = compose(&source.wgsl, variant).map_err(|e| ShaderError {
+    let text = compose(source, variant).map_err(|e| ShaderError {
         program: source.name.clone(),
         variant: variant.name(),
         line: e.line,

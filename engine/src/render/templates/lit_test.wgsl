@@ -1,0 +1,34 @@
+// Test-only entry points of a lit program (the vertex probe and the G-buffer passes, checked
+// against the f64 reference). The body defines `probe_color1(input, surface, lit)`: what the
+// probe's second target holds (the lit specular colour, or a program's own debug values).
+
+@vertex
+fn vs_probe(input: VertexInput) -> ProbeOutput {
+    let s = object_surface(input);
+    let l = light_object_vertex(input, s.position, s.normal);
+    return ProbeOutput(probe_position(input), l.color0, probe_color1(input, s, l));
+}
+
+#if PER_PIXEL
+// G-buffer passes: two Rgba32Float targets each.
+struct GBufferTargets {
+    @location(0) a: vec4<f32>,
+    @location(1) b: vec4<f32>,
+};
+
+@fragment
+fn fs_gbuffer0(input: PixelVertex) -> GBufferTargets {
+    return GBufferTargets(vec4<f32>(input.view_position, f32(instances[input.instance].id)), input.view_normal);
+}
+
+@fragment
+fn fs_gbuffer1(input: PixelVertex) -> GBufferTargets {
+    return GBufferTargets(input.color1, input.color2);
+}
+
+@fragment
+fn fs_gbuffer2(input: PixelVertex) -> GBufferTargets {
+    let l = lit_pixel(input);
+    return GBufferTargets(l.color0, l.color1);
+}
+#endif

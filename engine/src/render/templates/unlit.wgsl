@@ -1,0 +1,25 @@
+// The entry points of an unlit program (ProgramKind::Unlit), appended to its body. The body
+// defines `unlit_vertex(input)`: the clip position, the colour (saturated here) and what
+// the vertex probe's second target holds.
+
+struct UnlitVertex {
+    clip: vec4<f32>,
+    color: vec4<f32>,
+    probe: vec4<f32>,
+};
+
+struct VertexOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @COLOR_INTERP color: vec4<f32>,
+};
+
+@vertex
+fn vs_main(input: VertexInput) -> VertexOutput {
+    let v = unlit_vertex(input);
+    return VertexOutput(d3d9_pixel_center(v.clip), saturate(v.color));
+}
+
+@fragment
+fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
+    return input.color;
+}
