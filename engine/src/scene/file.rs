@@ -250,8 +250,14 @@ pub enum ProgramFile {
     Ripple,
     /// Lit water displaced by `waves` (use a `WaterGrid` mesh).
     Water,
-    /// A custom WGSL program body (path relative to the scene file).
+    /// A custom WGSL program with its own entry points (`ProgramKind::Raw`; path relative
+    /// to the scene file).
     Wgsl(String),
+    /// A custom lit WGSL body (`ProgramKind::Lit`: defines `object_surface` and
+    /// `probe_color1`; the engine adds the entry points).
+    LitWgsl(String),
+    /// A custom unlit WGSL body (`ProgramKind::Unlit`: defines `unlit_vertex`).
+    UnlitWgsl(String),
 }
 
 /// A drawn object.

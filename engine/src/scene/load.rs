@@ -12,7 +12,7 @@ use crate::camera::{Camera, Projection};
 use crate::light::{Light, LightKind};
 use crate::mesh::Mesh;
 use crate::scene::Scene;
-use crate::shader_program::ShaderProgram;
+use crate::shader_program::{ProgramKind, ShaderProgram};
 use crate::transform::Transform;
 use crate::water::WaterWaves;
 
@@ -185,7 +185,12 @@ fn build_program(
         ProgramFile::Unlit => ShaderProgram::UNLIT,
         ProgramFile::Ripple => ShaderProgram::RIPPLE,
         ProgramFile::Water => ShaderProgram::WATER,
-        ProgramFile::Wgsl(rel) => {
+        ProgramFile::Wgsl(rel) | ProgramFile::LitWgsl(rel) | ProgramFile::UnlitWgsl(rel) => {
+            let kind = match program {
+                ProgramFile::LitWgsl(_) => ProgramKind::Lit,
+                ProgramFile::UnlitWgsl(_) => ProgramKind::Unlit,
+                _ => ProgramKind::Raw,
+            };
             let err = |message: String| {
                 let path = [
                     Step::Field("objects"),
@@ -200,7 +205,7 @@ fn build_program(
                 .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
             scene
                 .programs
-                .register_wgsl(&path.display().to_string(), &wgsl)
+                .register(&path.display().to_string(), kind, &wgsl)
                 .map_err(|e| err(e.to_string()))?
         }
     })
