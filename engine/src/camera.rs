@@ -48,6 +48,16 @@ pub struct Camera {
 }
 
 impl Camera {
+    /// The active camera of `world`: the `Camera` entity with the lowest id (what frames
+    /// render from), if any.
+    pub fn active(world: &hecs::World) -> Option<Camera> {
+        world
+            .query::<(hecs::Entity, &Camera)>()
+            .iter()
+            .min_by_key(|(e, _)| e.id())
+            .map(|(_, c)| *c)
+    }
+
     /// A perspective camera at `eye` looking at `target` (left-handed, `D3DXMatrixLookAtLH`).
     pub fn look_at_perspective(
         eye: Vec3,

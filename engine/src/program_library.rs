@@ -167,6 +167,9 @@ mod tests {
         assert_ne!(a.hash(pa.0), b.hash(pb_other.0));
         assert_eq!(a.hash(pa.0), b.hash(pb.0));
         // the kind is part of the identity: the same body as a raw program is another one
-        assert!(b.register("raw", ProgramKind::Raw, body).is_err(), "no entry points");
+        assert!(
+            b.register("raw", ProgramKind::Raw, body).is_err(),
+            "no entry points"
+        );
     }
 }

@@ -283,7 +283,7 @@ impl Lighthouse {
         let dt = step.dt as f32;
         if input.mouse != self.last_mouse {
             self.last_mouse = input.mouse;
-            let camera = engine::render::extract::active_camera(&self.level.scene.world);
+            let camera = engine::Camera::active(&self.level.scene.world);
             if let Some(hit) = camera.and_then(|c| input.pick_plane_y(&c, 0.0)) {
                 self.aim = Vec2::new(hit.x as f32, hit.z as f32);
             }

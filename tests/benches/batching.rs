@@ -13,9 +13,9 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 use engine::glam::Mat4;
-use engine::render::extract::{extract_into, normal_matrix, packed_sources};
-use engine::render::prepare::FrameStaging;
-use engine::render::raw::InstanceRaw;
+use engine::render::bench::FrameStaging;
+use engine::render::bench::InstanceRaw;
+use engine::render::bench::{extract_into, normal_matrix, packed_sources};
 use engine::wgpu;
 use engine::{Material, Mesh, RenderOptions, Renderer, Scene, Transform};
 use scene_tests::bench_scenes;
@@ -126,8 +126,8 @@ fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
 /// light, material arrays), one run, ms.
 fn systems_ms(
     scene: &Scene,
-    (batcher, staging): (&mut engine::render::batch::Batcher, &mut FrameStaging),
-    frame: &mut engine::render::extract::ExtractedFrame,
+    (batcher, staging): (&mut engine::render::bench::Batcher, &mut FrameStaging),
+    frame: &mut engine::render::bench::ExtractedFrame,
     options: RenderOptions,
 ) -> f64 {
     let t = Instant::now();
@@ -135,7 +135,7 @@ fn systems_ms(
     let frame = &*frame;
     let b = batcher.batch(frame, options, |p, f| {
         let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
-        engine::render::pipelines::PipelineKey::main(hash, f, &frame.states)
+        engine::render::bench::PipelineKey::main(hash, f, &frame.states)
     });
     staging.build(frame, b, |_| 0);
     std::hint::black_box(&staging);
@@ -218,7 +218,7 @@ fn main() {
             frustum_culling: false,
             ..RenderOptions::OPTIMISED
         };
-        let mut batcher = engine::render::batch::Batcher::default();
+        let mut batcher = engine::render::bench::Batcher::default();
         let mut staging = FrameStaging::default();
         let mut raw_out = Vec::new();
         let mut frame = Default::default();

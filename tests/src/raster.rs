@@ -187,7 +187,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         (a + ab * t - p).length()
     }
 
-    let camera = engine::render::extract::active_camera(&scene.world).unwrap();
+    let camera = engine::Camera::active(&scene.world).unwrap();
     let clip_from_world =
         camera.clip_from_view(w as f32 / h as f32).as_dmat4() * camera.view_from_world_f64();
     let clear = scene.clear_color.as_dvec4().clamp(DVec4::ZERO, DVec4::ONE);

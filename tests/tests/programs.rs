@@ -13,7 +13,7 @@ fn fixed_function_and_unlit_in_one_scene() {
     assert_eq!(r.stats().draws, 2);
     // The unlit quad's centre: colour1 (1, 0.5, 0) exactly, 0.5 -> 128 (round to nearest).
     let quad_centre = {
-        let cam = engine::render::extract::active_camera(&loaded.scene.world).unwrap();
+        let cam = engine::Camera::active(&loaded.scene.world).unwrap();
         let clip = cam.clip_from_view(320.0 / 240.0)
             * cam.view_matrix()
             * Vec3::new(1.3, 0.0, 0.0).extend(1.0);
@@ -168,10 +168,17 @@ fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32>
         rr.options.specialisation = false;
         rr.render(&s.scene, 96, 72).unwrap()
     };
-    assert_eq!(mine.as_raw(), unspecialised.as_raw(), "the fixed-function picture");
+    assert_eq!(
+        mine.as_raw(),
+        unspecialised.as_raw(),
+        "the fixed-function picture"
+    );
     assert!(scene_tests::max_lsb_diff(&mine, &fixed, 4) <= 1);
     // per pixel and the G-buffer too
     loaded.scene.states.lighting_mode = engine::LightingMode::PerPixel;
     let g = r.gbuffer(&loaded.scene, 32, 24).unwrap();
-    assert!(g.entity.iter().any(|e| e.is_some()), "the G-buffer sees the user program");
+    assert!(
+        g.entity.iter().any(|e| e.is_some()),
+        "the G-buffer sees the user program"
+    );
 }

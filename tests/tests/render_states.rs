@@ -123,7 +123,7 @@ fn targets_of_sizes_no_longer_used_are_freed() {
     r.render(&scene, 40, 30).unwrap();
     let held = r.targets_held();
     assert_eq!(held, 2, "colour and depth");
-    for _ in 0..=engine::render::aged_cache::KEEP_FRAMES {
+    for _ in 0..=engine::render::KEEP_FRAMES {
         r.render(&scene, 64, 48).unwrap();
     }
     assert_eq!(r.targets_held(), held, "the 40x30 targets are gone");

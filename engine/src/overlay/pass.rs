@@ -2,8 +2,8 @@
 
 use super::{layout, Font, OverlayText};
 use crate::error::RenderError;
-use crate::render::grow_buffer::GrowBuffer;
-use crate::render::simple_pipeline::{simple_pipeline, SimplePipeline};
+use crate::render::resources::grow_buffer::GrowBuffer;
+use crate::render::shaders::simple_pipeline::{simple_pipeline, SimplePipeline};
 
 /// The overlay shader.
 pub const OVERLAY_WGSL: &str = include_str!("overlay.wgsl");

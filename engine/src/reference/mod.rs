@@ -9,7 +9,6 @@ use glam::{DMat4, DVec3, DVec4};
 use crate::light::Light;
 use crate::material::Material;
 use crate::mesh::Mesh;
-use crate::render::extract::active_camera;
 use crate::render_states::RenderStates;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
@@ -57,7 +56,7 @@ pub struct EntityInputs {
 /// The f64 lighting inputs of every vertex of `entity`'s mesh. `None` if the entity has no
 /// mesh or the scene no camera.
 pub fn entity_inputs(scene: &Scene, entity: hecs::Entity) -> Option<EntityInputs> {
-    let camera = active_camera(&scene.world)?;
+    let camera = crate::Camera::active(&scene.world)?;
     let view_from_world = camera.view_from_world_f64();
     let lights = scene_lights(scene, &view_from_world);
     let mesh = scene.world.get::<&Mesh>(entity).ok()?;

@@ -59,7 +59,7 @@ pub fn water_inputs(scene: &Scene, entity: hecs::Entity, exact: bool) -> Option<
     let mut inputs = crate::reference::entity_inputs(scene, entity)?;
     let waves = scene.world.get::<&WaterWaves>(entity).ok()?;
     let mesh = scene.world.get::<&Mesh>(entity).ok()?;
-    let camera = crate::render::extract::active_camera(&scene.world)?;
+    let camera = crate::Camera::active(&scene.world)?;
     let world = scene
         .world
         .get::<&crate::Transform>(entity)

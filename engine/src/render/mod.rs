@@ -1,31 +1,33 @@
-//! The render side: extract -> prepare -> graph passes on wgpu. Nothing here is needed to
-//! describe a scene; game code uses the components and [`Renderer`].
+//! The render side, in the order a frame runs: `frame` (extract -> batch -> prepare),
+//! [`graph`] (passes ordered by the resources they read and write), `passes` (probe,
+//! G-buffer, present, readback), with `shaders` (WGSL, variants, naga validation, pipeline
+//! cache) and `resources` (device, mesh buffers, target pools) beside them. Nothing here
+//! is needed to describe a scene; game code uses the components and [`Renderer`].
+//!
+//! The public surface is [`Renderer`] and what it returns, the [`graph`] API, and the
+//! [`bench`] module (the frame's systems, for benchmarks that time them alone).
 
-pub mod aged_cache;
-pub mod batch;
-pub mod extract;
-pub mod frame_bindings;
-pub mod gbuffer;
-pub mod gpu;
+pub(crate) mod frame;
 pub mod graph;
-pub mod grow_buffer;
-pub mod mesh_cache;
-pub mod pipeline_cache;
-pub mod pipelines;
-pub mod prepare;
-pub mod present;
-pub mod probe;
-pub mod raw;
-pub mod readback;
+pub(crate) mod passes;
 pub mod renderer;
+pub(crate) mod resources;
 pub mod shaders;
-pub mod simple_pipeline;
-pub mod storage_array;
-pub mod targets;
 
-pub use batch::RenderOptions;
-pub use gbuffer::GBuffer;
-pub use gpu::GpuContext;
-pub use prepare::PreparedFrame;
-pub use probe::ProbedVertex;
+pub use frame::batch::RenderOptions;
+pub use frame::prepared::PreparedFrame;
+pub use passes::gbuffer::GBuffer;
+pub use passes::probe::ProbedVertex;
 pub use renderer::{FrameRequest, FrameStats, Renderer};
+pub use resources::aged_cache::KEEP_FRAMES;
+pub use resources::gpu::GpuContext;
+
+/// The frame's systems one by one, for benchmarks that time them without the GPU (the
+/// batching bench compares them with a raw hecs loop). Not needed to render.
+pub mod bench {
+    pub use super::frame::batch::{Batch, Batcher};
+    pub use super::frame::extract::{extract_into, normal_matrix, packed_sources, ExtractedFrame};
+    pub use super::frame::raw::InstanceRaw;
+    pub use super::frame::staging::FrameStaging;
+    pub use super::shaders::pipelines::PipelineKey;
+}

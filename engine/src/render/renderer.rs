@@ -4,18 +4,20 @@ use glam::Vec4;
 
 use crate::error::RenderError;
 use crate::overlay::{Font, OverlayPass, OverlayText, PreparedOverlay};
-use crate::render::batch::{Batcher, RenderOptions};
-use crate::render::extract::{extract_into, ExtractedFrame};
-use crate::render::frame_bindings::FrameBindings;
-use crate::render::gpu::GpuContext;
-use crate::render::graph::{PassContext, RenderGraph, Resource, TextureHandle};
-use crate::render::mesh_cache::MeshCache;
-use crate::render::pipeline_cache::PipelineCache;
-use crate::render::pipelines::{Layouts, PassKind, COLOR_FORMAT, DEPTH_FORMAT};
-use crate::render::prepare::PreparedFrame;
-use crate::render::present::PresentPass;
-use crate::render::readback::{ReadbackBuffer, ReadbackPool};
-use crate::render::targets::{TargetDesc, TargetPool};
+use crate::render::frame::batch::{Batcher, RenderOptions};
+use crate::render::frame::bindings::{FrameBindings, Layouts};
+use crate::render::frame::extract::{extract_into, ExtractedFrame};
+use crate::render::frame::prepared::PreparedFrame;
+use crate::render::frame::staging::FrameStaging;
+use crate::render::graph::RenderGraph;
+use crate::render::passes::main::{main_graph, MainFrame};
+use crate::render::passes::present::PresentPass;
+use crate::render::passes::readback::{Readback, ReadbackBuffer, ReadbackPool};
+use crate::render::resources::gpu::GpuContext;
+use crate::render::resources::mesh_cache::MeshCache;
+use crate::render::resources::targets::{TargetDesc, TargetPool};
+use crate::render::shaders::pipeline_cache::PipelineCache;
+use crate::render::shaders::pipelines::{PassKind, COLOR_FORMAT, DEPTH_FORMAT};
 use crate::scene::Scene;
 
 /// What the last frame did.
@@ -54,6 +56,7 @@ pub struct Renderer {
     pub(crate) meshes: MeshCache,
     pub(crate) targets: TargetPool,
     pub(crate) bindings: FrameBindings,
+    pub(crate) staging: FrameStaging,
     pub(crate) bind_group: Option<wgpu::BindGroup>,
     pub(crate) stats: FrameStats,
     pub(crate) batcher: Batcher,
@@ -83,6 +86,7 @@ impl Renderer {
             meshes,
             targets: TargetPool::default(),
             bindings,
+            staging: FrameStaging::default(),
             bind_group: None,
             stats: FrameStats::default(),
             batcher: Batcher::default(),
@@ -277,16 +281,7 @@ impl Renderer {
             return Err(e);
         }
         self.gpu.queue.submit([encoder.finish()]);
-        let pixels = if let Some(rb) = &readback {
-            Some(rb.finish(&device)?)
-        } else if request.present.is_none() {
-            device
-                .poll(wgpu::PollType::wait_indefinitely())
-                .map_err(|e| RenderError::Readback(e.to_string()))?;
-            None
-        } else {
-            None
-        };
+        let pixels = self.wait_for_frame(readback.as_ref(), request.present.is_some())?;
         if let Some(err) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Validation(err.to_string()));
         }
@@ -300,6 +295,25 @@ impl Renderer {
                     .ok_or(RenderError::Internal("readback size mismatch"))
             })
             .transpose()
+    }
+
+    /// After the submit: maps the readback (waiting for the GPU), or waits for the GPU when
+    /// the frame is neither read back nor presented (benchmarks time this).
+    fn wait_for_frame(
+        &self,
+        readback: Option<&ReadbackBuffer>,
+        presented: bool,
+    ) -> Result<Option<Readback>, RenderError> {
+        if let Some(rb) = readback {
+            return rb.finish(&self.gpu.device).map(Some);
+        }
+        if !presented {
+            self.gpu
+                .device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+        }
+        Ok(None)
     }
 
     /// Lays out and uploads the overlay text of a frame (none for empty text).
@@ -336,133 +350,6 @@ impl Renderer {
     pub fn last_graph_dump(&self) -> Option<&str> {
         self.graph_dump.as_deref()
     }
-}
-
-/// What the main frame's graph is built from.
-struct MainFrame<'a, 'e> {
-    device: &'a wgpu::Device,
-    width: u32,
-    height: u32,
-    clear: Vec4,
-    prepared: &'a PreparedFrame,
-    overlay: Option<(&'a PreparedOverlay, &'a OverlayPass)>,
-    readback: Option<&'a ReadbackBuffer>,
-    present: Option<(
-        &'a wgpu::TextureView,
-        wgpu::TextureFormat,
-        &'a mut PresentPass,
-    )>,
-    present_error: &'e mut Option<RenderError>,
-}
-
-/// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
-/// the outputs the request asks for (the colour target itself when nothing else).
-fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) -> Vec<Resource> {
-    let target = |name, format| TargetDesc {
-        name,
-        width: f.width,
-        height: f.height,
-        format,
-    };
-    let color = graph.create_texture("color", target("color", COLOR_FORMAT));
-    let depth = graph.create_texture("depth", target("depth", DEPTH_FORMAT));
-    let mut main = graph.add_pass("main");
-    let color = main.write(color);
-    let depth = main.write(depth);
-    let (clear, prepared) = (f.clear, f.prepared);
-    main.record(move |ctx| {
-        let mut pass = begin_pass(ctx, "main", &[color], Some(depth), clear_color(clear));
-        prepared.record(&mut pass, 0, true);
-    });
-    let mut color_out = color;
-    if let Some((overlay, pass)) = f.overlay {
-        let mut p = graph.add_pass("overlay");
-        color_out = p.modify(color);
-        p.record(move |ctx| pass.record(ctx.encoder, ctx.view(color_out), overlay));
-    }
-    let mut outputs = Vec::new();
-    if let Some(rb) = f.readback {
-        let image = graph.import_buffer("image", rb.buffer());
-        let mut p = graph.add_pass("readback");
-        p.read(color_out);
-        let image = p.write_buffer(image);
-        p.record(move |ctx| {
-            if let Some(texture) = ctx.texture(color_out) {
-                rb.record(ctx.encoder, texture);
-            }
-        });
-        outputs.push(image.into());
-    }
-    if let Some((view, format, present)) = f.present {
-        let surface = graph.import_texture("surface", None, view);
-        let mut p = graph.add_pass("present");
-        p.read(color_out);
-        let surface = p.write(surface);
-        let (device, error) = (f.device, f.present_error);
-        p.record(move |ctx| {
-            let source = ctx.view(color_out).clone();
-            if let Err(e) = present.record(device, ctx.encoder, &source, ctx.view(surface), format)
-            {
-                *error = Some(e);
-            }
-        });
-        outputs.push(surface.into());
-    }
-    if outputs.is_empty() {
-        outputs.push(color_out.into());
-    }
-    outputs
-}
-
-/// The clear colour of the main pass.
-fn clear_color(c: Vec4) -> wgpu::Color {
-    wgpu::Color {
-        r: c.x as f64,
-        g: c.y as f64,
-        b: c.z as f64,
-        a: c.w as f64,
-    }
-}
-
-/// Begins a render pass that clears `colors` to `clear` and `depth` to 1.
-pub(crate) fn begin_pass<'p>(
-    ctx: &'p mut PassContext<'_>,
-    label: &'static str,
-    colors: &[TextureHandle],
-    depth: Option<TextureHandle>,
-    clear: wgpu::Color,
-) -> wgpu::RenderPass<'p> {
-    let res = ctx.resources;
-    let attachments: Vec<_> = colors
-        .iter()
-        .map(|&c| {
-            Some(wgpu::RenderPassColorAttachment {
-                view: res.view(c),
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(clear),
-                    store: wgpu::StoreOp::Store,
-                },
-            })
-        })
-        .collect();
-    let depth_stencil_attachment = depth.map(|d| wgpu::RenderPassDepthStencilAttachment {
-        view: res.view(d),
-        depth_ops: Some(wgpu::Operations {
-            load: wgpu::LoadOp::Clear(1.0),
-            store: wgpu::StoreOp::Store,
-        }),
-        stencil_ops: None,
-    });
-    ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-        label: Some(label),
-        color_attachments: &attachments,
-        depth_stencil_attachment,
-        timestamp_writes: None,
-        occlusion_query_set: None,
-        multiview_mask: None,
-    })
 }
 
 /// What a frame produces besides the colour target.

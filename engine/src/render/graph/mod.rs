@@ -26,7 +26,7 @@ pub use schedule::Schedule;
 
 use resource::{Origin, ResourceNode};
 
-use crate::render::targets::{TargetDesc, TargetPool};
+use crate::render::resources::targets::{TargetDesc, TargetPool};
 
 /// Why a graph cannot run.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]

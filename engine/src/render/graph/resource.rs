@@ -7,7 +7,7 @@
 //! a chain that orders the passes making them, and no pass can depend on its own output:
 //! a cycle cannot be built.
 
-use crate::render::targets::TargetDesc;
+use crate::render::resources::targets::TargetDesc;
 
 /// A version of a graph texture (a render target or an imported view).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

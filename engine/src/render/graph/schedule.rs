@@ -206,7 +206,7 @@ pub(super) fn describe(graph: &RenderGraph<'_>, s: &Schedule, outputs: &[Resourc
 #[cfg(test)]
 mod tests {
     use crate::render::graph::{GraphError, RenderGraph, Resource};
-    use crate::render::targets::TargetDesc;
+    use crate::render::resources::targets::TargetDesc;
 
     fn desc(name: &'static str) -> TargetDesc {
         TargetDesc {

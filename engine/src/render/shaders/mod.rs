@@ -8,6 +8,9 @@
 use crate::shader_program::ProgramKind;
 
 mod compose;
+pub mod pipeline_cache;
+pub mod pipelines;
+pub mod simple_pipeline;
 mod validate;
 mod variant;
 
@@ -22,30 +25,30 @@ pub use variant::{
 };
 
 /// The shared interface: bindings, uniform structs, vertex input.
-pub const INTERFACE_WGSL: &str = include_str!("../interface.wgsl");
+pub const INTERFACE_WGSL: &str = include_str!("interface.wgsl");
 /// D3D9 fixed-function lighting helpers.
-pub const LIGHTING_WGSL: &str = include_str!("../lighting.wgsl");
+pub const LIGHTING_WGSL: &str = include_str!("lighting.wgsl");
 /// sin/cos modes of the water programs (part of the prelude).
-pub const SINCOS_WGSL: &str = include_str!("../sincos.wgsl");
+pub const SINCOS_WGSL: &str = include_str!("sincos.wgsl");
 /// The Ripple.vsh program body.
-pub const RIPPLE_WGSL: &str = include_str!("../ripple.wgsl");
+pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
 /// The lit water program body.
-pub const WATER_WGSL: &str = include_str!("../water.wgsl");
+pub const WATER_WGSL: &str = include_str!("water.wgsl");
 /// The fixed-function program body.
-pub const FIXED_FUNCTION_WGSL: &str = include_str!("../fixed_function.wgsl");
+pub const FIXED_FUNCTION_WGSL: &str = include_str!("fixed_function.wgsl");
 /// The unlit vertex-colour program body.
-pub const UNLIT_WGSL: &str = include_str!("../unlit.wgsl");
+pub const UNLIT_WGSL: &str = include_str!("unlit.wgsl");
 
 /// Entry points of lit programs ([`ProgramKind::Lit`]).
-pub const LIT_TEMPLATE_WGSL: &str = include_str!("../templates/lit.wgsl");
+pub const LIT_TEMPLATE_WGSL: &str = include_str!("templates/lit.wgsl");
 /// Test-only entry points of lit programs (vertex probe, G-buffer).
-pub const LIT_TEST_TEMPLATE_WGSL: &str = include_str!("../templates/lit_test.wgsl");
+pub const LIT_TEST_TEMPLATE_WGSL: &str = include_str!("templates/lit_test.wgsl");
 /// Entry points of unlit programs ([`ProgramKind::Unlit`]).
-pub const UNLIT_TEMPLATE_WGSL: &str = include_str!("../templates/unlit.wgsl");
+pub const UNLIT_TEMPLATE_WGSL: &str = include_str!("templates/unlit.wgsl");
 /// Test-only entry point of unlit programs (vertex probe).
-pub const UNLIT_TEST_TEMPLATE_WGSL: &str = include_str!("../templates/unlit_test.wgsl");
+pub const UNLIT_TEST_TEMPLATE_WGSL: &str = include_str!("templates/unlit_test.wgsl");
 /// The vertex probe's fragment stage, shared by lit and unlit programs.
-pub const PROBE_TEMPLATE_WGSL: &str = include_str!("../templates/probe.wgsl");
+pub const PROBE_TEMPLATE_WGSL: &str = include_str!("templates/probe.wgsl");
 
 /// What the engine appends to a body of each kind: (file name, WGSL), production entry
 /// points first, then the test-only ones.
@@ -94,7 +97,7 @@ mod tests {
 
     #[test]
     fn uniform_structs_match_their_rust_twins() {
-        use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
+        use crate::render::frame::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
         let module = validate_variant(
             ProgramLibrary::new()
                 .get(crate::ShaderProgram::FIXED_FUNCTION.0)

@@ -6,7 +6,7 @@ use glam::{Mat3, Mat4, Vec3};
 
 use super::cull::view_sphere;
 use crate::mesh::MeshData;
-use crate::render::extract::{normal_matrix, ExtractedFrame, ExtractedObject};
+use crate::render::frame::extract::{normal_matrix, ExtractedFrame, ExtractedObject};
 
 /// What the batcher derived for an entity, valid while `entity`, `world`, `mesh` and
 /// `generation` match.

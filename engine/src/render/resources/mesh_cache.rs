@@ -7,8 +7,8 @@ use std::collections::HashMap;
 use std::sync::{Arc, Weak};
 
 use crate::mesh::MeshData;
-use crate::render::grow_buffer::GrowBuffer;
-use crate::render::raw::VertexRaw;
+use crate::render::frame::raw::VertexRaw;
+use crate::render::resources::grow_buffer::GrowBuffer;
 
 const VERTEX_SIZE: u64 = std::mem::size_of::<VertexRaw>() as u64;
 

@@ -123,15 +123,6 @@ pub struct ExtractedFrame {
     pub clear_color: Vec4,
 }
 
-/// The active camera: the `Camera` entity with the lowest id.
-pub fn active_camera(world: &hecs::World) -> Option<Camera> {
-    world
-        .query::<(hecs::Entity, &Camera)>()
-        .iter()
-        .min_by_key(|(e, _)| e.id())
-        .map(|(_, c)| *c)
-}
-
 /// Whether `m`'s last row is (0, 0, 0, 1): no projective part.
 pub fn is_affine(m: &Mat4) -> bool {
     m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0
@@ -256,7 +247,7 @@ pub fn extract_into(
     pixel_center_fixup: bool,
     out: &mut ExtractedFrame,
 ) -> Result<(), RenderError> {
-    let camera = active_camera(&scene.world).ok_or(RenderError::NoCamera)?;
+    let camera = Camera::active(&scene.world).ok_or(RenderError::NoCamera)?;
     let view64 = camera.view_from_world_f64();
     let camera_space_instances = !is_rigid(&camera.view_from_world);
     let origin = if camera_space_instances {

@@ -1,17 +1,11 @@
 //! Copying a texture back to the CPU.
 
 use crate::error::RenderError;
-use crate::render::aged_cache::AgedCache;
+use crate::render::resources::aged_cache::AgedCache;
 
 /// A copy of a texture's texels, rows unpadded.
 pub struct Readback {
-    /// Width in texels.
-    pub width: u32,
-    /// Height in texels.
-    pub height: u32,
-    /// Bytes per texel.
-    pub bytes_per_texel: u32,
-    /// Tightly packed rows.
+    /// Tightly packed rows (width x bytes per texel each).
     pub data: Vec<u8>,
 }
 
@@ -103,12 +97,7 @@ impl ReadbackBuffer {
             }
         }
         self.buffer.unmap();
-        Ok(Readback {
-            width: self.width,
-            height: self.height,
-            bytes_per_texel: self.bytes_per_texel,
-            data,
-        })
+        Ok(Readback { data })
     }
 }
 
@@ -138,10 +127,5 @@ impl ReadbackPool {
             .get_or_make((slot, width, height, bytes_per_texel), || {
                 ReadbackBuffer::new(device, width, height, bytes_per_texel)
             })
-    }
-
-    /// How many buffers were ever made (flat while frames reuse them).
-    pub fn created(&self) -> usize {
-        self.buffers.created()
     }
 }

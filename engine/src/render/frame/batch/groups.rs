@@ -2,8 +2,8 @@
 //! its pipeline key) and its mesh's rank (the mesh's index in first-seen order).
 
 use crate::light::LightKind;
-use crate::render::extract::{packed_sources, ExtractedFrame};
-use crate::render::pipelines::PipelineKey;
+use crate::render::frame::extract::{packed_sources, ExtractedFrame};
+use crate::render::shaders::pipelines::PipelineKey;
 use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
 use rustc_hash::FxHashMap;

@@ -3,9 +3,8 @@
 //! the per-frame data and the upload are all generated from that one table, so adding an
 //! array is one line there (plus its `var<storage>` in `interface.wgsl`, which a test checks).
 
-use crate::render::prepare::FrameStaging;
-use crate::render::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
-use crate::render::storage_array::{StorageArray, Upload};
+use crate::render::frame::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
+use crate::render::frame::storage_array::{StorageArray, Upload};
 
 /// Binding of the frame uniform ([`FrameRaw`]).
 pub const FRAME_UNIFORM_BINDING: u32 = 0;
@@ -82,15 +81,33 @@ frame_arrays! {
     waves: WaveRaw = binding 5, initial 16;
 }
 
-/// The GPU side of bind group 0: the frame uniform and the storage arrays, with the CPU
-/// staging of what they receive.
+/// The bind group layout of group 0 and the pipeline layout every program shares.
+pub struct Layouts {
+    /// Group 0: frame uniform; light, instance, material, light-index and wave storage.
+    pub frame: wgpu::BindGroupLayout,
+    /// The pipeline layout.
+    pub pipeline: wgpu::PipelineLayout,
+}
+
+impl Layouts {
+    /// Creates the layouts from the table.
+    pub fn new(device: &wgpu::Device) -> Self {
+        let frame = FrameBindings::layout(device);
+        let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("engine"),
+            bind_group_layouts: &[Some(&frame)],
+            immediate_size: 0,
+        });
+        Self { frame, pipeline }
+    }
+}
+
+/// The GPU side of bind group 0: the frame uniform and the storage arrays.
 pub struct FrameBindings {
     /// The frame uniform.
     pub frame: wgpu::Buffer,
     /// The storage arrays.
     pub arrays: FrameArrays,
-    /// This frame's data in GPU form, built by prepare (allocations reused across frames).
-    pub staging: FrameStaging,
 }
 
 impl FrameBindings {
@@ -104,7 +121,6 @@ impl FrameBindings {
                 mapped_at_creation: false,
             }),
             arrays: FrameArrays::new(device),
-            staging: FrameStaging::default(),
         }
     }
 

@@ -4,13 +4,14 @@
 use glam::Vec4;
 
 use crate::error::RenderError;
-use crate::render::extract::extract;
+use crate::render::frame::extract::extract;
+use crate::render::frame::prepared::PreparedFrame;
 use crate::render::graph::RenderGraph;
-use crate::render::pipelines::{PassKind, DEPTH_FORMAT, PROBE_FORMAT};
-use crate::render::prepare::PreparedFrame;
-use crate::render::readback::{Readback, ReadbackBuffer};
-use crate::render::renderer::{begin_pass, Renderer};
-use crate::render::targets::TargetDesc;
+use crate::render::passes::main::begin_pass;
+use crate::render::passes::readback::{Readback, ReadbackBuffer};
+use crate::render::renderer::Renderer;
+use crate::render::resources::targets::TargetDesc;
+use crate::render::shaders::pipelines::{PassKind, DEPTH_FORMAT, PROBE_FORMAT};
 use crate::scene::Scene;
 
 /// The lit colours of one vertex, exactly as the vertex stage output them.

@@ -4,7 +4,7 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::mesh::MeshData;
-use crate::render::extract::{is_affine, ExtractedFrame};
+use crate::render::frame::extract::{is_affine, ExtractedFrame};
 
 /// Camera-space bounding sphere of an object (centre, radius, largest axis scale), `None`
 /// when `view_from_object` is not affine (a projective matrix has no bounded image).

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 
 use crate::error::RenderError;
-use crate::render::simple_pipeline::{simple_pipeline, SimplePipeline};
+use crate::render::shaders::simple_pipeline::{simple_pipeline, SimplePipeline};
 
 /// The present shader.
 pub const PRESENT_WGSL: &str = include_str!("present.wgsl");

@@ -2,8 +2,8 @@
 
 use super::buckets::HOLE;
 use super::{Batch, DrawItem, Staged};
-use crate::render::extract::ExtractedFrame;
-use crate::render::pipelines::PipelineKey;
+use crate::render::frame::extract::ExtractedFrame;
+use crate::render::shaders::pipelines::PipelineKey;
 
 impl Batch {
     /// Empties the batch for a frame with `light_count` lights (the full light list,

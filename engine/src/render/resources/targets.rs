@@ -1,7 +1,7 @@
 //! `TargetPool`: transient render targets, allocated once per description, reused across
 //! frames, freed when no frame used them for a while.
 
-use crate::render::aged_cache::AgedCache;
+use crate::render::resources::aged_cache::AgedCache;
 
 /// What a transient target is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -17,7 +17,7 @@ pub struct TargetDesc {
 }
 
 /// Owns transient targets keyed by description; targets of sizes no frame used for
-/// [`crate::render::aged_cache::KEEP_FRAMES`] frames are freed.
+/// [`crate::render::resources::aged_cache::KEEP_FRAMES`] frames are freed.
 #[derive(Default)]
 pub struct TargetPool {
     targets: AgedCache<TargetDesc, (wgpu::Texture, wgpu::TextureView)>,

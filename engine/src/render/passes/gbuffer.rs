@@ -4,10 +4,10 @@
 use glam::{Vec3, Vec4};
 
 use crate::error::RenderError;
-use crate::render::extract::extract;
-use crate::render::pipelines::{self, PassKind};
-use crate::render::probe::{texel, FloatPass};
+use crate::render::frame::extract::extract;
+use crate::render::passes::probe::{texel, FloatPass};
 use crate::render::renderer::Renderer;
+use crate::render::shaders::pipelines::{self, PassKind};
 use crate::scene::Scene;
 
 /// Per-pixel lighting inputs and outputs of one frame, row-major, `width * height` each.

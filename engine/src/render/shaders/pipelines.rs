@@ -2,8 +2,7 @@
 //! program pass (the cache that builds them on first use is `pipeline_cache`).
 
 use crate::program_library::SourceHash;
-use crate::render::frame_bindings::FrameBindings;
-use crate::render::raw::VertexRaw;
+use crate::render::frame::raw::VertexRaw;
 use crate::render::shaders::{self, Features, Variant};
 use crate::render_states::{CompareFunc, CullMode, LightingMode, RenderStates};
 
@@ -66,27 +65,6 @@ impl PipelineKey {
     }
 }
 
-/// The bind group layout shared by every program.
-pub struct Layouts {
-    /// Group 0: frame uniform; light, instance, material, light-index and wave storage.
-    pub frame: wgpu::BindGroupLayout,
-    /// The pipeline layout.
-    pub pipeline: wgpu::PipelineLayout,
-}
-
-impl Layouts {
-    /// Creates the layouts.
-    pub fn new(device: &wgpu::Device) -> Self {
-        let frame = FrameBindings::layout(device);
-        let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("engine"),
-            bind_group_layouts: &[Some(&frame)],
-            immediate_size: 0,
-        });
-        Self { frame, pipeline }
-    }
-}
-
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
     0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2
 ];
@@ -107,7 +85,7 @@ fn compare(f: CompareFunc) -> wgpu::CompareFunction {
 /// Builds the render pipeline of `key` (pass and states) from its validated `module`.
 pub fn build_pipeline(
     device: &wgpu::Device,
-    layouts: &Layouts,
+    layout: &wgpu::PipelineLayout,
     module: &wgpu::ShaderModule,
     key: PipelineKey,
     label: &str,
@@ -147,7 +125,7 @@ pub fn build_pipeline(
     });
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(label),
-        layout: Some(&layouts.pipeline),
+        layout: Some(layout),
         vertex: wgpu::VertexState {
             module,
             entry_point: Some(vs),

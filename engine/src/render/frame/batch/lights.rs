@@ -8,7 +8,7 @@ use std::hash::BuildHasher;
 use glam::Vec3;
 
 use crate::light::LightKind;
-use crate::render::extract::ExtractedLight;
+use crate::render::frame::extract::ExtractedLight;
 use rustc_hash::{FxBuildHasher, FxHashMap};
 
 /// Lights sorted by camera-space x, for culling by a sweep: an object tests only the

@@ -14,81 +14,19 @@
 //! bucket; a moving camera re-uploads nothing but the frame uniform and the lights
 //! (instances are in world space unless the view is not rigid). Meshes upload once.
 
-mod staging;
-
-use std::ops::Range;
 use std::time::Instant;
 
 use crate::error::RenderError;
 use crate::program_library::SourceHash;
-use crate::render::batch::{Batch, RenderOptions};
-use crate::render::extract::ExtractedFrame;
-use crate::render::frame_bindings::FrameBindings;
-use crate::render::mesh_cache::MeshSlot;
-use crate::render::pipelines::{PassKind, PipelineKey};
+use crate::render::frame::batch::{Batch, RenderOptions};
+use crate::render::frame::bindings::FrameBindings;
+use crate::render::frame::extract::ExtractedFrame;
 use crate::render::renderer::Renderer;
+use crate::render::shaders::pipelines::{PassKind, PipelineKey};
 use crate::render_states::ShadeMode;
 use crate::scene::Scene;
 
-pub use staging::{instance_raws, FrameStaging};
-
-/// One recorded draw: the mesh slot and the instance range.
-pub struct PreparedDraw {
-    /// Where the mesh is in the shared buffers.
-    pub slot: MeshSlot,
-    /// Instances drawn.
-    pub instances: Range<u32>,
-}
-
-/// A frame ready to record: everything a bare wgpu loop needs to draw it.
-pub struct PreparedFrame {
-    /// The draws, in order.
-    pub draws: Vec<PreparedDraw>,
-    /// The pipelines: for each draw, one per pass kind asked of `prepare`, in that order
-    /// (see [`PreparedFrame::pipeline`]).
-    pub pipelines: Vec<wgpu::RenderPipeline>,
-    /// Number of pass kinds asked of `prepare` (pipelines per draw).
-    pub passes: usize,
-    /// Group 0 (frame, lights, instances, materials, light indices).
-    pub bind_group: wgpu::BindGroup,
-    /// The shared vertex buffer.
-    pub vertex_buffer: wgpu::Buffer,
-    /// The shared index buffer (u32).
-    pub index_buffer: wgpu::Buffer,
-}
-
-impl PreparedFrame {
-    /// The pipeline of draw number `draw` for pass kind number `kind`.
-    pub fn pipeline(&self, draw: usize, kind: usize) -> &wgpu::RenderPipeline {
-        &self.pipelines[draw * self.passes + kind]
-    }
-
-    /// Records every draw with its pipeline for pass kind number `kind`: indexed triangles,
-    /// or all vertices as points when `indexed` is false (the probe).
-    pub fn record(&self, pass: &mut wgpu::RenderPass<'_>, kind: usize, indexed: bool) {
-        pass.set_bind_group(0, &self.bind_group, &[]);
-        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
-        if indexed {
-            pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
-        }
-        for (i, d) in self.draws.iter().enumerate() {
-            pass.set_pipeline(self.pipeline(i, kind));
-            let s = d.slot;
-            if indexed {
-                pass.draw_indexed(
-                    s.first_index..s.first_index + s.index_count,
-                    s.base_vertex as i32,
-                    d.instances.clone(),
-                );
-            } else {
-                pass.draw(
-                    s.base_vertex..s.base_vertex + s.vertex_count,
-                    d.instances.clone(),
-                );
-            }
-        }
-    }
-}
+use crate::render::frame::prepared::{PreparedDraw, PreparedFrame};
 
 impl Renderer {
     /// Batches and uploads `frame`, returning its draws with a pipeline for each of
@@ -150,8 +88,8 @@ impl Renderer {
         let FrameBindings {
             frame: uniform,
             arrays,
-            staging,
         } = &mut self.bindings;
+        let staging = &mut self.staging;
         staging.build(frame, b, |d| draws[d].slot.base_vertex);
         let queue = &self.gpu.queue;
         queue.write_buffer(uniform, 0, bytemuck::bytes_of(&staging.frame));
@@ -249,7 +187,7 @@ impl Renderer {
             for &pass in passes {
                 pipelines.push(self.pipelines.get(
                     &device,
-                    &self.layouts,
+                    &self.layouts.pipeline,
                     &scene.programs,
                     PipelineKey { pass, ..main },
                 )?);

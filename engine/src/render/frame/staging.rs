@@ -5,10 +5,10 @@ use glam::Mat4;
 
 use crate::light::LightKind;
 use crate::material::Material;
-use crate::render::batch::{Batch, Instance};
-use crate::render::extract::{normal_matrix, ExtractedFrame, ExtractedLight, ExtractedWave};
-use crate::render::frame_bindings::FrameArrayData;
-use crate::render::raw::*;
+use crate::render::frame::batch::{Batch, Instance};
+use crate::render::frame::bindings::FrameArrayData;
+use crate::render::frame::extract::{normal_matrix, ExtractedFrame, ExtractedLight, ExtractedWave};
+use crate::render::frame::raw::*;
 
 /// The GPU forms of one frame: the frame uniform and the storage arrays prepare builds
 /// (the light lists come from the batch as they are). Rebuilt every frame into the same
@@ -199,8 +199,8 @@ mod tests {
     use super::*;
     use crate::mesh::MeshData;
     use crate::program_library::SourceHash;
-    use crate::render::batch::DrawItem;
-    use crate::render::pipelines::PipelineKey;
+    use crate::render::frame::batch::DrawItem;
+    use crate::render::shaders::pipelines::PipelineKey;
     use crate::render::shaders::Features;
     use crate::render_states::RenderStates;
     use crate::water::SinCos;

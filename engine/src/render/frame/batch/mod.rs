@@ -28,8 +28,8 @@ use std::sync::Arc;
 use glam::{Mat3, Mat4};
 
 use crate::mesh::MeshData;
-use crate::render::extract::{ExtractedFrame, ExtractedObject};
-use crate::render::pipelines::PipelineKey;
+use crate::render::frame::extract::{ExtractedFrame, ExtractedObject};
+use crate::render::shaders::pipelines::PipelineKey;
 use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
 use crate::water::SinCos;
@@ -89,7 +89,7 @@ pub struct Instance {
     /// space ([`ExtractedFrame::camera_space_instances`]).
     pub instance_from_object: Mat4,
     /// The normal matrix of `instance_from_object` (see
-    /// [`normal_matrix`](crate::render::extract::normal_matrix)).
+    /// [`normal_matrix`](crate::render::frame::extract::normal_matrix)).
     pub normal_from_object: Mat3,
     /// Index into the frame's materials.
     pub material: u32,
@@ -98,7 +98,7 @@ pub struct Instance {
     /// The mesh has colour2.
     pub has_color2: bool,
     /// Effective material sources (see
-    /// [`packed_sources`](crate::render::extract::packed_sources)).
+    /// [`packed_sources`](crate::render::frame::extract::packed_sources)).
     pub sources: u32,
     /// First entry of its light list in [`Batch::light_indices`].
     pub light_offset: u32,

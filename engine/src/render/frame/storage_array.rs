@@ -8,7 +8,7 @@
 //! or above what is needed, and everything is written; the caller must then rebuild the
 //! bind group.
 
-use crate::render::grow_buffer::GrowBuffer;
+use crate::render::resources::grow_buffer::GrowBuffer;
 
 /// Equal elements between two changed runs that still join them into one write.
 pub const JOIN_GAP: usize = 4;
@@ -46,21 +46,6 @@ impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
             mirror: Vec::new(),
             runs: Vec::new(),
         }
-    }
-
-    /// The binding number in group 0.
-    pub fn binding(&self) -> u32 {
-        self.binding
-    }
-
-    /// The GPU buffer (replaced when it grows).
-    pub fn buffer(&self) -> &wgpu::Buffer {
-        &self.buffer.buffer
-    }
-
-    /// Capacity in elements.
-    pub fn capacity(&self) -> usize {
-        (self.buffer.capacity() / std::mem::size_of::<T>() as u64) as usize
     }
 
     /// The bind-group entry of this array.

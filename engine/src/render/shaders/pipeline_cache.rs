@@ -16,7 +16,7 @@ use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::error::{RenderError, ShaderError};
 use crate::program_library::{ProgramLibrary, SourceHash};
-use crate::render::pipelines::{build_pipeline, entry_points, Layouts, PipelineKey};
+use crate::render::shaders::pipelines::{build_pipeline, entry_points, PipelineKey};
 use crate::render::shaders::{self, Variant};
 
 /// Frames (`Renderer::render_frame` calls) an entry may go unused before
@@ -94,7 +94,7 @@ impl PipelineCache {
     pub fn get(
         &mut self,
         device: &wgpu::Device,
-        layouts: &Layouts,
+        layout: &wgpu::PipelineLayout,
         programs: &ProgramLibrary,
         key: PipelineKey,
     ) -> Result<wgpu::RenderPipeline, RenderError> {
@@ -125,7 +125,7 @@ impl PipelineCache {
                     });
                 }
                 let label = format!("module {:016x} {:?}", module_hash.0, key.pass);
-                let p = build_pipeline(device, layouts, &module.module, key, &label);
+                let p = build_pipeline(device, layout, &module.module, key, &label);
                 self.shared.insert(shared, p.clone());
                 p
             }

@@ -10,7 +10,7 @@
 
 use super::groups::Groups;
 use super::Staged;
-use crate::render::pipelines::PipelineKey;
+use crate::render::shaders::pipelines::PipelineKey;
 use rustc_hash::FxHashMap;
 
 /// Marks an unused instance slot in the draw order.

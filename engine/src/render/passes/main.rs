@@ -1,0 +1,140 @@
+//! The main frame's graph: main -> overlay (when there is text) -> readback and/or
+//! present, and the render-pass helper every engine pass begins with.
+
+use glam::Vec4;
+
+use crate::error::RenderError;
+use crate::overlay::{OverlayPass, PreparedOverlay};
+use crate::render::frame::prepared::PreparedFrame;
+use crate::render::graph::{PassContext, RenderGraph, Resource, TextureHandle};
+use crate::render::passes::present::PresentPass;
+use crate::render::passes::readback::ReadbackBuffer;
+use crate::render::resources::targets::TargetDesc;
+use crate::render::shaders::pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
+
+/// What the main frame's graph is built from.
+pub(crate) struct MainFrame<'a, 'e> {
+    pub(crate) device: &'a wgpu::Device,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) clear: Vec4,
+    pub(crate) prepared: &'a PreparedFrame,
+    pub(crate) overlay: Option<(&'a PreparedOverlay, &'a OverlayPass)>,
+    pub(crate) readback: Option<&'a ReadbackBuffer>,
+    pub(crate) present: Option<(
+        &'a wgpu::TextureView,
+        wgpu::TextureFormat,
+        &'a mut PresentPass,
+    )>,
+    pub(crate) present_error: &'e mut Option<RenderError>,
+}
+
+/// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
+/// the outputs the request asks for (the colour target itself when nothing else).
+pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) -> Vec<Resource> {
+    let target = |name, format| TargetDesc {
+        name,
+        width: f.width,
+        height: f.height,
+        format,
+    };
+    let color = graph.create_texture("color", target("color", COLOR_FORMAT));
+    let depth = graph.create_texture("depth", target("depth", DEPTH_FORMAT));
+    let mut main = graph.add_pass("main");
+    let color = main.write(color);
+    let depth = main.write(depth);
+    let (clear, prepared) = (f.clear, f.prepared);
+    main.record(move |ctx| {
+        let mut pass = begin_pass(ctx, "main", &[color], Some(depth), clear_color(clear));
+        prepared.record(&mut pass, 0, true);
+    });
+    let mut color_out = color;
+    if let Some((overlay, pass)) = f.overlay {
+        let mut p = graph.add_pass("overlay");
+        color_out = p.modify(color);
+        p.record(move |ctx| pass.record(ctx.encoder, ctx.view(color_out), overlay));
+    }
+    let mut outputs = Vec::new();
+    if let Some(rb) = f.readback {
+        let image = graph.import_buffer("image", rb.buffer());
+        let mut p = graph.add_pass("readback");
+        p.read(color_out);
+        let image = p.write_buffer(image);
+        p.record(move |ctx| {
+            if let Some(texture) = ctx.texture(color_out) {
+                rb.record(ctx.encoder, texture);
+            }
+        });
+        outputs.push(image.into());
+    }
+    if let Some((view, format, present)) = f.present {
+        let surface = graph.import_texture("surface", None, view);
+        let mut p = graph.add_pass("present");
+        p.read(color_out);
+        let surface = p.write(surface);
+        let (device, error) = (f.device, f.present_error);
+        p.record(move |ctx| {
+            let source = ctx.view(color_out).clone();
+            if let Err(e) = present.record(device, ctx.encoder, &source, ctx.view(surface), format)
+            {
+                *error = Some(e);
+            }
+        });
+        outputs.push(surface.into());
+    }
+    if outputs.is_empty() {
+        outputs.push(color_out.into());
+    }
+    outputs
+}
+
+/// The clear colour of the main pass.
+fn clear_color(c: Vec4) -> wgpu::Color {
+    wgpu::Color {
+        r: c.x as f64,
+        g: c.y as f64,
+        b: c.z as f64,
+        a: c.w as f64,
+    }
+}
+
+/// Begins a render pass that clears `colors` to `clear` and `depth` to 1.
+pub(crate) fn begin_pass<'p>(
+    ctx: &'p mut PassContext<'_>,
+    label: &'static str,
+    colors: &[TextureHandle],
+    depth: Option<TextureHandle>,
+    clear: wgpu::Color,
+) -> wgpu::RenderPass<'p> {
+    let res = ctx.resources;
+    let attachments: Vec<_> = colors
+        .iter()
+        .map(|&c| {
+            Some(wgpu::RenderPassColorAttachment {
+                view: res.view(c),
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: wgpu::StoreOp::Store,
+                },
+            })
+        })
+        .collect();
+    let depth_stencil_attachment = depth.map(|d| wgpu::RenderPassDepthStencilAttachment {
+        view: res.view(d),
+        depth_ops: Some(wgpu::Operations {
+            load: wgpu::LoadOp::Clear(1.0),
+            store: wgpu::StoreOp::Store,
+        }),
+        stencil_ops: None,
+    });
+    ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &attachments,
+        depth_stencil_attachment,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
