@@ -34,11 +34,11 @@ pub enum ProgramKind {
     /// `fn object_surface(input: VertexInput) -> ObjectSurface` (object-space position and
     /// normal) and `fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) ->
     /// vec4<f32>`; the engine adds `vs_main`/`fs_main` (per vertex and per pixel), the
-    /// G-buffer and the probe entry points (`render/templates/lit*.wgsl`).
+    /// G-buffer and the probe entry points (`render/shaders/templates/lit*.wgsl`).
     Lit,
     /// Unlit: the body defines `fn unlit_vertex(input: VertexInput) -> UnlitVertex` (clip
     /// position, colour, probe value); the engine adds the entry points
-    /// (`render/templates/unlit*.wgsl`).
+    /// (`render/shaders/templates/unlit*.wgsl`).
     Unlit,
     /// The body defines its own entry points: `vs_main`/`fs_main`, plus
     /// `vs_probe`/`fs_probe` to be probed (user WGSL registered with `register_wgsl`).
@@ -47,7 +47,7 @@ pub enum ProgramKind {
 }
 
 /// A program's WGSL body. It is appended to the engine's shared interface (bind groups,
-/// vertex input, lighting helpers: `render/interface.wgsl`, `render/lighting.wgsl`), and
+/// vertex input, lighting helpers: `render/shaders/interface.wgsl`, `render/shaders/lighting.wgsl`), and
 /// followed by its kind's entry points.
 #[derive(Clone, Debug)]
 pub struct ProgramSource {

@@ -1,6 +1,6 @@
 //! D3D9 fixed-function vertex lighting in f64: the independent CPU reference.
 //!
-//! Mirrors `render/lighting.wgsl` function for function and line for line, but in f64 and
+//! Mirrors `render/shaders/lighting.wgsl` function for function and line for line, but in f64 and
 //! from the components themselves (matrices, light transforms and cosines are recomputed
 //! here in f64), so the GPU path is checked against the equations, not against itself.
 

@@ -1,4 +1,4 @@
-//! The water programs' sin/cos modes (`render/sincos.wgsl`) mirrored in f32 on the CPU, and
+//! The water programs' sin/cos modes (`render/shaders/sincos.wgsl`) mirrored in f32 on the CPU, and
 //! the seed's formulas in f64, so each mode's error bound is measured, not assumed.
 
 use crate::water::SinCos;

@@ -1,5 +1,5 @@
 // The engine's shader interface, shared by every program (prepended to each program body).
-// Its structs have #[repr(C)] twins in render/raw.rs; keep both in step.
+// Its structs have #[repr(C)] twins in render/frame/raw.rs; keep both in step.
 //
 // Draws are instanced: each instance (one entity) has its transform, material index, mesh
 // colour flags and light list in storage buffers, indexed by @builtin(instance_index).
