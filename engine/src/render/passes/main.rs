@@ -8,7 +8,7 @@ use crate::overlay::{OverlayPass, PreparedOverlay};
 use crate::render::frame::prepared::PreparedFrame;
 use crate::render::graph::{PassContext, RenderGraph, Resource, TextureHandle};
 use crate::render::passes::present::PresentPass;
-use crate::render::passes::readback::ReadbackBuffer;
+use crate::render::passes::readback::{readback_pass, ReadbackBuffer};
 use crate::render::resources::targets::TargetDesc;
 use crate::render::shaders::pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
 
@@ -56,16 +56,7 @@ pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) 
     }
     let mut outputs = Vec::new();
     if let Some(rb) = f.readback {
-        let image = graph.import_buffer("image", rb.buffer());
-        let mut p = graph.add_pass("readback");
-        p.read(color_out);
-        let image = p.write_buffer(image);
-        p.record(move |ctx| {
-            if let Some(texture) = ctx.texture(color_out) {
-                rb.record(ctx.encoder, texture);
-            }
-        });
-        outputs.push(image.into());
+        outputs.push(readback_pass(graph, "readback", "image", color_out, rb).into());
     }
     if let Some((view, format, present)) = f.present {
         let surface = graph.import_texture("surface", None, view);

@@ -8,7 +8,7 @@ use crate::render::frame::extract::extract;
 use crate::render::frame::prepared::PreparedFrame;
 use crate::render::graph::RenderGraph;
 use crate::render::passes::main::begin_pass;
-use crate::render::passes::readback::{Readback, ReadbackBuffer};
+use crate::render::passes::readback::{readback_pass, Readback, ReadbackBuffer};
 use crate::render::renderer::Renderer;
 use crate::render::resources::targets::TargetDesc;
 use crate::render::shaders::pipelines::{PassKind, DEPTH_FORMAT, PROBE_FORMAT};
@@ -88,15 +88,7 @@ impl Renderer {
                 prepared.record(&mut rp, kind, triangles);
             });
             for (color, rb) in colors.into_iter().zip(rbs) {
-                let sink = graph.import_buffer("float_data", rb.buffer());
-                let mut copy = graph.add_pass("float_readback");
-                copy.read(color);
-                let sink = copy.write_buffer(sink);
-                copy.record(move |ctx| {
-                    if let Some(texture) = ctx.texture(color) {
-                        rb.record(ctx.encoder, texture);
-                    }
-                });
+                let sink = readback_pass(&mut graph, "float_readback", "float_data", color, rb);
                 outputs.push(sink.into());
             }
         }

@@ -1,6 +1,7 @@
 //! Copying a texture back to the CPU.
 
 use crate::error::RenderError;
+use crate::render::graph::{BufferHandle, RenderGraph, TextureHandle};
 use crate::render::resources::aged_cache::AgedCache;
 
 /// A copy of a texture's texels, rows unpadded.
@@ -128,4 +129,25 @@ impl ReadbackPool {
                 ReadbackBuffer::new(device, width, height, bytes_per_texel)
             })
     }
+}
+
+/// Declares a pass copying `color` into `rb` (imported as buffer `name`); returns the
+/// buffer version it writes (the frame's output).
+pub fn readback_pass<'a>(
+    graph: &mut RenderGraph<'a>,
+    pass: &'static str,
+    name: &'static str,
+    color: TextureHandle,
+    rb: &'a ReadbackBuffer,
+) -> BufferHandle {
+    let sink = graph.import_buffer(name, rb.buffer());
+    let mut p = graph.add_pass(pass);
+    p.read(color);
+    let sink = p.write_buffer(sink);
+    p.record(move |ctx| {
+        if let Some(texture) = ctx.texture(color) {
+            rb.record(ctx.encoder, texture);
+        }
+    });
+    sink
 }

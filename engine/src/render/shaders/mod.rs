@@ -16,8 +16,8 @@ mod variant;
 
 pub use compose::{compose, prelude_lines, preprocess, PreprocessError};
 pub use validate::{
-    has_entry_points, has_probe, validate_composed, validate_program, validate_variant,
-    validate_wgsl, GBUFFER_ENTRY_POINTS, PROBE_ENTRY_POINTS,
+    compose_program, has_entry_points, has_probe, validate_composed, validate_program,
+    validate_variant, validate_wgsl, GBUFFER_ENTRY_POINTS, PROBE_ENTRY_POINTS,
 };
 pub use variant::{
     feature_names, variant_name, FeatureFlag, Features, Variant, FEATURE_TABLE, LIGHTING_MODES,

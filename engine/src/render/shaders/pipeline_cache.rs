@@ -14,7 +14,7 @@
 
 use rustc_hash::{FxHashMap, FxHashSet};
 
-use crate::error::{RenderError, ShaderError};
+use crate::error::RenderError;
 use crate::program_library::{ProgramLibrary, SourceHash};
 use crate::render::shaders::pipelines::{build_pipeline, entry_points, PipelineKey};
 use crate::render::shaders::{self, Variant};
@@ -153,13 +153,7 @@ impl PipelineCache {
         let source = programs
             .by_hash(program)
             .ok_or(RenderError::UnknownProgramSource(program.0))?;
-        let text = shaders::compose(source, variant).map_err(|e| ShaderError {
-            program: source.name.clone(),
-            variant: variant.name(),
-            line: e.line,
-            column: 1,
-            message: e.message,
-        })?;
+        let text = shaders::compose_program(source, variant)?;
         let hash = SourceHash::of(&text);
         if let std::collections::hash_map::Entry::Vacant(slot) = self.modules.entry(hash) {
             let naga = shaders::validate_composed(source, variant, &text)?;

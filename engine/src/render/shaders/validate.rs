@@ -11,14 +11,19 @@ pub fn validate_variant(
     source: &ProgramSource,
     variant: Variant,
 ) -> Result<naga::Module, ShaderError> {
-    let text = compose(source, variant).map_err(|e| ShaderError {
+    let text = compose_program(source, variant)?;
+    validate_composed(source, variant, &text)
+}
+
+/// [`compose`] with a preprocessor error reported as a [`ShaderError`] of the program.
+pub fn compose_program(source: &ProgramSource, variant: Variant) -> Result<String, ShaderError> {
+    compose(source, variant).map_err(|e| ShaderError {
         program: source.name.clone(),
         variant: variant.name(),
         line: e.line,
         column: 1,
         message: e.message,
-    })?;
-    validate_composed(source, variant, &text)
+    })
 }
 
 /// Parses and validates `text`, the composed module of `source` in `variant` (see
