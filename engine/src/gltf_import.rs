@@ -12,10 +12,16 @@
 
 use std::path::{Path, PathBuf};
 
-use glam::{Mat4, Vec2, Vec3, Vec4};
+use glam::{Mat4, Vec3, Vec4};
 
 use crate::material::Material;
 use crate::mesh::{MeshData, Vertex};
+
+mod accessor;
+mod primitive;
+mod structure;
+
+pub use primitive::computed_normals;
 
 /// A glTF file could not be imported.
 #[derive(Debug, thiserror::Error)]
@@ -85,6 +91,11 @@ impl GltfModel {
 }
 
 /// Loads a `.gltf` or `.glb` file.
+///
+/// Malformed files are errors naming the element (`accessor N (...)`, `mesh M primitive
+/// P`, `node N`, ...), never panics: the JSON's references, types and byte ranges are
+/// checked before the `gltf` crate's validation and reader run, and NaN or infinite node
+/// transforms or vertex values are rejected.
 pub fn load_gltf(path: impl AsRef<Path>) -> Result<GltfModel, GltfError> {
     let path = path.as_ref();
     let err = |message: String| GltfError {
@@ -92,11 +103,31 @@ pub fn load_gltf(path: impl AsRef<Path>) -> Result<GltfModel, GltfError> {
         message,
     };
     let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
-    let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| err(format!("not valid glTF: {e}")))?;
+    let gltf = parse(&bytes).map_err(err)?;
     let dir = path.parent().unwrap_or(Path::new("."));
     let buffers = load_buffers(&gltf, dir).map_err(err)?;
+    let parts = collect_parts(&gltf.document, &buffers).map_err(err)?;
+    if parts.is_empty() {
+        return Err(err("no meshes in the default scene".into()));
+    }
+    Ok(GltfModel { parts })
+}
+
+/// Parses without the `gltf` crate's validation, checks what the import follows
+/// ([`structure::check_document`]), then runs the crate's validation.
+fn parse(bytes: &[u8]) -> Result<gltf::Gltf, String> {
+    let not_valid = |e: gltf::Error| format!("not valid glTF: {e}");
+    let gltf::Gltf { document, blob } =
+        gltf::Gltf::from_slice_without_validation(bytes).map_err(not_valid)?;
+    structure::check_document(document.as_json())?;
+    let document = gltf::Document::from_json(document.into_json()).map_err(not_valid)?;
+    Ok(gltf::Gltf { document, blob })
+}
+
+/// The primitives of the default scene's nodes (every node when the file has no scene),
+/// with the nodes' world transforms.
+fn collect_parts(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<Vec<GltfPart>, String> {
     let mut parts = Vec::new();
-    let document = &gltf.document;
     let roots: Vec<gltf::Node> = match document.default_scene().or(document.scenes().next()) {
         Some(scene) => scene.nodes().collect(),
         None => document.nodes().collect(),
@@ -106,45 +137,78 @@ pub fn load_gltf(path: impl AsRef<Path>) -> Result<GltfModel, GltfError> {
         roots.into_iter().map(|n| (n, Mat4::IDENTITY, 0)).collect();
     while let Some((node, parent, depth)) = stack.pop() {
         if depth > 64 {
-            return Err(err("node hierarchy deeper than 64 (a cycle?)".into()));
+            return Err("node hierarchy deeper than 64 (a cycle?)".into());
         }
         let local = Mat4::from_cols_array_2d(&node.transform().matrix());
         let world_rh = parent * local;
+        if !world_rh.is_finite() {
+            return Err(format!(
+                "node {}: world transform is not finite (its and its ancestors' transforms \
+                 overflow f32)",
+                node.index()
+            ));
+        }
         if let Some(mesh) = node.mesh() {
             for primitive in mesh.primitives() {
-                let name = format!(
-                    "{} / {} / primitive {}",
-                    node.name().unwrap_or("node"),
-                    mesh.name().unwrap_or("mesh"),
-                    primitive.index()
-                );
-                let data = read_primitive(&primitive, &buffers, mesh.index())
-                    .map_err(|m| err(format!("{name}: {m}")))?;
-                let base = primitive
-                    .material()
-                    .pbr_metallic_roughness()
-                    .base_color_factor();
-                let base = Vec4::from_array(base);
-                parts.push(GltfPart {
-                    name,
-                    mesh: data,
-                    world_from_object: mirror * world_rh * mirror,
-                    material: Material {
-                        diffuse: base,
-                        ambient: base,
-                        ..Default::default()
-                    },
-                });
+                let mut part = read_part(&node, &mesh, &primitive, buffers)?;
+                part.world_from_object = mirror * world_rh * mirror;
+                let site = format!("mesh {} primitive {}", mesh.index(), primitive.index());
+                check_world_positions(&part, node.index(), &site)?;
+                parts.push(part);
             }
         }
         for child in node.children() {
             stack.push((child, world_rh, depth + 1));
         }
     }
-    if parts.is_empty() {
-        return Err(err("no meshes in the default scene".into()));
+    Ok(parts)
+}
+
+/// One primitive as a part (identity transform) with its base colour material.
+fn read_part(
+    node: &gltf::Node,
+    mesh: &gltf::Mesh,
+    primitive: &gltf::Primitive,
+    buffers: &[Vec<u8>],
+) -> Result<GltfPart, String> {
+    let name = format!(
+        "{} / {} / primitive {}",
+        node.name().unwrap_or("node"),
+        mesh.name().unwrap_or("mesh"),
+        primitive.index()
+    );
+    let data = primitive::read_primitive(primitive, buffers, mesh.index())?;
+    let base = primitive
+        .material()
+        .pbr_metallic_roughness()
+        .base_color_factor();
+    let base = Vec4::from_array(base);
+    Ok(GltfPart {
+        name,
+        mesh: data,
+        world_from_object: Mat4::IDENTITY,
+        material: Material {
+            diffuse: base,
+            ambient: base,
+            ..Default::default()
+        },
+    })
+}
+
+/// The part's vertices stay finite in world space (finite transforms can still overflow).
+fn check_world_positions(part: &GltfPart, node: usize, site: &str) -> Result<(), String> {
+    let m = part.world_from_object;
+    if part
+        .mesh
+        .vertices
+        .iter()
+        .all(|v| m.transform_point3(v.position).is_finite())
+    {
+        return Ok(());
     }
-    Ok(GltfModel { parts })
+    Err(format!(
+        "node {node}: its world transform moves vertices of {site} beyond the f32 range"
+    ))
 }
 
 fn load_buffers(gltf: &gltf::Gltf, dir: &Path) -> Result<Vec<Vec<u8>>, String> {
@@ -187,154 +251,6 @@ fn load_buffers(gltf: &gltf::Gltf, dir: &Path) -> Result<Vec<Vec<u8>>, String> {
         out.push(data);
     }
     Ok(out)
-}
-
-/// Checks that an accessor's elements lie inside its buffer view and buffer.
-fn check_accessor(
-    accessor: &gltf::Accessor,
-    buffers: &[Vec<u8>],
-    what: &str,
-) -> Result<(), String> {
-    let name = format!("accessor {} ({what})", accessor.index());
-    if accessor.sparse().is_some() {
-        return Err(format!("{name}: sparse accessors are not supported"));
-    }
-    let view = accessor
-        .view()
-        .ok_or_else(|| format!("{name}: has no buffer view"))?;
-    let buffer_len = buffers[view.buffer().index()].len();
-    if view.offset() + view.length() > buffer_len {
-        return Err(format!(
-            "{name}: buffer view {} (offset {} + length {}) runs past buffer {} ({} bytes)",
-            view.index(),
-            view.offset(),
-            view.length(),
-            view.buffer().index(),
-            buffer_len
-        ));
-    }
-    let size = accessor.size();
-    let stride = view.stride().unwrap_or(size);
-    if accessor.count() > 0 {
-        let end = accessor.offset() + stride * (accessor.count() - 1) + size;
-        if end > view.length() {
-            return Err(format!(
-                "{name}: {} elements of {size} bytes (stride {stride}) at offset {} need {end} bytes, buffer view {} has {}",
-                accessor.count(),
-                accessor.offset(),
-                view.index(),
-                view.length()
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn read_primitive(
-    primitive: &gltf::Primitive,
-    buffers: &[Vec<u8>],
-    mesh_index: usize,
-) -> Result<MeshData, String> {
-    use gltf::mesh::Mode;
-    for (semantic, accessor) in primitive.attributes() {
-        check_accessor(
-            &accessor,
-            buffers,
-            &format!("{semantic:?} of mesh {mesh_index}"),
-        )?;
-    }
-    if let Some(accessor) = primitive.indices() {
-        check_accessor(&accessor, buffers, &format!("indices of mesh {mesh_index}"))?;
-    }
-    let reader = primitive.reader(|b| buffers.get(b.index()).map(|d| d.as_slice()));
-    let positions: Vec<Vec3> = reader
-        .read_positions()
-        .ok_or("no POSITION attribute")?
-        .map(|p| Vec3::new(p[0], p[1], -p[2]))
-        .collect();
-    if positions.iter().any(|p| !p.is_finite()) {
-        return Err("POSITION has NaN or infinite values".into());
-    }
-    let count = positions.len();
-    let per_vertex = |name: &str, n: usize| -> Result<(), String> {
-        if n != count {
-            return Err(format!("{name} has {n} elements, POSITION has {count}"));
-        }
-        Ok(())
-    };
-    let normals: Option<Vec<Vec3>> = reader
-        .read_normals()
-        .map(|it| it.map(|n| Vec3::new(n[0], n[1], -n[2])).collect());
-    let colors: Option<Vec<Vec4>> = reader
-        .read_colors(0)
-        .map(|it| it.into_rgba_f32().map(Vec4::from_array).collect());
-    let texcoords: Option<Vec<Vec2>> = reader
-        .read_tex_coords(0)
-        .map(|it| it.into_f32().map(Vec2::from_array).collect());
-    for (name, n) in [
-        ("NORMAL", normals.as_ref().map(Vec::len)),
-        ("COLOR_0", colors.as_ref().map(Vec::len)),
-        ("TEXCOORD_0", texcoords.as_ref().map(Vec::len)),
-    ] {
-        if let Some(n) = n {
-            per_vertex(name, n)?;
-        }
-    }
-    let raw: Vec<u32> = match reader.read_indices() {
-        Some(it) => it.into_u32().collect(),
-        None => (0..count as u32).collect(),
-    };
-    if let Some(bad) = raw.iter().find(|&&i| i as usize >= count) {
-        return Err(format!("index {bad} is out of range ({count} vertices)"));
-    }
-    // Triangles as glTF gives them (counter-clockwise fronts).
-    let ccw: Vec<[u32; 3]> = match primitive.mode() {
-        Mode::Triangles => raw.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
-        Mode::TriangleStrip => (2..raw.len())
-            .map(|i| {
-                if i % 2 == 0 {
-                    [raw[i - 2], raw[i - 1], raw[i]]
-                } else {
-                    [raw[i - 1], raw[i - 2], raw[i]]
-                }
-            })
-            .collect(),
-        Mode::TriangleFan => (2..raw.len())
-            .map(|i| [raw[0], raw[i - 1], raw[i]])
-            .collect(),
-        other => {
-            return Err(format!(
-                "primitive mode {other:?} is not supported (triangles only)"
-            ))
-        }
-    };
-    // Mirroring z keeps the picture; reversing each triangle makes glTF's fronts clockwise.
-    let indices: Vec<u32> = ccw.iter().flat_map(|t| [t[0], t[2], t[1]]).collect();
-    let normals = normals.unwrap_or_else(|| computed_normals(&positions, &indices));
-    let vertices = (0..count)
-        .map(|i| Vertex {
-            position: positions[i],
-            normal: normals[i],
-            color1: colors.as_ref().map_or(Vec4::ZERO, |c| c[i]),
-            color2: Vec4::ZERO,
-            texcoord: texcoords.as_ref().map_or(Vec2::ZERO, |t| t[i]),
-        })
-        .collect();
-    Ok(MeshData::new(vertices, indices, colors.is_some(), false))
-}
-
-/// Area-weighted vertex normals of clockwise (engine) triangles.
-pub fn computed_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
-    let mut normals = vec![Vec3::ZERO; positions.len()];
-    for t in indices.chunks_exact(3) {
-        let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions[i as usize]);
-        // Clockwise seen from the front in a left-handed frame: (b - a) x (c - a) points out.
-        let n = (b - a).cross(c - a);
-        for &i in t {
-            normals[i as usize] += n;
-        }
-    }
-    normals.iter().map(|n| n.normalize_or_zero()).collect()
 }
 
 /// Decodes a data URI's base64 payload (standard alphabet, padding optional, non-zero
