@@ -137,7 +137,8 @@ fn collect_parts(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<Vec<G
         roots.into_iter().map(|n| (n, Mat4::IDENTITY, 0)).collect();
     while let Some((node, parent, depth)) = stack.pop() {
         if depth > 64 {
-            return Err("node hierarchy deeper than 64 (a cycle?)".into());
+            let n = node.index();
+            return Err(format!("node {n}: hierarchy deeper than 64 (a cycle?)"));
         }
         let local = Mat4::from_cols_array_2d(&node.transform().matrix());
         let world_rh = parent * local;

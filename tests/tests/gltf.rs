@@ -436,7 +436,7 @@ fn node_trees_must_be_trees() {
     assert_error(&path, &["node 0", "own child"]);
     let nodes = r#"{"mesh": 0, "children": [1]}, {"children": [0]}"#;
     let path = write_temp("cycle.gltf", &b.json(POSITION_ONLY, nodes));
-    assert_error(&path, &["deeper than 64"]);
+    assert_error(&path, &["node ", "deeper than 64"]);
 }
 
 #[test]
