@@ -1,7 +1,8 @@
-//! Checks of one accessor a primitive reads, before the `gltf` crate's reader touches it
+//! Checks of the accessors a primitive reads, before the `gltf` crate's reader touches them
 //! (the reader panics on element types it does not expect and its offset arithmetic is
-//! unchecked): component and element types as glTF 2.0 allows them per semantic, and the
-//! elements inside the buffer view and buffer (checked arithmetic).
+//! unchecked): component and element types as glTF 2.0 allows them per semantic (on the
+//! JSON, before the crate's validation), and the elements inside the buffer view and buffer
+//! (checked arithmetic).
 
 use gltf::accessor::{DataType, Dimensions};
 use gltf::mesh::Semantic;
@@ -56,33 +57,44 @@ impl Use {
     }
 }
 
-/// Checks `accessor`, read as `what` (e.g. `POSITION of mesh 0 primitive 1`) for `use_`:
-/// errors read `accessor N (what): problem`.
-pub(super) fn check_accessor(
-    accessor: &gltf::Accessor,
-    buffers: &[Vec<u8>],
+/// Checks the component and element types of accessor `index` of the JSON, read as
+/// `what` (e.g. `POSITION of mesh 0 primitive 1`) for `use_`; errors read `accessor N
+/// (what): problem`. Runs before the `gltf` crate's validation, which reports unknown
+/// component or element types itself.
+pub(super) fn check_types(
+    accessor: &gltf::json::Accessor,
+    index: usize,
     use_: Use,
     what: &str,
 ) -> Result<(), String> {
-    check_types(accessor, use_)
-        .and_then(|()| check_bounds(accessor, buffers))
-        .map_err(|e| format!("accessor {} ({what}): {e}", accessor.index()))
-}
-
-fn check_types(accessor: &gltf::Accessor, use_: Use) -> Result<(), String> {
-    let (data_type, dimensions) = (accessor.data_type(), accessor.dimensions());
-    let normalized = accessor.normalized();
-    if normalized && matches!(data_type, DataType::F32 | DataType::U32) {
-        return Err(format!("{data_type:?} components cannot be normalized"));
-    }
-    if !use_.admits(data_type, dimensions, normalized) {
+    use gltf::json::validation::Checked::Valid;
+    let (Valid(data_type), Valid(dimensions)) = (accessor.component_type, accessor.type_) else {
+        return Ok(());
+    };
+    let (data_type, normalized) = (data_type.0, accessor.normalized);
+    let problem = if normalized && matches!(data_type, DataType::F32 | DataType::U32) {
+        format!("{data_type:?} components cannot be normalized")
+    } else if !use_.admits(data_type, dimensions, normalized) {
         let norm = if normalized { "normalized " } else { "" };
-        return Err(format!(
+        format!(
             "{norm}{data_type:?} {dimensions:?} is not allowed here; it must be {}",
             use_.allowed()
-        ));
-    }
-    Ok(())
+        )
+    } else {
+        return Ok(());
+    };
+    Err(format!("accessor {index} ({what}): {problem}"))
+}
+
+/// Checks that the elements of `accessor` (types already checked), read as `what`, lie
+/// inside its buffer view and buffer; errors read `accessor N (what): problem`.
+pub(super) fn check_accessor(
+    accessor: &gltf::Accessor,
+    buffers: &[Vec<u8>],
+    what: &str,
+) -> Result<(), String> {
+    check_bounds(accessor, buffers)
+        .map_err(|e| format!("accessor {} ({what}): {e}", accessor.index()))
 }
 
 fn check_bounds(accessor: &gltf::Accessor, buffers: &[Vec<u8>]) -> Result<(), String> {

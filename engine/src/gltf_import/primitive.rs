@@ -83,25 +83,21 @@ fn check_values<T: Copy>(
     }
 }
 
-/// Checks the accessors of every attribute the import has rules for, and the indices.
+/// Checks the byte ranges of the accessors of every attribute the import has rules for,
+/// and of the indices (their types are checked on the JSON: [`super::structure`]).
 fn check_accessors(
     primitive: &gltf::Primitive,
     buffers: &[Vec<u8>],
     site: &str,
 ) -> Result<(), String> {
     for (semantic, accessor) in primitive.attributes() {
-        if let Some(use_) = Use::of(&semantic) {
+        if Use::of(&semantic).is_some() {
             let what = format!("{} of {site}", semantic.to_string());
-            check_accessor(&accessor, buffers, use_, &what)?;
+            check_accessor(&accessor, buffers, &what)?;
         }
     }
     if let Some(accessor) = primitive.indices() {
-        check_accessor(
-            &accessor,
-            buffers,
-            Use::Indices,
-            &format!("indices of {site}"),
-        )?;
+        check_accessor(&accessor, buffers, &format!("indices of {site}"))?;
     }
     Ok(())
 }

@@ -6,7 +6,11 @@
 //! These run before the `gltf` crate's own validation (which indexes `accessors[POSITION]`
 //! unchecked) and before any of its wrappers (which unwrap every index they follow).
 
+use gltf::json::mesh::Primitive;
+use gltf::json::validation::Checked;
 use gltf::json::Root;
+
+use super::accessor::{check_types, Use};
 
 /// Checks the cross-references and the node transforms of a parsed (unvalidated) file.
 pub(super) fn check_document(root: &Root) -> Result<(), String> {
@@ -79,22 +83,40 @@ fn check_accessors(root: &Root) -> Result<(), String> {
 }
 
 fn check_meshes(root: &Root) -> Result<(), String> {
-    let accessors = root.accessors.len();
     for (m, mesh) in root.meshes.iter().enumerate() {
         for (p, primitive) in mesh.primitives.iter().enumerate() {
-            let owner = format!("mesh {m} primitive {p}");
-            for (semantic, accessor) in &primitive.attributes {
-                let what = format!("attribute {}", semantic.to_string());
-                must_exist(&owner, &what, "accessor", accessor.value(), accessors)?;
-            }
-            if let Some(indices) = primitive.indices {
-                must_exist(&owner, "indices", "accessor", indices.value(), accessors)?;
-            }
-            if let Some(material) = primitive.material {
-                let n = root.materials.len();
-                must_exist(&owner, "material", "material", material.value(), n)?;
-            }
+            check_primitive(root, primitive, &format!("mesh {m} primitive {p}"))?;
         }
+    }
+    Ok(())
+}
+
+/// The primitive's accessors and material exist, and the accessors it reads have types
+/// glTF allows for their semantic.
+fn check_primitive(root: &Root, primitive: &Primitive, site: &str) -> Result<(), String> {
+    let accessors = root.accessors.len();
+    for (semantic, accessor) in &primitive.attributes {
+        let a = accessor.value();
+        let what = format!("attribute {}", semantic.to_string());
+        must_exist(site, &what, "accessor", a, accessors)?;
+        let use_ = match semantic {
+            Checked::Valid(semantic) => Use::of(semantic),
+            Checked::Invalid => None, // the crate's validation reports it
+        };
+        if let Some(use_) = use_ {
+            let what = format!("{} of {site}", semantic.to_string());
+            check_types(&root.accessors[a], a, use_, &what)?;
+        }
+    }
+    if let Some(indices) = primitive.indices {
+        let a = indices.value();
+        must_exist(site, "indices", "accessor", a, accessors)?;
+        let what = format!("indices of {site}");
+        check_types(&root.accessors[a], a, Use::Indices, &what)?;
+    }
+    if let Some(material) = primitive.material {
+        let n = root.materials.len();
+        must_exist(site, "material", "material", material.value(), n)?;
     }
     Ok(())
 }

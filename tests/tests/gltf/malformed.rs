@@ -303,11 +303,17 @@ fn attribute_types_outside_the_spec_are_errors() {
         let path = b.write(&format!("type_{semantic}_{bytes}.gltf"), &primitive);
         assert_error(&path, &["accessor 1", semantic, want]);
     }
-    // POSITION VEC2: with 3-component min / max our check names the accessor; with 2-component
-    // ones the gltf crate's validation rejects min / max first (a clean error as well).
+    // POSITION VEC2, with 2- or 3-component min / max: the types are checked before the gltf
+    // crate's validation (which would report the min / max, not the accessor).
     let cases: [(&str, &[&str]); 2] = [
-        ("[0, 0, 0]", &["accessor 0", "POSITION", "float VEC3"]),
-        ("[0, 0]", &["POSITION", "min"]),
+        (
+            "[0, 0, 0]",
+            &["accessor 0", "POSITION", "F32 Vec2", "float VEC3"],
+        ),
+        (
+            "[0, 0]",
+            &["accessor 0", "POSITION", "F32 Vec2", "float VEC3"],
+        ),
     ];
     for (min_max, want) in cases {
         let mut b = Built::default();
