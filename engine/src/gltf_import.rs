@@ -9,6 +9,12 @@
 //! Supported: `.gltf` with external or base64 `data:` buffers, and `.glb`. Missing normals
 //! are computed (area-weighted face normals). Not supported (clear errors): sparse
 //! accessors, primitive modes other than triangles / strips / fans.
+//!
+//! Malformed files are errors naming the element (`accessor N (...)`, `mesh M primitive P`,
+//! `node N`, `buffer view V`), never panics or silently empty meshes: `structure` checks the
+//! JSON's references, accessor types and node transforms before the `gltf` crate's
+//! validation runs, `accessor` the byte ranges and `primitive` the values before and after
+//! its reader runs.
 
 use std::path::{Path, PathBuf};
 
