@@ -7,6 +7,11 @@ use engine::{
 };
 use scene_tests::{renderer, root};
 
+#[path = "gltf/built.rs"]
+mod built;
+#[path = "gltf/malformed.rs"]
+mod malformed;
+
 fn cube_path() -> std::path::PathBuf {
     root().join("assets/meshes/cube.gltf")
 }
