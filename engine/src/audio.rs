@@ -5,6 +5,8 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use crate::file_input::{read_input, SOUND_LIMIT};
+
 /// A sound file could not be loaded.
 #[derive(Debug, thiserror::Error)]
 #[error("{path}: {message}")]
@@ -69,7 +71,7 @@ impl Audio {
             path: path.to_path_buf(),
             message,
         };
-        let bytes: Arc<[u8]> = std::fs::read(path)
+        let bytes: Arc<[u8]> = read_input(path, SOUND_LIMIT, "sound")
             .map_err(|e| err(format!("cannot read: {e}")))?
             .into();
         rodio::Decoder::new(std::io::Cursor::new(bytes.clone()))
@@ -127,5 +129,10 @@ mod tests {
         std::fs::write(&tmp, b"RIFF nonsense").unwrap();
         let e = a.load("x", &tmp).unwrap_err().to_string();
         assert!(e.contains("not a playable sound"), "{e}");
+        let e = a.load("x", "/dev/zero").unwrap_err().to_string();
+        assert!(
+            e.contains("/dev/zero") && e.contains("not a regular file"),
+            "{e}"
+        );
     }
 }

@@ -91,7 +91,7 @@ pub fn load_gltf(path: impl AsRef<Path>) -> Result<GltfModel, GltfError> {
         path: path.to_path_buf(),
         message,
     };
-    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read: {e}")))?;
+    let bytes = crate::file_input::read_gltf(path).map_err(|e| err(format!("cannot read: {e}")))?;
     let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| err(format!("not valid glTF: {e}")))?;
     let dir = path.parent().unwrap_or(Path::new("."));
     let buffers = load_buffers(&gltf, dir).map_err(err)?;
@@ -166,7 +166,7 @@ fn load_buffers(gltf: &gltf::Gltf, dir: &Path) -> Result<Vec<Vec<u8>>, String> {
                         .map_err(|e| format!("buffer {}: bad base64 ({e})", buffer.index()))?
                 } else {
                     let file = dir.join(uri);
-                    std::fs::read(&file).map_err(|e| {
+                    crate::file_input::read_gltf(&file).map_err(|e| {
                         format!(
                             "buffer {}: cannot read {}: {e}",
                             buffer.index(),

@@ -196,11 +196,14 @@ fn measure(
     if !golden.exists() {
         return Err(GoldenError::Missing(golden.to_path_buf()));
     }
-    let want = image::open(golden)
-        .map_err(|e| GoldenError::Io {
-            path: golden.to_path_buf(),
-            message: format!("cannot decode: {e}"),
-        })?
+    let io = |message: String| GoldenError::Io {
+        path: golden.to_path_buf(),
+        message,
+    };
+    let bytes = crate::file_input::read_input(golden, crate::file_input::IMAGE_LIMIT, "image")
+        .map_err(|e| io(format!("cannot read: {e}")))?;
+    let want = image::load_from_memory(&bytes)
+        .map_err(|e| io(format!("cannot decode: {e}")))?
         .to_rgba8();
     if want.dimensions() != image.dimensions() {
         return Err(GoldenError::Size {

@@ -1,11 +1,13 @@
 //! Writing rendered images safely: encode fully in memory, write a temporary file beside
 //! the target, then rename, so a failed run never leaves a partial PNG; and never replace
-//! a file that is not a PNG.
+//! anything but a PNG (the destination rules are [`crate::file_output`]'s: folders, FIFOs,
+//! devices, sockets and symbolic links are refused, missing parent folders are created).
 
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::Path;
 
 use crate::error::ImageError;
+use crate::file_output::{check_destination, write_atomic, Destination};
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
 
@@ -21,42 +23,68 @@ pub fn encode_png(image: &image::RgbaImage) -> Result<Vec<u8>, String> {
     Ok(bytes)
 }
 
-/// Writes `image` to `path` atomically. An existing file is replaced only if it is a PNG.
+/// Whether the existing regular file at `path` starts with the PNG signature (only its
+/// first 8 bytes are read).
+fn is_png(path: &Path) -> Result<bool, String> {
+    let mut file = std::fs::File::open(path)
+        .map_err(|e| format!("cannot open the existing file to check it is a PNG: {e}"))?;
+    let mut head = [0u8; 8];
+    match file.read_exact(&mut head) {
+        Ok(()) => Ok(head == PNG_SIGNATURE),
+        Err(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => Ok(false),
+        Err(e) => Err(format!(
+            "cannot read the existing file to check it is a PNG: {e}"
+        )),
+    }
+}
+
+/// Checks, without writing anything, that [`save_png`] may write `path`: nothing there
+/// yet, or a regular file that is a PNG (see [`crate::file_output`] for the other rules).
+pub fn check_png_destination(path: &Path) -> Result<(), ImageError> {
+    let fail = |message: String| ImageError::Write {
+        path: path.to_path_buf(),
+        message,
+    };
+    if check_destination(path).map_err(fail)? == Destination::RegularFile
+        && !is_png(path).map_err(fail)?
+    {
+        return Err(fail(
+            "exists and is not a PNG: refusing to replace it".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// Writes `image` to `path` atomically. An existing file is replaced only if it is a
+/// regular file holding a PNG; missing parent folders are created.
 pub fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), ImageError> {
     let fail = |message: String| ImageError::Write {
         path: path.to_path_buf(),
         message,
     };
-    if let Ok(existing) = std::fs::read(path) {
-        if !existing.starts_with(&PNG_SIGNATURE) {
-            return Err(fail(
-                "refusing to overwrite an existing file that is not a PNG".into(),
-            ));
-        }
-    }
+    check_png_destination(path)?;
     let bytes = encode_png(image).map_err(fail)?;
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| fail(e.to_string()))?;
-    let name = path
-        .file_name()
-        .ok_or_else(|| fail("no file name".into()))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(&bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(fail(e.to_string()));
-    }
-    Ok(())
+    write_atomic(path, &bytes).map_err(fail)
 }
+
+/// Whether `path` means standard output: `-`, or `/dev/stdout` (which is treated the same
+/// way, so the link is never replaced).
+pub fn is_stdout(path: &Path) -> bool {
+    path == Path::new("-") || path == Path::new("/dev/stdout")
+}
+
+/// Writes `image` as a PNG to `out` (standard output, say), flushing it.
+pub fn write_png(image: &image::RgbaImage, mut out: impl Write) -> Result<(), ImageError> {
+    let fail = |message: String| ImageError::Write {
+        path: "<stdout>".into(),
+        message,
+    };
+    let bytes = encode_png(image).map_err(fail)?;
+    out.write_all(&bytes)
+        .and_then(|()| out.flush())
+        .map_err(|e| fail(e.to_string()))
+}
+
+#[cfg(test)]
+#[path = "image_io_tests.rs"]
+mod tests;

@@ -13,6 +13,8 @@ pub mod audio;
 pub mod camera;
 pub mod d3d_matrix;
 pub mod error;
+pub mod file_input;
+pub mod file_output;
 pub mod gltf_import;
 pub mod golden;
 pub mod image_io;

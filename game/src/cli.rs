@@ -54,7 +54,8 @@ pub enum Command {
     /// Renders a scene file headless (no display needed) and writes a PNG.
     ///
     /// A bad scene exits non-zero naming file:line:column and writes nothing; an existing
-    /// file is only replaced if it is a PNG.
+    /// file is only replaced if it is a PNG (never a folder, FIFO, device or symbolic link);
+    /// `--out -` writes the PNG to standard output.
     Render(RenderArgs),
 }
 
@@ -72,11 +73,17 @@ pub struct PlayArgs {
     /// Scripted input: lines `STEP ACTION [ARGS]` (key_down Space, mouse_move 320 180, ...).
     #[arg(long, value_name = "FILE")]
     pub script: Option<PathBuf>,
-    /// Headless: also write frame-NNNNN.png every K steps (unset or 0: never).
-    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    /// Headless: also write frame-NNNNN.png every K steps, K at least 1 (leave it out for no
+    /// screenshots).
+    #[arg(
+        long,
+        value_name = "K",
+        value_parser = parse_every,
+        allow_negative_numbers = true
+    )]
     pub screenshot_every: Option<u64>,
-    /// Headless: the folder for screenshots and state.txt, created if missing (windowed, F12
-    /// writes into ./screenshots).
+    /// Headless: the folder for screenshots and state.txt, created if missing; an existing
+    /// path that is not a folder is an error (windowed, F12 writes into ./screenshots).
     #[arg(long, value_name = "DIR", default_value = "out/play")]
     pub out: PathBuf,
     /// Window (or headless frame) size in pixels, WIDTHxHEIGHT, each side at least 1.
@@ -128,7 +135,9 @@ pub struct RenderArgs {
     /// The scene file to render (RON, see assets/scenes/).
     #[arg(value_name = "SCENE.ron")]
     pub scene: PathBuf,
-    /// The PNG to write (an existing file is only replaced if it is a PNG).
+    /// The PNG to write, or `-` for standard output. An existing file is only replaced if it
+    /// is a regular file holding a PNG (folders, FIFOs, devices and symbolic links are
+    /// refused); missing parent folders are created.
     #[arg(short, long, value_name = "FILE.png")]
     pub out: PathBuf,
     /// Image size in pixels, WIDTHxHEIGHT, each side at least 1 [default: the scene's size,
@@ -202,6 +211,15 @@ pub fn parse_count(s: &str) -> Result<u64, String> {
         Ok(0) => Err("must be at least 1".into()),
         Ok(n) => Ok(n),
         Err(_) => Err("expected a whole number, at least 1".into()),
+    }
+}
+
+/// Parses `--screenshot-every`: a whole number of steps, at least 1.
+pub fn parse_every(s: &str) -> Result<u64, String> {
+    match s.trim().parse::<u64>() {
+        Ok(0) => Err("must be at least 1; leave it out for no screenshots".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err("expected a whole number of steps, at least 1".into()),
     }
 }
 
@@ -317,5 +335,16 @@ mod tests {
         };
         assert_eq!((f.frames, f.size), (120, None));
         assert!(parse(&["fps", "--frames", "0"]).is_err());
+    }
+
+    #[test]
+    fn screenshots_every_zero_steps_is_an_error() {
+        let Ok(Command::Play(p)) = parse(&["play", "--screenshot-every", "5"]) else {
+            panic!("parses");
+        };
+        assert_eq!(p.screenshot_every, Some(5));
+        let e = parse(&["play", "--screenshot-every", "0"]).unwrap_err();
+        assert!(e.to_string().contains("leave it out"), "{e}");
+        assert!(parse(&["play", "--screenshot-every", "-1"]).is_err());
     }
 }

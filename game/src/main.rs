@@ -6,7 +6,7 @@
 //! game [play] [--headless] [--frames N] [--script FILE] [--screenshot-every K] [--out DIR]
 //!      [--size WxH] [--level 1|2] [--seed S] [--assets DIR]
 //! game fps [--size WxH] [--frames N]
-//! game render SCENE.ron --out FILE.png [--size WxH] [--lighting per-vertex|per-pixel]
+//! game render SCENE.ron --out FILE.png|- [--size WxH] [--lighting per-vertex|per-pixel]
 //!     [--time SECONDS]
 //! ```
 //!
@@ -17,7 +17,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Parser;
 
 use cli::{Cli, Command, FpsArgs, PlayArgs, RenderArgs};
@@ -27,8 +27,23 @@ mod level;
 mod lighthouse;
 mod rng;
 
-/// `game render`: loads a scene file, applies the overrides, renders it headless to a PNG.
+/// `game render`: loads a scene file, applies the overrides, renders it headless to a PNG
+/// (`--out -` or `--out /dev/stdout`: to standard output). The destination is checked
+/// before the scene loads or a GPU starts.
 fn render(args: RenderArgs) -> Result<()> {
+    let to_stdout = engine::image_io::is_stdout(&args.out);
+    if to_stdout {
+        use std::io::IsTerminal;
+        if std::io::stdout().is_terminal() {
+            bail!(
+                "--out {}: standard output is a terminal; redirect it to a file or a pipe \
+                 (game render SCENE.ron --out - > image.png)",
+                args.out.display()
+            );
+        }
+    } else {
+        engine::image_io::check_png_destination(&args.out)?;
+    }
     let mut loaded = engine::load_scene_file(&args.scene)?;
     if let Some(mode) = args.lighting {
         loaded.scene.states.lighting_mode = mode.into();
@@ -42,13 +57,19 @@ fn render(args: RenderArgs) -> Result<()> {
     let (width, height) = args.size.or(loaded.size).unwrap_or((640, 480));
     let mut renderer = engine::Renderer::headless()?;
     let image = renderer.render(&loaded.scene, width, height)?;
-    engine::image_io::save_png(&image, &args.out)?;
-    println!(
-        "rendered {} at {width}x{height} on {} -> {}",
+    let done = format!(
+        "rendered {} at {width}x{height} on {}",
         args.scene.display(),
-        renderer.gpu.describe(),
-        args.out.display()
+        renderer.gpu.describe()
     );
+    if to_stdout {
+        engine::image_io::write_png(&image, std::io::stdout().lock())?;
+        // The PNG is on stdout: the report goes to stderr.
+        eprintln!("{done} -> standard output");
+    } else {
+        engine::image_io::save_png(&image, &args.out)?;
+        println!("{done} -> {}", args.out.display());
+    }
     Ok(())
 }
 
@@ -94,13 +115,16 @@ fn config(p: &PlayArgs, assets: &std::path::Path) -> Result<engine::app::AppConf
 /// `game play`: headless (frames, screenshots, state.txt into `--out`) or in a window.
 fn play(p: PlayArgs) -> Result<()> {
     let assets = assets(p.assets.as_ref());
+    if p.headless {
+        // Before anything loads: an --out that exists and is not a folder is an error.
+        engine::file_output::check_folder(&p.out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
+    }
     // The boat mesh loads here; the font and sounds load before the window or device opens.
     let mut game =
         lighthouse::Lighthouse::new(p.level, p.seed, &assets).map_err(anyhow::Error::msg)?;
     if p.headless {
         let frames = p.frames.unwrap_or(600);
-        std::fs::create_dir_all(&p.out)
-            .with_context(|| format!("cannot create {}", p.out.display()))?;
+        engine::file_output::ensure_folder(&p.out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
         let start = std::time::Instant::now();
         let report = engine::app::run_headless(
             &mut game,
@@ -111,8 +135,8 @@ fn play(p: PlayArgs) -> Result<()> {
         )?;
         let state = format!("steps={} {}\n", report.steps, game.summary());
         let state_path = p.out.join("state.txt");
-        std::fs::write(&state_path, &state)
-            .with_context(|| format!("cannot write {}", state_path.display()))?;
+        engine::file_output::write_atomic(&state_path, state.as_bytes())
+            .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", state_path.display()))?;
         print!("{state}");
         println!(
             "headless: {} steps in {:.2} s, {} screenshots in {}",

@@ -105,3 +105,68 @@ fn missing_file_is_an_error_naming_it() {
     let e = engine::load_scene_file("does/not/exist.ron").err().unwrap();
     assert!(e.to_string().starts_with("does/not/exist.ron"), "{e}");
 }
+
+#[test]
+fn a_zero_size_is_a_located_error() {
+    for (src, line) in [
+        ("(\n  size: (0, 0),\n)", 2),
+        ("(\n  size: (640,\n    0),\n)", 3),
+    ] {
+        let e = err(src);
+        assert_eq!((e.field.as_str(), e.line), ("size", line), "{e}");
+        assert!(e.column > 0, "{e}");
+        assert!(e.message.contains("at least 1"), "{e}");
+    }
+    let loaded = load_scene_str("(size: (1, 2))", "ok.ron").unwrap();
+    assert_eq!(loaded.size, Some((1, 2)));
+}
+
+#[test]
+fn a_byte_order_mark_is_ignored_and_columns_stay_right() {
+    let loaded = load_scene_str("\u{feff}(size: (3, 4))", "bom.ron").unwrap();
+    assert_eq!(loaded.size, Some((3, 4)));
+    let e = err("\u{feff}(rnage: 1.0)");
+    assert_eq!((e.line, e.column), (1, 7), "{e}");
+    let dir = std::env::temp_dir().join(format!("scene-bom-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bom.ron");
+    std::fs::write(&file, b"\xef\xbb\xbf(\n  size: (5, 6),\n)\n").unwrap();
+    assert_eq!(engine::load_scene_file(&file).unwrap().size, Some((5, 6)));
+}
+
+#[test]
+fn parser_jargon_comes_with_plain_words() {
+    // RON itself says "try the raw identifier `r#cam-era` instead".
+    let e = err("(\n  cam-era: 1,\n)");
+    assert_eq!(e.line, 2, "{e}");
+    assert!(
+        e.message.contains("`cam-era` is not a valid name") && !e.message.contains("r#"),
+        "{e}"
+    );
+    let e = err("(\n  lights: [(kind: -1.0)],\n)");
+    assert!(e.message.contains("`-1.0` is not a valid name"), "{e}");
+    let e = err("(size: (1, 1)) extra");
+    assert!(e.message.contains("after the end of the scene"), "{e}");
+}
+
+#[test]
+fn scene_files_must_be_regular_files() {
+    for path in ["/dev/zero", "/dev/null", "/"] {
+        let e = engine::load_scene_file(path).err().unwrap();
+        assert!(
+            e.to_string()
+                .starts_with(&format!("{path}: cannot read: not a regular file")),
+            "{e}"
+        );
+    }
+    let dir = std::env::temp_dir().join(format!("scene-cap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.ron");
+    let f = std::fs::File::create(&big).unwrap();
+    f.set_len(engine::file_input::SCENE_LIMIT + 1).unwrap();
+    let e = engine::load_scene_file(&big).err().unwrap().to_string();
+    assert!(
+        e.contains("big.ron: cannot read: larger than the 16 MiB limit for a scene file"),
+        "{e}"
+    );
+}

@@ -16,10 +16,12 @@ use std::path::{Path, PathBuf};
 use glam::Vec2;
 
 use super::input::{InputEvent, Key, MouseButton};
+use crate::file_input::{read_reader, read_text, text, SCRIPT_LIMIT};
 
-/// A script line could not be read.
+/// A script (or one of its lines) could not be read. Displays as `file:line: message`, or
+/// `file: message` for an error about the whole file.
 #[derive(Debug, thiserror::Error)]
-#[error("{file}:{line}: {message}")]
+#[error("{}{}: {message}", .file.display(), line_suffix(.line))]
 pub struct ScriptError {
     /// The script file.
     pub file: PathBuf,
@@ -27,6 +29,15 @@ pub struct ScriptError {
     pub line: usize,
     /// What is wrong.
     pub message: String,
+}
+
+/// `:LINE`, or nothing for line 0 (the whole file).
+fn line_suffix(line: &usize) -> String {
+    if *line > 0 {
+        format!(":{line}")
+    } else {
+        String::new()
+    }
 }
 
 /// Input events by fixed step.
@@ -37,77 +48,41 @@ pub struct Script {
 }
 
 impl Script {
-    /// Reads a script file.
+    /// Reads a script file, or standard input for the path `-` (both capped at
+    /// [`SCRIPT_LIMIT`]; only a regular file is read, so a FIFO or device is an error).
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ScriptError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| ScriptError {
-            file: path.to_path_buf(),
+        let stdin = path == Path::new("-");
+        let name = if stdin { Path::new("<stdin>") } else { path };
+        let read = if stdin {
+            read_reader(std::io::stdin().lock(), SCRIPT_LIMIT, "script").and_then(text)
+        } else {
+            read_text(path, SCRIPT_LIMIT, "script")
+        };
+        let source = read.map_err(|e| ScriptError {
+            file: name.to_path_buf(),
             line: 0,
             message: format!("cannot read: {e}"),
         })?;
-        Self::parse(&text, path)
+        Self::parse(&source, name)
     }
 
-    /// Parses script text; `file` names it in errors.
+    /// Parses script text; `file` names it in errors. A leading byte-order mark is ignored.
     pub fn parse(text: &str, file: &Path) -> Result<Self, ScriptError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut events = Vec::new();
         for (i, raw) in text.lines().enumerate() {
-            let err = |message: String| ScriptError {
-                file: file.to_path_buf(),
-                line: i + 1,
-                message,
-            };
             let line = raw.split('#').next().unwrap_or("").trim();
             if line.is_empty() {
                 continue;
             }
             let words: Vec<&str> = line.split_whitespace().collect();
-            let step: u64 = words[0]
-                .parse()
-                .map_err(|_| err(format!("`{}` is not a step number", words[0])))?;
-            let arg = |k: usize| {
-                words.get(k).copied().ok_or_else(|| {
-                    err(format!(
-                        "`{}` needs more arguments",
-                        words.get(1).unwrap_or(&"")
-                    ))
-                })
-            };
-            let key = |k: usize| -> Result<Key, ScriptError> {
-                let name = arg(k)?;
-                Key::parse(name).ok_or_else(|| err(format!("unknown key `{name}`")))
-            };
-            let button = |k: usize| -> Result<MouseButton, ScriptError> {
-                match arg(k)? {
-                    "left" => Ok(MouseButton::Left),
-                    "right" => Ok(MouseButton::Right),
-                    "middle" => Ok(MouseButton::Middle),
-                    other => Err(err(format!(
-                        "unknown mouse button `{other}` (left, right, middle)"
-                    ))),
-                }
-            };
-            let number = |k: usize| -> Result<f32, ScriptError> {
-                let s = arg(k)?;
-                s.parse::<f32>()
-                    .ok()
-                    .filter(|v| v.is_finite())
-                    .ok_or_else(|| err(format!("`{s}` is not a finite number")))
-            };
-            let event = match arg(1)? {
-                "key_down" => InputEvent::KeyDown(key(2)?),
-                "key_up" => InputEvent::KeyUp(key(2)?),
-                "mouse_down" => InputEvent::MouseDown(button(2)?),
-                "mouse_up" => InputEvent::MouseUp(button(2)?),
-                "mouse_move" => InputEvent::MouseMove(Vec2::new(number(2)?, number(3)?)),
-                "focus_lost" => InputEvent::FocusLost,
-                other => {
-                    return Err(err(format!(
-                        "unknown action `{other}` (key_down, key_up, mouse_down, mouse_up, mouse_move, focus_lost)"
-                    )))
-                }
-            };
-            events.push((step, event));
+            let event = parse_line(&words).map_err(|message| ScriptError {
+                file: file.to_path_buf(),
+                line: i + 1,
+                message,
+            })?;
+            events.push(event);
         }
         events.sort_by_key(|(s, _)| *s);
         Ok(Self { events })
@@ -121,6 +96,62 @@ impl Script {
             .take_while(move |(s, _)| *s == step)
             .map(|(_, e)| *e)
     }
+}
+
+/// One script line's words: `STEP ACTION [ARGS]`, nothing after the arguments.
+fn parse_line(words: &[&str]) -> Result<(u64, InputEvent), String> {
+    let step: u64 = words[0]
+        .parse()
+        .map_err(|_| format!("`{}` is not a step number", words[0]))?;
+    let action = words.get(1).copied().unwrap_or("");
+    let arg = |k: usize| {
+        words
+            .get(k)
+            .copied()
+            .ok_or_else(|| format!("`{action}` needs more arguments"))
+    };
+    let key = |k: usize| -> Result<Key, String> {
+        let name = arg(k)?;
+        Key::parse(name).ok_or_else(|| format!("unknown key `{name}`"))
+    };
+    let button = |k: usize| -> Result<MouseButton, String> {
+        match arg(k)? {
+            "left" => Ok(MouseButton::Left),
+            "right" => Ok(MouseButton::Right),
+            "middle" => Ok(MouseButton::Middle),
+            other => Err(format!(
+                "unknown mouse button `{other}` (left, right, middle)"
+            )),
+        }
+    };
+    let number = |k: usize| -> Result<f32, String> {
+        let s = arg(k)?;
+        s.parse::<f32>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{s}` is not a finite number"))
+    };
+    let (event, used) = match arg(1)? {
+        "key_down" => (InputEvent::KeyDown(key(2)?), 3),
+        "key_up" => (InputEvent::KeyUp(key(2)?), 3),
+        "mouse_down" => (InputEvent::MouseDown(button(2)?), 3),
+        "mouse_up" => (InputEvent::MouseUp(button(2)?), 3),
+        "mouse_move" => (InputEvent::MouseMove(Vec2::new(number(2)?, number(3)?)), 4),
+        "focus_lost" => (InputEvent::FocusLost, 2),
+        other => {
+            return Err(format!(
+                "unknown action `{other}` (key_down, key_up, mouse_down, mouse_up, mouse_move, focus_lost)"
+            ))
+        }
+    };
+    if words.len() > used {
+        return Err(format!(
+            "unexpected `{}` after `{}` (comments start with `#`)",
+            words[used..].join(" "),
+            words[1..used].join(" ")
+        ));
+    }
+    Ok((step, event))
 }
 
 #[cfg(test)]
@@ -149,5 +180,41 @@ mod tests {
         assert!(e.message.contains("finite"), "{e}");
         let e = Script::parse("1 key_down Banana", Path::new("s.txt")).unwrap_err();
         assert!(e.message.contains("Banana"), "{e}");
+    }
+
+    #[test]
+    fn trailing_words_are_errors_naming_the_line() {
+        for (src, junk) in [
+            ("1 key_down Space Space", "Space"),
+            ("1 mouse_move 1 2 3", "3"),
+            ("1 focus_lost now", "now"),
+            ("1 mouse_down left right extra", "right extra"),
+        ] {
+            let text = format!("0 key_down Up\n{src}\n");
+            let e = Script::parse(&text, Path::new("s.txt")).unwrap_err();
+            assert_eq!(e.line, 2, "{e}");
+            assert!(e.to_string().starts_with("s.txt:2: unexpected"), "{e}");
+            assert!(e.message.contains(&format!("`{junk}`")), "{e}");
+        }
+        // A comment after the arguments is fine.
+        assert!(Script::parse("1 key_up Space # done", Path::new("s.txt")).is_ok());
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_ignored_and_files_are_read_bounded() {
+        let s = Script::parse("\u{feff}5 key_down Space\n", Path::new("s.txt")).unwrap();
+        assert_eq!(s.events, vec![(5, InputEvent::KeyDown(Key::Space))]);
+        let dir = std::env::temp_dir().join(format!("engine-script-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("bom.txt");
+        std::fs::write(&file, b"\xef\xbb\xbf1 key_up Space\n").unwrap();
+        assert_eq!(Script::load(&file).unwrap().events.len(), 1);
+        let e = Script::load(&dir).unwrap_err().to_string();
+        assert!(e.contains("not a regular file"), "{e}");
+        let e = Script::load("/dev/zero").unwrap_err().to_string();
+        assert!(
+            e.starts_with("/dev/zero: cannot read: not a regular file"),
+            "{e}"
+        );
     }
 }

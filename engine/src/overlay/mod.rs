@@ -5,6 +5,8 @@ use std::path::{Path, PathBuf};
 
 mod pass;
 
+use crate::file_input::{read_input, IMAGE_LIMIT};
+
 pub use pass::{OverlayPass, PreparedOverlay};
 
 /// A font or other asset could not be loaded.
@@ -35,7 +37,9 @@ impl Font {
             path: path.to_path_buf(),
             message,
         };
-        let img = image::open(path)
+        let bytes = read_input(path, IMAGE_LIMIT, "font image")
+            .map_err(|e| err(format!("cannot load font image: {e}")))?;
+        let img = image::load_from_memory(&bytes)
             .map_err(|e| err(format!("cannot load font image: {e}")))?
             .to_rgba8();
         if img.width() % 16 != 0 || img.height() % 4 != 0 || img.width() == 0 || img.height() == 0 {
@@ -192,5 +196,12 @@ mod tests {
         let garbage = dir.join("garbage.png");
         std::fs::write(&garbage, b"not a png").unwrap();
         assert!(Font::load(&garbage).is_err());
+        let e = Font::load(&dir).unwrap_err().to_string();
+        assert!(e.contains("not a regular file"), "{e}");
+        let e = Font::load("/dev/zero").unwrap_err().to_string();
+        assert!(
+            e.starts_with("/dev/zero: ") && e.contains("not a regular file"),
+            "{e}"
+        );
     }
 }

@@ -119,3 +119,16 @@ pub fn finite64<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     }
     Ok(x)
 }
+
+/// An optional image size `(width, height)` in pixels, each side at least 1.
+pub fn size_opt<'de, D: Deserializer<'de>>(d: D) -> Result<Option<(u32, u32)>, D::Error> {
+    let size = Option::<(u32, u32)>::deserialize(d)?;
+    if let Some((w, h)) = size {
+        if w == 0 || h == 0 {
+            return Err(D::Error::custom(format!(
+                "each side must be at least 1 pixel (got {w}x{h})"
+            )));
+        }
+    }
+    Ok(size)
+}

@@ -47,3 +47,23 @@ impl fmt::Display for SceneWarning {
         write!(f, "warning: field `{}`: {}", self.field, self.message)
     }
 }
+
+/// RON's message for a parse error, in plain words where RON's own is parser jargon (it
+/// suggests raw identifiers such as `r#cam-era`, or tuning its recursion limit); the other
+/// messages are RON's, unchanged.
+pub(super) fn plain_message(code: &ron::Error) -> String {
+    match code {
+        ron::Error::SuggestRawIdentifier(found) => format!(
+            "`{found}` is not a valid name here: a field or variant name is expected, made \
+             of letters, digits and `_` (no `-`, `+` or `.`); check the spelling, or for a \
+             value, that it stands after a `name:`"
+        ),
+        ron::Error::ExceededRecursionLimit => {
+            "the scene is nested too deeply (more than 128 levels of brackets)".into()
+        }
+        ron::Error::TrailingCharacters => {
+            "unexpected text after the end of the scene (a scene file is one `( ... )`)".into()
+        }
+        other => other.to_string(),
+    }
+}

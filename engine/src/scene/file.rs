@@ -20,7 +20,8 @@ use crate::water::{SinCos, WaveSource};
 #[derive(Debug, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct SceneFile {
-    /// Default render size (width, height) in pixels.
+    /// Default render size (width, height) in pixels, each side at least 1.
+    #[serde(deserialize_with = "checked::size_opt")]
     pub size: Option<(u32, u32)>,
     /// Clear colour.
     #[serde(deserialize_with = "checked::finite_vec4")]

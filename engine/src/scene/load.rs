@@ -4,11 +4,12 @@ use std::path::Path;
 
 use glam::{EulerRot, Quat, Vec3};
 
-use super::error::{SceneError, SceneWarning};
+use super::error::{plain_message, SceneError, SceneWarning};
 use super::file::{CameraFile, ObjectFile, ProgramFile, SceneFile, TransformFile};
 use super::locate::{Ctx, Step};
 use super::mesh_file::build_mesh;
 use crate::camera::{Camera, Projection};
+use crate::file_input::{read_text, SCENE_LIMIT, WGSL_LIMIT};
 use crate::light::{Light, LightKind};
 use crate::mesh::Mesh;
 use crate::scene::Scene;
@@ -29,7 +30,7 @@ pub struct LoadedScene {
 /// Loads a scene file. Errors name the file, line, column and field.
 pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, SceneError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+    let text = read_text(path, SCENE_LIMIT, "scene file").map_err(|e| SceneError {
         file: path.to_path_buf(),
         line: 0,
         column: 0,
@@ -39,8 +40,10 @@ pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, SceneError
     load_scene_str(&text, path)
 }
 
-/// Loads a scene from RON text; `file` names it in errors and resolves relative paths.
+/// Loads a scene from RON text; `file` names it in errors and resolves relative paths. A
+/// leading UTF-8 byte-order mark is ignored.
 pub fn load_scene_str(src: &str, file: impl AsRef<Path>) -> Result<LoadedScene, SceneError> {
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let file = file.as_ref().to_path_buf();
     let parsed = parse(src, &file)?;
     let ctx = Ctx { src, file };
@@ -53,7 +56,7 @@ fn parse(src: &str, file: &Path) -> Result<SceneFile, SceneError> {
         line: e.position.line,
         column: e.position.col,
         field,
-        message: e.code.to_string(),
+        message: plain_message(&e.code),
     };
     // `Some(..)` may be omitted around optional values (RON's implicit_some extension).
     let options =
@@ -201,7 +204,7 @@ fn build_program(
             };
             let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
             let path = base.join(rel);
-            let wgsl = std::fs::read_to_string(&path)
+            let wgsl = read_text(&path, WGSL_LIMIT, "WGSL program")
                 .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
             scene
                 .programs
