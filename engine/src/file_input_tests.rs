@@ -115,3 +115,26 @@ fn text_drops_a_byte_order_mark_and_locates_bad_utf8() {
     );
     assert!(e.to_string().contains("line 2, column 3"), "{e}");
 }
+
+#[test]
+fn gltf_files_and_their_buffers_are_read_bounded() {
+    let dir = temp_dir("gltf");
+    mkfifo(&dir.join("pipe.bin"));
+    let gltf = dir.join("m.gltf");
+    let json = r#"{"asset":{"version":"2.0"},"buffers":[{"uri":"pipe.bin","byteLength":4}]}"#;
+    std::fs::write(&gltf, json).unwrap();
+    let e = crate::gltf_import::load_gltf(&gltf)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("buffer 0: cannot read") && e.contains("pipe.bin: not a regular file"),
+        "{e}"
+    );
+    let e = crate::gltf_import::load_gltf("/dev/zero")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("/dev/zero: cannot read: not a regular file"),
+        "{e}"
+    );
+}
