@@ -138,7 +138,7 @@ fn a_byte_order_mark_is_ignored_and_columns_stay_right() {
 fn parser_jargon_comes_with_plain_words() {
     // RON itself says "try the raw identifier `r#cam-era` instead".
     let e = err("(\n  cam-era: 1,\n)");
-    assert_eq!(e.line, 2, "{e}");
+    assert_eq!((e.line, e.field.as_str()), (2, ""), "no `?` field: {e}");
     assert!(
         e.message.contains("`cam-era` is not a valid name") && !e.message.contains("r#"),
         "{e}"

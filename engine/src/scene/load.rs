@@ -67,7 +67,11 @@ fn parse(src: &str, file: &Path) -> Result<SceneFile, SceneError> {
         Ok(v) => v,
         Err(e) => {
             let field = e.path().to_string();
-            let field = if field == "." { String::new() } else { field };
+            let field = if matches!(field.as_str(), "." | "?") {
+                String::new()
+            } else {
+                field
+            };
             let inner = e.into_inner();
             return Err(spanned(de.span_error(inner), field));
         }
