@@ -232,7 +232,9 @@ pub struct HeadlessReport {
 
 /// Runs `game` without a window: `frames` fixed steps (one frame each) with the config's
 /// script, no audio device, a screenshot every `screenshot_every` steps into `out`
-/// (`frame-NNNNN.png`). Deterministic: the same script gives the same states and images.
+/// (`frame-NNNNN.png`; `None` or `Some(0)`: none, the game's CLI refuses 0). Deterministic:
+/// the same script gives the same states and images. Files are written as
+/// [`crate::image_io::save_png`] writes them (an existing non-PNG is never replaced).
 pub fn run_headless<G: Game>(
     game: &mut G,
     config: AppConfig,
