@@ -76,12 +76,62 @@ impl Camera {
     }
 
     /// A camera at `eye` looking at `target` with any projection (origin = eye).
+    ///
+    /// The direction `target - eye` is taken in f64 and, like `up`, scaled by a power of
+    /// two before the f32 basis is built: exact (the same matrix as `D3DXMatrixLookAtLH` in
+    /// f32 wherever that does not overflow), and finite for eyes and targets anywhere in the
+    /// f32 range. Degenerate input (`eye == target`, a zero `up` or one parallel to the
+    /// view direction) gives a NaN matrix and a blank frame (an error at render time):
+    /// [`Camera::try_look_at`] rejects it up front.
     pub fn look_at(eye: Vec3, target: Vec3, up: Vec3, projection: Projection) -> Self {
+        let dir = rescale_pow2(target.as_dvec3() - eye.as_dvec3()).as_vec3();
+        let up = rescale_pow2(up.as_dvec3()).as_vec3();
         Self {
-            view_from_world: Mat4::look_at_lh(Vec3::ZERO, target - eye, up),
+            view_from_world: Mat4::look_at_lh(Vec3::ZERO, dir, up),
             origin: eye.as_dvec3(),
             projection,
         }
+    }
+
+    /// [`Camera::look_at`], or an error naming the parameter that would leave the frame
+    /// blank: a non-finite input, `eye == target`, a zero `up`, `up` within
+    /// [`MIN_UP_ANGLE`] of the view direction, or a projection [`Projection::validate`]
+    /// rejects.
+    pub fn try_look_at(
+        eye: Vec3,
+        target: Vec3,
+        up: Vec3,
+        projection: Projection,
+    ) -> Result<Self, CameraError> {
+        let error = |field, message: String| Err(CameraError { field, message });
+        for (field, v) in [("eye", eye), ("target", target), ("up", up)] {
+            if !v.is_finite() {
+                return error(field, format!("must be finite (got {v})"));
+            }
+        }
+        let dir = target.as_dvec3() - eye.as_dvec3();
+        if dir == DVec3::ZERO {
+            return error("target", "target must differ from eye".into());
+        }
+        if up == Vec3::ZERO {
+            return error("up", "up must be non-zero".into());
+        }
+        let sine = up.as_dvec3().normalize().cross(dir.normalize()).length();
+        if sine < MIN_UP_ANGLE.sin() {
+            return error(
+                "up",
+                format!(
+                    "up {up} is (nearly) parallel to the view direction {dir}: the roll is \
+                     undefined (the angle between them must be at least {MIN_UP_ANGLE} rad)"
+                ),
+            );
+        }
+        projection.validate()?;
+        let camera = Self::look_at(eye, target, up, projection);
+        if !camera.view_from_world.is_finite() {
+            return error("up", "the view basis is not finite".into());
+        }
+        Ok(camera)
     }
 
     /// The complete `view_from_world` in f64 (origin applied).
@@ -119,6 +169,88 @@ impl Camera {
     }
 }
 
+/// Smallest angle (radians) between a look-at camera's `up` and its view direction that
+/// [`Camera::try_look_at`] accepts: 1e-4 rad (0.0057 degrees). Exactly parallel vectors
+/// give a zero cross product and a NaN basis; closer than this, f32 rounding of the inputs
+/// (about 6e-8 relative) would decide the roll to worse than a milliradian.
+pub const MIN_UP_ANGLE: f64 = 1e-4;
+
+/// Why a camera cannot render: the parameter (`eye`, `target`, `up`, `fov_y`, `near`,
+/// `far`, `height`, `projection`) and what is wrong with it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CameraError {
+    /// The parameter at fault.
+    pub field: &'static str,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl std::fmt::Display for CameraError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for CameraError {}
+
+/// `v` scaled by a power of two so its largest component is in [1, 2) (unchanged when zero
+/// or not finite): exact, so a normalised f32 copy is the one `v` itself would give, but
+/// without overflow or underflow at the ends of the f32 range.
+pub(crate) fn rescale_pow2(v: DVec3) -> DVec3 {
+    let m = v.abs().max_element();
+    if m == 0.0 || !m.is_finite() {
+        return v;
+    }
+    v * 2f64.powi(-(m.log2().floor() as i32))
+}
+
+impl Projection {
+    /// Checks that the projection can render: perspective `0 < fov_y < pi`, `0 < near <
+    /// far`; orthographic `height > 0`, `near < far` (a negative `near` is allowed, as in
+    /// `D3DXMatrixOrthoLH`: it shows what is behind the eye), `far - near` finite; every
+    /// value finite; and a matrix (at aspect 1) that is finite in f32 (a field of view so
+    /// small that its cotangent overflows is rejected here).
+    pub fn validate(&self) -> Result<(), CameraError> {
+        let error = |field, message: String| Err(CameraError { field, message });
+        match *self {
+            Projection::Perspective { fov_y, near, far } => {
+                if !(fov_y > 0.0 && fov_y < std::f32::consts::PI) {
+                    return error("fov_y", format!("must be in (0, pi) radians (got {fov_y})"));
+                }
+                if !(near > 0.0 && near.is_finite()) {
+                    return error("near", format!("must be finite and > 0 (got {near})"));
+                }
+                if !(far > near && far.is_finite()) {
+                    return error("far", format!("far ({far}) must exceed near ({near})"));
+                }
+            }
+            Projection::Orthographic { height, near, far } => {
+                if !(height > 0.0 && height.is_finite()) {
+                    return error("height", format!("must be finite and > 0 (got {height})"));
+                }
+                if !near.is_finite() {
+                    return error("near", format!("must be finite (got {near})"));
+                }
+                if !(far > near && (far - near).is_finite()) {
+                    return error(
+                        "far",
+                        format!("far ({far}) must exceed near ({near}) by a finite f32"),
+                    );
+                }
+            }
+            Projection::Matrix(_) => {}
+        }
+        let camera = Camera {
+            projection: *self,
+            ..Camera::default()
+        };
+        if !camera.clip_from_view(1.0).is_finite() {
+            return error("projection", "its matrix is not finite in f32".into());
+        }
+        Ok(())
+    }
+}
+
 impl Default for Camera {
     /// D3D9's default: identity view and projection.
     fn default() -> Self {
@@ -127,5 +259,122 @@ impl Default for Camera {
             origin: DVec3::ZERO,
             projection: Projection::Matrix(Mat4::IDENTITY),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn persp() -> Projection {
+        Projection::Perspective {
+            fov_y: 1.0,
+            near: 0.1,
+            far: 100.0,
+        }
+    }
+
+    #[test]
+    fn look_at_is_unchanged_for_ordinary_input() {
+        // The power-of-two rescale is exact: the same bits as glam's look_at_lh.
+        for (eye, target, up) in [
+            (Vec3::new(0.0, 2.0, -5.0), Vec3::ZERO, Vec3::Y),
+            (
+                Vec3::new(1.3, -0.7, 2.9),
+                Vec3::new(-3.1, 0.2, 0.05),
+                Vec3::new(0.1, 3.0, 0.2),
+            ),
+            (
+                Vec3::new(1e3, 5e2, -7e2),
+                Vec3::new(0.25, 0.5, 0.75),
+                Vec3::new(0.0, 0.01, 0.0),
+            ),
+        ] {
+            let c = Camera::look_at(eye, target, up, persp());
+            assert_eq!(
+                c.view_from_world,
+                Mat4::look_at_lh(Vec3::ZERO, target - eye, up)
+            );
+        }
+    }
+
+    #[test]
+    fn look_at_stays_finite_at_the_ends_of_the_f32_range() {
+        // target - eye overflows f32 (6e38), and tiny vectors underflow when squared: both
+        // gave NaN bases. Now they give the basis of the same direction.
+        let expect = Mat4::look_at_lh(Vec3::ZERO, Vec3::X, Vec3::Y);
+        for (eye, target, up) in [
+            (
+                Vec3::new(-3e38, 0.0, 0.0),
+                Vec3::new(3e38, 0.0, 0.0),
+                Vec3::Y,
+            ),
+            (
+                Vec3::ZERO,
+                Vec3::new(1e-30, 0.0, 0.0),
+                Vec3::new(0.0, 1e-30, 0.0),
+            ),
+            (
+                Vec3::ZERO,
+                Vec3::new(1e30, 0.0, 0.0),
+                Vec3::new(0.0, 1e30, 0.0),
+            ),
+        ] {
+            let c = Camera::try_look_at(eye, target, up, persp()).unwrap();
+            assert!(
+                c.view_from_world.abs_diff_eq(expect, 1e-6),
+                "{eye} {target} {up}"
+            );
+        }
+        assert_eq!(
+            rescale_pow2(DVec3::new(0.0, 3.0, -6.0)),
+            DVec3::new(0.0, 0.75, -1.5)
+        );
+        assert_eq!(rescale_pow2(DVec3::ZERO), DVec3::ZERO);
+    }
+
+    #[test]
+    fn degenerate_look_at_cameras_name_the_parameter() {
+        let field = |eye: Vec3, target: Vec3, up: Vec3, p: Projection| {
+            Camera::try_look_at(eye, target, up, p).unwrap_err().field
+        };
+        let eye = Vec3::new(0.0, 0.0, -5.0);
+        assert_eq!(field(eye, eye, Vec3::Y, persp()), "target");
+        assert_eq!(field(eye, Vec3::ZERO, Vec3::ZERO, persp()), "up");
+        assert_eq!(field(eye, Vec3::ZERO, Vec3::Z, persp()), "up");
+        assert_eq!(field(eye, Vec3::ZERO, Vec3::NEG_Z * 3.0, persp()), "up");
+        // Within 1e-4 rad of the view direction: still refused; 1e-3 rad is fine.
+        assert_eq!(
+            field(eye, Vec3::ZERO, Vec3::new(5e-5, 0.0, 1.0), persp()),
+            "up"
+        );
+        assert!(Camera::try_look_at(eye, Vec3::ZERO, Vec3::new(1e-3, 0.0, 1.0), persp()).is_ok());
+        assert_eq!(field(Vec3::NAN, Vec3::ZERO, Vec3::Y, persp()), "eye");
+        let p = |fov_y, near, far| Projection::Perspective { fov_y, near, far };
+        for (proj, name) in [
+            (p(0.0, 0.1, 10.0), "fov_y"),
+            (p(-1.0, 0.1, 10.0), "fov_y"),
+            (p(std::f32::consts::PI, 0.1, 10.0), "fov_y"),
+            (p(1.0, 0.0, 10.0), "near"),
+            (p(1.0, -1.0, 10.0), "near"),
+            (p(1.0, 1.0, 1.0), "far"),
+            (p(1.0, 2.0, 1.0), "far"),
+            (p(1.0, 0.1, f32::INFINITY), "far"),
+            (p(1e-40, 0.1, 10.0), "projection"), // cot(fov/2) overflows f32
+        ] {
+            assert_eq!(proj.validate().unwrap_err().field, name, "{proj:?}");
+        }
+        let o = |height, near, far| Projection::Orthographic { height, near, far };
+        for (proj, name) in [
+            (o(0.0, 0.1, 10.0), "height"),
+            (o(-2.0, 0.1, 10.0), "height"),
+            (o(2.0, 5.0, 5.0), "far"),
+            (o(2.0, -3e38, 3e38), "far"), // far - near overflows
+            (o(1e-45, 0.1, 10.0), "projection"),
+        ] {
+            assert_eq!(proj.validate().unwrap_err().field, name, "{proj:?}");
+        }
+        // Documented: an orthographic near plane behind the eye is allowed (D3DX's too).
+        o(2.0, -10.0, 10.0).validate().unwrap();
     }
 }

@@ -86,6 +86,60 @@ pub enum RenderError {
     /// The scene has no camera entity.
     #[error("the scene has no Camera")]
     NoCamera,
+    /// The GPU (or the driver, for its host-side copies) ran out of memory: wgpu reported
+    /// an out-of-memory error for the frame (caught by an `ErrorFilter::OutOfMemory` scope
+    /// pushed with the validation scope).
+    #[error("out of GPU memory: {0}")]
+    OutOfMemory(String),
+    /// A mesh does not fit the device's largest buffer (`max_buffer_size`): checked before
+    /// any buffer is created.
+    #[error(
+        "mesh of entity {entity} ({vertices} vertices, {indices} indices) needs a {needed}-byte \
+         {buffer} buffer, more than the device's max_buffer_size of {limit} bytes"
+    )]
+    MeshTooLarge {
+        /// The (first) entity drawing the mesh.
+        entity: String,
+        /// Vertices of the mesh.
+        vertices: u64,
+        /// Indices of the mesh.
+        indices: u64,
+        /// Which shared buffer (`vertex` or `index`) would overflow.
+        buffer: &'static str,
+        /// Bytes that buffer would need (every resident mesh plus this one).
+        needed: u64,
+        /// The device's `max_buffer_size`.
+        limit: u64,
+    },
+    /// The targets and readback buffers of a frame would exceed the target memory budget
+    /// ([`crate::render::TARGET_MEMORY_BUDGET`]) or one readback buffer the device's
+    /// `max_buffer_size`: checked before anything is allocated.
+    #[error(
+        "a {width}x{height} {pass} needs {needed} bytes of targets and readback buffers, \
+         more than the {limit}-byte {what}"
+    )]
+    TargetTooLarge {
+        /// Which frame: `frame`, `vertex probe` or `G-buffer`.
+        pass: &'static str,
+        /// Width requested.
+        width: u32,
+        /// Height requested.
+        height: u32,
+        /// Bytes needed (all targets, or the largest readback buffer).
+        needed: u64,
+        /// The budget or limit exceeded.
+        limit: u64,
+        /// Which one: `target memory budget` or `max_buffer_size of one readback buffer`.
+        what: &'static str,
+    },
+    /// The active camera's matrices are not finite at this target size (e.g. an explicit
+    /// projection whose product overflows, or a field of view so small its cotangent is
+    /// infinite): the frame would be blank.
+    #[error("the camera cannot render: {0}")]
+    Camera(String),
+    /// The scene's time is outside the range frames are drawn at.
+    #[error(transparent)]
+    Time(#[from] crate::scene::TimeRangeError),
 }
 
 /// Errors writing images.

@@ -30,7 +30,7 @@ pub mod shader_program;
 pub mod transform;
 pub mod water;
 
-pub use camera::{Camera, Projection};
+pub use camera::{Camera, CameraError, Projection};
 pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
 pub use error::{RenderError, ShaderError};
 pub use gltf_import::{load_gltf, GltfError, GltfModel, GltfPart};
@@ -42,6 +42,7 @@ pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions,
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
+    TimeRangeError,
 };
 pub use shader_program::{ProgramId, ShaderProgram};
 pub use transform::Transform;

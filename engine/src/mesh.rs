@@ -32,6 +32,63 @@ impl Vertex {
     }
 }
 
+/// The mesh budget: most vertices one mesh may have (2^24 = 16,777,216, 1 GiB of the
+/// engine's 64-byte vertices on the CPU and as much in the GPU's shared vertex buffer).
+/// Up to 2^24 every vertex number is exact in f32, so the built-in grids and spheres (whose
+/// texture coordinates are `i as f32 / n as f32`) never merge neighbouring vertices. Checked
+/// (with checked arithmetic) before anything is allocated: see [`check_mesh_budget`].
+pub const MAX_MESH_VERTICES: u64 = 1 << 24;
+
+/// The mesh budget: most indices one mesh may have (6 x 2^24 = 100,663,296, 384 MiB of u32):
+/// six per vertex, so every built-in grid or sphere within [`MAX_MESH_VERTICES`] fits.
+pub const MAX_MESH_INDICES: u64 = 6 << 24;
+
+/// A mesh would exceed the mesh budget ([`MAX_MESH_VERTICES`], [`MAX_MESH_INDICES`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshBudgetError {
+    /// Vertices the mesh needs (`None`: more than `u64::MAX`).
+    pub vertices: Option<u64>,
+    /// Indices the mesh needs (`None`: more than `u64::MAX`).
+    pub indices: Option<u64>,
+}
+
+impl std::fmt::Display for MeshBudgetError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let count = |n: Option<u64>| n.map_or("more than 2^64".to_string(), |n| n.to_string());
+        if self.vertices.is_none_or(|v| v > MAX_MESH_VERTICES) {
+            write!(
+                f,
+                "needs {} vertices, more than the mesh budget of {MAX_MESH_VERTICES} \
+                 (MAX_MESH_VERTICES)",
+                count(self.vertices)
+            )
+        } else {
+            write!(
+                f,
+                "needs {} indices, more than the mesh budget of {MAX_MESH_INDICES} \
+                 (MAX_MESH_INDICES)",
+                count(self.indices)
+            )
+        }
+    }
+}
+
+impl std::error::Error for MeshBudgetError {}
+
+/// Checks vertex and index counts (`None`: the count overflowed u64) against the mesh
+/// budget.
+pub fn check_mesh_budget(
+    vertices: Option<u64>,
+    indices: Option<u64>,
+) -> Result<(), MeshBudgetError> {
+    let fits = |n: Option<u64>, max| n.is_some_and(|n| n <= max);
+    if fits(vertices, MAX_MESH_VERTICES) && fits(indices, MAX_MESH_INDICES) {
+        Ok(())
+    } else {
+        Err(MeshBudgetError { vertices, indices })
+    }
+}
+
 /// Vertex and index data of a mesh, immutable once built; share it through [`Mesh`].
 #[derive(Debug)]
 pub struct MeshData {

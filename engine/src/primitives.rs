@@ -3,13 +3,55 @@
 
 use glam::{Vec2, Vec3};
 
-use crate::mesh::{MeshData, Vertex};
+use crate::mesh::{check_mesh_budget, MeshBudgetError, MeshData, Vertex};
+
+/// Vertex and index counts of a `columns x rows` grid (`None` where u64 overflows).
+pub fn grid_size(columns: u32, rows: u32) -> (Option<u64>, Option<u64>) {
+    let (c, r) = (u64::from(columns), u64::from(rows));
+    let vertices = (c + 1).checked_mul(r + 1);
+    let indices = c.checked_mul(r).and_then(|n| n.checked_mul(6));
+    (vertices, indices)
+}
+
+/// Vertex and index counts of a UV sphere (`None` where u64 overflows): `(rings + 1) x
+/// (segments + 1)` vertices, two triangles per cell but one in the bands at the poles.
+pub fn uv_sphere_size(rings: u32, segments: u32) -> (Option<u64>, Option<u64>) {
+    let (r, s) = (u64::from(rings), u64::from(segments));
+    let vertices = (r + 1).checked_mul(s + 1);
+    let indices = s
+        .checked_mul(r.saturating_sub(1))
+        .and_then(|n| n.checked_mul(6));
+    (vertices, indices)
+}
+
+/// [`grid`], or an error when the grid exceeds the mesh budget
+/// ([`crate::mesh::MAX_MESH_VERTICES`], checked before anything is allocated).
+pub fn try_grid(
+    columns: u32,
+    rows: u32,
+    width: f32,
+    height: f32,
+) -> Result<MeshData, MeshBudgetError> {
+    let (columns, rows) = (columns.max(1), rows.max(1));
+    let (vertices, indices) = grid_size(columns, rows);
+    check_mesh_budget(vertices, indices)?;
+    Ok(build_grid(columns, rows, width, height))
+}
 
 /// A `columns x rows`-cell grid in the xy plane, `width x height` units, centred on the
 /// origin, facing -z (towards the default camera), normal (0, 0, -1).
-/// `columns, rows >= 1`.
+/// `columns, rows >= 1` (0 is taken as 1).
+///
+/// # Panics
+///
+/// When the grid exceeds the mesh budget (`(columns + 1) * (rows + 1)` vertices at most
+/// [`crate::mesh::MAX_MESH_VERTICES`]); [`try_grid`] returns the error instead.
 pub fn grid(columns: u32, rows: u32, width: f32, height: f32) -> MeshData {
-    let (columns, rows) = (columns.max(1), rows.max(1));
+    try_grid(columns, rows, width, height).unwrap_or_else(|e| panic!("grid: {e}"))
+}
+
+/// The grid, once its size is known to fit the budget (so no count overflows u32).
+fn build_grid(columns: u32, rows: u32, width: f32, height: f32) -> MeshData {
     let mut vertices = Vec::with_capacity(((columns + 1) * (rows + 1)) as usize);
     for j in 0..=rows {
         for i in 0..=columns {
@@ -90,11 +132,31 @@ pub fn cube(size: f32) -> MeshData {
     MeshData::new(vertices, indices, false, false)
 }
 
-/// A UV sphere of `radius` with `rings >= 2` latitude bands and `segments >= 3` longitude
-/// slices; poles on the y axis, unit normals pointing outwards.
-pub fn uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
+/// [`uv_sphere`], or an error when the sphere exceeds the mesh budget
+/// ([`crate::mesh::MAX_MESH_VERTICES`], checked before anything is allocated).
+pub fn try_uv_sphere(radius: f32, rings: u32, segments: u32) -> Result<MeshData, MeshBudgetError> {
     let (rings, segments) = (rings.max(2), segments.max(3));
-    let mut vertices = Vec::new();
+    let (vertices, indices) = uv_sphere_size(rings, segments);
+    check_mesh_budget(vertices, indices)?;
+    Ok(build_uv_sphere(radius, rings, segments))
+}
+
+/// A UV sphere of `radius` with `rings >= 2` latitude bands and `segments >= 3` longitude
+/// slices (smaller values are raised to these); poles on the y axis, unit normals pointing
+/// outwards.
+///
+/// # Panics
+///
+/// When the sphere exceeds the mesh budget (`(rings + 1) * (segments + 1)` vertices at
+/// most [`crate::mesh::MAX_MESH_VERTICES`]); [`try_uv_sphere`] returns the error instead.
+pub fn uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
+    try_uv_sphere(radius, rings, segments).unwrap_or_else(|e| panic!("uv_sphere: {e}"))
+}
+
+/// The sphere, once its size is known to fit the budget (so no count overflows u32).
+fn build_uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
+    let (vertex_count, index_count) = uv_sphere_size(rings, segments);
+    let mut vertices = Vec::with_capacity(vertex_count.unwrap_or(0) as usize);
     for r in 0..=rings {
         let polar = std::f32::consts::PI * r as f32 / rings as f32; // 0 at +y
         for s in 0..=segments {
@@ -111,7 +173,7 @@ pub fn uv_sphere(radius: f32, rings: u32, segments: u32) -> MeshData {
         }
     }
     let stride = segments + 1;
-    let mut indices = Vec::new();
+    let mut indices = Vec::with_capacity(index_count.unwrap_or(0) as usize);
     for r in 0..rings {
         for s in 0..segments {
             let a = r * stride + s; // upper ring
@@ -153,5 +215,48 @@ mod tests {
         assert_clockwise_outward(&uv_sphere(1.0, 6, 8));
         assert_eq!(grid(3, 2, 2.0, 1.0).vertices.len(), 12);
         assert_eq!(cube(1.0).indices.len(), 36);
+    }
+
+    #[test]
+    fn sizes_match_what_is_built() {
+        for (c, r) in [(1, 1), (3, 2), (7, 5)] {
+            let g = grid(c, r, 1.0, 1.0);
+            let n = (g.vertices.len() as u64, g.indices.len() as u64);
+            assert_eq!(grid_size(c, r), (Some(n.0), Some(n.1)));
+        }
+        for (r, s) in [(2, 3), (6, 8), (24, 48)] {
+            let m = uv_sphere(1.0, r, s);
+            let n = (m.vertices.len() as u64, m.indices.len() as u64);
+            assert_eq!(uv_sphere_size(r, s), (Some(n.0), Some(n.1)));
+        }
+    }
+
+    #[test]
+    fn oversized_primitives_are_errors_before_allocating() {
+        use crate::mesh::{MAX_MESH_INDICES, MAX_MESH_VERTICES};
+        // Millions of rings/columns would need hundreds of GB; u32::MAX overflows even u64
+        // ((2^32)^2 = 2^64) and would wrap a u32 vertex count in release builds.
+        let e = try_uv_sphere(1.0, 3_000_000, 3_000_000).unwrap_err();
+        assert_eq!(e.vertices, Some(3_000_001 * 3_000_001));
+        assert!(e.to_string().contains("MAX_MESH_VERTICES"), "{e}");
+        let e = try_uv_sphere(1.0, u32::MAX, u32::MAX).unwrap_err();
+        assert_eq!(e.vertices, None);
+        assert!(e.to_string().contains("more than 2^64"), "{e}");
+        let e = try_grid(u32::MAX, u32::MAX, 1.0, 1.0).unwrap_err();
+        assert_eq!((e.vertices, e.indices), (None, None));
+        assert!(try_grid(u32::MAX, 1, 1.0, 1.0).is_err());
+        assert!(try_grid(1 << 12, 1 << 12, 1.0, 1.0).is_err()); // (2^12 + 1)^2 > 2^24
+                                                                // Within the budget: every built-in at the budget's largest size still counts in
+                                                                // u32 (6 indices per vertex at most).
+        let (v, i) = grid_size((1 << 12) - 1, (1 << 12) - 1);
+        assert!(v.unwrap() <= MAX_MESH_VERTICES && i.unwrap() <= MAX_MESH_INDICES);
+        assert!(MAX_MESH_INDICES <= u64::from(u32::MAX));
+        assert_eq!(try_grid(3, 2, 2.0, 1.0).unwrap().vertices.len(), 12);
+    }
+
+    #[test]
+    #[should_panic(expected = "MAX_MESH_VERTICES")]
+    fn infallible_constructors_panic_with_the_budget() {
+        let _ = uv_sphere(1.0, u32::MAX, 3);
     }
 }

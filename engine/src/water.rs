@@ -77,8 +77,9 @@ pub struct WaveSource {
     /// Amplitude decay per second of age (>= 0).
     #[serde(deserialize_with = "checked::non_negative")]
     pub temporal_damping: f32,
-    /// Scene time the wave started, seconds (f64: phases stay exact at large times).
-    #[serde(deserialize_with = "checked::finite64")]
+    /// Scene time the wave started, seconds (f64: phases stay exact at large times); in a
+    /// file at most [`crate::Time::MAX_SECONDS`] from 0, like the scene's time.
+    #[serde(deserialize_with = "checked::time")]
     pub start_time: f64,
 }
 

@@ -34,7 +34,7 @@ fn render(args: RenderArgs) -> Result<()> {
         loaded.scene.states.lighting_mode = mode.into();
     }
     if let Some(t) = args.time {
-        loaded.scene.time.seconds = t;
+        loaded.scene.time.set_seconds(t)?;
     }
     for w in &loaded.warnings {
         eprintln!("{}: {w}", args.scene.display());

@@ -39,6 +39,29 @@ fn bad_scene_exits_non_zero_and_writes_nothing() {
 }
 
 #[test]
+fn time_beyond_the_scene_time_range_exits_non_zero() {
+    // 1e39 is a finite f64 but an infinite f32: the frame would be blank (exit 0) before.
+    let dir = temp_dir("time");
+    let out = dir.join("out.png");
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenes/demo.ron");
+    for t in ["1e39", "2e7"] {
+        let run = game()
+            .arg("render")
+            .arg(&demo)
+            .arg("--out")
+            .arg(&out)
+            .args(["--time", t])
+            .output()
+            .unwrap();
+        assert!(!run.status.success(), "--time {t}");
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(stderr.contains("out of range"), "{stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert!(!out.exists(), "no PNG may be written for --time {t}");
+    }
+}
+
+#[test]
 fn good_scene_renders_and_never_replaces_a_non_png() {
     if let Err(e) = engine::Renderer::headless() {
         panic!("no GPU adapter: {e}. Install mesa-vulkan-drivers (see README).");

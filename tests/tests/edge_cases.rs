@@ -241,3 +241,180 @@ fn point_light_at_exact_range_is_lit_beyond_is_not() {
     assert!((out[0].0.x - 1.0).abs() <= 1e-6);
     assert_eq!(out[1].0.x, 0.0);
 }
+
+#[test]
+fn light_directions_of_any_finite_length_light_like_unit_ones() {
+    // 1e-30 squared underflows and 1e30 squared overflows f32: the light's direction used to
+    // normalise to zero and the light lit nothing. Now it is scaled by a power of two first.
+    let material = Material {
+        diffuse: Vec4::ONE,
+        ..Default::default()
+    };
+    let verts = || {
+        vec![
+            facing(Vec3::new(-1.0, -1.0, 1.0)),
+            facing(Vec3::new(-1.0, 1.0, 1.0)),
+            facing(Vec3::new(1.0, 1.0, 1.0)),
+        ]
+    };
+    let lit = |direction: Vec3| {
+        let l = Light::directional(direction, Vec4::ONE);
+        let (scene, e) = scene_with(vec![l], verts(), material);
+        probe(&scene, e)
+    };
+    let Some(unit) = lit(Vec3::new(0.0, 0.0, 1.0)) else {
+        return;
+    };
+    assert_eq!(unit[0].0, Vec4::ONE);
+    for d in [1e-30, 1e30, 3e38, 1e-44] {
+        assert_eq!(
+            lit(Vec3::new(0.0, 0.0, d)),
+            Some(unit.clone()),
+            "direction z = {d}"
+        );
+    }
+    let tilted = lit(Vec3::new(0.0, 0.6, 0.8)).unwrap();
+    assert_eq!(lit(Vec3::new(0.0, 0.6e-30, 0.8e-30)), Some(tilted));
+}
+
+fn one_cube(camera: Camera) -> Scene {
+    let mut scene = Scene::new();
+    scene.world.spawn((camera,));
+    scene.world.spawn((
+        Mesh::new(engine::primitives::cube(1.0)),
+        Material::default(),
+        Transform::IDENTITY,
+    ));
+    scene
+}
+
+#[test]
+fn frames_that_would_be_blank_are_render_errors() {
+    let Some(mut r) = renderer() else { return };
+    // A time beyond the f32 range (and beyond Time::MAX_SECONDS) set directly in Rust.
+    let mut scene = one_cube(Camera::default());
+    scene.time.seconds = 1e39;
+    let e = r.render(&scene, 8, 8).unwrap_err();
+    assert!(matches!(e, engine::RenderError::Time(_)), "{e}");
+    assert!(e.to_string().contains("out of range"), "{e}");
+    // Explicit matrices whose view-projection product overflows f32.
+    let big = engine::glam::Mat4::from_diagonal(engine::glam::Vec4::new(1e30, 1e30, 1e30, 1.0));
+    let camera = Camera {
+        projection: engine::Projection::Matrix(big),
+        view_from_world: big,
+        ..Camera::default()
+    };
+    let e = r.render(&one_cube(camera), 8, 8).unwrap_err();
+    assert!(matches!(e, engine::RenderError::Camera(_)), "{e}");
+    // A look-at camera built without its checks (up parallel to the view direction).
+    let camera = Camera::look_at(Vec3::new(0.0, 0.0, -5.0), Vec3::ZERO, Vec3::Z, {
+        engine::Projection::Orthographic {
+            height: 2.0,
+            near: 0.1,
+            far: 10.0,
+        }
+    });
+    let e = r.render(&one_cube(camera), 8, 8).unwrap_err();
+    assert!(matches!(e, engine::RenderError::Camera(_)), "{e}");
+    // The renderer still works afterwards.
+    let ok = Camera::look_at_perspective(
+        Vec3::new(0.0, 0.0, -5.0),
+        Vec3::ZERO,
+        Vec3::Y,
+        1.0,
+        0.1,
+        10.0,
+    );
+    r.render(&one_cube(ok), 8, 8).unwrap();
+}
+
+#[test]
+fn target_memory_budget_is_checked_before_allocating() {
+    let Some(mut r) = renderer() else { return };
+    let scene = one_cube(Camera::default());
+    // An 8192 x 8192 f32 G-buffer is 12.25 GiB of targets and readbacks.
+    let e = r.gbuffer(&scene, 8192, 8192).unwrap_err();
+    match &e {
+        engine::RenderError::TargetTooLarge { needed, limit, .. } => {
+            assert_eq!(*needed, 8192 * 8192 * 196);
+            assert_eq!(*limit, engine::render::TARGET_MEMORY_BUDGET);
+        }
+        other => panic!("{other}"),
+    }
+    assert!(e.to_string().contains("8192x8192 G-buffer"), "{e}");
+    assert_eq!(r.target_allocations(), 0, "nothing was allocated");
+    r.gbuffer(&scene, 16, 16).unwrap();
+}
+
+/// A renderer on the same adapter with `max_buffer_size` (and the binding sizes) at 1 MiB.
+fn small_renderer() -> Option<engine::Renderer> {
+    let gpu = renderer()?.gpu;
+    let mut limits = gpu.adapter.limits();
+    limits.max_buffer_size = limits.max_buffer_size.min(1 << 20);
+    limits.max_storage_buffer_binding_size = limits.max_storage_buffer_binding_size.min(1 << 20);
+    limits.max_uniform_buffer_binding_size = limits.max_uniform_buffer_binding_size.min(1 << 20);
+    let gpu = engine::GpuContext::from_adapter_with_limits(gpu.adapter.clone(), limits).unwrap();
+    Some(engine::Renderer::new(gpu))
+}
+
+fn sphere_scene(rings: u32, segments: u32) -> (Scene, hecs::Entity) {
+    let mut scene = Scene::new();
+    scene.world.spawn((Camera::look_at_perspective(
+        Vec3::new(0.0, 0.0, -5.0),
+        Vec3::ZERO,
+        Vec3::Y,
+        1.0,
+        0.1,
+        10.0,
+    ),));
+    let e = scene.world.spawn((
+        Mesh::new(engine::primitives::uv_sphere(1.0, rings, segments)),
+        Material {
+            emissive: Vec4::ONE,
+            ..Default::default()
+        },
+        Transform::IDENTITY,
+    ));
+    (scene, e)
+}
+
+#[test]
+fn meshes_beyond_max_buffer_size_are_errors_naming_the_entity() {
+    let Some(mut r) = small_renderer() else {
+        return;
+    };
+    // 129 x 129 vertices x 64 bytes = 1,065,024 bytes > 1 MiB.
+    let (scene, e) = sphere_scene(128, 128);
+    let err = r.render(&scene, 8, 8).unwrap_err();
+    match &err {
+        engine::RenderError::MeshTooLarge {
+            entity,
+            vertices,
+            buffer,
+            needed,
+            limit,
+            ..
+        } => {
+            assert_eq!(entity, &format!("{e:?}"));
+            assert_eq!((*vertices, *buffer), (129 * 129, "vertex"));
+            assert_eq!((*needed, *limit), (129 * 129 * 64, 1 << 20));
+        }
+        other => panic!("{other}"),
+    }
+    assert!(err.to_string().contains("max_buffer_size"), "{err}");
+    assert_eq!(r.mesh_uploads(), 0);
+}
+
+#[test]
+fn mesh_growth_is_capped_at_max_buffer_size() {
+    let Some(mut r) = small_renderer() else {
+        return;
+    };
+    // 97 x 97 vertices = 602,176 bytes: twice that (the growth's slack) would be 2 MiB
+    // after rounding to a power of two, over the limit; capped, the mesh renders.
+    let (scene, _) = sphere_scene(96, 96);
+    let image = r.render(&scene, 16, 16).unwrap();
+    // Emissive white (alpha is the material's diffuse alpha, 0).
+    assert_eq!(image.get_pixel(8, 8).0, [255, 255, 255, 0]);
+    assert_eq!(r.mesh_uploads(), 1);
+}

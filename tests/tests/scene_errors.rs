@@ -105,3 +105,92 @@ fn missing_file_is_an_error_naming_it() {
     let e = engine::load_scene_file("does/not/exist.ron").err().unwrap();
     assert!(e.to_string().starts_with("does/not/exist.ron"), "{e}");
 }
+
+#[test]
+fn oversized_meshes_are_located_errors_before_allocating() {
+    // Millions of rings/segments used to abort with `memory allocation of 228453589056
+    // bytes failed`; u32::MAX also wrapped the vertex count in release builds.
+    for (src, field, line) in [
+        (
+            "(\n  objects: [(mesh: Sphere(radius: 1.0,\n    rings: 3000000, segments: 48))],\n)",
+            "objects[0].mesh.rings",
+            3,
+        ),
+        (
+            "(\n  objects: [(mesh: Sphere(radius: 1.0, rings: 4,\n    segments: 4294967295))],\n)",
+            "objects[0].mesh.segments",
+            3,
+        ),
+        (
+            "(\n  objects: [\n    (mesh: Cube(size: 1.0)),\n    (mesh: Grid(rows: 8, width: 1.0, height: 1.0,\n      columns: 4294967295)),\n  ],\n)",
+            "objects[1].mesh.columns",
+            5,
+        ),
+        (
+            "(\n  objects: [(mesh: Grid(columns: 5000, rows: 5000, width: 1.0, height: 1.0))],\n)",
+            "objects[0].mesh.columns",
+            2,
+        ),
+    ] {
+        let e = err(src);
+        assert_eq!(e.field, field, "{e}");
+        assert_eq!(e.line, line, "{e}");
+        assert!(e.message.contains("MAX_MESH_VERTICES"), "{e}");
+        assert!(e.to_string().starts_with(&format!("bad.ron:{line}:")), "{e}");
+    }
+    // At the budget's edge the counts decide (without building a 1 GiB mesh here).
+    let max = engine::mesh::MAX_MESH_VERTICES;
+    assert_eq!(engine::primitives::grid_size(4095, 4095).0, Some(max));
+    assert!(engine::mesh::check_mesh_budget(Some(max), Some(0)).is_ok());
+    assert!(engine::mesh::check_mesh_budget(Some(max + 1), Some(0)).is_err());
+}
+
+#[test]
+fn times_beyond_the_range_are_located_errors() {
+    // 1e39 is finite in f64 but infinite in f32: the frame rendered nothing.
+    let e = err("(\n  lights: [],\n  time: 1e39,\n)");
+    assert_eq!((e.field.as_str(), e.line), ("time", 3), "{e}");
+    assert!(e.message.contains("out of range"), "{e}");
+    let e = err("(time: -10000001.0)");
+    assert_eq!(e.field, "time", "{e}");
+    let e = err("(objects: [(mesh: WaterGrid(cells: 4, size: 1.0), program: Water,\n  waves: [(start_time: -1e300)])])");
+    assert_eq!(e.field, "objects[0].waves[0].start_time", "{e}");
+    assert_eq!(e.line, 2, "{e}");
+    let ok = load_scene_str("(time: 1e6)", "ok.ron").unwrap();
+    assert_eq!(ok.scene.time.seconds, 1e6);
+}
+
+#[test]
+fn degenerate_cameras_are_located_errors() {
+    for (camera, field) in [
+        // up parallel to the view direction (+z), or zero
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  up: (0.0, 0.0, 2.0))", "camera.up"),
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  up: (0.0, 0.0, 0.0))", "camera.up"),
+        ("Ortho(eye: (0.0, 5.0, 0.0), target: (0.0, 0.0, 0.0), height: 2.0,\n  up: (0.0, -1.0, 0.0))", "camera.up"),
+        // field of view: <= 0, >= 180, or so small that its cotangent overflows f32
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  fov_y_deg: 0.0)", "camera.fov_y_deg"),
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  fov_y_deg: 180.0)", "camera.fov_y_deg"),
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  fov_y_deg: 1e-40)", "camera.fov_y_deg"),
+        // near <= 0, far <= near, far - near beyond f32, height <= 0
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  near: 0.0)", "camera.near"),
+        ("LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  near: 2.0, far: 2.0)", "camera.far"),
+        ("Ortho(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0), height: 2.0,\n  near: -3e38, far: 3e38)", "camera.far"),
+        ("Ortho(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0),\n  height: 0.0)", "camera.height"),
+    ] {
+        let e = err(&format!("(camera: {camera})"));
+        // Values out of their own domain are parse errors, whose path names the variant.
+        let shown = e.field.replace("LookAt.", "").replace("Ortho.", "");
+        assert_eq!(shown, field, "{camera}: {e}");
+        assert_eq!(e.line, 2, "{camera}: {e}");
+    }
+    // Documented behaviours that render: an eye and target at opposite ends of the f32
+    // range, and an orthographic near plane behind the eye.
+    for camera in [
+        "LookAt(eye: (-3e38, 0.0, 0.0), target: (3e38, 0.0, 0.0))",
+        "Ortho(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0), height: 2.0, near: -10.0)",
+    ] {
+        let loaded = load_scene_str(&format!("(camera: {camera})"), "ok.ron").unwrap();
+        let c = engine::Camera::active(&loaded.scene.world).unwrap();
+        assert!(c.view_from_world.is_finite() && c.clip_from_view(1.0).is_finite());
+    }
+}

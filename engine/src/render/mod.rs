@@ -9,6 +9,7 @@
 
 pub(crate) mod frame;
 pub mod graph;
+pub(crate) mod limits;
 pub(crate) mod passes;
 pub mod renderer;
 pub(crate) mod resources;
@@ -16,6 +17,7 @@ pub mod shaders;
 
 pub use frame::batch::RenderOptions;
 pub use frame::prepared::PreparedFrame;
+pub use limits::TARGET_MEMORY_BUDGET;
 pub use passes::gbuffer::GBuffer;
 pub use passes::probe::ProbedVertex;
 pub use renderer::{FrameRequest, FrameStats, Renderer};

@@ -10,6 +10,7 @@ use crate::render::frame::extract::{extract_into, ExtractedFrame};
 use crate::render::frame::prepared::PreparedFrame;
 use crate::render::frame::staging::FrameStaging;
 use crate::render::graph::RenderGraph;
+use crate::render::limits::{check_target_memory, ErrorScopes, TargetKind};
 use crate::render::passes::main::{main_graph, MainFrame};
 use crate::render::passes::present::PresentPass;
 use crate::render::passes::readback::{Readback, ReadbackBuffer, ReadbackPool};
@@ -144,12 +145,22 @@ impl Renderer {
         self.pipelines.evict_unused(max_age_frames)
     }
 
-    pub(crate) fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
-        let max = self.gpu.device.limits().max_texture_dimension_2d;
+    /// Checks a `width x height` frame of `kind` before anything is allocated: each side
+    /// within the device's `max_texture_dimension_2d`, the targets within the target memory
+    /// budget ([`crate::render::TARGET_MEMORY_BUDGET`]), each readback within
+    /// `max_buffer_size`.
+    pub(crate) fn check_size(
+        &self,
+        kind: TargetKind,
+        width: u32,
+        height: u32,
+    ) -> Result<(), RenderError> {
+        let limits = self.gpu.device.limits();
+        let max = limits.max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::BadSize { width, height, max });
         }
-        Ok(())
+        check_target_memory(kind, width, height, limits.max_buffer_size)
     }
 
     /// The last main-pass frame, ready to record again (for a bare wgpu baseline that
@@ -230,11 +241,8 @@ impl Renderer {
         height: u32,
         request: FrameRequest<'_>,
     ) -> Result<Option<image::RgbaImage>, RenderError> {
-        self.check_size(width, height)?;
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
+        self.check_size(TargetKind::Frame, width, height)?;
+        let scopes = ErrorScopes::push(&self.gpu.device);
         self.pipelines.begin_frame();
         let t0 = std::time::Instant::now();
         let mut frame = std::mem::take(&mut self.frame_scratch);
@@ -281,10 +289,9 @@ impl Renderer {
             return Err(e);
         }
         self.gpu.queue.submit([encoder.finish()]);
-        let pixels = self.wait_for_frame(readback.as_ref(), request.present.is_some())?;
-        if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(err.to_string()));
-        }
+        let pixels = self.wait_for_frame(readback.as_ref(), request.present.is_some());
+        scopes.pop()?;
+        let pixels = pixels?;
         self.stats.draws = prepared.draws.len();
         self.stats.lights = light_count;
         self.stats.passes = passes;

@@ -119,3 +119,9 @@ pub fn finite64<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     }
     Ok(x)
 }
+
+/// A scene time in seconds: finite and within [`crate::Time::MAX_SECONDS`] of 0.
+pub fn time<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    let x = f64::deserialize(d)?;
+    crate::scene::Time::check_seconds(x).map_err(|e| D::Error::custom(e.to_string()))
+}

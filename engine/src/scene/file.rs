@@ -33,8 +33,9 @@ pub struct SceneFile {
     pub lights: Vec<Light>,
     /// Drawn objects.
     pub objects: Vec<ObjectFile>,
-    /// Scene time in seconds (what animated programs such as the water draw at).
-    #[serde(deserialize_with = "checked::finite64")]
+    /// Scene time in seconds (what animated programs such as the water draw at), at most
+    /// [`crate::Time::MAX_SECONDS`] from 0.
+    #[serde(deserialize_with = "checked::time")]
     pub time: f64,
 }
 

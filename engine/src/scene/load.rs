@@ -247,14 +247,13 @@ fn build_camera(camera: &CameraFile, ctx: &Ctx) -> Result<Camera, SceneError> {
                     format!("must be in (0, 180) degrees (got {fov_y_deg})"),
                 ));
             }
-            Camera::look_at_perspective(
-                v3(eye),
-                v3(target),
-                v3(up),
-                fov_y_deg.to_radians(),
+            let projection = Projection::Perspective {
+                fov_y: fov_y_deg.to_radians(),
                 near,
                 far,
-            )
+            };
+            Camera::try_look_at(v3(eye), v3(target), v3(up), projection)
+                .map_err(|e| look_at_error(ctx, e, "fov_y_deg"))?
         }
         CameraFile::Ortho {
             eye,
@@ -265,12 +264,9 @@ fn build_camera(camera: &CameraFile, ctx: &Ctx) -> Result<Camera, SceneError> {
             far,
         } => {
             check_camera(ctx, eye, target, near, far)?;
-            Camera::look_at(
-                v3(eye),
-                v3(target),
-                v3(up),
-                Projection::Orthographic { height, near, far },
-            )
+            let projection = Projection::Orthographic { height, near, far };
+            Camera::try_look_at(v3(eye), v3(target), v3(up), projection)
+                .map_err(|e| look_at_error(ctx, e, "height"))?
         }
         CameraFile::Matrices { view, projection } => Camera::from_d3d(&view, &projection),
     })
@@ -279,6 +275,17 @@ fn build_camera(camera: &CameraFile, ctx: &Ctx) -> Result<Camera, SceneError> {
 fn camera_error(ctx: &Ctx, name: &str, message: String) -> SceneError {
     let path = [Step::Field("camera"), Step::Field(name)];
     ctx.error_at(&path, format!("camera.{name}"), message)
+}
+
+/// A [`Camera::try_look_at`] error at its file field (`fov_y` is written in degrees; a
+/// projection matrix that is not finite is blamed on `projection_field`).
+fn look_at_error(ctx: &Ctx, e: crate::camera::CameraError, projection_field: &str) -> SceneError {
+    let field = match e.field {
+        "fov_y" => "fov_y_deg",
+        "projection" => projection_field,
+        other => other,
+    };
+    camera_error(ctx, field, e.message)
 }
 
 fn check_camera(

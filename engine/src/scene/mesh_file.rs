@@ -7,8 +7,29 @@ use glam::{Vec3, Vec4};
 use super::error::SceneError;
 use super::file::{MeshFile, ObjectFile, Topology};
 use super::locate::{Ctx, Step};
-use crate::mesh::{strip_to_list, MeshData, Vertex};
+use crate::mesh::{check_mesh_budget, strip_to_list, MeshBudgetError, MeshData, Vertex};
 use crate::primitives;
+
+/// A mesh-budget error located at the mesh's field `name`, reported as
+/// `objects[i].mesh.<name>`.
+fn budget_error(ctx: &Ctx, i: usize, name: &str, e: MeshBudgetError) -> SceneError {
+    let path = [
+        Step::Field("objects"),
+        Step::Index(i),
+        Step::Field("mesh"),
+        Step::Field(name),
+    ];
+    ctx.error_at(&path, format!("objects[{i}].mesh.{name}"), e.to_string())
+}
+
+/// The larger of two size fields (the one to blame for a mesh over budget).
+fn larger<'n>((a, x): (&'n str, u32), (b, y): (&'n str, u32)) -> &'n str {
+    if x >= y {
+        a
+    } else {
+        b
+    }
+}
 
 fn v3(a: [f32; 3]) -> Vec3 {
     Vec3::from_array(a)
@@ -21,20 +42,7 @@ fn v4(a: [f32; 4]) -> Vec4 {
 pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneError> {
     // Errors are reported as `objects[i].<name>`, located at the mesh's field `name` (at
     // the `mesh:` key itself for errors about the whole mesh).
-    let err = |name: &str, msg: String| {
-        let path = [
-            Step::Field("objects"),
-            Step::Index(i),
-            Step::Field("mesh"),
-            Step::Field(name),
-        ];
-        let path = if name == "mesh" {
-            &path[..3]
-        } else {
-            &path[..]
-        };
-        ctx.error_at(path, format!("objects[{i}].{name}"), msg)
-    };
+    let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
     let mut mesh = match &o.mesh {
         MeshFile::Grid {
             columns,
@@ -48,7 +56,10 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
                     "a grid needs columns >= 1 and rows >= 1".into(),
                 ));
             }
-            primitives::grid(*columns, *rows, *width, *height)
+            primitives::try_grid(*columns, *rows, *width, *height).map_err(|e| {
+                let name = larger(("columns", *columns), ("rows", *rows));
+                budget_error(ctx, i, name, e)
+            })?
         }
         MeshFile::Cube { size } => primitives::cube(*size),
         MeshFile::Sphere {
@@ -62,81 +73,12 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
                     "a sphere needs rings >= 2 and segments >= 3".into(),
                 ));
             }
-            primitives::uv_sphere(*radius, *rings, *segments)
+            primitives::try_uv_sphere(*radius, *rings, *segments).map_err(|e| {
+                let name = larger(("rings", *rings), ("segments", *segments));
+                budget_error(ctx, i, name, e)
+            })?
         }
-        MeshFile::Vertices {
-            positions,
-            normals,
-            color1,
-            color2,
-            indices,
-            topology,
-        } => {
-            let n = positions.len();
-            let finite = |vals: &[f32]| vals.iter().all(|x| x.is_finite());
-            if !positions.iter().all(|p| finite(p)) {
-                return Err(err("positions", "every component must be finite".into()));
-            }
-            for (name, len) in [
-                ("normals", normals.as_ref().map(Vec::len)),
-                ("color1", color1.as_ref().map(Vec::len)),
-                ("color2", color2.as_ref().map(Vec::len)),
-            ] {
-                if let Some(len) = len {
-                    if len != n {
-                        return Err(err(
-                            name,
-                            format!("has {len} entries but there are {n} positions"),
-                        ));
-                    }
-                }
-            }
-            let all_finite = normals.iter().flatten().all(|v| finite(v))
-                && color1
-                    .iter()
-                    .chain(color2.iter())
-                    .flatten()
-                    .all(|v| finite(v));
-            if !all_finite {
-                return Err(err("mesh", "normals and colours must be finite".into()));
-            }
-            let indices = match (topology, indices) {
-                (Topology::TriangleStrip, None) => strip_to_list(n as u32),
-                (Topology::TriangleStrip, Some(_)) => {
-                    return Err(err(
-                        "indices",
-                        "a TriangleStrip takes its vertices in order; omit indices".into(),
-                    ))
-                }
-                (Topology::TriangleList, Some(ix)) => ix.clone(),
-                (Topology::TriangleList, None) => (0..n as u32).collect(),
-            };
-            if indices.len() % 3 != 0 {
-                return Err(err(
-                    "indices",
-                    format!(
-                        "a triangle list needs a multiple of 3 indices (got {})",
-                        indices.len()
-                    ),
-                ));
-            }
-            if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
-                return Err(err(
-                    "indices",
-                    format!("index {bad} is out of range for {n} vertices"),
-                ));
-            }
-            let vertices = (0..n)
-                .map(|k| Vertex {
-                    position: v3(positions[k]),
-                    normal: normals.as_ref().map_or(Vec3::ZERO, |v| v3(v[k])),
-                    color1: color1.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
-                    color2: color2.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
-                    texcoord: glam::Vec2::ZERO,
-                })
-                .collect();
-            MeshData::new(vertices, indices, color1.is_some(), color2.is_some())
-        }
+        MeshFile::Vertices { .. } => vertex_mesh(&o.mesh, i, ctx)?,
         MeshFile::RippleGrid { cells, size } | MeshFile::WaterGrid { cells, size } => {
             if *cells == 0 || *cells > 2048 {
                 return Err(err("mesh", "a grid needs 1..=2048 cells per side".into()));
@@ -149,9 +91,13 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
         }
         MeshFile::Gltf { path } => {
             let base = ctx.file.parent().unwrap_or(Path::new(""));
-            crate::gltf_import::load_gltf(base.join(path))
+            let mesh = crate::gltf_import::load_gltf(base.join(path))
                 .map_err(|e| err("mesh", e.to_string()))?
-                .merged()
+                .merged();
+            let size = (mesh.vertices.len() as u64, mesh.indices.len() as u64);
+            check_mesh_budget(Some(size.0), Some(size.1))
+                .map_err(|e| budget_error(ctx, i, "path", e))?;
+            mesh
         }
     };
     if let Some(c) = o.color1 {
@@ -161,4 +107,109 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
         mesh = mesh.with_color2(v4(c));
     }
     Ok(mesh)
+}
+
+/// An error reported as `objects[i].<name>`, located at the mesh's field `name` (at the
+/// `mesh:` key itself for `name == "mesh"`: errors about the whole mesh).
+fn field_error(ctx: &Ctx, i: usize, name: &str, msg: String) -> SceneError {
+    let path = [
+        Step::Field("objects"),
+        Step::Index(i),
+        Step::Field("mesh"),
+        Step::Field(name),
+    ];
+    let path = if name == "mesh" {
+        &path[..3]
+    } else {
+        &path[..]
+    };
+    ctx.error_at(path, format!("objects[{i}].{name}"), msg)
+}
+
+/// A `Vertices` mesh: explicit streams, checked (lengths, finiteness, indices, budget).
+fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneError> {
+    let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
+    let MeshFile::Vertices {
+        positions,
+        normals,
+        color1,
+        color2,
+        indices,
+        topology,
+    } = mesh
+    else {
+        return Err(err("mesh", "not a Vertices mesh".into()));
+    };
+    let n = positions.len();
+    check_mesh_budget(Some(n as u64), Some(0)).map_err(|e| budget_error(ctx, i, "positions", e))?;
+    let finite = |vals: &[f32]| vals.iter().all(|x| x.is_finite());
+    if !positions.iter().all(|p| finite(p)) {
+        return Err(err("positions", "every component must be finite".into()));
+    }
+    for (name, len) in [
+        ("normals", normals.as_ref().map(Vec::len)),
+        ("color1", color1.as_ref().map(Vec::len)),
+        ("color2", color2.as_ref().map(Vec::len)),
+    ] {
+        if let Some(len) = len {
+            if len != n {
+                return Err(err(
+                    name,
+                    format!("has {len} entries but there are {n} positions"),
+                ));
+            }
+        }
+    }
+    let all_finite = normals.iter().flatten().all(|v| finite(v))
+        && color1
+            .iter()
+            .chain(color2.iter())
+            .flatten()
+            .all(|v| finite(v));
+    if !all_finite {
+        return Err(err("mesh", "normals and colours must be finite".into()));
+    }
+    let indices = match (topology, indices) {
+        (Topology::TriangleStrip, None) => strip_to_list(n as u32),
+        (Topology::TriangleStrip, Some(_)) => {
+            return Err(err(
+                "indices",
+                "a TriangleStrip takes its vertices in order; omit indices".into(),
+            ))
+        }
+        (Topology::TriangleList, Some(ix)) => ix.clone(),
+        (Topology::TriangleList, None) => (0..n as u32).collect(),
+    };
+    check_mesh_budget(Some(n as u64), Some(indices.len() as u64))
+        .map_err(|e| budget_error(ctx, i, "indices", e))?;
+    if indices.len() % 3 != 0 {
+        return Err(err(
+            "indices",
+            format!(
+                "a triangle list needs a multiple of 3 indices (got {})",
+                indices.len()
+            ),
+        ));
+    }
+    if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
+        return Err(err(
+            "indices",
+            format!("index {bad} is out of range for {n} vertices"),
+        ));
+    }
+    let vertices = (0..n)
+        .map(|k| Vertex {
+            position: v3(positions[k]),
+            normal: normals.as_ref().map_or(Vec3::ZERO, |v| v3(v[k])),
+            color1: color1.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
+            color2: color2.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
+            texcoord: glam::Vec2::ZERO,
+        })
+        .collect();
+    Ok(MeshData::new(
+        vertices,
+        indices,
+        color1.is_some(),
+        color2.is_some(),
+    ))
 }

@@ -13,4 +13,4 @@ mod tests;
 
 pub use error::{SceneError, SceneWarning};
 pub use load::{load_scene_file, load_scene_str, LoadedScene};
-pub use world::{Scene, Time};
+pub use world::{Scene, Time, TimeRangeError};

@@ -14,6 +14,56 @@ pub struct Time {
     pub delta: f64,
 }
 
+impl Time {
+    /// The largest scene time, in seconds either side of 0, a scene may be drawn at: 1e7 s
+    /// (about 116 days). The water's phases and amplitudes are computed in f64 and stay
+    /// exact far beyond it, but the time also reaches shaders as an f32 (Ripple.vsh's
+    /// `c4.x`), whose spacing at `t` is `2^(floor(log2 t) - 23)`, at most `t * 2^-23`: 1 ms
+    /// up to 2^13 s, one 1/60 s step up to 2^17 s, 1 s at 1e7 s. Below 2^24 s (~1.68e7)
+    /// every whole second is still an f32; beyond about 3.4e38 s the f32 is infinite and the
+    /// frame would render NaN. 1e7 keeps whole seconds with a margin, and covers every
+    /// time the engine tests (1e6 s).
+    pub const MAX_SECONDS: f64 = 1e7;
+
+    /// `seconds` if it is finite and within [`Time::MAX_SECONDS`] of 0.
+    pub fn check_seconds(seconds: f64) -> Result<f64, TimeRangeError> {
+        if seconds.is_finite() && seconds.abs() <= Self::MAX_SECONDS {
+            Ok(seconds)
+        } else {
+            Err(TimeRangeError { seconds })
+        }
+    }
+
+    /// Sets the scene time, or errors (leaving it unchanged) when `seconds` is not finite or
+    /// more than [`Time::MAX_SECONDS`] from 0. Frames check it too: rendering a scene whose
+    /// time is out of range is a [`crate::RenderError::Time`].
+    pub fn set_seconds(&mut self, seconds: f64) -> Result<(), TimeRangeError> {
+        self.seconds = Self::check_seconds(seconds)?;
+        Ok(())
+    }
+}
+
+/// A scene time outside `-Time::MAX_SECONDS..=Time::MAX_SECONDS` (or not finite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeRangeError {
+    /// The time asked for, seconds.
+    pub seconds: f64,
+}
+
+impl std::fmt::Display for TimeRangeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "time {} s is out of range: scene times must be finite and within {:e} s of 0 \
+             (f32 shader time keeps whole seconds only below 2^24 s)",
+            self.seconds,
+            Time::MAX_SECONDS
+        )
+    }
+}
+
+impl std::error::Error for TimeRangeError {}
+
 /// A world of entities (lights, cameras, drawables) and the scene-wide resources.
 pub struct Scene {
     /// Entities and their components (`Light`, `Camera`, `Transform`, `Mesh`, `Material`,
@@ -45,5 +95,29 @@ impl Scene {
 impl Default for Scene {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_is_bounded_where_f32_keeps_whole_seconds() {
+        let mut t = Time::default();
+        for ok in [0.0, -2.5, 1e6, Time::MAX_SECONDS, -Time::MAX_SECONDS] {
+            t.set_seconds(ok).unwrap();
+            assert_eq!(t.seconds, ok);
+        }
+        for bad in [1e39, -1e39, 1.0000001e7, f64::INFINITY, f64::NAN, f64::MAX] {
+            let e = t.set_seconds(bad).unwrap_err();
+            assert!(e.to_string().contains("out of range"), "{e}");
+            assert_eq!(t.seconds, -Time::MAX_SECONDS, "unchanged after {bad}");
+        }
+        // The bound's arithmetic: spacing of f32 at 1e7 is 1 s, whole seconds until 2^24.
+        let at = Time::MAX_SECONDS as f32;
+        assert_eq!(f32::from_bits(at.to_bits() + 1) - at, 1.0);
+        assert!(Time::MAX_SECONDS < f64::from(1u32 << 24));
+        assert!((1e39f64 as f32).is_infinite());
     }
 }

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Mat3, Mat4, Vec2, Vec3, Vec4};
 
-use crate::camera::Camera;
+use crate::camera::{rescale_pow2, Camera};
 use crate::error::RenderError;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
@@ -165,8 +165,10 @@ pub fn extract_light(
     view_from_world: &DMat4,
 ) -> ExtractedLight {
     let position = (*view_from_world * light.position.as_dvec3().extend(1.0)).truncate();
-    let direction = view_from_world
-        .transform_vector3(light.direction.as_dvec3())
+    // Scaled by a power of two before the f32 normalise: 1e-30 or 1e30 long directions
+    // would otherwise underflow or overflow to a zero direction (a light that lights
+    // nothing); any finite non-zero direction now works, bit-identically for the others.
+    let direction = rescale_pow2(view_from_world.transform_vector3(light.direction.as_dvec3()))
         .as_vec3()
         .normalize_or_zero();
     ExtractedLight {
@@ -248,6 +250,7 @@ pub fn extract_into(
     out: &mut ExtractedFrame,
 ) -> Result<(), RenderError> {
     let camera = Camera::active(&scene.world).ok_or(RenderError::NoCamera)?;
+    crate::scene::Time::check_seconds(scene.time.seconds)?;
     let view64 = camera.view_from_world_f64();
     let camera_space_instances = !is_rigid(&camera.view_from_world);
     let origin = if camera_space_instances {
@@ -263,12 +266,32 @@ pub fn extract_into(
     // view relative to the render origin: V * T(origin), in f64
     out.view_from_world = (view64 * DMat4::from_translation(origin)).as_mat4();
     out.clip_from_view = camera.clip_from_view(width as f32 / height as f32);
+    check_camera_matrices(out)?;
     out.camera_space_instances = camera_space_instances;
     out.states = scene.states;
     out.clear_color = scene.clear_color;
     extract_lights(&scene.world, &view64, &mut out.lights);
     extract_objects(scene, origin, out);
     Ok(())
+}
+
+/// A camera whose f32 matrices are not finite would draw nothing (NaN clip positions):
+/// an error instead of a blank frame.
+fn check_camera_matrices(out: &ExtractedFrame) -> Result<(), RenderError> {
+    let (view, clip) = (&out.view_from_world, &out.clip_from_view);
+    let problem = if !view.is_finite() {
+        "its view matrix (relative to the render origin) is not finite in f32"
+    } else if !clip.is_finite() {
+        "its projection is not finite in f32 at this aspect ratio"
+    } else if !(*clip * *view).is_finite() {
+        "its view-projection product overflows f32"
+    } else {
+        return Ok(());
+    };
+    Err(RenderError::Camera(format!(
+        "{problem} ({}x{} target)",
+        out.width, out.height
+    )))
 }
 
 /// The lights in camera space, in entity order.

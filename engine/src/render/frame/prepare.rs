@@ -22,6 +22,7 @@ use crate::render::frame::batch::{Batch, RenderOptions};
 use crate::render::frame::bindings::FrameBindings;
 use crate::render::frame::extract::ExtractedFrame;
 use crate::render::renderer::Renderer;
+use crate::render::resources::mesh_cache::MeshTooLarge;
 use crate::render::shaders::pipelines::{PassKind, PipelineKey};
 use crate::render_states::ShadeMode;
 use crate::scene::Scene;
@@ -136,7 +137,8 @@ impl Renderer {
         let mut rebind = self.meshes.prune(queue);
         rebind |= self
             .meshes
-            .ensure(device, queue, b.draws.iter().map(|d| &d.mesh));
+            .ensure(device, queue, b.draws.iter().map(|d| &d.mesh))
+            .map_err(|e| mesh_too_large(frame, e))?;
         let flat = frame.states.shade_mode == ShadeMode::Flat;
         let draws = b
             .draws
@@ -200,5 +202,22 @@ impl Renderer {
         }
         draws.truncate(kept);
         Ok(pipelines)
+    }
+}
+
+/// The error for a mesh that does not fit the shared buffers, naming an entity drawing it.
+fn mesh_too_large(frame: &ExtractedFrame, e: MeshTooLarge) -> RenderError {
+    let entity = frame
+        .objects
+        .iter()
+        .find(|o| frame.meshes[o.mesh as usize].id() == e.mesh)
+        .map_or_else(|| format!("mesh {}", e.mesh), |o| format!("{:?}", o.entity));
+    RenderError::MeshTooLarge {
+        entity,
+        vertices: e.vertices,
+        indices: e.indices,
+        buffer: e.buffer,
+        needed: e.needed,
+        limit: e.limit,
     }
 }

@@ -5,6 +5,7 @@ use glam::{Vec3, Vec4};
 
 use crate::error::RenderError;
 use crate::render::frame::extract::extract;
+use crate::render::limits::{ErrorScopes, TargetKind};
 use crate::render::passes::probe::{texel, FloatPass};
 use crate::render::renderer::Renderer;
 use crate::render::shaders::pipelines::{self, PassKind};
@@ -45,11 +46,8 @@ impl Renderer {
         width: u32,
         height: u32,
     ) -> Result<GBuffer, RenderError> {
-        self.check_size(width, height)?;
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
+        self.check_size(TargetKind::GBuffer, width, height)?;
+        let scopes = ErrorScopes::push(&self.gpu.device);
         let frame = extract(scene, width, height, true)?;
         let kinds = [
             PassKind::GBuffer(0),
@@ -76,10 +74,9 @@ impl Renderer {
             pass(1, "gbuffer1", ["gbuffer1.0", "gbuffer1.1"]),
             pass(2, "gbuffer2", ["gbuffer2.0", "gbuffer2.1"]),
         ];
-        let out = self.float_frame((width, height), &prepared, &passes)?;
-        if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(err.to_string()));
-        }
+        let out = self.float_frame((width, height), &prepared, &passes);
+        scopes.pop()?;
+        let out = out?;
         let n = (width * height) as usize;
         let column = |pass: usize, target: usize| -> Vec<Vec4> {
             (0..n).map(|i| texel(&out[pass][target], i)).collect()

@@ -7,6 +7,7 @@ use crate::error::RenderError;
 use crate::render::frame::extract::extract;
 use crate::render::frame::prepared::PreparedFrame;
 use crate::render::graph::RenderGraph;
+use crate::render::limits::{ErrorScopes, TargetKind};
 use crate::render::passes::main::begin_pass;
 use crate::render::passes::readback::{Readback, ReadbackBuffer};
 use crate::render::renderer::Renderer;
@@ -131,11 +132,8 @@ impl Renderer {
         }
         let width = count.min(1024);
         let height = count.div_ceil(width);
-        self.check_size(width, height)?;
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
+        self.check_size(TargetKind::Probe, width, height)?;
+        let scopes = ErrorScopes::push(&self.gpu.device);
         let frame = extract(scene, width, height, false)?;
         let prepared = self.prepare(scene, &frame, &[PassKind::Probe], |k| k, Some(entity))?;
         let probe = FloatPass {
@@ -145,13 +143,11 @@ impl Renderer {
             triangles: false,
             clear: wgpu::Color::TRANSPARENT,
         };
-        let [a, b] = self
-            .float_frame((width, height), &prepared, &[probe])?
+        let out = self.float_frame((width, height), &prepared, &[probe]);
+        scopes.pop()?;
+        let [a, b] = out?
             .pop()
             .ok_or(RenderError::Internal("the probe pass did not run"))?;
-        if let Some(err) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(err.to_string()));
-        }
         Ok((0..count as usize)
             .map(|i| ProbedVertex {
                 color0: texel(&a, i),

@@ -27,7 +27,7 @@ impl ReadbackBuffer {
         let padded_row = unpadded.div_ceil(align) * align;
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
-            size: (padded_row * height) as u64,
+            size: u64::from(padded_row) * u64::from(height),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });

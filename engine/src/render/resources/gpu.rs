@@ -40,9 +40,19 @@ impl GpuContext {
 
     /// Creates the device on a given adapter, with the adapter's own limits.
     pub fn from_adapter(adapter: wgpu::Adapter) -> Result<Self, RenderError> {
+        let limits = adapter.limits();
+        Self::from_adapter_with_limits(adapter, limits)
+    }
+
+    /// Creates the device on a given adapter with explicit `limits` (each within the
+    /// adapter's), e.g. a small `max_buffer_size` to see what a smaller GPU would refuse.
+    pub fn from_adapter_with_limits(
+        adapter: wgpu::Adapter,
+        limits: wgpu::Limits,
+    ) -> Result<Self, RenderError> {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("engine device"),
-            required_limits: adapter.limits(),
+            required_limits: limits,
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;

@@ -1,6 +1,9 @@
 //! `GrowBuffer`: a GPU buffer that is replaced by a larger one when a frame needs more room.
 
-/// A buffer with a capacity that only grows (to the next power of two).
+use crate::render::limits::grown_capacity;
+
+/// A buffer with a capacity that only grows (to the next power of two, capped at the
+/// device's `max_buffer_size`).
 pub struct GrowBuffer {
     /// The current buffer.
     pub buffer: wgpu::Buffer,
@@ -32,12 +35,19 @@ impl GrowBuffer {
         }
     }
 
-    /// Makes room for `size` bytes; returns true when the buffer was replaced.
+    /// Makes room for `size` bytes; returns true when the buffer was replaced. The new
+    /// capacity is the next power of two, capped at the device's `max_buffer_size`. A
+    /// `size` beyond that limit keeps the old buffer (writes past it are then validation
+    /// errors of the frame's error scope); callers that can name what is too large check
+    /// the limit first (the mesh cache does).
     pub fn reserve(&mut self, device: &wgpu::Device, size: u64) -> bool {
         if size <= self.capacity {
             return false;
         }
-        *self = Self::new(device, self.label, size.next_power_of_two(), self.usage);
+        let Some(capacity) = grown_capacity(size, device.limits().max_buffer_size) else {
+            return false;
+        };
+        *self = Self::new(device, self.label, capacity, self.usage);
         true
     }
 

@@ -12,6 +12,49 @@ use crate::render::resources::grow_buffer::GrowBuffer;
 
 const VERTEX_SIZE: u64 = std::mem::size_of::<VertexRaw>() as u64;
 
+/// A mesh that does not fit the shared buffers (checked before any buffer is created).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshTooLarge {
+    /// The mesh ([`MeshData::id`]).
+    pub mesh: u64,
+    /// Its vertices.
+    pub vertices: u64,
+    /// Its indices.
+    pub indices: u64,
+    /// `vertex` or `index`: the shared buffer that would overflow.
+    pub buffer: &'static str,
+    /// Bytes that buffer would need.
+    pub needed: u64,
+    /// Most bytes it may have: the device's `max_buffer_size` (and no more elements than a
+    /// u32 draw can address).
+    pub limit: u64,
+}
+
+/// Checks that shared buffers of `vertices` and `indices` elements can exist, blaming
+/// `mesh` when they cannot.
+fn check_fits(
+    mesh: &MeshData,
+    (vertices, indices): (u64, u64),
+    max_buffer_size: u64,
+) -> Result<(), MeshTooLarge> {
+    let u32_elems = u64::from(u32::MAX);
+    for (buffer, elems, size) in [("vertex", vertices, VERTEX_SIZE), ("index", indices, 4)] {
+        let limit = max_buffer_size.min(u32_elems * size);
+        let needed = elems.saturating_mul(size);
+        if needed > limit {
+            return Err(MeshTooLarge {
+                mesh: mesh.id(),
+                vertices: mesh.vertices.len() as u64,
+                indices: mesh.indices.len() as u64,
+                buffer,
+                needed,
+                limit,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Where a mesh lives in the shared buffers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MeshSlot {
@@ -97,13 +140,16 @@ impl MeshCache {
     }
 
     /// Makes every mesh of `meshes` resident (uploading new ones). Returns true when the
-    /// shared buffers were replaced (bind groups and earlier slots are then stale).
+    /// shared buffers were replaced (bind groups and earlier slots are then stale). A mesh
+    /// that cannot fit the device's `max_buffer_size` (alone, or with the resident ones)
+    /// is an error before any buffer is created or written; growth with room to spare is
+    /// capped at that limit.
     pub fn ensure<'a>(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         meshes: impl Iterator<Item = &'a Arc<MeshData>>,
-    ) -> bool {
+    ) -> Result<bool, MeshTooLarge> {
         let mut new: Vec<Arc<MeshData>> = Vec::new();
         let mut seen = std::collections::HashSet::new();
         for mesh in meshes {
@@ -112,11 +158,16 @@ impl MeshCache {
             }
         }
         if new.is_empty() {
-            return false;
+            return Ok(false);
+        }
+        let copies = if self.rotate_for_flat { 2 } else { 1 };
+        let max_buffer_size = device.limits().max_buffer_size;
+        for m in &new {
+            let size = (m.vertices.len() as u64, copies * m.indices.len() as u64);
+            check_fits(m, size, max_buffer_size)?;
         }
         let need_v: u64 =
             new.iter().map(|m| m.vertices.len() as u64).sum::<u64>() + self.next_vertex as u64;
-        let copies = if self.rotate_for_flat { 2 } else { 1 };
         let need_i: u64 = new
             .iter()
             .map(|m| copies * m.indices.len() as u64)
@@ -134,9 +185,20 @@ impl MeshCache {
             let live_i: u64 = live.iter().map(|m| copies * m.indices.len() as u64).sum();
             let total_v = live_v + need_v - self.next_vertex as u64;
             let total_i = live_i + need_i - self.next_index as u64;
-            self.vertices
-                .reserve(device, (total_v * 2).max(1) * VERTEX_SIZE);
-            self.indices.reserve(device, (total_i * 2).max(1) * 4);
+            let largest = new
+                .iter()
+                .max_by_key(|m| m.vertices.len() + m.indices.len());
+            if let Some(m) = largest {
+                check_fits(m, (total_v, total_i), max_buffer_size)?;
+            }
+            // Twice the room, but never past the limit when the data itself fits.
+            let room = |elems: u64, size: u64| {
+                (elems.saturating_mul(2).max(1))
+                    .saturating_mul(size)
+                    .min(max_buffer_size.max(elems * size))
+            };
+            self.vertices.reserve(device, room(total_v, VERTEX_SIZE));
+            self.indices.reserve(device, room(total_i, 4));
             self.repack(queue, &live);
             replaced = true;
         }
@@ -144,7 +206,7 @@ impl MeshCache {
             self.place(queue, mesh);
             self.uploads += 1;
         }
-        replaced
+        Ok(replaced)
     }
 
     fn place(&mut self, queue: &wgpu::Queue, mesh: &Arc<MeshData>) {
