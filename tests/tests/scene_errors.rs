@@ -194,3 +194,14 @@ fn degenerate_cameras_are_located_errors() {
         assert!(c.view_from_world.is_finite() && c.clip_from_view(1.0).is_finite());
     }
 }
+
+#[test]
+fn overflowing_camera_matrices_are_located_errors() {
+    // Every element finite, but projection * view = 1e60: a blank frame before.
+    let big = "[1e30, 0.0, 0.0, 0.0, 0.0, 1e30, 0.0, 0.0, 0.0, 0.0, 1e30, 0.0, 0.0, 0.0, 0.0, 1.0]";
+    let e = err(&format!(
+        "(\n  camera: Matrices(view: {big},\n    projection: {big}),\n)"
+    ));
+    assert_eq!((e.field.as_str(), e.line), ("camera.projection", 3), "{e}");
+    assert!(e.message.contains("overflows"), "{e}");
+}

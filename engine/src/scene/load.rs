@@ -268,7 +268,17 @@ fn build_camera(camera: &CameraFile, ctx: &Ctx) -> Result<Camera, SceneError> {
             Camera::try_look_at(v3(eye), v3(target), v3(up), projection)
                 .map_err(|e| look_at_error(ctx, e, "height"))?
         }
-        CameraFile::Matrices { view, projection } => Camera::from_d3d(&view, &projection),
+        CameraFile::Matrices { view, projection } => {
+            let camera = Camera::from_d3d(&view, &projection);
+            if !(camera.clip_from_view(1.0) * camera.view_from_world).is_finite() {
+                return Err(camera_error(
+                    ctx,
+                    "projection",
+                    "projection * view overflows f32: nothing would be drawn".into(),
+                ));
+            }
+            camera
+        }
     })
 }
 

@@ -177,7 +177,15 @@ pub fn extract_light(
         diffuse: light.diffuse,
         specular: light.specular,
         ambient: light.ambient,
-        position: position.as_vec3(),
+        // Clamped to the finite f32 range: a light farther than f32::MAX from the eye
+        // would be infinite, and inf * 0 = NaN in the shader; clamped, its distance
+        // overflows to inf > range and it adds exactly 0, as beyond range.
+        position: position
+            .clamp(
+                DVec3::splat(-f32::MAX as f64),
+                DVec3::splat(f32::MAX as f64),
+            )
+            .as_vec3(),
         direction,
         range: light.range,
         falloff: light.falloff,
@@ -462,5 +470,25 @@ impl<'a> MaterialInterner<'a> {
         self.recent.rotate_right(1);
         self.recent[0] = (m, i);
         i
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn far_lights_stay_finite_and_tiny_directions_normalise() {
+        let mut light = Light::directional(Vec3::new(0.0, 1e-30, 0.0), Vec4::ONE);
+        light.position = Vec3::new(3e38, 0.0, 0.0);
+        // The eye at -3e38: the light is 6e38 away, beyond f32.
+        let view = DMat4::from_translation(DVec3::new(3e38, 0.0, 0.0));
+        let e = extract_light(hecs::Entity::DANGLING, &light, &view);
+        assert!(e.position.is_finite(), "{}", e.position);
+        assert_eq!(e.position.x, f32::MAX);
+        assert_eq!(e.direction, Vec3::Y);
+        light.direction = Vec3::new(0.0, 3e38, 3e38);
+        let e = extract_light(hecs::Entity::DANGLING, &light, &DMat4::IDENTITY);
+        assert!((e.direction - Vec3::new(0.0, 1.0, 1.0).normalize()).length() < 1e-7);
     }
 }
