@@ -169,34 +169,7 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
     if !all_finite {
         return Err(err("mesh", "normals and colours must be finite".into()));
     }
-    let indices = match (topology, indices) {
-        (Topology::TriangleStrip, None) => strip_to_list(n as u32),
-        (Topology::TriangleStrip, Some(_)) => {
-            return Err(err(
-                "indices",
-                "a TriangleStrip takes its vertices in order; omit indices".into(),
-            ))
-        }
-        (Topology::TriangleList, Some(ix)) => ix.clone(),
-        (Topology::TriangleList, None) => (0..n as u32).collect(),
-    };
-    check_mesh_budget(Some(n as u64), Some(indices.len() as u64))
-        .map_err(|e| budget_error(ctx, i, "indices", e))?;
-    if indices.len() % 3 != 0 {
-        return Err(err(
-            "indices",
-            format!(
-                "a triangle list needs a multiple of 3 indices (got {})",
-                indices.len()
-            ),
-        ));
-    }
-    if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
-        return Err(err(
-            "indices",
-            format!("index {bad} is out of range for {n} vertices"),
-        ));
-    }
+    let indices = vertex_indices(*topology, indices.as_deref(), n, i, ctx)?;
     let vertices = (0..n)
         .map(|k| Vertex {
             position: v3(positions[k]),
@@ -212,4 +185,50 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
         color1.is_some(),
         color2.is_some(),
     ))
+}
+
+/// The triangle-list indices of a `Vertices` mesh of `n` vertices: counted against the mesh
+/// budget before they are built or copied, then checked (multiple of 3, in range).
+fn vertex_indices(
+    topology: Topology,
+    indices: Option<&[u32]>,
+    n: usize,
+    i: usize,
+    ctx: &Ctx,
+) -> Result<Vec<u32>, SceneError> {
+    let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
+    let count = match (topology, indices) {
+        (Topology::TriangleStrip, None) => 3 * n.saturating_sub(2),
+        (Topology::TriangleStrip, Some(_)) => {
+            return Err(err(
+                "indices",
+                "a TriangleStrip takes its vertices in order; omit indices".into(),
+            ))
+        }
+        (Topology::TriangleList, Some(ix)) => ix.len(),
+        (Topology::TriangleList, None) => n,
+    };
+    check_mesh_budget(Some(n as u64), Some(count as u64))
+        .map_err(|e| budget_error(ctx, i, "indices", e))?;
+    let indices = match indices {
+        None if topology == Topology::TriangleStrip => strip_to_list(n as u32),
+        None => (0..n as u32).collect(),
+        Some(ix) => ix.to_vec(),
+    };
+    if indices.len() % 3 != 0 {
+        return Err(err(
+            "indices",
+            format!(
+                "a triangle list needs a multiple of 3 indices (got {})",
+                indices.len()
+            ),
+        ));
+    }
+    if let Some(bad) = indices.iter().find(|&&ix| ix as usize >= n) {
+        return Err(err(
+            "indices",
+            format!("index {bad} is out of range for {n} vertices"),
+        ));
+    }
+    Ok(indices)
 }
