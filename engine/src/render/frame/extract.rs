@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use glam::{DMat4, DVec3, Mat3, Mat4, Vec2, Vec3, Vec4};
 
-use crate::camera::Camera;
+use crate::camera::{rescale_pow2, Camera};
 use crate::error::RenderError;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
@@ -165,8 +165,10 @@ pub fn extract_light(
     view_from_world: &DMat4,
 ) -> ExtractedLight {
     let position = (*view_from_world * light.position.as_dvec3().extend(1.0)).truncate();
-    let direction = view_from_world
-        .transform_vector3(light.direction.as_dvec3())
+    // Scaled by a power of two before the f32 normalise: 1e-30 or 1e30 long directions
+    // would otherwise underflow or overflow to a zero direction (a light that lights
+    // nothing); any finite non-zero direction now works, bit-identically for the others.
+    let direction = rescale_pow2(view_from_world.transform_vector3(light.direction.as_dvec3()))
         .as_vec3()
         .normalize_or_zero();
     ExtractedLight {
@@ -175,7 +177,15 @@ pub fn extract_light(
         diffuse: light.diffuse,
         specular: light.specular,
         ambient: light.ambient,
-        position: position.as_vec3(),
+        // Clamped to the finite f32 range: a light farther than f32::MAX from the eye
+        // would be infinite, and inf * 0 = NaN in the shader; clamped, its distance
+        // overflows to inf > range and it adds exactly 0, as beyond range.
+        position: position
+            .clamp(
+                DVec3::splat(-f32::MAX as f64),
+                DVec3::splat(f32::MAX as f64),
+            )
+            .as_vec3(),
         direction,
         range: light.range,
         falloff: light.falloff,
@@ -248,6 +258,7 @@ pub fn extract_into(
     out: &mut ExtractedFrame,
 ) -> Result<(), RenderError> {
     let camera = Camera::active(&scene.world).ok_or(RenderError::NoCamera)?;
+    crate::scene::Time::check_seconds(scene.time.seconds)?;
     let view64 = camera.view_from_world_f64();
     let camera_space_instances = !is_rigid(&camera.view_from_world);
     let origin = if camera_space_instances {
@@ -263,12 +274,32 @@ pub fn extract_into(
     // view relative to the render origin: V * T(origin), in f64
     out.view_from_world = (view64 * DMat4::from_translation(origin)).as_mat4();
     out.clip_from_view = camera.clip_from_view(width as f32 / height as f32);
+    check_camera_matrices(out)?;
     out.camera_space_instances = camera_space_instances;
     out.states = scene.states;
     out.clear_color = scene.clear_color;
     extract_lights(&scene.world, &view64, &mut out.lights);
     extract_objects(scene, origin, out);
     Ok(())
+}
+
+/// A camera whose f32 matrices are not finite would draw nothing (NaN clip positions):
+/// an error instead of a blank frame.
+fn check_camera_matrices(out: &ExtractedFrame) -> Result<(), RenderError> {
+    let (view, clip) = (&out.view_from_world, &out.clip_from_view);
+    let problem = if !view.is_finite() {
+        "its view matrix (relative to the render origin) is not finite in f32"
+    } else if !clip.is_finite() {
+        "its projection is not finite in f32 at this aspect ratio"
+    } else if !(*clip * *view).is_finite() {
+        "its view-projection product overflows f32"
+    } else {
+        return Ok(());
+    };
+    Err(RenderError::Camera(format!(
+        "{problem} ({}x{} target)",
+        out.width, out.height
+    )))
 }
 
 /// The lights in camera space, in entity order.
@@ -439,5 +470,25 @@ impl<'a> MaterialInterner<'a> {
         self.recent.rotate_right(1);
         self.recent[0] = (m, i);
         i
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn far_lights_stay_finite_and_tiny_directions_normalise() {
+        let mut light = Light::directional(Vec3::new(0.0, 1e-30, 0.0), Vec4::ONE);
+        light.position = Vec3::new(3e38, 0.0, 0.0);
+        // The eye at -3e38: the light is 6e38 away, beyond f32.
+        let view = DMat4::from_translation(DVec3::new(3e38, 0.0, 0.0));
+        let e = extract_light(hecs::Entity::DANGLING, &light, &view);
+        assert!(e.position.is_finite(), "{}", e.position);
+        assert_eq!(e.position.x, f32::MAX);
+        assert_eq!(e.direction, Vec3::Y);
+        light.direction = Vec3::new(0.0, 3e38, 3e38);
+        let e = extract_light(hecs::Entity::DANGLING, &light, &DMat4::IDENTITY);
+        assert!((e.direction - Vec3::new(0.0, 1.0, 1.0).normalize()).length() < 1e-7);
     }
 }
