@@ -270,3 +270,26 @@ fn overflowing_camera_matrices_are_located_errors() {
     assert_eq!((e.field.as_str(), e.line), ("camera.projection", 3), "{e}");
     assert!(e.message.contains("overflows"), "{e}");
 }
+
+/// A `Vertices` mesh without indices whose positions make no whole triangle blames the
+/// positions (it used to name the `indices` the file does not have).
+#[test]
+fn vertices_without_indices_blame_the_positions() {
+    let src = "(\n  objects: [(mesh: Vertices(positions: [(0.0, 0.0, 0.0)]))],\n)\n";
+    let e = load_scene_str(src, "one.ron").err().unwrap().to_string();
+    assert!(e.starts_with("one.ron:2:"), "{e}");
+    assert!(
+        e.contains("objects[0].positions") && !e.contains("indices`"),
+        "{e}"
+    );
+    let strip = "(\n  objects: [(mesh: Vertices(positions: [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0)],\n    topology: TriangleStrip))],\n)\n";
+    let e = load_scene_str(strip, "strip.ron")
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("at least 3 positions (got 2)"), "{e}");
+    // with indices, the indices are what is wrong
+    let src = "(\n  objects: [(mesh: Vertices(positions: [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)],\n    indices: [0, 1]))],\n)\n";
+    let e = load_scene_str(src, "ix.ron").err().unwrap().to_string();
+    assert!(e.contains("indices") && e.contains("multiple of 3"), "{e}");
+}

@@ -210,6 +210,26 @@ fn vertex_indices(
     };
     check_mesh_budget(Some(n as u64), Some(count as u64))
         .map_err(|e| budget_error(ctx, i, "indices", e))?;
+    // Without indices the positions themselves make the triangles: blame them, not the
+    // indices the file does not have.
+    match (topology, indices) {
+        (Topology::TriangleList, None) if n % 3 != 0 => {
+            return Err(err(
+                "positions",
+                format!(
+                    "without indices every 3 positions make a triangle, but there are {n} \
+                     (give indices, or a multiple of 3 positions)"
+                ),
+            ))
+        }
+        (Topology::TriangleStrip, None) if n < 3 => {
+            return Err(err(
+                "positions",
+                format!("a TriangleStrip needs at least 3 positions (got {n})"),
+            ))
+        }
+        _ => {}
+    }
     let indices = match indices {
         None if topology == Topology::TriangleStrip => strip_to_list(n as u32),
         None => (0..n as u32).collect(),
