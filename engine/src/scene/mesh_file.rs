@@ -213,7 +213,7 @@ fn vertex_indices(
     // Without indices the positions themselves make the triangles: blame them, not the
     // indices the file does not have.
     match (topology, indices) {
-        (Topology::TriangleList, None) if n % 3 != 0 => {
+        (Topology::TriangleList, None) if !n.is_multiple_of(3) => {
             return Err(err(
                 "positions",
                 format!(
