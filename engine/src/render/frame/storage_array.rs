@@ -72,9 +72,25 @@ impl<T: bytemuck::Pod + PartialEq> StorageArray<T> {
             );
             written += run.len();
         }
-        self.mirror.clear();
-        self.mirror.extend_from_slice(new);
+        apply_runs(&mut self.mirror, new, &self.runs);
         Upload { grew, written }
+    }
+}
+
+/// Makes `mirror` equal to `new` by copying only `runs` (from [`changed_runs`], which
+/// cover every element that differs or lies past the mirror's end): a static frame copies
+/// nothing.
+pub fn apply_runs<T: Copy>(mirror: &mut Vec<T>, new: &[T], runs: &[std::ops::Range<usize>]) {
+    mirror.truncate(new.len());
+    for run in runs {
+        let kept = mirror.len().min(run.end);
+        if run.start < kept {
+            mirror[run.start..kept].copy_from_slice(&new[run.start..kept]);
+        }
+        if run.end > mirror.len() {
+            let from = mirror.len();
+            mirror.extend_from_slice(&new[from..run.end]);
+        }
     }
 }
 
@@ -105,6 +121,27 @@ mod tests {
         let mut out = vec![7..9, 1..2]; // cleared first
         changed_runs(old, new, all, &mut out);
         out
+    }
+
+    #[test]
+    fn applying_the_runs_makes_the_mirror_equal() {
+        // deterministic pseudo-random old/new pairs of every length relation
+        let mut x = 0x9e37_79b9_u64;
+        let mut next = |m: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % m) as u32
+        };
+        for case in 0..2000 {
+            let old: Vec<u32> = (0..next(40)).map(|_| next(3)).collect();
+            let new: Vec<u32> = (0..next(40)).map(|_| next(3)).collect();
+            let mut runs = Vec::new();
+            changed_runs(&old, &new, case % 7 == 0, &mut runs);
+            let mut mirror = old.clone();
+            apply_runs(&mut mirror, &new, &runs);
+            assert_eq!(mirror, new, "old {old:?}");
+        }
     }
 
     #[test]
