@@ -9,6 +9,7 @@
 //! - Meshes on the CPU: [`crate::mesh::MAX_MESH_VERTICES`] / [`crate::mesh::MAX_MESH_INDICES`].
 
 use crate::error::RenderError;
+use crate::render::passes::readback::padded_row_bytes;
 
 /// The target memory budget: most bytes one frame's transient targets (colour, depth,
 /// float targets) and readback buffers may take together, 4 GiB. The largest main frame
@@ -39,7 +40,7 @@ impl TargetKind {
     }
 
     /// (target bytes per pixel, readback buffers, readback bytes per texel).
-    fn layout(self) -> (u64, u64, u64) {
+    fn layout(self) -> (u64, u64, u32) {
         match self {
             TargetKind::Frame => (4 + 4, 1, 4),
             TargetKind::Probe => (2 * 16 + 4, 2, 16),
@@ -50,10 +51,8 @@ impl TargetKind {
 
 /// Bytes of one readback buffer: rows padded to wgpu's copy alignment (saturating: any
 /// size past u64 is over every limit anyway).
-pub(crate) fn readback_bytes(width: u32, height: u32, bytes_per_texel: u64) -> u64 {
-    let align = u64::from(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let row = (u64::from(width) * bytes_per_texel).div_ceil(align) * align;
-    row.saturating_mul(u64::from(height))
+pub(crate) fn readback_bytes(width: u32, height: u32, bytes_per_texel: u32) -> u64 {
+    padded_row_bytes(width, bytes_per_texel).saturating_mul(u64::from(height))
 }
 
 /// (all targets and readbacks, the largest single readback buffer) in bytes for a

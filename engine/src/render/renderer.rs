@@ -11,14 +11,14 @@ use crate::render::frame::prepared::PreparedFrame;
 use crate::render::frame::staging::FrameStaging;
 use crate::render::graph::RenderGraph;
 use crate::render::limits::{check_target_memory, ErrorScopes, TargetKind};
-use crate::render::passes::main::{main_graph, MainFrame};
+use crate::render::passes::main::{main_graph, main_targets, MainFrame};
 use crate::render::passes::present::PresentPass;
 use crate::render::passes::readback::{Readback, ReadbackBuffer, ReadbackPool};
 use crate::render::resources::gpu::GpuContext;
 use crate::render::resources::mesh_cache::MeshCache;
-use crate::render::resources::targets::{TargetDesc, TargetPool};
+use crate::render::resources::targets::TargetPool;
 use crate::render::shaders::pipeline_cache::PipelineCache;
-use crate::render::shaders::pipelines::{PassKind, COLOR_FORMAT, DEPTH_FORMAT};
+use crate::render::shaders::pipelines::{PassKind, COLOR_FORMAT};
 use crate::scene::Scene;
 
 /// What the last frame did.
@@ -183,16 +183,11 @@ impl Renderer {
         (wgpu::Texture, wgpu::TextureView),
         (wgpu::Texture, wgpu::TextureView),
     ) {
-        let device = self.gpu.device.clone();
-        let target = |name, format| TargetDesc {
-            name,
-            width,
-            height,
-            format,
-        };
+        let [color, depth] = main_targets(width, height);
+        let device = &self.gpu.device;
         (
-            self.targets.get(&device, target("color", COLOR_FORMAT)),
-            self.targets.get(&device, target("depth", DEPTH_FORMAT)),
+            self.targets.get(device, color),
+            self.targets.get(device, depth),
         )
     }
 

@@ -4,7 +4,7 @@
 //! each pass its resolved views.
 //!
 //! ```text
-//! let color = graph.create_texture("color", desc);          // version 0: not yet written
+//! let color = graph.create_texture(desc);                   // version 0: not yet written
 //! let mut main = graph.add_pass("main");
 //! let color = main.write(color);                            // version 1
 //! main.record(move |ctx| { /* ctx.view(color), ctx.encoder */ });
@@ -177,8 +177,8 @@ impl<'a> RenderGraph<'a> {
 
     /// A render target the graph allocates from the pool if a pass that runs uses it.
     /// Version 0 holds nothing: the first pass must write it.
-    pub fn create_texture(&mut self, name: &'static str, desc: TargetDesc) -> TextureHandle {
-        let id = self.add_resource(name, Origin::Transient(desc));
+    pub fn create_texture(&mut self, desc: TargetDesc) -> TextureHandle {
+        let id = self.add_resource(desc.name, Origin::Transient(desc));
         TextureHandle { id, version: 0 }
     }
 

@@ -225,9 +225,9 @@ mod tests {
     fn order_follows_dependencies_not_declaration() {
         let mut g = RenderGraph::new();
         let (a, b, c) = (
-            g.create_texture("a", desc("a")),
-            g.create_texture("b", desc("b")),
-            g.create_texture("c", desc("c")),
+            g.create_texture(desc("a")),
+            g.create_texture(desc("b")),
+            g.create_texture(desc("c")),
         );
         let a1 = g.add_pass("make_a").write(a);
         let b1 = g.add_pass("make_b").write(b);
@@ -242,8 +242,8 @@ mod tests {
     #[test]
     fn versions_order_two_writers_of_one_target() {
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
-        let image = g.create_texture("image", desc("image"));
+        let color = g.create_texture(desc("color"));
+        let image = g.create_texture(desc("image"));
         let c1 = g.add_pass("main").write(color);
         let c2 = g.add_pass("overlay").modify(c1);
         let mut rb = g.add_pass("readback");
@@ -253,8 +253,8 @@ mod tests {
         assert_eq!(names(&g, &s.order), ["main", "overlay", "readback"]);
         // a pass that reads the version the overlay overwrites runs before the overlay
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
-        let copy = g.create_texture("copy", desc("copy"));
+        let color = g.create_texture(desc("color"));
+        let copy = g.create_texture(desc("copy"));
         let c1 = g.add_pass("main").write(color);
         let c2 = g.add_pass("overlay").modify(c1);
         let mut snap = g.add_pass("snapshot");
@@ -267,9 +267,9 @@ mod tests {
     #[test]
     fn an_unread_pass_and_its_resources_are_culled() {
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
-        let depth = g.create_texture("depth", desc("depth"));
-        let debug = g.create_texture("debug_view", desc("debug_view"));
+        let color = g.create_texture(desc("color"));
+        let depth = g.create_texture(desc("depth"));
+        let debug = g.create_texture(desc("debug_view"));
         let mut main = g.add_pass("main");
         let c1 = main.write(color);
         let d1 = main.write(depth);
@@ -296,8 +296,8 @@ mod tests {
     fn bad_graphs_are_clear_errors() {
         // reading a created texture nobody wrote
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
-        let image = g.create_texture("image", desc("image"));
+        let color = g.create_texture(desc("color"));
+        let image = g.create_texture(desc("image"));
         let mut rb = g.add_pass("readback");
         rb.read(color);
         let img = rb.write(image);
@@ -313,7 +313,7 @@ mod tests {
         assert!(e.to_string().contains("`readback` reads `color` version 0"));
         // asking for a version nobody writes
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
+        let color = g.create_texture(desc("color"));
         let e = g.compile(&[Resource::Texture(color)]).unwrap_err();
         assert!(matches!(
             e,
@@ -321,7 +321,7 @@ mod tests {
         ));
         // writing an old version (forking history) is refused: no cycles, no lost writes
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
+        let color = g.create_texture(desc("color"));
         let c1 = g.add_pass("main").write(color);
         g.add_pass("other").write(color);
         let e = g.compile(&[c1.into()]).unwrap_err();
@@ -336,8 +336,8 @@ mod tests {
         );
         // a handle of another graph
         let mut other = RenderGraph::new();
-        let _ = other.create_texture("x", desc("x"));
-        let foreign = other.create_texture("y", desc("y"));
+        let _ = other.create_texture(desc("x"));
+        let foreign = other.create_texture(desc("y"));
         let mut g = RenderGraph::new();
         g.add_pass("p").read(foreign);
         assert!(matches!(
@@ -349,7 +349,7 @@ mod tests {
     #[test]
     fn an_output_asked_twice_runs_its_pass_once() {
         let mut g = RenderGraph::new();
-        let color = g.create_texture("color", desc("color"));
+        let color = g.create_texture(desc("color"));
         let c1 = g.add_pass("main").write(color);
         let s = g.compile(&[c1.into(), c1.into()]).unwrap();
         assert_eq!(s.order, [0], "an output asked twice runs its pass once");

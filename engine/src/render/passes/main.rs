@@ -32,14 +32,7 @@ pub(crate) struct MainFrame<'a, 'e> {
 /// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
 /// the outputs the request asks for (the colour target itself when nothing else).
 pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) -> Vec<Resource> {
-    let target = |name, format| TargetDesc {
-        name,
-        width: f.width,
-        height: f.height,
-        format,
-    };
-    let color = graph.create_texture("color", target("color", COLOR_FORMAT));
-    let depth = graph.create_texture("depth", target("depth", DEPTH_FORMAT));
+    let [color, depth] = main_targets(f.width, f.height).map(|d| graph.create_texture(d));
     let mut main = graph.add_pass("main");
     let color = main.write(color);
     let depth = main.write(depth);
@@ -77,6 +70,15 @@ pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) 
         outputs.push(color_out.into());
     }
     outputs
+}
+
+/// The main pass's colour and depth targets at `width x height` (the frame's graph and
+/// [`crate::Renderer::last_frame`] take the same ones from the pool).
+pub(crate) fn main_targets(width: u32, height: u32) -> [TargetDesc; 2] {
+    [
+        TargetDesc::new("color", width, height, COLOR_FORMAT),
+        TargetDesc::new("depth", width, height, DEPTH_FORMAT),
+    ]
 }
 
 /// The clear colour of the main pass.

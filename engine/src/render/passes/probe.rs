@@ -63,19 +63,14 @@ impl Renderer {
                     .map(|slot| self.readbacks.get(&device, slot, width, height, 16))
             })
             .collect();
-        let target = |name, format| TargetDesc {
-            name,
-            width,
-            height,
-            format,
-        };
+        let target = |name, format| TargetDesc::new(name, width, height, format);
         let mut graph = RenderGraph::new();
-        let mut depth = graph.create_texture("float_depth", target("float_depth", DEPTH_FORMAT));
+        let mut depth = graph.create_texture(target("float_depth", DEPTH_FORMAT));
         let mut outputs = Vec::new();
         for (pass, rbs) in passes.iter().zip(&readbacks) {
             let [a, b] = pass
                 .targets
-                .map(|name| graph.create_texture(name, target(name, PROBE_FORMAT)));
+                .map(|name| graph.create_texture(target(name, PROBE_FORMAT)));
             let mut p = graph.add_pass(pass.label);
             let colors = [p.write(a), p.write(b)];
             let depth_used = pass.triangles.then(|| p.write(depth));

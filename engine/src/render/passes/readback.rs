@@ -10,6 +10,13 @@ pub struct Readback {
     pub data: Vec<u8>,
 }
 
+/// Bytes of one row of `width` texels of `bytes_per_texel` bytes, padded to wgpu's copy
+/// alignment (what a readback buffer holds per row).
+pub(crate) fn padded_row_bytes(width: u32, bytes_per_texel: u32) -> u64 {
+    let align = u64::from(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    (u64::from(width) * u64::from(bytes_per_texel)).div_ceil(align) * align
+}
+
 /// A buffer a texture is copied into, with the padded row pitch wgpu requires.
 #[derive(Clone)]
 pub struct ReadbackBuffer {
@@ -23,12 +30,13 @@ pub struct ReadbackBuffer {
 impl ReadbackBuffer {
     /// Allocates a buffer for a `width x height` texture with `bytes_per_texel` texels.
     pub fn new(device: &wgpu::Device, width: u32, height: u32, bytes_per_texel: u32) -> Self {
-        let unpadded = width * bytes_per_texel;
-        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let padded_row = unpadded.div_ceil(align) * align;
+        let row = padded_row_bytes(width, bytes_per_texel);
+        // within u32 for every size `check_size` lets through (16384 x 16 bytes a row);
+        // u32::MAX otherwise, which the copy's validation then refuses
+        let padded_row = u32::try_from(row).unwrap_or(u32::MAX);
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
-            size: u64::from(padded_row) * u64::from(height),
+            size: row.saturating_mul(u64::from(height)),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });

@@ -16,6 +16,23 @@ pub struct TargetDesc {
     pub format: wgpu::TextureFormat,
 }
 
+impl TargetDesc {
+    /// A `width x height` target of `format` named `name`.
+    pub const fn new(
+        name: &'static str,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+    ) -> Self {
+        Self {
+            name,
+            width,
+            height,
+            format,
+        }
+    }
+}
+
 /// Owns transient targets keyed by description; targets of sizes no frame used for
 /// [`crate::render::resources::aged_cache::KEEP_FRAMES`] frames are freed.
 #[derive(Default)]
