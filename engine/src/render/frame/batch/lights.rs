@@ -9,7 +9,7 @@ use glam::Vec3;
 
 use crate::light::LightKind;
 use crate::render::frame::extract::ExtractedLight;
-use rustc_hash::{FxBuildHasher, FxHashMap};
+use rustc_hash::FxBuildHasher;
 
 /// Lights sorted by camera-space x, for culling by a sweep: an object tests only the
 /// point and spot lights whose x lies within its radius plus the largest reach.
@@ -77,41 +77,32 @@ impl LightSweep {
     }
 }
 
-/// End of a [`ListSet`] chain.
-const END: u32 = u32::MAX;
-
-/// The distinct light lists of a frame, each stored once in the light-index buffer: a map
-/// from a list's hash to a chain of the stored lists with that hash (no allocation per
-/// list once sizes settle).
+/// The distinct light lists of a frame, each stored once in the light-index buffer: a
+/// hash table of (offset, length, hash) entries whose keys are the stored lists themselves
+/// (no allocation per list once sizes settle).
 #[derive(Default)]
 struct ListSet {
-    heads: FxHashMap<u64, u32>,
-    /// (offset, length, next in chain) of each stored list.
-    entries: Vec<(u32, u32, u32)>,
+    table: hashbrown::HashTable<(u32, u32, u64)>,
 }
 
 impl ListSet {
     fn clear(&mut self) {
-        self.heads.clear();
-        self.entries.clear();
+        self.table.clear();
     }
 
     /// The offset of `list` in `indices`, appending it when not stored yet.
     fn offset_of(&mut self, list: &[u32], indices: &mut Vec<u32>) -> u32 {
         let hash = FxBuildHasher.hash_one(list);
-        let head = self.heads.get(&hash).copied().unwrap_or(END);
-        let mut at = head;
-        while at != END {
-            let (offset, len, next) = self.entries[at as usize];
-            if indices[offset as usize..(offset + len) as usize] == *list {
-                return offset;
-            }
-            at = next;
+        let stored = |&(offset, len, _): &(u32, u32, u64)| {
+            indices[offset as usize..(offset + len) as usize] == *list
+        };
+        if let Some(&(offset, _, _)) = self.table.find(hash, stored) {
+            return offset;
         }
         let offset = indices.len() as u32;
         indices.extend_from_slice(list);
-        self.heads.insert(hash, self.entries.len() as u32);
-        self.entries.push((offset, list.len() as u32, head));
+        self.table
+            .insert_unique(hash, (offset, list.len() as u32, hash), |e| e.2);
         offset
     }
 }
@@ -156,7 +147,7 @@ impl LightCuller {
 mod tests {
     use super::*;
 
-    /// Equal lists are stored once, different ones each once, even when they share a chain.
+    /// Equal lists are stored once, different ones each once, even when they share a hash.
     #[test]
     fn equal_lists_are_stored_once() {
         let mut set = ListSet::default();
@@ -169,9 +160,9 @@ mod tests {
         let empty = set.offset_of(&[], &mut indices);
         assert_eq!(set.offset_of(&[], &mut indices), empty);
         assert_eq!(indices, [0, 1, 2, 3, 1, 3, 2]);
-        // a forced collision: a different list chained behind another's hash
-        set.heads
-            .insert(FxBuildHasher.hash_one([0u32, 2].as_slice()), 0);
+        // a forced collision: another list ([1, 3] at 4) stored under [0, 2]'s hash
+        let h = FxBuildHasher.hash_one([0u32, 2].as_slice());
+        set.table.insert_unique(h, (4, 2, h), |e| e.2);
         let c = set.offset_of(&[0, 2], &mut indices);
         assert_eq!(c, 7);
         assert_eq!(set.offset_of(&[0, 2], &mut indices), c);
