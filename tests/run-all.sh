@@ -30,3 +30,11 @@ mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 cargo fmt --all --check
 cargo clippy --workspace --all-targets -- -D warnings
 cargo test --workspace
+
+# Coverage-guided fuzzing, bounded (fuzz/README.md): each CPU target 60 s, the GPU target
+# 30 s, starting from the repository's seeds and every kept regression. Its own Cargo
+# project (fuzz/), built with cargo-fuzz on the stable toolchain.
+if ! command -v cargo-fuzz >/dev/null; then
+    cargo install cargo-fuzz --version 0.13.2 --locked
+fi
+bash fuzz/run.sh ci "${FUZZ_SECONDS:-60}"

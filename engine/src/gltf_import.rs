@@ -104,14 +104,29 @@ impl GltfModel {
 /// transforms or vertex values are rejected.
 pub fn load_gltf(path: impl AsRef<Path>) -> Result<GltfModel, GltfError> {
     let path = path.as_ref();
-    let err = |message: String| GltfError {
+    let bytes = crate::file_input::read_gltf(path).map_err(|e| GltfError {
         path: path.to_path_buf(),
+        message: format!("cannot read: {e}"),
+    })?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    load_gltf_bytes(&bytes, path, Some(dir))
+}
+
+/// Imports a `.gltf` or `.glb` file already in memory; `name` names it in errors. External
+/// buffers (`uri` that is not a `data:` URI) are read relative to `buffer_dir`, or are an
+/// error when it is `None` (a file with nothing outside itself, e.g. from a network or a
+/// fuzzer). Same checks and errors as [`load_gltf`].
+pub fn load_gltf_bytes(
+    bytes: &[u8],
+    name: &Path,
+    buffer_dir: Option<&Path>,
+) -> Result<GltfModel, GltfError> {
+    let err = |message: String| GltfError {
+        path: name.to_path_buf(),
         message,
     };
-    let bytes = crate::file_input::read_gltf(path).map_err(|e| err(format!("cannot read: {e}")))?;
-    let gltf = parse(&bytes).map_err(err)?;
-    let dir = path.parent().unwrap_or(Path::new("."));
-    let buffers = load_buffers(&gltf, dir).map_err(err)?;
+    let gltf = parse(bytes).map_err(err)?;
+    let buffers = load_buffers(&gltf, buffer_dir).map_err(err)?;
     let parts = collect_parts(&gltf.document, &buffers).map_err(err)?;
     if parts.is_empty() {
         return Err(err("no meshes in the default scene".into()));
@@ -218,7 +233,7 @@ fn check_world_positions(part: &GltfPart, node: usize, site: &str) -> Result<(),
     ))
 }
 
-fn load_buffers(gltf: &gltf::Gltf, dir: &Path) -> Result<Vec<Vec<u8>>, String> {
+fn load_buffers(gltf: &gltf::Gltf, dir: Option<&Path>) -> Result<Vec<Vec<u8>>, String> {
     let mut out = Vec::new();
     for buffer in gltf.document.buffers() {
         let data = match buffer.source() {
@@ -236,6 +251,13 @@ fn load_buffers(gltf: &gltf::Gltf, dir: &Path) -> Result<Vec<Vec<u8>>, String> {
                     decode_base64(payload)
                         .map_err(|e| format!("buffer {}: bad base64 ({e})", buffer.index()))?
                 } else {
+                    let dir = dir.ok_or_else(|| {
+                        format!(
+                            "buffer {}: external file {uri:?} (this glTF was given in memory, \
+                             with no folder to read it from)",
+                            buffer.index()
+                        )
+                    })?;
                     let file = dir.join(uri);
                     crate::file_input::read_gltf(&file).map_err(|e| {
                         format!(

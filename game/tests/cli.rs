@@ -44,7 +44,7 @@ fn time_beyond_the_scene_time_range_exits_non_zero() {
     let dir = temp_dir("time");
     let out = dir.join("out.png");
     let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenes/demo.ron");
-    for t in ["1e39", "2e7"] {
+    for t in ["1e39", "2e9"] {
         let run = game()
             .arg("render")
             .arg(&demo)

@@ -216,7 +216,7 @@ fn times_beyond_the_range_are_located_errors() {
     let e = err("(\n  lights: [],\n  time: 1e39,\n)");
     assert_eq!((e.field.as_str(), e.line), ("time", 3), "{e}");
     assert!(e.message.contains("out of range"), "{e}");
-    let e = err("(time: -10000001.0)");
+    let e = err("(time: -1000000001.0)");
     assert_eq!(e.field, "time", "{e}");
     let e = err("(objects: [(mesh: WaterGrid(cells: 4, size: 1.0), program: Water,\n  waves: [(start_time: -1e300)])])");
     assert_eq!(e.field, "objects[0].waves[0].start_time", "{e}");

@@ -1,5 +1,7 @@
 //! The f64 CPU reference of the engine's equations, independent of the GPU path.
 
+pub mod enclosure;
+pub mod interval;
 pub mod lighting;
 pub mod sincos;
 pub mod water;
@@ -156,4 +158,83 @@ pub fn pixel_color(color0: DVec4, color1: DVec4, specular_enable: bool) -> DVec4
         color0.truncate()
     };
     lighting::saturate(rgb.extend(color0.w))
+}
+
+/// The matrices of `entity` on the GPU path, for sizing its f32 error.
+fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::GpuMatrices> {
+    use crate::render::frame::extract::{is_rigid, RENDER_ORIGIN_CELL};
+    let camera = crate::Camera::active(&scene.world)?;
+    let view = camera.view_from_world_f64();
+    let world32 = scene
+        .world
+        .get::<&Transform>(entity)
+        .map(|t| t.world_from_object)
+        .unwrap_or(glam::Mat4::IDENTITY);
+    let world = world32.as_dmat4();
+    if !is_rigid(&camera.view_from_world) {
+        // Camera-space instances: the CPU multiplies the f32 view and world matrices.
+        let instance = (view.as_mat4() * world32).as_dmat4();
+        return Some(enclosure::GpuMatrices {
+            view,
+            world,
+            frame_view: DMat4::IDENTITY,
+            instance,
+        });
+    }
+    let eye = view.inverse().w_axis.truncate();
+    let origin = (eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL;
+    let frame_view = (view * DMat4::from_translation(origin))
+        .as_mat4()
+        .as_dmat4();
+    let instance = if origin == DVec3::ZERO {
+        world
+    } else {
+        (DMat4::from_translation(-origin) * world)
+            .as_mat4()
+            .as_dmat4()
+    };
+    Some(enclosure::GpuMatrices {
+        view: frame_view,
+        world: instance,
+        frame_view,
+        instance,
+    })
+}
+
+/// For each vertex of `entity`'s mesh (fixed-function program), the f64 reference's
+/// outputs and their [`enclosure::Enclosure`]: every value an f32 GPU may output. `None`
+/// as [`light_entity`], or for any other program.
+pub fn enclose_entity(
+    scene: &Scene,
+    entity: hecs::Entity,
+) -> Option<Vec<((DVec4, DVec4), enclosure::Enclosure)>> {
+    let inputs = entity_inputs(scene, entity)?;
+    if inputs.program != ShaderProgram::FIXED_FUNCTION {
+        return None;
+    }
+    let matrices = gpu_matrices(scene, entity)?;
+    let mesh = scene.world.get::<&Mesh>(entity).ok()?;
+    let out = inputs
+        .vertices
+        .iter()
+        .zip(&mesh.vertices)
+        .map(|(v, m)| {
+            let error = enclosure::vertex_error(
+                &matrices,
+                m.position.as_dvec3(),
+                m.normal.as_dvec3(),
+                v.normal,
+            );
+            let value = light_vertex(v, &inputs.material, &scene.states, &inputs.lights);
+            let e = enclosure::enclose_vertex(
+                v,
+                &error,
+                &inputs.material,
+                &scene.states,
+                &inputs.lights,
+            );
+            (value, e)
+        })
+        .collect();
+    Some(out)
 }

@@ -15,15 +15,15 @@ pub struct Time {
 }
 
 impl Time {
-    /// The largest scene time, in seconds either side of 0, a scene may be drawn at: 1e7 s
-    /// (about 116 days). The water's phases and amplitudes are computed in f64 and stay
-    /// exact far beyond it, but the time also reaches shaders as an f32 (Ripple.vsh's
+    /// The largest scene time, in seconds either side of 0, a scene may be drawn at: 1e9 s
+    /// (about 31.7 years). The water's phases and amplitudes are computed in f64 and wrapped
+    /// before they reach the GPU, so the lit water is as exact at 1e9 s as at 1 s (the
+    /// stress suite checks it). The time also reaches shaders as an f32 (Ripple.vsh's
     /// `c4.x`), whose spacing at `t` is `2^(floor(log2 t) - 23)`, at most `t * 2^-23`: 1 ms
-    /// up to 2^13 s, one 1/60 s step up to 2^17 s, 1 s at 1e7 s. Below 2^24 s (~1.68e7)
-    /// every whole second is still an f32; beyond about 3.4e38 s the f32 is infinite and the
-    /// frame would render NaN. 1e7 keeps whole seconds with a margin, and covers every
-    /// time the engine tests (1e6 s).
-    pub const MAX_SECONDS: f64 = 1e7;
+    /// up to 2^13 s, one 1/60 s step up to 2^17 s, 1 s up to 2^24 s (~1.68e7), 64 s at 1e9
+    /// s; Ripple.vsh's phase `d * t` carries that error by the seed's design. Beyond about
+    /// 3.4e38 s the f32 would be infinite and the frame NaN.
+    pub const MAX_SECONDS: f64 = 1e9;
 
     /// `seconds` if it is finite and within [`Time::MAX_SECONDS`] of 0.
     pub fn check_seconds(seconds: f64) -> Result<f64, TimeRangeError> {
@@ -103,21 +103,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn time_is_bounded_where_f32_keeps_whole_seconds() {
+    fn time_is_bounded_and_its_f32_spacing_is_as_documented() {
         let mut t = Time::default();
         for ok in [0.0, -2.5, 1e6, Time::MAX_SECONDS, -Time::MAX_SECONDS] {
             t.set_seconds(ok).unwrap();
             assert_eq!(t.seconds, ok);
         }
-        for bad in [1e39, -1e39, 1.0000001e7, f64::INFINITY, f64::NAN, f64::MAX] {
+        for bad in [1e39, -1e39, 1.0000001e9, f64::INFINITY, f64::NAN, f64::MAX] {
             let e = t.set_seconds(bad).unwrap_err();
             assert!(e.to_string().contains("out of range"), "{e}");
             assert_eq!(t.seconds, -Time::MAX_SECONDS, "unchanged after {bad}");
         }
-        // The bound's arithmetic: spacing of f32 at 1e7 is 1 s, whole seconds until 2^24.
+        // The documented spacing: 1 s just below 2^24 s, 64 s at the bound.
+        let below = 1.6e7f32;
+        assert_eq!(f32::from_bits(below.to_bits() + 1) - below, 1.0);
         let at = Time::MAX_SECONDS as f32;
-        assert_eq!(f32::from_bits(at.to_bits() + 1) - at, 1.0);
-        assert!(Time::MAX_SECONDS < f64::from(1u32 << 24));
+        assert_eq!(f32::from_bits(at.to_bits() + 1) - at, 64.0);
         assert!((1e39f64 as f32).is_infinite());
     }
 }

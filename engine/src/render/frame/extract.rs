@@ -130,6 +130,9 @@ pub fn is_affine(m: &Mat4) -> bool {
 
 /// Normal matrix: upper 3x3 of the inverse transpose of the full 4x4 `view_from_object`.
 /// A singular matrix is used unchanged (as Wine does), so normals never become NaN.
+/// Computed in f64 from the f32 matrix, then rounded: a near-singular matrix's inverse is
+/// accurate to its condition number times 2^-53 instead of 2^-24, and the singular test
+/// (`det == 0` in f64 of the f32 entries) is the f64 reference's.
 pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
     let m = view_from_object;
     if is_affine(m) {
@@ -138,20 +141,22 @@ pub fn normal_matrix(view_from_object: &Mat4) -> Mat3 {
         if m3 == Mat3::IDENTITY {
             return m3;
         }
-        let det = m3.determinant();
+        let d = m3.as_dmat3();
+        let det = d.determinant();
         if det != 0.0 && det.is_finite() {
-            let inv_t = m3.inverse().transpose();
+            let inv_t = d.inverse().transpose().as_mat3();
             if inv_t.is_finite() {
                 return inv_t;
             }
         }
         return m3;
     }
-    let det = view_from_object.determinant();
+    let d = view_from_object.as_dmat4();
+    let det = d.determinant();
     if det != 0.0 && det.is_finite() {
-        let inv_t = view_from_object.inverse().transpose();
+        let inv_t = glam::DMat3::from_mat4(d.inverse().transpose()).as_mat3();
         if inv_t.is_finite() {
-            return Mat3::from_mat4(inv_t);
+            return inv_t;
         }
     }
     Mat3::from_mat4(*view_from_object)

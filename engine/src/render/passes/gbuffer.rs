@@ -48,6 +48,9 @@ impl Renderer {
     ) -> Result<GBuffer, RenderError> {
         self.check_size(TargetKind::GBuffer, width, height)?;
         let scopes = ErrorScopes::push(&self.gpu.device);
+        // a frame like any other: pipelines unused for a while are evicted (bounded memory
+        // however many probes run)
+        self.pipelines.begin_frame();
         let frame = extract(scene, width, height, true)?;
         let kinds = [
             PassKind::GBuffer(0),

@@ -121,6 +121,9 @@ impl Renderer {
         let height = count.div_ceil(width);
         self.check_size(TargetKind::Probe, width, height)?;
         let scopes = ErrorScopes::push(&self.gpu.device);
+        // a frame like any other: pipelines unused for a while are evicted (bounded memory
+        // however many probes run)
+        self.pipelines.begin_frame();
         let frame = extract(scene, width, height, false)?;
         let prepared = self.prepare(scene, &frame, &[PassKind::Probe], |k| k, Some(entity))?;
         let probe = FloatPass {

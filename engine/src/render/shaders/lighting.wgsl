@@ -12,13 +12,30 @@ fn finite4(x: vec4<f32>) -> vec4<f32> {
     return clamp(x, vec4<f32>(-FLT_MAX), vec4<f32>(FLT_MAX));
 }
 
-// A zero (or underflowing) vector stays zero instead of becoming NaN.
+// The largest magnitude of the components.
+fn max_abs3(v: vec3<f32>) -> f32 {
+    return max(max(abs(v.x), abs(v.y)), abs(v.z));
+}
+
+// A zero vector stays zero instead of becoming NaN. Scaled by its largest component first,
+// so a vector of any finite f32 length normalises (dot(v, v) alone underflows below about
+// 1e-19 and overflows above 1e19).
 fn normalize_or_zero(v: vec3<f32>) -> vec3<f32> {
-    let len2 = dot(v, v);
-    if (len2 > 0.0) {
-        return v * inverseSqrt(len2);
+    let m = max_abs3(v);
+    if (m > 0.0) {
+        let u = v / m;
+        return u * inverseSqrt(dot(u, u));
     }
     return vec3<f32>(0.0);
+}
+
+// length(v) scaled as normalize_or_zero: finite for every finite v (up to FLT_MAX).
+fn length_scaled(v: vec3<f32>) -> f32 {
+    let m = max_abs3(v);
+    if (m > 0.0) {
+        return min(m * length(v / m), FLT_MAX);
+    }
+    return 0.0;
 }
 
 // Atten = 1 / (att0 + att1 d + att2 d^2); 1 for directional; 0 beyond range;
@@ -103,7 +120,7 @@ fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>
 #if ATTENUATION
         if (light.kind != LIGHT_DIRECTIONAL) {
             let to_light = light.position.xyz - v;
-            d = length(to_light);
+            d = length_scaled(to_light);
             l = normalize_or_zero(to_light);
         }
         var scale = attenuation(light, d);
@@ -249,7 +266,7 @@ fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> P
     return PixelVertex(
         d3d9_pixel_center(clip_position(input.instance, position)),
         view_position(input.instance, position),
-        vec4<f32>(n, min(length(n), FLT_MAX)),
+        vec4<f32>(n, length_scaled(n)),
         vertex_color1(input),
         vertex_color2(input),
         input.instance,

@@ -1,0 +1,91 @@
+//! The numerical stress suite, bounded for the test command: seeded random and degenerate
+//! configurations through the GPU's float readback, each output within its enclosure (the
+//! f64 reference widened by what f32 rounding can do, both sides of a discontinuity where
+//! an input lies within rounding of one), and no NaN or inf anywhere.
+//! `cargo bench -p scene-tests --bench stress` runs the full set and writes the table.
+
+use scene_tests::renderer;
+use scene_tests::stress::{lighting, water, Stats};
+
+/// Scenes here (each ENTITIES x VERTICES = 792 configurations: 104,544); the bench runs
+/// ten times more.
+const SCENES: u64 = 132;
+
+#[test]
+fn lighting_configurations_stay_within_their_enclosure() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    let mut rejected = Vec::new();
+    for seed in 0..SCENES {
+        lighting::run(&mut r, seed, &mut stats, &mut rejected);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("lighting (per vertex)"));
+    println!("{}", stats.edge_line());
+    assert!(
+        rejected.is_empty(),
+        "scenes the engine refused: {rejected:#?}"
+    );
+    assert!(stats.cases >= 100_000, "{} cases", stats.cases);
+    stats.assert_clean("lighting");
+}
+
+/// Water scenes here; the bench runs more.
+const WATER_SCENES: u64 = 24;
+
+#[test]
+fn water_surfaces_at_any_time_and_distance_stay_within_their_bound() {
+    let Some(mut r) = renderer() else { return };
+    let mut lit = Stats::default();
+    let (mut model, mut design) = (Stats::default(), Stats::default());
+    for seed in 0..WATER_SCENES {
+        water::run_lit(&mut r, 1000 + seed, &mut lit);
+        water::run_ripple(&mut r, 2000 + seed, &mut model, &mut design);
+    }
+    println!("{}", Stats::header());
+    println!("{}", lit.row("water (lit, surface)"));
+    println!("{}", model.row("ripple vs f32 listing"));
+    println!("{}", design.row("ripple vs f64 (by design)"));
+    assert!(lit.cases >= 6000 && model.cases >= 10_000);
+    lit.assert_clean("lit water");
+    model.assert_clean("ripple");
+}
+
+#[test]
+#[ignore = "debugging aid: STRESS_SEED, STRESS_ENTITY (index), STRESS_VERTEX"]
+fn explain_one_case() {
+    let var = |k: &str| std::env::var(k).unwrap().parse::<usize>().unwrap();
+    let (seed, ei, vi) = (
+        var("STRESS_SEED") as u64,
+        var("STRESS_ENTITY"),
+        var("STRESS_VERTEX"),
+    );
+    let (scene, entities) = lighting::scene(seed);
+    let e = entities[ei];
+    let mut r = renderer().unwrap();
+    let gpu = r.probe_vertices(&scene, e).unwrap();
+    let inputs = engine::reference::entity_inputs(&scene, e).unwrap();
+    let enc = engine::reference::enclose_entity(&scene, e).unwrap();
+    let cam = engine::Camera::active(&scene.world).unwrap();
+    println!("camera {cam:?}");
+    println!("states {:?}", scene.states);
+    println!("material {:?}", inputs.material);
+    println!(
+        "transform {:?}",
+        scene
+            .world
+            .get::<&engine::Transform>(e)
+            .unwrap()
+            .world_from_object
+    );
+    for l in &inputs.lights {
+        println!("light {l:?}");
+    }
+    let mesh = scene.world.get::<&engine::Mesh>(e).unwrap();
+    println!("object vertex {:?}", mesh.vertices[vi]);
+    println!("ref vertex {:?}", inputs.vertices[vi]);
+    println!("gpu {:?}", gpu[vi]);
+    println!("ref {:?}", enc[vi]);
+    r.render(&scene, 8, 8).unwrap();
+    println!("stats {:?}", r.stats());
+}
