@@ -156,13 +156,42 @@ fn build(input: &SceneIn) -> Option<(engine::Scene, engine::hecs::Entity)> {
 
 thread_local! {
     static RENDERER: RefCell<Renderer> = RefCell::new(Renderer::headless().expect("a GPU adapter"));
+    static INPUTS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// Every input may need new pipeline variants (about 2.7 MB each on lavapipe); the cache
+/// keeps unused ones for `EVICT_AFTER_FRAMES` (a minute of a game), which at hundreds of
+/// inputs a second would hold thousands. Dropping all but the current input's every 32
+/// inputs bounds the fuzzer's memory (measured: flat at about 230 MB over 800 probes).
+fn evict_now_and_then(r: &mut Renderer) {
+    let n = INPUTS.with(|c| {
+        c.set(c.get() + 1);
+        c.get()
+    });
+    if n.is_multiple_of(32) {
+        r.evict_unused_shaders(0);
+    }
 }
 
 fuzz_target!(|input: SceneIn| {
     let Some((scene, entity)) = build(&input) else {
         return;
     };
-    let gpu = match RENDERER.with(|r| r.borrow_mut().probe_vertices(&scene, entity)) {
+    if std::env::var_os("FUZZ_EXPLAIN").is_some() {
+        // replaying one input: what it built
+        let inputs = engine::reference::entity_inputs(&scene, entity);
+        eprintln!("states {:?}\ninputs {inputs:#?}", scene.states);
+    }
+    let gpu = RENDERER.with(|r| {
+        let mut r = r.borrow_mut();
+        evict_now_and_then(&mut r);
+        let out = r.probe_vertices(&scene, entity);
+        if std::env::var_os("FUZZ_EXPLAIN").is_some() {
+            eprintln!("gpu {out:?}\nstats {:?}", r.stats());
+        }
+        out
+    });
+    let gpu = match gpu {
         Ok(g) => g,
         // A valid scene the f32 path refuses must say why (e.g. bounds beyond f32); never
         // an internal error.

@@ -418,3 +418,30 @@ fn mesh_growth_is_capped_at_max_buffer_size() {
     assert_eq!(image.get_pixel(8, 8).0, [255, 255, 255, 0]);
     assert_eq!(r.mesh_uploads(), 1);
 }
+
+#[test]
+fn an_object_scaled_past_f32_squares_keeps_its_lights() {
+    // Found by the scene_render fuzz target: a world matrix whose axis length squared
+    // overflows f32 (scale 2e19) made the culling sphere's radius r + 0 * inf = NaN, which
+    // culled every light: the vertex beside the light went dark. Such a sphere now culls
+    // nothing.
+    let mut light = Light::point(Vec3::new(0.0, 0.0, 3.0), Vec4::ONE, 100.0, [1.0, 0.0, 0.0]);
+    light.ambient = Vec4::splat(0.5);
+    let material = Material {
+        ambient: Vec4::ONE,
+        ..Default::default()
+    };
+    let s = 2e19f32;
+    let verts = [(0.0, 0.0, 4.0), (1.0, 0.0, 4.0), (0.0, 1.0, 4.0)]
+        .map(|(x, y, z)| facing(Vec3::new(x, y, z) / s))
+        .to_vec();
+    let (mut scene, e) = scene_with(vec![light], verts, material);
+    scene
+        .world
+        .get::<&mut Transform>(e)
+        .unwrap()
+        .world_from_object = engine::glam::Mat4::from_scale(Vec3::splat(s));
+    let Some(out) = probe(&scene, e) else { return };
+    // d = 1, attenuation 1: the light's ambient 0.5 (diffuse: N.L of a 5e-20 normal ~ 0)
+    assert!((out[0].0.x - 0.5).abs() < 1e-6, "{out:?}");
+}

@@ -36,17 +36,19 @@ const WATER_SCENES: u64 = 24;
 #[test]
 fn water_surfaces_at_any_time_and_distance_stay_within_their_bound() {
     let Some(mut r) = renderer() else { return };
-    let mut lit = Stats::default();
+    let (mut surface, mut lit) = (Stats::default(), Stats::default());
     let (mut model, mut design) = (Stats::default(), Stats::default());
     for seed in 0..WATER_SCENES {
-        water::run_lit(&mut r, 1000 + seed, &mut lit);
+        water::run_lit(&mut r, 1000 + seed, &mut surface, &mut lit);
         water::run_ripple(&mut r, 2000 + seed, &mut model, &mut design);
     }
     println!("{}", Stats::header());
-    println!("{}", lit.row("water (lit, surface)"));
+    println!("{}", surface.row("water surface (lit programs)"));
+    println!("{}", lit.row("water lit colour0"));
     println!("{}", model.row("ripple vs f32 listing"));
     println!("{}", design.row("ripple vs f64 (by design)"));
-    assert!(lit.cases >= 6000 && model.cases >= 10_000);
+    assert!(surface.cases >= 6000 && lit.cases >= 6000 && model.cases >= 10_000);
+    surface.assert_clean("water surface");
     lit.assert_clean("lit water");
     model.assert_clean("ripple");
 }

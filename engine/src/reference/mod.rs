@@ -160,8 +160,9 @@ pub fn pixel_color(color0: DVec4, color1: DVec4, specular_enable: bool) -> DVec4
     lighting::saturate(rgb.extend(color0.w))
 }
 
-/// The matrices of `entity` on the GPU path, for sizing its f32 error.
-fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::GpuMatrices> {
+/// The matrices of `entity` on the GPU path, for sizing its f32 error
+/// ([`enclosure::vertex_error`]). `None` without a camera.
+pub fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::GpuMatrices> {
     use crate::render::frame::extract::{is_rigid, RENDER_ORIGIN_CELL};
     let camera = crate::Camera::active(&scene.world)?;
     let view = camera.view_from_world_f64();

@@ -2,6 +2,12 @@
 //! GPU's float-readback path and compared with the f64 reference, each within an honest
 //! bound. `tests/tests/stress.rs` runs a bounded set, `benches/stress.rs` the full one and
 //! writes its table to `target/bench/stress.txt`.
+//!
+//! A stage is a module with a seeded scene generator and a `run` that probes the GPU and
+//! calls [`Stats::record`] with each compared value's (GPU, f64 reference, enclosure) and
+//! the edges it met; the test and the bench each add a row for it. Every feature that adds a
+//! GPU stage (textures, texture stages, fog, blending, assembly, shadows) adds its stage
+//! here.
 
 pub mod draw;
 pub mod lighting;

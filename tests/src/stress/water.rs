@@ -11,13 +11,14 @@
 //!   `d * t` in f32): asserted. Against the f64 seed reference its phase error is about
 //!   `t d 2^-24` by the seed's design: reported, not asserted.
 
-use engine::glam::{DVec3, Vec2, Vec3};
+use engine::glam::{DVec3, Vec2, Vec3, Vec4};
+use engine::reference::enclosure::{enclose_vertex, vertex_error};
 use engine::reference::interval::{Interval, U};
 use engine::reference::sincos::sincos_f32;
-use engine::reference::water::{ripple_vertex, water_surface};
+use engine::reference::water::{ripple_vertex, water_inputs, water_surface};
 use engine::{
-    primitives, Camera, Mesh, Renderer, Scene, ShaderProgram, SinCos, Transform, WaterWaves,
-    WaveSource,
+    primitives, Camera, Light, LightKind, Material, Mesh, Renderer, Scene, ShaderProgram, SinCos,
+    Transform, WaterWaves, WaveSource,
 };
 
 use super::draw::Draw;
@@ -79,18 +80,15 @@ fn surface_bound(waves: &WaterWaves, t: f64, p: DVec3, mode: SinCos) -> (f64, f6
     (eh, en)
 }
 
-/// One lit-water scene (seed) through the probe: height and normal against the f64 surface.
-pub fn run_lit(r: &mut Renderer, seed: u64, stats: &mut Stats) {
-    let mut d = Draw::new(seed);
-    let mode = [SinCos::RangeReduced, SinCos::Native][d.below(2)];
-    let t = time(&mut d);
-    let size = d.uniform(2.0, 8.0);
+/// A lit-water scene: a point light over a grid `far` units out, its camera 5 units away.
+fn lit_scene(d: &mut Draw, t: f64, mode: SinCos, waves: &WaterWaves, size: f64) -> Scene {
     let far = 10f64.powf(d.uniform(0.0, 7.0));
     let offset =
         (DVec3::new(d.uniform(-1.0, 1.0), 0.0, d.uniform(-1.0, 1.0)).normalize() * far).as_vec3();
-    let waves = waves(&mut d, t, size);
     let mut scene = Scene::new();
     scene.time.seconds = t;
+    scene.states.specular_enable = true;
+    scene.states.ambient = Vec4::splat(0.1);
     scene.world.spawn((Camera::look_at_perspective(
         offset + Vec3::new(0.0, 3.0, -5.0),
         offset,
@@ -99,21 +97,62 @@ pub fn run_lit(r: &mut Renderer, seed: u64, stats: &mut Stats) {
         0.1,
         100.0,
     ),));
-    let e = scene.world.spawn((
+    scene.world.spawn((Light {
+        kind: LightKind::Point,
+        diffuse: Vec4::ONE,
+        specular: Vec4::ONE,
+        position: offset
+            + (d.unit() * d.uniform(0.5, 4.0)).abs().as_vec3() * Vec3::new(1.0, 1.0, 1.0),
+        range: 50.0,
+        attenuation0: 1.0,
+        attenuation1: d.uniform(0.0, 0.5) as f32,
+        ..Default::default()
+    },));
+    scene.world.spawn((
         Mesh::new(primitives::water_grid(16, size as f32)),
         ShaderProgram::WATER,
         mode,
         waves.clone(),
+        Material {
+            diffuse: Vec4::new(0.2, 0.4, 0.7, 1.0),
+            ambient: Vec4::ONE,
+            specular: Vec4::ONE,
+            power: d.uniform(1.0, 60.0) as f32,
+            ..Default::default()
+        },
         Transform::from_translation(offset),
     ));
+    scene
+}
+
+/// One lit-water scene (seed) through the probe: height and normal against the exact f64
+/// surface (`surface`), and the lit colours, in camera space relative to the render
+/// origin, against the enclosure of the f64 lighting of that surface widened by the
+/// surface's bound (`lit`).
+pub fn run_lit(r: &mut Renderer, seed: u64, surface: &mut Stats, lit: &mut Stats) {
+    let mut d = Draw::new(seed);
+    let mode = [SinCos::RangeReduced, SinCos::Native][d.below(2)];
+    let t = time(&mut d);
+    let size = d.uniform(2.0, 8.0);
+    let waves = waves(&mut d, t, size);
+    let scene = lit_scene(&mut d, t, mode, &waves, size);
+    let e = scene
+        .world
+        .query::<(hecs::Entity, &Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
     let out = r.probe_vertices(&scene, e).expect("water probe");
     let mesh = scene.world.get::<&Mesh>(e).unwrap().clone();
+    let inputs = water_inputs(&scene, e, true).expect("water inputs");
+    let matrices = engine::reference::gpu_matrices(&scene, e).expect("camera");
     for (i, (g, v)) in out.iter().zip(&mesh.vertices).enumerate() {
         let p = v.position.as_dvec3();
-        let (surface, normal) = water_surface(&waves, t, p, true);
+        let (displaced, normal) = water_surface(&waves, t, p, true);
         let (eh, en) = surface_bound(&waves, t, p, mode);
         let gpu = [g.color1.x, g.color1.y, g.color1.z, g.color1.w].map(|x| x as f64);
-        let reference = [surface.y - p.y, normal.x, normal.y, normal.z];
+        let reference = [displaced.y - p.y, normal.x, normal.y, normal.z];
         let values: Vec<_> = (0..4)
             .map(|k| {
                 let b = if k == 0 { eh } else { en };
@@ -121,7 +160,25 @@ pub fn run_lit(r: &mut Renderer, seed: u64, stats: &mut Stats) {
             })
             .collect();
         let what = |k: usize| format!("water seed {seed} {mode:?} t {t:e} vertex {i} [{k}]");
-        stats.record(&values, &[], what);
+        surface.record(&values, &[], what);
+        // The lit colours: the surface's own bound enters as input error (height along the
+        // object's y axis, each normal component), then the lighting enclosure as usual.
+        let vertex = &inputs.vertices[i];
+        let mut error = vertex_error(&matrices, displaced, normal, vertex.normal);
+        let y_axis = (matrices.view * matrices.world).y_axis.truncate().abs();
+        error.position += y_axis * eh;
+        // each camera-space normal component sums three object-space ones (a rotation here)
+        error.normal += DVec3::splat(3.0 * en);
+        let (states, lights) = (&scene.states, &inputs.lights);
+        let enc = enclose_vertex(vertex, &error, &inputs.material, states, lights);
+        let (c0, _) = engine::reference::light_vertex(vertex, &inputs.material, states, lights);
+        // the probe's colour0 is the lit diffuse colour (its colour1 holds the surface)
+        let values: Vec<_> = (0..4)
+            .map(|k| (g.color0[k] as f64, c0[k], enc.color0[k]))
+            .collect();
+        let what =
+            |k: usize| format!("lit water seed {seed} {mode:?} t {t:e} vertex {i} color0[{k}]");
+        lit.record(&values, &enc.edges, what);
     }
 }
 

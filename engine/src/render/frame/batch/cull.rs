@@ -7,7 +7,8 @@ use crate::mesh::MeshData;
 use crate::render::frame::extract::{is_affine, ExtractedFrame};
 
 /// Camera-space bounding sphere of an object (centre, radius, largest axis scale), `None`
-/// when `view_from_object` is not affine (a projective matrix has no bounded image).
+/// when `view_from_object` is not affine (a projective matrix has no bounded image) or the
+/// sphere is not finite in f32.
 pub(super) fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(Vec3, f32, f32)> {
     if !is_affine(view_from_object) {
         return None;
@@ -20,11 +21,13 @@ pub(super) fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(V
         .max(view_from_object.y_axis.truncate().length_squared())
         .max(view_from_object.z_axis.truncate().length_squared());
     let scale = scale2.sqrt();
-    Some((
-        view_from_object.transform_point3(centre),
-        radius * scale,
-        scale,
-    ))
+    let (centre, radius) = (view_from_object.transform_point3(centre), radius * scale);
+    // A sphere f32 cannot hold (a mesh 1e24 across, or a matrix whose products overflow)
+    // culls nothing: a NaN centre would otherwise drop every light (found by fuzzing).
+    if !(centre.is_finite() && radius.is_finite() && scale.is_finite()) {
+        return None;
+    }
+    Some((centre, radius, scale))
 }
 
 /// The frame's unit-normal frustum planes, x/y widened by 3 pixels (the half-pixel shift
