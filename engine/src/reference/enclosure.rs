@@ -36,8 +36,8 @@ pub enum Edge {
     SingularMatrix,
     /// A vector the shader normalises may be zero.
     ZeroVector,
-    /// The camera-space position lies outside f32's range: the GPU cannot represent the
-    /// input, any saturated output is accepted.
+    /// The camera-space position or normal (or a product on the way to it) lies outside
+    /// f32's range: the GPU cannot represent the input, any saturated output is accepted.
     Overflow,
 }
 
@@ -65,6 +65,9 @@ pub struct VertexError {
     pub normal: DVec3,
     /// The other side's normal when the world matrix is at the edge of singular.
     pub singular_normal: Option<DVec3>,
+    /// Some product of the f32 path (position or normal, term by term) passes f32's range:
+    /// the GPU cannot represent the input ([`Edge::Overflow`]).
+    pub overflow: bool,
 }
 
 fn abs3(m: &DMat3) -> DMat3 {
@@ -112,7 +115,8 @@ pub fn vertex_error(
     use crate::render::frame::extract::normal_matrix as cpu_normal_matrix;
     let steps = 8.0 * ULPS_PER_OP * U; // two matrix products of 4 terms, and the casts
     let p = object_position.abs().extend(1.0);
-    let position = steps * (abs4(&m.view) * (abs4(&m.world) * p)).xyz();
+    let position_magnitude = (abs4(&m.view) * (abs4(&m.world) * p)).xyz();
+    let position = steps * position_magnitude;
     let nw = cpu_normal_matrix(&m.instance.as_mat4()).as_dmat3();
     let nv = cpu_normal_matrix(&m.frame_view.as_mat4()).as_dmat3();
     let gpu_normal = nv * (nw * object_normal);
@@ -124,10 +128,15 @@ pub fn vertex_error(
         .cmpgt(normal + 1e-9 * exact_normal.abs())
         .any()
         .then_some(gpu_normal);
+    let limit = FLT_MAX * 0.5;
+    let overflow = position_magnitude.max_element() > limit
+        || magnitude.max_element() > limit
+        || !(position_magnitude.is_finite() && magnitude.is_finite());
     VertexError {
         position,
         normal,
         singular_normal,
+        overflow,
     }
 }
 
@@ -321,7 +330,8 @@ pub fn enclose_vertex(
             edges,
         };
     }
-    if vertex.position.abs().max_element() > FLT_MAX * 0.5 || !vertex.position.is_finite() {
+    let huge = |v: DVec3| v.abs().max_element() > FLT_MAX * 0.5 || !v.is_finite();
+    if error.overflow || huge(vertex.position) || huge(vertex.normal) {
         let any = [Interval::new(0.0, 1.0); 4];
         return Enclosure {
             color0: any,
@@ -474,6 +484,7 @@ mod tests {
             position: DVec3::ZERO,
             normal: DVec3::ZERO,
             singular_normal: None,
+            overflow: false,
         }
     }
 

@@ -98,14 +98,15 @@ fn source(d: &mut Draw) -> MaterialSource {
     ][d.below(3)]
 }
 
-/// A world matrix: identity, rotation with uniform or extreme per-axis scale, shear, or
-/// singular, translated by up to 1e6 units.
+/// A world matrix: identity, rotation with uniform (1e-20 .. 1e20) or extreme per-axis
+/// (1e-10 .. 1e10) scale, shear, or singular, translated by up to 1e6 units.
 fn world(d: &mut Draw) -> Mat4 {
     let rotation = engine::glam::DQuat::from_scaled_axis(d.unit() * d.uniform(0.0, 6.3));
     let r = DMat3::from_quat(rotation);
     let scale = match d.below(6) {
         0 => return Mat4::IDENTITY,
-        1 => DVec3::splat(10f64.powf(d.uniform(-10.0, 10.0))),
+        // to 1e20: past where an axis length squared overflows f32 (the culling sphere)
+        1 => DVec3::splat(10f64.powf(d.uniform(-20.0, 20.0))),
         2 => DVec3::new(
             10f64.powf(d.uniform(-10.0, 10.0)),
             10f64.powf(d.uniform(-10.0, 10.0)),
