@@ -435,7 +435,7 @@ fn an_object_scaled_past_f32_squares_keeps_its_lights() {
     let verts = [(0.0, 0.0, 4.0), (1.0, 0.0, 4.0), (0.0, 1.0, 4.0)]
         .map(|(x, y, z)| facing(Vec3::new(x, y, z) / s))
         .to_vec();
-    let (mut scene, e) = scene_with(vec![light], verts, material);
+    let (scene, e) = scene_with(vec![light], verts, material);
     scene
         .world
         .get::<&mut Transform>(e)
