@@ -181,6 +181,20 @@ fuzz_target!(|input: SceneIn| {
         // replaying one input: what it built
         let inputs = engine::reference::entity_inputs(&scene, entity);
         eprintln!("states {:?}\ninputs {inputs:#?}", scene.states);
+        let m = engine::reference::gpu_matrices(&scene, entity);
+        eprintln!("matrices {m:?}");
+        let mesh = scene.world.get::<&Mesh>(entity).unwrap();
+        if let (Some(m), Some(i)) = (m, inputs.as_ref()) {
+            for (v, r) in mesh.vertices.iter().zip(&i.vertices) {
+                let e = engine::reference::enclosure::vertex_error(
+                    &m,
+                    v.position.as_dvec3(),
+                    v.normal.as_dvec3(),
+                    r.normal,
+                );
+                eprintln!("object {:?} error {e:?}", v.position);
+            }
+        }
     }
     let gpu = RENDERER.with(|r| {
         let mut r = r.borrow_mut();

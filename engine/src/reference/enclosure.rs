@@ -74,6 +74,40 @@ fn abs3(m: &DMat3) -> DMat3 {
     DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs())
 }
 
+/// The components below f32's smallest normal (others 0): what a flush may zero.
+fn subnormal(v: glam::DVec4) -> glam::DVec4 {
+    glam::DVec4::select(
+        v.abs().cmplt(glam::DVec4::splat(super::interval::FLUSH)),
+        v.abs(),
+        glam::DVec4::ZERO,
+    )
+}
+
+fn subnormal3v(v: DVec3) -> DVec3 {
+    DVec3::select(
+        v.abs().cmplt(DVec3::splat(super::interval::FLUSH)),
+        v.abs(),
+        DVec3::ZERO,
+    )
+}
+
+fn subnormal4(m: &DMat4) -> DMat4 {
+    DMat4::from_cols(
+        subnormal(m.x_axis),
+        subnormal(m.y_axis),
+        subnormal(m.z_axis),
+        subnormal(m.w_axis),
+    )
+}
+
+fn subnormal3(m: &DMat3) -> DMat3 {
+    DMat3::from_cols(
+        subnormal3v(m.x_axis),
+        subnormal3v(m.y_axis),
+        subnormal3v(m.z_axis),
+    )
+}
+
 fn abs4(m: &DMat4) -> DMat4 {
     DMat4::from_cols(
         m.x_axis.abs(),
@@ -116,13 +150,23 @@ pub fn vertex_error(
     let steps = 8.0 * ULPS_PER_OP * U; // two matrix products of 4 terms, and the casts
     let p = object_position.abs().extend(1.0);
     let position_magnitude = (abs4(&m.view) * (abs4(&m.world) * p)).xyz();
-    let position = steps * position_magnitude;
+    // A GPU may flush subnormal inputs and results to zero: a subnormal coordinate or
+    // matrix entry may count as 0, so its whole contribution is uncertain, and every
+    // product may lose FLUSH.
+    let (v_abs, w_abs) = (abs4(&m.view), abs4(&m.world));
+    let flushed =
+        v_abs * (subnormal4(&w_abs) * p + w_abs * subnormal(p)) + subnormal4(&v_abs) * (w_abs * p);
+    let position =
+        steps * position_magnitude + flushed.xyz() + DVec3::splat(64.0 * super::interval::FLUSH);
     let nw = cpu_normal_matrix(&m.instance.as_mat4()).as_dmat3();
     let nv = cpu_normal_matrix(&m.frame_view.as_mat4()).as_dmat3();
     let gpu_normal = nv * (nw * object_normal);
-    let magnitude = abs3(&nv) * (abs3(&nw) * object_normal.abs());
+    let n_abs = object_normal.abs();
+    let magnitude = abs3(&nv) * (abs3(&nw) * n_abs);
+    let n_flushed = abs3(&nv) * (abs3(&subnormal3(&nw)) * n_abs + abs3(&nw) * subnormal3v(n_abs))
+        + abs3(&subnormal3(&nv)) * (abs3(&nw) * n_abs);
     // the f64 inverses' rounding (condition number x 2^-53) is far below the f32 casts'
-    let normal = steps * 2.0 * magnitude;
+    let normal = steps * 2.0 * magnitude + n_flushed;
     let apart = (gpu_normal - exact_normal).abs();
     let singular_normal = apart
         .cmpgt(normal + 1e-9 * exact_normal.abs())
@@ -504,6 +548,24 @@ mod tests {
         );
         assert!(e.color0[3].contains(0.0) && e.color0[3].contains(2.97e-43_f32 as f64));
         assert!(e.edges.is_empty());
+    }
+
+    #[test]
+    fn a_subnormal_coordinate_may_count_as_zero() {
+        // Found by the scene_render fuzz target: x = 3.57e-43 times a 7.6e12 matrix entry is
+        // -2.7e-30 in f64 but 0 on a GPU that flushes the input.
+        let world = DMat4::from_cols_array(&[
+            -7.6e12, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ]);
+        let m = GpuMatrices {
+            view: DMat4::IDENTITY,
+            world,
+            frame_view: DMat4::IDENTITY,
+            instance: world,
+        };
+        let p = DVec3::new(3.57e-43_f32 as f64, 0.0, 0.0);
+        let e = vertex_error(&m, p, DVec3::Z, DVec3::Z);
+        assert!(e.position.x >= 7.6e12 * p.x, "{e:?}");
     }
 
     #[test]
