@@ -445,3 +445,40 @@ fn an_object_scaled_past_f32_squares_keeps_its_lights() {
     // d = 1, attenuation 1: the light's ambient 0.5 (diffuse: N.L of a 5e-20 normal ~ 0)
     assert!((out[0].0.x - 0.5).abs() < 1e-6, "{out:?}");
 }
+
+#[test]
+fn a_sheared_object_keeps_the_short_range_light_beside_its_far_corner() {
+    // Found by the stress suite: the culling sphere was scaled by the longest column of the
+    // world matrix, but a shear stretches the diagonal further (x + y by 1.618 for
+    // [1 1; 0 1]), so a light 0.3 beyond the sheared corner (2, 1) was culled.
+    let corner = Vec3::new(2.0, 1.0, 0.0);
+    let light_at = corner * (1.0 + 0.3 / corner.length()) + Vec3::new(0.0, 0.0, 5.0);
+    let mut light = Light::point(light_at, Vec4::ONE, 0.35, [1.0, 0.0, 0.0]);
+    light.ambient = Vec4::splat(0.5);
+    let material = Material {
+        ambient: Vec4::ONE,
+        ..Default::default()
+    };
+    let verts = vec![
+        facing(Vec3::new(1.0, 1.0, 0.0)),
+        facing(Vec3::new(-1.0, -1.0, 0.0)),
+        facing(Vec3::new(1.0, -1.0, 0.0)),
+    ];
+    let (scene, e) = scene_with(vec![light], verts, material);
+    let shear = engine::glam::Mat4::from_cols(
+        Vec4::X,
+        Vec4::new(1.0, 1.0, 0.0, 0.0),
+        Vec4::Z,
+        Vec4::new(0.0, 0.0, 5.0, 1.0),
+    );
+    scene
+        .world
+        .get::<&mut Transform>(e)
+        .unwrap()
+        .world_from_object = shear;
+    let Some(out) = probe(&scene, e) else { return };
+    assert!(
+        (out[0].0.x - 0.5).abs() < 1e-6,
+        "the corner keeps its light: {out:?}"
+    );
+}

@@ -54,6 +54,24 @@ fn water_surfaces_at_any_time_and_distance_stay_within_their_bound() {
 }
 
 #[test]
+#[ignore = "debugging aid: STRESS_SEEDS=a,b,c runs those lighting scenes"]
+fn lighting_seeds() {
+    let seeds = std::env::var("STRESS_SEEDS").unwrap();
+    let mut r = renderer().unwrap();
+    let mut stats = Stats::default();
+    for seed in seeds.split(',') {
+        lighting::run(
+            &mut r,
+            seed.trim().parse().unwrap(),
+            &mut stats,
+            &mut Vec::new(),
+        );
+    }
+    println!("{}", stats.row("lighting (chosen seeds)"));
+    stats.assert_clean("lighting");
+}
+
+#[test]
 #[ignore = "debugging aid: STRESS_SEED, STRESS_ENTITY (index), STRESS_VERTEX"]
 fn explain_one_case() {
     let var = |k: &str| std::env::var(k).unwrap().parse::<usize>().unwrap();
@@ -88,6 +106,27 @@ fn explain_one_case() {
     println!("ref vertex {:?}", inputs.vertices[vi]);
     println!("gpu {:?}", gpu[vi]);
     println!("ref {:?}", enc[vi]);
-    r.render(&scene, 8, 8).unwrap();
-    println!("stats {:?}", r.stats());
+    // each light alone
+    let lights: Vec<hecs::Entity> = scene
+        .world
+        .query::<(hecs::Entity, &engine::Light)>()
+        .iter()
+        .map(|(e, _)| e)
+        .collect();
+    for keep in &lights {
+        let (mut alone, entities) = lighting::scene(seed);
+        for l in &lights {
+            if l != keep {
+                alone.world.despawn(*l).unwrap();
+            }
+        }
+        let e = entities[ei];
+        let g = r.probe_vertices(&alone, e).unwrap()[vi];
+        r.options.light_culling = false;
+        let unculled = r.probe_vertices(&alone, e).unwrap()[vi];
+        r.options.light_culling = true;
+        println!("   without light culling: {unculled:?}");
+        let enc = engine::reference::enclose_entity(&alone, e).unwrap();
+        println!("light {keep:?} alone: gpu {g:?}\n   ref {:?}", enc[vi].0);
+    }
 }

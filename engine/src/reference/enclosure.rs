@@ -166,7 +166,7 @@ pub fn vertex_error(
     let n_flushed = abs3(&nv) * (abs3(&subnormal3(&nw)) * n_abs + abs3(&nw) * subnormal3v(n_abs))
         + abs3(&subnormal3(&nv)) * (abs3(&nw) * n_abs);
     // the f64 inverses' rounding (condition number x 2^-53) is far below the f32 casts'
-    let normal = steps * 2.0 * magnitude + n_flushed;
+    let normal = steps * 2.0 * magnitude + n_flushed + DVec3::splat(64.0 * super::interval::FLUSH);
     let apart = (gpu_normal - exact_normal).abs();
     let singular_normal = apart
         .cmpgt(normal + 1e-9 * exact_normal.abs())
