@@ -16,8 +16,11 @@ fn max_stretch(m: &glam::Mat3) -> f32 {
     let g = m.transpose() * m;
     let (a, b, c) = (g.x_axis.x, g.y_axis.y, g.z_axis.z);
     let (d, e, f) = (g.y_axis.x, g.z_axis.x, g.z_axis.y);
+    // Orthogonal columns (rotations times scales, the common case): the longest column is
+    // the norm, exactly; off-diagonal terms under 1e-6 of the diagonal's stretch it by less
+    // than the 1e-5 margin. Only a real shear pays for the eigenvalue.
     let off = d * d + e * e + f * f;
-    let largest = if off == 0.0 {
+    let largest = if off <= 1e-12 * (a * b).min(a * c).min(b * c) || off == 0.0 {
         a.max(b).max(c)
     } else {
         // symmetric 3x3 eigenvalues, trigonometric form (Smith 1961)
