@@ -17,25 +17,54 @@ fn max_abs3(v: vec3<f32>) -> f32 {
     return max(max(abs(v.x), abs(v.y)), abs(v.z));
 }
 
-// A zero vector stays zero instead of becoming NaN. Scaled by its largest component first,
-// so a vector of any finite f32 length normalises (dot(v, v) alone underflows below about
-// 1e-19 and overflows above 1e19).
+// dot(v, v) is exact enough to normalise by when it is neither tiny nor huge: below 1e-30 a
+// component's square may underflow, above 1e38 the sum may overflow. Then (rarely) the
+// vector is first scaled by its largest component, so any finite f32 vector works.
+fn plain_length2(len2: f32) -> bool {
+    return len2 > 1e-30 && len2 < 1e38;
+}
+
+// A zero vector stays zero instead of becoming NaN; any other finite vector normalises.
 fn normalize_or_zero(v: vec3<f32>) -> vec3<f32> {
+    let len2 = dot(v, v);
+    if (plain_length2(len2)) {
+        return v * inverseSqrt(len2);
+    }
     let m = max_abs3(v);
     if (m > 0.0) {
-        let u = v / m;
+        let u = v * (1.0 / m);
         return u * inverseSqrt(dot(u, u));
     }
     return vec3<f32>(0.0);
 }
 
-// length(v) scaled as normalize_or_zero: finite for every finite v (up to FLT_MAX).
+// length(v), finite for every finite v (up to FLT_MAX), scaled as normalize_or_zero.
 fn length_scaled(v: vec3<f32>) -> f32 {
+    let len2 = dot(v, v);
+    if (plain_length2(len2)) {
+        return sqrt(len2);
+    }
     let m = max_abs3(v);
     if (m > 0.0) {
-        return min(m * length(v / m), FLT_MAX);
+        return min(m * length(v * (1.0 / m)), FLT_MAX);
     }
     return 0.0;
+}
+
+// normalize_or_zero(v) (xyz) and length_scaled(v) (w) from one dot product.
+fn direction_and_length(v: vec3<f32>) -> vec4<f32> {
+    let len2 = dot(v, v);
+    if (plain_length2(len2)) {
+        let len = sqrt(len2);
+        return vec4<f32>(v * (1.0 / len), len);
+    }
+    let m = max_abs3(v);
+    if (m > 0.0) {
+        let u = v * (1.0 / m);
+        let len = length(u);
+        return vec4<f32>(u * (1.0 / len), min(m * len, FLT_MAX));
+    }
+    return vec4<f32>(0.0);
 }
 
 // Atten = 1 / (att0 + att1 d + att2 d^2); 1 for directional; 0 beyond range;
@@ -120,8 +149,9 @@ fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>
 #if ATTENUATION
         if (light.kind != LIGHT_DIRECTIONAL) {
             let to_light = light.position.xyz - v;
-            d = length_scaled(to_light);
-            l = normalize_or_zero(to_light);
+            let dl = direction_and_length(to_light);
+            d = dl.w;
+            l = dl.xyz;
         }
         var scale = attenuation(light, d);
 #else
