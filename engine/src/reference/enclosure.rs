@@ -41,21 +41,6 @@ pub enum Edge {
     Overflow,
 }
 
-impl Edge {
-    /// Every edge, in table order.
-    pub const ALL: [Edge; 9] = [
-        Edge::Range,
-        Edge::InnerCone,
-        Edge::OuterCone,
-        Edge::AttenuationFloor,
-        Edge::NormalDotLight,
-        Edge::NormalDotHalf,
-        Edge::SingularMatrix,
-        Edge::ZeroVector,
-        Edge::Overflow,
-    ];
-}
-
 /// The f32 path's error in one vertex's camera-space inputs.
 #[derive(Clone, Copy, Debug)]
 pub struct VertexError {
@@ -70,51 +55,31 @@ pub struct VertexError {
     pub overflow: bool,
 }
 
-fn abs3(m: &DMat3) -> DMat3 {
-    DMat3::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs())
+/// |x| if a GPU may flush it to zero (below f32's smallest normal), else 0.
+fn flushable(x: f64) -> f64 {
+    if x.abs() < super::interval::FLUSH {
+        x.abs()
+    } else {
+        0.0
+    }
 }
 
-/// The components below f32's smallest normal (others 0): what a flush may zero.
-fn subnormal(v: glam::DVec4) -> glam::DVec4 {
-    glam::DVec4::select(
-        v.abs().cmplt(glam::DVec4::splat(super::interval::FLUSH)),
-        v.abs(),
-        glam::DVec4::ZERO,
-    )
-}
-
-fn subnormal3v(v: DVec3) -> DVec3 {
-    DVec3::select(
-        v.abs().cmplt(DVec3::splat(super::interval::FLUSH)),
-        v.abs(),
-        DVec3::ZERO,
-    )
-}
-
-fn subnormal4(m: &DMat4) -> DMat4 {
-    DMat4::from_cols(
-        subnormal(m.x_axis),
-        subnormal(m.y_axis),
-        subnormal(m.z_axis),
-        subnormal(m.w_axis),
-    )
-}
-
-fn subnormal3(m: &DMat3) -> DMat3 {
-    DMat3::from_cols(
-        subnormal3v(m.x_axis),
-        subnormal3v(m.y_axis),
-        subnormal3v(m.z_axis),
-    )
-}
-
+/// Entry by entry magnitudes of a matrix.
 fn abs4(m: &DMat4) -> DMat4 {
-    DMat4::from_cols(
-        m.x_axis.abs(),
-        m.y_axis.abs(),
-        m.z_axis.abs(),
-        m.w_axis.abs(),
-    )
+    DMat4::from_cols_array(&m.to_cols_array().map(f64::abs))
+}
+
+fn abs3(m: &DMat3) -> DMat3 {
+    DMat3::from_cols_array(&m.to_cols_array().map(f64::abs))
+}
+
+/// The entries a flush may zero, as magnitudes (others 0).
+fn flushable4(m: &DMat4) -> DMat4 {
+    DMat4::from_cols_array(&m.to_cols_array().map(flushable))
+}
+
+fn flushable3(m: &DMat3) -> DMat3 {
+    DMat3::from_cols_array(&m.to_cols_array().map(flushable))
 }
 
 /// The matrices one instance is drawn with, in f64.
@@ -149,24 +114,26 @@ pub fn vertex_error(
     use crate::render::frame::extract::normal_matrix as cpu_normal_matrix;
     let steps = 8.0 * ULPS_PER_OP * U; // two matrix products of 4 terms, and the casts
     let p = object_position.abs().extend(1.0);
-    let position_magnitude = (abs4(&m.view) * (abs4(&m.world) * p)).xyz();
+    let (v_abs, w_abs) = (abs4(&m.view), abs4(&m.world));
+    let position_magnitude = (v_abs * (w_abs * p)).xyz();
     // A GPU may flush subnormal inputs and results to zero: a subnormal coordinate or
     // matrix entry may count as 0, so its whole contribution is uncertain, and every
     // product may lose FLUSH.
-    let (v_abs, w_abs) = (abs4(&m.view), abs4(&m.world));
+    let p_flushed = glam::DVec4::from_array(p.to_array().map(flushable));
     let flushed =
-        v_abs * (subnormal4(&w_abs) * p + w_abs * subnormal(p)) + subnormal4(&v_abs) * (w_abs * p);
-    let position =
-        steps * position_magnitude + flushed.xyz() + DVec3::splat(64.0 * super::interval::FLUSH);
+        v_abs * (flushable4(&w_abs) * p + w_abs * p_flushed) + flushable4(&v_abs) * (w_abs * p);
+    let flush_per_op = DVec3::splat(64.0 * super::interval::FLUSH);
+    let position = steps * position_magnitude + flushed.xyz() + flush_per_op;
     let nw = cpu_normal_matrix(&m.instance.as_mat4()).as_dmat3();
     let nv = cpu_normal_matrix(&m.frame_view.as_mat4()).as_dmat3();
     let gpu_normal = nv * (nw * object_normal);
-    let n_abs = object_normal.abs();
-    let magnitude = abs3(&nv) * (abs3(&nw) * n_abs);
-    let n_flushed = abs3(&nv) * (abs3(&subnormal3(&nw)) * n_abs + abs3(&nw) * subnormal3v(n_abs))
-        + abs3(&subnormal3(&nv)) * (abs3(&nw) * n_abs);
+    let (nv_abs, nw_abs, n_abs) = (abs3(&nv), abs3(&nw), object_normal.abs());
+    let magnitude = nv_abs * (nw_abs * n_abs);
+    let n_flushed = nv_abs
+        * (flushable3(&nw) * n_abs + nw_abs * DVec3::from_array(n_abs.to_array().map(flushable)))
+        + flushable3(&nv) * (nw_abs * n_abs);
     // the f64 inverses' rounding (condition number x 2^-53) is far below the f32 casts'
-    let normal = steps * 2.0 * magnitude + n_flushed + DVec3::splat(64.0 * super::interval::FLUSH);
+    let normal = steps * 2.0 * magnitude + n_flushed + flush_per_op;
     let apart = (gpu_normal - exact_normal).abs();
     let singular_normal = apart
         .cmpgt(normal + 1e-9 * exact_normal.abs())
@@ -259,8 +226,7 @@ fn branch(
         _ => {
             let (x, y) = (a(), b());
             if let Some(e) = edge {
-                let differ = (x.lo - y.lo).abs().max((x.hi - y.hi).abs()) > 1e-6;
-                if differ && !edges.contains(&e) {
+                if (x.lo - y.lo).abs().max((x.hi - y.hi).abs()) > 1e-6 {
                     edges.push(e);
                 }
             }
@@ -274,22 +240,18 @@ fn attenuation(light: &RefLight, d: Interval, edges: &mut Vec<Edge>) -> Interval
     if light.kind == LightKind::Directional {
         return Interval::point(1.0);
     }
-    let lit = || {
-        let [a0, a1, a2] = light.att.map(input);
-        let denom = a0 + a1 * d + a2 * d * d;
-        let floor = FLT_MIN_POSITIVE;
-        let mut e = Vec::new();
-        let v = branch(
-            denom.hi < floor,
-            denom.lo < floor,
-            Some(Edge::AttenuationFloor),
-            &mut e,
-            || Interval::point(FLT_MAX),
-            || denom.recip().clamp(0.0, FLT_MAX),
-        );
-        (v, e)
-    };
-    let (value, mut e) = lit();
+    // the lit side: 1 / (att0 + att1 d + att2 d^2), FLT_MAX below the floor
+    let [a0, a1, a2] = light.att.map(input);
+    let denom = a0 + a1 * d + a2 * d * d;
+    let mut e = Vec::new();
+    let value = branch(
+        denom.hi < FLT_MIN_POSITIVE,
+        denom.lo < FLT_MIN_POSITIVE,
+        Some(Edge::AttenuationFloor),
+        &mut e,
+        || Interval::point(FLT_MAX),
+        || denom.recip().clamp(0.0, FLT_MAX),
+    );
     let out = branch(
         d.lo > light.range,
         d.hi > light.range,
@@ -337,11 +299,7 @@ fn spot_factor(light: &RefLight, g: &GpuLight, l: IVec3, edges: &mut Vec<Edge>) 
         not_inside,
     );
     edges.append(&mut local);
-    if outer_edge.is_some()
-        && rho.lo <= cp.hi
-        && rho.hi > cp.lo
-        && !edges.contains(&Edge::OuterCone)
-    {
+    if outer_edge.is_some() && rho.lo <= cp.hi && rho.hi > cp.lo {
         edges.push(Edge::OuterCone);
     }
     v
@@ -393,30 +351,13 @@ pub fn enclose_vertex(
     if states.normalize_normals {
         n = normalize(n, &mut edges);
     }
-    let cd = source(
-        states.diffuse_source,
-        states,
-        vertex,
-        material.diffuse.as_dvec4(),
-    );
-    let cs = source(
-        states.specular_source,
-        states,
-        vertex,
-        material.specular.as_dvec4(),
-    );
-    let ca = source(
-        states.ambient_source,
-        states,
-        vertex,
-        material.ambient.as_dvec4(),
-    );
-    let ce = source(
-        states.emissive_source,
-        states,
-        vertex,
-        material.emissive.as_dvec4(),
-    );
+    let [cd, cs, ca, ce] = [
+        (states.diffuse_source, material.diffuse),
+        (states.specular_source, material.specular),
+        (states.ambient_source, material.ambient),
+        (states.emissive_source, material.emissive),
+    ]
+    .map(|(s, c)| source(s, states, vertex, c.as_dvec4()));
     let zero = point4(DVec4::ZERO);
     let (mut ambient, mut diffuse, mut specular) = (zero, zero, zero);
     for light in lights {
@@ -444,8 +385,7 @@ pub fn enclose_vertex(
                 (true, _) => with,
                 (false, false) => specular,
                 _ => {
-                    if term.iter().any(|c| c.mag() > 1e-6) && !edges.contains(&Edge::NormalDotLight)
-                    {
+                    if term.iter().any(|c| c.mag() > 1e-6) {
                         edges.push(Edge::NormalDotLight);
                     }
                     hull4(specular, with)
@@ -470,7 +410,7 @@ pub fn enclose_vertex(
 
 fn normalize(v: IVec3, edges: &mut Vec<Edge>) -> IVec3 {
     let n = v.normalize_or_zero();
-    if n.0[0] == Interval::new(-1.0, 1.0) && !edges.contains(&Edge::ZeroVector) {
+    if n.0[0] == Interval::new(-1.0, 1.0) {
         edges.push(Edge::ZeroVector);
     }
     n

@@ -5,7 +5,6 @@
 //! enclosure ([`engine::reference::enclosure`]).
 
 use engine::glam::{DMat3, DMat4, DVec3, Mat4, Vec3, Vec4};
-use engine::reference::enclosure::Edge;
 use engine::{
     Camera, Light, LightKind, Material, MaterialSource, Mesh, MeshData, Projection, Renderer,
     Scene, Transform, Vertex,
@@ -295,9 +294,4 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats, rejected: &mut Vec<St
             stats.record(&values, &enc.edges, what);
         }
     }
-}
-
-/// The kinds of edge, as the table names them.
-pub fn edge_names() -> Vec<String> {
-    Edge::ALL.iter().map(|e| format!("{e:?}")).collect()
 }

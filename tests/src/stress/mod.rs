@@ -46,20 +46,6 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 }
 
 impl Stats {
-    /// Adds another run's statistics.
-    pub fn merge(&mut self, other: Stats) {
-        self.errors.extend(other.errors);
-        self.bounds.extend(other.bounds);
-        self.cases += other.cases;
-        self.at_edge += other.at_edge;
-        self.ill_conditioned += other.ill_conditioned;
-        for (k, v) in other.edges {
-            *self.edges.entry(k).or_default() += v;
-        }
-        self.failures.extend(other.failures);
-        self.non_finite += other.non_finite;
-    }
-
     /// Records one configuration's compared values: (gpu, f64 reference, enclosure) per
     /// output channel, the edges it met and a description for failures.
     pub fn record(
