@@ -5,7 +5,8 @@
 //! `cargo bench -p scene-tests --bench stress` runs the full set and writes the table.
 
 use scene_tests::renderer;
-use scene_tests::stress::{lighting, water, Stats};
+use scene_tests::stress::water::WaterStats;
+use scene_tests::stress::{lighting, Stats};
 
 /// Scenes here (each ENTITIES x VERTICES = 792 configurations: 104,544); the bench runs
 /// ten times more.
@@ -14,11 +15,7 @@ const SCENES: u64 = 132;
 #[test]
 fn lighting_configurations_stay_within_their_enclosure() {
     let Some(mut r) = renderer() else { return };
-    let mut stats = Stats::default();
-    let mut rejected = Vec::new();
-    for seed in 0..SCENES {
-        lighting::run(&mut r, seed, &mut stats, &mut rejected);
-    }
+    let (stats, rejected) = lighting::run_scenes(&mut r, 0..SCENES);
     println!("{}", Stats::header());
     println!("{}", stats.row("lighting (per vertex)"));
     println!("{}", stats.edge_line());
@@ -36,21 +33,13 @@ const WATER_SCENES: u64 = 24;
 #[test]
 fn water_surfaces_at_any_time_and_distance_stay_within_their_bound() {
     let Some(mut r) = renderer() else { return };
-    let (mut surface, mut lit) = (Stats::default(), Stats::default());
-    let (mut model, mut design) = (Stats::default(), Stats::default());
-    for seed in 0..WATER_SCENES {
-        water::run_lit(&mut r, 1000 + seed, &mut surface, &mut lit);
-        water::run_ripple(&mut r, 2000 + seed, &mut model, &mut design);
-    }
+    let w = WaterStats::run_scenes(&mut r, 1000..1000 + WATER_SCENES, 2000..2000 + WATER_SCENES);
     println!("{}", Stats::header());
-    println!("{}", surface.row("water surface (lit programs)"));
-    println!("{}", lit.row("water lit colour0"));
-    println!("{}", model.row("ripple vs f32 listing"));
-    println!("{}", design.row("ripple vs f64 (by design)"));
-    assert!(surface.cases >= 6000 && lit.cases >= 6000 && model.cases >= 10_000);
-    surface.assert_clean("water surface");
-    lit.assert_clean("lit water");
-    model.assert_clean("ripple");
+    for row in w.rows() {
+        println!("{row}");
+    }
+    assert!(w.surface.cases >= 6000 && w.lit.cases >= 6000 && w.model.cases >= 10_000);
+    w.assert_clean();
 }
 
 #[test]

@@ -163,7 +163,6 @@ pub fn pixel_color(color0: DVec4, color1: DVec4, specular_enable: bool) -> DVec4
 /// The matrices of `entity` on the GPU path, for sizing its f32 error
 /// ([`enclosure::vertex_error`]). `None` without a camera.
 pub fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::GpuMatrices> {
-    use crate::render::frame::extract::{is_rigid, RENDER_ORIGIN_CELL};
     let camera = crate::Camera::active(&scene.world)?;
     let view = camera.view_from_world_f64();
     let world32 = scene
@@ -172,7 +171,7 @@ pub fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::Gp
         .map(|t| t.world_from_object)
         .unwrap_or(glam::Mat4::IDENTITY);
     let world = world32.as_dmat4();
-    if !is_rigid(&camera.view_from_world) {
+    let Some(origin) = crate::render::frame::extract::render_origin(&camera) else {
         // Camera-space instances: the CPU multiplies the f32 view and world matrices.
         let instance = (view.as_mat4() * world32).as_dmat4();
         return Some(enclosure::GpuMatrices {
@@ -181,9 +180,7 @@ pub fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::Gp
             frame_view: DMat4::IDENTITY,
             instance,
         });
-    }
-    let eye = view.inverse().w_axis.truncate();
-    let origin = (eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL;
+    };
     let frame_view = (view * DMat4::from_translation(origin))
         .as_mat4()
         .as_dmat4();

@@ -295,3 +295,14 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats, rejected: &mut Vec<St
         }
     }
 }
+
+/// Draws the scenes `seeds` ([`run`] each): their statistics and the scenes the engine
+/// refused.
+pub fn run_scenes(r: &mut Renderer, seeds: std::ops::Range<u64>) -> (Stats, Vec<String>) {
+    let mut stats = Stats::default();
+    let mut rejected = Vec::new();
+    for seed in seeds {
+        run(r, seed, &mut stats, &mut rejected);
+    }
+    (stats, rejected)
+}

@@ -245,3 +245,51 @@ pub fn run_ripple(r: &mut Renderer, seed: u64, model: &mut Stats, design: &mut S
         design.bounds.push(4.0 * U * exact_theta.abs() + 32.0 * U);
     }
 }
+
+/// The water stage's four rows: the lit programs' surface and lit colour, Ripple.vsh
+/// against its f32 model (asserted) and against f64 (reported).
+#[derive(Default)]
+pub struct WaterStats {
+    /// Lit water's height and normal.
+    pub surface: Stats,
+    /// Lit water's lit colour0.
+    pub lit: Stats,
+    /// Ripple.vsh against the f32 model of the listing.
+    pub model: Stats,
+    /// Ripple.vsh against the f64 seed reference (by design, not asserted).
+    pub design: Stats,
+}
+
+impl WaterStats {
+    /// Runs the lit scenes `lit` ([`run_lit`]) and the Ripple scenes `ripple`
+    /// ([`run_ripple`]), interleaved.
+    pub fn run_scenes(
+        r: &mut Renderer,
+        lit: std::ops::Range<u64>,
+        ripple: std::ops::Range<u64>,
+    ) -> Self {
+        let mut s = Self::default();
+        for (a, b) in lit.zip(ripple) {
+            run_lit(r, a, &mut s.surface, &mut s.lit);
+            run_ripple(r, b, &mut s.model, &mut s.design);
+        }
+        s
+    }
+
+    /// The table rows ([`Stats::row`]).
+    pub fn rows(&self) -> [String; 4] {
+        [
+            self.surface.row("water surface (lit programs)"),
+            self.lit.row("water lit colour0"),
+            self.model.row("ripple vs f32 listing"),
+            self.design.row("ripple vs f64 (by design)"),
+        ]
+    }
+
+    /// Panics if an asserted stage left its bound or was not finite.
+    pub fn assert_clean(&self) {
+        self.surface.assert_clean("water surface");
+        self.lit.assert_clean("lit water");
+        self.model.assert_clean("ripple");
+    }
+}

@@ -254,6 +254,17 @@ pub fn extract(
 /// moving within one cell changes no instance.
 pub const RENDER_ORIGIN_CELL: f64 = 1024.0;
 
+/// The origin `camera`'s frames are drawn relative to: the [`RENDER_ORIGIN_CELL`] corner
+/// nearest its eye, or `None` when its view is not rigid (instances then carry
+/// camera-space matrices, relative to the world origin).
+pub fn render_origin(camera: &Camera) -> Option<DVec3> {
+    if !is_rigid(&camera.view_from_world) {
+        return None;
+    }
+    let eye = camera.view_from_world_f64().inverse().w_axis.truncate();
+    Some((eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL)
+}
+
 /// [`extract`] into `out`, reusing its allocations (the renderer keeps one across frames).
 pub fn extract_into(
     scene: &Scene,
@@ -265,13 +276,9 @@ pub fn extract_into(
     let camera = Camera::active(&scene.world).ok_or(RenderError::NoCamera)?;
     crate::scene::Time::check_seconds(scene.time.seconds)?;
     let view64 = camera.view_from_world_f64();
-    let camera_space_instances = !is_rigid(&camera.view_from_world);
-    let origin = if camera_space_instances {
-        DVec3::ZERO
-    } else {
-        let eye = view64.inverse().w_axis.truncate();
-        (eye / RENDER_ORIGIN_CELL).round() * RENDER_ORIGIN_CELL
-    };
+    let origin = render_origin(&camera);
+    let camera_space_instances = origin.is_none();
+    let origin = origin.unwrap_or(DVec3::ZERO);
     out.width = width;
     out.height = height;
     out.pixel_center_fixup = pixel_center_fixup;
