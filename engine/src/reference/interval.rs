@@ -69,11 +69,6 @@ impl Interval {
         )
     }
 
-    /// Widened by `r` on both sides.
-    pub fn widen(self, r: f64) -> Self {
-        Self::new(self.lo - r, self.hi + r)
-    }
-
     /// The smallest interval holding both.
     pub fn hull(self, other: Self) -> Self {
         Self::new(self.lo.min(other.lo), self.hi.max(other.hi))
@@ -92,11 +87,6 @@ impl Interval {
     /// The shader's `finite4` per channel: clamp to the finite f32 range.
     pub fn finite(self) -> Self {
         self.clamp(-(f32::MAX as f64), f32::MAX as f64)
-    }
-
-    /// `sqrt` of the non-negative part, rounded.
-    pub fn sqrt(self) -> Self {
-        Self::new(self.lo.max(0.0).sqrt(), self.hi.max(0.0).sqrt()).rounded()
     }
 
     /// `1 / x` for an interval not containing 0 (else the whole line), rounded.

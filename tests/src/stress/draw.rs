@@ -19,6 +19,11 @@ impl Draw {
         lo + (hi - lo) * self.0.random::<f64>()
     }
 
+    /// 10^x for x uniform in `[lo, hi)`: log-uniform over those decades.
+    pub fn decades(&mut self, lo: f64, hi: f64) -> f64 {
+        10f64.powf(self.uniform(lo, hi))
+    }
+
     /// True with probability `p`.
     pub fn chance(&mut self, p: f64) -> bool {
         self.0.random::<f64>() < p
@@ -34,8 +39,8 @@ impl Draw {
         match self.below(10) {
             0 => 0.0,
             1 => 1.0,
-            2..=4 => 10f64.powf(self.uniform(-30.0, 30.0)),
-            _ => 10f64.powf(self.uniform(-2.0, 2.0)),
+            2..=4 => self.decades(-30.0, 30.0),
+            _ => self.decades(-2.0, 2.0),
         }
     }
 

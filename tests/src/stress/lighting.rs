@@ -78,7 +78,7 @@ fn material(d: &mut Draw) -> Material {
         0 => 0.0,
         1 => 1e4,
         2 => 1.0,
-        _ => 10f64.powf(d.uniform(-3.0, 4.0)) as f32,
+        _ => d.decades(-3.0, 4.0) as f32,
     };
     Material {
         diffuse: d.colour(),
@@ -105,11 +105,11 @@ fn world(d: &mut Draw) -> Mat4 {
     let scale = match d.below(6) {
         0 => return Mat4::IDENTITY,
         // to 1e20: past where an axis length squared overflows f32 (the culling sphere)
-        1 => DVec3::splat(10f64.powf(d.uniform(-20.0, 20.0))),
+        1 => DVec3::splat(d.decades(-20.0, 20.0)),
         2 => DVec3::new(
-            10f64.powf(d.uniform(-10.0, 10.0)),
-            10f64.powf(d.uniform(-10.0, 10.0)),
-            10f64.powf(d.uniform(-10.0, 10.0)),
+            d.decades(-10.0, 10.0),
+            d.decades(-10.0, 10.0),
+            d.decades(-10.0, 10.0),
         ),
         3 => DVec3::new(1.0, 1.0, 0.0), // singular: flattened
         _ => DVec3::ONE,
@@ -122,7 +122,7 @@ fn world(d: &mut Draw) -> Mat4 {
         m.z_axis = m.x_axis + m.y_axis; // singular: rank 2, no zero entry
     }
     let t = if d.chance(0.3) {
-        (d.unit() * 10f64.powf(d.uniform(0.0, 6.0))).as_vec3()
+        (d.unit() * d.decades(0.0, 6.0)).as_vec3()
     } else {
         (d.unit() * d.uniform(0.0, 5.0)).as_vec3()
     };
@@ -213,7 +213,7 @@ fn camera(d: &mut Draw) -> Camera {
             projection,
         };
     }
-    let eye = (d.unit() * 10f64.powf(d.uniform(-1.0, 6.0))).as_vec3();
+    let eye = (d.unit() * d.decades(-1.0, 6.0)).as_vec3();
     let target = eye + d.unit().as_vec3();
     Camera::look_at(eye, target, Vec3::Y, projection)
 }

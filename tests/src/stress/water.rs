@@ -29,7 +29,7 @@ fn time(d: &mut Draw) -> f64 {
     if d.chance(0.1) {
         0.0
     } else {
-        10f64.powf(d.uniform(-3.0, 9.0))
+        d.decades(-3.0, 9.0)
     }
 }
 
@@ -41,9 +41,9 @@ fn waves(d: &mut Draw, t: f64, size: f64) -> WaterWaves {
                 d.uniform(-size, size) as f32 * 0.5,
                 d.uniform(-size, size) as f32 * 0.5,
             ),
-            amplitude: 10f64.powf(d.uniform(-3.0, 0.0)) as f32,
-            wavenumber: 10f64.powf(d.uniform(-1.0, 1.3)) as f32,
-            angular_frequency: 10f64.powf(d.uniform(-1.0, 1.0)) as f32,
+            amplitude: d.decades(-3.0, 0.0) as f32,
+            wavenumber: d.decades(-1.0, 1.3) as f32,
+            angular_frequency: d.decades(-1.0, 1.0) as f32,
             phase: d.uniform(-std::f64::consts::PI, std::f64::consts::PI) as f32,
             spatial_damping: if d.chance(0.5) {
                 0.0
@@ -82,7 +82,7 @@ fn surface_bound(waves: &WaterWaves, t: f64, p: DVec3, mode: SinCos) -> (f64, f6
 
 /// A lit-water scene: a point light over a grid `far` units out, its camera 5 units away.
 fn lit_scene(d: &mut Draw, t: f64, mode: SinCos, waves: &WaterWaves, size: f64) -> Scene {
-    let far = 10f64.powf(d.uniform(0.0, 7.0));
+    let far = d.decades(0.0, 7.0);
     let offset =
         (DVec3::new(d.uniform(-1.0, 1.0), 0.0, d.uniform(-1.0, 1.0)).normalize() * far).as_vec3();
     let mut scene = Scene::new();
