@@ -23,9 +23,8 @@ use clap::Parser;
 use cli::{Cli, Command, FpsArgs, PlayArgs, RenderArgs};
 
 mod cli;
-mod level;
-mod lighthouse;
-mod rng;
+
+use game::lighthouse;
 
 /// `game render`: loads a scene file, applies the overrides, renders it headless to a PNG
 /// (`--out -` or `--out /dev/stdout`: to standard output). The destination is checked

@@ -100,6 +100,50 @@ pub fn cubes_mixed_lights(n: usize) -> Scene {
     scene
 }
 
+/// 10,000 cubes lit by 1 directional, 4 point and 4 spot lights, specular on: Bevy's
+/// `many_cubes` shape, for the peer comparison (`peers/`).
+pub fn cubes_one_directional_eight_local(n: usize) -> Scene {
+    let mut scene = Scene::new();
+    scene.states.specular_enable = true;
+    scene.states.ambient = Vec4::splat(0.1);
+    camera(&mut scene);
+    cubes(&mut scene, n);
+    scene.world.spawn((Light {
+        kind: LightKind::Directional,
+        diffuse: Vec4::splat(0.35),
+        specular: Vec4::splat(0.3),
+        direction: Vec3::new(0.3, -1.0, 0.5),
+        ..Default::default()
+    },));
+    for i in 0..4 {
+        let x = (i as f32 - 1.5) * 20.0;
+        scene.world.spawn((Light {
+            kind: LightKind::Point,
+            diffuse: Vec4::new(1.0, 0.8, 0.5, 1.0),
+            specular: Vec4::ONE,
+            position: Vec3::new(x, 4.0, 0.0),
+            range: 30.0,
+            attenuation0: 0.5,
+            attenuation1: 0.05,
+            ..Default::default()
+        },));
+        scene.world.spawn((Light {
+            kind: LightKind::Spot,
+            diffuse: Vec4::new(0.5, 0.7, 1.0, 1.0),
+            specular: Vec4::ONE,
+            position: Vec3::new(x, 10.0, 20.0),
+            direction: Vec3::new(0.0, -1.0, 0.2),
+            range: 40.0,
+            attenuation0: 1.0,
+            theta: 0.4,
+            phi: 0.9,
+            falloff: 1.0,
+            ..Default::default()
+        },));
+    }
+    scene
+}
+
 /// 10,000 cubes lit by 64 point lights of small range (8 x 8 over the grid).
 pub fn cubes_point_lights(n: usize) -> Scene {
     let mut scene = Scene::new();

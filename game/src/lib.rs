@@ -1,0 +1,9 @@
+//! The sample game *Lighthouse keeper* as a library: its levels and its game logic, for the
+//! `game` binary (`main.rs`) and for programs that measure the game's scenes (the peer
+//! comparison, `peers/engine`).
+
+#![warn(missing_docs)]
+
+pub mod level;
+pub mod lighthouse;
+pub mod rng;

@@ -1,0 +1,211 @@
+//! `bevy-peer`: Bevy's side of the comparison (`peers/README.md`). Renders a shared scene
+//! description headless into an image, times each frame until the GPU finished, and prints
+//! the lines `peers/bench.py` reads (the same as `peer-engine run`).
+//!
+//! ```text
+//! bevy-peer SCENE.ron --size WxH [--frames N] [--warmup W] [--png FILE] [--ttff]
+//! ```
+//!
+//! Settings (the same work as the engine's): MSAA off, tonemapping and deband dither off,
+//! no bloom or other post-processing (not compiled in), no shadows, exposure 1, automatic
+//! batching and default frustum culling on, pipelined rendering off (each frame must end
+//! with the GPU finished to be timed), no window (so no vsync).
+
+use std::path::PathBuf;
+use std::sync::atomic::Ordering;
+use std::time::Instant;
+
+use bevy::app::{AppExit, PluginsState};
+use bevy::image::Image;
+use bevy::prelude::*;
+use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
+use bevy::render::render_resource::{TextureFormat, TextureUsages};
+use bevy::window::ExitCondition;
+use clap::Parser;
+use peer_scene::{measure, PeerScene};
+
+mod capture;
+mod scene;
+mod water;
+
+#[derive(Parser, Clone)]
+#[command(about = "Bevy's side of the engine comparison (peers/README.md)")]
+struct Args {
+    /// The description (.ron, from `peer-engine export`).
+    scene: PathBuf,
+    /// Target size in pixels, WxH.
+    #[arg(long, value_parser = parse_size)]
+    size: (u32, u32),
+    /// Frames to time (after the warm-up).
+    #[arg(long, default_value_t = 60)]
+    frames: u32,
+    /// Untimed frames first (Bevy compiles pipelines asynchronously: the warm-up waits for
+    /// the steady image too, see `main`).
+    #[arg(long, default_value_t = 5)]
+    warmup: u32,
+    /// Writes the last frame as a PNG.
+    #[arg(long)]
+    png: Option<PathBuf>,
+    /// Measures time to the first steady frame instead of frame times.
+    #[arg(long)]
+    ttff: bool,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once('x').ok_or("expected WxH, e.g. 640x360")?;
+    let n = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|&n| (1..=16384).contains(&n))
+            .ok_or(format!("{v}: not a size in 1..=16384"))
+    };
+    Ok((n(w)?, n(h)?))
+}
+
+#[derive(Resource)]
+struct Description(PeerScene);
+
+fn setup(
+    mut commands: Commands,
+    d: Res<Description>,
+    capture: Res<capture::Capture>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<StandardMaterial>>,
+    mut water: ResMut<Assets<water::WaterMaterial>>,
+) {
+    let stores = scene::Stores {
+        meshes: &mut meshes,
+        materials: &mut materials,
+        water: &mut water,
+    };
+    scene::spawn(&mut commands, &d.0, stores, capture.target.clone());
+}
+
+fn target_image(w: u32, h: u32) -> Image {
+    // UNORM without sRGB encode, as the engine's target
+    let mut image = Image::new_target_texture(w, h, TextureFormat::Rgba8Unorm, None);
+    image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
+    image
+}
+
+/// Runs frames until the image is steady (first frames can be empty while pipelines
+/// compile); returns the steady image.
+fn until_steady(app: &mut App, shared: &capture::Shared, report: bool) -> Vec<u8> {
+    let mut steady = measure::Steady::default();
+    let mut last = Vec::new();
+    shared.read_back.store(true, Ordering::Relaxed);
+    while !steady.settled() {
+        app.update();
+        if let Some(p) = shared.pixels.lock().unwrap().take() {
+            steady.frame(&p);
+            last = p;
+        }
+    }
+    shared.read_back.store(false, Ordering::Relaxed);
+    if report {
+        println!("first_steady_unix_ns {}", steady.first_unix_ns());
+        println!("first_steady_frame {}", steady.first_frame());
+    }
+    last
+}
+
+fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
+    while app.plugins_state() == PluginsState::Adding {
+        bevy::tasks::tick_global_task_pools_on_main_thread();
+    }
+    app.finish();
+    app.cleanup();
+    let adapter = app
+        .sub_app(bevy::render::RenderApp)
+        .world()
+        .get_resource::<bevy::render::renderer::RenderAdapterInfo>()
+        .map(|i| format!("{} ({:?})", i.name, i.backend))
+        .unwrap_or_default();
+    println!("adapter {adapter}");
+    // Pipelines compile asynchronously: before timing, run until the image is steady (the
+    // engine compiles its pipelines before its first frame returns).
+    let mut image = until_steady(&mut app, &shared, args.ttff);
+    if !args.ttff {
+        let mut frame_ms = Vec::new();
+        let mut app_cpu = 0.0;
+        for k in 0..args.warmup + args.frames {
+            if k == args.warmup {
+                app_cpu = measure::app_cpu_seconds();
+            }
+            let t = Instant::now();
+            app.update();
+            let ms = t.elapsed().as_secs_f64() * 1e3;
+            if k >= args.warmup {
+                frame_ms.push(ms);
+            }
+        }
+        println!("frame_ms {}", measure::join(&frame_ms));
+        let app_cpu = measure::app_cpu_seconds() - app_cpu;
+        println!(
+            "app_cpu_ms_per_frame {:.3}",
+            app_cpu * 1e3 / args.frames as f64
+        );
+        shared.read_back.store(true, Ordering::Relaxed);
+        app.update();
+        if let Some(p) = shared.pixels.lock().unwrap().take() {
+            image = p;
+        }
+    }
+    if let Some(png) = &args.png {
+        let (w, h) = args.size;
+        let rgba = image::RgbaImage::from_raw(w, h, image).expect("a whole frame");
+        // opaque, as the engine's PNGs
+        let rgba = image::RgbaImage::from_fn(w, h, |x, y| {
+            let p = rgba.get_pixel(x, y);
+            image::Rgba([p[0], p[1], p[2], 255])
+        });
+        if let Err(e) = rgba.save(png) {
+            eprintln!("error: cannot write {}: {e}", png.display());
+            return AppExit::error();
+        }
+    }
+    println!("rss_kib {}", measure::peak_rss_kib());
+    AppExit::Success
+}
+
+fn main() -> AppExit {
+    let args = Args::parse();
+    let description = match PeerScene::load(&args.scene) {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return AppExit::error();
+        }
+    };
+    let (w, h) = args.size;
+    let shared = capture::Shared::default();
+    let mut app = App::new();
+    app.add_plugins(
+        DefaultPlugins
+            .set(WindowPlugin {
+                primary_window: None,
+                exit_condition: ExitCondition::DontExit,
+                ..default()
+            })
+            .set(bevy::log::LogPlugin {
+                level: bevy::log::Level::WARN,
+                ..default()
+            })
+            .disable::<PipelinedRenderingPlugin>(),
+    )
+    .add_plugins((water::WaterPlugin, capture::CapturePlugin))
+    .insert_resource(Description(description))
+    .add_systems(Startup, setup);
+    let target = app
+        .world_mut()
+        .resource_mut::<Assets<Image>>()
+        .add(target_image(w, h));
+    app.insert_resource(capture::Capture {
+        target,
+        shared: shared.clone(),
+        size: (w, h),
+    });
+    let run_args = args.clone();
+    app.set_runner(move |app| runner(app, run_args, shared));
+    app.run()
+}

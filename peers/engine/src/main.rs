@@ -1,0 +1,227 @@
+//! `peer-engine`: the engine's side of the Bevy comparison (`peers/README.md`).
+//!
+//! ```text
+//! peer-engine export --out DIR [--assets DIR]     write the shared scene descriptions
+//! peer-engine run SCENE.ron --size WxH [--frames N] [--warmup W]
+//!     [--lighting per-pixel|per-vertex] [--png FILE] [--ttff]
+//! ```
+//!
+//! `run` prints the lines `peers/bench.py` reads (the Bevy peer prints the same ones):
+//! `adapter`, `frame_ms` (one number per measured frame, each timed until the GPU finished),
+//! `app_cpu_ms_per_frame` (CPU time of the process's threads but the software rasteriser's, per timed frame), `rss_kib` (peak resident set, `VmHWM`), and with `--ttff` instead of timing:
+//! `first_steady_unix_ns` (wall clock when the first frame equal to the steady image had
+//! finished) and `first_steady_frame`.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+use engine::{LightingMode, Renderer};
+use peer_scene::{measure, PeerScene};
+
+mod export;
+mod import;
+#[cfg(test)]
+mod tests;
+
+#[derive(Parser)]
+#[command(about = "The engine's side of the Bevy comparison (peers/README.md)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Writes the shared scene descriptions into a folder.
+    Export {
+        /// Folder for the .ron files (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// The game's assets folder (default: the repository's).
+        #[arg(long)]
+        assets: Option<PathBuf>,
+    },
+    /// Renders a description headless and prints its timings.
+    Run {
+        /// The description (.ron, from `export`).
+        scene: PathBuf,
+        /// Target size in pixels, WxH.
+        #[arg(long, value_parser = parse_size)]
+        size: (u32, u32),
+        /// Frames to time (after the warm-up).
+        #[arg(long, default_value_t = 60)]
+        frames: u32,
+        /// Untimed frames first.
+        #[arg(long, default_value_t = 5)]
+        warmup: u32,
+        /// Lighting mode (Bevy shades per pixel).
+        #[arg(long, value_enum, default_value_t = Lighting::PerPixel)]
+        lighting: Lighting,
+        /// Writes the last frame as a PNG.
+        #[arg(long)]
+        png: Option<PathBuf>,
+        /// Measures time to the first steady frame instead of frame times.
+        #[arg(long)]
+        ttff: bool,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Lighting {
+    PerPixel,
+    PerVertex,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once('x').ok_or("expected WxH, e.g. 640x360")?;
+    let n = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|&n| (1..=16384).contains(&n))
+            .ok_or(format!("{v}: not a size in 1..=16384"))
+    };
+    Ok((n(w)?, n(h)?))
+}
+
+/// The game's level 1 after `steps` fixed 1/60 s steps with no input.
+fn played_level_one(assets: &Path, steps: u64) -> Result<game::lighthouse::Lighthouse> {
+    use engine::app::Game;
+    let mut level = game::lighthouse::Lighthouse::new(1, 1, assets).map_err(anyhow::Error::msg)?;
+    let mut audio = engine::audio::Audio::silent();
+    let input = engine::app::Input::default();
+    for step in 0..steps {
+        let mut s = engine::app::Step {
+            input: &input,
+            dt: 1.0 / 60.0,
+            step,
+            audio: &mut audio,
+            quit: false,
+        };
+        level.update(&mut s);
+    }
+    Ok(level)
+}
+
+/// The shared scenes, described. Scene 1 and 2 are `cubes` cubes in Bevy's `many_cubes` and
+/// `many_lights` shapes (the batching bench's grid); scene 3 is the game's level 1 after
+/// 20 s of play (boats out, as `game fps` measures it).
+fn scenes(assets: &Path, cubes: usize) -> Result<Vec<PeerScene>> {
+    use engine::app::Game;
+    let level = played_level_one(assets, 1200)?;
+    use scene_tests::bench_scenes::{cubes_one_directional_eight_local, cubes_point_lights};
+    [
+        ("cubes_9_lights", &cubes_one_directional_eight_local(cubes)),
+        ("cubes_64_point", &cubes_point_lights(cubes)),
+        ("level1", level.scene()),
+    ]
+    .into_iter()
+    .map(|(name, scene)| export::describe(name, scene).with_context(|| format!("scene {name}")))
+    .collect()
+}
+
+/// The repository's assets folder.
+fn repository_assets() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets")
+}
+
+fn export(out: &Path, assets: Option<PathBuf>) -> Result<()> {
+    let assets = assets.unwrap_or_else(repository_assets);
+    engine::file_output::ensure_folder(out).map_err(|e| anyhow::anyhow!("--out: {e}"))?;
+    for d in scenes(&assets, 10_000)? {
+        let path = out.join(format!("{}.ron", d.name));
+        engine::file_output::write_atomic(&path, d.to_ron().as_bytes())
+            .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", path.display()))?;
+        println!(
+            "{}: {} objects, {} meshes, {} lights",
+            path.display(),
+            d.objects.len(),
+            d.meshes.len(),
+            d.lights.len()
+        );
+    }
+    Ok(())
+}
+
+struct RunArgs {
+    size: (u32, u32),
+    frames: u32,
+    warmup: u32,
+    lighting: Lighting,
+    png: Option<PathBuf>,
+    ttff: bool,
+}
+
+fn run(path: &Path, a: RunArgs) -> Result<()> {
+    let description = PeerScene::load(path)?;
+    let mut scene = import::build(&description)?;
+    scene.states.lighting_mode = match a.lighting {
+        Lighting::PerPixel => LightingMode::PerPixel,
+        Lighting::PerVertex => LightingMode::PerVertex,
+    };
+    let mut r = Renderer::headless()?;
+    println!("adapter {}", r.gpu.describe());
+    let (w, h) = a.size;
+    if a.ttff {
+        let mut steady = measure::Steady::default();
+        while !steady.settled() {
+            let image = r.render(&scene, w, h)?;
+            steady.frame(image.as_raw());
+        }
+        println!("first_steady_unix_ns {}", steady.first_unix_ns());
+        println!("first_steady_frame {}", steady.first_frame());
+    } else {
+        let mut frame_ms = Vec::new();
+        let mut app_cpu = 0.0;
+        for k in 0..a.warmup + a.frames {
+            if k == a.warmup {
+                app_cpu = measure::app_cpu_seconds();
+            }
+            let t = Instant::now();
+            r.render_and_wait(&scene, w, h)?;
+            let ms = t.elapsed().as_secs_f64() * 1e3;
+            if k >= a.warmup {
+                frame_ms.push(ms);
+            }
+        }
+        println!("frame_ms {}", measure::join(&frame_ms));
+        let app_cpu = measure::app_cpu_seconds() - app_cpu;
+        println!(
+            "app_cpu_ms_per_frame {:.3}",
+            app_cpu * 1e3 / a.frames as f64
+        );
+        println!("draws {}", r.stats().draws);
+    }
+    if let Some(png) = &a.png {
+        let image = r.render(&scene, w, h)?;
+        engine::image_io::save_png(&image, png)?;
+    }
+    println!("rss_kib {}", measure::peak_rss_kib());
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    match Cli::parse().command {
+        Command::Export { out, assets } => export(&out, assets),
+        Command::Run {
+            scene,
+            size,
+            frames,
+            warmup,
+            lighting,
+            png,
+            ttff,
+        } => run(
+            &scene,
+            RunArgs {
+                size,
+                frames,
+                warmup,
+                lighting,
+                png,
+                ttff,
+            },
+        ),
+    }
+}
