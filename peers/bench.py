@@ -3,7 +3,7 @@
 programs on the shared scenes, configurations interleaved round-robin so the machine's
 drift spreads evenly over all of them, and writes one table (stdout and RESULTS.md).
 
-Each run prints `key value...` lines (peer-engine run / bevy-peer): frame_ms, cpu_ms,
+Each run prints `key value...` lines (peer-engine run / bevy-peer): frame_ms, cpu_ms_per_frame,
 rss_kib, and in --ttff runs first_steady_unix_ns, which this script turns into the time
 from process start (just before exec) to the first frame equal to the steady image.
 """
@@ -92,19 +92,27 @@ def main():
                 extra2 += ["--png", pic]
             out = run(command(bins, key, f, size, extra2))
             frames[i] += [float(v) for v in out["frame_ms"].split()]
-            cpu[i].append(float(out["app_cpu_ms_per_frame"]))
+            cpu[i].append([float(v) for v in out["cpu_ms_per_frame"].split()])
             rss[i] = max(rss[i], int(out["rss_kib"]))
             adapter[key] = out.get("adapter", "?")
             out = run(command(bins, key, f, size, extra + ["--ttff"]))
             ttff[i].append((int(out["first_steady_unix_ns"]) - out["start_ns"]) / 1e6)
             rss[i] = max(rss[i], int(out["rss_kib"]))
             print(f"round {r + 1}/{a.rounds}: {scene} {size} {label}", file=sys.stderr)
+    for scene, _ in SCENES:
+        pics = [os.path.join(a.pictures, f"{scene}-{label.replace(' ', '-')}.png") for label, _, _ in PEERS]
+        subprocess.run(
+            [bins["engine"], "montage", "--out", os.path.join(a.pictures, f"{scene}.png")] + pics,
+            check=True,
+        )
+        for p in pics:
+            os.remove(p)
     rows = []
     rows.append(
         "| scene | size | peer | median frame ms | p90 ms | engine/Bevy (median) "
-        "| app CPU ms/frame | first steady frame ms | peak RSS MiB |"
+        "| app CPU ms/frame | driver (vertex) ms | raster (pixel) ms | first steady frame ms | peak RSS MiB |"
     )
-    rows.append("|---|---|---|---|---|---|---|---|---|")
+    rows.append("|---|---|---|---|---|---|---|---|---|---|---|")
     med = {i: statistics.median(frames[i]) for i in frames}
     for i, ((scene, desc), size, (label, key, _)) in enumerate(configs):
         bevy_i = next(
@@ -112,7 +120,9 @@ def main():
             if s2[0] == scene and z2 == size and p2[1] == "bevy"
         )
         ratio = "" if key == "bevy" else f"{med[i] / med[bevy_i]:.2f}"
-        cpu_ms = f"{statistics.median(cpu[i]):.2f}" if cpu[i] else "n/a"
+        cpu_ms = " | ".join(
+            f"{statistics.median(c[k] for c in cpu[i]):.1f}" for k in range(3)
+        )
         rows.append(
             f"| {desc} | {size} | {label} | {med[i]:.1f} | {percentile(frames[i], 0.9):.1f} "
             f"| {ratio} | {cpu_ms} | {statistics.median(ttff[i]):.0f} | {rss[i] / 1024:.0f} |"

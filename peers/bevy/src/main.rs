@@ -127,10 +127,10 @@ fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
     let mut image = until_steady(&mut app, &shared, args.ttff);
     if !args.ttff {
         let mut frame_ms = Vec::new();
-        let mut app_cpu = 0.0;
+        let mut cpu = measure::CpuSplit::default();
         for k in 0..args.warmup + args.frames {
             if k == args.warmup {
-                app_cpu = measure::app_cpu_seconds();
+                cpu = measure::CpuSplit::now();
             }
             let t = Instant::now();
             app.update();
@@ -140,10 +140,10 @@ fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
             }
         }
         println!("frame_ms {}", measure::join(&frame_ms));
-        let app_cpu = measure::app_cpu_seconds() - app_cpu;
+        // app, driver (vertex stage), rasteriser (pixel stage): see measure::CpuSplit
         println!(
-            "app_cpu_ms_per_frame {:.3}",
-            app_cpu * 1e3 / args.frames as f64
+            "cpu_ms_per_frame {}",
+            measure::CpuSplit::now().per_frame_ms(&cpu, args.frames)
         );
         shared.read_back.store(true, Ordering::Relaxed);
         app.update();

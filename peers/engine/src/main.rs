@@ -8,9 +8,10 @@
 //!
 //! `run` prints the lines `peers/bench.py` reads (the Bevy peer prints the same ones):
 //! `adapter`, `frame_ms` (one number per measured frame, each timed until the GPU finished),
-//! `app_cpu_ms_per_frame` (CPU time of the process's threads but the software rasteriser's, per timed frame), `rss_kib` (peak resident set, `VmHWM`), and with `--ttff` instead of timing:
-//! `first_steady_unix_ns` (wall clock when the first frame equal to the steady image had
-//! finished) and `first_steady_frame`.
+//! `cpu_ms_per_frame` (CPU ms per timed frame of the application's threads, the driver's
+//! and the rasteriser's: `peer_scene::measure::CpuSplit`), `rss_kib` (peak resident set,
+//! `VmHWM`), and with `--ttff` instead of timing: `first_steady_unix_ns` (wall clock when
+//! the first frame equal to the steady image had finished) and `first_steady_frame`.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -42,6 +43,15 @@ enum Command {
         /// The game's assets folder (default: the repository's).
         #[arg(long)]
         assets: Option<PathBuf>,
+    },
+    /// Puts same-height PNGs side by side (4-pixel grey gaps) into one opaque PNG.
+    Montage {
+        /// The PNG to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// The pictures, left to right.
+        #[arg(required = true)]
+        pictures: Vec<PathBuf>,
     },
     /// Renders a description headless and prints its timings.
     Run {
@@ -144,6 +154,44 @@ fn export(out: &Path, assets: Option<PathBuf>) -> Result<()> {
     Ok(())
 }
 
+/// Gap between pictures, pixels.
+const MONTAGE_GAP: u32 = 4;
+
+fn montage(out: &Path, pictures: &[PathBuf]) -> Result<()> {
+    let images = pictures
+        .iter()
+        .map(|p| {
+            image::open(p)
+                .map(|i| i.to_rgba8())
+                .with_context(|| format!("cannot read {}", p.display()))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let height = images[0].height();
+    if let Some((p, i)) = pictures
+        .iter()
+        .zip(&images)
+        .find(|(_, i)| i.height() != height)
+    {
+        anyhow::bail!(
+            "{}: {} pixels tall, the first is {height}",
+            p.display(),
+            i.height()
+        );
+    }
+    let gaps = MONTAGE_GAP * (images.len() as u32 - 1);
+    let width = images.iter().map(|i| i.width()).sum::<u32>() + gaps;
+    let mut sheet = image::RgbaImage::from_pixel(width, height, image::Rgba([96, 96, 96, 255]));
+    let mut x = 0;
+    for i in &images {
+        for (px, py, p) in i.enumerate_pixels() {
+            sheet.put_pixel(x + px, py, image::Rgba([p[0], p[1], p[2], 255]));
+        }
+        x += i.width() + MONTAGE_GAP;
+    }
+    engine::image_io::save_png(&sheet, out)?;
+    Ok(())
+}
+
 struct RunArgs {
     size: (u32, u32),
     frames: u32,
@@ -173,10 +221,10 @@ fn run(path: &Path, a: RunArgs) -> Result<()> {
         println!("first_steady_frame {}", steady.first_frame());
     } else {
         let mut frame_ms = Vec::new();
-        let mut app_cpu = 0.0;
+        let mut cpu = measure::CpuSplit::default();
         for k in 0..a.warmup + a.frames {
             if k == a.warmup {
-                app_cpu = measure::app_cpu_seconds();
+                cpu = measure::CpuSplit::now();
             }
             let t = Instant::now();
             r.render_and_wait(&scene, w, h)?;
@@ -186,10 +234,10 @@ fn run(path: &Path, a: RunArgs) -> Result<()> {
             }
         }
         println!("frame_ms {}", measure::join(&frame_ms));
-        let app_cpu = measure::app_cpu_seconds() - app_cpu;
+        // app, driver (vertex stage), rasteriser (pixel stage): see measure::CpuSplit
         println!(
-            "app_cpu_ms_per_frame {:.3}",
-            app_cpu * 1e3 / a.frames as f64
+            "cpu_ms_per_frame {}",
+            measure::CpuSplit::now().per_frame_ms(&cpu, a.frames)
         );
         println!("draws {}", r.stats().draws);
     }
@@ -204,6 +252,7 @@ fn run(path: &Path, a: RunArgs) -> Result<()> {
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Export { out, assets } => export(&out, assets),
+        Command::Montage { out, pictures } => montage(&out, &pictures),
         Command::Run {
             scene,
             size,

@@ -246,13 +246,14 @@ impl PeerScene {
         let over = |what: &str, n: usize, max: usize| {
             (n > max).then(|| format!("{what}: {n}, more than the limit of {max}"))
         };
-        for e in [
+        if let Some(e) = [
             over("objects", self.objects.len(), LIMITS.objects),
             over("meshes", self.meshes.len(), LIMITS.meshes),
             over("lights", self.lights.len(), LIMITS.lights),
         ]
         .into_iter()
         .flatten()
+        .next()
         {
             return Err(e);
         }
@@ -312,7 +313,7 @@ fn check_mesh(m: &PeerMesh) -> Result<(), String> {
             m.positions.len()
         ));
     }
-    if m.indices.len() % 3 != 0 {
+    if !m.indices.len().is_multiple_of(3) {
         return Err(format!(
             "indices: {} is not a multiple of 3",
             m.indices.len()

@@ -102,45 +102,77 @@ pub fn peak_rss_kib() -> u64 {
         .unwrap_or(0)
 }
 
-/// CPU seconds the application's own threads have used so far: the main thread and the
-/// threads the application named itself (Bevy's task pools). Mesa's threads, the stand-in
-/// GPU on a machine without one, are left out: the `llvmpipe-N` rasterisers, lavapipe's
-/// queue thread (unnamed: it carries the process's name, and runs the vertex stage) and
-/// the shader disk cache (`...:disk$N`). From /proc/self/task/*/stat, clock-tick
-/// resolution (10 ms per thread); 0 where /proc is missing.
-pub fn app_cpu_seconds() -> f64 {
-    let pid = std::process::id().to_string();
-    let own = std::fs::read_to_string("/proc/self/comm").unwrap_or_default();
-    let own = own.trim();
-    let Ok(tasks) = std::fs::read_dir("/proc/self/task") else {
-        return 0.0;
-    };
-    let mut ticks = 0u64;
-    for task in tasks.flatten() {
-        let Ok(stat) = std::fs::read_to_string(task.path().join("stat")) else {
-            continue;
+/// CPU seconds used so far, by who used them. On a machine without a GPU, Mesa's software
+/// Vulkan driver is the GPU and its threads show where the "GPU" time goes:
+/// - `app`: the main thread and the threads the application named itself (Bevy's task
+///   pools): the engine's own CPU work;
+/// - `driver`: lavapipe's queue thread (unnamed, so it carries the process's name), which
+///   runs the vertex stage, clipping, triangle setup and binning;
+/// - `raster`: the `llvmpipe-N` threads, which rasterise and run the pixel stage.
+///
+/// Mesa's shader disk-cache thread (`...:disk$N`) counts as `driver`. On a real GPU the
+/// last two are near zero. From /proc/self/task/*/stat, clock-tick resolution (10 ms per
+/// thread); zeros where /proc is missing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CpuSplit {
+    /// The application's threads, seconds.
+    pub app: f64,
+    /// The driver's queue thread (vertex stage, setup), seconds.
+    pub driver: f64,
+    /// The rasteriser threads (pixel stage), seconds.
+    pub raster: f64,
+}
+
+impl CpuSplit {
+    /// The split now.
+    pub fn now() -> Self {
+        let pid = std::process::id().to_string();
+        let own = std::fs::read_to_string("/proc/self/comm").unwrap_or_default();
+        let own = own.trim();
+        let mut split = Self::default();
+        let Ok(tasks) = std::fs::read_dir("/proc/self/task") else {
+            return split;
         };
-        // pid (comm) state ...: comm may hold spaces, the fields follow the last ')'
-        let (Some(open), Some(close)) = (stat.find('('), stat.rfind(')')) else {
-            continue;
-        };
-        let comm = &stat[open + 1..close];
-        let main = task.file_name().to_str() == Some(pid.as_str());
-        let mesa = comm == own || comm.starts_with("llvmpipe") || comm.contains(":disk$");
-        if !main && mesa {
-            continue;
+        for task in tasks.flatten() {
+            let Ok(stat) = std::fs::read_to_string(task.path().join("stat")) else {
+                continue;
+            };
+            // pid (comm) state ...: comm may hold spaces, the fields follow the last ')'
+            let (Some(open), Some(close)) = (stat.find('('), stat.rfind(')')) else {
+                continue;
+            };
+            let comm = &stat[open + 1..close];
+            let fields: Vec<&str> = stat[close + 1..].split_whitespace().collect();
+            // after the comm: state is field 0, utime field 11, stime field 12
+            let field = |k: usize| {
+                fields
+                    .get(k)
+                    .and_then(|v| v.parse::<u64>().ok())
+                    .unwrap_or(0)
+            };
+            let seconds = (field(11) + field(12)) as f64 / CLOCK_TICKS_PER_SECOND;
+            let main = task.file_name().to_str() == Some(pid.as_str());
+            if comm.starts_with("llvmpipe") {
+                split.raster += seconds;
+            } else if !main && (comm == own || comm.contains(":disk$")) {
+                split.driver += seconds;
+            } else {
+                split.app += seconds;
+            }
         }
-        let fields: Vec<&str> = stat[close + 1..].split_whitespace().collect();
-        // after the comm: state is field 0, utime field 11, stime field 12
-        let field = |k: usize| {
-            fields
-                .get(k)
-                .and_then(|v| v.parse::<u64>().ok())
-                .unwrap_or(0)
-        };
-        ticks += field(11) + field(12);
+        split
     }
-    ticks as f64 / CLOCK_TICKS_PER_SECOND
+
+    /// `self - earlier`, per frame of `frames`, milliseconds: "app driver raster".
+    pub fn per_frame_ms(&self, earlier: &Self, frames: u32) -> String {
+        let ms = |a: f64, b: f64| (a - b) * 1e3 / frames.max(1) as f64;
+        format!(
+            "{:.2} {:.2} {:.2}",
+            ms(self.app, earlier.app),
+            ms(self.driver, earlier.driver),
+            ms(self.raster, earlier.raster)
+        )
+    }
 }
 
 /// The kernel's USER_HZ for /proc times: 100 on Linux (fixed by the kernel ABI).
