@@ -1,4 +1,4 @@
-//! Bind group 0 of every engine program: the frame uniform at binding 0 and one
+//! Bind group 0 of every engine program: the frame block at binding 0 and one
 //! [`StorageArray`] per line of the `frame_arrays!` table below. The layout, the bind group,
 //! the per-frame data and the upload are all generated from that one table, so adding an
 //! array is one line there (plus its `var<storage>` in `interface.wgsl`, which a test checks).
@@ -6,8 +6,14 @@
 use crate::render::frame::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
 use crate::render::frame::storage_array::{StorageArray, Upload};
 
-/// Binding of the frame uniform ([`FrameRaw`]).
-pub const FRAME_UNIFORM_BINDING: u32 = 0;
+/// Binding of the frame block ([`FrameRaw`]): a read-only **storage** buffer, not a uniform
+/// buffer. Mesa 22's lavapipe (Debian 12's, this project's CPU device) re-specialises a
+/// shader on every pipeline bind when a uniform-buffer value decides a branch inside a loop
+/// (its "inlined uniforms"), and keeps every compiled copy until the device is destroyed:
+/// the frame's flags did, so each frame compiled each lit pipeline again and the process
+/// grew by about 0.3 MB per frame (found by the peer comparison, `peers/README.md`). Storage
+/// buffers are never inlined; the reads are the same.
+pub const FRAME_BINDING: u32 = 0;
 
 macro_rules! frame_arrays {
     ($( $(#[$doc:meta])* $field:ident: $ty:ty = binding $binding:literal, initial $initial:literal; )*) => {
@@ -83,7 +89,7 @@ frame_arrays! {
 
 /// The bind group layout of group 0 and the pipeline layout every program shares.
 pub struct Layouts {
-    /// Group 0: frame uniform; light, instance, material, light-index and wave storage.
+    /// Group 0: frame block; light, instance, material, light-index and wave storage.
     pub frame: wgpu::BindGroupLayout,
     /// The pipeline layout.
     pub pipeline: wgpu::PipelineLayout,
@@ -102,9 +108,9 @@ impl Layouts {
     }
 }
 
-/// The GPU side of bind group 0: the frame uniform and the storage arrays.
+/// The GPU side of bind group 0: the frame block and the storage arrays.
 pub struct FrameBindings {
-    /// The frame uniform.
+    /// The frame block (per-frame constants, a read-only storage buffer).
     pub frame: wgpu::Buffer,
     /// The storage arrays.
     pub arrays: FrameArrays,
@@ -117,7 +123,7 @@ impl FrameBindings {
             frame: device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("frame"),
                 size: std::mem::size_of::<FrameRaw>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             }),
             arrays: FrameArrays::new(device),
@@ -138,8 +144,8 @@ impl FrameBindings {
             count: None,
         };
         let mut entries = vec![buffer(
-            FRAME_UNIFORM_BINDING,
-            wgpu::BufferBindingType::Uniform,
+            FRAME_BINDING,
+            wgpu::BufferBindingType::Storage { read_only: true },
         )];
         entries.extend(FrameArrays::TABLE.iter().map(|&(binding, _, _)| {
             buffer(
@@ -160,7 +166,7 @@ impl FrameBindings {
         layout: &wgpu::BindGroupLayout,
     ) -> wgpu::BindGroup {
         let mut entries = vec![wgpu::BindGroupEntry {
-            binding: FRAME_UNIFORM_BINDING,
+            binding: FRAME_BINDING,
             resource: self.frame.as_entire_binding(),
         }];
         entries.extend(self.arrays.entries());
@@ -179,7 +185,7 @@ mod tests {
 
     /// The table and `interface.wgsl` agree: every array is a `var<storage, read>` of group
     /// 0 at its binding, named as its field, with the Rust element's size as its stride;
-    /// binding 0 is the frame uniform; and nothing else is bound.
+    /// binding 0 is the frame block (read-only storage); and nothing else is bound.
     #[test]
     fn table_matches_interface_wgsl() {
         let library = crate::ProgramLibrary::new();
@@ -195,8 +201,14 @@ mod tests {
             assert_eq!(binding.group, 0);
             bound += 1;
             let name = var.name.as_deref().unwrap_or("");
-            if binding.binding == FRAME_UNIFORM_BINDING {
-                assert_eq!(var.space, naga::AddressSpace::Uniform, "{name}");
+            if binding.binding == FRAME_BINDING {
+                assert_eq!(
+                    var.space,
+                    naga::AddressSpace::Storage {
+                        access: naga::StorageAccess::LOAD
+                    },
+                    "{name}"
+                );
                 assert_eq!(
                     layouter[var.ty].size as usize,
                     std::mem::size_of::<FrameRaw>()

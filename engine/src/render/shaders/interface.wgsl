@@ -100,7 +100,9 @@ struct Light {
     kind: u32,
 };
 
-@group(0) @binding(0) var<uniform> frame: Frame;
+// A read-only storage buffer, not a uniform buffer: see FRAME_BINDING in frame/bindings.rs
+// (lavapipe in Mesa 22 recompiles shaders whose loops branch on uniform-buffer values).
+@group(0) @binding(0) var<storage, read> frame: Frame;
 @group(0) @binding(1) var<storage, read> lights: array<Light>;
 @group(0) @binding(2) var<storage, read> instances: array<Instance>;
 @group(0) @binding(3) var<storage, read> materials: array<MaterialData>;
