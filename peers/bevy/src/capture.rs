@@ -96,9 +96,10 @@ fn end_of_frame(
             copied = Some(buf);
         }
     }
-    device
-        .poll(PollType::wait_indefinitely())
-        .expect("wait for the GPU");
+    if let Err(e) = device.poll(PollType::wait_indefinitely()) {
+        eprintln!("error: waiting for the GPU: {e}");
+        return;
+    }
     if let Some(buf) = copied {
         let data = buf.slice(..).get_mapped_range();
         let mut pixels = Vec::with_capacity((w * h * 4) as usize);
@@ -107,6 +108,8 @@ fn end_of_frame(
         }
         drop(data);
         buf.unmap();
-        *capture.shared.pixels.lock().unwrap() = Some(pixels);
+        if let Ok(mut slot) = capture.shared.pixels.lock() {
+            *slot = Some(pixels);
+        }
     }
 }

@@ -34,7 +34,7 @@ struct Args {
     /// The description (.ron, from `peer-engine export`).
     scene: PathBuf,
     /// Target size in pixels, WxH.
-    #[arg(long, value_parser = parse_size)]
+    #[arg(long, value_parser = peer_scene::parse_size)]
     size: (u32, u32),
     /// Frames to time (after the warm-up).
     #[arg(long, default_value_t = 60)]
@@ -49,17 +49,6 @@ struct Args {
     /// Measures time to the first steady frame instead of frame times.
     #[arg(long)]
     ttff: bool,
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once('x').ok_or("expected WxH, e.g. 640x360")?;
-    let n = |v: &str| {
-        v.parse::<u32>()
-            .ok()
-            .filter(|&n| (1..=16384).contains(&n))
-            .ok_or(format!("{v}: not a size in 1..=16384"))
-    };
-    Ok((n(w)?, n(h)?))
 }
 
 #[derive(Resource)]
@@ -88,25 +77,53 @@ fn target_image(w: u32, h: u32) -> Image {
     image
 }
 
-/// Runs frames until the image is steady (first frames can be empty while pipelines
-/// compile); returns the steady image.
-fn until_steady(app: &mut App, shared: &capture::Shared, report: bool) -> Vec<u8> {
+/// Pipelines Bevy is still compiling (queued or in flight).
+fn pipelines_pending(app: &App) -> bool {
+    app.sub_app(bevy::render::RenderApp)
+        .world()
+        .get_resource::<bevy::render::render_resource::PipelineCache>()
+        .is_some_and(|c| c.waiting_pipelines().next().is_some())
+}
+
+/// Runs frames until the image is steady and no pipeline is pending (first frames can be
+/// empty while pipelines compile); returns the steady image, or None after
+/// `measure::MAX_SECONDS`.
+fn until_steady(app: &mut App, shared: &capture::Shared, report: bool) -> Option<Vec<u8>> {
     let mut steady = measure::Steady::default();
     let mut last = Vec::new();
     shared.read_back.store(true, Ordering::Relaxed);
     while !steady.settled() {
         app.update();
-        if let Some(p) = shared.pixels.lock().unwrap().take() {
-            steady.frame(&p);
+        let pixels = shared.pixels.lock().ok().and_then(|mut p| p.take());
+        if let Some(p) = pixels {
+            steady.frame(&p, pipelines_pending(app));
             last = p;
         }
     }
     shared.read_back.store(false, Ordering::Relaxed);
+    if steady.timed_out() {
+        eprintln!("error: no steady image within {} s", measure::MAX_SECONDS);
+        return None;
+    }
     if report {
         println!("first_steady_unix_ns {}", steady.first_unix_ns());
         println!("first_steady_frame {}", steady.first_frame());
     }
-    last
+    Some(last)
+}
+
+/// Writes the frame (RGBA8 rows) as an opaque PNG.
+fn save_png(path: &std::path::Path, (w, h): (u32, u32), pixels: Vec<u8>) -> Result<(), String> {
+    let Some(rgba) = image::RgbaImage::from_raw(w, h, pixels) else {
+        return Err("no whole frame was read back".into());
+    };
+    // opaque, as the engine's PNGs
+    let rgba = image::RgbaImage::from_fn(w, h, |x, y| {
+        let p = rgba.get_pixel(x, y);
+        image::Rgba([p[0], p[1], p[2], 255])
+    });
+    rgba.save(path)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
@@ -124,7 +141,9 @@ fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
     println!("adapter {adapter}");
     // Pipelines compile asynchronously: before timing, run until the image is steady (the
     // engine compiles its pipelines before its first frame returns).
-    let mut image = until_steady(&mut app, &shared, args.ttff);
+    let Some(mut image) = until_steady(&mut app, &shared, args.ttff) else {
+        return AppExit::error();
+    };
     if !args.ttff {
         let mut frame_ms = Vec::new();
         let mut cpu = measure::CpuSplit::default();
@@ -147,20 +166,13 @@ fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
         );
         shared.read_back.store(true, Ordering::Relaxed);
         app.update();
-        if let Some(p) = shared.pixels.lock().unwrap().take() {
+        if let Some(p) = shared.pixels.lock().ok().and_then(|mut p| p.take()) {
             image = p;
         }
     }
     if let Some(png) = &args.png {
-        let (w, h) = args.size;
-        let rgba = image::RgbaImage::from_raw(w, h, image).expect("a whole frame");
-        // opaque, as the engine's PNGs
-        let rgba = image::RgbaImage::from_fn(w, h, |x, y| {
-            let p = rgba.get_pixel(x, y);
-            image::Rgba([p[0], p[1], p[2], 255])
-        });
-        if let Err(e) = rgba.save(png) {
-            eprintln!("error: cannot write {}: {e}", png.display());
+        if let Err(e) = save_png(png, args.size, image) {
+            eprintln!("error: {e}");
             return AppExit::error();
         }
     }

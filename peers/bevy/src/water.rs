@@ -12,8 +12,10 @@ use peer_scene::PeerWave;
 pub const WATER_SHADER: Handle<Shader> =
     bevy::asset::uuid_handle!("6c3a8e52-5b0f-4a5e-9d58-1f0e2b7c9a41");
 
-/// Most waves the shader takes (the description's limit).
-pub const MAX_WAVES: usize = 32;
+/// Most waves the shader takes: the description's limit (`water.wgsl` sizes its arrays
+/// with the same number, checked below).
+pub const MAX_WAVES: usize = peer_scene::LIMITS.waves_per_water;
+const _: () = assert!(MAX_WAVES == 32, "water.wgsl's arrays hold 32 waves");
 
 /// The waves, as `water.wgsl`'s `Water` uniform.
 #[derive(Clone, Debug, ShaderType, Reflect)]

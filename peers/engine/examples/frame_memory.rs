@@ -4,8 +4,8 @@
 //! `cargo run --release -p peer-engine --example frame_memory -- SCENE.ron [FRAMES]`
 //!
 //! The peer comparison found the engine's resident set growing with every frame on
-//! lavapipe's Vulkan device for some scenes (peers/README.md, "Memory"): this is the
-//! reproducer. A flat line is the healthy result.
+//! lavapipe's Vulkan device for lit scenes (peers/README.md, "Memory"; fixed since, kept by
+//! tests/tests/frame_memory.rs): this was the reproducer. A flat line is the healthy result.
 
 use std::path::PathBuf;
 
@@ -17,7 +17,14 @@ fn main() -> Result<()> {
         args.next()
             .context("usage: frame_memory SCENE.ron [FRAMES]")?,
     );
-    let frames: u32 = args.next().map_or(Ok(3000), |f| f.parse())?;
+    let frames: u32 = match args.next() {
+        None => 3000,
+        Some(f) => f
+            .parse()
+            .ok()
+            .filter(|&n| n >= 1)
+            .with_context(|| format!("FRAMES: {f} is not a whole number of at least 1"))?,
+    };
     let loaded = engine::load_scene_file(&scene)?;
     let mut r = engine::Renderer::headless()?;
     println!("{} on {}", scene.display(), r.gpu.describe());

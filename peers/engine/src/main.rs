@@ -58,7 +58,7 @@ enum Command {
         /// The description (.ron, from `export`).
         scene: PathBuf,
         /// Target size in pixels, WxH.
-        #[arg(long, value_parser = parse_size)]
+        #[arg(long, value_parser = peer_scene::parse_size)]
         size: (u32, u32),
         /// Frames to time (after the warm-up).
         #[arg(long, default_value_t = 60)]
@@ -82,17 +82,6 @@ enum Command {
 enum Lighting {
     PerPixel,
     PerVertex,
-}
-
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once('x').ok_or("expected WxH, e.g. 640x360")?;
-    let n = |v: &str| {
-        v.parse::<u32>()
-            .ok()
-            .filter(|&n| (1..=16384).contains(&n))
-            .ok_or(format!("{v}: not a size in 1..=16384"))
-    };
-    Ok((n(w)?, n(h)?))
 }
 
 /// The game's level 1 after `steps` fixed 1/60 s steps with no input.
@@ -215,7 +204,11 @@ fn run(path: &Path, a: RunArgs) -> Result<()> {
         let mut steady = measure::Steady::default();
         while !steady.settled() {
             let image = r.render(&scene, w, h)?;
-            steady.frame(image.as_raw());
+            // the engine compiles its pipelines inside the frame: never busy after it
+            steady.frame(image.as_raw(), false);
+        }
+        if steady.timed_out() {
+            anyhow::bail!("no steady image within {} s", measure::MAX_SECONDS);
         }
         println!("first_steady_unix_ns {}", steady.first_unix_ns());
         println!("first_steady_frame {}", steady.first_frame());

@@ -184,6 +184,18 @@ pub struct PeerLight {
     pub falloff: f32,
 }
 
+/// Parses a target size `WxH` (each 1..=16384 pixels), for both peers' `--size`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once('x').ok_or("expected WxH, e.g. 640x360")?;
+    let n = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|&n| (1..=16384).contains(&n))
+            .ok_or(format!("{v}: not a size in 1..=16384"))
+    };
+    Ok((n(w)?, n(h)?))
+}
+
 /// The mirror a right-handed reader applies to positions and directions: `(x, y, -z)`.
 pub fn mirror_z(v: [f32; 3]) -> [f32; 3] {
     [v[0], v[1], -v[2]]
@@ -222,14 +234,23 @@ impl PeerScene {
         }
         let text = std::fs::read_to_string(path)
             .map_err(|e| SceneError(format!("{shown}: cannot read: {e}")))?;
-        Self::parse(&text).map_err(|e| SceneError(format!("{shown}:{e}")))
+        // syntax errors start with "line:column:", content errors with the field
+        Self::parse(&text).map_err(|e| {
+            let sep = if e.starts_with(|c: char| c.is_ascii_digit()) {
+                ":"
+            } else {
+                ": "
+            };
+            SceneError(format!("{shown}{sep}{e}"))
+        })
     }
 
-    /// Parses and checks RON text (errors start with `line:column:`).
+    /// Parses and checks RON text. Syntax errors start with `line:column:`, errors in the
+    /// content with the field (`objects[3].mesh: ...`).
     pub fn parse(text: &str) -> Result<Self, String> {
         let scene: PeerScene = ron::from_str(text)
             .map_err(|e| format!("{}:{}: {}", e.position.line, e.position.col, e.code))?;
-        scene.check().map_err(|e| format!("0:0: {e}"))?;
+        scene.check()?;
         Ok(scene)
     }
 
@@ -262,6 +283,7 @@ impl PeerScene {
         if !(c.fov_y > 0.0 && c.fov_y < std::f32::consts::PI) {
             return Err(format!("camera.fov_y: {} is not in (0, pi)", c.fov_y));
         }
+        check_camera_basis(c)?;
         if !(c.near > 0.0 && c.far > c.near && c.far.is_finite()) {
             return Err(format!(
                 "camera: near {} and far {} need 0 < near < far",
@@ -286,6 +308,7 @@ impl PeerScene {
             ]
             .concat();
             finite(&format!("lights[{i}]"), &numbers)?;
+            check_light(l).map_err(|e| format!("lights[{i}].{e}"))?;
         }
         Ok(())
     }
@@ -296,6 +319,45 @@ fn finite(what: &str, values: &[f32]) -> Result<(), String> {
         Some(k) => Err(format!("{what}: value {k} ({}) is not finite", values[k])),
         None => Ok(()),
     }
+}
+
+/// The ranges the light's fields document (beyond being finite).
+fn check_light(l: &PeerLight) -> Result<(), String> {
+    if l.range < 0.0 {
+        return Err(format!("range: {} is negative", l.range));
+    }
+    if let Some(k) = l.attenuation.iter().position(|&a| a < 0.0) {
+        return Err(format!(
+            "attenuation[{k}]: {} is negative",
+            l.attenuation[k]
+        ));
+    }
+    let pi = std::f32::consts::PI;
+    if l.kind == PeerLightKind::Spot && !(0.0 <= l.theta && l.theta <= l.phi && l.phi <= pi) {
+        return Err(format!(
+            "theta, phi: {} and {} need 0 <= theta <= phi <= pi",
+            l.theta, l.phi
+        ));
+    }
+    Ok(())
+}
+
+/// Whether `v` is a unit vector (to 1e-3).
+fn unit(v: [f32; 3]) -> bool {
+    let len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    (len2 - 1.0).abs() < 2e-3
+}
+
+/// The camera's direction vectors: unit length and orthogonal (to 1e-3).
+fn check_camera_basis(c: &PeerCamera) -> Result<(), String> {
+    let dot = c.forward[0] * c.up[0] + c.forward[1] * c.up[1] + c.forward[2] * c.up[2];
+    if !unit(c.forward) || !unit(c.up) || dot.abs() > 1e-3 {
+        return Err(format!(
+            "camera: forward {:?} and up {:?} must be orthogonal unit vectors",
+            c.forward, c.up
+        ));
+    }
+    Ok(())
 }
 
 fn check_mesh(m: &PeerMesh) -> Result<(), String> {
@@ -354,6 +416,9 @@ fn check_object(o: &PeerObject, meshes: usize) -> Result<(), String> {
         ]
         .concat(),
     )?;
+    if m.power < 0.0 {
+        return Err(format!("material.power: {} is negative", m.power));
+    }
     if let Some(waves) = &o.water {
         if waves.len() > LIMITS.waves_per_water {
             return Err(format!(
@@ -441,6 +506,15 @@ mod tests {
             e.contains("meshes[0] (tri): indices[1]: 7 is out of range"),
             "{e}"
         );
+        let mut s = tiny();
+        s.objects[0].material.power = -1.0;
+        let e = PeerScene::parse(&s.to_ron()).unwrap_err();
+        assert!(
+            e.starts_with("objects[0].material.power: -1 is negative"),
+            "{e}"
+        );
+        assert_eq!(parse_size("640x360"), Ok((640, 360)));
+        assert!(parse_size("0x360").is_err() && parse_size("640").is_err());
         let text = tiny().to_ron().replace("fov_y", "fov_why");
         let e = PeerScene::parse(&text).unwrap_err();
         assert!(e.contains("fov_why"), "{e}");

@@ -4,9 +4,11 @@
 //! Time to first frame: which frame first equals the steady-state image.
 //!
 //! Every frame is read back and hashed. The run stops once the image has not changed for
-//! [`STEADY_FRAMES`] frames and [`STEADY_SECONDS`] (or after [`MAX_SECONDS`]); the first
-//! frame equal to the steady image is the one after the last change. The Bevy peer applies
-//! the same rule (its pipelines compile asynchronously, so its first frames can be empty).
+//! [`STEADY_FRAMES`] frames and [`STEADY_SECONDS`], and no pipeline has been pending for as
+//! many frames (Bevy compiles pipelines asynchronously, so its first frames can be empty and
+//! a slow compile must not pass for a steady image); after [`MAX_SECONDS`] the run gives up
+//! ([`Steady::timed_out`]). The first frame equal to the steady image is the one after the
+//! last change.
 
 use std::hash::{Hash, Hasher};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
@@ -26,6 +28,7 @@ pub struct Steady {
     changed_frame: u32,
     changed_at: Instant,
     changed_unix_ns: u128,
+    busy_frame: Option<u32>,
 }
 
 impl Default for Steady {
@@ -37,6 +40,7 @@ impl Default for Steady {
             changed_frame: 0,
             changed_at: Instant::now(),
             changed_unix_ns: 0,
+            busy_frame: None,
         }
     }
 }
@@ -49,8 +53,11 @@ fn unix_ns() -> u128 {
 }
 
 impl Steady {
-    /// Records a finished frame's pixels.
-    pub fn frame(&mut self, pixels: &[u8]) {
+    /// Records a finished frame's pixels; `busy`: pipelines were still compiling.
+    pub fn frame(&mut self, pixels: &[u8], busy: bool) {
+        if busy {
+            self.busy_frame = Some(self.frames);
+        }
         let mut h = std::hash::DefaultHasher::new();
         pixels.hash(&mut h);
         let hash = h.finish();
@@ -63,11 +70,19 @@ impl Steady {
         self.frames += 1;
     }
 
-    /// Whether the image has been steady long enough (or the run is over).
+    /// Whether the image has been steady long enough (or the run timed out).
     pub fn settled(&self) -> bool {
         let steady_for = self.frames - self.changed_frame;
-        (steady_for > STEADY_FRAMES && self.changed_at.elapsed().as_secs_f64() >= STEADY_SECONDS)
-            || self.start.elapsed().as_secs_f64() >= MAX_SECONDS
+        let idle_for = self.busy_frame.map_or(self.frames, |b| self.frames - b - 1);
+        (steady_for > STEADY_FRAMES
+            && idle_for >= STEADY_FRAMES
+            && self.changed_at.elapsed().as_secs_f64() >= STEADY_SECONDS)
+            || self.timed_out()
+    }
+
+    /// Whether [`MAX_SECONDS`] passed without a steady image.
+    pub fn timed_out(&self) -> bool {
+        self.start.elapsed().as_secs_f64() >= MAX_SECONDS
     }
 
     /// Wall clock (ns since the Unix epoch) when the first steady frame had finished.
@@ -106,18 +121,19 @@ pub fn peak_rss_kib() -> u64 {
 /// Vulkan driver is the GPU and its threads show where the "GPU" time goes:
 /// - `app`: the main thread and the threads the application named itself (Bevy's task
 ///   pools): the engine's own CPU work;
-/// - `driver`: lavapipe's queue thread (unnamed, so it carries the process's name), which
-///   runs the vertex stage, clipping, triangle setup and binning;
+/// - `driver`: the unnamed threads (they carry the process's name): lavapipe's queue thread,
+///   which runs the vertex stage, clipping, triangle setup and binning, and the driver's
+///   other, mostly idle, helpers;
 /// - `raster`: the `llvmpipe-N` threads, which rasterise and run the pixel stage.
 ///
 /// Mesa's shader disk-cache thread (`...:disk$N`) counts as `driver`. On a real GPU the
-/// last two are near zero. From /proc/self/task/*/stat, clock-tick resolution (10 ms per
-/// thread); zeros where /proc is missing.
+/// last two are near zero. From /proc/self/task/*/schedstat (nanoseconds on the CPU) and
+/// the thread names in .../stat; zeros where /proc is missing.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct CpuSplit {
     /// The application's threads, seconds.
     pub app: f64,
-    /// The driver's queue thread (vertex stage, setup), seconds.
+    /// The driver's unnamed threads (vertex stage, setup), seconds.
     pub driver: f64,
     /// The rasteriser threads (pixel stage), seconds.
     pub raster: f64,
@@ -142,15 +158,12 @@ impl CpuSplit {
                 continue;
             };
             let comm = &stat[open + 1..close];
-            let fields: Vec<&str> = stat[close + 1..].split_whitespace().collect();
-            // after the comm: state is field 0, utime field 11, stime field 12
-            let field = |k: usize| {
-                fields
-                    .get(k)
-                    .and_then(|v| v.parse::<u64>().ok())
-                    .unwrap_or(0)
-            };
-            let seconds = (field(11) + field(12)) as f64 / CLOCK_TICKS_PER_SECOND;
+            // schedstat: nanoseconds on the CPU, nanoseconds waiting, time slices
+            let seconds = std::fs::read_to_string(task.path().join("schedstat"))
+                .ok()
+                .and_then(|t| t.split_whitespace().next()?.parse::<u64>().ok())
+                .unwrap_or(0) as f64
+                * 1e-9;
             let main = task.file_name().to_str() == Some(pid.as_str());
             if comm.starts_with("llvmpipe") {
                 split.raster += seconds;
@@ -174,6 +187,3 @@ impl CpuSplit {
         )
     }
 }
-
-/// The kernel's USER_HZ for /proc times: 100 on Linux (fixed by the kernel ABI).
-const CLOCK_TICKS_PER_SECOND: f64 = 100.0;

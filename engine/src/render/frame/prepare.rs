@@ -11,7 +11,7 @@
 //! `Transform` or `Material` changed re-uploads its own instance; the batcher keeps each
 //! bucket's instance range in place across frames (see `batch::buckets`), so adding an
 //! entity at a bucket's end writes one slot and removing one shifts only the rest of its
-//! bucket; a moving camera re-uploads nothing but the frame uniform and the lights
+//! bucket; a moving camera re-uploads nothing but the frame block and the lights
 //! (instances are in world space unless the view is not rigid). Meshes upload once.
 
 use std::time::Instant;

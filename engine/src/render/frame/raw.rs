@@ -1,8 +1,8 @@
-//! `#[repr(C)]` Pod twins of the WGSL uniform and storage structs in `interface.wgsl`.
+//! `#[repr(C)]` Pod twins of the WGSL structs (the frame block and the storage arrays) in `interface.wgsl`.
 
 use bytemuck::{Pod, Zeroable};
 
-/// Twin of WGSL `Frame` (uniform, 240 bytes).
+/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 240 bytes).
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 pub struct FrameRaw {

@@ -1,4 +1,4 @@
-//! The GPU forms of a frame: the `raw` structs of the frame uniform and the storage arrays,
+//! The GPU forms of a frame: the `raw` structs of the frame block and the storage arrays,
 //! made from the extracted frame and the batch (and nowhere else).
 
 use glam::Mat4;
@@ -10,12 +10,12 @@ use crate::render::frame::bindings::FrameArrayData;
 use crate::render::frame::extract::{normal_matrix, ExtractedFrame, ExtractedLight, ExtractedWave};
 use crate::render::frame::raw::*;
 
-/// The GPU forms of one frame: the frame uniform and the storage arrays prepare builds
+/// The GPU forms of one frame: the frame block and the storage arrays prepare builds
 /// (the light lists come from the batch as they are). Rebuilt every frame into the same
 /// allocations.
 #[derive(Default)]
 pub struct FrameStaging {
-    /// The frame uniform.
+    /// The frame block.
     pub frame: FrameRaw,
     /// The lights.
     pub lights: Vec<LightRaw>,
@@ -92,7 +92,7 @@ fn mat(m: &Mat4) -> [[f32; 4]; 4] {
     m.to_cols_array_2d()
 }
 
-/// The frame uniform. With camera-space instances the view is already in each instance.
+/// The frame block. With camera-space instances the view is already in each instance.
 fn frame_raw(frame: &ExtractedFrame) -> FrameRaw {
     let (view, normal_view) = if frame.camera_space_instances {
         (Mat4::IDENTITY, Mat4::IDENTITY)
