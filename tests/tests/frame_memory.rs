@@ -18,8 +18,8 @@ fn rss_kib() -> u64 {
 
 /// Frames rendered after the warm-up.
 const FRAMES: u64 = 400;
-/// Allowed growth over them, KiB: 8 MiB, a fifth of what the defect grew (400 x 300 KiB
-/// = 117 MiB) and room for allocator noise.
+/// Allowed growth over them, KiB: 8 MiB, room for allocator noise and a seventeenth of what
+/// the defect grew here (136 MiB for `point.ron` alone in a debug build).
 const MAX_GROWTH_KIB: u64 = 8 << 10;
 
 #[test]
