@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use engine::app::{Game, Key, MouseButton, Step};
+use engine::audio::Audio;
 use engine::glam::{DVec3, Quat, Vec2, Vec3, Vec4};
 use engine::overlay::OverlayText;
 use engine::reference::lighting::{attenuation, light_to_view, spot_factor};
@@ -87,6 +88,22 @@ impl Lighthouse {
             pending_sounds: Vec::new(),
             last_mouse: Vec2::ZERO,
         })
+    }
+
+    /// Plays the fixed 1/60 s steps numbered `steps` with no input: boats come out, nobody
+    /// aims (`game fps` warms up this way, and the peer comparison's level 1 is this).
+    pub fn play_unattended(&mut self, steps: std::ops::Range<u64>, audio: &mut Audio) {
+        let input = engine::app::Input::default();
+        for step in steps {
+            let mut s = Step {
+                input: &input,
+                dt: 1.0 / 60.0,
+                step,
+                audio,
+                quit: false,
+            };
+            self.update(&mut s);
+        }
     }
 
     /// A one-line summary of the state (`key=value` pairs), for tests and headless runs.

@@ -197,17 +197,8 @@ fn fps_row(
     frames: u64,
 ) -> Result<()> {
     let mut audio = engine::audio::Audio::silent();
+    game.play_unattended(0..1200, &mut audio);
     let input = engine::app::Input::default();
-    for step in 0..1200 {
-        let mut s = engine::app::Step {
-            input: &input,
-            dt: 1.0 / 60.0,
-            step,
-            audio: &mut audio,
-            quit: false,
-        };
-        engine::app::Game::update(game, &mut s);
-    }
     let start = std::time::Instant::now();
     for step in 0..frames {
         let mut s = engine::app::Step {

@@ -52,6 +52,34 @@ fn cubes(scene: &mut Scene, n: usize) {
     }
 }
 
+/// A warm point light over the grid at `x` and a cool spot light shining down from behind
+/// it (the cube scenes' local lights).
+fn point_and_spot(scene: &mut Scene, x: f32) {
+    scene.world.spawn((Light {
+        kind: LightKind::Point,
+        diffuse: Vec4::new(1.0, 0.8, 0.5, 1.0),
+        specular: Vec4::ONE,
+        position: Vec3::new(x, 4.0, 0.0),
+        range: 30.0,
+        attenuation0: 0.5,
+        attenuation1: 0.05,
+        ..Default::default()
+    },));
+    scene.world.spawn((Light {
+        kind: LightKind::Spot,
+        diffuse: Vec4::new(0.5, 0.7, 1.0, 1.0),
+        specular: Vec4::ONE,
+        position: Vec3::new(x, 10.0, 20.0),
+        direction: Vec3::new(0.0, -1.0, 0.2),
+        range: 40.0,
+        attenuation0: 1.0,
+        theta: 0.4,
+        phi: 0.9,
+        falloff: 1.0,
+        ..Default::default()
+    },));
+}
+
 /// 10,000 cubes lit by 8 mixed lights (2 directional, 3 point, 3 spot), specular on.
 pub fn cubes_mixed_lights(n: usize) -> Scene {
     let mut scene = Scene::new();
@@ -73,29 +101,7 @@ pub fn cubes_mixed_lights(n: usize) -> Scene {
     }
     for i in 0..3 {
         let x = (i as f32 - 1.0) * 25.0;
-        scene.world.spawn((Light {
-            kind: LightKind::Point,
-            diffuse: Vec4::new(1.0, 0.8, 0.5, 1.0),
-            specular: Vec4::ONE,
-            position: Vec3::new(x, 4.0, 0.0),
-            range: 30.0,
-            attenuation0: 0.5,
-            attenuation1: 0.05,
-            ..Default::default()
-        },));
-        scene.world.spawn((Light {
-            kind: LightKind::Spot,
-            diffuse: Vec4::new(0.5, 0.7, 1.0, 1.0),
-            specular: Vec4::ONE,
-            position: Vec3::new(x, 10.0, 20.0),
-            direction: Vec3::new(0.0, -1.0, 0.2),
-            range: 40.0,
-            attenuation0: 1.0,
-            theta: 0.4,
-            phi: 0.9,
-            falloff: 1.0,
-            ..Default::default()
-        },));
+        point_and_spot(&mut scene, x);
     }
     scene
 }
@@ -117,29 +123,7 @@ pub fn cubes_one_directional_eight_local(n: usize) -> Scene {
     },));
     for i in 0..4 {
         let x = (i as f32 - 1.5) * 20.0;
-        scene.world.spawn((Light {
-            kind: LightKind::Point,
-            diffuse: Vec4::new(1.0, 0.8, 0.5, 1.0),
-            specular: Vec4::ONE,
-            position: Vec3::new(x, 4.0, 0.0),
-            range: 30.0,
-            attenuation0: 0.5,
-            attenuation1: 0.05,
-            ..Default::default()
-        },));
-        scene.world.spawn((Light {
-            kind: LightKind::Spot,
-            diffuse: Vec4::new(0.5, 0.7, 1.0, 1.0),
-            specular: Vec4::ONE,
-            position: Vec3::new(x, 10.0, 20.0),
-            direction: Vec3::new(0.0, -1.0, 0.2),
-            range: 40.0,
-            attenuation0: 1.0,
-            theta: 0.4,
-            phi: 0.9,
-            falloff: 1.0,
-            ..Default::default()
-        },));
+        point_and_spot(&mut scene, x);
     }
     scene
 }

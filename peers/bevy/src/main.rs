@@ -11,9 +11,7 @@
 //! batching and default frustum culling on, pipelined rendering off (each frame must end
 //! with the GPU finished to be timed), no window (so no vsync).
 
-use std::path::PathBuf;
 use std::sync::atomic::Ordering;
-use std::time::Instant;
 
 use bevy::app::{AppExit, PluginsState};
 use bevy::image::Image;
@@ -22,6 +20,7 @@ use bevy::render::pipelined_rendering::PipelinedRenderingPlugin;
 use bevy::render::render_resource::{TextureFormat, TextureUsages};
 use bevy::window::ExitCondition;
 use clap::Parser;
+use peer_scene::options::RunOptions;
 use peer_scene::{measure, PeerScene};
 
 mod capture;
@@ -31,24 +30,8 @@ mod water;
 #[derive(Parser, Clone)]
 #[command(about = "Bevy's side of the engine comparison (peers/README.md)")]
 struct Args {
-    /// The description (.ron, from `peer-engine export`).
-    scene: PathBuf,
-    /// Target size in pixels, WxH.
-    #[arg(long, value_parser = peer_scene::parse_size)]
-    size: (u32, u32),
-    /// Frames to time (after the warm-up).
-    #[arg(long, default_value_t = 60)]
-    frames: u32,
-    /// Untimed frames first (Bevy compiles pipelines asynchronously: the warm-up waits for
-    /// the steady image too, see `main`).
-    #[arg(long, default_value_t = 5)]
-    warmup: u32,
-    /// Writes the last frame as a PNG.
-    #[arg(long)]
-    png: Option<PathBuf>,
-    /// Measures time to the first steady frame instead of frame times.
-    #[arg(long)]
-    ttff: bool,
+    #[command(flatten)]
+    options: RunOptions,
 }
 
 #[derive(Resource)]
@@ -126,7 +109,7 @@ fn save_png(path: &std::path::Path, (w, h): (u32, u32), pixels: Vec<u8>) -> Resu
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
+fn runner(mut app: App, args: RunOptions, shared: capture::Shared) -> AppExit {
     while app.plugins_state() == PluginsState::Adding {
         bevy::tasks::tick_global_task_pools_on_main_thread();
     }
@@ -145,25 +128,11 @@ fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
         return AppExit::error();
     };
     if !args.ttff {
-        let mut frame_ms = Vec::new();
-        let mut cpu = measure::CpuSplit::default();
-        for k in 0..args.warmup + args.frames {
-            if k == args.warmup {
-                cpu = measure::CpuSplit::now();
-            }
-            let t = Instant::now();
-            app.update();
-            let ms = t.elapsed().as_secs_f64() * 1e3;
-            if k >= args.warmup {
-                frame_ms.push(ms);
-            }
-        }
-        println!("frame_ms {}", measure::join(&frame_ms));
-        // app, driver (vertex stage), rasteriser (pixel stage): see measure::CpuSplit
-        println!(
-            "cpu_ms_per_frame {}",
-            measure::CpuSplit::now().per_frame_ms(&cpu, args.frames)
-        );
+        let Ok(()) =
+            measure::time_frames::<std::convert::Infallible>(args.warmup, args.frames, || {
+                app.update();
+                Ok(())
+            });
         shared.read_back.store(true, Ordering::Relaxed);
         app.update();
         if let Some(p) = shared.pixels.lock().ok().and_then(|mut p| p.take()) {
@@ -181,7 +150,7 @@ fn runner(mut app: App, args: Args, shared: capture::Shared) -> AppExit {
 }
 
 fn main() -> AppExit {
-    let args = Args::parse();
+    let args = Args::parse().options;
     let description = match PeerScene::load(&args.scene) {
         Ok(d) => d,
         Err(e) => {

@@ -14,11 +14,11 @@
 //! the first frame equal to the steady image had finished) and `first_steady_frame`.
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use engine::{LightingMode, Renderer};
+use peer_scene::options::RunOptions;
 use peer_scene::{measure, PeerScene};
 
 mod export;
@@ -55,26 +55,11 @@ enum Command {
     },
     /// Renders a description headless and prints its timings.
     Run {
-        /// The description (.ron, from `export`).
-        scene: PathBuf,
-        /// Target size in pixels, WxH.
-        #[arg(long, value_parser = peer_scene::parse_size)]
-        size: (u32, u32),
-        /// Frames to time (after the warm-up).
-        #[arg(long, default_value_t = 60)]
-        frames: u32,
-        /// Untimed frames first.
-        #[arg(long, default_value_t = 5)]
-        warmup: u32,
+        #[command(flatten)]
+        options: RunOptions,
         /// Lighting mode (Bevy shades per pixel).
         #[arg(long, value_enum, default_value_t = Lighting::PerPixel)]
         lighting: Lighting,
-        /// Writes the last frame as a PNG.
-        #[arg(long)]
-        png: Option<PathBuf>,
-        /// Measures time to the first steady frame instead of frame times.
-        #[arg(long)]
-        ttff: bool,
     },
 }
 
@@ -86,20 +71,8 @@ enum Lighting {
 
 /// The game's level 1 after `steps` fixed 1/60 s steps with no input.
 fn played_level_one(assets: &Path, steps: u64) -> Result<game::lighthouse::Lighthouse> {
-    use engine::app::Game;
     let mut level = game::lighthouse::Lighthouse::new(1, 1, assets).map_err(anyhow::Error::msg)?;
-    let mut audio = engine::audio::Audio::silent();
-    let input = engine::app::Input::default();
-    for step in 0..steps {
-        let mut s = engine::app::Step {
-            input: &input,
-            dt: 1.0 / 60.0,
-            step,
-            audio: &mut audio,
-            quit: false,
-        };
-        level.update(&mut s);
-    }
+    level.play_unattended(0..steps, &mut engine::audio::Audio::silent());
     Ok(level)
 }
 
@@ -181,19 +154,10 @@ fn montage(out: &Path, pictures: &[PathBuf]) -> Result<()> {
     Ok(())
 }
 
-struct RunArgs {
-    size: (u32, u32),
-    frames: u32,
-    warmup: u32,
-    lighting: Lighting,
-    png: Option<PathBuf>,
-    ttff: bool,
-}
-
-fn run(path: &Path, a: RunArgs) -> Result<()> {
-    let description = PeerScene::load(path)?;
+fn run(a: &RunOptions, lighting: Lighting) -> Result<()> {
+    let description = PeerScene::load(&a.scene)?;
     let mut scene = import::build(&description)?;
-    scene.states.lighting_mode = match a.lighting {
+    scene.states.lighting_mode = match lighting {
         Lighting::PerPixel => LightingMode::PerPixel,
         Lighting::PerVertex => LightingMode::PerVertex,
     };
@@ -213,25 +177,7 @@ fn run(path: &Path, a: RunArgs) -> Result<()> {
         println!("first_steady_unix_ns {}", steady.first_unix_ns());
         println!("first_steady_frame {}", steady.first_frame());
     } else {
-        let mut frame_ms = Vec::new();
-        let mut cpu = measure::CpuSplit::default();
-        for k in 0..a.warmup + a.frames {
-            if k == a.warmup {
-                cpu = measure::CpuSplit::now();
-            }
-            let t = Instant::now();
-            r.render_and_wait(&scene, w, h)?;
-            let ms = t.elapsed().as_secs_f64() * 1e3;
-            if k >= a.warmup {
-                frame_ms.push(ms);
-            }
-        }
-        println!("frame_ms {}", measure::join(&frame_ms));
-        // app, driver (vertex stage), rasteriser (pixel stage): see measure::CpuSplit
-        println!(
-            "cpu_ms_per_frame {}",
-            measure::CpuSplit::now().per_frame_ms(&cpu, a.frames)
-        );
+        measure::time_frames(a.warmup, a.frames, || r.render_and_wait(&scene, w, h))?;
         println!("draws {}", r.stats().draws);
     }
     if let Some(png) = &a.png {
@@ -246,24 +192,6 @@ fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Export { out, assets } => export(&out, assets),
         Command::Montage { out, pictures } => montage(&out, &pictures),
-        Command::Run {
-            scene,
-            size,
-            frames,
-            warmup,
-            lighting,
-            png,
-            ttff,
-        } => run(
-            &scene,
-            RunArgs {
-                size,
-                frames,
-                warmup,
-                lighting,
-                png,
-                ttff,
-            },
-        ),
+        Command::Run { options, lighting } => run(&options, lighting),
     }
 }

@@ -8,6 +8,9 @@
 //! with [`mirror_z`] and reverses each triangle's winding; the picture is unchanged.
 
 pub mod measure;
+pub mod options;
+
+pub use options::parse_size;
 
 use std::path::Path;
 
@@ -182,18 +185,6 @@ pub struct PeerLight {
     pub phi: f32,
     /// Spot falloff exponent.
     pub falloff: f32,
-}
-
-/// Parses a target size `WxH` (each 1..=16384 pixels), for both peers' `--size`.
-pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once('x').ok_or("expected WxH, e.g. 640x360")?;
-    let n = |v: &str| {
-        v.parse::<u32>()
-            .ok()
-            .filter(|&n| (1..=16384).contains(&n))
-            .ok_or(format!("{v}: not a size in 1..=16384"))
-    };
-    Ok((n(w)?, n(h)?))
 }
 
 /// The mirror a right-handed reader applies to positions and directions: `(x, y, -z)`.

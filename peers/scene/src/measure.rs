@@ -96,8 +96,36 @@ impl Steady {
     }
 }
 
+/// Renders `warmup` untimed frames, then `frames` timed ones (`frame` returns once the GPU
+/// finished its frame), and prints the `frame_ms` and `cpu_ms_per_frame` lines.
+pub fn time_frames<E>(
+    warmup: u32,
+    frames: u32,
+    mut frame: impl FnMut() -> Result<(), E>,
+) -> Result<(), E> {
+    let mut frame_ms = Vec::new();
+    let mut cpu = CpuSplit::default();
+    for k in 0..warmup + frames {
+        if k == warmup {
+            cpu = CpuSplit::now();
+        }
+        let t = Instant::now();
+        frame()?;
+        if k >= warmup {
+            frame_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    println!("frame_ms {}", join(&frame_ms));
+    // app, driver (vertex stage), rasteriser (pixel stage): see CpuSplit
+    println!(
+        "cpu_ms_per_frame {}",
+        CpuSplit::now().per_frame_ms(&cpu, frames)
+    );
+    Ok(())
+}
+
 /// Numbers as one space-separated line (3 decimals).
-pub fn join(values: &[f64]) -> String {
+fn join(values: &[f64]) -> String {
     values
         .iter()
         .map(|v| format!("{v:.3}"))
