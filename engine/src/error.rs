@@ -132,6 +132,24 @@ pub enum RenderError {
         /// Which one: `target memory budget` or `max_buffer_size of one readback buffer`.
         what: &'static str,
     },
+    /// A texture that cannot be prepared for the device (e.g. too large once decoded).
+    #[error("{0}")]
+    Texture(#[from] crate::texture::TextureError),
+    /// A texture that the device cannot hold (larger than `max_texture_dimension_2d`),
+    /// named by its source file (or `pixels`).
+    #[error(
+        "texture {source_name} is {width}x{height}, more than the device's {limit} texels a side"
+    )]
+    TextureTooLarge {
+        /// The texture's file, or `pixels`.
+        source_name: String,
+        /// Width of level 0.
+        width: u32,
+        /// Height of level 0.
+        height: u32,
+        /// The device's `max_texture_dimension_2d`.
+        limit: u32,
+    },
     /// The active camera's matrices are not finite at this target size (e.g. an explicit
     /// projection whose product overflows, or a field of view so small its cotangent is
     /// infinite): the frame would be blank.

@@ -27,8 +27,10 @@ pub mod program_library;
 pub mod reference;
 pub mod render;
 pub mod render_states;
+pub mod sampler;
 pub mod scene;
 pub mod shader_program;
+pub mod texture;
 pub mod transform;
 pub mod water;
 
@@ -38,15 +40,19 @@ pub use error::{RenderError, ShaderError};
 pub use gltf_import::{load_gltf, load_gltf_bytes, GltfError, GltfModel, GltfPart};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
-pub use mesh::{Mesh, MeshData, Vertex};
+pub use mesh::{Mesh, MeshData, TexcoordSet, Vertex};
 pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
+pub use sampler::{SamplerStates, TextureAddress, TextureFilter, TextureStage, Textures};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
     TimeRangeError,
 };
 pub use shader_program::{ProgramId, ShaderProgram};
+pub use texture::{
+    load_texture, TexelFormat, Texture, TextureData, TextureError, TextureLoadOptions,
+};
 pub use transform::Transform;
 pub use water::{SinCos, WaterWaves, WaveSource};
 

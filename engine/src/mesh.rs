@@ -101,6 +101,8 @@ pub struct MeshData {
     pub has_color1: bool,
     /// Whether the stream carries colour2 (specular). When false, `color2` is ignored.
     pub has_color2: bool,
+    /// Texture-coordinate sets 1..=7 (index 0 here is set 1); set 0 is [`Vertex::texcoord`].
+    pub texcoord_sets: Vec<TexcoordSet>,
     bounds: std::sync::OnceLock<(Vec3, f32)>,
 }
 
@@ -120,8 +122,37 @@ impl MeshData {
             indices,
             has_color1,
             has_color2,
+            texcoord_sets: Vec::new(),
             bounds: std::sync::OnceLock::new(),
         }
+    }
+
+    /// Adds the next texture-coordinate set (set 1 first; at most 7 beyond set 0).
+    /// Returns an error naming the problem when the set has the wrong length, a component
+    /// count outside 1..=4, or when the mesh already has 8 sets.
+    pub fn with_texcoord_set(mut self, set: TexcoordSet) -> Result<Self, String> {
+        if self.texcoord_sets.len() + 1 >= crate::sampler::MAX_TEXCOORD_SETS {
+            return Err(format!(
+                "a mesh has at most {} texture-coordinate sets",
+                crate::sampler::MAX_TEXCOORD_SETS
+            ));
+        }
+        if !(1..=4).contains(&set.components) {
+            return Err(format!(
+                "a texture-coordinate set has 1 to 4 components, not {}",
+                set.components
+            ));
+        }
+        if set.values.len() != self.vertices.len() {
+            return Err(format!(
+                "texture-coordinate set {} has {} values for {} vertices",
+                self.texcoord_sets.len() + 1,
+                set.values.len(),
+                self.vertices.len()
+            ));
+        }
+        self.texcoord_sets.push(set);
+        Ok(self)
     }
 
     /// A process-unique id, used to cache the GPU upload of shared meshes.
@@ -163,6 +194,35 @@ impl MeshData {
             .map(|v| v.position.distance(centre))
             .fold(0.0, f32::max);
         (centre, radius)
+    }
+}
+
+/// One extra texture-coordinate set of a mesh (sets 1..=7; set 0 lives in the vertex
+/// stream as [`Vertex::texcoord`]): 1 to 4 components per vertex, the missing ones read as
+/// D3D9 defaults them (0 for y and z, 1 for w).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexcoordSet {
+    /// Components per vertex, 1..=4.
+    pub components: u8,
+    /// One value per vertex (components past `components` are ignored and read as the
+    /// defaults).
+    pub values: Vec<Vec4>,
+}
+
+impl TexcoordSet {
+    /// The value the shader reads for vertex `i`: the first `components` of the stored
+    /// value, the rest defaulted to (0, 0, 0, 1).
+    pub fn read(&self, i: usize) -> Vec4 {
+        let v = self.values[i];
+        let d = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let keep = |k: usize| {
+            if k < self.components as usize {
+                v[k]
+            } else {
+                d[k]
+            }
+        };
+        Vec4::new(keep(0), keep(1), keep(2), keep(3))
     }
 }
 

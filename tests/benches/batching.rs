@@ -133,9 +133,9 @@ fn systems_ms(
     let t = Instant::now();
     extract_into(scene, W, H, true, frame).unwrap();
     let frame = &*frame;
-    let b = batcher.batch(frame, options, |p, f| {
+    let b = batcher.batch(frame, options, |p, f, t| {
         let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
-        engine::render::bench::PipelineKey::main(hash, f, &frame.states)
+        engine::render::bench::PipelineKey::main(hash, f, t, &frame.states)
     });
     staging.build(frame, b, |_| 0);
     std::hint::black_box(&staging);

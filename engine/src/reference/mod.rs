@@ -3,6 +3,7 @@
 pub mod enclosure;
 pub mod interval;
 pub mod lighting;
+pub mod sampler;
 pub mod sincos;
 pub mod water;
 

@@ -17,6 +17,7 @@ use crate::render::passes::readback::{Readback, ReadbackBuffer, ReadbackPool};
 use crate::render::resources::gpu::GpuContext;
 use crate::render::resources::mesh_cache::MeshCache;
 use crate::render::resources::targets::TargetPool;
+use crate::render::resources::texture_cache::TextureCache;
 use crate::render::shaders::pipeline_cache::PipelineCache;
 use crate::render::shaders::pipelines::{PassKind, COLOR_FORMAT};
 use crate::scene::Scene;
@@ -55,6 +56,7 @@ pub struct Renderer {
     pub(crate) layouts: Layouts,
     pub(crate) pipelines: PipelineCache,
     pub(crate) meshes: MeshCache,
+    pub(crate) textures: TextureCache,
     pub(crate) targets: TargetPool,
     pub(crate) bindings: FrameBindings,
     pub(crate) staging: FrameStaging,
@@ -74,23 +76,27 @@ impl Renderer {
     /// A renderer on the given device.
     pub fn new(gpu: GpuContext) -> Self {
         let device = &gpu.device;
-        let layouts = Layouts::new(device);
+        let textures = TextureCache::new(device, &gpu.queue);
+        let layouts = Layouts::new(device, |n| textures.layout(n));
         let bindings = FrameBindings::new(device);
         // GL's provoking vertex is the last, D3D9's (and Vulkan's) the first.
         let rotate_for_flat = gpu.adapter.get_info().backend == wgpu::Backend::Gl;
         let meshes = MeshCache::new(device, rotate_for_flat);
+        let mut batcher = Batcher::default();
+        batcher.border_native = textures.caps().border;
         Self {
             gpu,
             options: RenderOptions::default(),
             layouts,
             pipelines: PipelineCache::default(),
             meshes,
+            textures,
             targets: TargetPool::default(),
             bindings,
             staging: FrameStaging::default(),
             bind_group: None,
             stats: FrameStats::default(),
-            batcher: Batcher::default(),
+            batcher,
             frame_scratch: ExtractedFrame::default(),
             readbacks: ReadbackPool::default(),
             overlay_pass: None,

@@ -14,6 +14,7 @@ use super::checked;
 use crate::light::Light;
 use crate::material::Material;
 use crate::render_states::RenderStates;
+use crate::sampler::{SamplerStates, TextureAddress, TextureFilter};
 use crate::water::{SinCos, WaveSource};
 
 /// A whole scene file.
@@ -179,6 +180,12 @@ pub enum MeshFile {
         /// Specular colours (D3DFVF_SPECULAR).
         #[serde(default)]
         color2: Option<Vec<[f32; 4]>>,
+        /// Texture-coordinate set 0, (u, v) per vertex (absent: zeros).
+        #[serde(default)]
+        texcoords: Option<Vec<[f32; 2]>>,
+        /// Texture-coordinate sets 1..=7, each 1 to 4 components per vertex.
+        #[serde(default)]
+        texcoord_sets: Vec<TexcoordSetFile>,
         /// Indices (omit for a strip or a list in vertex order).
         #[serde(default)]
         indices: Option<Vec<u32>>,
@@ -208,6 +215,90 @@ pub enum MeshFile {
         /// Path relative to the scene file.
         path: String,
     },
+}
+
+/// One extra texture-coordinate set of a `Vertices` mesh.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TexcoordSetFile {
+    /// Components per vertex, 1..=4 (the rest read as D3D9's defaults: 0, 0, 1).
+    pub components: u8,
+    /// One value per vertex, `components` numbers each.
+    pub values: Vec<Vec<f32>>,
+}
+
+/// One texture stage of an object: the texture file and its D3D9 sampler states (every
+/// state defaults to D3D9's; see [`SamplerStates`]). Stage `k` is the `k`-th entry.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TextureFile {
+    /// Image or DDS file, relative to the scene file.
+    pub path: String,
+    /// Mip levels kept or generated: 0 (default) the full chain, 1 none, n at most n.
+    #[serde(default)]
+    pub mip_levels: u32,
+    /// `D3DTSS_TEXCOORDINDEX` (default: the stage's own index).
+    #[serde(default)]
+    pub texcoord_index: Option<u32>,
+    /// ADDRESSU.
+    #[serde(default)]
+    pub address_u: TextureAddress,
+    /// ADDRESSV.
+    #[serde(default)]
+    pub address_v: TextureAddress,
+    /// ADDRESSW.
+    #[serde(default)]
+    pub address_w: TextureAddress,
+    /// BORDERCOLOR, RGBA in [0, 1].
+    #[serde(default, deserialize_with = "checked::finite_vec4")]
+    pub border_color: Vec4,
+    /// MAGFILTER (default Point).
+    #[serde(default = "point")]
+    pub mag_filter: TextureFilter,
+    /// MINFILTER (default Point).
+    #[serde(default = "point")]
+    pub min_filter: TextureFilter,
+    /// MIPFILTER (default None).
+    #[serde(default = "none")]
+    pub mip_filter: TextureFilter,
+    /// MIPMAPLODBIAS, mip levels.
+    #[serde(default, deserialize_with = "checked::finite")]
+    pub mip_lod_bias: f32,
+    /// MAXMIPLEVEL.
+    #[serde(default)]
+    pub max_mip_level: u32,
+    /// MAXANISOTROPY, 1..=16.
+    #[serde(default = "one")]
+    pub max_anisotropy: u32,
+}
+
+fn point() -> TextureFilter {
+    TextureFilter::Point
+}
+fn none() -> TextureFilter {
+    TextureFilter::None
+}
+fn one() -> u32 {
+    1
+}
+
+impl TextureFile {
+    /// The sampler states (a struct literal: a state added to [`SamplerStates`] fails to
+    /// compile here until the file has it).
+    pub fn sampler(&self) -> SamplerStates {
+        SamplerStates {
+            address_u: self.address_u,
+            address_v: self.address_v,
+            address_w: self.address_w,
+            border_color: self.border_color,
+            mag_filter: self.mag_filter,
+            min_filter: self.min_filter,
+            mip_filter: self.mip_filter,
+            mip_lod_bias: self.mip_lod_bias,
+            max_mip_level: self.max_mip_level,
+            max_anisotropy: self.max_anisotropy,
+        }
+    }
 }
 
 /// An object's world transform.
@@ -289,4 +380,7 @@ pub struct ObjectFile {
     /// sin/cos mode of the water programs.
     #[serde(default)]
     pub sincos: SinCos,
+    /// Texture stages 0.. (at most 8).
+    #[serde(default)]
+    pub textures: Vec<TextureFile>,
 }

@@ -8,6 +8,7 @@ use super::error::{plain_message, SceneError, SceneWarning};
 use super::file::{CameraFile, ObjectFile, ProgramFile, SceneFile, TransformFile};
 use super::locate::{Ctx, Step};
 use super::mesh_file::build_mesh;
+use super::texture_file::{build_textures, LoadedTextures};
 use crate::camera::{Camera, Projection};
 use crate::file_input::{read_text, SCENE_LIMIT, WGSL_LIMIT};
 use crate::light::{Light, LightKind};
@@ -96,8 +97,12 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         check_light(light, i, ctx, &mut warnings)?;
         scene.world.spawn((*light,));
     }
+    let mut textures = LoadedTextures::default();
     for (i, o) in file.objects.iter().enumerate() {
-        spawn_object(&mut scene, o, i, ctx, &mut warnings)?;
+        let entity = spawn_object(&mut scene, o, i, ctx, &mut warnings)?;
+        if let Some(t) = build_textures(o, i, ctx, &mut textures)? {
+            let _ = scene.world.insert_one(entity, t);
+        }
     }
     for w in &warnings {
         log::warn!("{}: {w}", ctx.file.display());
@@ -151,7 +156,7 @@ fn spawn_object(
     i: usize,
     ctx: &Ctx,
     warnings: &mut Vec<SceneWarning>,
-) -> Result<(), SceneError> {
+) -> Result<hecs::Entity, SceneError> {
     let mesh = build_mesh(o, i, ctx)?;
     let program = build_program(scene, &o.program, i, ctx)?;
     let material = o.material;
@@ -178,7 +183,7 @@ fn spawn_object(
         }
         let _ = scene.world.insert_one(entity, waves);
     }
-    Ok(())
+    Ok(entity)
 }
 
 fn build_program(

@@ -134,6 +134,8 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
         normals,
         color1,
         color2,
+        texcoords,
+        texcoord_sets,
         indices,
         topology,
     } = mesh
@@ -150,6 +152,7 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
         ("normals", normals.as_ref().map(Vec::len)),
         ("color1", color1.as_ref().map(Vec::len)),
         ("color2", color2.as_ref().map(Vec::len)),
+        ("texcoords", texcoords.as_ref().map(Vec::len)),
     ] {
         if let Some(len) = len {
             if len != n {
@@ -166,9 +169,14 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
             .chain(color2.iter())
             .flatten()
             .all(|v| finite(v));
+    let all_finite = all_finite && texcoords.iter().flatten().all(|v| finite(v));
     if !all_finite {
-        return Err(err("mesh", "normals and colours must be finite".into()));
+        return Err(err(
+            "mesh",
+            "normals, colours and texture coordinates must be finite".into(),
+        ));
     }
+    let sets = texcoord_set_values(texcoord_sets, n, &|msg| err("texcoord_sets", msg))?;
     let indices = vertex_indices(*topology, indices.as_deref(), n, i, ctx)?;
     let vertices = (0..n)
         .map(|k| Vertex {
@@ -176,15 +184,68 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
             normal: normals.as_ref().map_or(Vec3::ZERO, |v| v3(v[k])),
             color1: color1.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
             color2: color2.as_ref().map_or(Vec4::ZERO, |v| v4(v[k])),
-            texcoord: glam::Vec2::ZERO,
+            texcoord: texcoords
+                .as_ref()
+                .map_or(glam::Vec2::ZERO, |t| glam::Vec2::from(t[k])),
         })
         .collect();
-    Ok(MeshData::new(
-        vertices,
-        indices,
-        color1.is_some(),
-        color2.is_some(),
-    ))
+    let mut mesh = MeshData::new(vertices, indices, color1.is_some(), color2.is_some());
+    for set in sets {
+        mesh = mesh
+            .with_texcoord_set(set)
+            .map_err(|m| err("texcoord_sets", m))?;
+    }
+    Ok(mesh)
+}
+
+/// The extra texture-coordinate sets of a `Vertices` mesh of `n` vertices, checked: at
+/// most 7, 1..=4 components, one finite value of that many numbers per vertex.
+fn texcoord_set_values(
+    sets: &[super::file::TexcoordSetFile],
+    n: usize,
+    err: &dyn Fn(String) -> SceneError,
+) -> Result<Vec<crate::mesh::TexcoordSet>, SceneError> {
+    let max = crate::sampler::MAX_TEXCOORD_SETS - 1;
+    if sets.len() > max {
+        return Err(err(format!(
+            "{} sets, but a mesh has at most {max} beyond set 0",
+            sets.len()
+        )));
+    }
+    let mut out = Vec::with_capacity(sets.len());
+    for (k, set) in sets.iter().enumerate() {
+        let c = set.components as usize;
+        if !(1..=4).contains(&c) {
+            return Err(err(format!(
+                "set {}: components must be 1..=4, not {c}",
+                k + 1
+            )));
+        }
+        if set.values.len() != n {
+            return Err(err(format!(
+                "set {}: {} values for {n} vertices",
+                k + 1,
+                set.values.len()
+            )));
+        }
+        let mut values = Vec::with_capacity(n);
+        for (v, value) in set.values.iter().enumerate() {
+            if value.len() != c || !value.iter().all(|x| x.is_finite()) {
+                return Err(err(format!(
+                    "set {}, vertex {v}: needs {c} finite numbers, got {value:?}",
+                    k + 1
+                )));
+            }
+            let mut x = [0.0, 0.0, 0.0, 1.0];
+            x[..c].copy_from_slice(value);
+            values.push(Vec4::from(x));
+        }
+        out.push(crate::mesh::TexcoordSet {
+            components: set.components,
+            values,
+        });
+    }
+    Ok(out)
 }
 
 /// The triangle-list indices of a `Vertices` mesh of `n` vertices: counted against the mesh

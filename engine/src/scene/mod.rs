@@ -6,6 +6,7 @@ pub mod file;
 pub mod load;
 mod locate;
 mod mesh_file;
+mod texture_file;
 pub mod world;
 
 #[cfg(test)]

@@ -3,7 +3,9 @@
 //! the per-frame data and the upload are all generated from that one table, so adding an
 //! array is one line there (plus its `var<storage>` in `interface.wgsl`, which a test checks).
 
-use crate::render::frame::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw, WaveRaw};
+use crate::render::frame::raw::{
+    FrameRaw, InstanceRaw, LightRaw, MaterialRaw, StageParamsRaw, WaveRaw,
+};
 use crate::render::frame::storage_array::{StorageArray, Upload};
 
 /// Binding of the frame block ([`FrameRaw`]): a read-only **storage** buffer, not a uniform
@@ -85,26 +87,59 @@ frame_arrays! {
     light_indices: u32 = binding 4, initial 256;
     /// Wave sources of every water entity (at most `WaterWaves::MAX_SOURCES` each).
     waves: WaveRaw = binding 5, initial 16;
+    /// The texture stages of every texture set (sampler blocks).
+    stage_params: StageParamsRaw = binding 6, initial 8;
+    /// Extra texture-coordinate sets (1..=7) of the drawn meshes, per vertex.
+    texcoords: [f32; 4] = binding 7, initial 16;
 }
 
-/// The bind group layout of group 0 and the pipeline layout every program shares.
+/// The bind group layout of group 0 and the pipeline layouts: untextured (group 0 only)
+/// and one per texture stage count (group 1 from the texture cache).
 pub struct Layouts {
-    /// Group 0: frame block; light, instance, material, light-index and wave storage.
+    /// Group 0: frame block; light, instance, material, light-index, wave, stage and
+    /// texcoord storage.
     pub frame: wgpu::BindGroupLayout,
-    /// The pipeline layout.
+    /// The pipeline layout of untextured programs.
     pub pipeline: wgpu::PipelineLayout,
+    /// The pipeline layouts of 1..=8 texture stages (index: stages - 1).
+    pub textured: Vec<wgpu::PipelineLayout>,
 }
 
 impl Layouts {
-    /// Creates the layouts from the table.
-    pub fn new(device: &wgpu::Device) -> Self {
+    /// Creates the layouts from the table and the texture stages' group-1 layouts
+    /// (`stage_layout(n)` for n = 1..=8).
+    pub fn new<'a>(
+        device: &wgpu::Device,
+        stage_layout: impl Fn(usize) -> &'a wgpu::BindGroupLayout,
+    ) -> Self {
         let frame = FrameBindings::layout(device);
         let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("engine"),
             bind_group_layouts: &[Some(&frame)],
             immediate_size: 0,
         });
-        Self { frame, pipeline }
+        let textured = (1..=crate::sampler::MAX_TEXTURE_STAGES)
+            .map(|n| {
+                device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some("engine textured"),
+                    bind_group_layouts: &[Some(&frame), Some(stage_layout(n))],
+                    immediate_size: 0,
+                })
+            })
+            .collect();
+        Self {
+            frame,
+            pipeline,
+            textured,
+        }
+    }
+
+    /// The pipeline layout for `stages` texture stages (0: untextured).
+    pub fn for_stages(&self, stages: u8) -> &wgpu::PipelineLayout {
+        match stages {
+            0 => &self.pipeline,
+            n => &self.textured[(n as usize).min(self.textured.len()) - 1],
+        }
     }
 }
 

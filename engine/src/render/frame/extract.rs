@@ -11,7 +11,9 @@ use crate::error::RenderError;
 use crate::light::{Light, LightKind};
 use crate::material::Material;
 use crate::mesh::{Mesh, MeshData};
+use crate::render::frame::texture_sets::{ExtractedTextureSet, StageKey, TextureSetInterner};
 use crate::render_states::RenderStates;
+use crate::sampler::Textures;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
 use crate::transform::Transform;
@@ -75,6 +77,8 @@ pub struct ExtractedObject {
     /// Index of its material (D3D9's zero material when absent) in
     /// [`ExtractedFrame::materials`].
     pub material: u32,
+    /// Index of its texture set in [`ExtractedFrame::texture_sets`] (0: no textures).
+    pub texture_set: u32,
     /// How the water programs evaluate sin and cos.
     pub sincos: SinCos,
     /// First of its wave sources in [`ExtractedFrame::waves`].
@@ -106,6 +110,10 @@ pub struct ExtractedFrame {
     pub meshes: Vec<Arc<MeshData>>,
     /// The distinct materials of the drawn entities (at least one).
     pub materials: Vec<Material>,
+    /// The distinct texture sets of the drawn entities; set 0 is the empty set.
+    pub texture_sets: Vec<ExtractedTextureSet>,
+    /// Texture-set key -> index (dedupe scratch).
+    texture_set_index: FxHashMap<Vec<StageKey>, u32>,
     /// Material bits -> index (dedupe scratch, reused across frames).
     material_index: FxHashMap<[u32; 17], u32>,
     /// Mesh id -> index (dedupe scratch).
@@ -338,6 +346,8 @@ fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
     out.waves.clear();
     let mut meshes = MeshInterner::new(&mut out.meshes, &mut out.mesh_index);
     let mut materials = MaterialInterner::new(&mut out.materials, &mut out.material_index);
+    let mut texture_sets =
+        TextureSetInterner::new(&mut out.texture_sets, &mut out.texture_set_index);
     let mut query = scene.world.query::<(
         hecs::Entity,
         &Mesh,
@@ -346,8 +356,9 @@ fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
         Option<&ShaderProgram>,
         Option<&WaterWaves>,
         Option<&SinCos>,
+        Option<&Textures>,
     )>();
-    for (entity, mesh, transform, material, program, water, sincos) in query.iter() {
+    for (entity, mesh, transform, material, program, water, sincos, textures) in query.iter() {
         let mut world = transform.map_or(Mat4::IDENTITY, |t| t.world_from_object);
         if shifted {
             world = (DMat4::from_translation(-origin) * world.as_dmat4()).as_mat4();
@@ -366,6 +377,7 @@ fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
             program,
             world_from_object: world,
             material: materials.index_of(material.copied().unwrap_or_default()),
+            texture_set: texture_sets.index_of(textures),
             sincos: sincos.copied().unwrap_or_default(),
             wave_offset,
             wave_count,

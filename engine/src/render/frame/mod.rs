@@ -11,3 +11,5 @@ pub mod prepared;
 pub mod raw;
 pub mod staging;
 pub mod storage_array;
+pub mod texture_sets;
+pub mod texture_staging;

@@ -53,12 +53,12 @@ impl Renderer {
         // The batcher's scratch is reused across frames; take it out while self is borrowed.
         let mut batcher = std::mem::take(&mut self.batcher);
         let unknown = std::cell::Cell::new(None);
-        let batch = batcher.batch(frame, options, |program, features| {
+        let batch = batcher.batch(frame, options, |program, features, texturing| {
             let hash = scene.programs.hash(program.0).unwrap_or_else(|| {
                 unknown.set(Some(program.0 .0));
                 SourceHash(0)
             });
-            PipelineKey::main(hash, features, &frame.states)
+            PipelineKey::main(hash, features, texturing, &frame.states)
         });
         let result = match unknown.get() {
             Some(id) => Err(RenderError::UnknownProgram(id)),
@@ -135,6 +135,8 @@ impl Renderer {
         let device = &self.gpu.device;
         let queue = &self.gpu.queue;
         let mut rebind = self.meshes.prune(queue);
+        self.textures.prune();
+        let mut set_groups: Vec<Option<wgpu::BindGroup>> = vec![None; frame.texture_sets.len()];
         rebind |= self
             .meshes
             .ensure(device, queue, b.draws.iter().map(|d| &d.mesh))
@@ -151,9 +153,18 @@ impl Renderer {
                 if flat {
                     slot.first_index = slot.flat_first_index;
                 }
+                let set = d.texture_set as usize;
+                if set != 0 && set_groups[set].is_none() {
+                    set_groups[set] = Some(self.textures.bind_group(
+                        device,
+                        queue,
+                        &frame.texture_sets[set],
+                    )?);
+                }
                 Ok(PreparedDraw {
                     slot,
                     instances: d.instances.clone(),
+                    textures: set_groups[set].clone(),
                 })
             })
             .collect::<Result<Vec<_>, RenderError>>()?;
@@ -189,7 +200,7 @@ impl Renderer {
             for &pass in passes {
                 pipelines.push(self.pipelines.get(
                     &device,
-                    &self.layouts.pipeline,
+                    self.layouts.for_stages(main.variant.texturing.stages),
                     &scene.programs,
                     PipelineKey { pass, ..main },
                 )?);
@@ -197,6 +208,7 @@ impl Renderer {
             draws[kept] = PreparedDraw {
                 slot: draws[i].slot,
                 instances,
+                textures: draws[i].textures.clone(),
             };
             kept += 1;
         }

@@ -11,6 +11,8 @@ pub struct PreparedDraw {
     pub slot: MeshSlot,
     /// Instances drawn.
     pub instances: Range<u32>,
+    /// Group 1: the draw's texture stages (`None`: untextured).
+    pub textures: Option<wgpu::BindGroup>,
 }
 
 /// A frame ready to record: everything a bare wgpu loop needs to draw it.
@@ -44,8 +46,15 @@ impl PreparedFrame {
         if indexed {
             pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
         }
+        let mut bound: Option<&wgpu::BindGroup> = None;
         for (i, d) in self.draws.iter().enumerate() {
             pass.set_pipeline(self.pipeline(i, kind));
+            if let Some(textures) = &d.textures {
+                if bound != Some(textures) {
+                    pass.set_bind_group(1, textures, &[]);
+                    bound = Some(textures);
+                }
+            }
             let s = d.slot;
             if indexed {
                 pass.draw_indexed(

@@ -39,7 +39,7 @@ pub const HAS_COLOR1: u32 = 1;
 /// `Instance.flags`: mesh has colour2.
 pub const HAS_COLOR2: u32 = 2;
 
-/// Twin of WGSL `Instance` (storage, 176 bytes): one drawn entity.
+/// Twin of WGSL `Instance` (storage, 192 bytes): one drawn entity.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
 pub struct InstanceRaw {
@@ -67,8 +67,32 @@ pub struct InstanceRaw {
     pub wave_offset: u32,
     /// Number of wave sources.
     pub wave_count: u32,
+    /// First of its texture stages' blocks in the stage buffer.
+    pub stage_offset: u32,
+    /// First value of its mesh's extra texture-coordinate sets in the texcoord buffer.
+    pub texcoord_base: u32,
+    /// Number of extra texture-coordinate sets (sets 1..) its mesh has.
+    pub texcoord_sets: u32,
     /// Padding.
-    pub _pad: [u32; 2],
+    pub _pad: [u32; 3],
+}
+
+/// Twin of WGSL `StageParams` (storage, 48 bytes): one texture stage's sampler block.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+#[repr(C)]
+pub struct StageParamsRaw {
+    /// BORDERCOLOR, RGBA.
+    pub border: [f32; 4],
+    /// Level-0 width, height (texels), level count, effective LOD bias.
+    pub size: [f32; 4],
+    /// Texture-coordinate set.
+    pub texcoord: u32,
+    /// Address codes: u | v << 4 | w << 8.
+    pub address: u32,
+    /// Filter codes: mag | min << 4 | mip << 8.
+    pub filters: u32,
+    /// MAXMIPLEVEL capped at the last level (0 with MIPFILTER NONE).
+    pub max_level: u32,
 }
 
 /// Twin of WGSL `Wave` (storage, 32 bytes): one wave source in object space.

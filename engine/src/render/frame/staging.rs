@@ -9,6 +9,7 @@ use crate::render::frame::batch::{Batch, Instance};
 use crate::render::frame::bindings::FrameArrayData;
 use crate::render::frame::extract::{normal_matrix, ExtractedFrame, ExtractedLight, ExtractedWave};
 use crate::render::frame::raw::*;
+use crate::render::frame::texture_staging::{DrawTexturing, TextureStaging};
 
 /// The GPU forms of one frame: the frame block and the storage arrays prepare builds
 /// (the light lists come from the batch as they are). Rebuilt every frame into the same
@@ -25,6 +26,8 @@ pub struct FrameStaging {
     pub materials: Vec<MaterialRaw>,
     /// The wave sources.
     pub waves: Vec<WaveRaw>,
+    /// The texture stages' blocks and the extra texture-coordinate sets.
+    pub textures: TextureStaging,
 }
 
 impl FrameStaging {
@@ -44,7 +47,13 @@ impl FrameStaging {
             .extend(frame.materials.iter().map(material_raw));
         self.waves.clear();
         self.waves.extend(frame.waves.iter().map(wave_raw));
-        instance_raws(batch, base_vertex, &mut self.instances);
+        self.textures.build(frame, batch);
+        let textures = &self.textures.draws;
+        instance_raws(
+            batch,
+            |d| (base_vertex(d), textures[d]),
+            &mut self.instances,
+        );
     }
 
     /// The storage arrays' data this frame.
@@ -55,16 +64,18 @@ impl FrameStaging {
             materials: &self.materials,
             light_indices: &batch.light_indices,
             waves: &self.waves,
+            stage_params: &self.textures.stage_params,
+            texcoords: &self.textures.texcoords,
         }
     }
 }
 
 /// The GPU instance array of `batch` into `out`: each draw's instances with their slot
-/// index as id and the first vertex of the draw's mesh (`base_vertex`, by draw index);
-/// unused slots zeroed.
+/// index as id, the first vertex of the draw's mesh and where its texturing data is
+/// (`draw_info`, by draw index); unused slots zeroed.
 pub fn instance_raws(
     batch: &Batch,
-    base_vertex: impl Fn(usize) -> u32,
+    draw_info: impl Fn(usize) -> (u32, DrawTexturing),
     out: &mut Vec<InstanceRaw>,
 ) {
     out.clear();
@@ -72,14 +83,14 @@ pub fn instance_raws(
     for (d, draw) in batch.draws.iter().enumerate() {
         // the unused slots before this draw
         out.resize(draw.instances.start as usize, InstanceRaw::default());
-        let base_vertex = base_vertex(d);
+        let info = draw_info(d);
         let range = draw.instances.start as usize..draw.instances.end as usize;
         out.extend(
             batch.instances[range.clone()]
                 .iter()
                 .zip(range)
                 .map(|(instance, id)| match instance {
-                    Some(instance) => instance_raw(instance, id as u32, base_vertex),
+                    Some(instance) => instance_raw(instance, id as u32, info),
                     None => InstanceRaw::default(),
                 }),
         );
@@ -171,7 +182,11 @@ fn wave_raw(w: &ExtractedWave) -> WaveRaw {
 }
 
 /// GPU form of an instance in slot `id` of a draw whose mesh starts at `base_vertex`.
-fn instance_raw(instance: &Instance, id: u32, base_vertex: u32) -> InstanceRaw {
+fn instance_raw(
+    instance: &Instance,
+    id: u32,
+    (base_vertex, t): (u32, DrawTexturing),
+) -> InstanceRaw {
     let colors = |on, bit| if on { bit } else { 0 };
     InstanceRaw {
         world_from_object: mat(&instance.instance_from_object),
@@ -186,7 +201,10 @@ fn instance_raw(instance: &Instance, id: u32, base_vertex: u32) -> InstanceRaw {
         sincos: instance.sincos.index(),
         wave_offset: instance.wave_offset,
         wave_count: instance.wave_count,
-        _pad: [0; 2],
+        stage_offset: t.stage_offset,
+        texcoord_base: t.texcoord_base,
+        texcoord_sets: t.texcoord_sets,
+        _pad: [0; 3],
     }
 }
 
@@ -225,11 +243,17 @@ mod tests {
     /// base vertex of their own draw's mesh.
     #[test]
     fn instance_array_fills_ids_base_vertices_and_holes() {
-        let key = PipelineKey::main(SourceHash(0), Features::ALL, &RenderStates::default());
+        let key = PipelineKey::main(
+            SourceHash(0),
+            Features::ALL,
+            Default::default(),
+            &RenderStates::default(),
+        );
         let mesh = Arc::new(MeshData::new(Vec::new(), Vec::new(), false, false));
         let draw = |instances| DrawItem {
             key,
             mesh: mesh.clone(),
+            texture_set: 0,
             instances,
         };
         let batch = Batch {
@@ -244,7 +268,7 @@ mod tests {
             ..Default::default()
         };
         let mut out = vec![InstanceRaw::default(); 9];
-        instance_raws(&batch, |d| [10, 20][d], &mut out);
+        instance_raws(&batch, |d| ([10, 20][d], Default::default()), &mut out);
         assert_eq!(out.len(), 5);
         assert_eq!(out[1], InstanceRaw::default());
         assert_eq!(out[4], InstanceRaw::default());

@@ -52,6 +52,9 @@ impl GpuContext {
     ) -> Result<Self, RenderError> {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("engine device"),
+            // BC textures, border colours and filtered f32 textures where the adapter has them
+            required_features: adapter.features()
+                & crate::render::resources::texture_cache::TextureCaps::WANTED,
             required_limits: limits,
             ..Default::default()
         }))

@@ -6,3 +6,4 @@ pub mod gpu;
 pub mod grow_buffer;
 pub mod mesh_cache;
 pub mod targets;
+pub mod texture_cache;

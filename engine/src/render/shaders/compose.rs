@@ -4,9 +4,12 @@
 //! so line numbers in errors stay those of the source) and the `@COLOR_INTERP` and
 //! `@SOURCES` placeholders filled in.
 
+use super::texturing::{stage_functions, texcoord_args, texcoord_fields, texture_probes};
 use super::variant::{feature_names, Variant};
-use super::{templates, INTERFACE_WGSL, LIGHTING_WGSL, SINCOS_WGSL};
-use crate::render_states::ShadeMode;
+use super::{templates, INTERFACE_WGSL, LIGHTING_WGSL, SAMPLING_WGSL, SINCOS_WGSL};
+use crate::program_library::ProgramKind;
+use crate::render::frame::texture_sets::Texturing;
+use crate::render_states::{LightingMode, ShadeMode};
 use crate::shader_program::ProgramSource;
 
 /// Lines of the prelude that [`compose`] puts before a program body.
@@ -16,7 +19,9 @@ pub fn prelude_lines() -> u32 {
         + 1
         + LIGHTING_WGSL.lines().count()
         + 1
-        + SINCOS_WGSL.lines().count()) as u32
+        + SINCOS_WGSL.lines().count()
+        + 1
+        + SAMPLING_WGSL.lines().count()) as u32
 }
 
 /// A preprocessor error: 1-based line in the text given to [`preprocess`] and a message.
@@ -85,7 +90,7 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         ShadeMode::Flat => "@interpolate(flat)",
     };
     let prelude = preprocess(
-        &format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}"),
+        &format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}\n{SAMPLING_WGSL}"),
         variant,
     )
     .map_err(|e| PreprocessError {
@@ -103,6 +108,17 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         })?;
         out.push_str(&entry_points);
     }
+    // Texture stages: lit programs only (other kinds ignore a Textures component).
+    let lit = source.kind == ProgramKind::Lit;
+    let t = if lit {
+        variant.texturing
+    } else {
+        Texturing::default()
+    };
+    out.push_str(&stage_functions(t));
+    if lit && variant.lighting == LightingMode::PerPixel {
+        out.push_str(&texture_probes(t));
+    }
     let sources = if variant.features.dynamic {
         "inst.sources".to_string()
     } else {
@@ -110,5 +126,9 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     };
     Ok(out
         .replace("@COLOR_INTERP", interp)
-        .replace("@SOURCES", &sources))
+        .replace("@SOURCES", &sources)
+        .replace("@TEXCOORD_FIELDS_AT_2", &texcoord_fields(t, 2, true))
+        .replace("@TEXCOORD_FIELDS_AT_5", &texcoord_fields(t, 5, false))
+        .replace("@LIT_TEXCOORD_ARGS", &texcoord_args(t, true))
+        .replace("@PIXEL_TEXCOORD_ARGS", &texcoord_args(t, false)))
 }

@@ -60,8 +60,14 @@ struct Instance {
     // this instance's wave sources: waves[wave_offset .. wave_offset + wave_count]
     wave_offset: u32,
     wave_count: u32,
+    // this instance's texture stages: stage_params[stage_offset + stage]
+    stage_offset: u32,
+    // the mesh's extra texture-coordinate sets (1..=7) in texcoords, per vertex
+    texcoord_base: u32,
+    texcoord_sets: u32,
     _pad0: u32,
     _pad1: u32,
+    _pad2: u32,
 };
 
 // One damped travelling wave in the instance's object space: a = (x, z, amplitude now,
@@ -108,6 +114,9 @@ struct Light {
 @group(0) @binding(3) var<storage, read> materials: array<MaterialData>;
 @group(0) @binding(4) var<storage, read> light_indices: array<u32>;
 @group(0) @binding(5) var<storage, read> waves: array<Wave>;
+// StageParams: sampling.wgsl (storage, not uniform: see FRAME_BINDING)
+@group(0) @binding(6) var<storage, read> stage_params: array<StageParams>;
+@group(0) @binding(7) var<storage, read> texcoords: array<vec4<f32>>;
 
 struct VertexInput {
     @location(0) position: vec3<f32>,
@@ -164,4 +173,26 @@ fn probe_position(input: VertexInput) -> vec4<f32> {
     let x = f32(index % width) + 0.5;
     let y = f32(index / width) + 0.5;
     return vec4<f32>(x * frame.viewport.z * 2.0 - 1.0, 1.0 - y * frame.viewport.w * 2.0, 0.5, 1.0);
+}
+
+// Texture-coordinate set `set` of `input`'s vertex: set 0 from the vertex stream as
+// (u, v, 0, 1), sets 1..7 from the mesh's extra sets; (0, 0, 0, 1) for a set it lacks.
+// (`set` is a WGSL reserved word.)
+fn vertex_texcoord(input: VertexInput, coord_set: u32) -> vec4<f32> {
+    if (coord_set == 0u) {
+        return vec4<f32>(input.texcoord, 0.0, 1.0);
+    }
+    let inst = instances[input.instance];
+    if (coord_set > inst.texcoord_sets) {
+        return vec4<f32>(0.0, 0.0, 0.0, 1.0);
+    }
+    let vertex = input.index - inst.base_vertex;
+    return texcoords[inst.texcoord_base + vertex * inst.texcoord_sets + coord_set - 1u];
+}
+
+// The texture coordinates texture stage `stage` of `input`'s instance reads
+// (D3DTSS_TEXCOORDINDEX).
+fn stage_texcoord(input: VertexInput, stage: u32) -> vec4<f32> {
+    let coord_set = stage_params[instances[input.instance].stage_offset + stage].texcoord;
+    return vertex_texcoord(input, coord_set);
 }

@@ -196,6 +196,18 @@ fn texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
     return saturate(vec4<f32>(rgb, color0.a));
 }
 
+// D3D9's default texture stages with a texture at stage 0: COLOROP MODULATE(TEXTURE,
+// CURRENT) on the saturated diffuse, ALPHAOP SELECTARG1(TEXTURE), the stage result
+// saturated, then colour1 added (SPECULARENABLE) and saturated.
+fn texture_stages_modulated(color0: vec4<f32>, color1: vec4<f32>, texel: vec4<f32>) -> vec4<f32> {
+    let stage0 = saturate(vec4<f32>(saturate(color0.rgb) * texel.rgb, texel.a));
+    var rgb = stage0.rgb;
+    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
+        rgb = rgb + color1.rgb;
+    }
+    return saturate(vec4<f32>(rgb, stage0.a));
+}
+
 // Per-pixel lighting's normal: the interpolated normal renormalised to the interpolated
 // length of the vertex normals (unit stays unit; scaled normals keep D3D9's scaling).
 fn pixel_normal(n: vec4<f32>) -> vec3<f32> {
@@ -267,12 +279,13 @@ struct LitOutput {
     @builtin(position) position: vec4<f32>,
     @location(0) @COLOR_INTERP color0: vec4<f32>,
     @location(1) @COLOR_INTERP color1: vec4<f32>,
+@TEXCOORD_FIELDS_AT_2
 };
 
 // The per-vertex outputs of an object-space vertex `position` / `normal` of `input`'s instance.
 fn lit_output(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitOutput {
     let l = light_object_vertex(input, position, normal);
-    return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1);
+    return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1 @LIT_TEXCOORD_ARGS);
 }
 #endif
 
@@ -288,6 +301,7 @@ struct PixelVertex {
     @location(2) @COLOR_INTERP color1: vec4<f32>,
     @location(3) @COLOR_INTERP color2: vec4<f32>,
     @location(4) @interpolate(flat) instance: u32,
+@TEXCOORD_FIELDS_AT_5
 };
 
 // The per-pixel outputs of an object-space vertex `position` / `normal` of `input`'s instance.
@@ -299,7 +313,7 @@ fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> P
         vec4<f32>(n, length_scaled(n)),
         vertex_color1(input),
         vertex_color2(input),
-        input.instance,
+        input.instance @PIXEL_TEXCOORD_ARGS
     );
 }
 

@@ -11,6 +11,7 @@ mod compose;
 pub mod pipeline_cache;
 pub mod pipelines;
 pub mod simple_pipeline;
+pub mod texturing;
 mod validate;
 mod variant;
 
@@ -30,6 +31,8 @@ pub const INTERFACE_WGSL: &str = include_str!("interface.wgsl");
 pub const LIGHTING_WGSL: &str = include_str!("lighting.wgsl");
 /// sin/cos modes of the water programs (part of the prelude).
 pub const SINCOS_WGSL: &str = include_str!("sincos.wgsl");
+/// The manual texture sampler (BORDER with any colour, MIRRORONCE; part of the prelude).
+pub const SAMPLING_WGSL: &str = include_str!("sampling.wgsl");
 /// The Ripple.vsh program body.
 pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
 /// The lit water program body.
@@ -96,6 +99,20 @@ mod tests {
     }
 
     #[test]
+    fn every_textured_variant_of_every_lit_program_validates() {
+        let library = ProgramLibrary::new();
+        let mut count = 0;
+        for (_, source) in library.iter() {
+            for variant in Variant::textured_samples() {
+                validate_variant(source, variant)
+                    .unwrap_or_else(|e| panic!("{} {}: {e}", source.name, variant.name()));
+                count += 1;
+            }
+        }
+        assert!(count >= 4 * 8 * 6 * 4, "{count}");
+    }
+
+    #[test]
     fn uniform_structs_match_their_rust_twins() {
         use crate::render::frame::raw::{FrameRaw, InstanceRaw, LightRaw, MaterialRaw};
         let module = validate_variant(
@@ -119,6 +136,10 @@ mod tests {
         assert_eq!(size_of("Instance"), std::mem::size_of::<InstanceRaw>());
         assert_eq!(size_of("MaterialData"), std::mem::size_of::<MaterialRaw>());
         assert_eq!(size_of("Light"), std::mem::size_of::<LightRaw>());
+        assert_eq!(
+            size_of("StageParams"),
+            std::mem::size_of::<crate::render::frame::raw::StageParamsRaw>()
+        );
     }
 
     #[test]
@@ -130,6 +151,7 @@ mod tests {
                     shade: ShadeMode::Gouraud,
                     lighting,
                     features: Features::ALL,
+                    texturing: Default::default(),
                 },
             )
         };

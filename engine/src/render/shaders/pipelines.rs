@@ -3,6 +3,7 @@
 
 use crate::program_library::SourceHash;
 use crate::render::frame::raw::VertexRaw;
+use crate::render::frame::texture_sets::Texturing;
 use crate::render::shaders::{self, Features, Variant};
 use crate::render_states::{CompareFunc, CullMode, LightingMode, RenderStates};
 
@@ -21,9 +22,9 @@ pub enum PassKind {
     Main,
     /// The vertex probe: every vertex as a point into two Rgba32Float targets.
     Probe,
-    /// G-buffer pass 0, 1 or 2: triangles with depth into two Rgba32Float targets
+    /// G-buffer pass 0..=4: triangles with depth into two Rgba32Float targets
     /// (0: camera-space position + draw id, normal + length; 1: colour1, colour2;
-    /// 2: the lit colour0, colour1).
+    /// 2: the lit colour0, colour1; 3 and 4: texture stage 0 / 1 coordinates and sample).
     GBuffer(u8),
 }
 
@@ -47,14 +48,21 @@ pub struct PipelineKey {
 }
 
 impl PipelineKey {
-    /// The main-pass key for a program with `features` under the scene's states.
-    pub fn main(program: SourceHash, features: Features, states: &RenderStates) -> Self {
+    /// The main-pass key for a program with `features` and `texturing` under the scene's
+    /// states.
+    pub fn main(
+        program: SourceHash,
+        features: Features,
+        texturing: Texturing,
+        states: &RenderStates,
+    ) -> Self {
         Self {
             program,
             variant: Variant {
                 shade: states.shade_mode,
                 lighting: states.lighting_mode,
                 features,
+                texturing,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
@@ -159,7 +167,7 @@ pub fn entry_points(pass: PassKind) -> (&'static str, &'static str) {
         PassKind::Probe => ("vs_probe", "fs_probe"),
         PassKind::GBuffer(i) => (
             "vs_main",
-            shaders::GBUFFER_ENTRY_POINTS[(i as usize).min(2)],
+            shaders::GBUFFER_ENTRY_POINTS[(i as usize).min(4)],
         ),
     }
 }

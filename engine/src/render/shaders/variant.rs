@@ -2,6 +2,7 @@
 //! mode and the specialisation [`Features`]). Every `#if NAME` the preprocessor knows is a
 //! row of [`FEATURE_TABLE`]; the variant's name and the preprocessor both read that table.
 
+use crate::render::frame::texture_sets::Texturing;
 use crate::render_states::{LightingMode, ShadeMode};
 
 /// Every shade mode a program is built for.
@@ -80,6 +81,9 @@ pub struct Variant {
     pub lighting: LightingMode,
     /// Specialisation features.
     pub features: Features,
+    /// The texture stages the layout binds and how each samples (always part of the key:
+    /// it fixes the bind group layout; untextured draws bind and sample nothing).
+    pub texturing: Texturing,
 }
 
 impl Variant {
@@ -90,6 +94,7 @@ impl Variant {
                 shade,
                 lighting,
                 features: Features::ALL,
+                texturing: Texturing::default(),
             })
         })
     }
@@ -144,6 +149,31 @@ impl Variant {
         out
     }
 
+    /// Textured forms of every [`Variant::all`] variant that cover each stage's code paths:
+    /// 1..=8 stages, all bound or every other one, sampled by wgpu's sampler, manually, or
+    /// alternating.
+    pub fn textured_samples() -> Vec<Variant> {
+        let mut out = Vec::new();
+        for stages in 1..=8u8 {
+            let all = ((1u16 << stages) - 1) as u8;
+            for bound in [all, all & 0b0101_0101] {
+                for manual in [0, all, all & 0b1010_1010] {
+                    for base in Self::all() {
+                        out.push(Variant {
+                            texturing: Texturing {
+                                stages,
+                                bound,
+                                manual,
+                            },
+                            ..base
+                        });
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// Whether feature `name` (an `#if` name of [`FEATURE_TABLE`]) is on in this variant;
     /// `None` for an unknown name.
     pub fn feature(&self, name: &str) -> Option<bool> {
@@ -172,6 +202,13 @@ impl Variant {
                 }
             }
             name.push_str(&format!("/src{:02x}", self.features.sources));
+        }
+        let t = self.texturing;
+        if t.stages > 0 {
+            name.push_str(&format!(
+                "/tex{}b{:02x}m{:02x}",
+                t.stages, t.bound, t.manual
+            ));
         }
         name
     }
@@ -203,6 +240,8 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("DYNAMIC", "", |v| v.features.dynamic),
     flag("COLOR1", "c1", |v| v.features.color1),
     flag("COLOR2", "c2", |v| v.features.color2),
+    flag("TEXTURED", "", |v| v.texturing.stages > 0),
+    flag("STAGE0", "", |v| v.texturing.stage0()),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

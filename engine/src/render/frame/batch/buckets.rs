@@ -16,8 +16,10 @@ use rustc_hash::FxHashMap;
 /// Marks an unused instance slot in the draw order.
 pub(super) const HOLE: u32 = u32::MAX;
 
-/// The persistent id of a bucket: its group's pipeline key and its mesh's id.
-type BucketId = (PipelineKey, u64);
+/// The id of a bucket: its group's pipeline key and its (mesh id, texture set). Texture
+/// sets are numbered per frame, so a bucket keeps its slots across frames while the
+/// frame's sets keep their order (always, when the textured entities do not change).
+type BucketId = (PipelineKey, super::groups::RankId);
 
 /// Where a bucket's instances live.
 #[derive(Clone, Copy, Debug)]

@@ -1,15 +1,20 @@
 //! Grouping: each object's pipeline group (program and vertex colour streams, which fix
-//! its pipeline key) and its mesh's rank (the mesh's index in first-seen order).
+//! its pipeline key) and its rank (the (mesh, texture set) pair's index in first-seen order).
 
 use crate::light::LightKind;
 use crate::render::frame::extract::{packed_sources, ExtractedFrame};
+use crate::render::frame::texture_sets::Texturing;
 use crate::render::shaders::pipelines::PipelineKey;
 use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
 use rustc_hash::FxHashMap;
 
-/// What decides an object's group: its program and whether its mesh has colour1, colour2.
-type GroupId = (ShaderProgram, bool, bool);
+/// What decides an object's group: its program, whether its mesh has colour1, colour2, and
+/// its texture stages' layout and sampling paths.
+pub(super) type GroupId = (ShaderProgram, bool, bool, Texturing);
+
+/// What decides an object's rank (its draw within a group): mesh id and texture set.
+pub(super) type RankId = (u64, u32);
 
 /// The grouping stage, with its scratch (maps and lists reused across frames).
 pub(super) struct Groups {
@@ -23,12 +28,12 @@ pub(super) struct Groups {
     sources: [u32; 4],
     /// The frame's features before the per-mesh ones (colours, sources).
     features: Features,
-    /// Rank of each mesh id.
-    ranks: FxHashMap<u64, u32>,
-    /// Recent (mesh id, rank) pairs skip the map (mesh ids start at 1).
-    recent: [(u64, u32); 4],
-    /// The mesh id of each rank (after [`Groups::finish_frame`]).
-    rank_meshes: Vec<u64>,
+    /// Rank of each (mesh id, texture set).
+    ranks: FxHashMap<RankId, u32>,
+    /// Recent (rank id, rank) pairs skip the map (mesh ids start at 1).
+    recent: [(RankId, u32); 4],
+    /// The rank id of each rank (after [`Groups::finish_frame`]).
+    rank_meshes: Vec<RankId>,
 }
 
 impl Default for Groups {
@@ -40,7 +45,7 @@ impl Default for Groups {
             sources: [0; 4],
             features: Features::ALL,
             ranks: FxHashMap::default(),
-            recent: [(0, 0); 4],
+            recent: [((0, 0), 0); 4],
             rank_meshes: Vec::new(),
         }
     }
@@ -54,7 +59,7 @@ impl Groups {
         self.keys.clear();
         self.last = None;
         self.ranks.clear();
-        self.recent = [(0, 0); 4];
+        self.recent = [((0, 0), 0); 4];
         let states = &frame.states;
         for (i, s) in self.sources.iter_mut().enumerate() {
             *s = packed_sources(states, i & 1 != 0, i & 2 != 0);
@@ -78,14 +83,12 @@ impl Groups {
     /// else every feature.
     pub fn group_of(
         &mut self,
-        program: ShaderProgram,
-        c1: bool,
-        c2: bool,
+        id: GroupId,
         specialise: bool,
-        main_key: &impl Fn(ShaderProgram, Features) -> PipelineKey,
+        main_key: &impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
     ) -> (u32, u32) {
+        let (program, c1, c2, texturing) = id;
         let sources = self.sources[c1 as usize | (c2 as usize) << 1];
-        let id = (program, c1, c2);
         if let Some((last, group)) = self.last {
             if last == id {
                 return (group, sources);
@@ -105,15 +108,15 @@ impl Groups {
             } else {
                 Features::ALL
             };
-            keys.push(main_key(program, features.normalized()));
+            keys.push(main_key(program, features.normalized(), texturing));
             next
         });
         self.last = Some((id, group));
         (group, sources)
     }
 
-    /// The rank of the mesh with this id (the next rank when new).
-    pub fn rank_of(&mut self, mesh: u64) -> u32 {
+    /// The rank of this (mesh id, texture set) (the next rank when new).
+    pub fn rank_of(&mut self, mesh: RankId) -> u32 {
         if let Some((_, rank)) = self.recent.iter().find(|(id, _)| *id == mesh) {
             return *rank;
         }
@@ -127,7 +130,7 @@ impl Groups {
     /// Ends the frame's lookups: fills the mesh id of each rank.
     pub fn finish_frame(&mut self) {
         self.rank_meshes.clear();
-        self.rank_meshes.resize(self.ranks.len(), 0);
+        self.rank_meshes.resize(self.ranks.len(), (0, 0));
         for (&mesh, &rank) in &self.ranks {
             self.rank_meshes[rank as usize] = mesh;
         }
@@ -138,8 +141,8 @@ impl Groups {
         &self.keys
     }
 
-    /// The mesh id of each rank.
-    pub fn rank_meshes(&self) -> &[u64] {
+    /// The (mesh id, texture set) of each rank.
+    pub fn rank_meshes(&self) -> &[RankId] {
         &self.rank_meshes
     }
 }

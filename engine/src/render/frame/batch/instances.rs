@@ -50,6 +50,7 @@ impl Batch {
                 _ => self.draws.push(DrawItem {
                     key: group_keys[st.group as usize],
                     mesh: frame.meshes[object.mesh as usize].clone(),
+                    texture_set: object.texture_set,
                     instances: i..i + 1,
                 }),
             }

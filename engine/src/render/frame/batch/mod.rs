@@ -29,6 +29,7 @@ use glam::{Mat3, Mat4};
 
 use crate::mesh::MeshData;
 use crate::render::frame::extract::{ExtractedFrame, ExtractedObject};
+use crate::render::frame::texture_sets::Texturing;
 use crate::render::shaders::pipelines::PipelineKey;
 use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
@@ -78,6 +79,8 @@ pub struct DrawItem {
     pub key: PipelineKey,
     /// The mesh every instance draws.
     pub mesh: Arc<MeshData>,
+    /// The texture set every instance binds ([`ExtractedFrame::texture_sets`]; 0: none).
+    pub texture_set: u32,
     /// Instance range in [`Batch::instances`].
     pub instances: Range<u32>,
 }
@@ -158,8 +161,12 @@ pub struct Batcher {
     lights: lights::LightCuller,
     groups: groups::Groups,
     buckets: buckets::Buckets,
+    /// The texturing of each of the frame's texture sets.
+    texturings: Vec<Texturing>,
     /// Entities whose derived data was recomputed in the last batch.
     pub recomputed: usize,
+    /// Whether the device has wgpu's CLAMP_TO_BORDER (else BORDER samples manually).
+    pub border_native: bool,
 }
 
 impl Batcher {
@@ -169,9 +176,10 @@ impl Batcher {
         &mut self,
         frame: &ExtractedFrame,
         options: RenderOptions,
-        main_key: impl Fn(ShaderProgram, Features) -> PipelineKey,
+        main_key: impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
     ) -> &Batch {
         self.out.reset(frame.lights.len());
+        self.texturings.clear();
         self.order.clear();
         self.staged.clear();
         self.derived.begin_frame(frame);
@@ -205,7 +213,7 @@ impl Batcher {
         &mut self,
         frame: &ExtractedFrame,
         options: RenderOptions,
-        main_key: &impl Fn(ShaderProgram, Features) -> PipelineKey,
+        main_key: &impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
     ) {
         let planes = cull::frustum_planes_of(frame);
         let grouped = options.batching && frame.states.z_enable;
@@ -233,10 +241,13 @@ impl Batcher {
                 .list_for(culling_sphere, &mut self.out.light_indices);
             self.out.light_refs += light_count as usize;
             let (c1, c2) = (mesh.has_color1, mesh.has_color2);
-            let (group, sources) =
-                self.groups
-                    .group_of(object.program, c1, c2, options.specialisation, main_key);
-            let rank = self.groups.rank_of(mesh.id());
+            let texturing = self.texturing(frame, object.texture_set);
+            let (group, sources) = self.groups.group_of(
+                (object.program, c1, c2, texturing),
+                options.specialisation,
+                main_key,
+            );
+            let rank = self.groups.rank_of((mesh.id(), object.texture_set));
             let sort_key = if grouped {
                 ((group as u64) << 56) | ((rank as u64) << 32) | index as u64
             } else {
@@ -263,6 +274,23 @@ impl Batcher {
                 },
             });
         }
+    }
+}
+
+impl Batcher {
+    /// The texturing of texture set `set` (cached per set for the frame).
+    fn texturing(&mut self, frame: &ExtractedFrame, set: u32) -> Texturing {
+        if set == 0 {
+            return Texturing::default();
+        }
+        let set = set as usize;
+        if self.texturings.len() != frame.texture_sets.len() {
+            let border = self.border_native;
+            self.texturings.clear();
+            self.texturings
+                .extend(frame.texture_sets.iter().map(|s| s.texturing(border)));
+        }
+        self.texturings[set]
     }
 }
 

@@ -31,4 +31,16 @@ fn fs_gbuffer2(input: PixelVertex) -> GBufferTargets {
     let l = lit_pixel(input);
     return GBufferTargets(l.color0, l.color1);
 }
+
+// Texture probes: stage 0's (fs_gbuffer3) and stage 1's (fs_gbuffer4) interpolated
+// texture coordinates and sampled value (zeros where the stage is not bound).
+@fragment
+fn fs_gbuffer3(input: PixelVertex) -> GBufferTargets {
+    return texture_probe0(input);
+}
+
+@fragment
+fn fs_gbuffer4(input: PixelVertex) -> GBufferTargets {
+    return texture_probe1(input);
+}
 #endif

@@ -1,0 +1,182 @@
+//! The frame's distinct texture sets: what each drawn entity's [`Textures`] component binds,
+//! deduplicated by value (textures by identity, sampler states by bits), so entities that
+//! share textures share a bind group and a draw. Set 0 is the empty set (no textures).
+
+use std::sync::Arc;
+
+use crate::sampler::{SamplerStates, TextureAddress, Textures, MAX_TEXTURE_STAGES};
+use crate::texture::TextureData;
+use rustc_hash::FxHashMap;
+
+/// One bound stage of a texture set.
+#[derive(Clone, Debug)]
+pub struct ExtractedStage {
+    /// The stage, 0..=7.
+    pub stage: u32,
+    /// The texture.
+    pub texture: Arc<TextureData>,
+    /// Its sampler states.
+    pub sampler: SamplerStates,
+    /// The texture-coordinate set it reads.
+    pub texcoord_index: u32,
+}
+
+/// A distinct set of bound stages.
+#[derive(Clone, Debug, Default)]
+pub struct ExtractedTextureSet {
+    /// The bound stages, in stage order.
+    pub stages: Vec<ExtractedStage>,
+}
+
+impl ExtractedTextureSet {
+    /// Stages up to the last bound one.
+    pub fn stage_count(&self) -> u32 {
+        self.stages.last().map_or(0, |s| s.stage + 1)
+    }
+
+    /// The shader's texturing for this set: which stages are bound and which need the
+    /// manual sampler (`border_native`: the device has wgpu's CLAMP_TO_BORDER).
+    pub fn texturing(&self, border_native: bool) -> Texturing {
+        let mut t = Texturing {
+            stages: self.stage_count() as u8,
+            ..Texturing::default()
+        };
+        for s in &self.stages {
+            t.bound |= 1 << s.stage;
+            if needs_manual(&s.sampler, border_native) {
+                t.manual |= 1 << s.stage;
+            }
+        }
+        t
+    }
+}
+
+/// What of the texture stages changes a pipeline: how many stages its layout binds, which
+/// are bound (an unbound stage below the last reads a 1x1 dummy and its operation reduces
+/// to CURRENT), and which sample through the manual sampler (`sampling.wgsl`) rather than
+/// wgpu's sampler.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Texturing {
+    /// Stages in the layout, 0..=8.
+    pub stages: u8,
+    /// Bit `s`: stage `s` has a texture.
+    pub bound: u8,
+    /// Bit `s`: stage `s` samples manually.
+    pub manual: u8,
+}
+
+impl Texturing {
+    /// Whether stage 0 has a texture (its MODULATE then applies).
+    pub fn stage0(&self) -> bool {
+        self.bound & 1 != 0
+    }
+}
+
+/// The border colours wgpu's ClampToBorder offers (transparent black, opaque black, opaque
+/// white); any other BORDERCOLOR is emulated.
+pub fn native_border(c: glam::Vec4) -> Option<wgpu::SamplerBorderColor> {
+    use wgpu::SamplerBorderColor as B;
+    match c.to_array() {
+        [0.0, 0.0, 0.0, 0.0] => Some(B::TransparentBlack),
+        [0.0, 0.0, 0.0, 1.0] => Some(B::OpaqueBlack),
+        [1.0, 1.0, 1.0, 1.0] => Some(B::OpaqueWhite),
+        _ => None,
+    }
+}
+
+/// Whether a stage's states need the manual sampler: MIRRORONCE (no wgpu mode) or BORDER
+/// with a colour wgpu lacks or on a device without CLAMP_TO_BORDER (GL). U and V decide
+/// (W is for volume and cube textures).
+pub fn needs_manual(s: &SamplerStates, border_native: bool) -> bool {
+    [s.address_u, s.address_v].iter().any(|m| match m {
+        TextureAddress::MirrorOnce => true,
+        TextureAddress::Border => !border_native || native_border(s.border_color).is_none(),
+        _ => false,
+    })
+}
+
+/// The dedupe key of a stage: stage, texture id, sampler state bits, texcoord index.
+pub(crate) type StageKey = (u32, u64, [u32; 13], u32);
+
+/// The bits of sampler states (for hashing: equal bits, equal sampling).
+pub fn sampler_bits(s: &SamplerStates) -> [u32; 13] {
+    let c = s.border_color.to_array().map(f32::to_bits);
+    [
+        s.address_u.code(),
+        s.address_v.code(),
+        s.address_w.code(),
+        c[0],
+        c[1],
+        c[2],
+        c[3],
+        s.mag_filter.code(),
+        s.min_filter.code(),
+        s.mip_filter.code(),
+        s.mip_lod_bias.to_bits(),
+        s.max_mip_level,
+        s.max_anisotropy,
+    ]
+}
+
+/// Dedupes the frame's texture sets (set 0 is the empty set).
+pub(crate) struct TextureSetInterner<'a> {
+    sets: &'a mut Vec<ExtractedTextureSet>,
+    index: &'a mut FxHashMap<Vec<StageKey>, u32>,
+    key: Vec<StageKey>,
+}
+
+impl<'a> TextureSetInterner<'a> {
+    pub(crate) fn new(
+        sets: &'a mut Vec<ExtractedTextureSet>,
+        index: &'a mut FxHashMap<Vec<StageKey>, u32>,
+    ) -> Self {
+        sets.clear();
+        index.clear();
+        sets.push(ExtractedTextureSet::default());
+        Self {
+            sets,
+            index,
+            key: Vec::with_capacity(MAX_TEXTURE_STAGES),
+        }
+    }
+
+    /// The index of `textures`' set (0 for none or no bound stage).
+    pub(crate) fn index_of(&mut self, textures: Option<&Textures>) -> u32 {
+        let Some(textures) = textures else { return 0 };
+        self.key.clear();
+        for (i, stage) in textures.stages.iter().enumerate() {
+            if let Some(s) = stage {
+                self.key.push((
+                    i as u32,
+                    s.texture.id(),
+                    sampler_bits(&s.sampler),
+                    s.texcoord_index,
+                ));
+            }
+        }
+        if self.key.is_empty() {
+            return 0;
+        }
+        if let Some(&i) = self.index.get(&self.key) {
+            return i;
+        }
+        let i = self.sets.len() as u32;
+        self.sets.push(ExtractedTextureSet {
+            stages: textures
+                .stages
+                .iter()
+                .enumerate()
+                .filter_map(|(i, s)| {
+                    s.as_ref().map(|s| ExtractedStage {
+                        stage: i as u32,
+                        texture: s.texture.0.clone(),
+                        sampler: s.sampler,
+                        texcoord_index: s.texcoord_index,
+                    })
+                })
+                .collect(),
+        });
+        self.index.insert(self.key.clone(), i);
+        i
+    }
+}

@@ -1,0 +1,130 @@
+//! The GPU forms of the frame's texturing: each texture set's stage blocks
+//! ([`StageParamsRaw`]) and the drawn meshes' extra texture-coordinate sets, with what each
+//! draw's instances point at.
+
+use rustc_hash::FxHashMap;
+
+use crate::render::frame::batch::Batch;
+use crate::render::frame::extract::ExtractedFrame;
+use crate::render::frame::raw::StageParamsRaw;
+use crate::render::frame::texture_sets::ExtractedStage;
+use crate::sampler::{SamplerStates, TextureFilter};
+
+/// Where a draw's instances find their texturing data.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawTexturing {
+    /// First stage block of the draw's texture set.
+    pub stage_offset: u32,
+    /// First value of the mesh's extra texture-coordinate sets.
+    pub texcoord_base: u32,
+    /// Number of extra sets (sets 1..) of the mesh.
+    pub texcoord_sets: u32,
+}
+
+/// The texturing arrays of one frame, rebuilt into the same allocations.
+#[derive(Default)]
+pub struct TextureStaging {
+    /// Stage blocks of every texture set, set after set.
+    pub stage_params: Vec<StageParamsRaw>,
+    /// Extra texture-coordinate sets of the drawn meshes (vertex-major: all sets of vertex
+    /// 0, then vertex 1, ...).
+    pub texcoords: Vec<[f32; 4]>,
+    /// Per draw of the batch: where its instances look.
+    pub draws: Vec<DrawTexturing>,
+    set_offsets: Vec<u32>,
+    mesh_bases: FxHashMap<u64, u32>,
+}
+
+impl TextureStaging {
+    /// Builds the arrays for `frame` and `batch`.
+    pub fn build(&mut self, frame: &ExtractedFrame, batch: &Batch) {
+        self.stage_params.clear();
+        self.set_offsets.clear();
+        for set in &frame.texture_sets {
+            self.set_offsets.push(self.stage_params.len() as u32);
+            for s in 0..set.stage_count() {
+                let bound = set.stages.iter().find(|st| st.stage == s);
+                self.stage_params
+                    .push(bound.map_or_else(|| unbound_stage(s), stage_params_raw));
+            }
+        }
+        self.texcoords.clear();
+        self.mesh_bases.clear();
+        self.draws.clear();
+        for draw in &batch.draws {
+            let mesh = &draw.mesh;
+            let sets = mesh.texcoord_sets.len() as u32;
+            let texcoord_base = if sets == 0 {
+                0
+            } else {
+                let texcoords = &mut self.texcoords;
+                *self.mesh_bases.entry(mesh.id()).or_insert_with(|| {
+                    let base = texcoords.len() as u32;
+                    for v in 0..mesh.vertices.len() {
+                        texcoords.extend(mesh.texcoord_sets.iter().map(|s| s.read(v).to_array()));
+                    }
+                    base
+                })
+            };
+            self.draws.push(DrawTexturing {
+                stage_offset: self.set_offsets[draw.texture_set as usize],
+                texcoord_base,
+                texcoord_sets: sets,
+            });
+        }
+        if self.stage_params.is_empty() {
+            // a storage binding may not be empty
+            self.stage_params.push(StageParamsRaw::default());
+        }
+        if self.texcoords.is_empty() {
+            self.texcoords.push([0.0; 4]);
+        }
+    }
+}
+
+/// Address codes u | v << 4 | w << 8 and filter codes mag | min << 4 | mip << 8.
+fn codes(s: &SamplerStates) -> (u32, u32) {
+    (
+        s.address_u.code() | s.address_v.code() << 4 | s.address_w.code() << 8,
+        s.mag_filter.code() | s.min_filter.code() << 4 | s.mip_filter.code() << 8,
+    )
+}
+
+/// The stage block of a bound stage.
+pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
+    let t = &stage.texture;
+    let s = &stage.sampler;
+    let (address, filter) = codes(s);
+    let last = t.level_count().saturating_sub(1);
+    StageParamsRaw {
+        border: s.border_color.to_array(),
+        size: [
+            t.width() as f32,
+            t.height() as f32,
+            t.level_count() as f32,
+            s.effective_bias(),
+        ],
+        texcoord: stage.texcoord_index,
+        address,
+        filters: filter,
+        max_level: if s.mip_filter == TextureFilter::None {
+            0
+        } else {
+            s.max_mip_level.min(last)
+        },
+    }
+}
+
+/// The block of an unbound stage below the last bound one (its 1x1 dummy, default states,
+/// its own texture-coordinate set).
+fn unbound_stage(stage: u32) -> StageParamsRaw {
+    let (address, filter) = codes(&SamplerStates::default());
+    StageParamsRaw {
+        border: [0.0; 4],
+        size: [1.0, 1.0, 1.0, 0.0],
+        texcoord: stage,
+        address,
+        filters: filter,
+        max_level: 0,
+    }
+}

@@ -1,0 +1,463 @@
+//! `TextureCache`: every texture's GPU copy (uploaded once per texture, freed when its last
+//! handle goes), wgpu samplers per distinct D3D9 sampler state, the bind group layout of
+//! each stage count (group 1: texture at binding `2s`, sampler at `2s + 1`) and one bind
+//! group per texture set.
+//!
+//! Formats: RGBA8 UNORM and SNORM as they are; RGBA32F as Rgba32Float where the adapter
+//! filters it (FLOAT32_FILTERABLE), else as Rgba16Float (11-bit mantissa); BC1/2/3 uploaded
+//! compressed where the device has TEXTURE_COMPRESSION_BC and level 0 is a whole number of
+//! 4x4 blocks (wgpu's rule), else decoded to RGBA8 on the CPU (`force_cpu_decode` takes
+//! that path on any adapter, to test that both agree).
+//!
+//! Sampler mapping (D3D9 -> wgpu): POINT -> Nearest, LINEAR -> Linear; ANISOTROPIC with
+//! MAXANISOTROPY > 1 and MIPFILTER LINEAR -> all three filters Linear with that
+//! anisotropy clamp (wgpu's only anisotropic form); ANISOTROPIC otherwise -> Linear.
+//! MIPFILTER NONE -> nearest mip with the LOD clamped to [0, 0.25] (level 0 only, and
+//! minification still chosen when the LOD is positive: Vulkan's documented emulation);
+//! MAXMIPLEVEL -> the minimum LOD clamp. WRAP/MIRROR/CLAMP -> Repeat/MirrorRepeat/
+//! ClampToEdge; BORDER with a colour wgpu offers -> ClampToBorder; other BORDER colours
+//! and MIRRORONCE sample manually (the stage's sampler then goes unused).
+
+use std::sync::{Arc, Weak};
+
+use rustc_hash::FxHashMap;
+
+use crate::error::RenderError;
+use crate::render::frame::texture_sets::{native_border, ExtractedTextureSet};
+use crate::sampler::{SamplerStates, TextureAddress, TextureFilter, MAX_TEXTURE_STAGES};
+use crate::texture::{TexelFormat, TextureData};
+
+/// What the device offers for textures.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TextureCaps {
+    /// TEXTURE_COMPRESSION_BC is enabled.
+    pub bc: bool,
+    /// ADDRESS_MODE_CLAMP_TO_BORDER is enabled.
+    pub border: bool,
+    /// FLOAT32_FILTERABLE is enabled.
+    pub float32_filterable: bool,
+    /// `max_texture_dimension_2d`.
+    pub max_side: u32,
+}
+
+impl TextureCaps {
+    /// The optional features the engine asks for where the adapter has them.
+    pub const WANTED: wgpu::Features = wgpu::Features::TEXTURE_COMPRESSION_BC
+        .union(wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER)
+        .union(wgpu::Features::FLOAT32_FILTERABLE);
+
+    /// The caps of a device.
+    pub fn of(device: &wgpu::Device) -> Self {
+        let f = device.features();
+        Self {
+            bc: f.contains(wgpu::Features::TEXTURE_COMPRESSION_BC),
+            border: f.contains(wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER),
+            float32_filterable: f.contains(wgpu::Features::FLOAT32_FILTERABLE),
+            max_side: device.limits().max_texture_dimension_2d,
+        }
+    }
+}
+
+/// The wgpu sampler of a stage, by value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct SamplerKey {
+    address: [u8; 3],
+    filters: [u8; 3],
+    /// LOD clamp as f32 bits (min, max).
+    lod: [u32; 2],
+    anisotropy: u16,
+    border: Option<u8>,
+}
+
+/// One resident texture.
+struct GpuTexture {
+    data: Weak<TextureData>,
+    view: wgpu::TextureView,
+}
+
+/// The cache (see the module docs).
+pub struct TextureCache {
+    caps: TextureCaps,
+    /// Decode BC on the CPU even where the device samples it.
+    pub force_cpu_decode: bool,
+    textures: FxHashMap<u64, GpuTexture>,
+    samplers: FxHashMap<SamplerKey, wgpu::Sampler>,
+    bind_groups: FxHashMap<Vec<(u64, SamplerKey)>, wgpu::BindGroup>,
+    layouts: Vec<wgpu::BindGroupLayout>,
+    dummy: wgpu::TextureView,
+    uploads: usize,
+}
+
+impl TextureCache {
+    /// An empty cache for `device`, with the layouts of 1..=8 stages and a 1x1 white dummy
+    /// texture for unbound stages below the last bound one.
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
+        let layouts = (1..=MAX_TEXTURE_STAGES)
+            .map(|n| stage_layout(device, n))
+            .collect();
+        let dummy = upload(
+            device,
+            queue,
+            wgpu::TextureFormat::Rgba8Unorm,
+            &[(1, 1, vec![255; 4])],
+            "unbound stage",
+        );
+        Self {
+            caps: TextureCaps::of(device),
+            force_cpu_decode: false,
+            textures: FxHashMap::default(),
+            samplers: FxHashMap::default(),
+            bind_groups: FxHashMap::default(),
+            layouts,
+            dummy,
+            uploads: 0,
+        }
+    }
+
+    /// The device's texture caps.
+    pub fn caps(&self) -> TextureCaps {
+        self.caps
+    }
+
+    /// The group-1 layout of `stages` stages (1..=8).
+    pub fn layout(&self, stages: usize) -> &wgpu::BindGroupLayout {
+        &self.layouts[stages.clamp(1, MAX_TEXTURE_STAGES) - 1]
+    }
+
+    /// Textures uploaded so far (a shared texture counts once).
+    pub fn uploads(&self) -> usize {
+        self.uploads
+    }
+
+    /// Textures resident now.
+    pub fn resident(&self) -> usize {
+        self.textures.len()
+    }
+
+    /// Forgets textures no handle holds any more, and the bind groups that used them.
+    pub fn prune(&mut self) {
+        let before = self.textures.len();
+        self.textures.retain(|_, t| t.data.strong_count() > 0);
+        if self.textures.len() != before {
+            let live = &self.textures;
+            self.bind_groups
+                .retain(|key, _| key.iter().all(|(id, _)| *id == 0 || live.contains_key(id)));
+        }
+    }
+
+    /// The bind group of a texture set (uploading its textures on first use).
+    pub fn bind_group(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        set: &ExtractedTextureSet,
+    ) -> Result<wgpu::BindGroup, RenderError> {
+        let count = set.stage_count() as usize;
+        let mut key = Vec::with_capacity(count);
+        for s in 0..count as u32 {
+            match set.stages.iter().find(|st| st.stage == s) {
+                Some(st) => {
+                    self.ensure(device, queue, &st.texture)?;
+                    key.push((
+                        st.texture.id(),
+                        sampler_key(&st.sampler, &st.texture, self.caps.border),
+                    ));
+                }
+                None => key.push((0, sampler_key(&SamplerStates::default(), &Dummy1x1, false))),
+            }
+        }
+        if let Some(group) = self.bind_groups.get(&key) {
+            return Ok(group.clone());
+        }
+        for (_, k) in &key {
+            self.samplers
+                .entry(*k)
+                .or_insert_with(|| make_sampler(device, k));
+        }
+        let mut entries = Vec::with_capacity(2 * count);
+        for (s, (id, k)) in key.iter().enumerate() {
+            let view = if *id == 0 {
+                &self.dummy
+            } else {
+                &self.textures[id].view
+            };
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 * s as u32,
+                resource: wgpu::BindingResource::TextureView(view),
+            });
+            entries.push(wgpu::BindGroupEntry {
+                binding: 2 * s as u32 + 1,
+                resource: wgpu::BindingResource::Sampler(&self.samplers[k]),
+            });
+        }
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("texture stages"),
+            layout: self.layout(count),
+            entries: &entries,
+        });
+        self.bind_groups.insert(key, group.clone());
+        Ok(group)
+    }
+
+    /// Makes `texture` resident.
+    fn ensure(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        texture: &Arc<TextureData>,
+    ) -> Result<(), RenderError> {
+        if self.textures.contains_key(&texture.id()) {
+            return Ok(());
+        }
+        let (w, h) = (texture.width(), texture.height());
+        if w > self.caps.max_side || h > self.caps.max_side {
+            return Err(RenderError::TextureTooLarge {
+                source_name: texture.source.clone(),
+                width: w,
+                height: h,
+                limit: self.caps.max_side,
+            });
+        }
+        let (format, levels) = gpu_levels(texture, self.caps, self.force_cpu_decode)?;
+        let view = upload(device, queue, format, &levels, &texture.source);
+        self.textures.insert(
+            texture.id(),
+            GpuTexture {
+                data: Arc::downgrade(texture),
+                view,
+            },
+        );
+        self.uploads += 1;
+        Ok(())
+    }
+}
+
+/// Stand-in for the sampler key of an unbound stage (1 level).
+struct Dummy1x1;
+
+/// What a sampler key needs of a texture: its level count.
+trait Levels {
+    fn levels(&self) -> u32;
+}
+
+impl Levels for Dummy1x1 {
+    fn levels(&self) -> u32 {
+        1
+    }
+}
+
+impl Levels for Arc<TextureData> {
+    fn levels(&self) -> u32 {
+        self.level_count()
+    }
+}
+
+/// The wgpu format and the level data (width, height, bytes) a texture uploads as.
+fn gpu_levels(
+    t: &TextureData,
+    caps: TextureCaps,
+    force_cpu_decode: bool,
+) -> Result<(wgpu::TextureFormat, Vec<(u32, u32, Vec<u8>)>), crate::texture::TextureError> {
+    use wgpu::TextureFormat as F;
+    let levels = |t: &TextureData| {
+        t.levels
+            .iter()
+            .map(|l| (l.width, l.height, l.data.clone()))
+            .collect()
+    };
+    let blocks_whole = t.width() % 4 == 0 && t.height() % 4 == 0;
+    Ok(match t.format {
+        TexelFormat::Rgba8Unorm => (F::Rgba8Unorm, levels(t)),
+        TexelFormat::Rgba8Snorm => (F::Rgba8Snorm, levels(t)),
+        TexelFormat::Rgba32Float if caps.float32_filterable => (F::Rgba32Float, levels(t)),
+        TexelFormat::Rgba32Float => (F::Rgba16Float, half_levels(t)),
+        TexelFormat::Bc1 | TexelFormat::Bc2 | TexelFormat::Bc3
+            if caps.bc && !force_cpu_decode && blocks_whole =>
+        {
+            let f = match t.format {
+                TexelFormat::Bc1 => F::Bc1RgbaUnorm,
+                TexelFormat::Bc2 => F::Bc2RgbaUnorm,
+                _ => F::Bc3RgbaUnorm,
+            };
+            (f, levels(t))
+        }
+        TexelFormat::Bc1 | TexelFormat::Bc2 | TexelFormat::Bc3 => {
+            (F::Rgba8Unorm, levels(&t.decoded()?))
+        }
+    })
+}
+
+/// RGBA32F levels as RGBA16F bytes (round to nearest even).
+fn half_levels(t: &TextureData) -> Vec<(u32, u32, Vec<u8>)> {
+    t.levels
+        .iter()
+        .map(|l| {
+            let bytes = l
+                .data
+                .chunks_exact(4)
+                .flat_map(|c| {
+                    let f = f32::from_le_bytes([c[0], c[1], c[2], c[3]]);
+                    half::f16::from_f32(f).to_le_bytes()
+                })
+                .collect();
+            (l.width, l.height, bytes)
+        })
+        .collect()
+}
+
+/// Creates a texture with `levels` and returns its view (all levels).
+fn upload(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    format: wgpu::TextureFormat,
+    levels: &[(u32, u32, Vec<u8>)],
+    label: &str,
+) -> wgpu::TextureView {
+    let (w, h) = (levels[0].0, levels[0].1);
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d {
+            width: w,
+            height: h,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: levels.len() as u32,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    let (bw, bh) = format.block_dimensions();
+    let block_bytes = format.block_copy_size(None).unwrap_or(4);
+    for (mip, (lw, lh, data)) in levels.iter().enumerate() {
+        let (cols, rows) = (lw.div_ceil(bw), lh.div_ceil(bh));
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: mip as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            data,
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(cols * block_bytes),
+                rows_per_image: Some(rows),
+            },
+            // the physical size: a whole number of blocks
+            wgpu::Extent3d {
+                width: cols * bw,
+                height: rows * bh,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+    texture.create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+/// The group-1 layout of `n` stages.
+fn stage_layout(device: &wgpu::Device, n: usize) -> wgpu::BindGroupLayout {
+    let mut entries = Vec::with_capacity(2 * n);
+    for s in 0..n as u32 {
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: 2 * s,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        });
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: 2 * s + 1,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        });
+    }
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("texture stages"),
+        entries: &entries,
+    })
+}
+
+/// The wgpu sampler key of D3D9 states on a texture (see the module docs).
+fn sampler_key(s: &SamplerStates, t: &impl Levels, border_ok: bool) -> SamplerKey {
+    let border = [s.address_u, s.address_v, s.address_w]
+        .contains(&TextureAddress::Border)
+        .then(|| native_border(s.border_color))
+        .flatten()
+        .filter(|_| border_ok);
+    let address = [s.address_u, s.address_v, s.address_w].map(|m| match m {
+        TextureAddress::Wrap => 0,
+        TextureAddress::Mirror => 1,
+        TextureAddress::Border if border.is_some() => 3,
+        TextureAddress::Clamp | TextureAddress::Border | TextureAddress::MirrorOnce => 2,
+    });
+    let aniso = [s.mag_filter, s.min_filter].contains(&TextureFilter::Anisotropic)
+        && s.max_anisotropy > 1
+        && s.mip_filter == TextureFilter::Linear;
+    let linear = |f: TextureFilter| u8::from(aniso || f != TextureFilter::Point);
+    let lod = if s.mip_filter == TextureFilter::None {
+        [0.0f32, 0.25]
+    } else {
+        [s.max_mip_level.min(t.levels() - 1) as f32, 32.0]
+    };
+    SamplerKey {
+        address,
+        filters: [
+            linear(s.mag_filter),
+            linear(s.min_filter),
+            u8::from(aniso || s.mip_filter == TextureFilter::Linear),
+        ],
+        lod: lod.map(f32::to_bits),
+        anisotropy: if aniso { s.max_anisotropy as u16 } else { 1 },
+        border: border.map(|b| b as u8),
+    }
+}
+
+fn make_sampler(device: &wgpu::Device, k: &SamplerKey) -> wgpu::Sampler {
+    let address = |a: u8| match a {
+        0 => wgpu::AddressMode::Repeat,
+        1 => wgpu::AddressMode::MirrorRepeat,
+        3 => wgpu::AddressMode::ClampToBorder,
+        _ => wgpu::AddressMode::ClampToEdge,
+    };
+    let filter = |f: u8| {
+        if f == 0 {
+            wgpu::FilterMode::Nearest
+        } else {
+            wgpu::FilterMode::Linear
+        }
+    };
+    let mip = if k.filters[2] == 0 {
+        wgpu::MipmapFilterMode::Nearest
+    } else {
+        wgpu::MipmapFilterMode::Linear
+    };
+    let border = k.border.map(|b| match b {
+        b if b == wgpu::SamplerBorderColor::OpaqueBlack as u8 => {
+            wgpu::SamplerBorderColor::OpaqueBlack
+        }
+        b if b == wgpu::SamplerBorderColor::OpaqueWhite as u8 => {
+            wgpu::SamplerBorderColor::OpaqueWhite
+        }
+        _ => wgpu::SamplerBorderColor::TransparentBlack,
+    });
+    device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("d3d9 sampler"),
+        address_mode_u: address(k.address[0]),
+        address_mode_v: address(k.address[1]),
+        address_mode_w: address(k.address[2]),
+        mag_filter: filter(k.filters[0]),
+        min_filter: filter(k.filters[1]),
+        mipmap_filter: mip,
+        lod_min_clamp: f32::from_bits(k.lod[0]),
+        lod_max_clamp: f32::from_bits(k.lod[1]),
+        compare: None,
+        anisotropy_clamp: k.anisotropy,
+        border_color: border,
+    })
+}

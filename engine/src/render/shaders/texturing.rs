@@ -1,0 +1,109 @@
+//! The texture stages' WGSL, generated per [`Texturing`]: for each stage of the layout a
+//! texture and sampler binding in group 1 (bindings `2s`, `2s + 1`), its interpolated
+//! texture coordinates in the vertex outputs, and `sample_stage{s}`: wgpu's sampler
+//! (`textureSampleGrad`, with MIPMAPLODBIAS applied as a 2^bias scale of the derivatives,
+//! which adds exactly `bias` to the LOD) or the manual sampler of `sampling.wgsl` (BORDER
+//! with any colour, MIRRORONCE). Untextured variants get none of it: their placeholders
+//! become empty, so their code is what it was before textures existed.
+
+use std::fmt::Write;
+
+use crate::render::frame::texture_sets::Texturing;
+
+/// Most texture stages a layout binds (D3D9's 8).
+pub const MAX_STAGES: u8 = crate::sampler::MAX_TEXTURE_STAGES as u8;
+
+/// The vertex-output fields of the stages' texture coordinates (`texcoord{s}` from
+/// location `first`), and with `instance` a flat `tex_instance` after them.
+pub fn texcoord_fields(t: Texturing, first: u32, instance: bool) -> String {
+    let mut out = String::new();
+    for s in 0..t.stages as u32 {
+        let _ = writeln!(
+            out,
+            "    @location({}) @interpolate(perspective, center) texcoord{s}: vec4<f32>,",
+            first + s
+        );
+    }
+    if instance && t.stages > 0 {
+        let _ = writeln!(
+            out,
+            "    @location({}) @interpolate(flat) tex_instance: u32,",
+            first + t.stages as u32
+        );
+    }
+    out
+}
+
+/// The constructor arguments that fill [`texcoord_fields`] (each with a leading comma).
+pub fn texcoord_args(t: Texturing, instance: bool) -> String {
+    let mut out = String::new();
+    for s in 0..t.stages {
+        let _ = write!(out, ", stage_texcoord(input, {s}u)");
+    }
+    if instance && t.stages > 0 {
+        out.push_str(", input.instance");
+    }
+    out
+}
+
+/// The bindings and `sample_stage{s}` functions of every stage of the layout.
+pub fn stage_functions(t: Texturing) -> String {
+    let mut out = String::new();
+    for s in 0..t.stages {
+        let manual = t.manual & (1 << s) != 0;
+        let _ = write!(
+            out,
+            "
+@group(1) @binding({tb}) var stage{s}_texture: texture_2d<f32>;
+@group(1) @binding({sb}) var stage{s}_sampler: sampler;
+
+// Stage {s}'s texel at `texcoord` ({how}).
+fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
+    let uv = texcoord.xy;
+    let ddx = dpdx(uv);
+    let ddy = dpdy(uv);
+    let p = stage_params[instances[instance].stage_offset + {s}u];
+{body}}}
+",
+            tb = 2 * s as u32,
+            sb = 2 * s as u32 + 1,
+            how = if manual {
+                "manual sampler: sampling.wgsl"
+            } else {
+                "wgpu's sampler; MIPMAPLODBIAS as a 2^bias scale of the footprint"
+            },
+            body = if manual {
+                format!("    return sample_manual(stage{s}_texture, uv, ddx, ddy, p);\n")
+            } else {
+                format!(
+                    "    let scale = exp2(p.size.w);\n    return textureSampleGrad(stage{s}_texture, \
+                     stage{s}_sampler, uv, ddx * scale, ddy * scale);\n"
+                )
+            },
+        );
+    }
+    out
+}
+
+/// The G-buffer's texture probes `texture_probe0` / `texture_probe1` (per-pixel variants of
+/// lit programs): the stage's interpolated texture coordinates and its sampled value,
+/// zeros where the stage is not bound.
+pub fn texture_probes(t: Texturing) -> String {
+    let mut out = String::new();
+    for s in 0..2u8 {
+        let bound = s < t.stages && t.bound & (1 << s) != 0;
+        let body = if bound {
+            format!(
+                "    return GBufferTargets(input.texcoord{s}, sample_stage{s}(input.texcoord{s}, \
+                 input.instance));"
+            )
+        } else {
+            "    return GBufferTargets(vec4<f32>(0.0), vec4<f32>(0.0));".to_string()
+        };
+        let _ = write!(
+            out,
+            "\nfn texture_probe{s}(input: PixelVertex) -> GBufferTargets {{\n{body}\n}}\n"
+        );
+    }
+    out
+}

@@ -1,0 +1,250 @@
+//! `TextureData`: a texture's storage format and mip levels, checked at construction.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use glam::DVec4;
+
+/// Largest texture side accepted before anything is allocated (D3D9's common cap and
+/// wgpu's `max_texture_dimension_2d` on lavapipe and most GPUs: 16384). The device's own
+/// limit is checked again at upload.
+pub const MAX_TEXTURE_SIDE: u32 = 16384;
+/// Largest texture (all levels) accepted before anything is allocated: 1 GiB.
+pub const MAX_TEXTURE_BYTES: u64 = 1 << 30;
+
+/// How texels are stored (and sampled): what the GPU texture's format is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TexelFormat {
+    /// 8-bit UNORM RGBA (sampled as byte / 255).
+    Rgba8Unorm,
+    /// 8-bit SNORM RGBA (sampled as max(byte / 127, -1)): V8U8 as (U, V, 1, 1), Q8W8V8U8
+    /// as (U, V, W, Q), L6V5U5 as (U, V, L, 1) re-quantised to 8 bits.
+    Rgba8Snorm,
+    /// 32-bit float RGBA.
+    Rgba32Float,
+    /// BC1 (DXT1) 4x4 blocks, 8 bytes each, RGBA (1-bit alpha).
+    Bc1,
+    /// BC2 (DXT2/3) 4x4 blocks, 16 bytes each, explicit 4-bit alpha.
+    Bc2,
+    /// BC3 (DXT4/5) 4x4 blocks, 16 bytes each, interpolated alpha.
+    Bc3,
+}
+
+impl TexelFormat {
+    /// Whether the format is BC-compressed (4x4 blocks).
+    pub fn is_compressed(self) -> bool {
+        matches!(self, TexelFormat::Bc1 | TexelFormat::Bc2 | TexelFormat::Bc3)
+    }
+
+    /// Bytes per texel, or per 4x4 block for compressed formats.
+    pub fn bytes_per_unit(self) -> u64 {
+        match self {
+            TexelFormat::Rgba8Unorm | TexelFormat::Rgba8Snorm => 4,
+            TexelFormat::Rgba32Float => 16,
+            TexelFormat::Bc1 => 8,
+            TexelFormat::Bc2 | TexelFormat::Bc3 => 16,
+        }
+    }
+
+    /// Bytes one `width x height` level takes (blocks round up).
+    pub fn level_bytes(self, width: u32, height: u32) -> u64 {
+        if self.is_compressed() {
+            u64::from(width.div_ceil(4)) * u64::from(height.div_ceil(4)) * self.bytes_per_unit()
+        } else {
+            u64::from(width) * u64::from(height) * self.bytes_per_unit()
+        }
+    }
+
+    /// Bytes of one row of texels (or of 4x4 blocks) of a level `width` wide.
+    pub fn row_bytes(self, width: u32) -> u64 {
+        if self.is_compressed() {
+            u64::from(width.div_ceil(4)) * self.bytes_per_unit()
+        } else {
+            u64::from(width) * self.bytes_per_unit()
+        }
+    }
+}
+
+/// One mip level: its size and its tightly packed texels (rows top to bottom; compressed
+/// formats: rows of 4x4 blocks).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MipLevel {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// The texels.
+    pub data: Vec<u8>,
+}
+
+/// A texture that cannot be built or loaded; `source` names the file (or `pixels` for
+/// data from Rust).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{source_name}: {message}")]
+pub struct TextureError {
+    /// The file, or `pixels`.
+    pub source_name: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl TextureError {
+    /// An error about `source_name`.
+    pub fn new(source_name: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            source_name: source_name.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// A texture's texels: format and mip chain (level 0 first, each level half the size of
+/// the one before, rounded down, at least 1), immutable once built; share it through
+/// [`super::Texture`].
+#[derive(Debug)]
+pub struct TextureData {
+    id: u64,
+    /// Storage format.
+    pub format: TexelFormat,
+    /// The levels, most detailed first (at least one).
+    pub levels: Vec<MipLevel>,
+    /// Where it came from: a file path or `pixels` (for errors and labels).
+    pub source: String,
+    /// The format in the source (`PNG`, `DDS DXT1`, `DDS V8U8`, `rgba8`, ...).
+    pub source_format: String,
+}
+
+static NEXT_TEXTURE_ID: AtomicU64 = AtomicU64::new(1);
+
+impl TextureData {
+    /// Builds a texture from levels, checking that sizes form a mip chain (each level
+    /// `max(1, previous / 2)` on each side), that every level holds exactly its bytes and
+    /// that the whole fits [`MAX_TEXTURE_SIDE`] and [`MAX_TEXTURE_BYTES`].
+    pub fn from_levels(
+        format: TexelFormat,
+        levels: Vec<MipLevel>,
+        source: impl Into<String>,
+        source_format: impl Into<String>,
+    ) -> Result<Self, TextureError> {
+        let source = source.into();
+        let err = |m: String| TextureError::new(source.clone(), m);
+        let first = levels.first().ok_or_else(|| err("no mip levels".into()))?;
+        check_size(&source, first.width, first.height, format, 1)?;
+        let (mut w, mut h) = (first.width, first.height);
+        for (i, level) in levels.iter().enumerate() {
+            if (level.width, level.height) != (w, h) {
+                return Err(err(format!(
+                    "mip level {i} is {}x{}, expected {w}x{h}",
+                    level.width, level.height
+                )));
+            }
+            let want = format.level_bytes(w, h);
+            if level.data.len() as u64 != want {
+                return Err(err(format!(
+                    "mip level {i} ({w}x{h}) holds {} bytes, expected {want}",
+                    level.data.len()
+                )));
+            }
+            if (w, h) == (1, 1) && i + 1 < levels.len() {
+                return Err(err(format!(
+                    "{} mip levels, but level {i} is already 1x1",
+                    levels.len()
+                )));
+            }
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        }
+        Ok(Self {
+            id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
+            format,
+            levels,
+            source,
+            source_format: source_format.into(),
+        })
+    }
+
+    /// A process-unique id, used to cache the GPU upload of shared textures.
+    pub fn id(&self) -> u64 {
+        self.id
+    }
+
+    /// Width of level 0 in texels.
+    pub fn width(&self) -> u32 {
+        self.levels[0].width
+    }
+
+    /// Height of level 0 in texels.
+    pub fn height(&self) -> u32 {
+        self.levels[0].height
+    }
+
+    /// Number of mip levels.
+    pub fn level_count(&self) -> u32 {
+        self.levels.len() as u32
+    }
+
+    /// Bytes of all levels.
+    pub fn byte_size(&self) -> u64 {
+        self.levels.iter().map(|l| l.data.len() as u64).sum()
+    }
+}
+
+/// Checks a level-0 size and the bytes of a chain of `levels` levels against the limits
+/// (before anything is allocated).
+pub(crate) fn check_size(
+    source: &str,
+    width: u32,
+    height: u32,
+    format: TexelFormat,
+    levels: u32,
+) -> Result<(), TextureError> {
+    if width == 0 || height == 0 {
+        return Err(TextureError::new(
+            source,
+            format!("size {width}x{height} is empty"),
+        ));
+    }
+    if width > MAX_TEXTURE_SIDE || height > MAX_TEXTURE_SIDE {
+        return Err(TextureError::new(
+            source,
+            format!(
+                "size {width}x{height} exceeds {MAX_TEXTURE_SIDE} texels a side (MAX_TEXTURE_SIDE)"
+            ),
+        ));
+    }
+    let (mut w, mut h, mut bytes) = (width, height, 0u64);
+    for _ in 0..levels.max(1) {
+        bytes += format.level_bytes(w, h);
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+    }
+    if bytes > MAX_TEXTURE_BYTES {
+        return Err(TextureError::new(
+            source,
+            format!("{bytes} bytes exceed the texture budget of {MAX_TEXTURE_BYTES} (MAX_TEXTURE_BYTES)"),
+        ));
+    }
+    Ok(())
+}
+
+/// The value a texel of an uncompressed level reads as when sampled, in f64 (the f64
+/// sampler's view of storage): UNORM byte / 255, SNORM max(byte / 127, -1), floats as
+/// stored. Compressed formats: decode first ([`TextureData::decoded`]).
+pub fn texel_value(format: TexelFormat, level: &MipLevel, x: u32, y: u32) -> DVec4 {
+    let i = (y as usize * level.width as usize + x as usize) * format.bytes_per_unit() as usize;
+    let d = &level.data;
+    match format {
+        TexelFormat::Rgba8Unorm => DVec4::new(
+            d[i] as f64 / 255.0,
+            d[i + 1] as f64 / 255.0,
+            d[i + 2] as f64 / 255.0,
+            d[i + 3] as f64 / 255.0,
+        ),
+        TexelFormat::Rgba8Snorm => {
+            let s = |b: u8| (b as i8 as f64 / 127.0).max(-1.0);
+            DVec4::new(s(d[i]), s(d[i + 1]), s(d[i + 2]), s(d[i + 3]))
+        }
+        TexelFormat::Rgba32Float => {
+            let f = |k: usize| f32::from_le_bytes([d[k], d[k + 1], d[k + 2], d[k + 3]]) as f64;
+            DVec4::new(f(i), f(i + 4), f(i + 8), f(i + 12))
+        }
+        TexelFormat::Bc1 | TexelFormat::Bc2 | TexelFormat::Bc3 => DVec4::ZERO,
+    }
+}

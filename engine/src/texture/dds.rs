@@ -1,0 +1,505 @@
+//! DDS files (DirectDraw Surface, as D3DX9 and the DirectX texture tools write them): 2D
+//! textures in the D3D9 pixel formats below, with the mip levels they store.
+//!
+//! | file format | stored as | texel `(r, g, b, a)` |
+//! | --- | --- | --- |
+//! | DXT1 | [`TexelFormat::Bc1`] | blocks as in the file |
+//! | DXT2, DXT3 | [`TexelFormat::Bc2`] | blocks as in the file |
+//! | DXT4, DXT5 | [`TexelFormat::Bc3`] | blocks as in the file |
+//! | A8R8G8B8, X8R8G8B8, A8B8G8R8, X8B8G8R8, R8G8B8 | Rgba8Unorm | `(r, g, b, a)`, a 255 if none |
+//! | R5G6B5, X1R5G5B5, A1R5G5B5, A4R4G4B4, X4R4G4B4 | Rgba8Unorm | widened (below), a 255 if none |
+//! | L8, A8L8 | Rgba8Unorm | `(l, l, l, 255)`, `(l, l, l, a)` |
+//! | A8 | Rgba8Unorm | `(0, 0, 0, a)` |
+//! | V8U8 | Rgba8Snorm | `(u, v, 127, 127)`: samples `(u, v, 1, 1)` |
+//! | Q8W8V8U8 | Rgba8Snorm | `(u, v, w, q)` |
+//! | L6V5U5 | Rgba8Snorm | `(u, v, l, 1)` re-quantised to 8 bits (below) |
+//! | A32B32G32R32F, G32R32F, R32F | Rgba32Float | `(r, g, b, a)`, 1 where absent (as D3D9) |
+//! | A16B16G16R16F, G16R16F, R16F | Rgba32Float | f16 widened exactly, 1 where absent |
+//! | A16B16G16R16 | Rgba32Float | `x / 65535` (nearest f32) |
+//!
+//! DXT2 and DXT4 hold premultiplied colour; they are loaded as DXT3 and DXT5 (the blocks
+//! are the same, the premultiplication is the content's, not undone).
+//!
+//! A format is recognised by its FourCC (`DXT1`..`DXT5`, or the numeric D3DFORMAT codes
+//! D3D9 writes there: 20..=63 for the formats above, 36, 111..=116 for the 16-bit and
+//! float ones) or by the `DDPF_RGB`, `DDPF_LUMINANCE`, `DDPF_ALPHA`, `DDPF_BUMPDUDV`
+//! (0x80000) and `DDPF_BUMPLUMINANCE` (0x40000) flags with the bit count and the channel
+//! masks. The 124-byte header is parsed by `ddsfile`; the 32-byte pixel format is also
+//! read from its raw words, because `ddsfile` drops the bump flags and the masks of the
+//! luminance and alpha-only formats.
+//!
+//! Channel depths: an n-bit UNORM channel becomes `round(x * 255 / (2^n - 1))`, the
+//! nearest 8-bit value (exact for 8 bits; never a tie). L6V5U5's signed 5-bit `u` and `v`
+//! become `round(max(x / 15, -1) * 127)` and its unsigned 6-bit `l` becomes
+//! `round(l * 127 / 63)` (half away from zero; never a tie): each samples as the 8-bit SNORM
+//! value nearest to what D3D9 samples.
+//!
+//! Rows are tightly packed (`width * bytes per texel`; BC: rows of 4x4 blocks), whatever
+//! the header's pitch says, and the levels follow one another, as DirectXTex reads them.
+//!
+//! Mip levels: the file's levels are kept (`mip_map_count`; one level when the
+//! `DDSD_MIPMAPCOUNT` flag is absent or the count is 0), at most `mip_levels` of them
+//! (0 = no cap, 1 = level 0 only, n = at most n). A file with one uncompressed level gets
+//! the rest of the asked-for chain box-filtered ([`super::mips`]); a BC file with one level
+//! keeps one (BC blocks are not re-encoded).
+//!
+//! Not loaded (errors naming the file): cube maps and volume textures, the DX10 header
+//! (DXGI formats) and any other pixel format. Sizes are checked against the limits
+//! before anything is allocated, and every level's bytes before it is read: no byte
+//! sequence makes this module panic.
+
+use ddsfile::{Caps2, Header};
+use half::f16;
+
+use super::data::{check_size, MipLevel, TexelFormat, TextureData, TextureError};
+use super::mips::{capped_levels, full_chain_length, generate_chain};
+
+/// `DDS ` at the start of every file.
+const MAGIC: &[u8; 4] = b"DDS ";
+/// Magic plus the 124-byte header: where the texels start.
+const DATA_START: usize = 128;
+/// Where the 32-byte DDS_PIXELFORMAT starts in the file.
+const PIXEL_FORMAT_START: usize = 76;
+
+const DDPF_ALPHAPIXELS: u32 = 0x1;
+const DDPF_ALPHA: u32 = 0x2;
+const DDPF_FOURCC: u32 = 0x4;
+const DDPF_RGB: u32 = 0x40;
+const DDPF_LUMINANCE: u32 = 0x2_0000;
+const DDPF_BUMPLUMINANCE: u32 = 0x4_0000;
+const DDPF_BUMPDUDV: u32 = 0x8_0000;
+const FLAG_NAMES: [(u32, &str); 7] = [
+    (DDPF_ALPHAPIXELS, "ALPHAPIXELS"),
+    (DDPF_ALPHA, "ALPHA"),
+    (DDPF_FOURCC, "FOURCC"),
+    (DDPF_RGB, "RGB"),
+    (DDPF_LUMINANCE, "LUMINANCE"),
+    (DDPF_BUMPLUMINANCE, "BUMPLUMINANCE"),
+    (DDPF_BUMPDUDV, "BUMPDUDV"),
+];
+
+const DX10_MESSAGE: &str =
+    "unsupported pixel format: FourCC 'DX10' (a DXGI format in a DX10 header; save as D3D9)";
+
+/// The raw DDS_PIXELFORMAT words.
+struct PixelFormat {
+    flags: u32,
+    fourcc: u32,
+    bits: u32,
+    /// r, g, b, a.
+    masks: [u32; 4],
+}
+
+/// How a format's texels are converted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Layout {
+    /// BC blocks, kept.
+    Block(TexelFormat),
+    /// Little-endian texels with UNORM channel masks (r, g, b, a; 0 = absent);
+    /// `luminance`: the r mask is L, replicated to r, g, b.
+    Unorm {
+        luminance: bool,
+    },
+    V8U8,
+    Q8W8V8U8,
+    L6V5U5,
+    /// `channels` f16 (`half`) or f32 values, r first.
+    Float {
+        channels: usize,
+        half: bool,
+    },
+    /// Four u16 UNORM values, r first.
+    Unorm16x4,
+}
+
+/// A supported D3D9 format: its name, D3DFORMAT code (the FourCC value that names it),
+/// the DDPF flag, bit count and masks that identify it without a FourCC (`category` 0:
+/// by FourCC only), and how its texels convert.
+struct Known {
+    name: &'static str,
+    d3dfmt: u32,
+    category: u32,
+    bits: u32,
+    masks: [u32; 4],
+    layout: Layout,
+}
+
+impl Known {
+    fn texel_format(&self) -> TexelFormat {
+        match self.layout {
+            Layout::Block(format) => format,
+            Layout::Unorm { .. } => TexelFormat::Rgba8Unorm,
+            Layout::V8U8 | Layout::Q8W8V8U8 | Layout::L6V5U5 => TexelFormat::Rgba8Snorm,
+            Layout::Float { .. } | Layout::Unorm16x4 => TexelFormat::Rgba32Float,
+        }
+    }
+
+    /// Bytes a texel takes in the file (0 for BC).
+    fn file_texel_bytes(&self) -> usize {
+        match self.layout {
+            Layout::Block(_) => 0,
+            Layout::Unorm { .. } => self.bits as usize / 8,
+            Layout::V8U8 | Layout::L6V5U5 => 2,
+            Layout::Q8W8V8U8 => 4,
+            Layout::Float { channels, half } => channels * if half { 2 } else { 4 },
+            Layout::Unorm16x4 => 8,
+        }
+    }
+
+    /// Bytes a `width x height` level takes in the file.
+    fn file_level_bytes(&self, width: u32, height: u32) -> u64 {
+        match self.layout {
+            Layout::Block(format) => format.level_bytes(width, height),
+            _ => u64::from(width) * u64::from(height) * self.file_texel_bytes() as u64,
+        }
+    }
+}
+
+const fn by_masks(
+    name: &'static str,
+    d3dfmt: u32,
+    category: u32,
+    bits: u32,
+    masks: [u32; 4],
+    layout: Layout,
+) -> Known {
+    Known {
+        name,
+        d3dfmt,
+        category,
+        bits,
+        masks,
+        layout,
+    }
+}
+
+const fn by_fourcc(name: &'static str, d3dfmt: u32, layout: Layout) -> Known {
+    by_masks(name, d3dfmt, 0, 0, [0; 4], layout)
+}
+
+const fn text(code: &[u8; 4]) -> u32 {
+    u32::from_le_bytes(*code)
+}
+
+const RGB: u32 = DDPF_RGB;
+/// A8B8G8R8's masks, also Q8W8V8U8's (U, V, W, Q from the lowest byte).
+const ABGR: [u32; 4] = [0xff, 0xff00, 0xff_0000, 0xff00_0000];
+const UNORM: Layout = Layout::Unorm { luminance: false };
+const LUMINANCE: Layout = Layout::Unorm { luminance: true };
+const fn float(channels: usize, half: bool) -> Layout {
+    Layout::Float { channels, half }
+}
+
+#[rustfmt::skip]
+static KNOWN: [Known; 28] = [
+    by_fourcc("DXT1", text(b"DXT1"), Layout::Block(TexelFormat::Bc1)),
+    by_fourcc("DXT2", text(b"DXT2"), Layout::Block(TexelFormat::Bc2)),
+    by_fourcc("DXT3", text(b"DXT3"), Layout::Block(TexelFormat::Bc2)),
+    by_fourcc("DXT4", text(b"DXT4"), Layout::Block(TexelFormat::Bc3)),
+    by_fourcc("DXT5", text(b"DXT5"), Layout::Block(TexelFormat::Bc3)),
+    by_masks("R8G8B8", 20, RGB, 24, [0xff_0000, 0xff00, 0xff, 0], UNORM),
+    by_masks("A8R8G8B8", 21, RGB, 32, [0xff_0000, 0xff00, 0xff, 0xff00_0000], UNORM),
+    by_masks("X8R8G8B8", 22, RGB, 32, [0xff_0000, 0xff00, 0xff, 0], UNORM),
+    by_masks("R5G6B5", 23, RGB, 16, [0xf800, 0x07e0, 0x001f, 0], UNORM),
+    by_masks("X1R5G5B5", 24, RGB, 16, [0x7c00, 0x03e0, 0x001f, 0], UNORM),
+    by_masks("A1R5G5B5", 25, RGB, 16, [0x7c00, 0x03e0, 0x001f, 0x8000], UNORM),
+    by_masks("A4R4G4B4", 26, RGB, 16, [0x0f00, 0x00f0, 0x000f, 0xf000], UNORM),
+    by_masks("A8", 28, DDPF_ALPHA, 8, [0, 0, 0, 0xff], UNORM),
+    by_masks("X4R4G4B4", 30, RGB, 16, [0x0f00, 0x00f0, 0x000f, 0], UNORM),
+    by_masks("A8B8G8R8", 32, RGB, 32, ABGR, UNORM),
+    by_masks("X8B8G8R8", 33, RGB, 32, [0xff, 0xff00, 0xff_0000, 0], UNORM),
+    by_masks("L8", 50, DDPF_LUMINANCE, 8, [0xff, 0, 0, 0], LUMINANCE),
+    by_masks("A8L8", 51, DDPF_LUMINANCE, 16, [0xff, 0, 0, 0xff00], LUMINANCE),
+    by_masks("V8U8", 60, DDPF_BUMPDUDV, 16, [0xff, 0xff00, 0, 0], Layout::V8U8),
+    by_masks("L6V5U5", 61, DDPF_BUMPLUMINANCE, 16, [0x001f, 0x03e0, 0xfc00, 0], Layout::L6V5U5),
+    by_masks("Q8W8V8U8", 63, DDPF_BUMPDUDV, 32, ABGR, Layout::Q8W8V8U8),
+    by_fourcc("A16B16G16R16", 36, Layout::Unorm16x4),
+    by_fourcc("R16F", 111, float(1, true)),
+    by_fourcc("G16R16F", 112, float(2, true)),
+    by_fourcc("A16B16G16R16F", 113, float(4, true)),
+    by_fourcc("R32F", 114, float(1, false)),
+    by_fourcc("G32R32F", 115, float(2, false)),
+    by_fourcc("A32B32G32R32F", 116, float(4, false)),
+];
+
+/// Loads a DDS file's bytes (module doc); `source` names it in errors; `mip_levels`: 0 =
+/// every stored level (and a full chain generated for a one-level uncompressed file), 1 =
+/// level 0 only, n = at most n.
+pub(crate) fn load_dds(
+    bytes: &[u8],
+    source: &str,
+    mip_levels: u32,
+) -> Result<TextureData, TextureError> {
+    let err = |message: String| TextureError::new(source, message);
+    let (header, pixel_format) = read_header(bytes, source)?;
+    check_2d(&header, source)?;
+    let known = classify(&pixel_format).map_err(err)?;
+    let format = known.texel_format();
+    let (width, height) = (header.width, header.height);
+    check_size(source, width, height, format, 1)?;
+    let full = full_chain_length(width, height);
+    let stored = header.mip_map_count.unwrap_or(1).max(1);
+    if stored > full {
+        return Err(err(format!(
+            "the header's mip_map_count is {stored}, \
+             but a {width}x{height} chain has only {full} levels"
+        )));
+    }
+    let wanted = capped_levels(width, height, mip_levels);
+    let kept = if stored == 1 && !format.is_compressed() {
+        wanted
+    } else {
+        stored.min(wanted)
+    };
+    check_size(source, width, height, format, kept)?;
+    let spans = level_spans(bytes.len(), width, height, stored, known).map_err(err)?;
+    let mut levels = Vec::with_capacity(kept as usize);
+    let (mut w, mut h) = (width, height);
+    for &(start, end) in spans.iter().take(kept as usize) {
+        let texels = bytes.get(start..end).unwrap_or_default();
+        levels.push(MipLevel {
+            width: w,
+            height: h,
+            data: convert(known, texels),
+        });
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+    }
+    if levels.len() == 1 && kept > 1 {
+        if let Some(level0) = levels.pop() {
+            levels = generate_chain(format, level0, kept);
+        }
+    }
+    TextureData::from_levels(format, levels, source, format!("DDS {}", known.name))
+}
+
+/// A little-endian u32 at `at` (0 past the end).
+fn le_u32(bytes: &[u8], at: usize) -> u32 {
+    bytes
+        .get(at..at + 4)
+        .map_or(0, |b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+}
+
+/// Checks the magic and parses the header (`ddsfile`) and the raw pixel format words.
+fn read_header(bytes: &[u8], source: &str) -> Result<(Header, PixelFormat), TextureError> {
+    let err = |message: String| TextureError::new(source, message);
+    let prefix = &bytes[..bytes.len().min(4)];
+    if !MAGIC.starts_with(prefix) {
+        return Err(err("not a DDS file: it does not start with \"DDS \"".into()));
+    }
+    if bytes.len() < DATA_START {
+        return Err(err(format!(
+            "truncated header: a DDS header takes {DATA_START} bytes, the file has {}",
+            bytes.len()
+        )));
+    }
+    let header =
+        Header::read(&bytes[4..DATA_START]).map_err(|e| err(format!("invalid DDS header: {e}")))?;
+    let word = |k: usize| le_u32(bytes, PIXEL_FORMAT_START + 4 * k);
+    let pixel_format = PixelFormat {
+        flags: word(1),
+        fourcc: word(2),
+        bits: word(3),
+        masks: [word(4), word(5), word(6), word(7)],
+    };
+    Ok((header, pixel_format))
+}
+
+/// Refuses cube maps and volume textures.
+fn check_2d(header: &Header, source: &str) -> Result<(), TextureError> {
+    if header.caps2.contains(Caps2::CUBEMAP) {
+        return Err(TextureError::new(
+            source,
+            "not a 2D texture: a cube map (cube maps arrive with part 2)",
+        ));
+    }
+    let depth = header.depth.unwrap_or(1);
+    if header.caps2.contains(Caps2::VOLUME) || depth > 1 {
+        return Err(TextureError::new(
+            source,
+            format!("not a 2D texture: a volume texture (depth {depth}), which is not supported"),
+        ));
+    }
+    Ok(())
+}
+
+/// The supported format `pf` describes, or what the unsupported format is.
+fn classify(pf: &PixelFormat) -> Result<&'static Known, String> {
+    if pf.flags & DDPF_FOURCC != 0 {
+        if pf.fourcc == text(b"DX10") {
+            return Err(DX10_MESSAGE.into());
+        }
+        return KNOWN.iter().find(|k| k.d3dfmt == pf.fourcc).ok_or_else(|| {
+            format!(
+                "unsupported pixel format: FourCC {}",
+                fourcc_text(pf.fourcc)
+            )
+        });
+    }
+    KNOWN
+        .iter()
+        .find(|k| pf.flags & k.category != 0 && k.bits == pf.bits && k.masks == pf.masks)
+        .ok_or_else(|| describe_unsupported(pf))
+}
+
+/// An unsupported mask format: its flags by name, bit count and masks.
+fn describe_unsupported(pf: &PixelFormat) -> String {
+    let names: Vec<&str> = FLAG_NAMES
+        .iter()
+        .filter(|(flag, _)| pf.flags & flag != 0)
+        .map(|(_, name)| *name)
+        .collect();
+    let names = if names.is_empty() {
+        "none".into()
+    } else {
+        names.join(" | ")
+    };
+    let [r, g, b, a] = pf.masks;
+    format!(
+        "unsupported pixel format: flags {:#x} ({names}), {} bits, \
+         masks r {r:#010x} g {g:#010x} b {b:#010x} a {a:#010x}",
+        pf.flags, pf.bits
+    )
+}
+
+/// A FourCC as `'ABCD'` when printable, else as its number.
+fn fourcc_text(code: u32) -> String {
+    let bytes = code.to_le_bytes();
+    if bytes.iter().all(|b| b.is_ascii_graphic() || *b == b' ') {
+        format!("'{}'", String::from_utf8_lossy(&bytes))
+    } else {
+        format!("{code} ({code:#010x})")
+    }
+}
+
+/// The byte range of each of the `stored` levels, or which one the file cuts short.
+fn level_spans(
+    len: usize,
+    width: u32,
+    height: u32,
+    stored: u32,
+    known: &Known,
+) -> Result<Vec<(usize, usize)>, String> {
+    let mut spans = Vec::with_capacity(stored as usize);
+    let (mut w, mut h, mut at) = (width, height, DATA_START as u64);
+    for i in 0..stored {
+        let need = known.file_level_bytes(w, h);
+        let have = (len as u64).saturating_sub(at);
+        if have < need {
+            return Err(format!(
+                "truncated: mip level {i} ({w}x{h}) needs {need} bytes at offset {at}, \
+                 the file has {have} there"
+            ));
+        }
+        spans.push((at as usize, (at + need) as usize));
+        at += need;
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+    }
+    Ok(spans)
+}
+
+/// One level's file bytes in the stored format.
+fn convert(known: &Known, texels: &[u8]) -> Vec<u8> {
+    match known.layout {
+        Layout::Block(_) | Layout::Q8W8V8U8 => texels.to_vec(),
+        Layout::Unorm { luminance } => {
+            unorm_to_rgba8(texels, known.file_texel_bytes(), known.masks, luminance)
+        }
+        Layout::V8U8 => map_texels(texels, 2, |t| [t[0], t[1], 127, 127]),
+        Layout::L6V5U5 => map_texels(texels, 2, |t| l6v5u5(u16::from_le_bytes([t[0], t[1]]))),
+        Layout::Float { channels, half } => floats_to_rgba32f(texels, channels, half),
+        Layout::Unorm16x4 => map_texels(texels, 8, |t| {
+            let mut out = [0u8; 16];
+            for (c, o) in out.chunks_exact_mut(4).enumerate() {
+                let x = u16::from_le_bytes([t[2 * c], t[2 * c + 1]]);
+                o.copy_from_slice(&(f32::from(x) / 65535.0).to_le_bytes());
+            }
+            out
+        }),
+    }
+}
+
+/// Applies `f` to each `in_bytes`-byte texel.
+fn map_texels<const N: usize>(
+    texels: &[u8],
+    in_bytes: usize,
+    f: impl Fn(&[u8]) -> [u8; N],
+) -> Vec<u8> {
+    let mut out = Vec::with_capacity(texels.len() / in_bytes * N);
+    for t in texels.chunks_exact(in_bytes) {
+        out.extend_from_slice(&f(t));
+    }
+    out
+}
+
+/// An n-bit UNORM channel at `mask` widened (or kept) to 8 bits: `round(x * 255 / max)`.
+fn unorm_channel(texel: u32, mask: u32) -> Option<u8> {
+    if mask == 0 {
+        return None;
+    }
+    let shift = mask.trailing_zeros();
+    let max = u64::from(mask >> shift);
+    let x = u64::from((texel & mask) >> shift);
+    // x * 255 / max is never exactly a half (510 x is even, max (2k + 1) odd).
+    Some(((x * 510 + max) / (2 * max)) as u8)
+}
+
+fn unorm_to_rgba8(texels: &[u8], bytes: usize, masks: [u32; 4], luminance: bool) -> Vec<u8> {
+    map_texels(texels, bytes, |t| {
+        let v = t
+            .iter()
+            .rev()
+            .fold(0u32, |acc, &b| (acc << 8) | u32::from(b));
+        let [r, g, b, a] = masks.map(|m| unorm_channel(v, m));
+        let a = a.unwrap_or(255);
+        if luminance {
+            let l = r.unwrap_or(0);
+            [l, l, l, a]
+        } else {
+            [r.unwrap_or(0), g.unwrap_or(0), b.unwrap_or(0), a]
+        }
+    })
+}
+
+/// `round(x * 127 / d)`, half away from zero (ties cannot occur for odd `d`), as an SNORM byte.
+fn rescale_snorm(x: i32, d: i32) -> u8 {
+    let scaled = if x >= 0 {
+        (x * 254 + d) / (2 * d)
+    } else {
+        -((-x * 254 + d) / (2 * d))
+    };
+    scaled as i8 as u8
+}
+
+/// L6V5U5 (U bits 0..5 and V bits 5..10 signed, L bits 10..16 unsigned) as SNORM (u, v, l, 1).
+fn l6v5u5(texel: u16) -> [u8; 4] {
+    let signed5 = |bits: u16| i32::from((((bits & 0x1f) as u8) << 3) as i8 >> 3);
+    let (u, v) = (signed5(texel).max(-15), signed5(texel >> 5).max(-15));
+    let l = i32::from(texel >> 10);
+    [
+        rescale_snorm(u, 15),
+        rescale_snorm(v, 15),
+        rescale_snorm(l, 63),
+        127,
+    ]
+}
+
+fn floats_to_rgba32f(texels: &[u8], channels: usize, half: bool) -> Vec<u8> {
+    let size = if half { 2 } else { 4 };
+    map_texels(texels, channels * size, |t| {
+        let mut out = [0u8; 16];
+        for (c, o) in out.chunks_exact_mut(4).enumerate() {
+            // `t` holds `channels` values: the others read as 1.
+            let value = match t.get(c * size..(c + 1) * size) {
+                None => 1.0,
+                Some(b) if half => f16::from_bits(u16::from_le_bytes([b[0], b[1]])).to_f32(),
+                Some(b) => f32::from_le_bytes([b[0], b[1], b[2], b[3]]),
+            };
+            o.copy_from_slice(&value.to_le_bytes());
+        }
+        out
+    })
+}
+
+#[cfg(test)]
+#[path = "dds_tests.rs"]
+mod tests;
