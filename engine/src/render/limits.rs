@@ -14,9 +14,9 @@ use crate::render::passes::readback::padded_row_bytes;
 /// The target memory budget: most bytes one frame's transient targets (colour, depth,
 /// float targets) and readback buffers may take together, 4 GiB. The largest main frame
 /// a device allows (16384 x 16384: RGBA8 colour + 32-bit depth + RGBA8 readback, 12 bytes
-/// a pixel) is 3 GiB and fits; the f32 G-buffer (six Rgba32Float targets and their six
-/// readbacks, 196 bytes a pixel) fits up to about 4.7 million pixels (e.g. 2560 x 1600),
-/// where 16384 x 16384 would ask for 49 GiB of host memory on a CPU rasteriser.
+/// a pixel) is 3 GiB and fits; the f32 G-buffer (ten Rgba32Float targets and their ten
+/// readbacks, 324 bytes a pixel) fits up to about 13 million pixels (e.g. 3840 x 2160),
+/// where 16384 x 16384 would ask for 81 GiB of host memory on a CPU rasteriser.
 pub const TARGET_MEMORY_BUDGET: u64 = 4 << 30;
 
 /// Which kind of frame allocates the targets.
@@ -44,7 +44,7 @@ impl TargetKind {
         match self {
             TargetKind::Frame => (4 + 4, 1, 4),
             TargetKind::Probe => (2 * 16 + 4, 2, 16),
-            TargetKind::GBuffer => (6 * 16 + 4, 6, 16),
+            TargetKind::GBuffer => (10 * 16 + 4, 10, 16),
         }
     }
 }
@@ -160,12 +160,12 @@ mod tests {
         // The same frame with a 256 MiB max_buffer_size: its readback does not fit.
         let e = check_target_memory(TargetKind::Frame, 16384, 16384, 1 << 28).unwrap_err();
         assert!(e.to_string().contains("max_buffer_size"), "{e}");
-        // G-buffers: 2560x1600 fits, 16384^2 (49 GiB) is refused before allocating.
+        // G-buffers: 2560x1600 fits, 16384^2 (81 GiB) is refused before allocating.
         check_target_memory(TargetKind::GBuffer, 2560, 1600, huge).unwrap();
         let e = check_target_memory(TargetKind::GBuffer, 16384, 16384, huge).unwrap_err();
         match &e {
             RenderError::TargetTooLarge { needed, limit, .. } => {
-                assert_eq!(*needed, 16384 * 16384 * 196);
+                assert_eq!(*needed, 16384 * 16384 * 324);
                 assert_eq!(*limit, TARGET_MEMORY_BUDGET);
             }
             other => panic!("{other:?}"),

@@ -31,5 +31,6 @@ pub mod bench {
     pub use super::frame::extract::{extract_into, normal_matrix, packed_sources, ExtractedFrame};
     pub use super::frame::raw::InstanceRaw;
     pub use super::frame::staging::FrameStaging;
+    pub use super::frame::texture_sets::needs_manual;
     pub use super::shaders::pipelines::PipelineKey;
 }

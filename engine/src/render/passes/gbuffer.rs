@@ -33,12 +33,18 @@ pub struct GBuffer {
     pub lit0: Vec<Vec4>,
     /// The lit colour1 (specular) the fragment computed (saturated).
     pub lit1: Vec<Vec4>,
+    /// Texture stages 0 and 1: the interpolated texture coordinates the stage reads
+    /// (zero where the stage is not bound).
+    pub texcoord: [Vec<Vec4>; 2],
+    /// Texture stages 0 and 1: the value the stage sampled, before its operation (zero
+    /// where the stage is not bound).
+    pub sample: [Vec<Vec4>; 2],
 }
 
 impl Renderer {
-    /// Renders the per-pixel G-buffer of `scene` at `width x height` (three passes over
+    /// Renders the per-pixel G-buffer of `scene` at `width x height` (five passes over
     /// the same geometry with the scene's depth test, so each pixel shows the same fragment
-    /// in all three). Every drawn program needs the `fs_gbuffer0..2` entry points in its
+    /// in all). Every drawn program needs the `fs_gbuffer0..4` entry points in its
     /// per-pixel variant (the fixed-function program has them).
     pub fn gbuffer(
         &mut self,
@@ -56,6 +62,8 @@ impl Renderer {
             PassKind::GBuffer(0),
             PassKind::GBuffer(1),
             PassKind::GBuffer(2),
+            PassKind::GBuffer(3),
+            PassKind::GBuffer(4),
         ];
         let prepared = self.prepare(scene, &frame, &kinds, pipelines::per_pixel, None)?;
         // position.w = -1 marks the background
@@ -76,6 +84,8 @@ impl Renderer {
             pass(0, "gbuffer0", ["gbuffer0.0", "gbuffer0.1"]),
             pass(1, "gbuffer1", ["gbuffer1.0", "gbuffer1.1"]),
             pass(2, "gbuffer2", ["gbuffer2.0", "gbuffer2.1"]),
+            pass(3, "gbuffer3", ["gbuffer3.0", "gbuffer3.1"]),
+            pass(4, "gbuffer4", ["gbuffer4.0", "gbuffer4.1"]),
         ];
         let out = self.float_frame((width, height), &prepared, &passes);
         scopes.pop()?;
@@ -104,6 +114,8 @@ impl Renderer {
             color2: column(1, 1),
             lit0: column(2, 0),
             lit1: column(2, 1),
+            texcoord: [column(3, 0), column(4, 0)],
+            sample: [column(3, 1), column(4, 1)],
         })
     }
 }

@@ -2,7 +2,7 @@
 // express (BORDER with any colour, MIRRORONCE, GL without border support). Mirrored step by
 // step in f64 by reference/sampler.rs (`sample`); each function names its twin there.
 //
-// It reads the texture only with textureLoad and textureDimensions (no implicit derivatives),
+// It reads the texture only with textureLoad (no implicit derivatives),
 // so it may be called in non-uniform control flow: the caller passes the screen-space
 // derivatives of uv, taken with dpdx/dpdy in uniform control flow. The manual path has no
 // anisotropy: ANISOTROPIC filters as LINEAR.
@@ -168,7 +168,10 @@ fn load_texel(t: texture_2d<f32>, level: i32, i: i32, j: i32, border: vec4<f32>)
 
 // Step 3, reference `sample_level`: one level, POINT or LINEAR (`within`), addressed per axis.
 fn sample_level(t: texture_2d<f32>, level: i32, uv: vec2<f32>, within: u32, p: StageParams) -> vec4<f32> {
-    let n = vec2<i32>(textureDimensions(t, level));
+    // The level's size from level 0's by the mip-chain rule, not textureDimensions(t, level):
+    // lavapipe answers a size query for the whole 2x2 quad from its first lane, which at a
+    // triangle's edge may be a lane that never chose this level.
+    let n = max(vec2<i32>(p.size.xy) >> vec2<u32>(u32(level)), vec2<i32>(1));
     let size = vec2<f32>(n);
     let mode_u = p.address & 15u;
     let mode_v = (p.address >> 4u) & 15u;
