@@ -293,3 +293,77 @@ fn anisotropic_against_trilinear_for_isotropic_footprints() {
         .all(|v| v.is_finite() && v.min_element() >= 0.0 && v.max_element() <= 1.0));
     assert!(means[1] <= means[0], "{means:?}");
 }
+
+/// A quad over the whole `size`-pixel target shifted by `shift` pixels (right and down),
+/// texture coordinates 0..1 from its top-left corner.
+fn pixel_quad(size: u32, shift: f32) -> Mesh {
+    let s = 2.0 * shift / size as f32;
+    let v = |x: f32, y: f32, u: f32, tv: f32| Vertex {
+        texcoord: Vec2::new(u, tv),
+        ..Vertex::new(Vec3::new(x + s, y - s, 0.5), Vec3::ZERO)
+    };
+    let vertices = vec![
+        v(-1.0, -1.0, 0.0, 1.0),
+        v(-1.0, 1.0, 0.0, 0.0),
+        v(1.0, -1.0, 1.0, 1.0),
+        v(1.0, 1.0, 1.0, 0.0),
+    ];
+    Mesh::new(MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false))
+}
+
+/// D3D9's "Directly Mapping Texels to Pixels": pixel centres are integers, texel centres
+/// at i + 0.5, so a screen-sized quad maps texels to pixels only when shifted by -0.5
+/// pixel; unshifted, LINEAR blends each 2x2 neighbourhood 50/50.
+#[test]
+fn texels_map_to_pixels_only_with_the_half_pixel_shift() {
+    let Some(mut r) = renderer() else { return };
+    const N: u32 = 64;
+    let texture = random_texture(N, N, 3);
+    let level = &texture.levels[0];
+    let render = |r: &mut engine::Renderer, filter, shift| {
+        let mut scene = load_scene_str(
+            "(states: (lighting: false, cull_mode: None))",
+            "texel_to_pixel.ron",
+        )
+        .unwrap()
+        .scene;
+        let states = SamplerStates {
+            mag_filter: filter,
+            min_filter: filter,
+            ..SamplerStates::default()
+        };
+        scene
+            .world
+            .spawn((pixel_quad(N, shift), Textures::single(texture.clone(), states)));
+        r.render(&scene, N, N).unwrap()
+    };
+    for filter in [TextureFilter::Point, TextureFilter::Linear] {
+        let img = render(&mut r, filter, -0.5);
+        for (x, y, p) in img.enumerate_pixels() {
+            let i = ((y * N + x) * 4) as usize;
+            assert_eq!(
+                p.0[..3],
+                level.data[i..i + 3],
+                "{filter:?} shifted: pixel ({x}, {y}) is not texel ({x}, {y})"
+            );
+        }
+    }
+    let img = render(&mut r, TextureFilter::Linear, 0.0);
+    let mut worst = 0.0f64;
+    for (x, y, p) in img.enumerate_pixels() {
+        // the pixel centre (x, y) reads uv = (x, y) / N: the corner of four texels
+        let mean = [(0, 0), (1, 0), (0, 1), (1, 1)]
+            .iter()
+            .map(|(dx, dy)| {
+                let (tx, ty) = ((x + N - 1 + dx) % N, (y + N - 1 + dy) % N);
+                engine::texture::texel_value(texture.format, level, tx, ty)
+            })
+            .sum::<DVec4>()
+            / 4.0;
+        for c in 0..3 {
+            worst = worst.max((f64::from(p.0[c]) - mean[c] * 255.0).abs());
+        }
+    }
+    println!("unshifted LINEAR against the 50/50 mean of each 2x2: max {worst:.3} LSB");
+    assert!(worst <= 1.0 + 1e-9, "{worst} LSB");
+}
