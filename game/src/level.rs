@@ -5,8 +5,9 @@ use std::path::Path;
 
 use engine::glam::{Quat, Vec2, Vec3, Vec4};
 use engine::{
-    primitives, Camera, Light, LightKind, Material, Mesh, Scene, ShaderProgram, SinCos, Transform,
-    WaterWaves, WaveSource,
+    load_texture, primitives, Camera, Light, LightKind, Material, Mesh, SamplerStates, Scene,
+    ShaderProgram, SinCos, Texture, TextureLoadOptions, Textures, Transform, WaterWaves,
+    WaveSource,
 };
 
 use crate::rng::Rng;
@@ -47,6 +48,46 @@ pub struct Level {
     pub rocks: Vec<Rock>,
     /// The boat mesh (one upload, many boats).
     pub boat_mesh: Mesh,
+    /// The boats' planks texture (one upload, many boats: one draw).
+    pub boat_textures: Textures,
+}
+
+/// The game's textures (assets/textures, made by make_textures.py), trilinear and wrapping.
+struct LevelTextures {
+    rock: Textures,
+    stone: Textures,
+    tower: Textures,
+    wood: Textures,
+}
+
+impl LevelTextures {
+    fn load(assets: &Path) -> Result<Self, String> {
+        let load = |name: &str| -> Result<Textures, String> {
+            let path = assets.join("textures").join(name);
+            let data =
+                load_texture(&path, TextureLoadOptions::default()).map_err(|e| e.to_string())?;
+            Ok(Textures::single(
+                Texture::new(data),
+                SamplerStates::trilinear(),
+            ))
+        };
+        Ok(Self {
+            rock: load("rock.png")?,
+            stone: load("stone.png")?,
+            tower: load("lighthouse.png")?,
+            wood: load("wood.png")?,
+        })
+    }
+}
+
+/// The boat hull's texture coordinates: projected from the side (u along the length, v up),
+/// so the planks run along the hull; the glTF file carries none.
+fn plank_coordinates(mut mesh: engine::MeshData) -> engine::MeshData {
+    for v in &mut mesh.vertices {
+        v.texcoord =
+            engine::glam::Vec2::new(v.position.z * 1.5 + v.position.x * 0.5, -v.position.y * 2.0);
+    }
+    mesh
 }
 
 fn material(rgb: [f32; 3], spec: f32, power: f32) -> Material {
@@ -148,11 +189,13 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         Transform::default(),
     ));
     // the lighthouse: an island, a tower and a lamp room
+    let textures = LevelTextures::load(assets)?;
     let rock = Mesh::new(primitives::uv_sphere(1.0, 8, 14));
     let cube = Mesh::new(primitives::cube(1.0));
     scene.world.spawn((
         rock.clone(),
-        material([0.25, 0.23, 0.22], 0.1, 8.0),
+        textures.rock.clone(),
+        material([0.5, 0.46, 0.44], 0.1, 8.0),
         Transform::from_scale_rotation_translation(
             Vec3::new(3.0, 1.2, 3.0),
             Quat::IDENTITY,
@@ -161,9 +204,10 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
     ));
     scene.world.spawn((
         cube.clone(),
+        textures.tower.clone(),
         Material {
             emissive: Vec4::new(0.12, 0.12, 0.13, 1.0),
-            ..material([0.85, 0.85, 0.8], 0.3, 20.0)
+            ..material([0.95, 0.95, 0.9], 0.3, 20.0)
         },
         Transform::from_scale_rotation_translation(
             Vec3::new(1.2, 7.0, 1.2),
@@ -183,7 +227,8 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
     for side in [-1.0f32, 1.0] {
         scene.world.spawn((
             cube.clone(),
-            material([0.35, 0.3, 0.28], 0.1, 8.0),
+            textures.stone.clone(),
+            material([0.55, 0.5, 0.47], 0.1, 8.0),
             Transform::from_scale_rotation_translation(
                 Vec3::new(6.0, 1.0, 1.0),
                 Quat::IDENTITY,
@@ -212,7 +257,8 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         }
         scene.world.spawn((
             rock.clone(),
-            material([0.3, 0.28, 0.27], 0.2, 10.0),
+            textures.rock.clone(),
+            material([0.6, 0.56, 0.54], 0.2, 10.0),
             Transform::from_scale_rotation_translation(
                 Vec3::new(radius, radius * 0.7, radius),
                 Quat::from_rotation_y(rng.range(0.0, 6.0)),
@@ -222,11 +268,11 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         rocks.push(Rock { position, radius });
     }
     let boat = assets.join("meshes/boat.glb");
-    let boat_mesh = Mesh::new(
+    let boat_mesh = Mesh::new(plank_coordinates(
         engine::load_gltf(&boat)
             .map_err(|e| e.to_string())?
             .merged(),
-    );
+    ));
     Ok(Level {
         number,
         scene,
@@ -235,5 +281,6 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         lamps,
         rocks,
         boat_mesh,
+        boat_textures: textures.wood,
     })
 }

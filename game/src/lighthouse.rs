@@ -9,7 +9,9 @@ use engine::audio::Audio;
 use engine::glam::{DVec3, Quat, Vec2, Vec3, Vec4};
 use engine::overlay::OverlayText;
 use engine::reference::lighting::{attenuation, light_to_view, spot_factor};
-use engine::{Light, LightKind, LightingMode, Material, Scene, Transform, WaterWaves, WaveSource};
+use engine::{
+    Light, LightKind, LightingMode, Material, Scene, Textures, Transform, WaterWaves, WaveSource,
+};
 
 use crate::level::{self, Level, HARBOUR, HARBOUR_HALF_WIDTH, LAMP, SEA};
 use crate::rng::Rng;
@@ -66,6 +68,22 @@ pub struct Lighthouse {
 }
 
 impl Lighthouse {
+    /// Removes every texture from the level, and gives boats that come later none: the
+    /// form of the level the peer comparison shares with Bevy (its scene description has no
+    /// textures yet; `peers/README.md`).
+    pub fn strip_textures(&mut self) {
+        let world = &mut self.level.scene.world;
+        let textured: Vec<engine::hecs::Entity> = world
+            .query::<(engine::hecs::Entity, &Textures)>()
+            .iter()
+            .map(|(e, _)| e)
+            .collect();
+        for e in textured {
+            let _ = world.remove_one::<Textures>(e);
+        }
+        self.level.boat_textures = Textures::default();
+    }
+
     /// A new night on `level` with a seeded random generator; assets from `assets`.
     pub fn new(level: u32, seed: u64, assets: &Path) -> Result<Self, String> {
         let mut rng = Rng::new(seed);
@@ -194,6 +212,7 @@ impl Lighthouse {
         let world = &mut self.level.scene.world;
         let entity = world.spawn((
             self.level.boat_mesh.clone(),
+            self.level.boat_textures.clone(),
             Material {
                 diffuse: colour,
                 ambient: colour,

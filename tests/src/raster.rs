@@ -10,6 +10,8 @@ use std::collections::HashMap;
 
 use engine::glam::{DMat4, DVec2, DVec3, DVec4, Mat4};
 use engine::reference::{self, water, RefVertex};
+
+use crate::raster_texture::StageRef;
 use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
 /// Result of comparing a GPU image with the CPU raster.
@@ -25,6 +27,8 @@ pub struct RasterDiff {
     pub rms_lsb: f64,
     /// Pixels within one pixel of a silhouette edge (not compared).
     pub silhouette: usize,
+    /// Textured pixels at a POINT texel edge or a mip switch (not compared).
+    pub excluded: usize,
 }
 
 /// The f64 reference image of a scene.
@@ -38,6 +42,11 @@ pub struct RefImage {
     pub colour: Vec<DVec4>,
     /// Pixels within one pixel of a silhouette edge.
     pub near_silhouette: Vec<bool>,
+    /// Per pixel, the lowest and highest colour the GPU may produce (equal to `colour`
+    /// except where a texture's wgpu LINEAR sample has an implementation tolerance).
+    pub range: Vec<(DVec4, DVec4)>,
+    /// Textured pixels at a POINT texel edge or a mip switch (see `raster_texture`).
+    pub excluded: Vec<bool>,
 }
 
 impl RefImage {
@@ -45,18 +54,24 @@ impl RefImage {
     pub fn compare(&self, image: &image::RgbaImage) -> RasterDiff {
         let mut diff = RasterDiff::default();
         let mut sum_sq = 0.0;
-        for (idx, c) in self.colour.iter().enumerate() {
+        for idx in 0..self.colour.len() {
             if self.near_silhouette[idx] {
                 diff.silhouette += 1;
+                continue;
+            }
+            if self.excluded[idx] {
+                diff.excluded += 1;
                 continue;
             }
             let px = image
                 .get_pixel((idx % self.width) as u32, (idx / self.width) as u32)
                 .0;
-            let want = (*c * 255.0).round();
+            let (lo, hi) = self.range[idx];
+            let (lo, hi) = ((lo * 255.0).round(), (hi * 255.0).round());
             let mut lsb = 0;
             for ch in 0..3 {
-                let d = (px[ch] as f64 - want[ch]).abs();
+                let v = px[ch] as f64;
+                let d = (lo[ch] - v).max(v - hi[ch]).max(0.0);
                 sum_sq += d * d;
                 lsb = lsb.max(d as u32);
             }
@@ -194,6 +209,8 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
     let mut colour = vec![clear; w * h];
     let mut depth = vec![1.0f64; w * h];
     let mut near_silhouette = vec![false; w * h];
+    let mut range = vec![(clear, clear); w * h];
+    let mut excluded = vec![false; w * h];
     let mut entities: Vec<(hecs::Entity, Mesh, Mat4)> = scene
         .world
         .query::<(hecs::Entity, &Mesh, Option<&Transform>)>()
@@ -212,6 +229,13 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
             entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact)
         else {
             continue;
+        };
+        let stage = StageRef::of(scene, e);
+        let texcoords: Vec<DVec4> = match &stage {
+            Some(st) => (0..mesh.vertices.len())
+                .map(|v| st.texcoord(&mesh, v))
+                .collect(),
+            None => Vec::new(),
         };
         let screen = |c: DVec4| {
             DVec2::new(
@@ -260,9 +284,12 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                             near_silhouette[y * w + x] = true;
                         }
                     }
-                    let l0 = (p[2] - p[1]).perp_dot(q - p[1]) / area;
-                    let l1 = (p[0] - p[2]).perp_dot(q - p[2]) / area;
-                    let l2 = 1.0 - l0 - l1;
+                    let bary = |q: DVec2| {
+                        let l0 = (p[2] - p[1]).perp_dot(q - p[1]) / area;
+                        let l1 = (p[0] - p[2]).perp_dot(q - p[2]) / area;
+                        (l0, l1, 1.0 - l0 - l1)
+                    };
+                    let (l0, l1, l2) = bary(q);
                     if l0 < 0.0 || l1 < 0.0 || l2 < 0.0 {
                         continue;
                     }
@@ -307,7 +334,36 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                             reference::light_pixel(inputs, &scene.states, &pixel, n.w)
                         }
                     };
-                    colour[idx] = reference::pixel_color(c0, c1, scene.states.specular_enable);
+                    let spec = scene.states.specular_enable;
+                    let Some(st) = &stage else {
+                        colour[idx] = reference::pixel_color(c0, c1, spec);
+                        range[idx] = (colour[idx], colour[idx]);
+                        excluded[idx] = false;
+                        continue;
+                    };
+                    // perspective-correct texture coordinates anywhere on the triangle's plane
+                    let uv_at = |q: DVec2| {
+                        let (a, b, c) = bary(q);
+                        let ls = [a, b, c];
+                        let inv: f64 = ls.iter().zip(t).map(|(l, &v)| l / clip[v].w).sum();
+                        let sum: DVec4 = ls
+                            .iter()
+                            .zip(t)
+                            .map(|(l, &v)| texcoords[v] * (l / clip[v].w))
+                            .sum();
+                        (sum / inv).truncate().truncate()
+                    };
+                    // lavapipe's derivatives: per 2x2 quad, from its top-left pixel (coarse)
+                    let q0 = DVec2::new((x & !1) as f64, (y & !1) as f64);
+                    let texel = st.sample(
+                        uv_at(q),
+                        uv_at(q0 + DVec2::X) - uv_at(q0),
+                        uv_at(q0 + DVec2::Y) - uv_at(q0),
+                    );
+                    let shade = |tex| reference::textured_pixel_color(c0, c1, tex, spec);
+                    colour[idx] = shade(texel.value);
+                    range[idx] = (shade(texel.lo), shade(texel.hi));
+                    excluded[idx] = texel.excluded;
                 }
             }
         }
@@ -317,5 +373,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         height: h,
         colour,
         near_silhouette,
+        range,
+        excluded,
     }
 }

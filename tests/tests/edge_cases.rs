@@ -332,11 +332,11 @@ fn frames_that_would_be_blank_are_render_errors() {
 fn target_memory_budget_is_checked_before_allocating() {
     let Some(mut r) = renderer() else { return };
     let scene = one_cube(Camera::default());
-    // An 8192 x 8192 f32 G-buffer is 12.25 GiB of targets and readbacks.
+    // An 8192 x 8192 f32 G-buffer is 20.25 GiB of targets and readbacks.
     let e = r.gbuffer(&scene, 8192, 8192).unwrap_err();
     match &e {
         engine::RenderError::TargetTooLarge { needed, limit, .. } => {
-            assert_eq!(*needed, 8192 * 8192 * 196);
+            assert_eq!(*needed, 8192 * 8192 * 324);
             assert_eq!(*limit, engine::render::TARGET_MEMORY_BUDGET);
         }
         other => panic!("{other}"),

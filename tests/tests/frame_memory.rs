@@ -27,7 +27,14 @@ fn lit_scenes_render_in_constant_memory() {
     let Some(mut r) = scene_tests::renderer() else {
         return;
     };
-    for name in ["point.ron", "pixel_quad.ron", "spot.ron"] {
+    // textured scenes too: their stage blocks are storage, not uniform (same reason)
+    for name in [
+        "point.ron",
+        "pixel_quad.ron",
+        "spot.ron",
+        "textured_cube.ron",
+        "address_modes.ron",
+    ] {
         let path = scene_tests::root().join("assets/scenes").join(name);
         let scene = engine::load_scene_file(&path).unwrap().scene;
         for _ in 0..50 {

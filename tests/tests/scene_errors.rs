@@ -293,3 +293,71 @@ fn vertices_without_indices_blame_the_positions() {
     let e = load_scene_str(src, "ix.ron").err().unwrap().to_string();
     assert!(e.contains("indices") && e.contains("multiple of 3"), "{e}");
 }
+
+/// Bad `textures` entries: the file's line and the entry's field, the texture file named.
+#[test]
+fn bad_textures_name_the_entry_the_field_and_the_file() {
+    let dir = std::env::temp_dir().join(format!("engine-texture-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("garbage.png"), b"not an image at all").unwrap();
+    std::fs::write(dir.join("short.dds"), b"DDS \x7c\0\0\0").unwrap();
+    let scene = |textures: &str| {
+        format!(
+            "(\n  objects: [\n    (\n      mesh: Cube(size: 1.0),\n      textures: [\n        {textures}\n      ],\n    ),\n  ],\n)"
+        )
+    };
+    let load = |src: String| match engine::load_scene_str(&src, dir.join("scene.ron")) {
+        Ok(_) => panic!("scene should not load:\n{src}"),
+        Err(e) => e,
+    };
+    for (entry, field, needle) in [
+        (
+            "(path: \"missing.png\")",
+            "objects[0].textures[0].path",
+            "missing.png",
+        ),
+        (
+            "(path: \"garbage.png\")",
+            "objects[0].textures[0].path",
+            "garbage.png",
+        ),
+        (
+            "(path: \"short.dds\")",
+            "objects[0].textures[0].path",
+            "short.dds",
+        ),
+        (
+            "(path: \"a.png\", mag_filter: None)",
+            "objects[0].textures[0].mag_filter",
+            "mag_filter",
+        ),
+        (
+            "(path: \"a.png\", mip_filter: Anisotropic)",
+            "objects[0].textures[0].mip_filter",
+            "mip_filter",
+        ),
+        (
+            "(path: \"a.png\", max_anisotropy: 0)",
+            "objects[0].textures[0].max_anisotropy",
+            "1..=16",
+        ),
+        (
+            "(path: \"a.png\", texcoord_index: 8)",
+            "objects[0].textures[0].texcoord_index",
+            "7",
+        ),
+    ] {
+        let e = load(scene(entry));
+        assert_eq!(e.field, field, "{e}");
+        assert_eq!(e.line, 6, "{e}");
+        assert!(e.to_string().contains(needle), "{e}");
+    }
+    // an unknown sampler state is a parse error at its line
+    let e = load(scene("(path: \"a.png\", address: Wrap)"));
+    assert_eq!(e.line, 6, "{e}");
+    assert!(e.to_string().contains("address"), "{e}");
+    let nine = vec!["(path: \"a.png\")"; 9].join(", ");
+    let e = load(scene(&nine));
+    assert!(e.to_string().contains("8"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -308,7 +308,12 @@ fn pixel_quad(size: u32, shift: f32) -> Mesh {
         v(1.0, -1.0, 1.0, 1.0),
         v(1.0, 1.0, 1.0, 0.0),
     ];
-    Mesh::new(MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false))
+    Mesh::new(MeshData::new(
+        vertices,
+        engine::mesh::strip_to_list(4),
+        false,
+        false,
+    ))
 }
 
 /// D3D9's "Directly Mapping Texels to Pixels": pixel centres are integers, texel centres
@@ -332,9 +337,10 @@ fn texels_map_to_pixels_only_with_the_half_pixel_shift() {
             min_filter: filter,
             ..SamplerStates::default()
         };
-        scene
-            .world
-            .spawn((pixel_quad(N, shift), Textures::single(texture.clone(), states)));
+        scene.world.spawn((
+            pixel_quad(N, shift),
+            Textures::single(texture.clone(), states),
+        ));
         r.render(&scene, N, N).unwrap()
     };
     for filter in [TextureFilter::Point, TextureFilter::Linear] {

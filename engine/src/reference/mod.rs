@@ -161,6 +161,21 @@ pub fn pixel_color(color0: DVec4, color1: DVec4, specular_enable: bool) -> DVec4
     lighting::saturate(rgb.extend(color0.w))
 }
 
+/// D3D9's default texture stages with a texel at stage 0, in f64 (WGSL:
+/// `texture_stages_modulated`): COLOROP MODULATE(TEXTURE, CURRENT) on the saturated
+/// diffuse, ALPHAOP SELECTARG1(TEXTURE), the stage saturated, then colour1 added
+/// (SPECULARENABLE) and saturated.
+pub fn textured_pixel_color(
+    color0: DVec4,
+    color1: DVec4,
+    texel: DVec4,
+    specular_enable: bool,
+) -> DVec4 {
+    let c0 = color0.truncate().clamp(glam::DVec3::ZERO, glam::DVec3::ONE);
+    let stage0 = lighting::saturate((c0 * texel.truncate()).extend(texel.w));
+    pixel_color(stage0, color1, specular_enable)
+}
+
 /// The matrices of `entity` on the GPU path, for sizing its f32 error
 /// ([`enclosure::vertex_error`]). `None` without a camera.
 pub fn gpu_matrices(scene: &Scene, entity: hecs::Entity) -> Option<enclosure::GpuMatrices> {

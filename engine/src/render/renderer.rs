@@ -112,6 +112,24 @@ impl Renderer {
         Ok(Self::new(GpuContext::headless()?))
     }
 
+    /// Textures uploaded to the GPU so far (a texture shared by many entities counts once).
+    pub fn texture_uploads(&self) -> usize {
+        self.textures.uploads()
+    }
+
+    /// Textures resident on the GPU now (those no handle holds are freed at the next frame).
+    pub fn textures_resident(&self) -> usize {
+        self.textures.resident()
+    }
+
+    /// Decode BC1/2/3 textures on the CPU (to RGBA8) even where the device samples them
+    /// compressed: the path adapters without TEXTURE_COMPRESSION_BC take. Forgets every
+    /// resident texture, so the next frames upload through the chosen path.
+    pub fn set_cpu_texture_decode(&mut self, on: bool) {
+        self.textures.force_cpu_decode = on;
+        self.textures.clear();
+    }
+
     /// Statistics of the last render.
     pub fn stats(&self) -> &FrameStats {
         &self.stats

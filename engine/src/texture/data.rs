@@ -128,7 +128,9 @@ impl TextureData {
         let source = source.into();
         let err = |m: String| TextureError::new(source.clone(), m);
         let first = levels.first().ok_or_else(|| err("no mip levels".into()))?;
-        check_size(&source, first.width, first.height, format, 1)?;
+        // The whole chain's bytes (more than 32 levels fail the chain check below anyway).
+        let count = levels.len().min(32) as u32;
+        check_size(&source, first.width, first.height, format, count)?;
         let (mut w, mut h) = (first.width, first.height);
         for (i, level) in levels.iter().enumerate() {
             if (level.width, level.height) != (w, h) {

@@ -113,8 +113,9 @@ enum Layout {
 }
 
 /// A supported D3D9 format: its name, D3DFORMAT code (the FourCC value that names it),
-/// the DDPF flag, bit count and masks that identify it without a FourCC (`category` 0:
-/// by FourCC only), and how its texels convert.
+/// the DDPF flags (any of them), bit count and masks that identify it without a FourCC
+/// (`category` 0: by FourCC only), and how its texels convert. L8, A8L8 and A8 are also
+/// taken with `DDPF_RGB`, as NVTT 1 and `ddsfile` write them (DirectXTex reads them so).
 struct Known {
     name: &'static str,
     d3dfmt: u32,
@@ -204,12 +205,12 @@ static KNOWN: [Known; 28] = [
     by_masks("X1R5G5B5", 24, RGB, 16, [0x7c00, 0x03e0, 0x001f, 0], UNORM),
     by_masks("A1R5G5B5", 25, RGB, 16, [0x7c00, 0x03e0, 0x001f, 0x8000], UNORM),
     by_masks("A4R4G4B4", 26, RGB, 16, [0x0f00, 0x00f0, 0x000f, 0xf000], UNORM),
-    by_masks("A8", 28, DDPF_ALPHA, 8, [0, 0, 0, 0xff], UNORM),
+    by_masks("A8", 28, DDPF_ALPHA | RGB, 8, [0, 0, 0, 0xff], UNORM),
     by_masks("X4R4G4B4", 30, RGB, 16, [0x0f00, 0x00f0, 0x000f, 0], UNORM),
     by_masks("A8B8G8R8", 32, RGB, 32, ABGR, UNORM),
     by_masks("X8B8G8R8", 33, RGB, 32, [0xff, 0xff00, 0xff_0000, 0], UNORM),
-    by_masks("L8", 50, DDPF_LUMINANCE, 8, [0xff, 0, 0, 0], LUMINANCE),
-    by_masks("A8L8", 51, DDPF_LUMINANCE, 16, [0xff, 0, 0, 0xff00], LUMINANCE),
+    by_masks("L8", 50, DDPF_LUMINANCE | RGB, 8, [0xff, 0, 0, 0], LUMINANCE),
+    by_masks("A8L8", 51, DDPF_LUMINANCE | RGB, 16, [0xff, 0, 0, 0xff00], LUMINANCE),
     by_masks("V8U8", 60, DDPF_BUMPDUDV, 16, [0xff, 0xff00, 0, 0], Layout::V8U8),
     by_masks("L6V5U5", 61, DDPF_BUMPLUMINANCE, 16, [0x001f, 0x03e0, 0xfc00, 0], Layout::L6V5U5),
     by_masks("Q8W8V8U8", 63, DDPF_BUMPDUDV, 32, ABGR, Layout::Q8W8V8U8),

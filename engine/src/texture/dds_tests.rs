@@ -462,3 +462,43 @@ fn random_byte_flips_never_panic() {
         "{loaded} loaded, {refused} refused"
     );
 }
+
+#[test]
+fn files_written_by_ddsfile_load() {
+    use ddsfile::{D3DFormat as F, Dds, NewD3dParams};
+    let formats = [
+        (F::A8R8G8B8, "A8R8G8B8"),
+        (F::X8R8G8B8, "X8R8G8B8"),
+        (F::A8B8G8R8, "A8B8G8R8"),
+        (F::X8B8G8R8, "X8B8G8R8"),
+        (F::R8G8B8, "R8G8B8"),
+        (F::R5G6B5, "R5G6B5"),
+        (F::X1R5G5B5, "X1R5G5B5"),
+        (F::A1R5G5B5, "A1R5G5B5"),
+        (F::A4R4G4B4, "A4R4G4B4"),
+        (F::X4R4G4B4, "X4R4G4B4"),
+        (F::L8, "L8"),
+        (F::A8L8, "A8L8"),
+        (F::A8, "A8"),
+        (F::DXT1, "DXT1"),
+        (F::DXT2, "DXT2"),
+        (F::DXT3, "DXT3"),
+        (F::DXT4, "DXT4"),
+        (F::DXT5, "DXT5"),
+    ];
+    for (format, name) in formats {
+        let params = NewD3dParams {
+            height: 8,
+            width: 12,
+            depth: None,
+            format,
+            mipmap_levels: Some(3),
+            caps2: None,
+        };
+        let mut file = Vec::new();
+        Dds::new_d3d(params).unwrap().write(&mut file).unwrap();
+        let t = load_dds(&file, "ddsfile.dds", 0).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(t.source_format, format!("DDS {name}"));
+        assert_eq!(t.level_count(), 3, "{name}");
+    }
+}

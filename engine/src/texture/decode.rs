@@ -1,5 +1,7 @@
 //! BC1/2/3 decoding on the CPU ([`TextureData::decoded`]), for adapters without
-//! `TEXTURE_COMPRESSION_BC`: every level becomes 8-bit UNORM RGBA through `texpresso`.
+//! `TEXTURE_COMPRESSION_BC` (and for BC textures whose level-0 sides are not multiples of
+//! 4, which wgpu cannot create as BC textures): every level becomes 8-bit UNORM RGBA
+//! through `texpresso`.
 //!
 //! `texpresso` decodes as the DXT specification reads: 5:6:5 endpoints widened by bit
 //! replication (`(r << 3) | (r >> 2)`), the interpolated colours `(2 c0 + c1) / 3`,
@@ -20,8 +22,8 @@ impl TextureData {
     /// Uncompressed textures come back as a copy (same format, levels and names, a new id).
     ///
     /// Errors: the decoded texture would exceed [`super::MAX_TEXTURE_BYTES`] (decoding
-    /// multiplies BC1's size by 8 and BC2/3's by 4, so a 16384x16384 BC texture does not
-    /// fit), or the levels were edited into an inconsistent chain.
+    /// multiplies BC1's size by 8 and BC2/3's by 4: a 16384x16384 BC texture with mips does
+    /// not fit), or the levels were edited into an inconsistent chain.
     pub fn decoded(&self) -> Result<TextureData, TextureError> {
         let bc = match self.format {
             TexelFormat::Bc1 => texpresso::Format::Bc1,
@@ -36,10 +38,7 @@ impl TextureData {
                 );
             }
         };
-        if let Some(first) = self.levels.first() {
-            let (format, count) = (TexelFormat::Rgba8Unorm, self.level_count());
-            check_size(&self.source, first.width, first.height, format, count)?;
-        }
+        self.check_decoded_size()?;
         let levels = self
             .levels
             .iter()
@@ -51,6 +50,30 @@ impl TextureData {
             self.source.clone(),
             format!("{} decoded", self.source_format),
         )
+    }
+}
+
+impl TextureData {
+    /// Checks, before anything is allocated, that the levels still form a chain (the fields
+    /// are public) and that the decoded chain fits the limits.
+    fn check_decoded_size(&self) -> Result<(), TextureError> {
+        let Some(first) = self.levels.first() else {
+            return Ok(()); // from_levels names the missing levels
+        };
+        let (format, count) = (TexelFormat::Rgba8Unorm, self.level_count());
+        check_size(&self.source, first.width, first.height, format, count)?;
+        let (mut w, mut h) = (first.width, first.height);
+        for (i, level) in self.levels.iter().enumerate() {
+            if (level.width, level.height) != (w, h) {
+                let message = format!(
+                    "mip level {i} is {}x{}, expected {w}x{h}",
+                    level.width, level.height
+                );
+                return Err(TextureError::new(&self.source, message));
+            }
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        }
+        Ok(())
     }
 }
 
@@ -250,12 +273,18 @@ mod tests {
         t.levels[0].data.truncate(3);
         let d = t.decoded().unwrap();
         assert_eq!(d.levels[0].data.len(), 8 * 4 * 4);
+        // A level edited to a huge size is refused before its texels are allocated.
         t.levels.push(MipLevel {
-            width: 9,
-            height: 9,
+            width: u32::MAX,
+            height: u32::MAX,
             data: Vec::new(),
         });
-        assert!(t.decoded().is_err());
+        let e = t.decoded().unwrap_err();
+        assert!(
+            e.message
+                .contains("mip level 1 is 4294967295x4294967295, expected 4x2"),
+            "{e}"
+        );
         t.levels.clear();
         assert!(t.decoded().unwrap_err().message.contains("no mip levels"));
     }
@@ -276,7 +305,9 @@ mod tests {
             },
         ];
         let t = TextureData::from_levels(TexelFormat::Bc1, levels, "big.dds", "DDS DXT1").unwrap();
-        let e = t.decoded().unwrap_err();
+        let Err(e) = t.decoded() else {
+            panic!("a decoded texture over MAX_TEXTURE_BYTES was accepted");
+        };
         assert!(
             e.to_string().starts_with("big.dds: ") && e.message.contains("MAX_TEXTURE_BYTES"),
             "{e}"

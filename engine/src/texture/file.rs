@@ -1,6 +1,7 @@
 //! Loading textures from files ([`load_texture`]) or their bytes ([`load_texture_bytes`]):
-//! DDS by its `DDS ` magic (or a `.dds` name) through [`super::dds`]; PNG, JPEG, BMP by
-//! their signatures and TGA (which has none) by a `.tga` name, through the `image` crate.
+//! DDS by its `DDS ` magic through [`super::dds`]; PNG, JPEG, BMP by their signatures and
+//! TGA (which has none) by a `.tga` name, through the `image` crate. A file with no known
+//! signature is judged by its extension (a `.dds` one gets the DDS loader's error).
 //!
 //! Images are decoded to 8-bit UNORM RGBA ([`TexelFormat::Rgba8Unorm`]; 16-bit PNGs are
 //! rounded, greyscale is replicated, a missing alpha is 255) with the top row of the image
@@ -15,11 +16,11 @@ use std::path::Path;
 use image::{ImageFormat, ImageReader, Limits};
 
 use super::data::{
-    check_size, TexelFormat, TextureData, TextureError, MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE,
+    check_size, MipLevel, TexelFormat, TextureData, TextureError, MAX_TEXTURE_BYTES,
+    MAX_TEXTURE_SIDE,
 };
 use super::dds::load_dds;
 use super::mips::{capped_levels, generate_chain};
-use super::MipLevel;
 
 /// Largest file [`load_texture`] reads: 2 GiB (a DDS may store more levels than it keeps).
 const MAX_FILE_BYTES: u64 = 2 * MAX_TEXTURE_BYTES;
@@ -62,12 +63,16 @@ pub fn load_texture_bytes(
     source: &str,
     options: TextureLoadOptions,
 ) -> Result<TextureData, TextureError> {
-    let by_name = ImageFormat::from_path(source).ok();
-    if bytes.starts_with(b"DDS ") || by_name == Some(ImageFormat::Dds) {
+    if bytes.starts_with(b"DDS ") {
         return load_dds(bytes, source, options.mip_levels);
     }
-    let format = image_format(bytes, by_name).map_err(|m| TextureError::new(source, m))?;
-    decode_image(bytes, source, format, options.mip_levels)
+    let by_name = ImageFormat::from_path(source).ok();
+    match image_format(bytes, by_name) {
+        Ok(format) => decode_image(bytes, source, format, options.mip_levels),
+        // A `.dds` name without the magic: the DDS loader says what is wrong.
+        Err(_) if by_name == Some(ImageFormat::Dds) => load_dds(bytes, source, options.mip_levels),
+        Err(message) => Err(TextureError::new(source, message)),
+    }
 }
 
 /// The format by signature, else by name; only PNG, JPEG, TGA and BMP are accepted.
@@ -263,6 +268,14 @@ mod tests {
         assert!(e.message.contains("GIF images are not supported"), "{e}");
         let e = load_texture_bytes(b"not dds", "x.dds", NO_MIPS).unwrap_err();
         assert!(e.message.contains("not a DDS file"), "{e}");
+        // A misnamed PNG still loads by its signature.
+        let png = encode(&image5x3(), ImageFormat::Png);
+        assert_eq!(
+            load_texture_bytes(&png, "x.dds", NO_MIPS)
+                .unwrap()
+                .source_format,
+            "PNG"
+        );
         let mut png = encode(&image5x3(), ImageFormat::Png);
         png.truncate(png.len() - 20);
         assert!(load_texture_bytes(&png, "cut.png", NO_MIPS)

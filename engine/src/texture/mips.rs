@@ -20,7 +20,7 @@
 
 use std::borrow::Cow;
 
-use super::data::{check_size, MipLevel, TexelFormat, TextureData, TextureError};
+use super::data::{check_size, MipLevel, TexelFormat, TextureData, TextureError, MAX_TEXTURE_SIDE};
 
 /// The source name of textures built from pixels in Rust.
 const PIXELS: &str = "pixels";
@@ -45,7 +45,9 @@ pub(crate) fn capped_levels(width: u32, height: u32, mip_levels: u32) -> u32 {
 
 /// The next level of an 8-bit UNORM RGBA level (4 bytes a texel) by the 2x2 box filter
 /// (module doc): `(a + b + c + d + 2) >> 2` per channel. `src.data` should hold
-/// `width * height * 4` bytes; missing bytes read as 0 and a side of 0 as 1 (no panic).
+/// `width * height * 4` bytes; missing bytes read as 0 and a side of 0 as 1. A side over
+/// [`MAX_TEXTURE_SIDE`] (which no [`TextureData`] has) gives an empty 0x0 level instead of
+/// a huge allocation.
 pub fn box_downsample_rgba8(src: &MipLevel) -> MipLevel {
     downsample(src, 4, |t, out| {
         for (c, o) in out.iter_mut().enumerate() {
@@ -57,7 +59,8 @@ pub fn box_downsample_rgba8(src: &MipLevel) -> MipLevel {
 
 /// The next level of a 32-bit float RGBA level (16 little-endian f32 bytes a texel) by the
 /// 2x2 box filter (module doc): `(a + b + c + d) * 0.25` per channel in f32. `src.data`
-/// should hold `width * height * 16` bytes; missing bytes read as 0 and a side of 0 as 1.
+/// should hold `width * height * 16` bytes; missing bytes and bad sizes are handled as by
+/// [`box_downsample_rgba8`].
 pub fn box_downsample_rgba32f(src: &MipLevel) -> MipLevel {
     downsample(src, 16, |t, out| {
         for (c, o) in out.chunks_exact_mut(4).enumerate() {
@@ -94,6 +97,13 @@ fn downsample(
     texel_bytes: usize,
     average: impl Fn([&[u8]; 4], &mut [u8]),
 ) -> MipLevel {
+    if src.width > MAX_TEXTURE_SIDE || src.height > MAX_TEXTURE_SIDE {
+        return MipLevel {
+            width: 0,
+            height: 0,
+            data: Vec::new(),
+        };
+    }
     let (sw, sh) = (src.width.max(1) as usize, src.height.max(1) as usize);
     let (dw, dh) = ((src.width / 2).max(1), (src.height / 2).max(1));
     let need = sw * sh * texel_bytes;
@@ -360,6 +370,8 @@ mod tests {
         assert_eq!(&out.data[..4], &[2, 2, 2, 2]);
         let out = box_downsample_rgba32f(&level(0, 0, Vec::new()));
         assert_eq!((out.width, out.height, out.data.len()), (1, 1, 16));
+        let out = box_downsample_rgba8(&level(u32::MAX, u32::MAX, Vec::new()));
+        assert_eq!((out.width, out.height, out.data.len()), (0, 0, 0));
     }
 
     #[test]
@@ -425,7 +437,10 @@ mod tests {
             level(side, side, vec![0; (side * side * 16) as usize]),
             level(side / 2, side / 2, vec![0; (side * side * 4) as usize]),
         ];
-        let e = TextureData::from_levels(TexelFormat::Rgba32Float, levels, "big", "x").unwrap_err();
+        // No unwrap_err: a wrongly accepted texture would be printed, all 1.25 GiB of it.
+        let Err(e) = TextureData::from_levels(TexelFormat::Rgba32Float, levels, "big", "x") else {
+            panic!("a chain over MAX_TEXTURE_BYTES was accepted");
+        };
         assert!(e.message.contains("MAX_TEXTURE_BYTES"), "{e}");
     }
 

@@ -122,6 +122,12 @@ pub fn describe(name: &str, scene: &Scene) -> Result<PeerScene> {
     )>();
     let mut rows: Vec<_> = query.iter().collect();
     rows.sort_by_key(|r| r.0.id());
+    let mut textured = scene
+        .world
+        .query::<(engine::hecs::Entity, &engine::Textures)>();
+    if let Some((e, _)) = textured.iter().next() {
+        bail!("entity {e:?} is textured: the shared description has no textures yet");
+    }
     for (entity, m, transform, material, program, water) in rows {
         let water = match program {
             None | Some(&ShaderProgram::FIXED_FUNCTION) => None,

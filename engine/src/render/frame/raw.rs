@@ -189,10 +189,11 @@ mod tests {
 
     #[test]
     fn sizes_and_alignment_match_wgsl() {
-        // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 48; Material = 4*16 + 16;
-        // Light = 5*16 + 8*4.
+        // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 64; Material = 4*16 + 16;
+        // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4.
         assert_eq!(std::mem::size_of::<FrameRaw>(), 240);
-        assert_eq!(std::mem::size_of::<InstanceRaw>(), 176);
+        assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
+        assert_eq!(std::mem::size_of::<StageParamsRaw>(), 48);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);
         assert_eq!(std::mem::size_of::<MaterialRaw>(), 80);
         assert_eq!(std::mem::size_of::<LightRaw>(), 112);

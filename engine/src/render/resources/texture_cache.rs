@@ -134,6 +134,12 @@ impl TextureCache {
         self.textures.len()
     }
 
+    /// Forgets every resident texture and bind group (they upload again on next use).
+    pub fn clear(&mut self) {
+        self.textures.clear();
+        self.bind_groups.clear();
+    }
+
     /// Forgets textures no handle holds any more, and the bind groups that used them.
     pub fn prune(&mut self) {
         let before = self.textures.len();

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Writes the example scenes' and the game's textures (run from the repository root).
+
+Procedural, seeded, Python standard library only (zlib + struct), so the files are
+reproducible; nothing is downloaded or copied.
+
+assets/textures/bricks.png      128x128 red-brown bricks in grey mortar (textured cube)
+assets/textures/tiles.png       128x128 black and white tiles with grout lines (the receding
+                                floor: shows aliasing without mipmaps)
+assets/textures/arrow.png       64x64 a letter F on a quartered background (the
+                                address-mode sheet: mirrored repeats are visible)
+assets/textures/checker_dxt1.dds 64x64 DXT1 (BC1) checker with its 4 mip levels stored:
+                                each 4x4 block holds at most two colours, encoded exactly
+assets/textures/wood.png        64x64 planks (game boats)
+assets/textures/rock.png        64x64 speckled grey stone (game rocks)
+assets/textures/stone.png       64x64 dressed stone blocks (game breakwaters)
+assets/textures/lighthouse.png  64x64 red and white bands (game lighthouse)
+"""
+import random, struct, zlib
+
+
+def png(path, w, h, rgba):
+    raw = b"".join(b"\0" + bytes(rgba[y * w * 4:(y + 1) * w * 4]) for y in range(h))
+
+    def chunk(t, d):
+        return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+
+    data = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0))
+    data += chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
+    open(path, "wb").write(data)
+
+
+def image(w, h, f):
+    px = []
+    for y in range(h):
+        for x in range(w):
+            r, g, b = f(x, y)
+            px += [max(0, min(255, int(r))), max(0, min(255, int(g))), max(0, min(255, int(b))), 255]
+    return px
+
+
+def bricks(rng):
+    def f(x, y):
+        row = y // 16
+        off = 16 if row % 2 else 0
+        if y % 16 < 2 or (x + off) % 32 < 2:
+            return [150 + rng.randint(-8, 8)] * 3
+        n = rng.randint(-18, 18)
+        return 150 + n, 62 + n // 2, 45 + n // 3
+    return image(128, 128, f)
+
+
+def tiles(rng):
+    def f(x, y):
+        if x % 16 < 1 or y % 16 < 1:
+            return 90, 90, 90
+        v = 235 if (x // 16 + y // 16) % 2 else 30
+        n = rng.randint(-6, 6)
+        return v + n, v + n, v + n
+    return image(128, 128, f)
+
+
+def arrow():
+    def f(x, y):
+        q = (x >= 32) + 2 * (y >= 32)
+        base = [(200, 60, 60), (60, 160, 60), (60, 90, 200), (220, 200, 60)][q]
+        # a white letter F (its orientation shows every mirror)
+        if 12 <= x < 20 and 8 <= y < 56:
+            return 250, 250, 250
+        if 12 <= x < 52 and 8 <= y < 16:
+            return 250, 250, 250
+        if 12 <= x < 40 and 28 <= y < 36:
+            return 250, 250, 250
+        return base
+    return image(64, 64, f)
+
+
+def rgb565(c):
+    r, g, b = c
+    return (r * 31 + 127) // 255 << 11 | (g * 63 + 127) // 255 << 5 | (b * 31 + 127) // 255
+
+
+def dxt1_checker(path):
+    """64x64 checker of 8-texel squares, levels 64, 32, 16, 8 (squares 8, 4, 2, 1 texels)."""
+    a, b = (200, 40, 40), (240, 220, 160)   # stored as 5:6:5 endpoints, indices 0 and 1 only
+    ca, cb = rgb565(a), rgb565(b)
+    if ca < cb:
+        ca, cb, a, b = cb, ca, b, a          # c0 > c1: four-colour mode
+    levels = []
+    for k, size in enumerate([64, 32, 16, 8]):
+        square = 8 >> k
+        blocks = b""
+        for by in range(size // 4):
+            for bx in range(size // 4):
+                bits = 0
+                for j in range(4):
+                    for i in range(4):
+                        x, y = bx * 4 + i, by * 4 + j
+                        first = (x // square + y // square) % 2 == 0
+                        bits |= (0 if first else 1) << (2 * (j * 4 + i))
+                blocks += struct.pack("<HHI", ca, cb, bits)
+        levels.append(blocks)
+    flags = 0x1 | 0x2 | 0x4 | 0x1000 | 0x20000 | 0x80000   # caps height width pixelformat mipmapcount linearsize
+    header = struct.pack("<4sIIIIIII", b"DDS ", 124, flags, 64, 64, len(levels[0]), 0, len(levels))
+    header += b"\0" * 44
+    header += struct.pack("<II4sIIIII", 32, 0x4, b"DXT1", 0, 0, 0, 0, 0)
+    header += struct.pack("<IIIII", 0x1000 | 0x400000 | 0x8, 0, 0, 0, 0)
+    open(path, "wb").write(header + b"".join(levels))
+
+
+def wood(rng):
+    def f(x, y):
+        plank = y // 16
+        grain = ((x * 3 + plank * 17) % 11) * 3
+        if y % 16 == 0:
+            return 60, 38, 22
+        n = rng.randint(-10, 10)
+        return 150 + grain + n, 100 + grain // 2 + n, 55 + n // 2
+    return image(64, 64, f)
+
+
+def rock(rng):
+    def f(x, y):
+        n = rng.randint(-40, 40)
+        v = 120 + n
+        return v, v - 4, v - 10
+    return image(64, 64, f)
+
+
+def stone(rng):
+    def f(x, y):
+        row = y // 16
+        off = 8 if row % 2 else 0
+        if y % 16 < 1 or (x + off) % 24 < 1:
+            return 70, 70, 75
+        n = rng.randint(-15, 15)
+        return 165 + n, 160 + n, 150 + n
+    return image(64, 64, f)
+
+
+def lighthouse():
+    def f(x, y):
+        return (225, 40, 35) if (y // 16) % 2 == 0 else (245, 245, 240)
+    return image(64, 64, f)
+
+
+def main():
+    rng = random.Random(20261215)
+    out = "assets/textures/"
+    png(out + "bricks.png", 128, 128, bricks(rng))
+    png(out + "tiles.png", 128, 128, tiles(rng))
+    png(out + "arrow.png", 64, 64, arrow())
+    dxt1_checker(out + "checker_dxt1.dds")
+    png(out + "wood.png", 64, 64, wood(rng))
+    png(out + "rock.png", 64, 64, rock(rng))
+    png(out + "stone.png", 64, 64, stone(rng))
+    png(out + "lighthouse.png", 64, 64, lighthouse())
+
+
+if __name__ == "__main__":
+    main()

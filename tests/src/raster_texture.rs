@@ -1,0 +1,125 @@
+//! Texturing in the f64 raster: stage 0 of an entity's `Textures`, sampled with the f64
+//! sampler at the perspective-correct texture coordinates, then D3D9's
+//! default MODULATE (`reference::textured_pixel_color`). The screen derivatives are
+//! lavapipe's: per 2x2 pixel quad, forward differences at its top-left pixel (coarse), one
+//! LOD for the quad.
+//!
+//! What may go either way on the GPU is reported, not guessed: a pixel within 0.01 texel of
+//! a POINT texel edge, or within [`LOD_MARGIN`] levels of a mip or mag/min switch, is
+//! excluded (and counted). wgpu's sampler keeps 2^-7.66 sub-texel weights and its own LOD
+//! (lavapipe: within 0.09 levels, see tests/texture_sampling.rs), so its LINEAR samples
+//! are compared with the range the reference spans over those tolerances, and every
+//! textured pixel with the range over its coordinates' f32 interpolation error.
+
+use engine::glam::{DVec2, DVec4};
+use engine::reference::sampler::sample;
+use engine::{Mesh, SamplerStates, Scene, TextureData, TextureFilter, Textures};
+
+/// Levels around a mip or mag/min switch within which a pixel is excluded: lavapipe's LOD
+/// tolerance (0.09) and a margin for f32 derivatives.
+pub const LOD_MARGIN: f64 = 0.12;
+/// wgpu LINEAR weights' error bound on lavapipe, as a fraction of the texel contrast.
+const SUBTEXEL: f64 = 0.0055;
+/// The GPU's interpolated texture coordinates, relative error (f32 perspective-correct
+/// interpolation; at most 1 in 65536 of the coordinate's magnitude or of 1).
+const UV_RELATIVE_ERROR: f64 = 1.0 / 65536.0;
+/// lavapipe's LOD tolerance in levels.
+const LOD_TOLERANCE: f64 = 0.09;
+
+/// Stage 0 of one entity, ready to sample.
+pub struct StageRef {
+    texture: TextureData,
+    states: SamplerStates,
+    texcoord_index: u32,
+    hardware: bool,
+}
+
+/// One textured pixel's reference: the exact sample and the range the GPU may land in.
+pub struct TexelRef {
+    /// The f64 sample.
+    pub value: DVec4,
+    /// Lowest value per channel the GPU may return.
+    pub lo: DVec4,
+    /// Highest value per channel.
+    pub hi: DVec4,
+    /// At a POINT texel edge or a mip switch.
+    pub excluded: bool,
+}
+
+impl StageRef {
+    /// Stage 0 of `e`'s textures (`None`: untextured, or stage 0 empty).
+    pub fn of(scene: &Scene, e: hecs::Entity) -> Option<StageRef> {
+        let textures = scene.world.get::<&Textures>(e).ok()?;
+        let stage = textures.stages[0].as_ref()?;
+        let texture = stage.texture.decoded().ok()?;
+        Some(StageRef {
+            texture,
+            states: stage.sampler,
+            texcoord_index: stage.texcoord_index,
+            // lavapipe (Vulkan) has CLAMP_TO_BORDER
+            hardware: !engine::render::bench::needs_manual(&stage.sampler, true),
+        })
+    }
+
+    /// The texture coordinates vertex `v` of `mesh` gives this stage (x, y, z, w).
+    pub fn texcoord(&self, mesh: &Mesh, v: usize) -> DVec4 {
+        match self.texcoord_index {
+            0 => mesh.vertices[v].texcoord.as_dvec2().extend(0.0).extend(1.0),
+            k => mesh
+                .texcoord_sets
+                .get(k as usize - 1)
+                .map_or(DVec4::new(0.0, 0.0, 0.0, 1.0), |s| s.read(v).as_dvec4()),
+        }
+    }
+
+    /// The sample at `uv` with screen derivatives `ddx`, `ddy`.
+    pub fn sample(&self, uv: DVec2, ddx: DVec2, ddy: DVec2) -> TexelRef {
+        let s = sample(&self.texture, &self.states, uv, ddx, ddy);
+        let margin = if self.hardware { LOD_MARGIN } else { 0.05 };
+        let excluded = s.point_edge < 0.01 || s.mip_edge < margin;
+        let (mut lo, mut hi) = (s.value, s.value);
+        // the GPU interpolates texture coordinates in f32: a relative error of about 2^-16
+        // (measured far down the receding floor) moves a LINEAR sample between texels
+        let e = UV_RELATIVE_ERROR * uv.abs().max_element().max(1.0);
+        for (dx, dy) in [(-e, 0.0), (e, 0.0), (0.0, -e), (0.0, e)] {
+            let v = sample(
+                &self.texture,
+                &self.states,
+                uv + DVec2::new(dx, dy),
+                ddx,
+                ddy,
+            )
+            .value;
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        if self.hardware && self.states.mip_filter == TextureFilter::Linear {
+            for k in -4..=4 {
+                let shifted = SamplerStates {
+                    mip_lod_bias: self.states.mip_lod_bias
+                        + (LOD_TOLERANCE * k as f64 / 4.0) as f32,
+                    ..self.states
+                };
+                let v = sample(&self.texture, &shifted, uv, ddx, ddy).value;
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+        let linear = [
+            self.states.mag_filter,
+            self.states.min_filter,
+            self.states.mip_filter,
+        ]
+        .contains(&TextureFilter::Linear);
+        if self.hardware && linear {
+            lo -= DVec4::splat(SUBTEXEL);
+            hi += DVec4::splat(SUBTEXEL);
+        }
+        TexelRef {
+            value: s.value,
+            lo,
+            hi,
+            excluded,
+        }
+    }
+}

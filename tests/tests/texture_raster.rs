@@ -1,0 +1,33 @@
+//! The textured example scenes, 8-bit GPU images against the f64 raster extended with
+//! texturing (`scene_tests::raster_texture`): within 1 LSB away from silhouettes; pixels at
+//! POINT texel edges and at mip switches are excluded and counted (printed).
+
+use scene_tests::raster::rasterize;
+use scene_tests::{renderer, root};
+
+#[test]
+fn textured_scenes_match_the_f64_raster_within_one_lsb() {
+    let Some(mut r) = renderer() else { return };
+    println!(
+        "| scene | compared | excluded (texel edge, mip switch) | silhouette | max LSB | rms LSB |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for name in [
+        "textured_cube",
+        "textured_floor",
+        "address_modes",
+        "dds_checker",
+    ] {
+        let path = root().join("assets/scenes").join(format!("{name}.ron"));
+        let loaded = engine::load_scene_file(&path).unwrap();
+        let (w, h) = loaded.size.unwrap();
+        let img = r.render(&loaded.scene, w, h).unwrap();
+        let diff = rasterize(&loaded.scene, w as usize, h as usize).compare(&img);
+        println!(
+            "| {name} | {} | {} | {} | {} | {:.3} |",
+            diff.compared, diff.excluded, diff.silhouette, diff.max_lsb, diff.rms_lsb
+        );
+        assert!(diff.compared > (w * h / 3) as usize, "{name}: {diff:?}");
+        assert!(diff.max_lsb <= 1, "{name}: {diff:?}");
+    }
+}
