@@ -114,7 +114,10 @@ fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
                 sincos: 0,
                 wave_offset: 0,
                 wave_count: 0,
-                _pad: [0; 2],
+                stage_offset: 0,
+                texcoord_base: 0,
+                texcoord_sets: 0,
+                _pad: [0; 3],
             });
         }
         std::hint::black_box(&out);

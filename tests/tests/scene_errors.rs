@@ -356,7 +356,7 @@ fn bad_textures_name_the_entry_the_field_and_the_file() {
     let e = load(scene("(path: \"a.png\", address: Wrap)"));
     assert_eq!(e.line, 6, "{e}");
     assert!(e.to_string().contains("address"), "{e}");
-    let nine = vec!["(path: \"a.png\")"; 9].join(", ");
+    let nine = ["(path: \"a.png\")"; 9].join(", ");
     let e = load(scene(&nine));
     assert!(e.to_string().contains("8"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();

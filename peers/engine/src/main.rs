@@ -73,8 +73,8 @@ enum Lighting {
 /// (the shared description has none yet: both peers draw the untextured level).
 fn played_level_one(assets: &Path, steps: u64) -> Result<game::lighthouse::Lighthouse> {
     let mut level = game::lighthouse::Lighthouse::new(1, 1, assets).map_err(anyhow::Error::msg)?;
-    level.strip_textures();
     level.play_unattended(0..steps, &mut engine::audio::Audio::silent());
+    level.strip_textures();
     Ok(level)
 }
 

@@ -258,12 +258,15 @@ impl Levels for Arc<TextureData> {
     }
 }
 
-/// The wgpu format and the level data (width, height, bytes) a texture uploads as.
+/// One level as uploaded: width, height (texels) and bytes.
+type GpuLevel = (u32, u32, Vec<u8>);
+
+/// The wgpu format and the level data a texture uploads as.
 fn gpu_levels(
     t: &TextureData,
     caps: TextureCaps,
     force_cpu_decode: bool,
-) -> Result<(wgpu::TextureFormat, Vec<(u32, u32, Vec<u8>)>), crate::texture::TextureError> {
+) -> Result<(wgpu::TextureFormat, Vec<GpuLevel>), crate::texture::TextureError> {
     use wgpu::TextureFormat as F;
     let levels = |t: &TextureData| {
         t.levels
@@ -271,7 +274,7 @@ fn gpu_levels(
             .map(|l| (l.width, l.height, l.data.clone()))
             .collect()
     };
-    let blocks_whole = t.width() % 4 == 0 && t.height() % 4 == 0;
+    let blocks_whole = t.width().is_multiple_of(4) && t.height().is_multiple_of(4);
     Ok(match t.format {
         TexelFormat::Rgba8Unorm => (F::Rgba8Unorm, levels(t)),
         TexelFormat::Rgba8Snorm => (F::Rgba8Snorm, levels(t)),
@@ -294,7 +297,7 @@ fn gpu_levels(
 }
 
 /// RGBA32F levels as RGBA16F bytes (round to nearest even).
-fn half_levels(t: &TextureData) -> Vec<(u32, u32, Vec<u8>)> {
+fn half_levels(t: &TextureData) -> Vec<GpuLevel> {
     t.levels
         .iter()
         .map(|l| {
@@ -316,7 +319,7 @@ fn upload(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     format: wgpu::TextureFormat,
-    levels: &[(u32, u32, Vec<u8>)],
+    levels: &[GpuLevel],
     label: &str,
 ) -> wgpu::TextureView {
     let (w, h) = (levels[0].0, levels[0].1);
