@@ -26,12 +26,24 @@ fn main() {
     let n = 240 * scale;
     let water = WaterStats::run_scenes(&mut r, 200_000..200_000 + n, 300_000..300_000 + n);
     let water_s = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    let mut sampling = Stats::default();
+    for seed in 400_000..400_000 + 1600 * scale {
+        scene_tests::stress::sampling::run(&mut r, seed, &mut sampling);
+    }
+    let sampling_s = start.elapsed().as_secs_f64();
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());
     for row in water.rows() {
         report.line(row);
     }
+    report.line(sampling.row("texture sampling"));
+    report.line(sampling.edge_line());
+    report.line(format!(
+        "time: texture sampling {:.2} us per sample ({sampling_s:.1} s)",
+        sampling_s * 1e6 / sampling.cases.max(1) as f64
+    ));
     report.line(format!(
         "time: lighting {:.2} us per configuration ({light_s:.1} s), water + ripple {:.2} us per vertex ({water_s:.1} s); {} scenes refused",
         light_s * 1e6 / stats.cases.max(1) as f64,
@@ -41,5 +53,6 @@ fn main() {
     report.save("stress.txt");
     stats.assert_clean("lighting");
     water.assert_clean();
+    sampling.assert_clean("texture sampling");
     assert!(rejected.is_empty(), "{rejected:#?}");
 }

@@ -119,3 +119,21 @@ fn explain_one_case() {
         println!("light {keep:?} alone: gpu {g:?}\n   ref {:?}", enc[vi].0);
     }
 }
+
+/// Texture-sampling configurations here (each SIZE x SIZE = 256 pixels); the bench runs
+/// more.
+const SAMPLING_SEEDS: u64 = 160;
+
+#[test]
+fn texture_samples_at_any_coordinates_stay_within_their_bound() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    for seed in 0..SAMPLING_SEEDS {
+        scene_tests::stress::sampling::run(&mut r, seed, &mut stats);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("texture sampling"));
+    println!("{}", stats.edge_line());
+    assert!(stats.cases >= 40_000, "{} cases", stats.cases);
+    stats.assert_clean("texture sampling");
+}

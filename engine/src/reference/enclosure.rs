@@ -39,6 +39,18 @@ pub enum Edge {
     /// The camera-space position or normal (or a product on the way to it) lies outside
     /// f32's range: the GPU cannot represent the input, any saturated output is accepted.
     Overflow,
+    /// A texture sample within rounding of a POINT texel edge (either texel accepted).
+    TexelEdge,
+    /// A texture sample's LOD within the implementation's tolerance of a mip or mag/min
+    /// switch (either side accepted).
+    MipSwitch,
+    /// Texture coordinates beyond f32's resolution at the sample (|u| x size past 2^20
+    /// texels, a footprint below the coordinate's last bit, or NaN): the texel read is
+    /// unspecified, any value within the texture's range is accepted.
+    CoordinatePrecision,
+    /// wgpu's anisotropic filter (D3D9 ANISOTROPIC with MAXANISOTROPY > 1 and MIPFILTER
+    /// LINEAR): implementation-defined, any value within the texture's range is accepted.
+    Anisotropic,
 }
 
 /// The f32 path's error in one vertex's camera-space inputs.

@@ -11,6 +11,7 @@
 
 pub mod draw;
 pub mod lighting;
+pub mod sampling;
 pub mod water;
 
 use std::collections::BTreeMap;
