@@ -13,6 +13,10 @@ use scene_tests::{renderer, root};
 
 /// The screen-sized quad shifted by -0.5 pixel: texel (x, y) lands on pixel (x, y).
 fn texel_quad(n: u32) -> Mesh {
+    Mesh::new(texel_quad_data(n))
+}
+
+fn texel_quad_data(n: u32) -> MeshData {
     let s = 1.0 / n as f32;
     let v = |x: f32, y: f32, u: f32, tv: f32| Vertex {
         texcoord: Vec2::new(u, tv),
@@ -24,12 +28,7 @@ fn texel_quad(n: u32) -> Mesh {
         v(1.0, -1.0, 1.0, 1.0),
         v(1.0, 1.0, 1.0, 0.0),
     ];
-    Mesh::new(MeshData::new(
-        vertices,
-        engine::mesh::strip_to_list(4),
-        false,
-        false,
-    ))
+    MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false)
 }
 
 fn draw(r: &mut engine::Renderer, texture: &Texture) -> image::RgbaImage {
@@ -147,6 +146,103 @@ fn signed_and_float_texels_reach_the_stage_as_stored() {
             assert!(
                 (f64::from(p.0[c]) - want).abs() <= 1.0,
                 "float ({x}, {y}) channel {c}"
+            );
+        }
+    }
+}
+
+/// A texture larger than the device allows is an error naming it, not a wgpu panic.
+#[test]
+fn a_texture_past_the_device_limit_is_an_error_naming_it() {
+    let Some(r) = renderer() else { return };
+    let gpu = r.gpu;
+    let mut limits = gpu.adapter.limits();
+    limits.max_texture_dimension_2d = 64;
+    let gpu = engine::GpuContext::from_adapter_with_limits(gpu.adapter.clone(), limits).unwrap();
+    let mut r = engine::Renderer::new(gpu);
+    let level = MipLevel {
+        width: 128,
+        height: 16,
+        data: vec![200; 128 * 16 * 4],
+    };
+    let big = Texture::new(
+        TextureData::from_levels(
+            TexelFormat::Rgba8Unorm,
+            vec![level],
+            "big_banner.png",
+            "png",
+        )
+        .unwrap(),
+    );
+    let mut scene = load_scene_str("(states: (lighting: false, cull_mode: None))", "limits.ron")
+        .unwrap()
+        .scene;
+    scene.world.spawn((
+        texel_quad(16),
+        Textures::single(big, SamplerStates::default()),
+    ));
+    let e = r.render(&scene, 16, 16).unwrap_err();
+    let text = e.to_string();
+    assert!(
+        text.contains("big_banner.png") && text.contains("64"),
+        "{text}"
+    );
+}
+
+/// Stage `k` reads the texture-coordinate set `texcoord_index` names: set 0 from the vertex
+/// stream, set 1 and 2 from the mesh's extra sets, a set the mesh lacks as (0, 0, 0, 1);
+/// stage 1 is bound and probed too (its value reaches the G-buffer's texture probe).
+#[test]
+fn stages_read_the_texture_coordinate_set_they_name() {
+    use engine::glam::Vec4;
+    use engine::TexcoordSet;
+    let Some(mut r) = renderer() else { return };
+    let n = 8;
+    let base = texel_quad_data(n);
+    let sets = [
+        Vec4::new(0.25, 0.75, 0.5, 1.0),
+        Vec4::new(0.125, 0.375, 0.0, 1.0),
+    ];
+    let count = base.vertices.len();
+    let mut mesh = base;
+    for s in sets {
+        mesh = mesh
+            .with_texcoord_set(TexcoordSet {
+                components: 2,
+                values: vec![s; count],
+            })
+            .unwrap();
+    }
+    let mesh = Mesh::new(mesh);
+    let texture = Texture::from_rgba8(4, 4, [90u8, 160, 230, 255].repeat(16)).unwrap();
+    for (index, want) in [
+        (1u32, sets[0]),
+        (2, sets[1]),
+        (5, Vec4::new(0.0, 0.0, 0.0, 1.0)),
+    ] {
+        let mut scene = load_scene_str("(states: (lighting: false, cull_mode: None))", "sets.ron")
+            .unwrap()
+            .scene;
+        let mut textures = Textures::default();
+        textures.set(0, texture.clone(), SamplerStates::default());
+        textures.set(1, texture.clone(), SamplerStates::default());
+        textures.stages[0].as_mut().unwrap().texcoord_index = index;
+        scene.world.spawn((mesh.clone(), textures));
+        let g = r.gbuffer(&scene, n, n).unwrap();
+        let want2 = Vec4::new(want.x, want.y, 0.0, 1.0);
+        for i in 0..(n * n) as usize {
+            assert_eq!(
+                g.texcoord[0][i],
+                if index == 5 { want } else { want2 },
+                "set {index}"
+            );
+            // stage 1 reads its own set 1
+            assert_eq!(g.texcoord[1][i], Vec4::new(sets[0].x, sets[0].y, 0.0, 1.0));
+            assert!(
+                (g.sample[1][i] - Vec4::new(90.0, 160.0, 230.0, 255.0) / 255.0)
+                    .abs()
+                    .max_element()
+                    < 1e-6
             );
         }
     }
