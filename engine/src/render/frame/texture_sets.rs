@@ -45,6 +45,7 @@ impl ExtractedTextureSet {
             t.bound |= 1 << s.stage;
             if needs_manual(&s.sampler, border_native) {
                 t.manual |= 1 << s.stage;
+                t.manual_codes[s.stage as usize] = manual_codes(&s.sampler);
             }
         }
         t
@@ -63,6 +64,18 @@ pub struct Texturing {
     pub bound: u8,
     /// Bit `s`: stage `s` samples manually.
     pub manual: u8,
+    /// Per manually sampled stage: its address codes (u | v << 4 | w << 8) and filter codes
+    /// (mag | min << 4 | mip << 8) << 12, compiled into its code as constants so the
+    /// manual sampler's branches on them fold away (0 for other stages).
+    pub manual_codes: [u32; 8],
+}
+
+/// The address and filter codes of a manually sampled stage (see
+/// [`Texturing::manual_codes`]).
+pub fn manual_codes(s: &SamplerStates) -> u32 {
+    let address = s.address_u.code() | s.address_v.code() << 4 | s.address_w.code() << 8;
+    let filters = s.mag_filter.code() | s.min_filter.code() << 4 | s.mip_filter.code() << 8;
+    address | filters << 12
 }
 
 impl Texturing {

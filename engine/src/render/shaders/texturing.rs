@@ -73,7 +73,14 @@ fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
                 "wgpu's sampler; MIPMAPLODBIAS as a 2^bias scale of the footprint"
             },
             body = if manual {
-                format!("    return sample_manual(stage{s}_texture, uv, ddx, ddy, p);\n")
+                let codes = t.manual_codes[s as usize];
+                format!(
+                    "    // the stage's modes as constants (the pipeline is specialised to them)\n    \
+                     var q = p;\n    q.address = {}u;\n    q.filters = {}u;\n    \
+                     return sample_manual(stage{s}_texture, uv, ddx, ddy, q);\n",
+                    codes & 0xfff,
+                    codes >> 12
+                )
             } else {
                 format!(
                     "    let scale = exp2(p.size.w);\n    return textureSampleGrad(stage{s}_texture, \

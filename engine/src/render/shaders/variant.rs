@@ -158,12 +158,22 @@ impl Variant {
             let all = ((1u16 << stages) - 1) as u8;
             for bound in [all, all & 0b0101_0101] {
                 for manual in [0, all, all & 0b1010_1010] {
+                    // manual stages with MIRRORONCE / BORDER and every filter code
+                    let mut manual_codes = [0u32; 8];
+                    for (s, c) in manual_codes.iter_mut().enumerate() {
+                        if manual & (1 << s) != 0 {
+                            let address = if s % 2 == 0 { 0x444 } else { 0x303 };
+                            let filters = [0x011, 0x122, 0x233, 0x121][s % 4];
+                            *c = address | filters << 12;
+                        }
+                    }
                     for base in Self::all() {
                         out.push(Variant {
                             texturing: Texturing {
                                 stages,
                                 bound,
                                 manual,
+                                manual_codes,
                             },
                             ..base
                         });
@@ -209,6 +219,9 @@ impl Variant {
                 "/tex{}b{:02x}m{:02x}",
                 t.stages, t.bound, t.manual
             ));
+            for (s, c) in t.manual_codes.iter().enumerate().filter(|(_, c)| **c != 0) {
+                name.push_str(&format!("/s{s}:{c:06x}"));
+            }
         }
         name
     }
