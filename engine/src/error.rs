@@ -132,6 +132,9 @@ pub enum RenderError {
         /// Which one: `target memory budget` or `max_buffer_size of one readback buffer`.
         what: &'static str,
     },
+    /// An entity's texture stage has sampler states D3D9 refuses (set from Rust).
+    #[error("entity {:?}, texture stage {}: {}", .0.entity, .0.stage, .0.error)]
+    BadSamplerStates(crate::render::frame::texture_sets::BadSamplerStates),
     /// A texture that cannot be prepared for the device (e.g. too large once decoded).
     #[error("{0}")]
     Texture(#[from] crate::texture::TextureError),

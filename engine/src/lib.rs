@@ -40,7 +40,7 @@ pub use error::{RenderError, ShaderError};
 pub use gltf_import::{load_gltf, load_gltf_bytes, GltfError, GltfModel, GltfPart};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
-pub use mesh::{Mesh, MeshData, TexcoordSet, Vertex};
+pub use mesh::{Mesh, MeshData, TexcoordSet, TexcoordSetError, Vertex};
 pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};

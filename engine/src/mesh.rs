@@ -128,28 +128,20 @@ impl MeshData {
     }
 
     /// Adds the next texture-coordinate set (set 1 first; at most 7 beyond set 0).
-    /// Returns an error naming the problem when the set has the wrong length, a component
-    /// count outside 1..=4, or when the mesh already has 8 sets.
-    pub fn with_texcoord_set(mut self, set: TexcoordSet) -> Result<Self, String> {
-        if self.texcoord_sets.len() + 1 >= crate::sampler::MAX_TEXCOORD_SETS {
-            return Err(format!(
-                "a mesh has at most {} texture-coordinate sets",
-                crate::sampler::MAX_TEXCOORD_SETS
-            ));
+    pub fn with_texcoord_set(mut self, set: TexcoordSet) -> Result<Self, TexcoordSetError> {
+        let index = self.texcoord_sets.len() + 1;
+        if index >= crate::sampler::MAX_TEXCOORD_SETS {
+            return Err(TexcoordSetError::TooMany);
         }
         if !(1..=4).contains(&set.components) {
-            return Err(format!(
-                "a texture-coordinate set has 1 to 4 components, not {}",
-                set.components
-            ));
+            return Err(TexcoordSetError::Components(set.components));
         }
         if set.values.len() != self.vertices.len() {
-            return Err(format!(
-                "texture-coordinate set {} has {} values for {} vertices",
-                self.texcoord_sets.len() + 1,
-                set.values.len(),
-                self.vertices.len()
-            ));
+            return Err(TexcoordSetError::Length {
+                set: index,
+                values: set.values.len(),
+                vertices: self.vertices.len(),
+            });
         }
         self.texcoord_sets.push(set);
         Ok(self)
@@ -209,12 +201,36 @@ pub struct TexcoordSet {
     pub values: Vec<Vec4>,
 }
 
+/// A texture-coordinate set [`MeshData::with_texcoord_set`] refuses.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum TexcoordSetError {
+    /// The mesh has all 8 sets already.
+    #[error("a mesh has at most 8 texture-coordinate sets")]
+    TooMany,
+    /// Components outside 1..=4.
+    #[error("a texture-coordinate set has 1 to 4 components, not {0}")]
+    Components(u8),
+    /// Not one value per vertex.
+    #[error("texture-coordinate set {set} has {values} values for {vertices} vertices")]
+    Length {
+        /// The set, 1..=7.
+        set: usize,
+        /// Values given.
+        values: usize,
+        /// Vertices of the mesh.
+        vertices: usize,
+    },
+}
+
 impl TexcoordSet {
     /// The value the shader reads for vertex `i`: the first `components` of the stored
-    /// value, the rest defaulted to (0, 0, 0, 1).
+    /// value, the rest defaulted to (0, 0, 0, 1); (0, 0, 0, 1) for a vertex past the set's
+    /// values (possible only if code shortened `values` after the mesh was built).
     pub fn read(&self, i: usize) -> Vec4 {
-        let v = self.values[i];
         let d = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let Some(&v) = self.values.get(i) else {
+            return d;
+        };
         let keep = |k: usize| {
             if k < self.components as usize {
                 v[k]

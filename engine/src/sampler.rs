@@ -142,6 +142,9 @@ pub enum SamplerStateError {
     /// A non-finite bias or border colour.
     #[error("`{0}` is not finite")]
     NotFinite(&'static str),
+    /// A border colour channel outside [0, 1] (D3D9's BORDERCOLOR is a D3DCOLOR).
+    #[error("`border_color` {0:?} is outside [0, 1]")]
+    BorderRange([f32; 4]),
 }
 
 impl SamplerStates {
@@ -192,6 +195,9 @@ impl SamplerStates {
         }
         if !self.border_color.is_finite() {
             return Err(SamplerStateError::NotFinite("border_color"));
+        }
+        if self.border_color.min_element() < 0.0 || self.border_color.max_element() > 1.0 {
+            return Err(SamplerStateError::BorderRange(self.border_color.to_array()));
         }
         Ok(())
     }

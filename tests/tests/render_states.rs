@@ -182,13 +182,12 @@ fn graph_dumps_show_passes_versions_and_order() {
         "gbuffer0 reads [] writes [gbuffer0.0@1 gbuffer0.1@1 float_depth@1] -> runs 1",
         "gbuffer1 reads [] writes [gbuffer1.0@1 gbuffer1.1@1 float_depth@2]",
         "gbuffer2 reads [] writes [gbuffer2.0@1 gbuffer2.1@1 float_depth@3]",
-        "gbuffer3 reads [] writes [gbuffer3.0@1 gbuffer3.1@1 float_depth@4]",
-        "gbuffer4 reads [] writes [gbuffer4.0@1 gbuffer4.1@1 float_depth@5]",
-        "float_depth: transient 16x16 Depth32Float, versions 0..=5, used",
+        "float_depth: transient 16x16 Depth32Float, versions 0..=3, used",
     ] {
         assert!(dump.contains(line), "missing `{line}` in\n{dump}");
     }
-    assert_eq!(dump.matches("float_readback reads").count(), 10, "{dump}");
+    // untextured: no texture-probe passes
+    assert_eq!(dump.matches("float_readback reads").count(), 6, "{dump}");
 }
 
 #[test]

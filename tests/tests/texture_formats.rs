@@ -247,3 +247,75 @@ fn stages_read_the_texture_coordinate_set_they_name() {
         }
     }
 }
+
+/// States D3D9 refuses, set from Rust, and a texture edited after it was built: errors
+/// naming the entity and stage, or the texture, never a panic or a wgpu validation error.
+#[test]
+fn bad_states_and_edited_textures_from_rust_are_errors() {
+    let Some(mut r) = renderer() else { return };
+    let texture = Texture::from_rgba8(4, 4, vec![128; 64]).unwrap();
+    let scene_with = |textures: Textures| {
+        let mut scene = load_scene_str("(states: (lighting: false, cull_mode: None))", "bad.ron")
+            .unwrap()
+            .scene;
+        let e = scene.world.spawn((texel_quad(4), textures));
+        (scene, e)
+    };
+    for (states, needle) in [
+        (
+            SamplerStates {
+                max_anisotropy: 0,
+                ..Default::default()
+            },
+            "max_anisotropy",
+        ),
+        (
+            SamplerStates {
+                max_anisotropy: 70_000,
+                ..Default::default()
+            },
+            "max_anisotropy",
+        ),
+        (
+            SamplerStates {
+                mag_filter: engine::TextureFilter::None,
+                ..Default::default()
+            },
+            "mag_filter",
+        ),
+        (
+            SamplerStates {
+                mip_lod_bias: f32::NAN,
+                ..Default::default()
+            },
+            "mip_lod_bias",
+        ),
+        (
+            SamplerStates {
+                border_color: engine::glam::Vec4::splat(2.0),
+                ..Default::default()
+            },
+            "border_color",
+        ),
+    ] {
+        let mut textures = Textures::default();
+        textures.set(2, texture.clone(), states);
+        let (scene, e) = scene_with(textures);
+        let err = r.render(&scene, 4, 4).unwrap_err().to_string();
+        assert!(
+            err.contains(needle) && err.contains(&format!("{e:?}")) && err.contains("stage 2"),
+            "{err}"
+        );
+    }
+    let mut edited = TextureData::from_rgba8(4, 4, vec![7; 64]).unwrap();
+    edited.levels[1].data.truncate(3);
+    let (scene, _) = scene_with(Textures::single(
+        Texture::new(edited),
+        SamplerStates::default(),
+    ));
+    let err = r.render(&scene, 4, 4).unwrap_err().to_string();
+    assert!(err.contains("mip level 1"), "{err}");
+    // the renderer is still usable
+    let (scene, _) = scene_with(Textures::single(texture, SamplerStates::default()));
+    r.render(&scene, 4, 4).unwrap();
+}

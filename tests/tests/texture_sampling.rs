@@ -253,6 +253,37 @@ fn lod_bias_and_max_mip_level_match_the_f64_sampler() {
 /// elliptical weighted average) does not: it averages a wider, weighted footprint, so the
 /// test asserts what holds (finite values in the texture's range, no worse on average than
 /// trilinear half a level coarser) and prints the difference to trilinear.
+/// MAXMIPLEVEL is the minimum LOD clamp: with MAGFILTER != MINFILTER a magnified footprint
+/// is minified once MAXMIPLEVEL > 0 (both paths, as the f64 sampler says).
+#[test]
+fn max_mip_level_with_different_mag_and_min_filters() {
+    let Some(mut r) = renderer() else { return };
+    let texture = random_texture(32, 32, 13);
+    let (_, m) = MAPPINGS[0]; // magnified
+    let uv = (Vec2::new(m[0], m[1]), Vec2::new(m[2], m[3]));
+    for max_level in [0, 1, 2] {
+        for mode in [TextureAddress::Clamp, TextureAddress::MirrorOnce] {
+            let states = SamplerStates {
+                mag_filter: TextureFilter::Point,
+                min_filter: TextureFilter::Linear,
+                mip_filter: TextureFilter::Point,
+                max_mip_level: max_level,
+                ..SamplerStates::default().with_address(mode)
+            };
+            let c = compare(&mut r, &texture, states, uv);
+            let bound = if manual(&states) {
+                1e-5
+            } else {
+                (-LAVAPIPE_SUBTEXEL_BITS).exp2()
+            };
+            assert!(
+                c.compared > 0 && c.max_error <= bound,
+                "MAXMIPLEVEL {max_level} {mode:?}: {c:?}"
+            );
+        }
+    }
+}
+
 #[test]
 fn anisotropic_against_trilinear_for_isotropic_footprints() {
     let Some(mut r) = renderer() else { return };

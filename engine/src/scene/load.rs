@@ -101,6 +101,17 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
     for (i, o) in file.objects.iter().enumerate() {
         let entity = spawn_object(&mut scene, o, i, ctx, &mut warnings)?;
         if let Some(t) = build_textures(o, i, ctx, &mut textures)? {
+            if matches!(
+                o.program,
+                ProgramFile::Unlit | ProgramFile::UnlitWgsl(_) | ProgramFile::Wgsl(_)
+            ) {
+                warnings.push(SceneWarning {
+                    field: format!("objects[{i}].textures"),
+                    message: "only lit programs sample textures: this object's program \
+                              ignores them"
+                        .into(),
+                });
+            }
             let _ = scene.world.insert_one(entity, t);
         }
     }

@@ -193,7 +193,7 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
     for set in sets {
         mesh = mesh
             .with_texcoord_set(set)
-            .map_err(|m| err("texcoord_sets", m))?;
+            .map_err(|m| err("texcoord_sets", m.to_string()))?;
     }
     Ok(mesh)
 }

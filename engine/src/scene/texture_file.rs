@@ -60,6 +60,7 @@ pub(super) fn build_textures(
                 crate::sampler::SamplerStateError::Filter { field, .. } => field,
                 crate::sampler::SamplerStateError::Anisotropy(_) => &"max_anisotropy",
                 crate::sampler::SamplerStateError::NotFinite(field) => field,
+                crate::sampler::SamplerStateError::BorderRange(_) => &"border_color",
             };
             return Err(err(Some(k), field, e.to_string()));
         }
@@ -72,7 +73,11 @@ pub(super) fn build_textures(
             ));
         }
         let path = base.join(&t.path);
-        let key = (path.clone(), t.mip_levels);
+        // one load per file: `a/../b.png` and `b.png` are the same texture
+        let key = (
+            std::fs::canonicalize(&path).unwrap_or_else(|_| path.clone()),
+            t.mip_levels,
+        );
         let texture = match loaded.by_path.get(&key) {
             Some(texture) => texture.clone(),
             None => {

@@ -98,8 +98,10 @@ impl TextureError {
 }
 
 /// A texture's texels: format and mip chain (level 0 first, each level half the size of
-/// the one before, rounded down, at least 1), immutable once built; share it through
-/// [`super::Texture`].
+/// the one before, rounded down, at least 1), checked when built; share it through
+/// [`super::Texture`]. The fields are public for reading; the renderer checks a texture
+/// again ([`TextureData::check`]) before it uploads it, so an edited one is an error, not a
+/// panic.
 #[derive(Debug)]
 pub struct TextureData {
     id: u64,
@@ -125,36 +127,7 @@ impl TextureData {
         source: impl Into<String>,
         source_format: impl Into<String>,
     ) -> Result<Self, TextureError> {
-        let source = source.into();
-        let err = |m: String| TextureError::new(source.clone(), m);
-        let first = levels.first().ok_or_else(|| err("no mip levels".into()))?;
-        // The whole chain's bytes (more than 32 levels fail the chain check below anyway).
-        let count = levels.len().min(32) as u32;
-        check_size(&source, first.width, first.height, format, count)?;
-        let (mut w, mut h) = (first.width, first.height);
-        for (i, level) in levels.iter().enumerate() {
-            if (level.width, level.height) != (w, h) {
-                return Err(err(format!(
-                    "mip level {i} is {}x{}, expected {w}x{h}",
-                    level.width, level.height
-                )));
-            }
-            let want = format.level_bytes(w, h);
-            if level.data.len() as u64 != want {
-                return Err(err(format!(
-                    "mip level {i} ({w}x{h}) holds {} bytes, expected {want}",
-                    level.data.len()
-                )));
-            }
-            if (w, h) == (1, 1) && i + 1 < levels.len() {
-                return Err(err(format!(
-                    "{} mip levels, but level {i} is already 1x1",
-                    levels.len()
-                )));
-            }
-            (w, h) = ((w / 2).max(1), (h / 2).max(1));
-        }
-        Ok(Self {
+        check_chain(format, &levels, &source.into()).map(|source| Self {
             id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
             format,
             levels,
@@ -163,19 +136,26 @@ impl TextureData {
         })
     }
 
+    /// Checks the texture again as [`TextureData::from_levels`] does (its fields are public
+    /// for reading, so code may have edited them since): the renderer calls this before an
+    /// upload.
+    pub fn check(&self) -> Result<(), TextureError> {
+        check_chain(self.format, &self.levels, &self.source).map(|_| ())
+    }
+
     /// A process-unique id, used to cache the GPU upload of shared textures.
     pub fn id(&self) -> u64 {
         self.id
     }
 
-    /// Width of level 0 in texels.
+    /// Width of level 0 in texels (0 if code emptied `levels`).
     pub fn width(&self) -> u32 {
-        self.levels[0].width
+        self.levels.first().map_or(0, |l| l.width)
     }
 
-    /// Height of level 0 in texels.
+    /// Height of level 0 in texels (0 if code emptied `levels`).
     pub fn height(&self) -> u32 {
-        self.levels[0].height
+        self.levels.first().map_or(0, |l| l.height)
     }
 
     /// Number of mip levels.
@@ -187,6 +167,43 @@ impl TextureData {
     pub fn byte_size(&self) -> u64 {
         self.levels.iter().map(|l| l.data.len() as u64).sum()
     }
+}
+
+/// Checks that `levels` form a mip chain of `format` within the limits; returns `source`.
+fn check_chain(
+    format: TexelFormat,
+    levels: &[MipLevel],
+    source: &str,
+) -> Result<String, TextureError> {
+    let err = |m: String| TextureError::new(source, m);
+    let first = levels.first().ok_or_else(|| err("no mip levels".into()))?;
+    // The whole chain's bytes (more than 32 levels fail the chain check below anyway).
+    let count = levels.len().min(32) as u32;
+    check_size(source, first.width, first.height, format, count)?;
+    let (mut w, mut h) = (first.width, first.height);
+    for (i, level) in levels.iter().enumerate() {
+        if (level.width, level.height) != (w, h) {
+            return Err(err(format!(
+                "mip level {i} is {}x{}, expected {w}x{h}",
+                level.width, level.height
+            )));
+        }
+        let want = format.level_bytes(w, h);
+        if level.data.len() as u64 != want {
+            return Err(err(format!(
+                "mip level {i} ({w}x{h}) holds {} bytes, expected {want}",
+                level.data.len()
+            )));
+        }
+        if (w, h) == (1, 1) && i + 1 < levels.len() {
+            return Err(err(format!(
+                "{} mip levels, but level {i} is already 1x1",
+                levels.len()
+            )));
+        }
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+    }
+    Ok(source.to_string())
 }
 
 /// Checks a level-0 size and the bytes of a chain of `levels` levels against the limits

@@ -124,7 +124,7 @@ impl Config {
         let states = random_states(&mut rng);
         let size = DVec2::new(f64::from(w), f64::from(h));
         let mut corners = random_corners(&mut rng, size);
-        if seed % 17 == 0 {
+        if seed.is_multiple_of(17) {
             corners[1].x = f64::NAN;
         }
         Self {
@@ -217,7 +217,7 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats) {
         let (mut lo, mut hi) = (want.value, want.value);
         if !edges.is_empty() {
             (lo, hi) = (
-                tex_lo.min(DVec4::from(s.border_color.as_dvec4())),
+                tex_lo.min(s.border_color.as_dvec4()),
                 tex_hi.max(s.border_color.as_dvec4()),
             );
         } else if linear_hw {

@@ -299,7 +299,7 @@ pub fn extract_into(
     out.states = scene.states;
     out.clear_color = scene.clear_color;
     extract_lights(&scene.world, &view64, &mut out.lights);
-    extract_objects(scene, origin, out);
+    extract_objects(scene, origin, out)?;
     Ok(())
 }
 
@@ -339,7 +339,11 @@ fn extract_lights(world: &hecs::World, view_from_world: &DMat4, out: &mut Vec<Ex
 
 /// The drawables, their distinct meshes and materials, and their wave sources, with world
 /// matrices made relative to `origin`.
-fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
+fn extract_objects(
+    scene: &Scene,
+    origin: DVec3,
+    out: &mut ExtractedFrame,
+) -> Result<(), RenderError> {
     let time = scene.time.seconds;
     let shifted = origin != DVec3::ZERO;
     out.objects.clear();
@@ -377,7 +381,9 @@ fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
             program,
             world_from_object: world,
             material: materials.index_of(material.copied().unwrap_or_default()),
-            texture_set: texture_sets.index_of(textures),
+            texture_set: texture_sets
+                .index_of(entity, textures)
+                .map_err(RenderError::BadSamplerStates)?,
             sincos: sincos.copied().unwrap_or_default(),
             wave_offset,
             wave_count,
@@ -392,6 +398,7 @@ fn extract_objects(scene: &Scene, origin: DVec3, out: &mut ExtractedFrame) {
     if !out.objects.is_sorted_by_key(|o| o.entity.id()) {
         out.objects.sort_unstable_by_key(|o| o.entity.id());
     }
+    Ok(())
 }
 
 /// Appends the (at most [`WaterWaves::MAX_SOURCES`]) wave sources of a water entity at

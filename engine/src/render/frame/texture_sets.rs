@@ -4,7 +4,9 @@
 
 use std::sync::Arc;
 
-use crate::sampler::{SamplerStates, TextureAddress, Textures, MAX_TEXTURE_STAGES};
+use crate::sampler::{
+    SamplerStateError, SamplerStates, TextureAddress, Textures, MAX_TEXTURE_STAGES,
+};
 use crate::texture::TextureData;
 use rustc_hash::FxHashMap;
 
@@ -70,8 +72,8 @@ pub struct Texturing {
     pub manual_codes: [u32; 8],
 }
 
-/// The address and filter codes of a manually sampled stage (see
-/// [`Texturing::manual_codes`]).
+/// A stage's address codes (u | v << 4 | w << 8) and filter codes (mag | min << 4 |
+/// mip << 8) << 12: the shader's stage block fields and [`Texturing::manual_codes`].
 pub fn manual_codes(s: &SamplerStates) -> u32 {
     let address = s.address_u.code() | s.address_v.code() << 4 | s.address_w.code() << 8;
     let filters = s.mag_filter.code() | s.min_filter.code() << 4 | s.mip_filter.code() << 8;
@@ -111,24 +113,49 @@ pub fn needs_manual(s: &SamplerStates, border_native: bool) -> bool {
 /// The dedupe key of a stage: stage, texture id, sampler state bits, texcoord index.
 pub(crate) type StageKey = (u32, u64, [u32; 13], u32);
 
-/// The bits of sampler states (for hashing: equal bits, equal sampling).
+/// The bits of sampler states (for hashing: equal bits, equal sampling). Destructured
+/// without `..`: a state added to [`SamplerStates`] fails to compile here until it is keyed.
 pub fn sampler_bits(s: &SamplerStates) -> [u32; 13] {
-    let c = s.border_color.to_array().map(f32::to_bits);
+    let SamplerStates {
+        address_u,
+        address_v,
+        address_w,
+        border_color,
+        mag_filter,
+        min_filter,
+        mip_filter,
+        mip_lod_bias,
+        max_mip_level,
+        max_anisotropy,
+    } = *s;
+    let c = border_color.to_array().map(f32::to_bits);
     [
-        s.address_u.code(),
-        s.address_v.code(),
-        s.address_w.code(),
+        address_u.code(),
+        address_v.code(),
+        address_w.code(),
         c[0],
         c[1],
         c[2],
         c[3],
-        s.mag_filter.code(),
-        s.min_filter.code(),
-        s.mip_filter.code(),
-        s.mip_lod_bias.to_bits(),
-        s.max_mip_level,
-        s.max_anisotropy,
+        mag_filter.code(),
+        min_filter.code(),
+        mip_filter.code(),
+        mip_lod_bias.to_bits(),
+        max_mip_level,
+        max_anisotropy,
     ]
+}
+
+/// A texture set whose sampler states D3D9 would refuse (set from Rust: scene files are
+/// checked when they load), naming the entity and the stage.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BadSamplerStates {
+    /// The entity.
+    pub entity: hecs::Entity,
+    /// The stage, 0..=7.
+    pub stage: usize,
+    /// What is wrong.
+    pub error: SamplerStateError,
 }
 
 /// Dedupes the frame's texture sets (set 0 is the empty set).
@@ -153,9 +180,16 @@ impl<'a> TextureSetInterner<'a> {
         }
     }
 
-    /// The index of `textures`' set (0 for none or no bound stage).
-    pub(crate) fn index_of(&mut self, textures: Option<&Textures>) -> u32 {
-        let Some(textures) = textures else { return 0 };
+    /// The index of `entity`'s `textures` set (0 for none or no bound stage); a new set's
+    /// sampler states are checked first ([`SamplerStates::check`]).
+    pub(crate) fn index_of(
+        &mut self,
+        entity: hecs::Entity,
+        textures: Option<&Textures>,
+    ) -> Result<u32, BadSamplerStates> {
+        let Some(textures) = textures else {
+            return Ok(0);
+        };
         self.key.clear();
         for (i, stage) in textures.stages.iter().enumerate() {
             if let Some(s) = stage {
@@ -168,10 +202,19 @@ impl<'a> TextureSetInterner<'a> {
             }
         }
         if self.key.is_empty() {
-            return 0;
+            return Ok(0);
         }
         if let Some(&i) = self.index.get(&self.key) {
-            return i;
+            return Ok(i);
+        }
+        for (stage, s) in textures.stages.iter().enumerate() {
+            if let Some(s) = s {
+                s.sampler.check().map_err(|error| BadSamplerStates {
+                    entity,
+                    stage,
+                    error,
+                })?;
+            }
         }
         let i = self.sets.len() as u32;
         self.sets.push(ExtractedTextureSet {
@@ -190,6 +233,6 @@ impl<'a> TextureSetInterner<'a> {
                 .collect(),
         });
         self.index.insert(self.key.clone(), i);
-        i
+        Ok(i)
     }
 }

@@ -7,7 +7,7 @@ use rustc_hash::FxHashMap;
 use crate::render::frame::batch::Batch;
 use crate::render::frame::extract::ExtractedFrame;
 use crate::render::frame::raw::StageParamsRaw;
-use crate::render::frame::texture_sets::ExtractedStage;
+use crate::render::frame::texture_sets::{manual_codes, ExtractedStage};
 use crate::sampler::{SamplerStates, TextureFilter};
 
 /// Where a draw's instances find their texturing data.
@@ -84,10 +84,8 @@ impl TextureStaging {
 
 /// Address codes u | v << 4 | w << 8 and filter codes mag | min << 4 | mip << 8.
 fn codes(s: &SamplerStates) -> (u32, u32) {
-    (
-        s.address_u.code() | s.address_v.code() << 4 | s.address_w.code() << 8,
-        s.mag_filter.code() | s.min_filter.code() << 4 | s.mip_filter.code() << 8,
-    )
+    let c = manual_codes(s);
+    (c & 0xfff, c >> 12)
 }
 
 /// The stage block of a bound stage.

@@ -34,7 +34,8 @@ pub struct GBuffer {
     /// The lit colour1 (specular) the fragment computed (saturated).
     pub lit1: Vec<Vec4>,
     /// Texture stages 0 and 1: the interpolated texture coordinates the stage reads
-    /// (zero where the stage is not bound).
+    /// (zero where the stage is not bound; all zero, and not rendered, when nothing in the
+    /// frame is textured).
     pub texcoord: [Vec<Vec4>; 2],
     /// Texture stages 0 and 1: the value the stage sampled, before its operation (zero
     /// where the stage is not bound).
@@ -58,14 +59,17 @@ impl Renderer {
         // however many probes run)
         self.pipelines.begin_frame();
         let frame = extract(scene, width, height, true)?;
-        let kinds = [
+        // the texture probes (passes 3, 4) only when something is textured
+        let textured = frame.texture_sets.len() > 1;
+        let all = [
             PassKind::GBuffer(0),
             PassKind::GBuffer(1),
             PassKind::GBuffer(2),
             PassKind::GBuffer(3),
             PassKind::GBuffer(4),
         ];
-        let prepared = self.prepare(scene, &frame, &kinds, pipelines::per_pixel, None)?;
+        let kinds = &all[..if textured { 5 } else { 3 }];
+        let prepared = self.prepare(scene, &frame, kinds, pipelines::per_pixel, None)?;
         // position.w = -1 marks the background
         let clear = wgpu::Color {
             r: 0.0,
@@ -87,12 +91,15 @@ impl Renderer {
             pass(3, "gbuffer3", ["gbuffer3.0", "gbuffer3.1"]),
             pass(4, "gbuffer4", ["gbuffer4.0", "gbuffer4.1"]),
         ];
-        let out = self.float_frame((width, height), &prepared, &passes);
+        let out = self.float_frame((width, height), &prepared, &passes[..kinds.len()]);
         scopes.pop()?;
         let out = out?;
         let n = (width * height) as usize;
         let column = |pass: usize, target: usize| -> Vec<Vec4> {
-            (0..n).map(|i| texel(&out[pass][target], i)).collect()
+            match out.get(pass) {
+                Some(out) => (0..n).map(|i| texel(&out[target], i)).collect(),
+                None => vec![Vec4::ZERO; n], // an untextured frame's texture probes
+            }
         };
         let position = column(0, 0);
         let entities = self.instance_entities();

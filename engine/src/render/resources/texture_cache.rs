@@ -1,5 +1,5 @@
 //! `TextureCache`: every texture's GPU copy (uploaded once per texture, freed when its last
-//! handle goes), wgpu samplers per distinct D3D9 sampler state, the bind group layout of
+//! handle goes), one wgpu sampler per distinct wgpu sampler description, the layout of
 //! each stage count (group 1: texture at binding `2s`, sampler at `2s + 1`) and one bind
 //! group per texture set.
 //!
@@ -18,6 +18,7 @@
 //! ClampToEdge; BORDER with a colour wgpu offers -> ClampToBorder; other BORDER colours
 //! and MIRRORONCE sample manually (the stage's sampler then goes unused).
 
+use std::borrow::Cow;
 use std::sync::{Arc, Weak};
 
 use rustc_hash::FxHashMap;
@@ -25,7 +26,10 @@ use rustc_hash::FxHashMap;
 use crate::error::RenderError;
 use crate::render::frame::texture_sets::{native_border, ExtractedTextureSet};
 use crate::sampler::{SamplerStates, TextureAddress, TextureFilter, MAX_TEXTURE_STAGES};
-use crate::texture::{TexelFormat, TextureData};
+use crate::texture::{MipLevel, TexelFormat, TextureData};
+
+/// Frames an unused texture bind group is kept.
+pub const KEEP_BIND_GROUPS: u64 = 120;
 
 /// What the device offers for textures.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -61,12 +65,14 @@ impl TextureCaps {
 /// The wgpu sampler of a stage, by value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct SamplerKey {
-    address: [u8; 3],
-    filters: [u8; 3],
+    address: [wgpu::AddressMode; 3],
+    mag: wgpu::FilterMode,
+    min: wgpu::FilterMode,
+    mip: wgpu::MipmapFilterMode,
     /// LOD clamp as f32 bits (min, max).
     lod: [u32; 2],
     anisotropy: u16,
-    border: Option<u8>,
+    border: Option<wgpu::SamplerBorderColor>,
 }
 
 /// One resident texture.
@@ -82,7 +88,9 @@ pub struct TextureCache {
     pub force_cpu_decode: bool,
     textures: FxHashMap<u64, GpuTexture>,
     samplers: FxHashMap<SamplerKey, wgpu::Sampler>,
-    bind_groups: FxHashMap<Vec<(u64, SamplerKey)>, wgpu::BindGroup>,
+    /// Bind groups by their stages, with the frame each was last used in.
+    bind_groups: FxHashMap<Vec<(u64, SamplerKey)>, (wgpu::BindGroup, u64)>,
+    frame: u64,
     layouts: Vec<wgpu::BindGroupLayout>,
     dummy: wgpu::TextureView,
     uploads: usize,
@@ -95,11 +103,16 @@ impl TextureCache {
         let layouts = (1..=MAX_TEXTURE_STAGES)
             .map(|n| stage_layout(device, n))
             .collect();
+        let white = MipLevel {
+            width: 1,
+            height: 1,
+            data: vec![255; 4],
+        };
         let dummy = upload(
             device,
             queue,
             wgpu::TextureFormat::Rgba8Unorm,
-            &[(1, 1, vec![255; 4])],
+            &[white],
             "unbound stage",
         );
         Self {
@@ -108,6 +121,7 @@ impl TextureCache {
             textures: FxHashMap::default(),
             samplers: FxHashMap::default(),
             bind_groups: FxHashMap::default(),
+            frame: 0,
             layouts,
             dummy,
             uploads: 0,
@@ -140,15 +154,17 @@ impl TextureCache {
         self.bind_groups.clear();
     }
 
-    /// Forgets textures no handle holds any more, and the bind groups that used them.
+    /// Starts a frame: forgets textures no handle holds any more, the bind groups that
+    /// used them, and bind groups no frame used for [`KEEP_BIND_GROUPS`] frames (states
+    /// animated from Rust make a new one each frame).
     pub fn prune(&mut self) {
-        let before = self.textures.len();
+        self.frame += 1;
         self.textures.retain(|_, t| t.data.strong_count() > 0);
-        if self.textures.len() != before {
-            let live = &self.textures;
-            self.bind_groups
-                .retain(|key, _| key.iter().all(|(id, _)| *id == 0 || live.contains_key(id)));
-        }
+        let (live, frame) = (&self.textures, self.frame);
+        self.bind_groups.retain(|key, (_, last)| {
+            frame - *last <= KEEP_BIND_GROUPS
+                && key.iter().all(|(id, _)| *id == 0 || live.contains_key(id))
+        });
     }
 
     /// The bind group of a texture set (uploading its textures on first use).
@@ -172,7 +188,8 @@ impl TextureCache {
                 None => key.push((0, sampler_key(&SamplerStates::default(), &Dummy1x1, false))),
             }
         }
-        if let Some(group) = self.bind_groups.get(&key) {
+        if let Some((group, last)) = self.bind_groups.get_mut(&key) {
+            *last = self.frame;
             return Ok(group.clone());
         }
         for (_, k) in &key {
@@ -201,7 +218,7 @@ impl TextureCache {
             layout: self.layout(count),
             entries: &entries,
         });
-        self.bind_groups.insert(key, group.clone());
+        self.bind_groups.insert(key, (group.clone(), self.frame));
         Ok(group)
     }
 
@@ -215,6 +232,7 @@ impl TextureCache {
         if self.textures.contains_key(&texture.id()) {
             return Ok(());
         }
+        texture.check()?;
         let (w, h) = (texture.width(), texture.height());
         if w > self.caps.max_side || h > self.caps.max_side {
             return Err(RenderError::TextureTooLarge {
@@ -258,28 +276,21 @@ impl Levels for Arc<TextureData> {
     }
 }
 
-/// One level as uploaded: width, height (texels) and bytes.
-type GpuLevel = (u32, u32, Vec<u8>);
-
-/// The wgpu format and the level data a texture uploads as.
+/// The wgpu format and the levels a texture uploads as: its own levels where the device
+/// samples its format, converted ones (decoded BC, RGBA16F) otherwise.
 fn gpu_levels(
     t: &TextureData,
     caps: TextureCaps,
     force_cpu_decode: bool,
-) -> Result<(wgpu::TextureFormat, Vec<GpuLevel>), crate::texture::TextureError> {
+) -> Result<(wgpu::TextureFormat, Cow<'_, [MipLevel]>), crate::texture::TextureError> {
     use wgpu::TextureFormat as F;
-    let levels = |t: &TextureData| {
-        t.levels
-            .iter()
-            .map(|l| (l.width, l.height, l.data.clone()))
-            .collect()
-    };
     let blocks_whole = t.width().is_multiple_of(4) && t.height().is_multiple_of(4);
+    let own = Cow::Borrowed(t.levels.as_slice());
     Ok(match t.format {
-        TexelFormat::Rgba8Unorm => (F::Rgba8Unorm, levels(t)),
-        TexelFormat::Rgba8Snorm => (F::Rgba8Snorm, levels(t)),
-        TexelFormat::Rgba32Float if caps.float32_filterable => (F::Rgba32Float, levels(t)),
-        TexelFormat::Rgba32Float => (F::Rgba16Float, half_levels(t)),
+        TexelFormat::Rgba8Unorm => (F::Rgba8Unorm, own),
+        TexelFormat::Rgba8Snorm => (F::Rgba8Snorm, own),
+        TexelFormat::Rgba32Float if caps.float32_filterable => (F::Rgba32Float, own),
+        TexelFormat::Rgba32Float => (F::Rgba16Float, Cow::Owned(half_levels(t))),
         TexelFormat::Bc1 | TexelFormat::Bc2 | TexelFormat::Bc3
             if caps.bc && !force_cpu_decode && blocks_whole =>
         {
@@ -288,28 +299,29 @@ fn gpu_levels(
                 TexelFormat::Bc2 => F::Bc2RgbaUnorm,
                 _ => F::Bc3RgbaUnorm,
             };
-            (f, levels(t))
+            (f, own)
         }
         TexelFormat::Bc1 | TexelFormat::Bc2 | TexelFormat::Bc3 => {
-            (F::Rgba8Unorm, levels(&t.decoded()?))
+            (F::Rgba8Unorm, Cow::Owned(t.decoded()?.levels))
         }
     })
 }
 
 /// RGBA32F levels as RGBA16F bytes (round to nearest even).
-fn half_levels(t: &TextureData) -> Vec<GpuLevel> {
+fn half_levels(t: &TextureData) -> Vec<MipLevel> {
     t.levels
         .iter()
-        .map(|l| {
-            let bytes = l
+        .map(|l| MipLevel {
+            width: l.width,
+            height: l.height,
+            data: l
                 .data
                 .chunks_exact(4)
                 .flat_map(|c| {
                     let f = f32::from_le_bytes([c[0], c[1], c[2], c[3]]);
                     half::f16::from_f32(f).to_le_bytes()
                 })
-                .collect();
-            (l.width, l.height, bytes)
+                .collect(),
         })
         .collect()
 }
@@ -319,10 +331,10 @@ fn upload(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     format: wgpu::TextureFormat,
-    levels: &[GpuLevel],
+    levels: &[MipLevel],
     label: &str,
 ) -> wgpu::TextureView {
-    let (w, h) = (levels[0].0, levels[0].1);
+    let (w, h) = (levels[0].width, levels[0].height);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d {
@@ -339,8 +351,8 @@ fn upload(
     });
     let (bw, bh) = format.block_dimensions();
     let block_bytes = format.block_copy_size(None).unwrap_or(4);
-    for (mip, (lw, lh, data)) in levels.iter().enumerate() {
-        let (cols, rows) = (lw.div_ceil(bw), lh.div_ceil(bh));
+    for (mip, level) in levels.iter().enumerate() {
+        let (cols, rows) = (level.width.div_ceil(bw), level.height.div_ceil(bh));
         queue.write_texture(
             wgpu::TexelCopyTextureInfo {
                 texture: &texture,
@@ -348,7 +360,7 @@ fn upload(
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
             },
-            data,
+            &level.data,
             wgpu::TexelCopyBufferLayout {
                 offset: 0,
                 bytes_per_row: Some(cols * block_bytes),
@@ -400,73 +412,63 @@ fn sampler_key(s: &SamplerStates, t: &impl Levels, border_ok: bool) -> SamplerKe
         .flatten()
         .filter(|_| border_ok);
     let address = [s.address_u, s.address_v, s.address_w].map(|m| match m {
-        TextureAddress::Wrap => 0,
-        TextureAddress::Mirror => 1,
-        TextureAddress::Border if border.is_some() => 3,
-        TextureAddress::Clamp | TextureAddress::Border | TextureAddress::MirrorOnce => 2,
+        TextureAddress::Wrap => wgpu::AddressMode::Repeat,
+        TextureAddress::Mirror => wgpu::AddressMode::MirrorRepeat,
+        TextureAddress::Border if border.is_some() => wgpu::AddressMode::ClampToBorder,
+        // manual stages (their sampler goes unused) and CLAMP
+        TextureAddress::Clamp | TextureAddress::Border | TextureAddress::MirrorOnce => {
+            wgpu::AddressMode::ClampToEdge
+        }
     });
     let aniso = [s.mag_filter, s.min_filter].contains(&TextureFilter::Anisotropic)
         && s.max_anisotropy > 1
         && s.mip_filter == TextureFilter::Linear;
-    let linear = |f: TextureFilter| u8::from(aniso || f != TextureFilter::Point);
+    // POINT (and NONE, which `check` refuses for MAG/MIN) is nearest
+    let filter = |f: TextureFilter| match f {
+        TextureFilter::Linear | TextureFilter::Anisotropic => wgpu::FilterMode::Linear,
+        _ if aniso => wgpu::FilterMode::Linear,
+        TextureFilter::Point | TextureFilter::None => wgpu::FilterMode::Nearest,
+    };
     let lod = if s.mip_filter == TextureFilter::None {
         [0.0f32, 0.25]
     } else {
-        [s.max_mip_level.min(t.levels() - 1) as f32, 32.0]
+        [
+            s.max_mip_level.min(t.levels().saturating_sub(1)) as f32,
+            32.0,
+        ]
     };
     SamplerKey {
         address,
-        filters: [
-            linear(s.mag_filter),
-            linear(s.min_filter),
-            u8::from(aniso || s.mip_filter == TextureFilter::Linear),
-        ],
+        mag: filter(s.mag_filter),
+        min: filter(s.min_filter),
+        mip: if s.mip_filter == TextureFilter::Linear {
+            wgpu::MipmapFilterMode::Linear
+        } else {
+            wgpu::MipmapFilterMode::Nearest
+        },
         lod: lod.map(f32::to_bits),
-        anisotropy: if aniso { s.max_anisotropy as u16 } else { 1 },
-        border: border.map(|b| b as u8),
+        anisotropy: if aniso {
+            s.max_anisotropy.min(crate::sampler::MAX_ANISOTROPY) as u16
+        } else {
+            1
+        },
+        border,
     }
 }
 
 fn make_sampler(device: &wgpu::Device, k: &SamplerKey) -> wgpu::Sampler {
-    let address = |a: u8| match a {
-        0 => wgpu::AddressMode::Repeat,
-        1 => wgpu::AddressMode::MirrorRepeat,
-        3 => wgpu::AddressMode::ClampToBorder,
-        _ => wgpu::AddressMode::ClampToEdge,
-    };
-    let filter = |f: u8| {
-        if f == 0 {
-            wgpu::FilterMode::Nearest
-        } else {
-            wgpu::FilterMode::Linear
-        }
-    };
-    let mip = if k.filters[2] == 0 {
-        wgpu::MipmapFilterMode::Nearest
-    } else {
-        wgpu::MipmapFilterMode::Linear
-    };
-    let border = k.border.map(|b| match b {
-        b if b == wgpu::SamplerBorderColor::OpaqueBlack as u8 => {
-            wgpu::SamplerBorderColor::OpaqueBlack
-        }
-        b if b == wgpu::SamplerBorderColor::OpaqueWhite as u8 => {
-            wgpu::SamplerBorderColor::OpaqueWhite
-        }
-        _ => wgpu::SamplerBorderColor::TransparentBlack,
-    });
     device.create_sampler(&wgpu::SamplerDescriptor {
         label: Some("d3d9 sampler"),
-        address_mode_u: address(k.address[0]),
-        address_mode_v: address(k.address[1]),
-        address_mode_w: address(k.address[2]),
-        mag_filter: filter(k.filters[0]),
-        min_filter: filter(k.filters[1]),
-        mipmap_filter: mip,
+        address_mode_u: k.address[0],
+        address_mode_v: k.address[1],
+        address_mode_w: k.address[2],
+        mag_filter: k.mag,
+        min_filter: k.min,
+        mipmap_filter: k.mip,
         lod_min_clamp: f32::from_bits(k.lod[0]),
         lod_max_clamp: f32::from_bits(k.lod[1]),
         compare: None,
         anisotropy_clamp: k.anisotropy,
-        border_color: border,
+        border_color: k.border,
     })
 }
