@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use engine::glam::{Quat, Vec2, Vec3, Vec4};
+use engine::hecs;
 use engine::{
     load_texture, primitives, Camera, Light, LightKind, Material, Mesh, SamplerStates, Scene,
     ShaderProgram, SinCos, Texture, TextureLoadOptions, Textures, Transform, WaterWaves,
@@ -50,6 +51,52 @@ pub struct Level {
     pub boat_mesh: Mesh,
     /// The boats' planks texture (one upload, many boats: one draw).
     pub boat_textures: Textures,
+}
+
+impl Level {
+    /// Spawns a boat of `colour` (planks texture, shared mesh: one draw for all boats) and
+    /// its lantern; returns (boat, lantern).
+    pub fn spawn_boat(&mut self, colour: Vec4) -> (hecs::Entity, hecs::Entity) {
+        let world = &mut self.scene.world;
+        let boat = world.spawn((
+            self.boat_mesh.clone(),
+            self.boat_textures.clone(),
+            Material {
+                diffuse: colour,
+                ambient: colour,
+                specular: Vec4::splat(0.4),
+                power: 20.0,
+                ..Default::default()
+            },
+            Transform::default(),
+        ));
+        let lantern = world.spawn((Light {
+            kind: LightKind::Point,
+            diffuse: Vec4::new(1.0, 0.7, 0.3, 1.0),
+            specular: Vec4::new(1.0, 0.8, 0.5, 1.0),
+            range: 4.0,
+            attenuation0: 0.4,
+            attenuation2: 0.4,
+            ..Default::default()
+        },));
+        (boat, lantern)
+    }
+
+    /// Removes every texture from the level, and gives boats that come later none: the
+    /// form of the level the peer comparison shares with Bevy (its scene description has no
+    /// textures yet; `peers/README.md`).
+    pub fn strip_textures(&mut self) {
+        let world = &mut self.scene.world;
+        let textured: Vec<hecs::Entity> = world
+            .query::<(hecs::Entity, &Textures)>()
+            .iter()
+            .map(|(e, _)| e)
+            .collect();
+        for e in textured {
+            let _ = world.remove_one::<Textures>(e);
+        }
+        self.boat_textures = Textures::default();
+    }
 }
 
 /// The game's textures (assets/textures, made by make_textures.py), trilinear and wrapping.

@@ -9,9 +9,7 @@ use engine::audio::Audio;
 use engine::glam::{DVec3, Quat, Vec2, Vec3, Vec4};
 use engine::overlay::OverlayText;
 use engine::reference::lighting::{attenuation, light_to_view, spot_factor};
-use engine::{
-    Light, LightKind, LightingMode, Material, Scene, Textures, Transform, WaterWaves, WaveSource,
-};
+use engine::{Light, LightingMode, Scene, Transform, WaterWaves, WaveSource};
 
 use crate::level::{self, Level, HARBOUR, HARBOUR_HALF_WIDTH, LAMP, SEA};
 use crate::rng::Rng;
@@ -69,19 +67,9 @@ pub struct Lighthouse {
 
 impl Lighthouse {
     /// Removes every texture from the level, and gives boats that come later none: the
-    /// form of the level the peer comparison shares with Bevy (its scene description has no
-    /// textures yet; `peers/README.md`).
+    /// form of the level the peer comparison shares with Bevy (see [`Level::strip_textures`]).
     pub fn strip_textures(&mut self) {
-        let world = &mut self.level.scene.world;
-        let textured: Vec<engine::hecs::Entity> = world
-            .query::<(engine::hecs::Entity, &Textures)>()
-            .iter()
-            .map(|(e, _)| e)
-            .collect();
-        for e in textured {
-            let _ = world.remove_one::<Textures>(e);
-        }
-        self.level.boat_textures = Textures::default();
+        self.level.strip_textures();
     }
 
     /// A new night on `level` with a seeded random generator; assets from `assets`.
@@ -209,28 +197,7 @@ impl Lighthouse {
             0.3,
             1.0,
         );
-        let world = &mut self.level.scene.world;
-        let entity = world.spawn((
-            self.level.boat_mesh.clone(),
-            self.level.boat_textures.clone(),
-            Material {
-                diffuse: colour,
-                ambient: colour,
-                specular: Vec4::splat(0.4),
-                power: 20.0,
-                ..Default::default()
-            },
-            Transform::default(),
-        ));
-        let lantern = world.spawn((Light {
-            kind: LightKind::Point,
-            diffuse: Vec4::new(1.0, 0.7, 0.3, 1.0),
-            specular: Vec4::new(1.0, 0.8, 0.5, 1.0),
-            range: 4.0,
-            attenuation0: 0.4,
-            attenuation2: 0.4,
-            ..Default::default()
-        },));
+        let (entity, lantern) = self.level.spawn_boat(colour);
         let speed = 2.0 + 0.08 * self.score as f32;
         self.boats.push(Boat {
             entity,

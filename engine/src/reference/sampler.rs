@@ -367,6 +367,10 @@ pub fn sample(
 #[path = "sampler_tests.rs"]
 mod tests;
 
+#[cfg(test)]
+#[path = "sampler_wgsl_tests.rs"]
+mod wgsl_tests;
+
 /// A 1x1 transparent-black stand-in for a compressed texture that cannot be decoded (only
 /// past the texture budget, which loading already refuses).
 fn blank_like(texture: &TextureData) -> TextureData {

@@ -6,6 +6,7 @@
 pub mod batch;
 pub mod bindings;
 pub mod extract;
+mod interners;
 pub mod prepare;
 pub mod prepared;
 pub mod raw;
