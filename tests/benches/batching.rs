@@ -140,7 +140,7 @@ fn systems_ms(
         let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
         engine::render::bench::PipelineKey::main(hash, f, t, &frame.states)
     });
-    staging.build(frame, b, |_| 0);
+    staging.build(frame, b, |_| Default::default());
     std::hint::black_box(&staging);
     t.elapsed().as_secs_f64() * 1e3
 }

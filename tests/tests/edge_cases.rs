@@ -405,6 +405,44 @@ fn meshes_beyond_max_buffer_size_are_errors_naming_the_entity() {
     assert_eq!(r.mesh_uploads(), 0);
 }
 
+/// Extra texture-coordinate sets live in the mesh cache's storage buffer: one past the
+/// device's limits is an error naming the entity and the buffer, before anything uploads.
+#[test]
+fn texcoord_sets_beyond_the_storage_limits_are_errors_naming_the_entity() {
+    let Some(mut r) = small_renderer() else {
+        return;
+    };
+    // 100 x 100 vertices: 640,000 bytes of vertices fit 1 MiB; 7 extra sets x 16 bytes x
+    // 10,000 = 1,120,000 do not.
+    let (mut scene, e) = sphere_scene(99, 99);
+    let mesh: engine::Mesh = (*scene.world.get::<&engine::Mesh>(e).unwrap()).clone();
+    let n = mesh.vertices.len();
+    let mut data = engine::MeshData::new(mesh.vertices.clone(), mesh.indices.clone(), false, false);
+    for _ in 0..7 {
+        data = data
+            .with_texcoord_set(engine::TexcoordSet {
+                components: 2,
+                values: vec![engine::glam::Vec4::ZERO; n],
+            })
+            .unwrap();
+    }
+    let _ = scene.world.insert_one(e, engine::Mesh::new(data));
+    let err = r.render(&scene, 8, 8).unwrap_err();
+    match &err {
+        engine::RenderError::MeshTooLarge {
+            entity,
+            buffer,
+            needed,
+            ..
+        } => {
+            assert_eq!(entity, &format!("{e:?}"));
+            assert_eq!((*buffer, *needed), ("texcoord", (n * 7 * 16) as u64));
+        }
+        other => panic!("{other}"),
+    }
+    assert_eq!(r.mesh_uploads(), 0);
+}
+
 #[test]
 fn mesh_growth_is_capped_at_max_buffer_size() {
     let Some(mut r) = small_renderer() else {

@@ -89,9 +89,11 @@ frame_arrays! {
     waves: WaveRaw = binding 5, initial 16;
     /// The texture stages of every texture set (sampler blocks).
     stage_params: StageParamsRaw = binding 6, initial 8;
-    /// Extra texture-coordinate sets (1..=7) of the drawn meshes, per vertex.
-    texcoords: [f32; 4] = binding 7, initial 16;
 }
+
+/// Binding of the meshes' extra texture-coordinate sets (1..=7): the mesh cache's storage
+/// buffer of `vec4<f32>`, uploaded once per mesh like the vertices (not a frame array).
+pub const MESH_TEXCOORDS_BINDING: u32 = 7;
 
 /// The bind group layout of group 0 and the pipeline layouts: untextured (group 0 only)
 /// and one per texture stage count (group 1 from the texture cache).
@@ -178,10 +180,16 @@ impl FrameBindings {
             },
             count: None,
         };
-        let mut entries = vec![buffer(
-            FRAME_BINDING,
-            wgpu::BufferBindingType::Storage { read_only: true },
-        )];
+        let mut entries = vec![
+            buffer(
+                FRAME_BINDING,
+                wgpu::BufferBindingType::Storage { read_only: true },
+            ),
+            buffer(
+                MESH_TEXCOORDS_BINDING,
+                wgpu::BufferBindingType::Storage { read_only: true },
+            ),
+        ];
         entries.extend(FrameArrays::TABLE.iter().map(|&(binding, _, _)| {
             buffer(
                 binding,
@@ -194,16 +202,24 @@ impl FrameBindings {
         })
     }
 
-    /// The bind group of the current buffers (rebuild after any array grew).
+    /// The bind group of the current buffers and the mesh cache's texture-coordinate
+    /// buffer (rebuild after any array grew or the mesh buffers were replaced).
     pub fn bind_group(
         &self,
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
+        mesh_texcoords: &wgpu::Buffer,
     ) -> wgpu::BindGroup {
-        let mut entries = vec![wgpu::BindGroupEntry {
-            binding: FRAME_BINDING,
-            resource: self.frame.as_entire_binding(),
-        }];
+        let mut entries = vec![
+            wgpu::BindGroupEntry {
+                binding: FRAME_BINDING,
+                resource: self.frame.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: MESH_TEXCOORDS_BINDING,
+                resource: mesh_texcoords.as_entire_binding(),
+            },
+        ];
         entries.extend(self.arrays.entries());
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
@@ -250,6 +266,10 @@ mod tests {
                 );
                 continue;
             }
+            if binding.binding == MESH_TEXCOORDS_BINDING {
+                assert_eq!(name, "texcoords");
+                continue;
+            }
             let &(_, label, size) = FrameArrays::TABLE
                 .iter()
                 .find(|(b, _, _)| *b == binding.binding)
@@ -269,6 +289,6 @@ mod tests {
             };
             assert_eq!(stride as usize, size, "{name}: WGSL stride vs Rust size");
         }
-        assert_eq!(bound, 1 + FrameArrays::TABLE.len());
+        assert_eq!(bound, 2 + FrameArrays::TABLE.len());
     }
 }

@@ -91,7 +91,7 @@ impl Renderer {
             arrays,
         } = &mut self.bindings;
         let staging = &mut self.staging;
-        staging.build(frame, b, |d| draws[d].slot.base_vertex);
+        staging.build(frame, b, |d| draws[d].slot);
         let queue = &self.gpu.queue;
         queue.write_buffer(uniform, 0, bytemuck::bytes_of(&staging.frame));
         let uploads = arrays.upload(&self.gpu.device, queue, staging.arrays(b));
@@ -99,9 +99,11 @@ impl Renderer {
         let bind_group = match &self.bind_group {
             Some(group) if !rebind => group.clone(),
             _ => {
-                let group = self
-                    .bindings
-                    .bind_group(&self.gpu.device, &self.layouts.frame);
+                let group = self.bindings.bind_group(
+                    &self.gpu.device,
+                    &self.layouts.frame,
+                    &self.meshes.texcoords.buffer,
+                );
                 self.bind_group = Some(group.clone());
                 group
             }

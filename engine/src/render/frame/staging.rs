@@ -10,6 +10,7 @@ use crate::render::frame::bindings::FrameArrayData;
 use crate::render::frame::extract::{normal_matrix, ExtractedFrame, ExtractedLight, ExtractedWave};
 use crate::render::frame::raw::*;
 use crate::render::frame::texture_staging::{DrawTexturing, TextureStaging};
+use crate::render::resources::mesh_cache::MeshSlot;
 
 /// The GPU forms of one frame: the frame block and the storage arrays prepare builds
 /// (the light lists come from the batch as they are). Rebuilt every frame into the same
@@ -26,18 +27,18 @@ pub struct FrameStaging {
     pub materials: Vec<MaterialRaw>,
     /// The wave sources.
     pub waves: Vec<WaveRaw>,
-    /// The texture stages' blocks and the extra texture-coordinate sets.
+    /// The texture stages' blocks and where each draw's texturing data is.
     pub textures: TextureStaging,
 }
 
 impl FrameStaging {
-    /// Builds the GPU forms of `frame` and `batch`; `base_vertex` gives the first vertex of
-    /// the mesh of each draw (by index in `batch.draws`).
+    /// Builds the GPU forms of `frame` and `batch`; `slot` gives where the mesh of each
+    /// draw (by index in `batch.draws`) is in the shared buffers.
     pub fn build(
         &mut self,
         frame: &ExtractedFrame,
         batch: &Batch,
-        base_vertex: impl Fn(usize) -> u32,
+        slot: impl Fn(usize) -> MeshSlot,
     ) {
         self.frame = frame_raw(frame);
         self.lights.clear();
@@ -47,11 +48,11 @@ impl FrameStaging {
             .extend(frame.materials.iter().map(material_raw));
         self.waves.clear();
         self.waves.extend(frame.waves.iter().map(wave_raw));
-        self.textures.build(frame, batch);
+        self.textures.build(frame, batch, &slot);
         let textures = &self.textures.draws;
         instance_raws(
             batch,
-            |d| (base_vertex(d), textures[d]),
+            |d| (slot(d).base_vertex, textures[d]),
             &mut self.instances,
         );
     }
@@ -65,7 +66,6 @@ impl FrameStaging {
             light_indices: &batch.light_indices,
             waves: &self.waves,
             stage_params: &self.textures.stage_params,
-            texcoords: &self.textures.texcoords,
         }
     }
 }

@@ -1,13 +1,12 @@
 //! The GPU forms of the frame's texturing: each texture set's stage blocks
-//! ([`StageParamsRaw`]) and the drawn meshes' extra texture-coordinate sets, with what each
-//! draw's instances point at.
-
-use rustc_hash::FxHashMap;
+//! ([`StageParamsRaw`]), and what each draw's instances point at (its set's blocks, its
+//! mesh's extra texture-coordinate sets in the mesh cache).
 
 use crate::render::frame::batch::Batch;
 use crate::render::frame::extract::ExtractedFrame;
 use crate::render::frame::raw::StageParamsRaw;
 use crate::render::frame::texture_sets::{manual_codes, ExtractedStage};
+use crate::render::resources::mesh_cache::MeshSlot;
 use crate::sampler::{SamplerStates, TextureFilter};
 
 /// Where a draw's instances find their texturing data.
@@ -15,7 +14,7 @@ use crate::sampler::{SamplerStates, TextureFilter};
 pub struct DrawTexturing {
     /// First stage block of the draw's texture set.
     pub stage_offset: u32,
-    /// First value of the mesh's extra texture-coordinate sets.
+    /// First value of the mesh's extra texture-coordinate sets in the mesh cache.
     pub texcoord_base: u32,
     /// Number of extra sets (sets 1..) of the mesh.
     pub texcoord_sets: u32,
@@ -26,18 +25,19 @@ pub struct DrawTexturing {
 pub struct TextureStaging {
     /// Stage blocks of every texture set, set after set.
     pub stage_params: Vec<StageParamsRaw>,
-    /// Extra texture-coordinate sets of the drawn meshes (vertex-major: all sets of vertex
-    /// 0, then vertex 1, ...).
-    pub texcoords: Vec<[f32; 4]>,
     /// Per draw of the batch: where its instances look.
     pub draws: Vec<DrawTexturing>,
     set_offsets: Vec<u32>,
-    mesh_bases: FxHashMap<u64, u32>,
 }
 
 impl TextureStaging {
-    /// Builds the arrays for `frame` and `batch`.
-    pub fn build(&mut self, frame: &ExtractedFrame, batch: &Batch) {
+    /// Builds the arrays for `frame` and `batch` (`slot`: each draw's mesh slot).
+    pub fn build(
+        &mut self,
+        frame: &ExtractedFrame,
+        batch: &Batch,
+        slot: impl Fn(usize) -> MeshSlot,
+    ) {
         self.stage_params.clear();
         self.set_offsets.clear();
         for set in &frame.texture_sets {
@@ -48,36 +48,17 @@ impl TextureStaging {
                     .push(bound.map_or_else(|| unbound_stage(s), stage_params_raw));
             }
         }
-        self.texcoords.clear();
-        self.mesh_bases.clear();
         self.draws.clear();
-        for draw in &batch.draws {
-            let mesh = &draw.mesh;
-            let sets = mesh.texcoord_sets.len() as u32;
-            let texcoord_base = if sets == 0 {
-                0
-            } else {
-                let texcoords = &mut self.texcoords;
-                *self.mesh_bases.entry(mesh.id()).or_insert_with(|| {
-                    let base = texcoords.len() as u32;
-                    for v in 0..mesh.vertices.len() {
-                        texcoords.extend(mesh.texcoord_sets.iter().map(|s| s.read(v).to_array()));
-                    }
-                    base
-                })
-            };
+        for (d, draw) in batch.draws.iter().enumerate() {
             self.draws.push(DrawTexturing {
                 stage_offset: self.set_offsets[draw.texture_set as usize],
-                texcoord_base,
-                texcoord_sets: sets,
+                texcoord_base: slot(d).texcoord_base,
+                texcoord_sets: draw.mesh.texcoord_sets.len() as u32,
             });
         }
         if self.stage_params.is_empty() {
             // a storage binding may not be empty
             self.stage_params.push(StageParamsRaw::default());
-        }
-        if self.texcoords.is_empty() {
-            self.texcoords.push([0.0; 4]);
         }
     }
 }

@@ -1,5 +1,7 @@
 //! `MeshCache`: every mesh's vertices and indices in one shared vertex buffer and one shared
-//! index buffer, uploaded once per mesh (static geometry is never re-sent). Draws address a
+//! index buffer, and its extra texture-coordinate sets (1..=7, `vec4<f32>` per vertex and
+//! set, vertex-major) in one shared storage buffer, uploaded once per mesh (static geometry
+//! is never re-sent). Draws address a
 //! mesh by its slot (base vertex, index range). Space of dropped meshes is reclaimed by
 //! compaction when it exceeds the live data; growth re-packs every live mesh.
 
@@ -11,6 +13,8 @@ use crate::render::frame::raw::VertexRaw;
 use crate::render::resources::grow_buffer::GrowBuffer;
 
 const VERTEX_SIZE: u64 = std::mem::size_of::<VertexRaw>() as u64;
+/// Bytes of one extra texture coordinate (`vec4<f32>`).
+const TEXCOORD_SIZE: u64 = 16;
 
 /// A mesh that does not fit the shared buffers (checked before any buffer is created).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,7 +25,7 @@ pub struct MeshTooLarge {
     pub vertices: u64,
     /// Its indices.
     pub indices: u64,
-    /// `vertex` or `index`: the shared buffer that would overflow.
+    /// `vertex`, `index` or `texcoord`: the shared buffer that would overflow.
     pub buffer: &'static str,
     /// Bytes that buffer would need.
     pub needed: u64,
@@ -34,12 +38,22 @@ pub struct MeshTooLarge {
 /// `mesh` when they cannot.
 fn check_fits(
     mesh: &MeshData,
-    (vertices, indices): (u64, u64),
-    max_buffer_size: u64,
+    (vertices, indices, texcoords): (u64, u64, u64),
+    (max_buffer_size, max_binding): (u64, u64),
 ) -> Result<(), MeshTooLarge> {
     let u32_elems = u64::from(u32::MAX);
-    for (buffer, elems, size) in [("vertex", vertices, VERTEX_SIZE), ("index", indices, 4)] {
-        let limit = max_buffer_size.min(u32_elems * size);
+    for (buffer, elems, size, cap) in [
+        ("vertex", vertices, VERTEX_SIZE, max_buffer_size),
+        ("index", indices, 4, max_buffer_size),
+        // a storage binding: also within max_storage_buffer_binding_size
+        (
+            "texcoord",
+            texcoords,
+            TEXCOORD_SIZE,
+            max_buffer_size.min(max_binding),
+        ),
+    ] {
+        let limit = cap.min(u32_elems * size);
         let needed = elems.saturating_mul(size);
         if needed > limit {
             return Err(MeshTooLarge {
@@ -55,8 +69,13 @@ fn check_fits(
     Ok(())
 }
 
+/// Extra texture-coordinate values of a mesh (vertices x sets).
+fn texcoords_of(mesh: &Arc<MeshData>) -> u64 {
+    mesh.vertices.len() as u64 * mesh.texcoord_sets.len() as u64
+}
+
 /// Where a mesh lives in the shared buffers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct MeshSlot {
     /// First vertex in the vertex buffer.
     pub base_vertex: u32,
@@ -66,6 +85,9 @@ pub struct MeshSlot {
     pub first_index: u32,
     /// Index count.
     pub index_count: u32,
+    /// First value of the mesh's extra texture-coordinate sets in the texcoord buffer
+    /// (`vec4` units; vertex-major, `texcoord_sets.len()` values per vertex).
+    pub texcoord_base: u32,
     /// First index of the copy for flat shading (each triangle rotated so its first vertex
     /// comes last, for backends whose provoking vertex is the last: GL); `first_index` when
     /// no copy is kept.
@@ -78,9 +100,12 @@ pub struct MeshCache {
     pub vertices: GrowBuffer,
     /// Shared u32 index buffer.
     pub indices: GrowBuffer,
+    /// Shared storage buffer of the meshes' extra texture-coordinate sets.
+    pub texcoords: GrowBuffer,
     slots: HashMap<u64, (Weak<MeshData>, MeshSlot)>,
     next_vertex: u32,
     next_index: u32,
+    next_texcoord: u32,
     uploads: usize,
     relocations: usize,
     /// Keep a rotated index copy per mesh (see [`MeshSlot::flat_first_index`]).
@@ -99,9 +124,16 @@ impl MeshCache {
                 wgpu::BufferUsages::VERTEX,
             ),
             indices: GrowBuffer::new(device, "mesh indices", 4096 * 4, wgpu::BufferUsages::INDEX),
+            texcoords: GrowBuffer::new(
+                device,
+                "mesh texcoord sets",
+                256 * TEXCOORD_SIZE,
+                wgpu::BufferUsages::STORAGE,
+            ),
             slots: HashMap::new(),
             next_vertex: 0,
             next_index: 0,
+            next_texcoord: 0,
             uploads: 0,
             relocations: 0,
             rotate_for_flat,
@@ -109,6 +141,16 @@ impl MeshCache {
     }
 
     fn write(&self, queue: &wgpu::Queue, mesh: &MeshData, slot: MeshSlot) {
+        if !mesh.texcoord_sets.is_empty() {
+            let values: Vec<[f32; 4]> = (0..mesh.vertices.len())
+                .flat_map(|v| mesh.texcoord_sets.iter().map(move |s| s.read(v).to_array()))
+                .collect();
+            queue.write_buffer(
+                &self.texcoords.buffer,
+                slot.texcoord_base as u64 * TEXCOORD_SIZE,
+                bytemuck::cast_slice(&values),
+            );
+        }
         if slot.vertex_count > 0 {
             let raw: Vec<VertexRaw> = mesh.vertices.iter().map(VertexRaw::from).collect();
             queue.write_buffer(
@@ -161,10 +203,18 @@ impl MeshCache {
             return Ok(false);
         }
         let copies = if self.rotate_for_flat { 2 } else { 1 };
-        let max_buffer_size = device.limits().max_buffer_size;
+        let limits = device.limits();
+        let caps = (
+            limits.max_buffer_size,
+            u64::from(limits.max_storage_buffer_binding_size),
+        );
         for m in &new {
-            let size = (m.vertices.len() as u64, copies * m.indices.len() as u64);
-            check_fits(m, size, max_buffer_size)?;
+            let size = (
+                m.vertices.len() as u64,
+                copies * m.indices.len() as u64,
+                texcoords_of(m),
+            );
+            check_fits(m, size, caps)?;
         }
         let need_v: u64 =
             new.iter().map(|m| m.vertices.len() as u64).sum::<u64>() + self.next_vertex as u64;
@@ -173,8 +223,12 @@ impl MeshCache {
             .map(|m| copies * m.indices.len() as u64)
             .sum::<u64>()
             + self.next_index as u64;
+        let need_t: u64 = new.iter().map(texcoords_of).sum::<u64>() + self.next_texcoord as u64;
         let mut replaced = false;
-        if need_v * VERTEX_SIZE > self.vertices.capacity() || need_i * 4 > self.indices.capacity() {
+        if need_v * VERTEX_SIZE > self.vertices.capacity()
+            || need_i * 4 > self.indices.capacity()
+            || need_t * TEXCOORD_SIZE > self.texcoords.capacity()
+        {
             // Grow (with room to spare) and re-pack the live meshes.
             let live: Vec<Arc<MeshData>> = self
                 .slots
@@ -183,14 +237,17 @@ impl MeshCache {
                 .collect();
             let live_v: u64 = live.iter().map(|m| m.vertices.len() as u64).sum();
             let live_i: u64 = live.iter().map(|m| copies * m.indices.len() as u64).sum();
+            let live_t: u64 = live.iter().map(texcoords_of).sum();
             let total_v = live_v + need_v - self.next_vertex as u64;
             let total_i = live_i + need_i - self.next_index as u64;
+            let total_t = live_t + need_t - self.next_texcoord as u64;
             let largest = new
                 .iter()
-                .max_by_key(|m| m.vertices.len() + m.indices.len());
+                .max_by_key(|m| m.vertices.len() + m.indices.len() + texcoords_of(m) as usize);
             if let Some(m) = largest {
-                check_fits(m, (total_v, total_i), max_buffer_size)?;
+                check_fits(m, (total_v, total_i, total_t), caps)?;
             }
+            let max_buffer_size = caps.0;
             // Twice the room, but never past the limit when the data itself fits.
             let room = |elems: u64, size: u64| {
                 (elems.saturating_mul(2).max(1))
@@ -199,6 +256,9 @@ impl MeshCache {
             };
             self.vertices.reserve(device, room(total_v, VERTEX_SIZE));
             self.indices.reserve(device, room(total_i, 4));
+            let binding_cap = caps.1.max(total_t * TEXCOORD_SIZE);
+            self.texcoords
+                .reserve(device, room(total_t, TEXCOORD_SIZE).min(binding_cap));
             self.repack(queue, &live);
             replaced = true;
         }
@@ -218,8 +278,10 @@ impl MeshCache {
             first_index: self.next_index,
             index_count,
             flat_first_index: self.next_index + if rotate { index_count } else { 0 },
+            texcoord_base: self.next_texcoord,
         };
         self.next_vertex += slot.vertex_count;
+        self.next_texcoord += texcoords_of(mesh) as u32;
         self.next_index += if rotate { 2 * index_count } else { index_count };
         self.write(queue, mesh, slot);
         self.slots.insert(mesh.id(), (Arc::downgrade(mesh), slot));
@@ -256,6 +318,7 @@ impl MeshCache {
         self.slots.clear();
         self.next_vertex = 0;
         self.next_index = 0;
+        self.next_texcoord = 0;
         self.relocations += 1;
         for mesh in live {
             self.place(queue, mesh);
