@@ -206,7 +206,7 @@ impl MeshCache {
         let limits = device.limits();
         let caps = (
             limits.max_buffer_size,
-            u64::from(limits.max_storage_buffer_binding_size),
+            limits.max_storage_buffer_binding_size,
         );
         for m in &new {
             let size = (
