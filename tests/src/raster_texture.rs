@@ -94,16 +94,8 @@ impl StageRef {
             hi = hi.max(v);
         }
         if self.hardware && self.states.mip_filter == TextureFilter::Linear {
-            for k in -4..=4 {
-                let shifted = SamplerStates {
-                    mip_lod_bias: self.states.mip_lod_bias
-                        + (LOD_TOLERANCE * k as f64 / 4.0) as f32,
-                    ..self.states
-                };
-                let v = sample(&self.texture, &shifted, uv, ddx, ddy).value;
-                lo = lo.min(v);
-                hi = hi.max(v);
-            }
+            let (l, h) = lod_range(&self.texture, &self.states, uv, (ddx, ddy), LOD_TOLERANCE);
+            (lo, hi) = (lo.min(l), hi.max(h));
         }
         let linear = [
             self.states.mag_filter,
@@ -122,4 +114,27 @@ impl StageRef {
             excluded,
         }
     }
+}
+
+/// The per-channel range the f64 sampler spans for a LOD within `tol` levels of the exact
+/// one (nine biases across the window): what an implementation whose LOD is that close may
+/// return with MIPFILTER LINEAR.
+pub fn lod_range(
+    texture: &TextureData,
+    states: &SamplerStates,
+    uv: DVec2,
+    (ddx, ddy): (DVec2, DVec2),
+    tol: f64,
+) -> (DVec4, DVec4) {
+    let (mut lo, mut hi) = (DVec4::splat(f64::MAX), DVec4::splat(f64::MIN));
+    for k in -4..=4 {
+        let shifted = SamplerStates {
+            mip_lod_bias: states.mip_lod_bias + (tol * f64::from(k) / 4.0) as f32,
+            ..*states
+        };
+        let v = sample(texture, &shifted, uv, ddx, ddy).value;
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    (lo, hi)
 }

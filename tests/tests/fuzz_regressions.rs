@@ -62,6 +62,24 @@ fn gltf_inputs_import_or_fail_with_an_error_naming_the_file() {
 }
 
 #[test]
+fn texture_inputs_load_or_fail_with_an_error_naming_the_file() {
+    let files = inputs(&["fuzz/regressions/texture_file", "assets/textures"]);
+    assert!(files
+        .iter()
+        .any(|f| f.extension().is_some_and(|e| e == "dds")));
+    for f in &files {
+        let bytes = std::fs::read(f).unwrap();
+        for name in ["fuzz.dds", "fuzz.tga"] {
+            let options = engine::TextureLoadOptions { mip_levels: 0 };
+            match engine::texture::load_texture_bytes(&bytes, name, options) {
+                Ok(t) => t.check().unwrap(),
+                Err(e) => assert!(e.to_string().starts_with(name), "{}: {e}", f.display()),
+            }
+        }
+    }
+}
+
+#[test]
 fn script_inputs_parse_or_fail_on_a_line() {
     let files = inputs(&["fuzz/regressions/input_script", "game/tests/scripts"]);
     assert!(!files.is_empty());

@@ -24,6 +24,7 @@ use engine::{
     load_scene_str, Mesh, MeshData, SamplerStates, Scene, TextureAddress, TextureData,
     TextureFilter, Textures, Vertex,
 };
+use scene_tests::raster_texture::lod_range;
 use scene_tests::renderer;
 
 /// Sub-texel bits lavapipe's LINEAR filter keeps (measured 7.7: see the printed table).
@@ -96,27 +97,6 @@ fn manual(states: &SamplerStates) -> bool {
     engine::render::bench::needs_manual(states, true)
 }
 
-/// The per-channel range the reference spans for λ within `tol` levels of the exact one.
-fn reference_range(
-    texture: &Texture,
-    states: &SamplerStates,
-    uv: DVec2,
-    (ddx, ddy): (DVec2, DVec2),
-    tol: f64,
-) -> (DVec4, DVec4) {
-    let (mut lo, mut hi) = (DVec4::splat(f64::MAX), DVec4::splat(f64::MIN));
-    for k in -4..=4 {
-        let shifted = SamplerStates {
-            mip_lod_bias: states.mip_lod_bias + (tol * f64::from(k) / 4.0) as f32,
-            ..*states
-        };
-        let v = sample(texture, &shifted, uv, ddx, ddy).value;
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    (lo, hi)
-}
-
 fn compare(
     r: &mut engine::Renderer,
     texture: &Texture,
@@ -145,7 +125,7 @@ fn compare(
         }
         let got = g.sample[0][i].as_dvec4();
         let error = if blended {
-            let (lo, hi) = reference_range(texture, &states, uv, (ddx, ddy), tol);
+            let (lo, hi) = lod_range(texture, &states, uv, (ddx, ddy), tol);
             (lo - got).max(got - hi).max(DVec4::ZERO).max_element()
         } else {
             (got - want.value).abs().max_element()

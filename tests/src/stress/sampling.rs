@@ -221,15 +221,8 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats) {
                 tex_hi.max(s.border_color.as_dvec4()),
             );
         } else if linear_hw {
-            for k in -4..=4 {
-                let shifted = SamplerStates {
-                    mip_lod_bias: s.mip_lod_bias + (tol * f64::from(k) / 4.0) as f32,
-                    ..*s
-                };
-                let v = sample(t, &shifted, uv, ddx, ddy).value;
-                lo = lo.min(v);
-                hi = hi.max(v);
-            }
+            let (l, h) = crate::raster_texture::lod_range(t, s, uv, (ddx, ddy), tol);
+            (lo, hi) = (lo.min(l), hi.max(h));
             lo -= DVec4::splat(0.0055 + position_error);
             hi += DVec4::splat(0.0055 + position_error);
         } else {
