@@ -51,10 +51,16 @@ impl StageRef {
     pub fn of(scene: &Scene, e: hecs::Entity) -> Option<StageRef> {
         let textures = scene.world.get::<&Textures>(e).ok()?;
         let stage = textures.stages[0].as_ref()?;
-        let texture = stage.texture.decoded().ok()?;
+        // the levels the stage sees (its texture LOD on), MAXMIPLEVEL counted from there
+        let lod = stage.texture.lod();
+        let texture = stage.texture.from_lod(lod).decoded().ok()?;
+        let states = SamplerStates {
+            max_mip_level: stage.sampler.max_mip_level.saturating_sub(lod),
+            ..stage.sampler
+        };
         Some(StageRef {
             texture,
-            states: stage.sampler,
+            states,
             texcoord_index: stage.texcoord_index,
             // lavapipe (Vulkan) has CLAMP_TO_BORDER
             hardware: !engine::render::bench::needs_manual(&stage.sampler, true),

@@ -114,6 +114,14 @@ fn compare(
         0.02
     };
     let blended = hardware && states.mip_filter == TextureFilter::Linear;
+    // what the stage sees: the levels from the texture LOD on, MAXMIPLEVEL counted from it
+    let lod = texture.lod();
+    let seen = texture.from_lod(lod);
+    let texture = &seen;
+    let states = SamplerStates {
+        max_mip_level: states.max_mip_level.saturating_sub(lod),
+        ..states
+    };
     let mut c = Comparison::default();
     for i in 0..(SIZE * SIZE) as usize {
         let tc = g.texcoord[0][i];
@@ -233,6 +241,44 @@ fn lod_bias_and_max_mip_level_match_the_f64_sampler() {
 /// elliptical weighted average) does not: it averages a wider, weighted footprint, so the
 /// test asserts what holds (finite values in the texture's range, no worse on average than
 /// trilinear half a level coarser) and prints the difference to trilinear.
+/// A texture LOD (`Texture::with_lod`) shifts what the stage sees: its level 0 is the
+/// texture's level `lod`, the LOD is computed from that level's size, MAXMIPLEVEL applies
+/// on top; both samplers against the f64 sampler on the levels from `lod` on.
+#[test]
+fn texture_lod_matches_the_f64_sampler_on_the_levels_it_shows() {
+    let Some(mut r) = renderer() else { return };
+    let texture = random_texture(32, 32, 17);
+    let (_, m) = MAPPINGS[1];
+    let uv = (Vec2::new(m[0], m[1]), Vec2::new(m[2], m[3]));
+    for (lod, max_level) in [(1, 0), (2, 1), (1, 3), (5, 0)] {
+        for mode in [TextureAddress::Wrap, TextureAddress::MirrorOnce] {
+            for mip in [
+                TextureFilter::Point,
+                TextureFilter::Linear,
+                TextureFilter::None,
+            ] {
+                let states = SamplerStates {
+                    mag_filter: TextureFilter::Linear,
+                    min_filter: TextureFilter::Linear,
+                    mip_filter: mip,
+                    max_mip_level: max_level,
+                    ..SamplerStates::default().with_address(mode)
+                };
+                let c = compare(&mut r, &texture.with_lod(lod), states, uv);
+                let bound = if manual(&states) {
+                    1e-5
+                } else {
+                    (-LAVAPIPE_SUBTEXEL_BITS).exp2()
+                };
+                assert!(
+                    c.compared > 0 && c.max_error <= bound,
+                    "LOD {lod} MAXMIPLEVEL {max_level} {mode:?} {mip:?}: {c:?}"
+                );
+            }
+        }
+    }
+}
+
 /// MAXMIPLEVEL is the minimum LOD clamp: with MAGFILTER != MINFILTER a magnified footprint
 /// is minified once MAXMIPLEVEL > 0 (both paths, as the f64 sampler says).
 #[test]

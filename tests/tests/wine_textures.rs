@@ -5,9 +5,10 @@
 //! vertex colour (so D3D9's white diffuse and stage 0's MODULATE give the texel), quads
 //! as `D3DFVF_XYZ | D3DFVF_TEX1` strips with v = 0 at the bottom vertex.
 //!
-//! Not covered: maxmip_test's third pass (IDirect3DTexture9::SetLOD on a managed texture:
-//! the engine has no per-texture LOD yet), and the AUTOGEN render-target and cube-map
-//! variants of test_mipmap_autogen (render-to-texture and cube maps are part 2).
+//! Not covered: the AUTOGEN render-target and cube-map variants of test_mipmap_autogen
+//! (render-to-texture and cube maps are part 2). maxmip_test's third pass sets the texture
+//! LOD (`IDirect3DBaseTexture9::SetLOD`) between draws: here each quad's handle carries its
+//! LOD (`Texture::with_lod`), the same data and upload.
 
 use engine::glam::{Vec2, Vec3};
 use engine::texture::{MipLevel, TexelFormat, Texture};
@@ -142,6 +143,61 @@ fn maxmip_test_without_and_with_mipmapping() {
         "MIPFILTER POINT: MAXMIPLEVEL 0, 1, 2, 3 (3 clamps to the last level)",
         &points([0xff0000, 0x00ff00, 0x0000ff, 0x0000ff]),
     );
+}
+
+/// maxmip_test's third pass: MAXMIPLEVEL with the texture LOD. With MIPFILTER NONE the
+/// LOD alone picks the level; with POINT the most detailed level is max(LOD, MAXMIPLEVEL).
+#[test]
+fn maxmip_test_with_the_texture_lod() {
+    let Some(mut r) = renderer() else { return };
+    let texture = flat_levels(128, &[0xffff0000, 0xff00ff00, 0xff0000ff]);
+    let quads = [
+        // (x0, y0, x1, y1), MIPFILTER, MAXMIPLEVEL, SetLOD, pixel, Wine's colour
+        (
+            (-1.0, -1.0, 0.0, 0.0),
+            TextureFilter::None,
+            0,
+            1,
+            (160, 360),
+            0x00ff00,
+        ),
+        (
+            (0.0, -1.0, 1.0, 0.0),
+            TextureFilter::Point,
+            1,
+            2,
+            (480, 360),
+            0x0000ff,
+        ),
+        (
+            (0.0, 0.0, 1.0, 1.0),
+            TextureFilter::Point,
+            2,
+            1,
+            (480, 120),
+            0x0000ff,
+        ),
+        (
+            (-1.0, 0.0, 0.0, 1.0),
+            TextureFilter::None,
+            2,
+            1,
+            (160, 120),
+            0x00ff00,
+        ),
+    ];
+    let mut scene = wine_scene();
+    for ((x0, y0, x1, y1), mip, max_level, lod, _, _) in quads {
+        assert_eq!(texture.with_lod(lod).lod(), lod);
+        scene.world.spawn((
+            quad(x0, y0, x1, y1, 0.0),
+            Textures::single(texture.with_lod(lod), point_mips(max_level, mip)),
+        ));
+    }
+    let img = r.render(&scene, 640, 480).unwrap();
+    let points: Vec<_> = quads.iter().map(|q| (q.4 .0, q.4 .1, q.5)).collect();
+    expect(&img, "maxmip_test, MAXMIPLEVEL with SetLOD", &points);
+    assert_eq!(r.texture_uploads(), 1, "one upload for every LOD");
 }
 
 #[test]

@@ -143,6 +143,19 @@ impl TextureData {
         check_chain(self.format, &self.levels, &self.source).map(|_| ())
     }
 
+    /// The texture as a stage with texture LOD `lod` sees it (a copy of levels `lod..`;
+    /// for the f64 reference and tests). `lod` is capped at the last level.
+    pub fn from_lod(&self, lod: u32) -> TextureData {
+        let lod = (lod as usize).min(self.levels.len().saturating_sub(1));
+        Self {
+            id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
+            format: self.format,
+            levels: self.levels[lod..].to_vec(),
+            source: self.source.clone(),
+            source_format: self.source_format.clone(),
+        }
+    }
+
     /// A process-unique id, used to cache the GPU upload of shared textures.
     pub fn id(&self) -> u64 {
         self.id

@@ -25,14 +25,43 @@ pub use file::{load_texture, load_texture_bytes, TextureLoadOptions};
 pub use mips::{box_downsample_rgba32f, box_downsample_rgba8, full_chain_length};
 
 /// The texture component value: a cheap, shared handle to [`TextureData`]. Many entities and
-/// stages may use one texture; it is uploaded to the GPU once.
+/// stages may use one texture; it is uploaded to the GPU once. A handle also carries D3D9's
+/// texture LOD (`IDirect3DBaseTexture9::SetLOD`): the most detailed level its stages see.
 #[derive(Clone, Debug)]
-pub struct Texture(pub Arc<TextureData>);
+pub struct Texture {
+    data: Arc<TextureData>,
+    lod: u32,
+}
 
 impl Texture {
-    /// Wraps texture data in a shared handle.
+    /// Wraps texture data in a shared handle (LOD 0).
     pub fn new(data: TextureData) -> Self {
-        Self(Arc::new(data))
+        Self {
+            data: Arc::new(data),
+            lod: 0,
+        }
+    }
+
+    /// The shared data.
+    pub fn data(&self) -> &Arc<TextureData> {
+        &self.data
+    }
+
+    /// D3D9's texture LOD: the most detailed level stages sample (0 = level 0).
+    pub fn lod(&self) -> u32 {
+        self.lod
+    }
+
+    /// This texture (the same data and GPU upload) with D3D9's texture LOD `lod`
+    /// (`SetLOD`), capped at the last level. Stages then see level `lod` as their level 0:
+    /// with MIPFILTER NONE they sample it, otherwise the level-of-detail is computed from
+    /// its size and MAXMIPLEVEL applies on top (the most detailed level sampled is
+    /// max(LOD, MAXMIPLEVEL), as D3D9 and Wine's `maxmip_test` have it).
+    pub fn with_lod(&self, lod: u32) -> Self {
+        Self {
+            data: self.data.clone(),
+            lod: lod.min(self.data.level_count().saturating_sub(1)),
+        }
     }
 
     /// A texture from `width x height` RGBA8 texels (rows from the top, v = 0 first) with
@@ -59,6 +88,6 @@ impl Texture {
 impl std::ops::Deref for Texture {
     type Target = TextureData;
     fn deref(&self) -> &TextureData {
-        &self.0
+        &self.data
     }
 }

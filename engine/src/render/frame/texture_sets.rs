@@ -17,6 +17,8 @@ pub struct ExtractedStage {
     pub stage: u32,
     /// The texture.
     pub texture: Arc<TextureData>,
+    /// Its texture LOD ([`crate::texture::Texture::lod`]): the level the stage sees as 0.
+    pub lod: u32,
     /// Its sampler states.
     pub sampler: SamplerStates,
     /// The texture-coordinate set it reads.
@@ -110,8 +112,9 @@ pub fn needs_manual(s: &SamplerStates, border_native: bool) -> bool {
     })
 }
 
-/// The dedupe key of a stage: stage, texture id, sampler state bits, texcoord index.
-pub(crate) type StageKey = (u32, u64, [u32; 13], u32);
+/// The dedupe key of a stage: stage, texture id and LOD, sampler state bits, texcoord
+/// index.
+pub(crate) type StageKey = (u32, (u64, u32), [u32; 13], u32);
 
 /// The bits of sampler states (for hashing: equal bits, equal sampling). Destructured
 /// without `..`: a state added to [`SamplerStates`] fails to compile here until it is keyed.
@@ -195,7 +198,7 @@ impl<'a> TextureSetInterner<'a> {
             if let Some(s) = stage {
                 self.key.push((
                     i as u32,
-                    s.texture.id(),
+                    (s.texture.id(), s.texture.lod()),
                     sampler_bits(&s.sampler),
                     s.texcoord_index,
                 ));
@@ -225,7 +228,8 @@ impl<'a> TextureSetInterner<'a> {
                 .filter_map(|(i, s)| {
                     s.as_ref().map(|s| ExtractedStage {
                         stage: i as u32,
-                        texture: s.texture.0.clone(),
+                        texture: s.texture.data().clone(),
+                        lod: s.texture.lod(),
                         sampler: s.sampler,
                         texcoord_index: s.texcoord_index,
                     })

@@ -70,17 +70,21 @@ fn codes(s: &SamplerStates) -> (u32, u32) {
 }
 
 /// The stage block of a bound stage.
+/// The block of a bound stage. Sizes, level counts and MAXMIPLEVEL are those of the levels
+/// the stage sees (from its texture LOD on: the GPU binds a view starting there).
 pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
     let t = &stage.texture;
     let s = &stage.sampler;
     let (address, filter) = codes(s);
-    let last = t.level_count().saturating_sub(1);
+    let levels = t.level_count().saturating_sub(stage.lod).max(1);
+    let first = &t.levels[(stage.lod as usize).min(t.levels.len().saturating_sub(1))];
+    let last = levels - 1;
     StageParamsRaw {
         border: s.border_color.to_array(),
         size: [
-            t.width() as f32,
-            t.height() as f32,
-            t.level_count() as f32,
+            first.width as f32,
+            first.height as f32,
+            levels as f32,
             s.effective_bias(),
         ],
         texcoord: stage.texcoord_index,
@@ -89,7 +93,7 @@ pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
         max_level: if s.mip_filter == TextureFilter::None {
             0
         } else {
-            s.max_mip_level.min(last)
+            s.max_mip_level.saturating_sub(stage.lod).min(last)
         },
     }
 }

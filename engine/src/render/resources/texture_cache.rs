@@ -78,8 +78,13 @@ struct SamplerKey {
 /// One resident texture.
 struct GpuTexture {
     data: Weak<TextureData>,
-    view: wgpu::TextureView,
+    texture: wgpu::Texture,
+    /// Views by texture LOD (the first level they show): 0 shows every level.
+    views: FxHashMap<u32, wgpu::TextureView>,
 }
+
+/// What one stage binds: texture id (0: the dummy), texture LOD, sampler.
+type StageBinding = (u64, u32, SamplerKey);
 
 /// The cache (see the module docs).
 pub struct TextureCache {
@@ -89,7 +94,7 @@ pub struct TextureCache {
     textures: FxHashMap<u64, GpuTexture>,
     samplers: FxHashMap<SamplerKey, wgpu::Sampler>,
     /// Bind groups by their stages, with the frame each was last used in.
-    bind_groups: FxHashMap<Vec<(u64, SamplerKey)>, (wgpu::BindGroup, u64)>,
+    bind_groups: FxHashMap<Vec<StageBinding>, (wgpu::BindGroup, u64)>,
     frame: u64,
     layouts: Vec<wgpu::BindGroupLayout>,
     dummy: wgpu::TextureView,
@@ -114,7 +119,8 @@ impl TextureCache {
             wgpu::TextureFormat::Rgba8Unorm,
             &[white],
             "unbound stage",
-        );
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
         Self {
             caps: TextureCaps::of(device),
             force_cpu_decode: false,
@@ -163,7 +169,9 @@ impl TextureCache {
         let (live, frame) = (&self.textures, self.frame);
         self.bind_groups.retain(|key, (_, last)| {
             frame - *last <= KEEP_BIND_GROUPS
-                && key.iter().all(|(id, _)| *id == 0 || live.contains_key(id))
+                && key
+                    .iter()
+                    .all(|(id, _, _)| *id == 0 || live.contains_key(id))
         });
     }
 
@@ -179,30 +187,32 @@ impl TextureCache {
         for s in 0..count as u32 {
             match set.stages.iter().find(|st| st.stage == s) {
                 Some(st) => {
-                    self.ensure(device, queue, &st.texture)?;
-                    key.push((
-                        st.texture.id(),
-                        sampler_key(&st.sampler, &st.texture, self.caps.border),
-                    ));
+                    self.ensure(device, queue, &st.texture, st.lod)?;
+                    let levels = st.texture.level_count().saturating_sub(st.lod).max(1);
+                    let sampler = sampler_key(&st.sampler, (levels, st.lod), self.caps.border);
+                    key.push((st.texture.id(), st.lod, sampler));
                 }
-                None => key.push((0, sampler_key(&SamplerStates::default(), &Dummy1x1, false))),
+                None => {
+                    let sampler = sampler_key(&SamplerStates::default(), (1, 0), false);
+                    key.push((0, 0, sampler));
+                }
             }
         }
         if let Some((group, last)) = self.bind_groups.get_mut(&key) {
             *last = self.frame;
             return Ok(group.clone());
         }
-        for (_, k) in &key {
+        for (_, _, k) in &key {
             self.samplers
                 .entry(*k)
                 .or_insert_with(|| make_sampler(device, k));
         }
         let mut entries = Vec::with_capacity(2 * count);
-        for (s, (id, k)) in key.iter().enumerate() {
+        for (s, (id, lod, k)) in key.iter().enumerate() {
             let view = if *id == 0 {
                 &self.dummy
             } else {
-                &self.textures[id].view
+                &self.textures[id].views[lod]
             };
             entries.push(wgpu::BindGroupEntry {
                 binding: 2 * s as u32,
@@ -222,14 +232,18 @@ impl TextureCache {
         Ok(group)
     }
 
-    /// Makes `texture` resident.
+    /// Makes `texture` resident with a view from level `lod` on.
     fn ensure(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         texture: &Arc<TextureData>,
+        lod: u32,
     ) -> Result<(), RenderError> {
-        if self.textures.contains_key(&texture.id()) {
+        if let Some(gpu) = self.textures.get_mut(&texture.id()) {
+            gpu.views
+                .entry(lod)
+                .or_insert_with(|| view_from(&gpu.texture, lod));
             return Ok(());
         }
         texture.check()?;
@@ -243,36 +257,19 @@ impl TextureCache {
             });
         }
         let (format, levels) = gpu_levels(texture, self.caps, self.force_cpu_decode)?;
-        let view = upload(device, queue, format, &levels, &texture.source);
+        let gpu_texture = upload(device, queue, format, &levels, &texture.source);
+        let mut views = FxHashMap::default();
+        views.insert(lod, view_from(&gpu_texture, lod));
         self.textures.insert(
             texture.id(),
             GpuTexture {
                 data: Arc::downgrade(texture),
-                view,
+                texture: gpu_texture,
+                views,
             },
         );
         self.uploads += 1;
         Ok(())
-    }
-}
-
-/// Stand-in for the sampler key of an unbound stage (1 level).
-struct Dummy1x1;
-
-/// What a sampler key needs of a texture: its level count.
-trait Levels {
-    fn levels(&self) -> u32;
-}
-
-impl Levels for Dummy1x1 {
-    fn levels(&self) -> u32 {
-        1
-    }
-}
-
-impl Levels for Arc<TextureData> {
-    fn levels(&self) -> u32 {
-        self.level_count()
     }
 }
 
@@ -326,14 +323,22 @@ fn half_levels(t: &TextureData) -> Vec<MipLevel> {
         .collect()
 }
 
-/// Creates a texture with `levels` and returns its view (all levels).
+/// A view of `texture` from level `lod` to its last.
+fn view_from(texture: &wgpu::Texture, lod: u32) -> wgpu::TextureView {
+    texture.create_view(&wgpu::TextureViewDescriptor {
+        base_mip_level: lod.min(texture.mip_level_count() - 1),
+        ..Default::default()
+    })
+}
+
+/// Creates a texture with `levels` and uploads them.
 fn upload(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     format: wgpu::TextureFormat,
     levels: &[MipLevel],
     label: &str,
-) -> wgpu::TextureView {
+) -> wgpu::Texture {
     let (w, h) = (levels[0].width, levels[0].height);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
@@ -374,7 +379,7 @@ fn upload(
             },
         );
     }
-    texture.create_view(&wgpu::TextureViewDescriptor::default())
+    texture
 }
 
 /// The group-1 layout of `n` stages.
@@ -404,8 +409,9 @@ fn stage_layout(device: &wgpu::Device, n: usize) -> wgpu::BindGroupLayout {
     })
 }
 
-/// The wgpu sampler key of D3D9 states on a texture (see the module docs).
-fn sampler_key(s: &SamplerStates, t: &impl Levels, border_ok: bool) -> SamplerKey {
+/// The wgpu sampler key of D3D9 states on a view of `levels` levels from texture LOD `lod`
+/// (see the module docs; MAXMIPLEVEL counts from level 0 of the texture).
+fn sampler_key(s: &SamplerStates, (levels, lod): (u32, u32), border_ok: bool) -> SamplerKey {
     let border = [s.address_u, s.address_v, s.address_w]
         .contains(&TextureAddress::Border)
         .then(|| native_border(s.border_color))
@@ -429,13 +435,11 @@ fn sampler_key(s: &SamplerStates, t: &impl Levels, border_ok: bool) -> SamplerKe
         _ if aniso => wgpu::FilterMode::Linear,
         TextureFilter::Point | TextureFilter::None => wgpu::FilterMode::Nearest,
     };
-    let lod = if s.mip_filter == TextureFilter::None {
+    let lod_clamp = if s.mip_filter == TextureFilter::None {
         [0.0f32, 0.25]
     } else {
-        [
-            s.max_mip_level.min(t.levels().saturating_sub(1)) as f32,
-            32.0,
-        ]
+        let first = s.max_mip_level.saturating_sub(lod);
+        [first.min(levels.saturating_sub(1)) as f32, 32.0]
     };
     SamplerKey {
         address,
@@ -446,7 +450,7 @@ fn sampler_key(s: &SamplerStates, t: &impl Levels, border_ok: bool) -> SamplerKe
         } else {
             wgpu::MipmapFilterMode::Nearest
         },
-        lod: lod.map(f32::to_bits),
+        lod: lod_clamp.map(f32::to_bits),
         anisotropy: if aniso {
             s.max_anisotropy.min(crate::sampler::MAX_ANISOTROPY) as u16
         } else {
