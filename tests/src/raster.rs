@@ -243,29 +243,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                 (1.0 - c.y / c.w) * 0.5 * h as f64,
             )
         };
-        let mut drawn = Vec::new();
-        for t in mesh.indices.chunks(3) {
-            let [a, b, c] = [t[0], t[1], t[2]].map(|i| i as usize);
-            if clip[a].w <= 0.0 || clip[b].w <= 0.0 || clip[c].w <= 0.0 {
-                continue; // behind the eye: the example scenes have none
-            }
-            let (pa, pb, pc) = (screen(clip[a]), screen(clip[b]), screen(clip[c]));
-            let area = (pb - pa).perp_dot(pc - pa); // > 0: clockwise on screen (y down)
-            let culled = match scene.states.cull_mode {
-                CullMode::None => false,
-                CullMode::Ccw => area < 0.0,
-                CullMode::Cw => area > 0.0,
-            };
-            if !culled && area != 0.0 {
-                drawn.push([a, b, c]);
-            }
-        }
-        let mut edge_count: HashMap<(usize, usize), u32> = HashMap::new();
-        for t in &drawn {
-            for (i, j) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-                *edge_count.entry((i.min(j), i.max(j))).or_default() += 1;
-            }
-        }
+        let (drawn, edge_count) = drawn_triangles(&mesh, &clip, &screen, scene.states.cull_mode);
         for t in &drawn {
             let p = t.map(|i| screen(clip[i]));
             let area = (p[1] - p[0]).perp_dot(p[2] - p[0]);
@@ -284,25 +262,22 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                             near_silhouette[y * w + x] = true;
                         }
                     }
-                    let bary = |q: DVec2| {
-                        let l0 = (p[2] - p[1]).perp_dot(q - p[1]) / area;
-                        let l1 = (p[0] - p[2]).perp_dot(q - p[2]) / area;
-                        (l0, l1, 1.0 - l0 - l1)
+                    let tri = Tri {
+                        p,
+                        area,
+                        t: *t,
+                        clip: &clip,
                     };
-                    let (l0, l1, l2) = bary(q);
-                    if l0 < 0.0 || l1 < 0.0 || l2 < 0.0 {
+                    let ls = tri.bary(q);
+                    if ls.iter().any(|l| *l < 0.0) {
                         continue;
                     }
-                    let inv_w = [l0, l1, l2]
-                        .iter()
-                        .zip(t)
-                        .map(|(l, &v)| l / clip[v].w)
-                        .sum::<f64>();
-                    let z = [l0, l1, l2]
+                    // NDC depth is linear on screen: no perspective division
+                    let z: f64 = ls
                         .iter()
                         .zip(t)
                         .map(|(l, &v)| l * clip[v].z / clip[v].w)
-                        .sum::<f64>();
+                        .sum();
                     let idx = y * w + x;
                     if scene.states.z_enable && z > depth[idx] {
                         continue;
@@ -310,30 +285,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     if scene.states.z_enable && scene.states.z_write {
                         depth[idx] = z;
                     }
-                    let interp = |f: &dyn Fn(usize) -> DVec4| {
-                        [l0, l1, l2]
-                            .iter()
-                            .zip(t)
-                            .map(|(l, &v)| f(v) * (l / clip[v].w))
-                            .sum::<DVec4>()
-                            / inv_w
-                    };
-                    let (c0, c1) = match &shading {
-                        Shading::PerVertex(lit) => (interp(&|v| lit[v].0), interp(&|v| lit[v].1)),
-                        Shading::PerPixel(inputs) => {
-                            let vx = &inputs.vertices;
-                            let p = interp(&|v| vx[v].position.extend(0.0)).truncate();
-                            let n = interp(&|v| vx[v].normal.extend(vx[v].normal.length()));
-                            let pixel = RefVertex {
-                                position: p,
-                                normal: DVec3::new(n.x, n.y, n.z),
-                                color1: interp(&|v| vx[v].color1),
-                                color2: interp(&|v| vx[v].color2),
-                                ..vx[0]
-                            };
-                            reference::light_pixel(inputs, &scene.states, &pixel, n.w)
-                        }
-                    };
+                    let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
                     let spec = scene.states.specular_enable;
                     let Some(st) = &stage else {
                         colour[idx] = reference::pixel_color(c0, c1, spec);
@@ -341,25 +293,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                         excluded[idx] = false;
                         continue;
                     };
-                    // perspective-correct texture coordinates anywhere on the triangle's plane
-                    let uv_at = |q: DVec2| {
-                        let (a, b, c) = bary(q);
-                        let ls = [a, b, c];
-                        let inv: f64 = ls.iter().zip(t).map(|(l, &v)| l / clip[v].w).sum();
-                        let sum: DVec4 = ls
-                            .iter()
-                            .zip(t)
-                            .map(|(l, &v)| texcoords[v] * (l / clip[v].w))
-                            .sum();
-                        (sum / inv).truncate().truncate()
-                    };
-                    // lavapipe's derivatives: per 2x2 quad, from its top-left pixel (coarse)
-                    let q0 = DVec2::new((x & !1) as f64, (y & !1) as f64);
-                    let texel = st.sample(
-                        uv_at(q),
-                        uv_at(q0 + DVec2::X) - uv_at(q0),
-                        uv_at(q0 + DVec2::Y) - uv_at(q0),
-                    );
+                    let texel = textured_sample(st, &tri, &texcoords, (x, y));
                     let shade = |tex| reference::textured_pixel_color(c0, c1, tex, spec);
                     colour[idx] = shade(texel.value);
                     range[idx] = (shade(texel.lo), shade(texel.hi));
@@ -376,4 +310,115 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         range,
         excluded,
     }
+}
+
+/// One drawn triangle on screen: its vertices' pixel positions, signed area, indices and
+/// clip positions.
+struct Tri<'a> {
+    p: [DVec2; 3],
+    area: f64,
+    t: [usize; 3],
+    clip: &'a [DVec4],
+}
+
+impl Tri<'_> {
+    /// Barycentric coordinates of pixel point `q` (on the triangle's plane anywhere).
+    fn bary(&self, q: DVec2) -> [f64; 3] {
+        let p = &self.p;
+        let l0 = (p[2] - p[1]).perp_dot(q - p[1]) / self.area;
+        let l1 = (p[0] - p[2]).perp_dot(q - p[2]) / self.area;
+        [l0, l1, 1.0 - l0 - l1]
+    }
+
+    /// The perspective-correct interpolation of a per-vertex value at barycentrics `ls`.
+    fn interp(&self, ls: [f64; 3], f: impl Fn(usize) -> DVec4) -> DVec4 {
+        let w = |v: usize| self.clip[v].w;
+        let inv_w: f64 = ls.iter().zip(self.t).map(|(l, v)| l / w(v)).sum();
+        ls.iter()
+            .zip(self.t)
+            .map(|(l, v)| f(v) * (l / w(v)))
+            .sum::<DVec4>()
+            / inv_w
+    }
+}
+
+/// The two lit colours at barycentrics `ls`: interpolated per-vertex colours, or the
+/// per-pixel lighting of the interpolated inputs.
+fn lit_colours(shading: &Shading, scene: &Scene, tri: &Tri, ls: [f64; 3]) -> (DVec4, DVec4) {
+    match shading {
+        Shading::PerVertex(lit) => (tri.interp(ls, |v| lit[v].0), tri.interp(ls, |v| lit[v].1)),
+        Shading::PerPixel(inputs) => {
+            let vx = &inputs.vertices;
+            let p = tri.interp(ls, |v| vx[v].position.extend(0.0)).truncate();
+            let n = tri.interp(ls, |v| vx[v].normal.extend(vx[v].normal.length()));
+            let pixel = RefVertex {
+                position: p,
+                normal: DVec3::new(n.x, n.y, n.z),
+                color1: tri.interp(ls, |v| vx[v].color1),
+                color2: tri.interp(ls, |v| vx[v].color2),
+                ..vx[0]
+            };
+            reference::light_pixel(inputs, &scene.states, &pixel, n.w)
+        }
+    }
+}
+
+/// Stage 0's sample at pixel (x, y): perspective-correct texture coordinates, and lavapipe's
+/// derivatives (per 2x2 quad, forward differences at its top-left pixel: coarse).
+fn textured_sample(
+    st: &StageRef,
+    tri: &Tri,
+    texcoords: &[DVec4],
+    (x, y): (usize, usize),
+) -> crate::raster_texture::TexelRef {
+    let uv_at = |q: DVec2| {
+        tri.interp(tri.bary(q), |v| texcoords[v])
+            .truncate()
+            .truncate()
+    };
+    let q = DVec2::new(x as f64, y as f64);
+    let q0 = DVec2::new((x & !1) as f64, (y & !1) as f64);
+    st.sample(
+        uv_at(q),
+        uv_at(q0 + DVec2::X) - uv_at(q0),
+        uv_at(q0 + DVec2::Y) - uv_at(q0),
+    )
+}
+
+/// How many drawn triangles share each edge (vertex pair, lower index first).
+type EdgeCounts = HashMap<(usize, usize), u32>;
+
+/// The triangles of `mesh` that are drawn (in front of the eye, not culled by `cull`, not
+/// degenerate on screen) and how many drawn triangles share each edge (a silhouette edge
+/// has one).
+fn drawn_triangles(
+    mesh: &Mesh,
+    clip: &[DVec4],
+    screen: &dyn Fn(DVec4) -> DVec2,
+    cull: CullMode,
+) -> (Vec<[usize; 3]>, EdgeCounts) {
+    let mut drawn = Vec::new();
+    for t in mesh.indices.chunks(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| i as usize);
+        if clip[a].w <= 0.0 || clip[b].w <= 0.0 || clip[c].w <= 0.0 {
+            continue; // behind the eye: the example scenes have none
+        }
+        let (pa, pb, pc) = (screen(clip[a]), screen(clip[b]), screen(clip[c]));
+        let area = (pb - pa).perp_dot(pc - pa); // > 0: clockwise on screen (y down)
+        let culled = match cull {
+            CullMode::None => false,
+            CullMode::Ccw => area < 0.0,
+            CullMode::Cw => area > 0.0,
+        };
+        if !culled && area != 0.0 {
+            drawn.push([a, b, c]);
+        }
+    }
+    let mut edge_count = EdgeCounts::new();
+    for t in &drawn {
+        for (i, j) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+            *edge_count.entry((i.min(j), i.max(j))).or_default() += 1;
+        }
+    }
+    (drawn, edge_count)
 }
