@@ -315,6 +315,17 @@ fn bad_states_and_edited_textures_from_rust_are_errors() {
     ));
     let err = r.render(&scene, 4, 4).unwrap_err().to_string();
     assert!(err.contains("mip level 1"), "{err}");
+    // a texture with every level removed: an error when drawn, nothing at all when culled
+    let mut emptied = TextureData::from_rgba8(4, 4, vec![7; 64]).unwrap();
+    emptied.levels.clear();
+    let emptied = Texture::new(emptied);
+    let (scene, _) = scene_with(Textures::single(emptied.clone(), SamplerStates::default()));
+    let err = r.render(&scene, 4, 4).unwrap_err().to_string();
+    assert!(err.contains("no mip levels"), "{err}");
+    let (mut scene, e) = scene_with(Textures::single(emptied, SamplerStates::default()));
+    let far = engine::Transform::from_translation(engine::glam::Vec3::new(1e4, 0.0, 0.0));
+    let _ = scene.world.insert_one(e, far);
+    r.render(&scene, 4, 4).unwrap();
     // the renderer is still usable
     let (scene, _) = scene_with(Textures::single(texture, SamplerStates::default()));
     r.render(&scene, 4, 4).unwrap();

@@ -77,13 +77,18 @@ pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
     let s = &stage.sampler;
     let (address, filter) = codes(s);
     let levels = t.level_count().saturating_sub(stage.lod).max(1);
-    let first = &t.levels[(stage.lod as usize).min(t.levels.len().saturating_sub(1))];
+    // (0, 0) for a texture whose levels code emptied: it fails its check at upload
+    let (width, height) = t
+        .levels
+        .get(stage.lod as usize)
+        .or(t.levels.last())
+        .map_or((0, 0), |l| (l.width, l.height));
     let last = levels - 1;
     StageParamsRaw {
         border: s.border_color.to_array(),
         size: [
-            first.width as f32,
-            first.height as f32,
+            width as f32,
+            height as f32,
             levels as f32,
             s.effective_bias(),
         ],

@@ -41,10 +41,17 @@ impl GrowBuffer {
     /// errors of the frame's error scope); callers that can name what is too large check
     /// the limit first (the mesh cache does).
     pub fn reserve(&mut self, device: &wgpu::Device, size: u64) -> bool {
+        self.reserve_within(device, size, u64::MAX)
+    }
+
+    /// [`GrowBuffer::reserve`] with the capacity also capped at `limit` bytes (a storage
+    /// buffer bound whole: the device's `max_storage_buffer_binding_size`).
+    pub fn reserve_within(&mut self, device: &wgpu::Device, size: u64, limit: u64) -> bool {
         if size <= self.capacity {
             return false;
         }
-        let Some(capacity) = grown_capacity(size, device.limits().max_buffer_size) else {
+        let limit = limit.min(device.limits().max_buffer_size);
+        let Some(capacity) = grown_capacity(size, limit) else {
             return false;
         };
         *self = Self::new(device, self.label, capacity, self.usage);

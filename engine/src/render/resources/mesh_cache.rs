@@ -256,9 +256,13 @@ impl MeshCache {
             };
             self.vertices.reserve(device, room(total_v, VERTEX_SIZE));
             self.indices.reserve(device, room(total_i, 4));
-            let binding_cap = caps.1.max(total_t * TEXCOORD_SIZE);
-            self.texcoords
-                .reserve(device, room(total_t, TEXCOORD_SIZE).min(binding_cap));
+            // bound whole as a storage buffer: never past max_storage_buffer_binding_size
+            // (the data itself was checked against it above)
+            self.texcoords.reserve_within(
+                device,
+                room(total_t, TEXCOORD_SIZE).min(caps.1.max(total_t * TEXCOORD_SIZE)),
+                caps.1,
+            );
             self.repack(queue, &live);
             replaced = true;
         }
