@@ -14,22 +14,7 @@ use engine::{LightingMode, Renderer, Scene};
 use scene_tests::raster::{rasterize, RefImage};
 use scene_tests::scene_files;
 
-use scene_tests::median;
-
-fn gpu_ms(r: &mut Renderer, scene: &Scene, w: u32, h: u32) -> f64 {
-    for _ in 0..3 {
-        r.render_and_wait(scene, w, h).unwrap();
-    }
-    median(
-        (0..30)
-            .map(|_| {
-                let t = Instant::now();
-                r.render_and_wait(scene, w, h).unwrap();
-                t.elapsed().as_secs_f64() * 1e3
-            })
-            .collect(),
-    )
-}
+use scene_tests::{gpu_frame_ms, median};
 
 fn reference(scene: &Scene, w: u32, h: u32) -> (RefImage, f64) {
     let mut times = Vec::new();
@@ -61,7 +46,7 @@ fn main() {
         for mode in [LightingMode::PerVertex, LightingMode::PerPixel] {
             let mut scene = engine::load_scene_file(&file).unwrap().scene;
             scene.states.lighting_mode = mode;
-            let gpu = gpu_ms(&mut r, &scene, w, h);
+            let gpu = gpu_frame_ms(&mut r, &scene, w, h);
             let image = r.render(&scene, w, h).unwrap();
             let (reference, ref_ms) = reference(&scene, w, h);
             let d = reference.compare(&image);

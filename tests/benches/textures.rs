@@ -12,15 +12,13 @@
 //! `cargo bench -p scene-tests --bench textures` (writes target/bench/textures.md and
 //! target/bench/textures_pareto.png).
 
-use std::time::Instant;
-
 use engine::texture::Texture;
 use engine::{
     load_texture, Renderer, SamplerStates, Scene, TextureAddress, TextureFilter, Textures,
 };
 use scene_tests::plot::{save_pareto_plot, Labels, Series};
 use scene_tests::raster::rasterize;
-use scene_tests::{median, root};
+use scene_tests::{gpu_frame_ms, median, root};
 
 const W: u32 = 640;
 const H: u32 = 360;
@@ -126,21 +124,6 @@ fn scene(texture: &Texture, c: &Config) -> Scene {
     scene
 }
 
-fn gpu_ms(r: &mut Renderer, scene: &Scene) -> f64 {
-    for _ in 0..3 {
-        r.render_and_wait(scene, W, H).unwrap();
-    }
-    median(
-        (0..30)
-            .map(|_| {
-                let t = Instant::now();
-                r.render_and_wait(scene, W, H).unwrap();
-                t.elapsed().as_secs_f64() * 1e3
-            })
-            .collect(),
-    )
-}
-
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
     let texture = Texture::new(
@@ -155,7 +138,7 @@ fn main() {
     let mut times = vec![Vec::new(); configs.len()];
     for _round in 0..3 {
         for (i, s) in scenes.iter().enumerate() {
-            times[i].push(gpu_ms(&mut r, s));
+            times[i].push(gpu_frame_ms(&mut r, s, W, H));
         }
     }
     let mut report = scene_tests::BenchReport::default();

@@ -72,6 +72,47 @@ impl BenchReport {
     }
 }
 
+/// GPU frame time of `scene` at `w x h`, ms: the median of 30 frames, each timed until
+/// `device.poll` reports the GPU finished, after 3 warm-up frames.
+pub fn gpu_frame_ms(r: &mut Renderer, scene: &engine::Scene, w: u32, h: u32) -> f64 {
+    for _ in 0..3 {
+        r.render_and_wait(scene, w, h).unwrap();
+    }
+    median(
+        (0..30)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                r.render_and_wait(scene, w, h).unwrap();
+                t.elapsed().as_secs_f64() * 1e3
+            })
+            .collect(),
+    )
+}
+
+/// A quad covering the whole target at depth 0.5 (identity matrices), texture coordinates
+/// `uv0` at its top-left corner and `uv1` at its bottom-right, moved `shift` pixels right
+/// and down on a square target `size` pixels wide (-0.5: D3D9's texel-to-pixel mapping).
+pub fn screen_quad(
+    uv0: engine::glam::Vec2,
+    uv1: engine::glam::Vec2,
+    shift: f32,
+    size: u32,
+) -> engine::MeshData {
+    use engine::glam::{Vec2, Vec3};
+    let s = 2.0 * shift / size as f32;
+    let v = |x: f32, y: f32, u: f32, tv: f32| engine::Vertex {
+        texcoord: Vec2::new(u, tv),
+        ..engine::Vertex::new(Vec3::new(x + s, y - s, 0.5), Vec3::ZERO)
+    };
+    let vertices = vec![
+        v(-1.0, -1.0, uv0.x, uv1.y),
+        v(-1.0, 1.0, uv0.x, uv0.y),
+        v(1.0, -1.0, uv1.x, uv1.y),
+        v(1.0, 1.0, uv1.x, uv0.y),
+    ];
+    engine::MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false)
+}
+
 /// Median of a sample (benchmarks report medians).
 pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

@@ -3,11 +3,11 @@
 //! BC take) within 1 LSB; the signed bump formats and float textures read back as the f64
 //! sampler's view of their storage says.
 
-use engine::glam::{Vec2, Vec3};
+use engine::glam::Vec2;
 use engine::texture::{MipLevel, TexelFormat, Texture};
 use engine::{
     load_scene_str, load_texture, Mesh, MeshData, SamplerStates, TextureData, TextureLoadOptions,
-    Textures, Vertex,
+    Textures,
 };
 use scene_tests::{renderer, root};
 
@@ -17,18 +17,7 @@ fn texel_quad(n: u32) -> Mesh {
 }
 
 fn texel_quad_data(n: u32) -> MeshData {
-    let s = 1.0 / n as f32;
-    let v = |x: f32, y: f32, u: f32, tv: f32| Vertex {
-        texcoord: Vec2::new(u, tv),
-        ..Vertex::new(Vec3::new(x - s, y + s, 0.5), Vec3::ZERO)
-    };
-    let vertices = vec![
-        v(-1.0, -1.0, 0.0, 1.0),
-        v(-1.0, 1.0, 0.0, 0.0),
-        v(1.0, -1.0, 1.0, 1.0),
-        v(1.0, 1.0, 1.0, 0.0),
-    ];
-    MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false)
+    scene_tests::screen_quad(Vec2::ZERO, Vec2::ONE, -0.5, n)
 }
 
 fn draw(r: &mut engine::Renderer, texture: &Texture) -> image::RgbaImage {

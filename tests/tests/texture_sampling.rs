@@ -17,15 +17,15 @@
 //! reference spans over λ ± [`LAVAPIPE_LOD_TOLERANCE`] (widened by 2^-b), and POINT mips
 //! exclude pixels that close to a switch.
 
-use engine::glam::{DVec2, DVec4, Vec2, Vec3};
+use engine::glam::{DVec2, DVec4, Vec2};
 use engine::reference::sampler::sample;
 use engine::texture::Texture;
 use engine::{
-    load_scene_str, Mesh, MeshData, SamplerStates, Scene, TextureAddress, TextureData,
-    TextureFilter, Textures, Vertex,
+    load_scene_str, Mesh, SamplerStates, Scene, TextureAddress, TextureData, TextureFilter,
+    Textures,
 };
 use scene_tests::raster_texture::lod_range;
-use scene_tests::renderer;
+use scene_tests::{renderer, screen_quad};
 
 /// Sub-texel bits lavapipe's LINEAR filter keeps (measured 7.7: see the printed table).
 const LAVAPIPE_SUBTEXEL_BITS: f64 = 7.5;
@@ -48,27 +48,6 @@ pub fn random_texture(w: u32, h: u32, seed: u32) -> Texture {
     Texture::new(TextureData::from_rgba8(w, h, data).unwrap())
 }
 
-/// A full-target quad whose texture coordinates run from `uv0` (top-left) to `uv1`
-/// (bottom-right), as a screen-aligned D3D9 quad.
-fn screen_quad(uv0: Vec2, uv1: Vec2) -> Mesh {
-    let v = |x: f32, y: f32, u: f32, tv: f32| Vertex {
-        texcoord: Vec2::new(u, tv),
-        ..Vertex::new(Vec3::new(x, y, 0.5), Vec3::ZERO)
-    };
-    let vertices = vec![
-        v(-1.0, -1.0, uv0.x, uv1.y),
-        v(-1.0, 1.0, uv0.x, uv0.y),
-        v(1.0, -1.0, uv1.x, uv1.y),
-        v(1.0, 1.0, uv1.x, uv0.y),
-    ];
-    Mesh::new(MeshData::new(
-        vertices,
-        engine::mesh::strip_to_list(4),
-        false,
-        false,
-    ))
-}
-
 fn scene_with(texture: &Texture, states: SamplerStates, uv0: Vec2, uv1: Vec2) -> Scene {
     let mut scene = load_scene_str(
         "(states: (lighting: false, cull_mode: None))",
@@ -77,7 +56,7 @@ fn scene_with(texture: &Texture, states: SamplerStates, uv0: Vec2, uv1: Vec2) ->
     .unwrap()
     .scene;
     scene.world.spawn((
-        screen_quad(uv0, uv1),
+        Mesh::new(screen_quad(uv0, uv1, 0.0, SIZE)),
         Textures::single(texture.clone(), states),
     ));
     scene
@@ -95,6 +74,27 @@ struct Comparison {
 /// a colour wgpu lacks, MIRRORONCE).
 fn manual(states: &SamplerStates) -> bool {
     engine::render::bench::needs_manual(states, true)
+}
+
+/// Whether wgpu's sampler filters `states` LINEAR somewhere (within a level or between
+/// levels): its weights then carry the sub-texel bound.
+fn linear_on_wgpu(states: &SamplerStates) -> bool {
+    let linear = [states.mag_filter, states.min_filter, states.mip_filter]
+        .iter()
+        .any(|f| matches!(f, TextureFilter::Linear | TextureFilter::Anisotropic));
+    !manual(states) && linear
+}
+
+/// The bound a GPU sample under `states` is held to (module docs): 1e-5 through the manual
+/// sampler, 2^-b of the texel contrast for wgpu's LINEAR weights, 1e-6 for wgpu's POINT.
+fn bound(states: &SamplerStates) -> f64 {
+    if manual(states) {
+        1e-5
+    } else if linear_on_wgpu(states) {
+        (-LAVAPIPE_SUBTEXEL_BITS).exp2()
+    } else {
+        1e-6
+    }
 }
 
 fn compare(
@@ -185,16 +185,10 @@ fn every_address_mode_and_filter_matches_the_f64_sampler() {
                     c.compared > (SIZE * SIZE / 2) as usize,
                     "{mode:?} {filter:?} {mip:?} {name}: {c:?}"
                 );
-                let manual = manual(&states);
-                let linear = filter == TextureFilter::Linear || mip == TextureFilter::Linear;
-                let bound = if manual {
-                    1e-5
-                } else if linear {
+                if linear_on_wgpu(&states) {
                     worst_linear_hw = worst_linear_hw.max(c.max_error);
-                    (-LAVAPIPE_SUBTEXEL_BITS).exp2()
-                } else {
-                    1e-6
-                };
+                }
+                let bound = bound(&states);
                 assert!(
                     c.max_error <= bound,
                     "{mode:?} {filter:?} {mip:?} {name}: max error {} > {bound}",
@@ -223,11 +217,7 @@ fn lod_bias_and_max_mip_level_match_the_f64_sampler() {
                 ..SamplerStates::trilinear().with_address(mode)
             };
             let c = compare(&mut r, &texture, states, uv);
-            let bound = if !manual(&states) {
-                (-LAVAPIPE_SUBTEXEL_BITS).exp2()
-            } else {
-                1e-5
-            };
+            let bound = bound(&states);
             assert!(
                 c.compared > 0 && c.max_error <= bound,
                 "bias {bias} max {max_level} {mode:?}: {c:?}"
@@ -236,11 +226,6 @@ fn lod_bias_and_max_mip_level_match_the_f64_sampler() {
     }
 }
 
-/// D3D9's ANISOTROPIC maps to wgpu's anisotropic filter, which is implementation-defined.
-/// The issue asks it to equal trilinear for isotropic footprints; lavapipe's (Mesa 22.3's
-/// elliptical weighted average) does not: it averages a wider, weighted footprint, so the
-/// test asserts what holds (finite values in the texture's range, no worse on average than
-/// trilinear half a level coarser) and prints the difference to trilinear.
 /// A texture LOD (`Texture::with_lod`) shifts what the stage sees: its level 0 is the
 /// texture's level `lod`, the LOD is computed from that level's size, MAXMIPLEVEL applies
 /// on top; both samplers against the f64 sampler on the levels from `lod` on.
@@ -265,11 +250,7 @@ fn texture_lod_matches_the_f64_sampler_on_the_levels_it_shows() {
                     ..SamplerStates::default().with_address(mode)
                 };
                 let c = compare(&mut r, &texture.with_lod(lod), states, uv);
-                let bound = if manual(&states) {
-                    1e-5
-                } else {
-                    (-LAVAPIPE_SUBTEXEL_BITS).exp2()
-                };
+                let bound = bound(&states);
                 assert!(
                     c.compared > 0 && c.max_error <= bound,
                     "LOD {lod} MAXMIPLEVEL {max_level} {mode:?} {mip:?}: {c:?}"
@@ -297,11 +278,7 @@ fn max_mip_level_with_different_mag_and_min_filters() {
                 ..SamplerStates::default().with_address(mode)
             };
             let c = compare(&mut r, &texture, states, uv);
-            let bound = if manual(&states) {
-                1e-5
-            } else {
-                (-LAVAPIPE_SUBTEXEL_BITS).exp2()
-            };
+            let bound = bound(&states);
             assert!(
                 c.compared > 0 && c.max_error <= bound,
                 "MAXMIPLEVEL {max_level} {mode:?}: {c:?}"
@@ -310,6 +287,11 @@ fn max_mip_level_with_different_mag_and_min_filters() {
     }
 }
 
+/// D3D9's ANISOTROPIC maps to wgpu's anisotropic filter, which is implementation-defined.
+/// The issue asks it to equal trilinear for isotropic footprints; lavapipe's (Mesa 22.3's
+/// elliptical weighted average) does not: it averages a wider, weighted footprint, so the
+/// test asserts what holds (finite values in the texture's range, no worse on average than
+/// trilinear half a level coarser) and prints the difference to trilinear.
 #[test]
 fn anisotropic_against_trilinear_for_isotropic_footprints() {
     let Some(mut r) = renderer() else { return };
@@ -351,28 +333,6 @@ fn anisotropic_against_trilinear_for_isotropic_footprints() {
     assert!(means[1] <= means[0], "{means:?}");
 }
 
-/// A quad over the whole `size`-pixel target shifted by `shift` pixels (right and down),
-/// texture coordinates 0..1 from its top-left corner.
-fn pixel_quad(size: u32, shift: f32) -> Mesh {
-    let s = 2.0 * shift / size as f32;
-    let v = |x: f32, y: f32, u: f32, tv: f32| Vertex {
-        texcoord: Vec2::new(u, tv),
-        ..Vertex::new(Vec3::new(x + s, y - s, 0.5), Vec3::ZERO)
-    };
-    let vertices = vec![
-        v(-1.0, -1.0, 0.0, 1.0),
-        v(-1.0, 1.0, 0.0, 0.0),
-        v(1.0, -1.0, 1.0, 1.0),
-        v(1.0, 1.0, 1.0, 0.0),
-    ];
-    Mesh::new(MeshData::new(
-        vertices,
-        engine::mesh::strip_to_list(4),
-        false,
-        false,
-    ))
-}
-
 /// D3D9's "Directly Mapping Texels to Pixels": pixel centres are integers, texel centres
 /// at i + 0.5, so a screen-sized quad maps texels to pixels only when shifted by -0.5
 /// pixel; unshifted, LINEAR blends each 2x2 neighbourhood 50/50.
@@ -395,7 +355,7 @@ fn texels_map_to_pixels_only_with_the_half_pixel_shift() {
             ..SamplerStates::default()
         };
         scene.world.spawn((
-            pixel_quad(N, shift),
+            Mesh::new(screen_quad(Vec2::ZERO, Vec2::ONE, shift, N)),
             Textures::single(texture.clone(), states),
         ));
         r.render(&scene, N, N).unwrap()
