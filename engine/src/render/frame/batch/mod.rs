@@ -179,7 +179,11 @@ impl Batcher {
         main_key: impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
     ) -> &Batch {
         self.out.reset(frame.lights.len());
+        // each texture set's shader texturing, once per frame (set 0, the empty set: none)
+        let border = self.border_native;
         self.texturings.clear();
+        self.texturings
+            .extend(frame.texture_sets.iter().map(|s| s.texturing(border)));
         self.order.clear();
         self.staged.clear();
         self.derived.begin_frame(frame);
@@ -241,7 +245,7 @@ impl Batcher {
                 .list_for(culling_sphere, &mut self.out.light_indices);
             self.out.light_refs += light_count as usize;
             let (c1, c2) = (mesh.has_color1, mesh.has_color2);
-            let texturing = self.texturing(frame, object.texture_set);
+            let texturing = self.texturings[object.texture_set as usize];
             let (group, sources) = self.groups.group_of(
                 (object.program, c1, c2, texturing),
                 options.specialisation,
@@ -274,23 +278,6 @@ impl Batcher {
                 },
             });
         }
-    }
-}
-
-impl Batcher {
-    /// The texturing of texture set `set` (cached per set for the frame).
-    fn texturing(&mut self, frame: &ExtractedFrame, set: u32) -> Texturing {
-        if set == 0 {
-            return Texturing::default();
-        }
-        let set = set as usize;
-        if self.texturings.len() != frame.texture_sets.len() {
-            let border = self.border_native;
-            self.texturings.clear();
-            self.texturings
-                .extend(frame.texture_sets.iter().map(|s| s.texturing(border)));
-        }
-        self.texturings[set]
     }
 }
 
