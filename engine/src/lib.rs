@@ -28,6 +28,7 @@ pub mod reference;
 pub mod render;
 pub mod render_states;
 pub mod sampler;
+pub mod texcoord;
 pub mod scene;
 pub mod shader_program;
 pub mod texture;
@@ -45,6 +46,7 @@ pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use sampler::{SamplerStates, TextureAddress, TextureFilter, TextureStage, Textures};
+pub use texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
     TimeRangeError,

@@ -6,6 +6,7 @@
 use glam::Vec4;
 use serde::Deserialize;
 
+use crate::texcoord::StageCoords;
 use crate::texture::Texture;
 
 /// Most texture stages (D3D9's `MaxTextureBlendStages` / `MaxSimultaneousTextures`: 8).
@@ -222,8 +223,10 @@ pub struct TextureStage {
     pub sampler: SamplerStates,
     /// `D3DTSS_TEXCOORDINDEX`: which texture-coordinate set of the vertex the stage reads
     /// (0..=7; D3D9's default is the stage's own index). A set the mesh lacks reads
-    /// (0, 0, 0, 1).
+    /// (0, 0, 0, 1). Ignored when `coords.generate` generates the coordinates.
     pub texcoord_index: u32,
+    /// `D3DTSS_TCI_*` generation and the texture transform (default: the set as it is).
+    pub coords: StageCoords,
 }
 
 /// The textures component: what each of the 8 texture stages samples. Until the
@@ -252,7 +255,17 @@ impl Textures {
                 texture,
                 sampler,
                 texcoord_index: stage as u32,
+                coords: StageCoords::default(),
             });
+        }
+        self
+    }
+
+    /// Sets stage `stage`'s coordinate generation and texture transform (nothing if the
+    /// stage is empty or past 7).
+    pub fn set_coords(&mut self, stage: usize, coords: StageCoords) -> &mut Self {
+        if let Some(Some(s)) = self.stages.get_mut(stage) {
+            s.coords = coords;
         }
         self
     }

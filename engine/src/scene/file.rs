@@ -15,6 +15,7 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::render_states::RenderStates;
 use crate::sampler::{SamplerStates, TextureAddress, TextureFilter};
+use crate::texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 use crate::water::{SinCos, WaveSource};
 
 /// A whole scene file.
@@ -232,8 +233,20 @@ pub struct TexcoordSetFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TextureFile {
-    /// Image or DDS file, relative to the scene file.
+    /// Image or DDS file, relative to the scene file (a cube DDS makes a cube texture);
+    /// leave it out when `faces` is given.
+    #[serde(default)]
     pub path: String,
+    /// A cube texture from six images, relative to the scene file, in D3D9's face order
+    /// +x, -x, +y, -y, +z, -z (instead of `path`).
+    #[serde(default)]
+    pub faces: Vec<String>,
+    /// `D3DTSS_TCI_*` coordinate generation (default PassThru).
+    #[serde(default)]
+    pub texcoord_gen: TexCoordGen,
+    /// `D3DTS_TEXTUREn` and `D3DTSS_TEXTURETRANSFORMFLAGS` (default: no transform).
+    #[serde(default)]
+    pub transform: Option<TextureTransformFile>,
     /// Mip levels kept or generated: 0 (default) the full chain, 1 none, n at most n.
     #[serde(default)]
     pub mip_levels: u32,
@@ -282,7 +295,42 @@ fn one() -> u32 {
     1
 }
 
+/// A stage's texture transform in a file: `(matrix: [_11, .., _44], count: Count2,
+/// projected: false)`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TextureTransformFile {
+    /// `D3DTS_TEXTUREn`, row-vector `_11.._44` (default identity).
+    #[serde(default = "identity", deserialize_with = "checked::matrix")]
+    pub matrix: [f32; 16],
+    /// `D3DTTFF_COUNTn` (default Disable).
+    #[serde(default)]
+    pub count: TransformCount,
+    /// `D3DTTFF_PROJECTED` (default false).
+    #[serde(default)]
+    pub projected: bool,
+}
+
+fn identity() -> [f32; 16] {
+    IDENTITY
+}
+
 impl TextureFile {
+    /// The coordinate generation and transform (a struct literal, as [`Self::sampler`]).
+    pub fn coords(&self) -> StageCoords {
+        StageCoords {
+            generate: self.texcoord_gen,
+            transform: self
+                .transform
+                .as_ref()
+                .map_or_else(TextureTransform::default, |t| TextureTransform {
+                    matrix: crate::mat4_from_d3d(&t.matrix),
+                    count: t.count,
+                    projected: t.projected,
+                }),
+        }
+    }
+
     /// The sampler states (a struct literal: a state added to [`SamplerStates`] fails to
     /// compile here until the file has it).
     pub fn sampler(&self) -> SamplerStates {

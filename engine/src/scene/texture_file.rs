@@ -95,6 +95,7 @@ pub(super) fn build_textures(
             texture,
             sampler,
             texcoord_index,
+            coords: t.coords(),
         });
     }
     Ok(Some(textures))

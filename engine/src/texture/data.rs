@@ -64,8 +64,30 @@ impl TexelFormat {
     }
 }
 
+/// What a texture's levels hold: one 2D image each, or a cube's six faces.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum TextureShape {
+    /// A 2D texture (`IDirect3DTexture9`): one image a level.
+    #[default]
+    Flat,
+    /// A cube texture (`IDirect3DCubeTexture9`): each level holds six square faces, one
+    /// after the other in D3D9's order +x, -x, +y, -y, +z, -z ([`super::CubeFace`]).
+    Cube,
+}
+
+impl TextureShape {
+    /// Images a level holds: 1 or 6.
+    pub fn faces(self) -> u32 {
+        match self {
+            TextureShape::Flat => 1,
+            TextureShape::Cube => 6,
+        }
+    }
+}
+
 /// One mip level: its size and its tightly packed texels (rows top to bottom; compressed
-/// formats: rows of 4x4 blocks).
+/// formats: rows of 4x4 blocks). A cube texture's level holds its six faces one after the
+/// other, each `width x height`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MipLevel {
     /// Width in texels.
@@ -107,6 +129,8 @@ pub struct TextureData {
     id: u64,
     /// Storage format.
     pub format: TexelFormat,
+    /// 2D or cube.
+    pub shape: TextureShape,
     /// The levels, most detailed first (at least one).
     pub levels: Vec<MipLevel>,
     /// Where it came from: a file path or `pixels` (for errors and labels).
@@ -127,9 +151,22 @@ impl TextureData {
         source: impl Into<String>,
         source_format: impl Into<String>,
     ) -> Result<Self, TextureError> {
-        check_chain(format, &levels, &source.into()).map(|source| Self {
+        Self::from_shaped_levels(format, TextureShape::Flat, levels, source, source_format)
+    }
+
+    /// As [`TextureData::from_levels`] for `shape`: a cube's levels are square and hold
+    /// six faces each.
+    pub fn from_shaped_levels(
+        format: TexelFormat,
+        shape: TextureShape,
+        levels: Vec<MipLevel>,
+        source: impl Into<String>,
+        source_format: impl Into<String>,
+    ) -> Result<Self, TextureError> {
+        check_chain(format, shape, &levels, &source.into()).map(|source| Self {
             id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
             format,
+            shape,
             levels,
             source,
             source_format: source_format.into(),
@@ -140,7 +177,7 @@ impl TextureData {
     /// for reading, so code may have edited them since): the renderer calls this before an
     /// upload.
     pub fn check(&self) -> Result<(), TextureError> {
-        check_chain(self.format, &self.levels, &self.source).map(|_| ())
+        check_chain(self.format, self.shape, &self.levels, &self.source).map(|_| ())
     }
 
     /// The texture as a stage with texture LOD `lod` sees it (a copy of levels `lod..`;
@@ -150,6 +187,7 @@ impl TextureData {
         Self {
             id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
             format: self.format,
+            shape: self.shape,
             levels: self.levels[lod..].to_vec(),
             source: self.source.clone(),
             source_format: self.source_format.clone(),
@@ -185,6 +223,7 @@ impl TextureData {
 /// Checks that `levels` form a mip chain of `format` within the limits; returns `source`.
 fn check_chain(
     format: TexelFormat,
+    shape: TextureShape,
     levels: &[MipLevel],
     source: &str,
 ) -> Result<String, TextureError> {
@@ -193,6 +232,24 @@ fn check_chain(
     // The whole chain's bytes (more than 32 levels fail the chain check below anyway).
     let count = levels.len().min(32) as u32;
     check_size(source, first.width, first.height, format, count)?;
+    let faces = u64::from(shape.faces());
+    if shape == TextureShape::Cube {
+        if first.width != first.height {
+            return Err(err(format!(
+                "cube faces are {}x{}, but a cube's faces are square",
+                first.width, first.height
+            )));
+        }
+        let bytes: u64 = levels
+            .iter()
+            .map(|l| format.level_bytes(l.width, l.height) * faces)
+            .sum();
+        if bytes > MAX_TEXTURE_BYTES {
+            return Err(err(format!(
+                "{bytes} bytes exceed the texture budget of {MAX_TEXTURE_BYTES} (MAX_TEXTURE_BYTES)"
+            )));
+        }
+    }
     let (mut w, mut h) = (first.width, first.height);
     for (i, level) in levels.iter().enumerate() {
         if (level.width, level.height) != (w, h) {
@@ -201,7 +258,7 @@ fn check_chain(
                 level.width, level.height
             )));
         }
-        let want = format.level_bytes(w, h);
+        let want = format.level_bytes(w, h) * faces;
         if level.data.len() as u64 != want {
             return Err(err(format!(
                 "mip level {i} ({w}x{h}) holds {} bytes, expected {want}",
@@ -260,7 +317,14 @@ pub(crate) fn check_size(
 /// sampler's view of storage): UNORM byte / 255, SNORM max(byte / 127, -1), floats as
 /// stored. Compressed formats: decode first ([`TextureData::decoded`]).
 pub fn texel_value(format: TexelFormat, level: &MipLevel, x: u32, y: u32) -> DVec4 {
-    let i = (y as usize * level.width as usize + x as usize) * format.bytes_per_unit() as usize;
+    texel_value_in(format, level, 0, x, y)
+}
+
+/// [`texel_value`] in face `face` (0..6) of a cube texture's level (0 for a 2D level).
+pub fn texel_value_in(format: TexelFormat, level: &MipLevel, face: u32, x: u32, y: u32) -> DVec4 {
+    let face_texels = level.width as usize * level.height as usize;
+    let i = (face as usize * face_texels + y as usize * level.width as usize + x as usize)
+        * format.bytes_per_unit() as usize;
     let d = &level.data;
     match format {
         TexelFormat::Rgba8Unorm => DVec4::new(

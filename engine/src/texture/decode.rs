@@ -30,8 +30,9 @@ impl TextureData {
             TexelFormat::Bc2 => texpresso::Format::Bc2,
             TexelFormat::Bc3 => texpresso::Format::Bc3,
             TexelFormat::Rgba8Unorm | TexelFormat::Rgba8Snorm | TexelFormat::Rgba32Float => {
-                return TextureData::from_levels(
+                return TextureData::from_shaped_levels(
                     self.format,
+                    self.shape,
                     self.levels.clone(),
                     self.source.clone(),
                     self.source_format.clone(),
@@ -39,13 +40,32 @@ impl TextureData {
             }
         };
         self.check_decoded_size()?;
+        let faces = self.shape.faces() as usize;
         let levels = self
             .levels
             .iter()
-            .map(|level| decode_level(bc, level))
+            .map(|level| {
+                // each face on its own: BC blocks do not run across faces
+                let face_bytes = level.data.len() / faces;
+                let mut data = Vec::new();
+                for face in level.data.chunks(face_bytes.max(1)).take(faces) {
+                    let one = MipLevel {
+                        width: level.width,
+                        height: level.height,
+                        data: face.to_vec(),
+                    };
+                    data.extend(decode_level(bc, &one).data);
+                }
+                MipLevel {
+                    width: level.width,
+                    height: level.height,
+                    data,
+                }
+            })
             .collect();
-        TextureData::from_levels(
+        TextureData::from_shaped_levels(
             TexelFormat::Rgba8Unorm,
+            self.shape,
             levels,
             self.source.clone(),
             format!("{} decoded", self.source_format),
@@ -62,6 +82,19 @@ impl TextureData {
         };
         let (format, count) = (TexelFormat::Rgba8Unorm, self.level_count());
         check_size(&self.source, first.width, first.height, format, count)?;
+        let faces = u64::from(self.shape.faces());
+        let (mut w, mut h, mut bytes) = (first.width, first.height, 0u64);
+        for _ in 0..count {
+            bytes += format.level_bytes(w, h) * faces;
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        }
+        if bytes > super::MAX_TEXTURE_BYTES {
+            let message = format!(
+                "decoded, its {bytes} bytes would exceed the texture budget of {} (MAX_TEXTURE_BYTES)",
+                super::MAX_TEXTURE_BYTES
+            );
+            return Err(TextureError::new(&self.source, message));
+        }
         let (mut w, mut h) = (first.width, first.height);
         for (i, level) in self.levels.iter().enumerate() {
             if (level.width, level.height) != (w, h) {

@@ -9,6 +9,7 @@
 //! adapter has TEXTURE_COMPRESSION_BC (decoded to RGBA8 on the CPU otherwise:
 //! [`TextureData::decoded`]).
 
+mod cube;
 mod data;
 mod dds;
 mod decode;
@@ -17,9 +18,10 @@ mod mips;
 
 use std::sync::Arc;
 
+pub use cube::{load_cube_faces, CubeFace};
 pub use data::{
-    texel_value, MipLevel, TexelFormat, TextureData, TextureError, MAX_TEXTURE_BYTES,
-    MAX_TEXTURE_SIDE,
+    texel_value, texel_value_in, MipLevel, TexelFormat, TextureData, TextureError, TextureShape,
+    MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE,
 };
 pub use file::{load_texture, load_texture_bytes, TextureLoadOptions};
 pub use mips::{box_downsample_rgba32f, box_downsample_rgba8, full_chain_length};

@@ -73,11 +73,15 @@ pub struct InstanceRaw {
     pub texcoord_base: u32,
     /// Number of extra texture-coordinate sets (sets 1..) its mesh has.
     pub texcoord_sets: u32,
+    /// Components of each texture-coordinate set, 3 bits per set (set `k` at bits
+    /// `3k..3k+3`; set 0 has 2): how D3D9 pads the set for the texture transform.
+    pub texcoord_dims: u32,
     /// Padding.
-    pub _pad: [u32; 3],
+    pub _pad: [u32; 2],
 }
 
-/// Twin of WGSL `StageParams` (storage, 48 bytes): one texture stage's sampler block.
+/// Twin of WGSL `StageParams` (storage, 112 bytes): one texture stage's sampler block and
+/// texture transform.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
 pub struct StageParamsRaw {
@@ -93,6 +97,8 @@ pub struct StageParamsRaw {
     pub filters: u32,
     /// MAXMIPLEVEL capped at the last level (0 with MIPFILTER NONE).
     pub max_level: u32,
+    /// `D3DTS_TEXTUREn` as a glam matrix (columns; `transform * c` is D3D9's `c * M`).
+    pub transform: [[f32; 4]; 4],
 }
 
 /// Twin of WGSL `Wave` (storage, 32 bytes): one wave source in object space.
@@ -190,10 +196,10 @@ mod tests {
     #[test]
     fn sizes_and_alignment_match_wgsl() {
         // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 64; Material = 4*16 + 16;
-        // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4.
+        // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64.
         assert_eq!(std::mem::size_of::<FrameRaw>(), 240);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
-        assert_eq!(std::mem::size_of::<StageParamsRaw>(), 48);
+        assert_eq!(std::mem::size_of::<StageParamsRaw>(), 112);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);
         assert_eq!(std::mem::size_of::<MaterialRaw>(), 80);
         assert_eq!(std::mem::size_of::<LightRaw>(), 112);

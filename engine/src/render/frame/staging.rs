@@ -204,7 +204,8 @@ fn instance_raw(
         stage_offset: t.stage_offset,
         texcoord_base: t.texcoord_base,
         texcoord_sets: t.texcoord_sets,
-        _pad: [0; 3],
+        texcoord_dims: t.texcoord_dims,
+        _pad: [0; 2],
     }
 }
 

@@ -7,6 +7,7 @@ use std::sync::Arc;
 use crate::sampler::{
     SamplerStateError, SamplerStates, TextureAddress, Textures, MAX_TEXTURE_STAGES,
 };
+use crate::texcoord::StageCoords;
 use crate::texture::TextureData;
 use rustc_hash::FxHashMap;
 
@@ -23,6 +24,8 @@ pub struct ExtractedStage {
     pub sampler: SamplerStates,
     /// The texture-coordinate set it reads.
     pub texcoord_index: u32,
+    /// Its coordinate generation and texture transform.
+    pub coords: StageCoords,
 }
 
 /// A distinct set of bound stages.
@@ -47,6 +50,7 @@ impl ExtractedTextureSet {
         };
         for s in &self.stages {
             t.bound |= 1 << s.stage;
+            t.coords[s.stage as usize] = s.coords.code();
             if needs_manual(&s.sampler, border_native) {
                 t.manual |= 1 << s.stage;
                 t.manual_codes[s.stage as usize] = manual_codes(&s.sampler);
@@ -72,6 +76,9 @@ pub struct Texturing {
     /// (mag | min << 4 | mip << 8) << 12, compiled into its code as constants so the
     /// manual sampler's branches on them fold away (0 for other stages).
     pub manual_codes: [u32; 8],
+    /// Per stage: its coordinate generation and transform flags ([`StageCoords::code`]),
+    /// compiled into the vertex stage (0: pass-through, no transform).
+    pub coords: [u8; 8],
 }
 
 /// A stage's address codes (u | v << 4 | w << 8) and filter codes (mag | min << 4 |
@@ -114,7 +121,17 @@ pub fn needs_manual(s: &SamplerStates, border_native: bool) -> bool {
 
 /// The dedupe key of a stage: stage, texture id and LOD, sampler state bits, texcoord
 /// index.
-pub(crate) type StageKey = (u32, (u64, u32), [u32; 13], u32);
+pub(crate) type StageKey = (u32, (u64, u32), [u32; 13], u32, [u32; 17]);
+
+/// The bits of a stage's coordinate processing: its code, then the matrix.
+pub fn coords_bits(c: &StageCoords) -> [u32; 17] {
+    let mut bits = [0; 17];
+    bits[0] = u32::from(c.code());
+    for (b, m) in bits[1..].iter_mut().zip(c.transform.matrix.to_cols_array()) {
+        *b = m.to_bits();
+    }
+    bits
+}
 
 /// The bits of sampler states (for hashing: equal bits, equal sampling). Destructured
 /// without `..`: a state added to [`SamplerStates`] fails to compile here until it is keyed.
@@ -201,6 +218,7 @@ impl<'a> TextureSetInterner<'a> {
                     (s.texture.id(), s.texture.lod()),
                     sampler_bits(&s.sampler),
                     s.texcoord_index,
+                    coords_bits(&s.coords),
                 ));
             }
         }
@@ -232,6 +250,7 @@ impl<'a> TextureSetInterner<'a> {
                         lod: s.texture.lod(),
                         sampler: s.sampler,
                         texcoord_index: s.texcoord_index,
+                        coords: s.coords,
                     })
                 })
                 .collect(),

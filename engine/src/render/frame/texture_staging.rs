@@ -7,7 +7,8 @@ use crate::render::frame::extract::ExtractedFrame;
 use crate::render::frame::raw::StageParamsRaw;
 use crate::render::frame::texture_sets::{manual_codes, ExtractedStage};
 use crate::render::resources::mesh_cache::MeshSlot;
-use crate::sampler::{SamplerStates, TextureFilter};
+use crate::mesh::TexcoordSet;
+use crate::sampler::{SamplerStates, TextureFilter, MAX_TEXCOORD_SETS};
 
 /// Where a draw's instances find their texturing data.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -18,6 +19,8 @@ pub struct DrawTexturing {
     pub texcoord_base: u32,
     /// Number of extra sets (sets 1..) of the mesh.
     pub texcoord_sets: u32,
+    /// Components of each set, 3 bits per set (set 0: 2), as `InstanceRaw::texcoord_dims`.
+    pub texcoord_dims: u32,
 }
 
 /// The texturing arrays of one frame, rebuilt into the same allocations.
@@ -54,6 +57,7 @@ impl TextureStaging {
                 stage_offset: self.set_offsets[draw.texture_set as usize],
                 texcoord_base: slot(d).texcoord_base,
                 texcoord_sets: draw.mesh.texcoord_sets.len() as u32,
+                texcoord_dims: texcoord_dims(&draw.mesh.texcoord_sets),
             });
         }
         if self.stage_params.is_empty() {
@@ -61,6 +65,16 @@ impl TextureStaging {
             self.stage_params.push(StageParamsRaw::default());
         }
     }
+}
+
+/// The component counts of a mesh's texture-coordinate sets, 3 bits per set: set 0 (the
+/// vertex's `texcoord`) has 2, set `k` its [`TexcoordSet::components`]; a set the mesh lacks
+/// reads (0, 0, 0, 1) and counts 4 (so no padding changes it).
+pub fn texcoord_dims(sets: &[TexcoordSet]) -> u32 {
+    (1..MAX_TEXCOORD_SETS).fold(2, |dims, k| {
+        let c = sets.get(k - 1).map_or(4, |s| u32::from(s.components.clamp(1, 4)));
+        dims | c << (3 * k)
+    })
 }
 
 /// Address codes u | v << 4 | w << 8 and filter codes mag | min << 4 | mip << 8.
@@ -100,6 +114,7 @@ pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
         } else {
             s.max_mip_level.saturating_sub(stage.lod).min(last)
         },
+        transform: stage.coords.transform.matrix.to_cols_array_2d(),
     }
 }
 
@@ -114,5 +129,6 @@ fn unbound_stage(stage: u32) -> StageParamsRaw {
         address,
         filters: filter,
         max_level: 0,
+        transform: glam::Mat4::IDENTITY.to_cols_array_2d(),
     }
 }

@@ -6,7 +6,9 @@
 
 use super::texturing::{stage_functions, texcoord_args, texcoord_fields, texture_probes};
 use super::variant::{feature_names, Variant};
-use super::{templates, INTERFACE_WGSL, LIGHTING_WGSL, SAMPLING_WGSL, SINCOS_WGSL};
+use super::{
+    templates, INTERFACE_WGSL, LIGHTING_WGSL, SAMPLING_WGSL, SINCOS_WGSL, TEXCOORD_WGSL,
+};
 use crate::program_library::ProgramKind;
 use crate::render::frame::texture_sets::Texturing;
 use crate::render_states::{LightingMode, ShadeMode};
@@ -21,7 +23,9 @@ pub fn prelude_lines() -> u32 {
         + 1
         + SINCOS_WGSL.lines().count()
         + 1
-        + SAMPLING_WGSL.lines().count()) as u32
+        + SAMPLING_WGSL.lines().count()
+        + 1
+        + TEXCOORD_WGSL.lines().count()) as u32
 }
 
 /// A preprocessor error: 1-based line in the text given to [`preprocess`] and a message.
@@ -90,7 +94,9 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         ShadeMode::Flat => "@interpolate(flat)",
     };
     let prelude = preprocess(
-        &format!("{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}\n{SAMPLING_WGSL}"),
+        &format!(
+            "{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}\n{SAMPLING_WGSL}\n{TEXCOORD_WGSL}"
+        ),
         variant,
     )
     .map_err(|e| PreprocessError {

@@ -65,9 +65,10 @@ struct Instance {
     // the mesh's extra texture-coordinate sets (1..=7) in texcoords, per vertex
     texcoord_base: u32,
     texcoord_sets: u32,
+    // components of each set, 3 bits per set (set 0: 2): D3D9's padding for the transform
+    texcoord_dims: u32,
     _pad0: u32,
     _pad1: u32,
-    _pad2: u32,
 };
 
 // One damped travelling wave in the instance's object space: a = (x, z, amplitude now,
@@ -188,11 +189,4 @@ fn vertex_texcoord(input: VertexInput, coord_set: u32) -> vec4<f32> {
     }
     let vertex = input.index - inst.base_vertex;
     return texcoords[inst.texcoord_base + vertex * inst.texcoord_sets + coord_set - 1u];
-}
-
-// The texture coordinates texture stage `stage` of `input`'s instance reads
-// (D3DTSS_TEXCOORDINDEX).
-fn stage_texcoord(input: VertexInput, stage: u32) -> vec4<f32> {
-    let coord_set = stage_params[instances[input.instance].stage_offset + stage].texcoord;
-    return vertex_texcoord(input, coord_set);
 }

@@ -284,7 +284,11 @@ struct LitOutput {
 
 // The per-vertex outputs of an object-space vertex `position` / `normal` of `input`'s instance.
 fn lit_output(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitOutput {
-    let l = light_object_vertex(input, position, normal);
+    // camera-space position and normal: lit here, and the texture stages' generated
+    // coordinates start from them (@LIT_TEXCOORD_ARGS)
+    let eye = view_position(input.instance, position);
+    let n = view_normal(input.instance, normal);
+    let l = d3d9_light_vertex(input.instance, eye, n, vertex_color1(input), vertex_color2(input));
     return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1 @LIT_TEXCOORD_ARGS);
 }
 #endif
@@ -306,10 +310,11 @@ struct PixelVertex {
 
 // The per-pixel outputs of an object-space vertex `position` / `normal` of `input`'s instance.
 fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> PixelVertex {
+    let eye = view_position(input.instance, position);
     let n = view_normal(input.instance, normal);
     return PixelVertex(
         d3d9_pixel_center(clip_position(input.instance, position)),
-        view_position(input.instance, position),
+        eye,
         vec4<f32>(n, length_scaled(n)),
         vertex_color1(input),
         vertex_color2(input),

@@ -33,6 +33,8 @@ pub const LIGHTING_WGSL: &str = include_str!("lighting.wgsl");
 pub const SINCOS_WGSL: &str = include_str!("sincos.wgsl");
 /// The manual texture sampler (BORDER with any colour, MIRRORONCE; part of the prelude).
 pub const SAMPLING_WGSL: &str = include_str!("sampling.wgsl");
+/// Texture-coordinate generation, transform and projection (`texcoord.wgsl`).
+pub const TEXCOORD_WGSL: &str = include_str!("texcoord.wgsl");
 /// The Ripple.vsh program body.
 pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
 /// The lit water program body.

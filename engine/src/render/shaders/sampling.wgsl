@@ -16,6 +16,7 @@ struct StageParams {
     address: u32,           // address_u | address_v << 4u | address_w << 8u (ADDRESS_*)
     filters: u32,           // mag | min << 4u | mip << 8u (FILTER_*; `filter` is a reserved word)
     max_level: u32,         // MAXMIPLEVEL capped at level count - 1 (0 with mip NONE)
+    transform: mat4x4<f32>, // D3DTS_TEXTUREn (texcoord.wgsl)
 };
 
 // TextureAddress::code

@@ -34,11 +34,12 @@ pub fn texcoord_fields(t: Texturing, first: u32, instance: bool) -> String {
     out
 }
 
-/// The constructor arguments that fill [`texcoord_fields`] (each with a leading comma).
+/// The constructor arguments that fill [`texcoord_fields`] (each with a leading comma;
+/// `eye` and `n` are the camera-space position and normal in the caller).
 pub fn texcoord_args(t: Texturing, instance: bool) -> String {
     let mut out = String::new();
     for s in 0..t.stages {
-        let _ = write!(out, ", stage_texcoord(input, {s}u)");
+        let _ = write!(out, ", stage{s}_coords(input, eye, n)");
     }
     if instance && t.stages > 0 {
         out.push_str(", input.instance");
@@ -46,20 +47,32 @@ pub fn texcoord_args(t: Texturing, instance: bool) -> String {
     out
 }
 
-/// The bindings and `sample_stage{s}` functions of every stage of the layout.
+/// The bindings, `stage{s}_coords` (vertex stage: its coordinate, `texcoord.wgsl`) and
+/// `sample_stage{s}` (pixel stage) functions of every stage of the layout, each with the
+/// stage's modes as constants.
 pub fn stage_functions(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..t.stages {
         let manual = t.manual & (1 << s) != 0;
+        let code = u32::from(t.coords[s as usize]);
+        let (generate, count, projected) = (code & 7, (code >> 3) & 7, code & 64 != 0);
+        let pad = count != 0 || projected;
         let _ = write!(
             out,
             "
 @group(1) @binding({tb}) var stage{s}_texture: texture_2d<f32>;
 @group(1) @binding({sb}) var stage{s}_sampler: sampler;
 
+// Stage {s}'s coordinate (generation {generate}, count {count}, projected {projected}).
+fn stage{s}_coords(input: VertexInput, eye: vec3<f32>, n: vec3<f32>) -> vec4<f32> {{
+    let p = stage_params[instances[input.instance].stage_offset + {s}u];
+    let c = source_texcoord(input, p.texcoord, {generate}u, {pad}, eye, n);
+    return transformed_texcoord(c, p.transform, {count}u);
+}}
+
 // Stage {s}'s texel at `texcoord` ({how}).
 fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
-    let uv = texcoord.xy;
+    let uv = projected_texcoord(texcoord, {count}u, {projected}).xy;
     let ddx = dpdx(uv);
     let ddy = dpdy(uv);
     let p = stage_params[instances[instance].stage_offset + {s}u];

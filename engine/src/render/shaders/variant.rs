@@ -174,11 +174,28 @@ impl Variant {
                                 bound,
                                 manual,
                                 manual_codes,
+                                coords: [0; 8],
                             },
                             ..base
                         });
                     }
                 }
+            }
+        }
+        // every coordinate code (generation x count x projected) on two stages, one
+        // sampled manually, per-vertex and per-pixel
+        let base: Vec<Variant> = Self::all().filter(|v| v.shade == ShadeMode::Gouraud).collect();
+        for code in all_coord_codes() {
+            for b in base.iter().take(2) {
+                let mut t = Texturing {
+                    stages: 2,
+                    bound: 0b11,
+                    manual: 0b10,
+                    coords: [code; 8],
+                    ..Texturing::default()
+                };
+                t.manual_codes[1] = 0x444 | 0x122 << 12;
+                out.push(Variant { texturing: t, ..*b });
             }
         }
         out
@@ -272,4 +289,31 @@ pub fn variant_name(mode: ShadeMode) -> &'static str {
         ShadeMode::Gouraud => "gouraud",
         ShadeMode::Flat => "flat",
     }
+}
+
+/// Every stage coordinate code: each generation mode with each count and with and without
+/// PROJECTED ([`crate::texcoord::StageCoords::code`]).
+pub fn all_coord_codes() -> Vec<u8> {
+    use crate::texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
+    let counts = [
+        TransformCount::Disable,
+        TransformCount::Count1,
+        TransformCount::Count2,
+        TransformCount::Count3,
+        TransformCount::Count4,
+    ];
+    let mut out = Vec::new();
+    for generate in TexCoordGen::ALL {
+        for count in counts {
+            for projected in [false, true] {
+                let transform = TextureTransform {
+                    count,
+                    projected,
+                    ..TextureTransform::default()
+                };
+                out.push(StageCoords { generate, transform }.code());
+            }
+        }
+    }
+    out
 }
