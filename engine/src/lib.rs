@@ -28,9 +28,9 @@ pub mod reference;
 pub mod render;
 pub mod render_states;
 pub mod sampler;
-pub mod texcoord;
 pub mod scene;
 pub mod shader_program;
+pub mod texcoord;
 pub mod texture;
 pub mod transform;
 pub mod water;
@@ -46,12 +46,12 @@ pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use sampler::{SamplerStates, TextureAddress, TextureFilter, TextureStage, Textures};
-pub use texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
     TimeRangeError,
 };
 pub use shader_program::{ProgramId, ShaderProgram};
+pub use texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 pub use texture::{
     load_texture, TexelFormat, Texture, TextureData, TextureError, TextureLoadOptions,
 };

@@ -22,12 +22,14 @@ pub enum TexCoordGen {
     /// `D3DTSS_TCI_CAMERASPACEPOSITION`: the camera-space vertex position.
     CameraSpacePosition,
     /// `D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR`: the view vector reflected about the
-    /// camera-space normal, `R = I - 2 (N.I) N` with `I` the unit vector from the eye to the
-    /// vertex (LOCALVIEWER on) or `(0, 0, 1)` (off): the coordinate of a cube environment
-    /// map.
+    /// camera-space normal (as lighting sees it), `R = I - 2 (N.I) N` with `I` the unit
+    /// vector from the eye to the vertex with LOCALVIEWER (D3D9's default), `(0, 0, 1)`
+    /// without: the coordinate of a cube environment map. (Wine and DXVK always use the
+    /// local viewer here.)
     CameraSpaceReflectionVector,
     /// `D3DTSS_TCI_SPHEREMAP`: the reflection vector mapped onto a sphere map,
-    /// `(Rx / m + 1/2, Ry / m + 1/2, 0, 1)` with `m = 2 |R - (0, 0, 1)|`.
+    /// `(Rx / m + 1/2, Ry / m + 1/2, 0, 1)` with `m = 2 |R - (0, 0, 1)|` (Wine's form,
+    /// which `test_generated_texcoords` confirms).
     SphereMap,
 }
 
@@ -56,7 +58,8 @@ impl TexCoordGen {
 }
 
 /// `D3DTTFF_COUNTn`: how many components of the transformed coordinate the rasteriser
-/// passes on (`Disable`: the coordinate is not transformed at all).
+/// passes on. `Disable` and `Count1` apply no matrix (D3D9 on Windows, Wine's
+/// `test_texture_transform_flags`): the coordinate passes with its own components.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
 pub enum TransformCount {
     /// `D3DTTFF_DISABLE` (default): no transform; the coordinate is used as it is.
@@ -89,10 +92,12 @@ impl TransformCount {
 ///
 /// The matrix is D3D9's row-vector matrix as a glam matrix (column vectors, so
 /// `matrix * c` is D3D9's `c * M`; files give `_11.._44` row by row, as every matrix).
-/// A coordinate with fewer than 4 components enters it padded as D3D9 pads it: one
-/// component as `(u, 1, 0, 0)`, two as `(u, v, 1, 0)` (so a 2D translation is `_31, _32`),
-/// three as `(u, v, w, 1)`; generated coordinates as `(x, y, z, 1)`. `projected` divides
-/// by the last counted component (`D3DTTFF_PROJECTED`, per pixel, as D3D9's rasteriser).
+/// With COUNT2..4 a coordinate with fewer than 4 components enters it padded as D3D9 pads
+/// it: one component as `(u, 1, 0, 0)`, two as `(u, v, 1, 0)` (so a 2D translation is
+/// `_31, _32`), three as `(u, v, w, 1)`; generated coordinates as `(x, y, z, 1)`; the
+/// components from COUNT on are 0. Without a matrix (DISABLE, COUNT1) the components the
+/// coordinate lacks are 0, w included. `projected` (`D3DTTFF_PROJECTED`) divides by the
+/// last counted component (without a matrix: the coordinate's last), per pixel.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TextureTransform {
     /// `D3DTS_TEXTUREn` (default identity).
@@ -129,11 +134,9 @@ impl TextureTransform {
         self
     }
 
-    /// Whether the transform changes anything: a matrix is applied or the coordinate is
-    /// projected (D3D9 projects even with COUNT disabled: it then divides by the fourth
-    /// component, as `COUNT4 | PROJECTED` with the identity).
-    pub fn active(&self) -> bool {
-        self.count != TransformCount::Disable || self.projected
+    /// Whether the matrix is applied (COUNT2..4).
+    pub fn applies_matrix(&self) -> bool {
+        self.count.count() >= 2
     }
 
     /// Whether the matrix is finite (a non-finite one is refused when drawn or loaded).
@@ -156,7 +159,8 @@ impl StageCoords {
     /// The pipeline code of the stage's coordinate processing: generation mode | count << 3
     /// | projected << 6 (0 for D3D9's defaults: pass-through, no transform).
     pub fn code(&self) -> u8 {
-        (self.generate.code() | self.transform.count.count() << 3
+        (self.generate.code()
+            | self.transform.count.count() << 3
             | u32::from(self.transform.projected) << 6) as u8
     }
 }

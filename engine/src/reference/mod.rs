@@ -5,6 +5,7 @@ pub mod interval;
 pub mod lighting;
 pub mod sampler;
 pub mod sincos;
+pub mod texcoord;
 pub mod water;
 
 use glam::{DMat4, DVec3, DVec4};

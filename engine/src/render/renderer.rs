@@ -77,7 +77,7 @@ impl Renderer {
     pub fn new(gpu: GpuContext) -> Self {
         let device = &gpu.device;
         let textures = TextureCache::new(device, &gpu.queue);
-        let layouts = Layouts::new(device, |n| textures.layout(n));
+        let layouts = Layouts::new(device);
         let bindings = FrameBindings::new(device);
         // GL's provoking vertex is the last, D3D9's (and Vulkan's) the first.
         let rotate_for_flat = gpu.adapter.get_info().backend == wgpu::Backend::Gl;

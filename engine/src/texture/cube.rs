@@ -6,8 +6,8 @@
 //! # Orientation
 //!
 //! D3D9's cube is left-handed and its faces are images as locked: row 0 at the top. For a
-//! direction `(x, y, z)` the face is the axis of the largest magnitude (ties: z before y
-//! before x, as Vulkan and D3D pick), and the face coordinates `(s, t)` in [0, 1], with
+//! direction `(x, y, z)` the face is the axis of the largest magnitude (on a tie the GPU
+//! picks; the f64 reference takes z, then y, then x), and the face coordinates `(s, t)` in [0, 1], with
 //! `ma` that magnitude:
 //!
 //! | face | s | t |
@@ -75,12 +75,16 @@ impl TextureData {
         let source = source.into();
         let first = &faces[0];
         for (face, t) in CubeFace::ALL.iter().zip(&faces) {
-            let what = |m: String| TextureError::new(&source, format!("cube face {}: {m}", face.name()));
+            let what =
+                |m: String| TextureError::new(&source, format!("cube face {}: {m}", face.name()));
             if t.shape != TextureShape::Flat {
                 return Err(what("is a cube texture itself".into()));
             }
             if t.format != first.format {
-                return Err(what(format!("{:?}, but face +x is {:?}", t.format, first.format)));
+                return Err(what(format!(
+                    "{:?}, but face +x is {:?}",
+                    t.format, first.format
+                )));
             }
             if (t.width(), t.height()) != (first.width(), first.height()) {
                 return Err(what(format!(
@@ -114,12 +118,21 @@ impl TextureData {
                 MipLevel {
                     width: l.width,
                     height: l.height,
-                    data: faces.iter().flat_map(|f| f.levels[i].data.iter().copied()).collect(),
+                    data: faces
+                        .iter()
+                        .flat_map(|f| f.levels[i].data.iter().copied())
+                        .collect(),
                 }
             })
             .collect();
         let format_name = format!("cube of {}", first.source_format);
-        Self::from_shaped_levels(first.format, TextureShape::Cube, levels, source, format_name)
+        Self::from_shaped_levels(
+            first.format,
+            TextureShape::Cube,
+            levels,
+            source,
+            format_name,
+        )
     }
 
     /// Face `face` of a cube texture as a 2D texture with the same levels (a 2D texture
@@ -136,11 +149,20 @@ impl TextureData {
                 MipLevel {
                     width: l.width,
                     height: l.height,
-                    data: l.data.get(f * bytes..(f + 1) * bytes).unwrap_or(&[]).to_vec(),
+                    data: l
+                        .data
+                        .get(f * bytes..(f + 1) * bytes)
+                        .unwrap_or(&[])
+                        .to_vec(),
                 }
             })
             .collect();
-        Self::from_levels(self.format, levels, self.source.clone(), self.source_format.clone())
+        Self::from_levels(
+            self.format,
+            levels,
+            self.source.clone(),
+            self.source_format.clone(),
+        )
     }
 }
 
@@ -155,9 +177,9 @@ pub fn load_cube_faces(
     for p in paths {
         faces.push(load_texture(p, options)?);
     }
-    let faces: [TextureData; 6] = faces.try_into().map_err(|_| {
-        TextureError::new(paths[0].display().to_string(), "six faces expected")
-    })?;
+    let faces: [TextureData; 6] = faces
+        .try_into()
+        .map_err(|_| TextureError::new(paths[0].display().to_string(), "six faces expected"))?;
     let names: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
     TextureData::cube(faces, names.join(", "))
 }

@@ -103,45 +103,48 @@ pub struct Layouts {
     pub frame: wgpu::BindGroupLayout,
     /// The pipeline layout of untextured programs.
     pub pipeline: wgpu::PipelineLayout,
-    /// The pipeline layouts of 1..=8 texture stages (index: stages - 1).
-    pub textured: Vec<wgpu::PipelineLayout>,
+    /// The pipeline layouts of textured programs by (stage count, cube-stage bits), made
+    /// on first use.
+    pub textured: rustc_hash::FxHashMap<(u8, u8), wgpu::PipelineLayout>,
 }
 
 impl Layouts {
-    /// Creates the layouts from the table and the texture stages' group-1 layouts
-    /// (`stage_layout(n)` for n = 1..=8).
-    pub fn new<'a>(
-        device: &wgpu::Device,
-        stage_layout: impl Fn(usize) -> &'a wgpu::BindGroupLayout,
-    ) -> Self {
+    /// Creates group 0's layout from the table and the untextured pipeline layout.
+    pub fn new(device: &wgpu::Device) -> Self {
         let frame = FrameBindings::layout(device);
         let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("engine"),
             bind_group_layouts: &[Some(&frame)],
             immediate_size: 0,
         });
-        let textured = (1..=crate::sampler::MAX_TEXTURE_STAGES)
-            .map(|n| {
-                device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: Some("engine textured"),
-                    bind_group_layouts: &[Some(&frame), Some(stage_layout(n))],
-                    immediate_size: 0,
-                })
-            })
-            .collect();
         Self {
             frame,
             pipeline,
-            textured,
+            textured: Default::default(),
         }
     }
 
-    /// The pipeline layout for `stages` texture stages (0: untextured).
-    pub fn for_stages(&self, stages: u8) -> &wgpu::PipelineLayout {
-        match stages {
-            0 => &self.pipeline,
-            n => &self.textured[(n as usize).min(self.textured.len()) - 1],
+    /// The pipeline layout of `texturing` (untextured: group 0 only; else group 1 from the
+    /// texture cache's layout of its stage count and cube stages).
+    pub fn for_texturing(
+        &mut self,
+        device: &wgpu::Device,
+        textures: &mut crate::render::resources::texture_cache::TextureCache,
+        texturing: crate::render::frame::texture_sets::Texturing,
+    ) -> &wgpu::PipelineLayout {
+        if texturing.stages == 0 {
+            return &self.pipeline;
         }
+        let key = (texturing.stages, texturing.cube);
+        let frame = &self.frame;
+        self.textured.entry(key).or_insert_with(|| {
+            let group = textures.layout(device, key.0, key.1);
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("engine textured"),
+                bind_group_layouts: &[Some(frame), Some(group)],
+                immediate_size: 0,
+            })
+        })
     }
 }
 

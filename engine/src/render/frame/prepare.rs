@@ -200,12 +200,18 @@ impl Renderer {
             };
             let main = key_for(d.key);
             for &pass in passes {
-                pipelines.push(self.pipelines.get(
-                    &device,
-                    self.layouts.for_stages(main.variant.texturing.stages),
-                    &scene.programs,
-                    PipelineKey { pass, ..main },
-                )?);
+                pipelines.push(
+                    self.pipelines.get(
+                        &device,
+                        self.layouts.for_texturing(
+                            &device,
+                            &mut self.textures,
+                            main.variant.texturing,
+                        ),
+                        &scene.programs,
+                        PipelineKey { pass, ..main },
+                    )?,
+                );
             }
             draws[kept] = PreparedDraw {
                 slot: draws[i].slot,

@@ -8,7 +8,7 @@ use crate::sampler::{
     SamplerStateError, SamplerStates, TextureAddress, Textures, MAX_TEXTURE_STAGES,
 };
 use crate::texcoord::StageCoords;
-use crate::texture::TextureData;
+use crate::texture::{TextureData, TextureShape};
 use rustc_hash::FxHashMap;
 
 /// One bound stage of a texture set.
@@ -51,7 +51,10 @@ impl ExtractedTextureSet {
         for s in &self.stages {
             t.bound |= 1 << s.stage;
             t.coords[s.stage as usize] = s.coords.code();
-            if needs_manual(&s.sampler, border_native) {
+            if s.texture.shape == TextureShape::Cube {
+                // cube maps always clamp (Wine's test_cube_wrap): wgpu's sampler does
+                t.cube |= 1 << s.stage;
+            } else if needs_manual(&s.sampler, border_native) {
                 t.manual |= 1 << s.stage;
                 t.manual_codes[s.stage as usize] = manual_codes(&s.sampler);
             }
@@ -79,6 +82,8 @@ pub struct Texturing {
     /// Per stage: its coordinate generation and transform flags ([`StageCoords::code`]),
     /// compiled into the vertex stage (0: pass-through, no transform).
     pub coords: [u8; 8],
+    /// Bit `s`: stage `s` samples a cube texture (its binding is `texture_cube`).
+    pub cube: u8,
 }
 
 /// A stage's address codes (u | v << 4 | w << 8) and filter codes (mag | min << 4 |

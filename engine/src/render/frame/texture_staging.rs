@@ -2,12 +2,12 @@
 //! ([`StageParamsRaw`]), and what each draw's instances point at (its set's blocks, its
 //! mesh's extra texture-coordinate sets in the mesh cache).
 
+use crate::mesh::TexcoordSet;
 use crate::render::frame::batch::Batch;
 use crate::render::frame::extract::ExtractedFrame;
 use crate::render::frame::raw::StageParamsRaw;
 use crate::render::frame::texture_sets::{manual_codes, ExtractedStage};
 use crate::render::resources::mesh_cache::MeshSlot;
-use crate::mesh::TexcoordSet;
 use crate::sampler::{SamplerStates, TextureFilter, MAX_TEXCOORD_SETS};
 
 /// Where a draw's instances find their texturing data.
@@ -68,11 +68,13 @@ impl TextureStaging {
 }
 
 /// The component counts of a mesh's texture-coordinate sets, 3 bits per set: set 0 (the
-/// vertex's `texcoord`) has 2, set `k` its [`TexcoordSet::components`]; a set the mesh lacks
-/// reads (0, 0, 0, 1) and counts 4 (so no padding changes it).
+/// vertex's `texcoord`) has 2, set `k` its [`TexcoordSet::components`], a set the mesh lacks
+/// 0 (D3D9's texture transform pads and masks by them: `texcoord.wgsl`).
 pub fn texcoord_dims(sets: &[TexcoordSet]) -> u32 {
     (1..MAX_TEXCOORD_SETS).fold(2, |dims, k| {
-        let c = sets.get(k - 1).map_or(4, |s| u32::from(s.components.clamp(1, 4)));
+        let c = sets
+            .get(k - 1)
+            .map_or(0, |s| u32::from(s.components.clamp(1, 4)));
         dims | c << (3 * k)
     })
 }

@@ -109,6 +109,27 @@ impl Renderer {
         scene: &Scene,
         entity: hecs::Entity,
     ) -> Result<Vec<ProbedVertex>, RenderError> {
+        self.probe_pass(scene, entity, PassKind::Probe)
+    }
+
+    /// Runs `entity`'s vertex stage over every vertex of its mesh and returns texture stage
+    /// 0's and 1's coordinates per vertex exactly as it computed them (after generation
+    /// and the texture transform, before interpolation and the projective divide; zeros
+    /// for a stage past the entity's last one) in `color0` / `color1`. Lit programs only.
+    pub fn probe_texcoords(
+        &mut self,
+        scene: &Scene,
+        entity: hecs::Entity,
+    ) -> Result<Vec<ProbedVertex>, RenderError> {
+        self.probe_pass(scene, entity, PassKind::ProbeTexcoords)
+    }
+
+    fn probe_pass(
+        &mut self,
+        scene: &Scene,
+        entity: hecs::Entity,
+        kind: PassKind,
+    ) -> Result<Vec<ProbedVertex>, RenderError> {
         let count = scene
             .world
             .get::<&crate::mesh::Mesh>(entity)
@@ -125,7 +146,7 @@ impl Renderer {
         // however many probes run)
         self.pipelines.begin_frame();
         let frame = extract(scene, width, height, false)?;
-        let prepared = self.prepare(scene, &frame, &[PassKind::Probe], |k| k, Some(entity))?;
+        let prepared = self.prepare(scene, &frame, &[kind], |k| k, Some(entity))?;
         let probe = FloatPass {
             label: "probe",
             targets: ["probe.0", "probe.1"],

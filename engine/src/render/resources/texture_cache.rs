@@ -26,7 +26,7 @@ use rustc_hash::FxHashMap;
 use crate::error::RenderError;
 use crate::render::frame::texture_sets::{native_border, ExtractedTextureSet};
 use crate::sampler::{SamplerStates, TextureAddress, TextureFilter, MAX_TEXTURE_STAGES};
-use crate::texture::{MipLevel, TexelFormat, TextureData};
+use crate::texture::{MipLevel, TexelFormat, TextureData, TextureShape};
 
 /// Frames an unused texture bind group is kept.
 pub const KEEP_BIND_GROUPS: u64 = 120;
@@ -96,18 +96,16 @@ pub struct TextureCache {
     /// Bind groups by their stages, with the frame each was last used in.
     bind_groups: FxHashMap<Vec<StageBinding>, (wgpu::BindGroup, u64)>,
     frame: u64,
-    layouts: Vec<wgpu::BindGroupLayout>,
+    /// Group-1 layouts by (stage count, cube-stage bits), made on first use.
+    layouts: FxHashMap<(u8, u8), wgpu::BindGroupLayout>,
     dummy: wgpu::TextureView,
     uploads: usize,
 }
 
 impl TextureCache {
-    /// An empty cache for `device`, with the layouts of 1..=8 stages and a 1x1 white dummy
-    /// texture for unbound stages below the last bound one.
+    /// An empty cache for `device`, with a 1x1 white dummy texture for unbound stages below
+    /// the last bound one.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
-        let layouts = (1..=MAX_TEXTURE_STAGES)
-            .map(|n| stage_layout(device, n))
-            .collect();
         let white = MipLevel {
             width: 1,
             height: 1,
@@ -118,7 +116,7 @@ impl TextureCache {
             queue,
             wgpu::TextureFormat::Rgba8Unorm,
             &[white],
-            "unbound stage",
+            (1, "unbound stage"),
         )
         .create_view(&wgpu::TextureViewDescriptor::default());
         Self {
@@ -128,7 +126,7 @@ impl TextureCache {
             samplers: FxHashMap::default(),
             bind_groups: FxHashMap::default(),
             frame: 0,
-            layouts,
+            layouts: FxHashMap::default(),
             dummy,
             uploads: 0,
         }
@@ -139,9 +137,18 @@ impl TextureCache {
         self.caps
     }
 
-    /// The group-1 layout of `stages` stages (1..=8).
-    pub fn layout(&self, stages: usize) -> &wgpu::BindGroupLayout {
-        &self.layouts[stages.clamp(1, MAX_TEXTURE_STAGES) - 1]
+    /// The group-1 layout of `stages` stages (1..=8) whose stages in `cube` (bit `s`: stage
+    /// `s`) bind cube textures, made on first use.
+    pub fn layout(
+        &mut self,
+        device: &wgpu::Device,
+        stages: u8,
+        cube: u8,
+    ) -> &wgpu::BindGroupLayout {
+        let n = stages.clamp(1, MAX_TEXTURE_STAGES as u8);
+        self.layouts
+            .entry((n, cube))
+            .or_insert_with(|| stage_layout(device, n as usize, cube))
     }
 
     /// Textures uploaded so far (a shared texture counts once).
@@ -183,13 +190,21 @@ impl TextureCache {
         set: &ExtractedTextureSet,
     ) -> Result<wgpu::BindGroup, RenderError> {
         let count = set.stage_count() as usize;
+        let mut cube = 0u8;
         let mut key = Vec::with_capacity(count);
         for s in 0..count as u32 {
             match set.stages.iter().find(|st| st.stage == s) {
                 Some(st) => {
                     self.ensure(device, queue, &st.texture, st.lod)?;
                     let levels = st.texture.level_count().saturating_sub(st.lod).max(1);
-                    let sampler = sampler_key(&st.sampler, (levels, st.lod), self.caps.border);
+                    let is_cube = st.texture.shape == TextureShape::Cube;
+                    cube |= u8::from(is_cube) << s;
+                    let mut sampler = sampler_key(&st.sampler, (levels, st.lod), self.caps.border);
+                    if is_cube {
+                        // address modes do not apply to cube maps (Wine's test_cube_wrap)
+                        sampler.address = [wgpu::AddressMode::ClampToEdge; 3];
+                        sampler.border = None;
+                    }
                     key.push((st.texture.id(), st.lod, sampler));
                 }
                 None => {
@@ -223,9 +238,13 @@ impl TextureCache {
                 resource: wgpu::BindingResource::Sampler(&self.samplers[k]),
             });
         }
+        let layout = self
+            .layouts
+            .entry((count as u8, cube))
+            .or_insert_with(|| stage_layout(device, count, cube));
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("texture stages"),
-            layout: self.layout(count),
+            layout,
             entries: &entries,
         });
         self.bind_groups.insert(key, (group.clone(), self.frame));
@@ -257,7 +276,8 @@ impl TextureCache {
             });
         }
         let (format, levels) = gpu_levels(texture, self.caps, self.force_cpu_decode)?;
-        let gpu_texture = upload(device, queue, format, &levels, &texture.source);
+        let faces = texture.shape.faces();
+        let gpu_texture = upload(device, queue, format, &levels, (faces, &texture.source));
         let mut views = FxHashMap::default();
         views.insert(lod, view_from(&gpu_texture, lod));
         self.textures.insert(
@@ -323,21 +343,24 @@ fn half_levels(t: &TextureData) -> Vec<MipLevel> {
         .collect()
 }
 
-/// A view of `texture` from level `lod` to its last.
+/// A view of `texture` from level `lod` to its last (a cube view of a six-layer texture).
 fn view_from(texture: &wgpu::Texture, lod: u32) -> wgpu::TextureView {
+    let cube = texture.depth_or_array_layers() == 6;
     texture.create_view(&wgpu::TextureViewDescriptor {
         base_mip_level: lod.min(texture.mip_level_count() - 1),
+        dimension: cube.then_some(wgpu::TextureViewDimension::Cube),
         ..Default::default()
     })
 }
 
-/// Creates a texture with `levels` and uploads them.
+/// Creates a texture with `levels` of `faces` images each (1, or 6 for a cube: array
+/// layers in D3D9's face order) and uploads them.
 fn upload(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     format: wgpu::TextureFormat,
     levels: &[MipLevel],
-    label: &str,
+    (faces, label): (u32, &str),
 ) -> wgpu::Texture {
     let (w, h) = (levels[0].width, levels[0].height);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
@@ -345,7 +368,7 @@ fn upload(
         size: wgpu::Extent3d {
             width: w,
             height: h,
-            depth_or_array_layers: 1,
+            depth_or_array_layers: faces,
         },
         mip_level_count: levels.len() as u32,
         sample_count: 1,
@@ -371,27 +394,32 @@ fn upload(
                 bytes_per_row: Some(cols * block_bytes),
                 rows_per_image: Some(rows),
             },
-            // the physical size: a whole number of blocks
+            // the physical size: a whole number of blocks; the faces one after the other
             wgpu::Extent3d {
                 width: cols * bw,
                 height: rows * bh,
-                depth_or_array_layers: 1,
+                depth_or_array_layers: faces,
             },
         );
     }
     texture
 }
 
-/// The group-1 layout of `n` stages.
-fn stage_layout(device: &wgpu::Device, n: usize) -> wgpu::BindGroupLayout {
+/// The group-1 layout of `n` stages, those in `cube` (bit `s`) with cube textures.
+fn stage_layout(device: &wgpu::Device, n: usize, cube: u8) -> wgpu::BindGroupLayout {
     let mut entries = Vec::with_capacity(2 * n);
     for s in 0..n as u32 {
+        let view_dimension = if cube & (1 << s) != 0 {
+            wgpu::TextureViewDimension::Cube
+        } else {
+            wgpu::TextureViewDimension::D2
+        };
         entries.push(wgpu::BindGroupLayoutEntry {
             binding: 2 * s,
             visibility: wgpu::ShaderStages::FRAGMENT,
             ty: wgpu::BindingType::Texture {
                 sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                view_dimension: wgpu::TextureViewDimension::D2,
+                view_dimension,
                 multisampled: false,
             },
             count: None,

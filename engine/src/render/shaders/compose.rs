@@ -4,11 +4,11 @@
 //! so line numbers in errors stay those of the source) and the `@COLOR_INTERP` and
 //! `@SOURCES` placeholders filled in.
 
-use super::texturing::{stage_functions, texcoord_args, texcoord_fields, texture_probes};
-use super::variant::{feature_names, Variant};
-use super::{
-    templates, INTERFACE_WGSL, LIGHTING_WGSL, SAMPLING_WGSL, SINCOS_WGSL, TEXCOORD_WGSL,
+use super::texturing::{
+    stage_functions, texcoord_args, texcoord_fields, texcoord_probes, texture_probes,
 };
+use super::variant::{feature_names, Variant};
+use super::{templates, INTERFACE_WGSL, LIGHTING_WGSL, SAMPLING_WGSL, SINCOS_WGSL, TEXCOORD_WGSL};
 use crate::program_library::ProgramKind;
 use crate::render::frame::texture_sets::Texturing;
 use crate::render_states::{LightingMode, ShadeMode};
@@ -122,6 +122,9 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         Texturing::default()
     };
     out.push_str(&stage_functions(t));
+    if lit {
+        out.push_str(&texcoord_probes(t));
+    }
     if lit && variant.lighting == LightingMode::PerPixel {
         out.push_str(&texture_probes(t));
     }

@@ -22,6 +22,9 @@ pub enum PassKind {
     Main,
     /// The vertex probe: every vertex as a point into two Rgba32Float targets.
     Probe,
+    /// The texture-coordinate probe: as `Probe`, with texture stage 0's and 1's vertex
+    /// coordinates (lit programs).
+    ProbeTexcoords,
     /// G-buffer pass 0..=4: triangles with depth into two Rgba32Float targets
     /// (0: camera-space position + draw id, normal + length; 1: colour1, colour2;
     /// 2: the lit colour0, colour1; 3 and 4: texture stage 0 / 1 coordinates and sample).
@@ -109,10 +112,12 @@ pub fn build_pipeline(
         Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
     ];
     let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
-    let probe = key.pass == PassKind::Probe;
+    let probe = matches!(key.pass, PassKind::Probe | PassKind::ProbeTexcoords);
     let (targets, topology): (&[Option<wgpu::ColorTargetState>], _) = match key.pass {
         PassKind::Main => (&main_targets, wgpu::PrimitiveTopology::TriangleList),
-        PassKind::Probe => (&probe_targets, wgpu::PrimitiveTopology::PointList),
+        PassKind::Probe | PassKind::ProbeTexcoords => {
+            (&probe_targets, wgpu::PrimitiveTopology::PointList)
+        }
         PassKind::GBuffer(_) => (&probe_targets, wgpu::PrimitiveTopology::TriangleList),
     };
     let cull_mode = match key.cull {
@@ -165,6 +170,7 @@ pub fn entry_points(pass: PassKind) -> (&'static str, &'static str) {
     match pass {
         PassKind::Main => ("vs_main", "fs_main"),
         PassKind::Probe => ("vs_probe", "fs_probe"),
+        PassKind::ProbeTexcoords => ("vs_probe_texcoords", "fs_probe"),
         PassKind::GBuffer(i) => (
             "vs_main",
             shaders::GBUFFER_ENTRY_POINTS[(i as usize).min(4)],

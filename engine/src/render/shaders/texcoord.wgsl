@@ -12,26 +12,30 @@ const TCI_CAMERASPACEPOSITION: u32 = 2u;
 const TCI_CAMERASPACEREFLECTIONVECTOR: u32 = 3u;
 const TCI_SPHEREMAP: u32 = 4u;
 
-// Set `coord_set` of the vertex as the texture transform sees it: D3D9 pads a coordinate
-// with fewer than four components with a 1 after its last one and zeros after that:
-// (u, 1, 0, 0), (u, v, 1, 0), (u, v, w, 1); four components as stored.
-fn padded_texcoord(input: VertexInput, coord_set: u32) -> vec4<f32> {
-    let c = vertex_texcoord(input, coord_set);
-    let dims = (instances[input.instance].texcoord_dims >> (3u * coord_set)) & 7u;
-    switch dims {
-        case 1u: {
-            return vec4<f32>(c.x, 1.0, 0.0, 0.0);
-        }
-        case 2u: {
-            return vec4<f32>(c.xy, 1.0, 0.0);
-        }
-        case 3u: {
-            return vec4<f32>(c.xyz, 1.0);
-        }
-        default: {
-            return c;
-        }
+// Components of the stage's coordinate: 3 when generated, else those of set `coord_set`
+// (3 bits per set in the instance; 0 for a set the mesh lacks).
+fn source_dims(input: VertexInput, coord_set: u32, gen: u32) -> u32 {
+    if (gen != TCI_PASSTHRU) {
+        return 3u;
     }
+    return (instances[input.instance].texcoord_dims >> (3u * coord_set)) & 7u;
+}
+
+// `c` with its components from `k` on set to 0.
+fn first_components(c: vec4<f32>, k: u32) -> vec4<f32> {
+    return select(vec4<f32>(0.0), c, vec4<u32>(0u, 1u, 2u, 3u) < vec4<u32>(k));
+}
+
+// A `dims`-component coordinate as the texture matrix sees it: its first missing component
+// 1, the others 0, so (u, v) enters as (u, v, 1, 0) and a 2D translation is _31, _32
+// (four components, or none, as they are).
+fn padded_texcoord(c: vec4<f32>, dims: u32) -> vec4<f32> {
+    if (dims == 0u || dims >= 4u) {
+        return c;
+    }
+    var p = first_components(c, dims);
+    p[dims] = 1.0;
+    return p;
 }
 
 // The camera-space reflection vector R = I - 2 (N.I) N, with I the unit vector from the
@@ -45,7 +49,8 @@ fn reflection_vector(eye: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
 }
 
 // The sphere-map coordinate of reflection vector `r`: (rx / m + 1/2, ry / m + 1/2) with
-// m = 2 |r - (0, 0, 1)| (the centre, 1/2, where r points straight at the eye... m = 0).
+// m = 2 |r - (0, 0, 1)| (Wine's form, which test_generated_texcoords confirms; (1/2, 1/2)
+// where r = (0, 0, 1) makes m = 0).
 fn sphere_map(r: vec3<f32>) -> vec4<f32> {
     let m = 2.0 * length_scaled(r - vec3<f32>(0.0, 0.0, 1.0));
     if (m == 0.0) {
@@ -59,10 +64,9 @@ fn finite3(v: vec3<f32>) -> vec3<f32> {
     return clamp(v, vec3<f32>(-FLT_MAX), vec3<f32>(FLT_MAX));
 }
 
-// The stage's coordinate before its transform: the set (padded when `pad`: a transform
-// follows; else as stored, missing components (0, 0, 1)), or generated from the
-// camera-space vertex `eye` and normal `normal` as (x, y, z, 1).
-fn source_texcoord(input: VertexInput, coord_set: u32, gen: u32, pad: bool, eye: vec3<f32>, normal: vec3<f32>) -> vec4<f32> {
+// The stage's coordinate before its transform: set `coord_set` as stored, or generated
+// from the camera-space vertex `eye` and normal `normal` as (x, y, z, 1).
+fn source_texcoord(input: VertexInput, coord_set: u32, gen: u32, eye: vec3<f32>, normal: vec3<f32>) -> vec4<f32> {
     var n = normal;
     if ((frame.flags & STATE_NORMALIZE_NORMALS) != 0u) {
         n = normalize_or_zero(normal);
@@ -81,61 +85,41 @@ fn source_texcoord(input: VertexInput, coord_set: u32, gen: u32, pad: bool, eye:
             return sphere_map(reflection_vector(eye, n));
         }
         default: {
-            if (pad) {
-                return padded_texcoord(input, coord_set);
-            }
             return vertex_texcoord(input, coord_set);
         }
     }
 }
 
-// The texture transform with COUNTn components passed on (count 0: DISABLE, the
-// coordinate as it is). Components past the count read 0, except that a fourth the
-// count leaves out reads 1 (D3D9 then samples a 2D texture at (x, y) and projects by 1).
-fn transformed_texcoord(c: vec4<f32>, m: mat4x4<f32>, count: u32) -> vec4<f32> {
-    if (count == 0u) {
-        return c;
+// D3D9's texture transform of a `dims`-component coordinate with TEXTURETRANSFORMFLAGS
+// COUNT `count` (0 DISABLE, 1..4) and PROJECTED. DISABLE and COUNT1 apply no matrix: the
+// coordinate's own components pass, the rest (w included) read 0. COUNT2..4: the padded
+// coordinate times the matrix, components from `count` on 0. PROJECTED copies the divisor
+// (the last counted component; without a matrix the coordinate's last) into w, which the
+// pixel stage divides by (`projected_texcoord`).
+fn transformed_texcoord(c: vec4<f32>, dims: u32, m: mat4x4<f32>, count: u32, projected: bool) -> vec4<f32> {
+    if (count < 2u) {
+        var t = first_components(c, dims);
+        if (projected && dims >= 1u && dims <= 3u) {
+            t.w = c[dims - 1u];
+        }
+        return t;
     }
-    let t = m * c;
-    switch count {
-        case 1u: {
-            return vec4<f32>(t.x, 0.0, 0.0, 1.0);
-        }
-        case 2u: {
-            return vec4<f32>(t.xy, 0.0, 1.0);
-        }
-        case 3u: {
-            return vec4<f32>(t.xyz, 1.0);
-        }
-        default: {
-            return t;
-        }
+    var t = first_components(finite4(m * padded_texcoord(c, dims)), count);
+    if (projected && count < 4u) {
+        t.w = t[count - 1u];
     }
+    return t;
 }
 
-// The pixel stage's coordinate: with PROJECTED divided by the last counted component (the
-// fourth when the count is 4 or DISABLE), else as interpolated. A zero divisor gives
-// 0 / 0 = 0 and x / 0 the largest finite value of x's sign (no NaN or inf reaches the
-// sampler).
-fn projected_texcoord(c: vec4<f32>, count: u32, projected: bool) -> vec4<f32> {
+// The pixel stage's coordinate: with PROJECTED divided by w, else as interpolated. A zero
+// w sends each non-zero component to the largest finite value of its sign (0 stays 0), so
+// no NaN or inf reaches the sampler.
+fn projected_texcoord(c: vec4<f32>, projected: bool) -> vec4<f32> {
     if (!projected) {
         return c;
     }
-    var q = c.w;
-    switch count {
-        case 1u: {
-            q = c.x;
-        }
-        case 2u: {
-            q = c.y;
-        }
-        case 3u: {
-            q = c.z;
-        }
-        default: {}
-    }
-    if (q == 0.0) {
+    if (c.w == 0.0) {
         return vec4<f32>(sign(c.xyz) * FLT_MAX, 1.0);
     }
-    return vec4<f32>(finite3(c.xyz / q), 1.0);
+    return vec4<f32>(finite3(c.xyz / c.w), 1.0);
 }

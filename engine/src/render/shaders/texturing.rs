@@ -54,34 +54,43 @@ pub fn stage_functions(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..t.stages {
         let manual = t.manual & (1 << s) != 0;
+        let cube = t.cube & (1 << s) != 0;
         let code = u32::from(t.coords[s as usize]);
         let (generate, count, projected) = (code & 7, (code >> 3) & 7, code & 64 != 0);
-        let pad = count != 0 || projected;
         let _ = write!(
             out,
             "
-@group(1) @binding({tb}) var stage{s}_texture: texture_2d<f32>;
+@group(1) @binding({tb}) var stage{s}_texture: {texture_type};
 @group(1) @binding({sb}) var stage{s}_sampler: sampler;
 
 // Stage {s}'s coordinate (generation {generate}, count {count}, projected {projected}).
 fn stage{s}_coords(input: VertexInput, eye: vec3<f32>, n: vec3<f32>) -> vec4<f32> {{
     let p = stage_params[instances[input.instance].stage_offset + {s}u];
-    let c = source_texcoord(input, p.texcoord, {generate}u, {pad}, eye, n);
-    return transformed_texcoord(c, p.transform, {count}u);
+    let c = source_texcoord(input, p.texcoord, {generate}u, eye, n);
+    let dims = source_dims(input, p.texcoord, {generate}u);
+    return transformed_texcoord(c, dims, p.transform, {count}u, {projected});
 }}
 
 // Stage {s}'s texel at `texcoord` ({how}).
 fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
-    let uv = projected_texcoord(texcoord, {count}u, {projected}).xy;
+    let uv = projected_texcoord(texcoord, {projected}).{swizzle};
     let ddx = dpdx(uv);
     let ddy = dpdy(uv);
     let p = stage_params[instances[instance].stage_offset + {s}u];
 {body}}}
 ",
             tb = 2 * s as u32,
+            texture_type = if cube {
+                "texture_cube<f32>"
+            } else {
+                "texture_2d<f32>"
+            },
+            swizzle = if cube { "xyz" } else { "xy" },
             sb = 2 * s as u32 + 1,
             how = if manual {
                 "manual sampler: sampling.wgsl"
+            } else if cube {
+                "a cube map, wgpu's sampler: the direction's face, always clamped"
             } else {
                 "wgpu's sampler; MIPMAPLODBIAS as a 2^bias scale of the footprint"
             },
@@ -100,6 +109,24 @@ fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
                      stage{s}_sampler, uv, ddx * scale, ddy * scale);\n"
                 )
             },
+        );
+    }
+    out
+}
+
+/// `probe_texcoord0` / `probe_texcoord1` for the texture-coordinate probe: the stage's
+/// vertex coordinates, zeros past the layout.
+pub fn texcoord_probes(t: Texturing) -> String {
+    let mut out = String::new();
+    for s in 0..2u8 {
+        let body = if s < t.stages {
+            format!("stage{s}_coords(input, eye, n)")
+        } else {
+            "vec4<f32>(0.0)".to_string()
+        };
+        let _ = write!(
+            out,
+            "\nfn probe_texcoord{s}(input: VertexInput, eye: vec3<f32>, n: vec3<f32>) -> vec4<f32> {{\n    return {body};\n}}\n"
         );
     }
     out

@@ -175,6 +175,7 @@ impl Variant {
                                 manual,
                                 manual_codes,
                                 coords: [0; 8],
+                                cube: 0,
                             },
                             ..base
                         });
@@ -182,20 +183,25 @@ impl Variant {
                 }
             }
         }
-        // every coordinate code (generation x count x projected) on two stages, one
-        // sampled manually, per-vertex and per-pixel
-        let base: Vec<Variant> = Self::all().filter(|v| v.shade == ShadeMode::Gouraud).collect();
+        // every coordinate code (generation x count x projected) on two stages, the second
+        // sampled manually, the first a 2D or a cube texture, per-vertex and per-pixel
+        let base: Vec<Variant> = Self::all()
+            .filter(|v| v.shade == ShadeMode::Gouraud)
+            .collect();
         for code in all_coord_codes() {
-            for b in base.iter().take(2) {
-                let mut t = Texturing {
-                    stages: 2,
-                    bound: 0b11,
-                    manual: 0b10,
-                    coords: [code; 8],
-                    ..Texturing::default()
-                };
-                t.manual_codes[1] = 0x444 | 0x122 << 12;
-                out.push(Variant { texturing: t, ..*b });
+            for b in &base {
+                for cube in [0, 0b01] {
+                    let mut t = Texturing {
+                        stages: 2,
+                        bound: 0b11,
+                        manual: 0b10,
+                        coords: [code; 8],
+                        cube,
+                        ..Texturing::default()
+                    };
+                    t.manual_codes[1] = 0x444 | 0x122 << 12;
+                    out.push(Variant { texturing: t, ..*b });
+                }
             }
         }
         out
@@ -311,7 +317,13 @@ pub fn all_coord_codes() -> Vec<u8> {
                     projected,
                     ..TextureTransform::default()
                 };
-                out.push(StageCoords { generate, transform }.code());
+                out.push(
+                    StageCoords {
+                        generate,
+                        transform,
+                    }
+                    .code(),
+                );
             }
         }
     }

@@ -9,6 +9,16 @@ fn vs_probe(input: VertexInput) -> ProbeOutput {
     return ProbeOutput(probe_position(input), l.color0, probe_color1(input, s, l));
 }
 
+// The texture-coordinate probe: texture stage 0's and 1's coordinates as the vertex stage
+// computes them (before interpolation and the projective divide), zeros past the layout.
+@vertex
+fn vs_probe_texcoords(input: VertexInput) -> ProbeOutput {
+    let s = object_surface(input);
+    let eye = view_position(input.instance, s.position);
+    let n = view_normal(input.instance, s.normal);
+    return ProbeOutput(probe_position(input), probe_texcoord0(input, eye, n), probe_texcoord1(input, eye, n));
+}
+
 #if PER_PIXEL
 // G-buffer passes: two Rgba32Float targets each.
 struct GBufferTargets {
