@@ -189,3 +189,58 @@ pub fn cube_face(d: DVec3) -> Option<(CubeFace, DVec2)> {
         DVec2::new((sc / ma + 1.0) * 0.5, (tc / ma + 1.0) * 0.5),
     ))
 }
+
+/// Texture stages 0 and 1's vertex coordinates of every vertex of `entity`'s mesh in f64
+/// (the texture-coordinate probe's outputs: `Renderer::probe_texcoords`), zeros for a
+/// stage without a texture. `None` without a mesh or camera.
+pub fn texcoord_entity(scene: &crate::Scene, entity: hecs::Entity) -> Option<Vec<[DVec4; 2]>> {
+    let inputs = super::entity_inputs(scene, entity)?;
+    let mesh = scene.world.get::<&crate::Mesh>(entity).ok()?;
+    let textures = scene.world.get::<&crate::Textures>(entity).ok();
+    let states = GenStates {
+        local_viewer: scene.states.local_viewer,
+        normalize_normals: scene.states.normalize_normals,
+    };
+    let stages: Vec<Option<(StageCoords, u32)>> = (0..2)
+        .map(|s| {
+            let t = textures.as_ref()?;
+            t.stages[s]
+                .as_ref()
+                .map(|st| (st.coords, st.texcoord_index))
+        })
+        .collect();
+    Some(
+        inputs
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let mut out = [DVec4::ZERO; 2];
+                for (o, stage) in out.iter_mut().zip(&stages) {
+                    let Some((coords, index)) = stage else {
+                        continue;
+                    };
+                    let (set, dims) = vertex_set(&mesh, i, *index);
+                    *o = vertex_coords(coords, set, dims, v.position, v.normal, states);
+                }
+                out
+            })
+            .collect(),
+    )
+}
+
+/// Set `index` of vertex `i` as the shader reads it (set 0: (u, v, 0, 1); set k: its
+/// components, the rest (0, 0, 1); a missing set (0, 0, 0, 1)) and its component count.
+pub fn vertex_set(mesh: &crate::Mesh, i: usize, index: u32) -> (DVec4, u32) {
+    if index == 0 {
+        let t = mesh.vertices[i].texcoord.as_dvec2();
+        return (DVec4::new(t.x, t.y, 0.0, 1.0), 2);
+    }
+    match mesh.texcoord_sets.get(index as usize - 1) {
+        Some(set) => (
+            set.read(i).as_dvec4(),
+            u32::from(set.components.clamp(1, 4)),
+        ),
+        None => (DVec4::new(0.0, 0.0, 0.0, 1.0), 0),
+    }
+}
