@@ -32,6 +32,11 @@ fn wine_scene() -> Scene {
 /// A D3DFVF_XYZ | TEX1 quad from (x0, y0) to (x1, y1) at depth z, (u, v) = (0, 0) at the
 /// bottom-left vertex and (1, 1) at the top-right one, as Wine's strips.
 fn quad(x0: f32, y0: f32, x1: f32, y1: f32, z: f32) -> Mesh {
+    Mesh::new(quad_data(x0, y0, x1, y1, z))
+}
+
+/// [`quad`]'s mesh data.
+fn quad_data(x0: f32, y0: f32, x1: f32, y1: f32, z: f32) -> MeshData {
     let v = |x: f32, y: f32, u: f32, tv: f32| Vertex {
         texcoord: Vec2::new(u, tv),
         ..Vertex::new(Vec3::new(x, y, z), Vec3::ZERO)
@@ -42,12 +47,7 @@ fn quad(x0: f32, y0: f32, x1: f32, y1: f32, z: f32) -> Mesh {
         v(x1, y0, 1.0, 0.0),
         v(x1, y1, 1.0, 1.0),
     ];
-    Mesh::new(MeshData::new(
-        vertices,
-        engine::mesh::strip_to_list(4),
-        false,
-        false,
-    ))
+    MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false)
 }
 
 /// Mip levels of one ARGB colour each (`0xAARRGGBB`), level 0 `size` square.
@@ -322,4 +322,83 @@ fn test_managed_generate_mipmap_level_one_is_green() {
     ));
     let img = r.render(&scene, 640, 480).unwrap();
     expect_all(&img, "test_managed_generate_mipmap", 0x00ff00);
+}
+
+/// test_mipmap_autogen's cube part: the pattern on all six faces of a 1024 cube (full
+/// chain), the same quad, whose 2D coordinates (s, t) read the cube along (s, t, 0) (the
+/// third coordinate of a two-component set is 0 without a transform): the probes land on
+/// faces +y and +x, which pins the faces' orientation.
+#[test]
+fn test_mipmap_autogen_cube() {
+    let face = || TextureData::from_rgba8(1024, 1024, autogen_pattern()).unwrap();
+    let cube = TextureData::cube(std::array::from_fn(|_| face()), "pixels").unwrap();
+    assert_eq!(
+        (cube.level_count(), cube.shape),
+        (11, engine::texture::TextureShape::Cube)
+    );
+    let img = autogen_render(Texture::new(cube));
+    let want = [
+        0x000000, 0xffffff, 0xffffff, 0xffffff, 0x000000, 0xffffff, 0xffffff, 0x00ff00,
+    ];
+    let points: Vec<_> = AUTOGEN_POINTS
+        .iter()
+        .zip(want)
+        .map(|(&(x, y), c)| (x, y, c))
+        .collect();
+    expect(
+        &img,
+        "test_mipmap_autogen (cube, X8R8G8B8, managed)",
+        &points,
+    );
+}
+
+/// test_cube_wrap: a 128 cube whose face +x is blue left of column 64 and red from it,
+/// faces -x..-z the other way round, read along (1, 1, 1) (a corner: whichever face the
+/// GPU picks, the corner texel is blue) with LINEAR filtering under every address mode:
+/// cube maps always clamp, so the sample is blue (Wine: 0x0000ff, tolerance 1).
+#[test]
+fn test_cube_wrap() {
+    let Some(mut r) = renderer() else { return };
+    let face = |first_blue: bool| {
+        let mut data = Vec::with_capacity(128 * 128 * 4);
+        for _y in 0..128 {
+            for x in 0..128 {
+                let blue = (x < 64) == first_blue;
+                data.extend(if blue {
+                    [0, 0, 255, 255]
+                } else {
+                    [255, 0, 0, 255]
+                });
+            }
+        }
+        TextureData::from_rgba8_levels(128, 128, data, 1).unwrap()
+    };
+    let cube = TextureData::cube(std::array::from_fn(|i| face(i == 0)), "pixels").unwrap();
+    let texture = Texture::new(cube);
+    for mode in engine::TextureAddress::ALL {
+        let mut scene = wine_scene();
+        let mut q = quad_data(-1.0, -1.0, 1.0, 1.0, 0.0);
+        let n = q.vertices.len();
+        q = q
+            .with_texcoord_set(engine::TexcoordSet {
+                components: 3,
+                values: vec![engine::glam::Vec4::new(1.0, 1.0, 1.0, 0.0); n],
+            })
+            .unwrap();
+        let states = SamplerStates {
+            mag_filter: TextureFilter::Linear,
+            min_filter: TextureFilter::Linear,
+            border_color: engine::glam::Vec4::new(0.0, 1.0, 0.0, 1.0),
+            ..SamplerStates::default().with_address(mode)
+        };
+        let mut textures = Textures::single(texture.clone(), states);
+        textures.stages[0].as_mut().unwrap().texcoord_index = 1;
+        scene.world.spawn((Mesh::new(q), textures));
+        let img = r.render(&scene, 64, 48).unwrap();
+        let got = pixel(&img, 32, 24);
+        assert!(
+            scene_tests::color_match(got, 0x0000ff, 1),
+            "test_cube_wrap {mode:?}: 0x{got:06x}, Wine expects 0x0000ff"
+        );
+    }
 }

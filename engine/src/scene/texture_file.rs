@@ -9,12 +9,12 @@ use super::error::SceneError;
 use super::file::ObjectFile;
 use super::locate::{Ctx, Step};
 use crate::sampler::{TextureStage, Textures, MAX_TEXCOORD_SETS, MAX_TEXTURE_STAGES};
-use crate::texture::{load_texture, Texture, TextureLoadOptions};
+use crate::texture::{load_cube_faces, load_texture, Texture, TextureLoadOptions};
 
-/// Textures already loaded by this scene, by (path, mip levels).
+/// Textures already loaded by this scene, by (paths, mip levels): one path, or a cube's six.
 #[derive(Default)]
 pub(super) struct LoadedTextures {
-    by_path: HashMap<(PathBuf, u32), Texture>,
+    by_path: HashMap<(Vec<PathBuf>, u32), Texture>,
 }
 
 /// The `Textures` component of object `i` (`None` without textures).
@@ -72,25 +72,11 @@ pub(super) fn build_textures(
                 format!("{texcoord_index} is past the last texture-coordinate set (7)"),
             ));
         }
-        let path = base.join(&t.path);
-        // one load per file: `a/../b.png` and `b.png` are the same texture
-        let key = (
-            std::fs::canonicalize(&path).unwrap_or_else(|_| path.clone()),
-            t.mip_levels,
-        );
-        let texture = match loaded.by_path.get(&key) {
-            Some(texture) => texture.clone(),
-            None => {
-                let options = TextureLoadOptions {
-                    mip_levels: t.mip_levels,
-                };
-                let data = load_texture(&path, options)
-                    .map_err(|e| err(Some(k), "path", e.to_string()))?;
-                let texture = Texture::new(data);
-                loaded.by_path.insert(key, texture.clone());
-                texture
-            }
-        };
+        let texture =
+            load_stage_texture(t, &base, loaded).map_err(|(field, m)| err(Some(k), field, m))?;
+        if !t.coords().transform.is_finite() {
+            return Err(err(Some(k), "transform", "the matrix is not finite".into()));
+        }
         textures.stages[k] = Some(TextureStage {
             texture,
             sampler,
@@ -99,4 +85,52 @@ pub(super) fn build_textures(
         });
     }
     Ok(Some(textures))
+}
+
+/// The texture of one entry: `path` (an image, or a DDS that may hold a cube) or the six
+/// `faces` of a cube, each file loaded once per scene. Errors: (field, message).
+fn load_stage_texture(
+    t: &super::file::TextureFile,
+    base: &Path,
+    loaded: &mut LoadedTextures,
+) -> Result<Texture, (&'static str, String)> {
+    let options = TextureLoadOptions {
+        mip_levels: t.mip_levels,
+    };
+    let canonical = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+    match (t.path.is_empty(), t.faces.len()) {
+        (false, 0) => {
+            let path = base.join(&t.path);
+            // one load per file: `a/../b.png` and `b.png` are the same texture
+            let key = (vec![canonical(&path)], t.mip_levels);
+            if let Some(texture) = loaded.by_path.get(&key) {
+                return Ok(texture.clone());
+            }
+            let data = load_texture(&path, options).map_err(|e| ("path", e.to_string()))?;
+            let texture = Texture::new(data);
+            loaded.by_path.insert(key, texture.clone());
+            Ok(texture)
+        }
+        (true, 6) => {
+            let paths: Vec<PathBuf> = t.faces.iter().map(|f| base.join(f)).collect();
+            let key = (paths.iter().map(|p| canonical(p)).collect(), t.mip_levels);
+            if let Some(texture) = loaded.by_path.get(&key) {
+                return Ok(texture.clone());
+            }
+            let refs: [&Path; 6] = std::array::from_fn(|i| paths[i].as_path());
+            let data = load_cube_faces(&refs, options).map_err(|e| ("faces", e.to_string()))?;
+            let texture = Texture::new(data);
+            loaded.by_path.insert(key, texture.clone());
+            Ok(texture)
+        }
+        (true, 0) => Err((
+            "path",
+            "give a file (`path`) or a cube's six `faces`".into(),
+        )),
+        (false, _) => Err(("faces", "give `path` or `faces`, not both".into())),
+        (true, n) => Err((
+            "faces",
+            format!("{n} faces, but a cube has 6 (+x, -x, +y, -y, +z, -z)"),
+        )),
+    }
 }

@@ -43,7 +43,10 @@
 //! the rest of the asked-for chain box-filtered ([`super::mips`]); a BC file with one level
 //! keeps one (BC blocks are not re-encoded).
 //!
-//! Not loaded (errors naming the file): cube maps and volume textures, the DX10 header
+//! Cube maps (`DDSCAPS2_CUBEMAP` with all six faces) load as cube textures: the file stores
+//! face after face (+x, -x, +y, -y, +z, -z), each with its mips.
+//!
+//! Not loaded (errors naming the file): cube maps missing faces, volume textures, the DX10 header
 //! (DXGI formats) and any other pixel format. Sizes are checked against the limits
 //! before anything is allocated, and every level's bytes before it is read: no byte
 //! sequence makes this module panic.
@@ -233,7 +236,6 @@ pub(crate) fn load_dds(
 ) -> Result<TextureData, TextureError> {
     let err = |message: String| TextureError::new(source, message);
     let (header, pixel_format) = read_header(bytes, source)?;
-    check_2d(&header, source)?;
     let known = classify(&pixel_format).map_err(err)?;
     let format = known.texel_format();
     let (width, height) = (header.width, header.height);
@@ -253,7 +255,61 @@ pub(crate) fn load_dds(
         stored.min(wanted)
     };
     check_size(source, width, height, format, kept)?;
-    let spans = level_spans(bytes.len(), width, height, stored, known).map_err(err)?;
+    let faces = face_count(&header, source)?;
+    if faces == 6 {
+        let face_bytes: u64 = (0..kept)
+            .map(|i| format.level_bytes((width >> i).max(1), (height >> i).max(1)))
+            .sum();
+        if 6 * face_bytes > super::MAX_TEXTURE_BYTES {
+            return Err(err(format!(
+                "a cube of {} bytes exceeds the texture budget of {} (MAX_TEXTURE_BYTES)",
+                6 * face_bytes,
+                super::MAX_TEXTURE_BYTES
+            )));
+        }
+        if width != height {
+            return Err(err(format!(
+                "a cube map's faces are square, not {width}x{height}"
+            )));
+        }
+    }
+    let name = format!("DDS {}", known.name);
+    let mut start = DATA_START as u64;
+    let mut textures = Vec::with_capacity(faces);
+    for face in 0..faces {
+        let spans =
+            level_spans(bytes.len(), start, (width, height), stored, known).map_err(|m| {
+                err(if faces == 6 {
+                    format!("cube face {face}: {m}")
+                } else {
+                    m
+                })
+            })?;
+        start = spans.last().map_or(start, |s| s.1 as u64);
+        let levels = face_levels(bytes, &spans, (width, height), kept, known);
+        textures.push(TextureData::from_levels(
+            format,
+            levels,
+            source,
+            name.clone(),
+        )?);
+    }
+    match <[TextureData; 6]>::try_from(textures) {
+        Ok(six) => TextureData::cube(six, source),
+        Err(mut one) => one.pop().ok_or_else(|| err("no image".into())),
+    }
+}
+
+/// The levels of one image (a 2D texture or one cube face) from its stored spans, `kept`
+/// of them (a chain generated from level 0 when the file stores one level).
+fn face_levels(
+    bytes: &[u8],
+    spans: &[(usize, usize)],
+    (width, height): (u32, u32),
+    kept: u32,
+    known: &Known,
+) -> Vec<MipLevel> {
+    let format = known.texel_format();
     let mut levels = Vec::with_capacity(kept as usize);
     let (mut w, mut h) = (width, height);
     for &(start, end) in spans.iter().take(kept as usize) {
@@ -270,7 +326,7 @@ pub(crate) fn load_dds(
             levels = generate_chain(format, level0, kept);
         }
     }
-    TextureData::from_levels(format, levels, source, format!("DDS {}", known.name))
+    levels
 }
 
 /// A little-endian u32 at `at` (0 past the end).
@@ -305,14 +361,9 @@ fn read_header(bytes: &[u8], source: &str) -> Result<(Header, PixelFormat), Text
     Ok((header, pixel_format))
 }
 
-/// Refuses cube maps and volume textures.
-fn check_2d(header: &Header, source: &str) -> Result<(), TextureError> {
-    if header.caps2.contains(Caps2::CUBEMAP) {
-        return Err(TextureError::new(
-            source,
-            "not a 2D texture: a cube map (cube maps arrive with part 2)",
-        ));
-    }
+/// Images the file stores: 1 for a 2D texture, 6 for a cube map with all six faces;
+/// volume textures and cube maps missing faces are refused.
+fn face_count(header: &Header, source: &str) -> Result<usize, TextureError> {
     let depth = header.depth.unwrap_or(1);
     if header.caps2.contains(Caps2::VOLUME) || depth > 1 {
         return Err(TextureError::new(
@@ -320,7 +371,25 @@ fn check_2d(header: &Header, source: &str) -> Result<(), TextureError> {
             format!("not a 2D texture: a volume texture (depth {depth}), which is not supported"),
         ));
     }
-    Ok(())
+    if !header.caps2.contains(Caps2::CUBEMAP) {
+        return Ok(1);
+    }
+    let all = Caps2::CUBEMAP_POSITIVEX
+        | Caps2::CUBEMAP_NEGATIVEX
+        | Caps2::CUBEMAP_POSITIVEY
+        | Caps2::CUBEMAP_NEGATIVEY
+        | Caps2::CUBEMAP_POSITIVEZ
+        | Caps2::CUBEMAP_NEGATIVEZ;
+    if !header.caps2.contains(all) {
+        return Err(TextureError::new(
+            source,
+            format!(
+                "a cube map without all six faces (caps2 {:#x}): D3D9 cube textures have six",
+                header.caps2.bits()
+            ),
+        ));
+    }
+    Ok(6)
 }
 
 /// The supported format `pf` describes, or what the unsupported format is.
@@ -375,13 +444,13 @@ fn fourcc_text(code: u32) -> String {
 /// The byte range of each of the `stored` levels, or which one the file cuts short.
 fn level_spans(
     len: usize,
-    width: u32,
-    height: u32,
+    start: u64,
+    (width, height): (u32, u32),
     stored: u32,
     known: &Known,
 ) -> Result<Vec<(usize, usize)>, String> {
     let mut spans = Vec::with_capacity(stored as usize);
-    let (mut w, mut h, mut at) = (width, height, DATA_START as u64);
+    let (mut w, mut h, mut at) = (width, height, start);
     for i in 0..stored {
         let need = known.file_level_bytes(w, h);
         let have = (len as u64).saturating_sub(at);

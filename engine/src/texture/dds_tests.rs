@@ -365,9 +365,16 @@ fn bad_headers_are_named() {
         m.contains("RGB") && m.contains("32 bits") && m.contains("r 0x3ff00000"),
         "{m}"
     );
-    let mut cube = dds(4, 4, 0, fourcc(b"DXT1"), &[0; 48]);
-    set_word(&mut cube, 112, 0xfe00);
-    assert!(error(&cube).contains("not a 2D texture: a cube map (cube maps arrive with part 2)"));
+    let mut cube = dds(4, 4, 0, fourcc(b"DXT1"), &(0..48).collect::<Vec<u8>>());
+    set_word(&mut cube, 112, 0xfe00); // CUBEMAP and all six faces: face f is bytes 8f..8f+8
+    let t = load(&cube, 0);
+    assert_eq!(
+        (t.shape, t.levels[0].data[8..16].to_vec()),
+        (crate::texture::TextureShape::Cube, (8..16).collect())
+    );
+    assert!(error(&cube[..cube.len() - 1]).contains("cube face 5: truncated"));
+    set_word(&mut cube, 112, 0x1e00); // -z missing
+    assert!(error(&cube).contains("without all six faces"));
     let mut volume = dds(4, 4, 0, fourcc(b"DXT1"), &[0; 16]);
     set_word(&mut volume, 112, 0x20_0000);
     assert!(error(&volume).contains("volume texture"));
