@@ -15,8 +15,12 @@ assets/textures/wood.png        64x64 planks (game boats)
 assets/textures/rock.png        64x64 speckled grey stone (game rocks)
 assets/textures/stone.png       64x64 dressed stone blocks (game breakwaters)
 assets/textures/lighthouse.png  64x64 red and white bands (game lighthouse)
+assets/textures/sky_{px,nx,py,ny,pz,nz}.png  64x64 faces of a night-sky cube map in D3D9's
+                                face order and orientation (+x, -x, +y, -y, +z, -z): stars
+                                above the horizon, a warm glow low towards +z (the
+                                lighthouse), dark sea below (environment maps)
 """
-import random, struct, zlib
+import math, random, struct, zlib
 
 
 def png(path, w, h, rgba):
@@ -144,6 +148,44 @@ def lighthouse():
     return image(64, 64, f)
 
 
+# D3D9's cube faces: the direction of face coordinates (s, t) in [-1, 1], row t = -1 at the
+# top (the inverse of the face-selection table in engine/src/texture/cube.rs).
+CUBE_FACES = [
+    ("px", lambda s, t: (1.0, -t, -s)),
+    ("nx", lambda s, t: (-1.0, -t, s)),
+    ("py", lambda s, t: (s, 1.0, t)),
+    ("ny", lambda s, t: (s, -1.0, -t)),
+    ("pz", lambda s, t: (s, -t, 1.0)),
+    ("nz", lambda s, t: (-s, -t, -1.0)),
+]
+
+
+def night_sky(rng, d):
+    x, y, z = d
+    n = math.sqrt(x * x + y * y + z * z)
+    x, y, z = x / n, y / n, z / n
+    if y < 0.0:
+        return 4, 12, 26  # the sea below the horizon
+    base = [10 + 20 * (1 - y) ** 4, 16 + 26 * (1 - y) ** 4, 40 + 40 * (1 - y) ** 4]
+    g = (0.28, 0.08, 0.96)  # the lighthouse glow, low over the sea
+    c = max(0.0, x * g[0] + y * g[1] + z * g[2])
+    glow = math.exp(-(1.0 - c) / 0.02)
+    base = [base[0] + 230 * glow, base[1] + 170 * glow, base[2] + 90 * glow]
+    if y > 0.08 and rng.random() < 0.025:
+        b = rng.randint(140, 255)
+        base = [b, b, min(255, b + 20)]
+    return base
+
+
+def sky_faces(rng, out, size=64):
+    for name, direction in CUBE_FACES:
+        def f(px, py):
+            s = (px + 0.5) / size * 2 - 1
+            t = (py + 0.5) / size * 2 - 1
+            return night_sky(rng, direction(s, t))
+        png(out + "sky_" + name + ".png", size, size, image(size, size, f))
+
+
 def main():
     rng = random.Random(20261215)
     out = "assets/textures/"
@@ -155,6 +197,7 @@ def main():
     png(out + "rock.png", 64, 64, rock(rng))
     png(out + "stone.png", 64, 64, stone(rng))
     png(out + "lighthouse.png", 64, 64, lighthouse())
+    sky_faces(rng, out)
 
 
 if __name__ == "__main__":

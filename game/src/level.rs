@@ -105,6 +105,8 @@ struct LevelTextures {
     stone: Textures,
     tower: Textures,
     wood: Textures,
+    /// The night-sky cube map along the reflection vector: the sea's environment map.
+    sky: Textures,
 }
 
 impl LevelTextures {
@@ -118,7 +120,23 @@ impl LevelTextures {
                 SamplerStates::trilinear(),
             ))
         };
+        let faces = ["px", "nx", "py", "ny", "pz", "nz"]
+            .map(|f| assets.join("textures").join(format!("sky_{f}.png")));
+        let cube = engine::texture::load_cube_faces(
+            &faces.each_ref().map(|p| p.as_path()),
+            TextureLoadOptions::default(),
+        )
+        .map_err(|e| e.to_string())?;
+        let mut sky = Textures::single(Texture::new(cube), SamplerStates::trilinear());
+        sky.set_coords(
+            0,
+            engine::StageCoords {
+                generate: engine::TexCoordGen::CameraSpaceReflectionVector,
+                ..Default::default()
+            },
+        );
         Ok(Self {
+            sky,
             rock: load("rock.png")?,
             stone: load("stone.png")?,
             tower: load("lighthouse.png")?,
@@ -227,6 +245,7 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         temporal_damping: 0.0,
         ..Default::default()
     });
+    let textures = LevelTextures::load(assets)?;
     let water = scene.world.spawn((
         Mesh::new(primitives::water_grid(80, SEA * 2.0)),
         ShaderProgram::WATER,
@@ -235,8 +254,19 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         material([0.08, 0.2, 0.32], 0.9, 60.0),
         Transform::default(),
     ));
+    if number == 1 {
+        // the open sea mirrors the night sky (stars, the lighthouse glow): its lit colour,
+        // raised by an emissive term, modulates the sky along the reflection vector
+        let sea = Material {
+            emissive: Vec4::new(0.3, 0.35, 0.4, 1.0),
+            ..material([0.08, 0.2, 0.32], 0.9, 60.0)
+        };
+        scene
+            .world
+            .insert(water, (textures.sky.clone(), sea))
+            .map_err(|e| e.to_string())?;
+    }
     // the lighthouse: an island, a tower and a lamp room
-    let textures = LevelTextures::load(assets)?;
     let rock = Mesh::new(primitives::uv_sphere(1.0, 8, 14));
     let cube = Mesh::new(primitives::cube(1.0));
     scene.world.spawn((
