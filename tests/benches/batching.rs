@@ -117,7 +117,8 @@ fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
                 stage_offset: 0,
                 texcoord_base: 0,
                 texcoord_sets: 0,
-                _pad: [0; 3],
+                texcoord_dims: 2,
+                _pad: [0; 2],
             });
         }
         std::hint::black_box(&out);

@@ -127,7 +127,7 @@ fn generated_and_transformed_coordinates_match_f64_per_vertex() {
         for count in COUNTS {
             for projected in [false, true] {
                 case += 1;
-                let states = (case % 2 == 0, case % 3 == 0);
+                let states = (case.is_multiple_of(2), case.is_multiple_of(3));
                 let transform = TextureTransform {
                     matrix: rng.matrix(),
                     count,
