@@ -26,6 +26,18 @@ const UV_RELATIVE_ERROR: f64 = 1.0 / 65536.0;
 /// lavapipe's LOD tolerance in levels.
 const LOD_TOLERANCE: f64 = 0.09;
 
+/// Whether the f64 raster covers every texture stage of `scene`: 2D textures read through
+/// their set as stored (generated or transformed coordinates and cube maps are checked per
+/// vertex and per sample instead: tests/texcoord_reference.rs, tests/wine_texcoords.rs).
+pub fn raster_covers(scene: &Scene) -> bool {
+    scene.world.query::<&Textures>().iter().all(|t| {
+        t.stages.iter().flatten().all(|s| {
+            s.coords == engine::StageCoords::default()
+                && s.texture.shape == engine::texture::TextureShape::Flat
+        })
+    })
+}
+
 /// Stage 0 of one entity, ready to sample.
 pub struct StageRef {
     texture: TextureData,

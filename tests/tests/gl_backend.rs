@@ -29,7 +29,11 @@ fn gl_backend_matches_the_goldens() {
         let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
         let image = r.render(&loaded.scene, w, h).unwrap();
         let path = root().join("tests/golden").join(format!("{stem}.png"));
-        let tol = Tolerance::with_outlier_fraction(2, 0.001, w, h);
+        // GL filters a cube map per face (wgpu's GL backend leaves seamless cube filtering
+        // off), Vulkan across face edges: pixels on the seams may differ
+        let cube_seams = stem == "env_map";
+        let outliers = if cube_seams { 0.005 } else { 0.001 };
+        let tol = Tolerance::with_outlier_fraction(2, outliers, w, h);
         // compare only: never rewrite Vulkan's goldens from the GL path
         match golden::compare(&image, &path, tol, false) {
             Ok(report) => println!("GL {report}"),

@@ -198,6 +198,14 @@ fn per_pixel_images_match_the_cpu_raster() {
         if loaded.scene.states.shade_mode != engine::ShadeMode::Gouraud {
             continue;
         }
+        if !scene_tests::raster_texture::raster_covers(&loaded.scene) {
+            // generated coordinates and cube maps: per vertex in texcoord_reference.rs
+            println!(
+                "{:<24} not rastered (generated coordinates or a cube map)",
+                file.display()
+            );
+            continue;
+        }
         let scene = per_pixel(loaded.scene);
         let (w, h) = loaded.size.unwrap_or((320, 240));
         let img = r.render(&scene, w, h).unwrap();

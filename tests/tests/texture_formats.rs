@@ -207,7 +207,8 @@ fn stages_read_the_texture_coordinate_set_they_name() {
     for (index, want) in [
         (1u32, sets[0]),
         (2, sets[1]),
-        (5, Vec4::new(0.0, 0.0, 0.0, 1.0)),
+        // a set the mesh lacks: nothing, w included (no transform: D3D9 fills no w)
+        (5, Vec4::ZERO),
     ] {
         let mut scene = load_scene_str("(states: (lighting: false, cull_mode: None))", "sets.ron")
             .unwrap()
@@ -218,7 +219,9 @@ fn stages_read_the_texture_coordinate_set_they_name() {
         textures.stages[0].as_mut().unwrap().texcoord_index = index;
         scene.world.spawn((mesh.clone(), textures));
         let g = r.gbuffer(&scene, n, n).unwrap();
-        let want2 = Vec4::new(want.x, want.y, 0.0, 1.0);
+        // without a transform the components a two-component set lacks read 0, w included
+        // (Wine's test_texture_transform_flags, DISABLE)
+        let want2 = Vec4::new(want.x, want.y, 0.0, 0.0);
         for i in 0..(n * n) as usize {
             assert_eq!(
                 g.texcoord[0][i],
@@ -226,7 +229,7 @@ fn stages_read_the_texture_coordinate_set_they_name() {
                 "set {index}"
             );
             // stage 1 reads its own set 1
-            assert_eq!(g.texcoord[1][i], Vec4::new(sets[0].x, sets[0].y, 0.0, 1.0));
+            assert_eq!(g.texcoord[1][i], Vec4::new(sets[0].x, sets[0].y, 0.0, 0.0));
             assert!(
                 (g.sample[1][i] - Vec4::new(90.0, 160.0, 230.0, 255.0) / 255.0)
                     .abs()

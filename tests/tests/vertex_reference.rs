@@ -134,6 +134,14 @@ fn eight_bit_images_match_the_cpu_raster_of_the_reference() {
         if loaded.scene.states.shade_mode != engine::ShadeMode::Gouraud {
             continue;
         }
+        if !scene_tests::raster_texture::raster_covers(&loaded.scene) {
+            // generated coordinates and cube maps: per vertex in texcoord_reference.rs
+            println!(
+                "{:<24} not rastered (generated coordinates or a cube map)",
+                file.display()
+            );
+            continue;
+        }
         let (w, h) = loaded.size.unwrap_or((320, 240));
         let img = r.render(&loaded.scene, w, h).unwrap();
         let d = scene_tests::raster::compare_with_reference(&loaded.scene, &img);
