@@ -49,10 +49,12 @@ pub struct Camera {
 
 impl Camera {
     /// The active camera of `world`: the `Camera` entity with the lowest id (what frames
-    /// render from), if any.
+    /// render from), if any; cameras with a [`crate::RenderTarget`] draw into their target
+    /// instead and are never the active one.
     pub fn active(world: &hecs::World) -> Option<Camera> {
         world
             .query::<(hecs::Entity, &Camera)>()
+            .without::<&crate::RenderTarget>()
             .iter()
             .min_by_key(|(e, _)| e.id())
             .map(|(_, c)| *c)

@@ -27,6 +27,7 @@ pub mod program_library;
 pub mod reference;
 pub mod render;
 pub mod render_states;
+pub mod render_target;
 pub mod sampler;
 pub mod scene;
 pub mod shader_program;
@@ -45,6 +46,7 @@ pub use mesh::{Mesh, MeshData, TexcoordSet, TexcoordSetError, Vertex};
 pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
+pub use render_target::RenderTarget;
 pub use sampler::{SamplerStates, TextureAddress, TextureFilter, TextureStage, Textures};
 pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,

@@ -14,6 +14,7 @@ use crate::render::limits::{check_target_memory, ErrorScopes, TargetKind};
 use crate::render::passes::main::{main_graph, main_targets, MainFrame};
 use crate::render::passes::present::PresentPass;
 use crate::render::passes::readback::{Readback, ReadbackBuffer, ReadbackPool};
+use crate::render::passes::targets::{target_passes, ViewSlot};
 use crate::render::resources::gpu::GpuContext;
 use crate::render::resources::mesh_cache::MeshCache;
 use crate::render::resources::targets::TargetPool;
@@ -25,8 +26,10 @@ use crate::scene::Scene;
 /// What the last frame did.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FrameStats {
-    /// Draw calls recorded.
+    /// Draw calls recorded (the main view's).
     pub draws: usize,
+    /// Render-target views drawn before the main view (targets something sampled).
+    pub target_views: usize,
     /// Lights uploaded.
     pub lights: usize,
     /// Instances (entities drawn, after frustum culling).
@@ -68,6 +71,8 @@ pub struct Renderer {
     overlay_pass: Option<OverlayPass>,
     present_pass: PresentPass,
     last: Option<PreparedFrame>,
+    /// Render targets' views (`passes::targets`), one slot per target view of a frame.
+    pub(crate) views: Vec<ViewSlot>,
     pub(crate) keep_graph_dump: bool,
     pub(crate) graph_dump: Option<String>,
 }
@@ -102,6 +107,7 @@ impl Renderer {
             overlay_pass: None,
             present_pass: PresentPass::default(),
             last: None,
+            views: Vec::new(),
             keep_graph_dump: false,
             graph_dump: None,
         }
@@ -267,6 +273,15 @@ impl Renderer {
         let mut frame = std::mem::take(&mut self.frame_scratch);
         extract_into(scene, width, height, true, &mut frame)?;
         self.stats.extract_seconds = t0.elapsed().as_secs_f64();
+        self.stats.target_views = 0;
+        // render targets the main view samples: their views first (own bindings, batcher)
+        let targets = match self.prepare_targets(scene, &frame) {
+            Ok(t) => t,
+            Err(e) => {
+                self.frame_scratch = frame;
+                return Err(e);
+            }
+        };
         let prepared = self.prepare(scene, &frame, &[PassKind::Main], |k| k, None);
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
         let light_count = frame.lights.len();
@@ -281,6 +296,7 @@ impl Renderer {
         let overlay = self.prepare_overlay(request.overlay, width, height)?;
         let mut present_error = None;
         let mut graph = RenderGraph::new();
+        let sampled_targets = target_passes(&mut graph, &self.textures, &targets);
         let outputs = main_graph(
             &mut graph,
             MainFrame {
@@ -295,6 +311,7 @@ impl Renderer {
                     .present
                     .map(|(view, format)| (view, format, &mut self.present_pass)),
                 present_error: &mut present_error,
+                sampled_targets,
             },
         );
         if self.keep_graph_dump {

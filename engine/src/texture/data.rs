@@ -131,6 +131,9 @@ pub struct TextureData {
     pub format: TexelFormat,
     /// 2D or cube.
     pub shape: TextureShape,
+    /// A render target ([`crate::RenderTarget`]): a camera draws its one level on the GPU
+    /// each frame; its CPU level holds zeros (what it shows before the first frame).
+    pub render_target: bool,
     /// The levels, most detailed first (at least one).
     pub levels: Vec<MipLevel>,
     /// Where it came from: a file path or `pixels` (for errors and labels).
@@ -167,6 +170,7 @@ impl TextureData {
             id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
             format,
             shape,
+            render_target: false,
             levels,
             source,
             source_format: source_format.into(),
@@ -188,10 +192,27 @@ impl TextureData {
             id: NEXT_TEXTURE_ID.fetch_add(1, Ordering::Relaxed),
             format: self.format,
             shape: self.shape,
+            render_target: self.render_target,
             levels: self.levels[lod..].to_vec(),
             source: self.source.clone(),
             source_format: self.source_format.clone(),
         }
+    }
+
+    /// A `width x height` RGBA8 render target's texture: one level, zeros until a camera
+    /// draws it ([`crate::RenderTarget`]). Errors: an empty size, a side over
+    /// [`MAX_TEXTURE_SIDE`] or more than [`MAX_TEXTURE_BYTES`] (checked before allocating).
+    pub fn render_target(width: u32, height: u32) -> Result<Self, TextureError> {
+        let format = TexelFormat::Rgba8Unorm;
+        check_size("render target", width, height, format, 1)?;
+        let level = MipLevel {
+            width,
+            height,
+            data: vec![0; format.level_bytes(width, height) as usize],
+        };
+        let mut t = Self::from_levels(format, vec![level], "render target", "render target")?;
+        t.render_target = true;
+        Ok(t)
     }
 
     /// A process-unique id, used to cache the GPU upload of shared textures.

@@ -283,6 +283,18 @@ pub fn extract_into(
     out: &mut ExtractedFrame,
 ) -> Result<(), RenderError> {
     let camera = Camera::active(&scene.world).ok_or(RenderError::NoCamera)?;
+    extract_view_into(scene, &camera, (width, height), pixel_center_fixup, out)
+}
+
+/// [`extract_into`] as seen from `camera` (a render target's view) at `width x height`.
+pub fn extract_view_into(
+    scene: &Scene,
+    camera: &Camera,
+    (width, height): (u32, u32),
+    pixel_center_fixup: bool,
+    out: &mut ExtractedFrame,
+) -> Result<(), RenderError> {
+    let camera = *camera;
     crate::scene::Time::check_seconds(scene.time.seconds)?;
     let view64 = camera.view_from_world_f64();
     let origin = render_origin(&camera);

@@ -27,6 +27,8 @@ pub(crate) struct MainFrame<'a, 'e> {
         &'a mut PresentPass,
     )>,
     pub(crate) present_error: &'e mut Option<RenderError>,
+    /// The render targets the main view samples (their passes run first).
+    pub(crate) sampled_targets: Vec<TextureHandle>,
 }
 
 /// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
@@ -34,6 +36,9 @@ pub(crate) struct MainFrame<'a, 'e> {
 pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) -> Vec<Resource> {
     let [color, depth] = main_targets(f.width, f.height).map(|d| graph.create_texture(d));
     let mut main = graph.add_pass("main");
+    for &t in &f.sampled_targets {
+        main.read(t);
+    }
     let color = main.write(color);
     let depth = main.write(depth);
     let (clear, prepared) = (f.clear, f.prepared);
@@ -82,7 +87,7 @@ pub(crate) fn main_targets(width: u32, height: u32) -> [TargetDesc; 2] {
 }
 
 /// The clear colour of the main pass.
-fn clear_color(c: Vec4) -> wgpu::Color {
+pub(crate) fn clear_color(c: Vec4) -> wgpu::Color {
     wgpu::Color {
         r: c.x as f64,
         g: c.y as f64,

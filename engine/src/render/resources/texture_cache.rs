@@ -116,7 +116,7 @@ impl TextureCache {
             queue,
             wgpu::TextureFormat::Rgba8Unorm,
             &[white],
-            (1, "unbound stage"),
+            (1, "unbound stage", false),
         )
         .create_view(&wgpu::TextureViewDescriptor::default());
         Self {
@@ -251,6 +251,22 @@ impl TextureCache {
         Ok(group)
     }
 
+    /// Makes a render target's texture resident (uploaded with its zeros on first use).
+    pub fn ensure_target(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        texture: &Arc<TextureData>,
+    ) -> Result<(), RenderError> {
+        self.ensure(device, queue, texture, 0)
+    }
+
+    /// A resident texture and its full view (a render target's: what its view draws into).
+    pub fn gpu_texture(&self, id: u64) -> Option<(&wgpu::Texture, &wgpu::TextureView)> {
+        let t = self.textures.get(&id)?;
+        Some((&t.texture, t.views.get(&0)?))
+    }
+
     /// Makes `texture` resident with a view from level `lod` on.
     fn ensure(
         &mut self,
@@ -277,7 +293,14 @@ impl TextureCache {
         }
         let (format, levels) = gpu_levels(texture, self.caps, self.force_cpu_decode)?;
         let faces = texture.shape.faces();
-        let gpu_texture = upload(device, queue, format, &levels, (faces, &texture.source));
+        let target = texture.render_target;
+        let gpu_texture = upload(
+            device,
+            queue,
+            format,
+            &levels,
+            (faces, &texture.source, target),
+        );
         let mut views = FxHashMap::default();
         views.insert(lod, view_from(&gpu_texture, lod));
         self.textures.insert(
@@ -354,14 +377,19 @@ fn view_from(texture: &wgpu::Texture, lod: u32) -> wgpu::TextureView {
 }
 
 /// Creates a texture with `levels` of `faces` images each (1, or 6 for a cube: array
-/// layers in D3D9's face order) and uploads them.
+/// layers in D3D9's face order) and uploads them; a render target can also be drawn.
 fn upload(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     format: wgpu::TextureFormat,
     levels: &[MipLevel],
-    (faces, label): (u32, &str),
+    (faces, label, render_target): (u32, &str, bool),
 ) -> wgpu::Texture {
+    let attachment = if render_target {
+        wgpu::TextureUsages::RENDER_ATTACHMENT
+    } else {
+        wgpu::TextureUsages::empty()
+    };
     let (w, h) = (levels[0].width, levels[0].height);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
@@ -374,7 +402,7 @@ fn upload(
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | attachment,
         view_formats: &[],
     });
     let (bw, bh) = format.block_dimensions();

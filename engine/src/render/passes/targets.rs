@@ -1,0 +1,158 @@
+//! Render targets' views ([`crate::RenderTarget`]): which target cameras a frame needs (a
+//! stage of something the main view draws samples their texture), each view extracted from
+//! its camera and prepared with its own frame bindings and batcher (both views' data live
+//! in one submit), and the graph pass that draws it into the target's texture, which the
+//! main pass then reads (the graph orders them by that read).
+
+use glam::Vec4;
+use rustc_hash::FxHashSet;
+
+use crate::camera::Camera;
+use crate::error::RenderError;
+use crate::render::frame::batch::Batcher;
+use crate::render::frame::bindings::FrameBindings;
+use crate::render::frame::extract::{extract_view_into, ExtractedFrame};
+use crate::render::frame::prepared::PreparedFrame;
+use crate::render::graph::{RenderGraph, TextureHandle};
+use crate::render::passes::main::{begin_pass, clear_color};
+use crate::render::renderer::Renderer;
+use crate::render::resources::targets::TargetDesc;
+use crate::render::resources::texture_cache::TextureCache;
+use crate::render::shaders::pipelines::{PassKind, DEPTH_FORMAT};
+use crate::render_target::RenderTarget;
+use crate::scene::Scene;
+
+/// One target view, prepared.
+pub(crate) struct PreparedTarget {
+    /// The target texture's id.
+    texture: u64,
+    width: u32,
+    height: u32,
+    clear: Vec4,
+    prepared: PreparedFrame,
+}
+
+/// What one target view keeps across frames: its frame bindings and group-0 bind group,
+/// its batcher (per-entity data and instance slots are per view) and extraction scratch.
+#[derive(Default)]
+pub(crate) struct ViewSlot {
+    bindings: Option<FrameBindings>,
+    bind_group: Option<wgpu::BindGroup>,
+    batcher: Batcher,
+    frame: ExtractedFrame,
+}
+
+impl Renderer {
+    /// Prepares the view of every target camera whose texture `main` samples (entity
+    /// order); the others cost nothing.
+    pub(crate) fn prepare_targets(
+        &mut self,
+        scene: &Scene,
+        main: &ExtractedFrame,
+    ) -> Result<Vec<PreparedTarget>, RenderError> {
+        let sampled: FxHashSet<u64> = main
+            .texture_sets
+            .iter()
+            .flat_map(|s| s.stages.iter())
+            .filter(|st| st.texture.render_target)
+            .map(|st| st.texture.id())
+            .collect();
+        if sampled.is_empty() {
+            return Ok(Vec::new());
+        }
+        let mut cameras: Vec<(hecs::Entity, Camera, RenderTarget)> = scene
+            .world
+            .query::<(hecs::Entity, &Camera, &RenderTarget)>()
+            .iter()
+            .filter(|(_, _, t)| sampled.contains(&t.texture().id()))
+            .map(|(e, c, t)| (e, *c, t.clone()))
+            .collect();
+        cameras.sort_by_key(|(e, _, _)| e.id());
+        let mut out = Vec::with_capacity(cameras.len());
+        for (k, (_, camera, target)) in cameras.iter().enumerate() {
+            if self.views.len() <= k {
+                self.views.push(ViewSlot::default());
+            }
+            let mut slot = std::mem::take(&mut self.views[k]);
+            let result = self.prepare_view(scene, camera, target, &mut slot);
+            self.views[k] = slot;
+            out.push(result?);
+        }
+        self.stats.target_views = out.len();
+        Ok(out)
+    }
+
+    /// Extracts and prepares one target view with `slot`'s bindings and batcher.
+    fn prepare_view(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        target: &RenderTarget,
+        slot: &mut ViewSlot,
+    ) -> Result<PreparedTarget, RenderError> {
+        let data = target.texture().data();
+        self.textures
+            .ensure_target(&self.gpu.device, &self.gpu.queue, data)?;
+        let size = (data.width(), data.height());
+        extract_view_into(scene, camera, size, true, &mut slot.frame)?;
+        // what samples this target is not drawn into it
+        let (sets, id) = (&slot.frame.texture_sets, data.id());
+        slot.frame.objects.retain(|o| {
+            !sets[o.texture_set as usize]
+                .stages
+                .iter()
+                .any(|s| s.texture.id() == id)
+        });
+        let bindings = slot
+            .bindings
+            .get_or_insert_with(|| FrameBindings::new(&self.gpu.device));
+        std::mem::swap(&mut self.bindings, bindings);
+        std::mem::swap(&mut self.bind_group, &mut slot.bind_group);
+        std::mem::swap(&mut self.batcher, &mut slot.batcher);
+        let prepared = self.prepare(scene, &slot.frame, &[PassKind::Main], |k| k, None);
+        if let Some(bindings) = slot.bindings.as_mut() {
+            std::mem::swap(&mut self.bindings, bindings);
+        }
+        std::mem::swap(&mut self.bind_group, &mut slot.bind_group);
+        std::mem::swap(&mut self.batcher, &mut slot.batcher);
+        Ok(PreparedTarget {
+            texture: id,
+            width: size.0,
+            height: size.1,
+            clear: target.clear_color.clamp(Vec4::ZERO, Vec4::ONE),
+            prepared: prepared?,
+        })
+    }
+}
+
+/// Declares one pass per prepared target view drawing into the target's texture (an
+/// imported graph resource); returns the written versions, for the main pass to read.
+pub(crate) fn target_passes<'a>(
+    graph: &mut RenderGraph<'a>,
+    textures: &'a TextureCache,
+    targets: &'a [PreparedTarget],
+) -> Vec<TextureHandle> {
+    let mut out = Vec::with_capacity(targets.len());
+    for t in targets {
+        let Some((texture, view)) = textures.gpu_texture(t.texture) else {
+            continue;
+        };
+        let color = graph.import_texture("render target", Some(texture), view);
+        let depth = graph.create_texture(TargetDesc::new(
+            "target depth",
+            t.width,
+            t.height,
+            DEPTH_FORMAT,
+        ));
+        let mut p = graph.add_pass("render target");
+        let color = p.write(color);
+        let depth = p.write(depth);
+        p.record(move |ctx| {
+            let clear = clear_color(t.clear);
+            let mut pass = begin_pass(ctx, "render target", &[color], Some(depth), clear);
+            t.prepared.record(&mut pass, 0, true);
+        });
+        out.push(color);
+    }
+    out
+}

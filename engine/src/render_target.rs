@@ -1,0 +1,39 @@
+//! Render targets as textures (D3D9: a texture made with `D3DUSAGE_RENDERTARGET` and drawn
+//! with `SetRenderTarget`). A [`RenderTarget`] on a camera entity makes that camera draw the
+//! scene into the target's texture each frame, before the main view, and any texture stage
+//! may sample [`RenderTarget::texture`] in the same frame (a security-camera screen, a
+//! planar reflection). Game-facing: no wgpu types; the GPU side is `render::passes::targets`.
+//!
+//! A target view is drawn only when something the main view draws samples its texture
+//! (otherwise it is neither prepared nor in the frame's graph). Objects that sample a
+//! target are left out of that target's own view (a texture cannot be drawn and sampled by
+//! one pass). A target samples other targets as they were left by the previous frame.
+
+use glam::Vec4;
+
+use crate::texture::{Texture, TextureData, TextureError};
+
+/// A camera's render target (see the module docs): its texture and the colour its view
+/// clears to.
+#[derive(Clone, Debug)]
+pub struct RenderTarget {
+    texture: Texture,
+    /// The view's clear colour, RGBA in [0, 1] (default opaque black).
+    pub clear_color: Vec4,
+}
+
+impl RenderTarget {
+    /// A `width x height` target (RGBA8, one level: sample it with MIPFILTER NONE).
+    /// Errors as [`TextureData::render_target`].
+    pub fn new(width: u32, height: u32) -> Result<Self, TextureError> {
+        Ok(Self {
+            texture: Texture::new(TextureData::render_target(width, height)?),
+            clear_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
+        })
+    }
+
+    /// The texture the view is drawn into: bind it to a stage like any texture.
+    pub fn texture(&self) -> &Texture {
+        &self.texture
+    }
+}
