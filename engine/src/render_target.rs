@@ -7,7 +7,9 @@
 //! A target view is drawn only when something the main view draws samples its texture
 //! (otherwise it is neither prepared nor in the frame's graph). Objects that sample a
 //! target are left out of that target's own view (a texture cannot be drawn and sampled by
-//! one pass). A target samples other targets as they were left by the previous frame.
+//! one pass). A target samples other targets as they were left by the previous frame. A
+//! target camera whose view mirrors (a negative determinant: a reflection) draws with
+//! CULLMODE flipped, as D3D9 games flip it for reflections.
 
 use glam::Vec4;
 

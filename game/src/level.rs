@@ -145,6 +145,59 @@ impl LevelTextures {
     }
 }
 
+/// Side of the cove's reflection target in pixels (16:9, as the game's frames).
+const REFLECTION_SIZE: (u32, u32) = (480, 270);
+
+/// The cove's planar reflection: the water's texture stage (the target, sampled along the
+/// projected camera-space position) and the mirrored camera with its render target. The
+/// mirrored camera is the main one looking at the world reflected in the sea plane
+/// (`V' = V S`, S = diag(1, -1, 1)): a point of the water plane is its own reflection, so
+/// projecting it with the mirrored camera's matrices finds the reflected scene there;
+/// `T = B P V' V^-1` takes the main camera space to the target's texture space (B: NDC to
+/// texel centres, v down, D3D9 pixel centres). The engine flips CULLMODE for a mirrored
+/// target view, as D3D9 games flip it for reflections.
+fn planar_reflection(scene: &Scene) -> Result<(Textures, (Camera, engine::RenderTarget)), String> {
+    let main = Camera::active(&scene.world).ok_or("the level has no camera")?;
+    let s = engine::glam::Mat4::from_scale(Vec3::new(1.0, -1.0, 1.0));
+    let reflected = Camera {
+        view_from_world: main.view_from_world * s,
+        origin: main.origin * engine::glam::DVec3::new(1.0, -1.0, 1.0),
+        projection: main.projection,
+    };
+    let (w, h) = REFLECTION_SIZE;
+    let mut target = engine::RenderTarget::new(w, h).map_err(|e| e.to_string())?;
+    target.clear_color = Vec4::new(0.01, 0.01, 0.03, 1.0);
+    let bias = engine::glam::Mat4::from_cols(
+        Vec4::new(0.5, 0.0, 0.0, 0.0),
+        Vec4::new(0.0, -0.5, 0.0, 0.0),
+        Vec4::new(0.0, 0.0, 1.0, 0.0),
+        Vec4::new(0.5 + 0.5 / w as f32, 0.5 + 0.5 / h as f32, 0.0, 1.0),
+    );
+    let view_to_target = bias.as_dmat4()
+        * reflected.clip_from_view(w as f32 / h as f32).as_dmat4()
+        * reflected.view_from_world_f64()
+        * main.view_from_world_f64().inverse();
+    let sampler = SamplerStates {
+        mag_filter: engine::TextureFilter::Linear,
+        min_filter: engine::TextureFilter::Linear,
+        ..SamplerStates::default()
+    }
+    .with_address(engine::TextureAddress::Clamp);
+    let mut textures = Textures::single(target.texture().clone(), sampler);
+    textures.set_coords(
+        0,
+        engine::StageCoords {
+            generate: engine::TexCoordGen::CameraSpacePosition,
+            transform: engine::TextureTransform::new(
+                view_to_target.as_mat4(),
+                engine::TransformCount::Count4,
+            )
+            .projected(),
+        },
+    );
+    Ok((textures, (reflected, target)))
+}
+
 /// The boat hull's texture coordinates: projected from the side (u along the length, v up),
 /// so the planks run along the hull; the glTF file carries none.
 fn plank_coordinates(mut mesh: engine::MeshData) -> engine::MeshData {
@@ -254,6 +307,21 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         material([0.08, 0.2, 0.32], 0.9, 60.0),
         Transform::default(),
     ));
+    if number == 2 {
+        // the cove's calm water shows a planar reflection: a camera mirrored below the sea
+        // draws into a render target, sampled by projection of the water's camera-space
+        // position (TCI_CAMERASPACEPOSITION, COUNT4 | PROJECTED)
+        let (textures, reflection_camera) = planar_reflection(&scene)?;
+        scene.world.spawn(reflection_camera);
+        let sea = Material {
+            emissive: Vec4::new(0.6, 0.65, 0.7, 1.0),
+            ..material([0.08, 0.2, 0.32], 0.9, 60.0)
+        };
+        scene
+            .world
+            .insert(water, (textures, sea))
+            .map_err(|e| e.to_string())?;
+    }
     if number == 1 {
         // the open sea mirrors the night sky (stars, the lighthouse glow): its lit colour,
         // raised by an emissive term, modulates the sky along the reflection vector

@@ -7,7 +7,15 @@
 //! Timing as the textures bench: median of 30 frames, each timed until `device.poll`
 //! reports the GPU finished, rows round-robin over 3 rounds, the median round kept.
 //!
+//! A second table: render-to-texture's cost per target size, on the security-camera
+//! example (`engine/examples/security_camera.rs`, 640x480 main view), against the same
+//! frame with nothing sampling the target (its view then neither prepared nor drawn).
+//!
 //! `cargo bench -p scene-tests --bench texcoords` (writes target/bench/texcoords.md).
+
+#[path = "../../engine/examples/security_camera.rs"]
+#[allow(dead_code)] // reason: only build_scene is used here
+mod security_camera;
 
 use engine::glam::{Mat4, Vec3};
 use engine::reference::texcoord::texcoord_entity;
@@ -147,5 +155,62 @@ fn main() {
             ms / base
         ));
     }
+    line(String::new());
+    line("security_camera example, main view 640x480\n".into());
+    line("| render target | GPU frame ms | vs no target view |".into());
+    line("|---|---|---|".into());
+    let sizes = [
+        None,
+        Some((160, 120)),
+        Some((320, 240)),
+        Some((640, 480)),
+        Some((1280, 960)),
+    ];
+    let scenes: Vec<Scene> = sizes.iter().map(|s| target_scene(*s)).collect();
+    let mut times = vec![Vec::new(); sizes.len()];
+    for _round in 0..3 {
+        for (i, s) in scenes.iter().enumerate() {
+            times[i].push(gpu_frame_ms(&mut r, s, 640, 480));
+        }
+    }
+    let base = median(times[0].clone());
+    for (i, size) in sizes.iter().enumerate() {
+        let ms = median(times[i].clone());
+        let name = size.map_or("none sampled (culled)".to_string(), |(w, h)| {
+            format!("{w}x{h}")
+        });
+        line(format!("| {name} | {ms:.3} | {:.2}x |", ms / base));
+    }
     report.save("texcoords.md");
+}
+
+/// The security-camera scene with a `size` target (None: the monitor samples nothing).
+fn target_scene(size: Option<(u32, u32)>) -> Scene {
+    let mut scene = security_camera::build_scene();
+    let monitor = scene
+        .world
+        .query::<(engine::hecs::Entity, &Textures)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
+    let camera = scene
+        .world
+        .query::<(engine::hecs::Entity, &engine::RenderTarget)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
+    match size {
+        None => {
+            scene.world.remove_one::<Textures>(monitor).unwrap();
+        }
+        Some((w, h)) => {
+            let target = engine::RenderTarget::new(w, h).unwrap();
+            let t = Textures::single(target.texture().clone(), SamplerStates::trilinear());
+            scene.world.insert_one(monitor, t).unwrap();
+            scene.world.insert_one(camera, target).unwrap();
+        }
+    }
+    scene
 }

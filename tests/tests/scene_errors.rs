@@ -301,6 +301,17 @@ fn bad_textures_name_the_entry_the_field_and_the_file() {
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("garbage.png"), b"not an image at all").unwrap();
     std::fs::write(dir.join("short.dds"), b"DDS \x7c\0\0\0").unwrap();
+    image::RgbaImage::new(2, 2)
+        .save(dir.join("small.png"))
+        .unwrap();
+    image::RgbaImage::new(4, 4)
+        .save(dir.join("large.png"))
+        .unwrap();
+    let faces = |last: &str| {
+        format!(
+            "faces: [\"small.png\", \"small.png\", \"small.png\", \"small.png\", \"small.png\", \"{last}\"]"
+        )
+    };
     let scene = |textures: &str| {
         format!(
             "(\n  objects: [\n    (\n      mesh: Cube(size: 1.0),\n      textures: [\n        {textures}\n      ],\n    ),\n  ],\n)"
@@ -309,6 +320,12 @@ fn bad_textures_name_the_entry_the_field_and_the_file() {
     let load = |src: String| match engine::load_scene_str(&src, dir.join("scene.ron")) {
         Ok(_) => panic!("scene should not load:\n{src}"),
         Err(e) => e,
+    };
+    let check = |entry: String, field: &str, needle: &str| {
+        let e = load(scene(&entry));
+        assert_eq!(e.field, field, "{e}");
+        assert_eq!(e.line, 6, "{e}");
+        assert!(e.to_string().contains(needle), "{e}");
     };
     for (entry, field, needle) in [
         (
@@ -347,10 +364,32 @@ fn bad_textures_name_the_entry_the_field_and_the_file() {
             "7",
         ),
     ] {
-        let e = load(scene(entry));
-        assert_eq!(e.field, field, "{e}");
-        assert_eq!(e.line, 6, "{e}");
-        assert!(e.to_string().contains(needle), "{e}");
+        check(entry.to_string(), field, needle);
+    }
+    // cubes: faces of different sizes (the files named), not six faces, both or neither
+    for (entry, field, needle) in [
+        (
+            format!("({})", faces("large.png")),
+            "objects[0].textures[0].faces",
+            "large.png",
+        ),
+        (
+            "(faces: [\"small.png\"])".to_string(),
+            "objects[0].textures[0].faces",
+            "a cube has 6",
+        ),
+        (
+            format!("(path: \"small.png\", {})", faces("small.png")),
+            "objects[0].textures[0].faces",
+            "not both",
+        ),
+        (
+            "()".to_string(),
+            "objects[0].textures[0].path",
+            "six `faces`",
+        ),
+    ] {
+        check(entry, field, needle);
     }
     // an unknown sampler state is a parse error at its line
     let e = load(scene("(path: \"a.png\", address: Wrap)"));

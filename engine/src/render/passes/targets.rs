@@ -19,6 +19,7 @@ use crate::render::renderer::Renderer;
 use crate::render::resources::targets::TargetDesc;
 use crate::render::resources::texture_cache::TextureCache;
 use crate::render::shaders::pipelines::{PassKind, DEPTH_FORMAT};
+use crate::render_states::CullMode;
 use crate::render_target::RenderTarget;
 use crate::scene::Scene;
 
@@ -95,6 +96,15 @@ impl Renderer {
             .ensure_target(&self.gpu.device, &self.gpu.queue, data)?;
         let size = (data.width(), data.height());
         extract_view_into(scene, camera, size, true, &mut slot.frame)?;
+        if camera.view_from_world.determinant() < 0.0 {
+            // a mirrored view (a reflection) turns every triangle's winding around: flip
+            // CULLMODE for it, as D3D9 games do when they draw a reflection
+            slot.frame.states.cull_mode = match slot.frame.states.cull_mode {
+                CullMode::Cw => CullMode::Ccw,
+                CullMode::Ccw => CullMode::Cw,
+                CullMode::None => CullMode::None,
+            };
+        }
         // what samples this target is not drawn into it
         let (sets, id) = (&slot.frame.texture_sets, data.id());
         slot.frame.objects.retain(|o| {
