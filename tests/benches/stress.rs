@@ -32,6 +32,12 @@ fn main() {
         scene_tests::stress::sampling::run(&mut r, seed, &mut sampling);
     }
     let sampling_s = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    let mut texcoords = Stats::default();
+    for seed in 500_000..500_000 + 600 * scale {
+        scene_tests::stress::texcoords::run(&mut r, seed, &mut texcoords);
+    }
+    let texcoords_s = start.elapsed().as_secs_f64();
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());
@@ -40,6 +46,12 @@ fn main() {
     }
     report.line(sampling.row("texture sampling"));
     report.line(sampling.edge_line());
+    report.line(texcoords.row("texture coordinates"));
+    report.line(texcoords.edge_line());
+    report.line(format!(
+        "time: texture coordinates {:.2} us per case ({texcoords_s:.1} s)",
+        texcoords_s * 1e6 / texcoords.cases.max(1) as f64
+    ));
     report.line(format!(
         "time: texture sampling {:.2} us per sample ({sampling_s:.1} s)",
         sampling_s * 1e6 / sampling.cases.max(1) as f64
@@ -54,5 +66,6 @@ fn main() {
     stats.assert_clean("lighting");
     water.assert_clean();
     sampling.assert_clean("texture sampling");
+    texcoords.assert_clean("texture coordinates");
     assert!(rejected.is_empty(), "{rejected:#?}");
 }

@@ -137,3 +137,20 @@ fn texture_samples_at_any_coordinates_stay_within_their_bound() {
     assert!(stats.cases >= 40_000, "{} cases", stats.cases);
     stats.assert_clean("texture sampling");
 }
+
+/// Texture-coordinate configurations here (32 vertices x 2 stages, then a projective divide
+/// of 64 pixels each); the bench runs more.
+const TEXCOORD_SEEDS: u64 = 60;
+
+#[test]
+fn texture_coordinates_stay_finite_and_within_their_bound() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    for seed in 0..TEXCOORD_SEEDS {
+        scene_tests::stress::texcoords::run(&mut r, seed, &mut stats);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("texture coordinates"));
+    assert!(stats.cases >= 5_000, "{} cases", stats.cases);
+    stats.assert_clean("texture coordinates");
+}

@@ -41,6 +41,9 @@ pub enum Edge {
     Overflow,
     /// A texture sample within rounding of a POINT texel edge (either texel accepted).
     TexelEdge,
+    /// A denormal f32 input the GPU may flush to zero (Vulkan and WGSL allow it): the
+    /// results for it and for zero are both accepted (a projective divisor of 1e-40).
+    DenormalFlush,
     /// A texture sample's LOD within the implementation's tolerance of a mip or mag/min
     /// switch (either side accepted).
     MipSwitch,

@@ -12,6 +12,7 @@
 pub mod draw;
 pub mod lighting;
 pub mod sampling;
+pub mod texcoords;
 pub mod water;
 
 use std::collections::BTreeMap;
