@@ -203,3 +203,79 @@ fn sphere_divisor(scene: &Scene, e: hecs::Entity, v: usize) -> f64 {
     let r = reflection_vector(vert.position, n, scene.states.local_viewer);
     2.0 * (r - engine::glam::DVec3::Z).length()
 }
+
+/// Interpolated coordinates through the G-buffer: for CAMERASPACEPOSITION and
+/// CAMERASPACENORMAL under a matrix the coordinate is affine in the interpolated input, so
+/// each pixel's interpolated coordinate equals the f64 coordinate of the pixel's own
+/// interpolated camera-space position or normal (the G-buffer's first targets); the
+/// nonlinear modes (reflection, sphere map) are checked per vertex above. Bound as there,
+/// with the inputs' magnitudes.
+#[test]
+fn interpolated_linear_coordinates_match_f64_per_pixel() {
+    use engine::reference::texcoord::{vertex_coords, GenStates};
+    let Some(mut r) = renderer() else { return };
+    let mut rng = Rng(0xdead_beef);
+    let mut worst = 0.0f64;
+    let mut compared = 0usize;
+    for generate in [
+        TexCoordGen::CameraSpacePosition,
+        TexCoordGen::CameraSpaceNormal,
+    ] {
+        for count in [
+            TransformCount::Count2,
+            TransformCount::Count3,
+            TransformCount::Count4,
+        ] {
+            let coords = StageCoords {
+                generate,
+                transform: TextureTransform {
+                    matrix: rng.matrix(),
+                    count,
+                    projected: false,
+                },
+            };
+            let (scene, _) = scene(
+                &mut rng,
+                [(coords, 0), (StageCoords::default(), 0)],
+                (true, false),
+            );
+            let g = r.gbuffer(&scene, 48, 48).unwrap();
+            let mmax = f64::from(
+                coords
+                    .transform
+                    .matrix
+                    .abs()
+                    .to_cols_array()
+                    .iter()
+                    .copied()
+                    .fold(0.0, f32::max),
+            );
+            for i in 0..48 * 48 {
+                if g.entity[i].is_none() {
+                    continue;
+                }
+                let eye = g.view_position[i].as_dvec3();
+                let n = g.view_normal[i].truncate().as_dvec3();
+                let want = vertex_coords(
+                    &coords,
+                    engine::glam::DVec4::ZERO,
+                    0,
+                    eye,
+                    n,
+                    GenStates::default(),
+                );
+                let got = g.texcoord[0][i].as_dvec4();
+                let bound = (-20f64).exp2() * (1.0 + want.abs().max_element()) * (1.0 + 4.0 * mmax);
+                let err = (got - want).abs().max_element();
+                assert!(
+                    err <= bound,
+                    "{coords:?} pixel {i}: gpu {got:?}, f64 {want:?}"
+                );
+                worst = worst.max(err / bound);
+                compared += 1;
+            }
+        }
+    }
+    println!("{compared} pixels compared, worst error / bound = {worst:.3}");
+    assert!(compared > 3000);
+}
