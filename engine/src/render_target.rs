@@ -4,12 +4,14 @@
 //! may sample [`RenderTarget::texture`] in the same frame (a security-camera screen, a
 //! planar reflection). Game-facing: no wgpu types; the GPU side is `render::passes::targets`.
 //!
-//! A target view is drawn only when something the main view draws samples its texture
-//! (otherwise it is neither prepared nor in the frame's graph). Objects that sample a
-//! target are left out of that target's own view (a texture cannot be drawn and sampled by
-//! one pass). A target samples other targets as they were left by the previous frame. A
-//! target camera whose view mirrors (a negative determinant: a reflection) draws with
-//! CULLMODE flipped, as D3D9 games flip it for reflections.
+//! A target view is drawn only when an object of the main view (before frustum culling)
+//! samples its texture; otherwise it is neither prepared nor in the frame's graph, and a
+//! target only other targets sample keeps what it last held (zeros if never drawn).
+//! Objects that sample a target are left out of that target's own view (a texture cannot
+//! be drawn and sampled by one pass); a target view sampling another target sees it as
+//! last drawn. Of cameras sharing one target the first (entity order) draws it. A target
+//! camera whose view mirrors (a negative determinant: a reflection) draws with CULLMODE
+//! flipped, as D3D9 games flip it for reflections.
 
 use glam::Vec4;
 

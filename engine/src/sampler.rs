@@ -146,6 +146,12 @@ pub enum SamplerStateError {
     /// A border colour channel outside [0, 1] (D3D9's BORDERCOLOR is a D3DCOLOR).
     #[error("`border_color` {0:?} is outside [0, 1]")]
     BorderRange([f32; 4]),
+    /// A stage's `texcoord_index` past the last texture-coordinate set (7).
+    #[error("`texcoord_index` {0} is past the last texture-coordinate set (7)")]
+    TexcoordIndex(u32),
+    /// A stage's texture transform matrix with a NaN or infinite element.
+    #[error("the texture transform matrix is not finite")]
+    TransformNotFinite,
 }
 
 impl SamplerStates {

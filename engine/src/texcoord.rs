@@ -1,8 +1,9 @@
 //! D3D9's per-stage texture-coordinate processing (game-facing, no wgpu types): where a
 //! stage's coordinates come from (`D3DTSS_TEXCOORDINDEX`'s set index and its `D3DTSS_TCI_*`
 //! generation flags) and how they are transformed (`D3DTS_TEXTUREn` and
-//! `D3DTSS_TEXTURETRANSFORMFLAGS`). The WGSL is generated per stage by
-//! `render::shaders::texcoords`; the f64 mirror is `reference::texcoord`.
+//! `D3DTSS_TEXTURETRANSFORMFLAGS`). The WGSL is `render/shaders/texcoord.wgsl`, called per
+//! stage with its modes as constants (`render::shaders::texturing`); the f64 mirror is
+//! `reference::texcoord`.
 
 use glam::Mat4;
 use serde::Deserialize;

@@ -107,11 +107,10 @@ fn a_target_view_runs_first_and_only_when_sampled() {
     let scene = example::build_scene();
     r.render(&scene, 320, 240).unwrap();
     let dump = r.last_graph_dump().unwrap().to_string();
-    let (target, main) = (dump.find("render target"), dump.find("main"));
-    assert!(
-        target.is_some() && main.is_some() && target < main,
-        "{dump}"
-    );
+    println!("{dump}");
+    // the executed order, and the main pass reading what the target pass wrote
+    assert!(dump.contains("order: render target -> main"), "{dump}");
+    assert!(dump.contains("main reads [target texture@1]"), "{dump}");
     // nobody samples it: no view, no pass
     let mut unsampled = example::build_scene();
     let m = monitor(&unsampled);
@@ -137,4 +136,41 @@ fn a_target_view_runs_first_and_only_when_sampled() {
         r.render(&only_target, 64, 48),
         Err(engine::RenderError::NoCamera)
     ));
+}
+
+/// The views share the mesh buffers: new meshes (with extra texture-coordinate sets, which
+/// grow the shared texcoord buffer) arriving after both views cached their bind groups
+/// render exactly as a fresh renderer draws them, in the main view and the target.
+#[test]
+fn views_stay_right_when_the_shared_mesh_buffers_move() {
+    let Some(mut warm) = renderer() else { return };
+    let Some(mut fresh) = renderer() else { return };
+    let mut scene = example::build_scene();
+    warm.render(&scene, 320, 240).unwrap();
+    let texture =
+        engine::texture::Texture::from_rgba8(2, 2, [255, 0, 0, 255, 0, 255, 0, 255].repeat(2))
+            .unwrap();
+    for i in 0..60 {
+        let mut data = engine::primitives::cube(0.2);
+        let n = data.vertices.len();
+        data = data
+            .with_texcoord_set(engine::TexcoordSet {
+                components: 3,
+                values: vec![engine::glam::Vec4::new(i as f32 * 0.37, 0.25, 0.0, 0.0); n],
+            })
+            .unwrap();
+        let mut textures = Textures::single(texture.clone(), SamplerStates::default());
+        textures.stages[0].as_mut().unwrap().texcoord_index = 1;
+        let (x, z) = ((i % 10) as f32 * 0.5 - 2.2, (i / 10) as f32 * 0.5 - 1.5);
+        scene.world.spawn((
+            Mesh::new(data),
+            textures,
+            engine::Transform::from_translation(engine::glam::Vec3::new(x, 0.1, z)),
+        ));
+    }
+    let warm_image = warm.render(&scene, 320, 240).unwrap();
+    let fresh_image = fresh.render(&scene, 320, 240).unwrap();
+    assert_eq!(warm.stats().target_views, 1);
+    assert!(warm.mesh_relocations() > 0, "the shared buffers moved");
+    assert_eq!(scene_tests::max_lsb_diff(&warm_image, &fresh_image, 4), 0);
 }

@@ -68,16 +68,19 @@ pub fn reflection_vector(eye: DVec3, normal: DVec3, local_viewer: bool) -> DVec3
     } else {
         DVec3::Z
     };
-    finite3(i - 2.0 * normal.dot(i) * normal)
+    // 2 (N.I) clamped to the f32 range first, as the shader (no inf * 0 there)
+    let k = (2.0 * normal.dot(i)).clamp(-FLT_MAX, FLT_MAX);
+    finite3(i - k * normal)
 }
 
-/// The sphere-map coordinate of reflection vector `r` (WGSL: `sphere_map`).
+/// The sphere-map coordinate of reflection vector `r` (WGSL: `sphere_map`): `r / m` as
+/// `(r / |r - z|) / 2`, so a huge `r` does not overflow `m`.
 pub fn sphere_map(r: DVec3) -> DVec4 {
-    let m = 2.0 * (r - DVec3::Z).length();
-    if m == 0.0 {
+    let len = (r - DVec3::Z).length().min(FLT_MAX);
+    if len == 0.0 {
         return DVec4::new(0.5, 0.5, 0.0, 1.0);
     }
-    DVec4::new(r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0)
+    DVec4::new(r.x / len * 0.5 + 0.5, r.y / len * 0.5 + 0.5, 0.0, 1.0)
 }
 
 /// The stage's coordinate before its transform (WGSL: `source_texcoord`): the vertex's set
@@ -181,7 +184,7 @@ pub fn cube_face(d: DVec3) -> Option<(CubeFace, DVec2)> {
     } else {
         (CubeFace::NegativeX, d.z, -d.y, a.x)
     };
-    if ma == 0.0 || !ma.is_finite() {
+    if ma == 0.0 || !d.is_finite() {
         return None;
     }
     Some((
@@ -229,7 +232,8 @@ pub fn texcoord_entity(scene: &crate::Scene, entity: hecs::Entity) -> Option<Vec
     )
 }
 
-/// Set `index` of vertex `i` as the shader reads it (set 0: (u, v, 0, 1); set k: its
+/// Set `index` of vertex `i` as the shader reads it (panics if `i` is not a vertex of
+/// `mesh`) (set 0: (u, v, 0, 1); set k: its
 /// components, the rest (0, 0, 1); a missing set (0, 0, 0, 1)) and its component count.
 pub fn vertex_set(mesh: &crate::Mesh, i: usize, index: u32) -> (DVec4, u32) {
     if index == 0 {

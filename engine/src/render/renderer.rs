@@ -20,7 +20,7 @@ use crate::render::resources::mesh_cache::MeshCache;
 use crate::render::resources::targets::TargetPool;
 use crate::render::resources::texture_cache::TextureCache;
 use crate::render::shaders::pipeline_cache::PipelineCache;
-use crate::render::shaders::pipelines::{PassKind, COLOR_FORMAT};
+use crate::render::shaders::pipelines::COLOR_FORMAT;
 use crate::scene::Scene;
 
 /// What the last frame did.
@@ -63,7 +63,8 @@ pub struct Renderer {
     pub(crate) targets: TargetPool,
     pub(crate) bindings: FrameBindings,
     pub(crate) staging: FrameStaging,
-    pub(crate) bind_group: Option<wgpu::BindGroup>,
+    /// The group-0 bind group and the mesh cache's relocation count it was built at.
+    pub(crate) bind_group: Option<(wgpu::BindGroup, usize)>,
     pub(crate) stats: FrameStats,
     pub(crate) batcher: Batcher,
     frame_scratch: ExtractedFrame,
@@ -274,19 +275,12 @@ impl Renderer {
         extract_into(scene, width, height, true, &mut frame)?;
         self.stats.extract_seconds = t0.elapsed().as_secs_f64();
         self.stats.target_views = 0;
-        // render targets the main view samples: their views first (own bindings, batcher)
-        let targets = match self.prepare_targets(scene, &frame) {
-            Ok(t) => t,
-            Err(e) => {
-                self.frame_scratch = frame;
-                return Err(e);
-            }
-        };
-        let prepared = self.prepare(scene, &frame, &[PassKind::Main], |k| k, None);
+        // render targets the main view samples first (own bindings, batcher), then the main
+        let views = self.prepare_views(scene, &frame);
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
         let light_count = frame.lights.len();
         self.frame_scratch = frame;
-        let prepared = prepared?;
+        let (targets, prepared) = views?;
         let device = self.gpu.device.clone();
         self.targets.begin_frame();
         self.readbacks.begin_frame();

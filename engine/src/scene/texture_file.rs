@@ -61,6 +61,8 @@ pub(super) fn build_textures(
                 crate::sampler::SamplerStateError::Anisotropy(_) => &"max_anisotropy",
                 crate::sampler::SamplerStateError::NotFinite(field) => field,
                 crate::sampler::SamplerStateError::BorderRange(_) => &"border_color",
+                crate::sampler::SamplerStateError::TexcoordIndex(_) => &"texcoord_index",
+                crate::sampler::SamplerStateError::TransformNotFinite => &"transform",
             };
             return Err(err(Some(k), field, e.to_string()));
         }

@@ -133,7 +133,7 @@ pub struct TextureData {
     pub shape: TextureShape,
     /// A render target ([`crate::RenderTarget`]): a camera draws its one level on the GPU
     /// each frame; its CPU level holds zeros (what it shows before the first frame).
-    pub render_target: bool,
+    render_target: bool,
     /// The levels, most detailed first (at least one).
     pub levels: Vec<MipLevel>,
     /// Where it came from: a file path or `pixels` (for errors and labels).
@@ -213,6 +213,11 @@ impl TextureData {
         let mut t = Self::from_levels(format, vec![level], "render target", "render target")?;
         t.render_target = true;
         Ok(t)
+    }
+
+    /// Whether this is a render target's texture ([`TextureData::render_target`]).
+    pub fn is_render_target(&self) -> bool {
+        self.render_target
     }
 
     /// A process-unique id, used to cache the GPU upload of shared textures.
@@ -342,6 +347,7 @@ pub fn texel_value(format: TexelFormat, level: &MipLevel, x: u32, y: u32) -> DVe
 }
 
 /// [`texel_value`] in face `face` (0..6) of a cube texture's level (0 for a 2D level).
+/// Panics if `(face, x, y)` is outside the level (the reference's callers clamp first).
 pub fn texel_value_in(format: TexelFormat, level: &MipLevel, face: u32, x: u32, y: u32) -> DVec4 {
     let face_texels = level.width as usize * level.height as usize;
     let i = (face as usize * face_texels + y as usize * level.width as usize + x as usize)

@@ -1,6 +1,7 @@
 //! Tests of the DDS loader on small files written here byte by byte.
 
 use super::*;
+use crate::texture::dds_texels::unorm_channel;
 
 /// The pixel format words: flags, FourCC, bit count, masks r, g, b, a.
 type Pf = [u32; 7];

@@ -12,6 +12,7 @@
 mod cube;
 mod data;
 mod dds;
+mod dds_texels;
 mod decode;
 mod file;
 mod mips;

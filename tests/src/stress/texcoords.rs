@@ -10,7 +10,9 @@
 //! Bound per vertex coordinate: 2^-20 (1 + |c| + k) (1 + 4 max|M|), k the size of the terms
 //! the reflection cancels (2 |N|^2 + 1 for the reflection and sphere map, 0 otherwise), and
 //! for the sphere map over (m / 4)^2 where its divisor m = 2 |R - (0, 0, 1)| is below 4
-//! (the divide's conditioning). Every output must be finite.
+//! (the divide's conditioning). Where the source coordinate times the matrix leaves f32's
+//! range (1e20 normals) the GPU's sums overflow and any finite value is accepted
+//! (`Edge::Overflow`). Every output must be finite.
 
 use engine::glam::{DVec3, DVec4, Mat4, Quat, Vec2, Vec3, Vec4};
 use engine::reference::enclosure::Edge;
@@ -84,7 +86,7 @@ fn soup(rng: &mut Rng) -> MeshData {
     let vertices: Vec<Vertex> = (0..32)
         .map(|_| {
             let n = rng.vec3(1.0);
-            let normal = n * rng.pick(&[0.0f32, 1e-20, 1.0, 1.0, 1e4]);
+            let normal = n * rng.pick(&[0.0f32, 1e-20, 1.0, 1.0, 1e4, 1e20]);
             let position = if rng.next().is_multiple_of(8) {
                 Vec3::new(0.0, 0.0, -4.0) // at the eye (the camera below)
             } else {
@@ -152,22 +154,39 @@ fn vertex_stage(r: &mut Renderer, rng: &mut Rng, stats: &mut Stats) {
     for (v, (g, f)) in gpu.iter().zip(&reference).enumerate() {
         let vert = &inputs.vertices[v];
         let mut values = Vec::with_capacity(8);
+        let mut edges = Vec::new();
         for (s, coords) in stages.iter().enumerate() {
             let got = if s == 0 { g.color0 } else { g.color1 };
             let bound = vertex_bound(coords, &scene, vert.position, vert.normal, f[s]);
+            if bound.is_none() {
+                edges.push(Edge::Overflow);
+            }
             for k in 0..4 {
                 let want = f[s][k];
-                values.push((f64::from(got[k]), want, Interval::around(want, bound)));
+                // past f32's range any finite value is accepted (the sums overflow)
+                let within =
+                    bound.map_or(Interval::new(-FMAX, FMAX), |b| Interval::around(want, b));
+                values.push((f64::from(got[k]), want, within));
             }
         }
-        stats.record(&values, &[], |k| {
+        stats.record(&values, &edges, |k| {
             format!("{:?} vertex {v} component {}", stages[k / 4], k % 4)
         });
     }
 }
 
-/// The bound of one vertex coordinate (module docs).
-fn vertex_bound(c: &StageCoords, scene: &Scene, eye: DVec3, normal: DVec3, want: DVec4) -> f64 {
+/// The largest finite f32.
+const FMAX: f64 = f32::MAX as f64;
+
+/// The bound of one vertex coordinate (module docs); `None` where the source coordinate
+/// times the matrix leaves f32's range (the GPU's sums overflow: [`Edge::Overflow`]).
+fn vertex_bound(
+    c: &StageCoords,
+    scene: &Scene,
+    eye: DVec3,
+    normal: DVec3,
+    want: DVec4,
+) -> Option<f64> {
     let m = f64::from(
         c.transform
             .matrix
@@ -191,13 +210,17 @@ fn vertex_bound(c: &StageCoords, scene: &Scene, eye: DVec3, normal: DVec3, want:
     } else {
         0.0
     };
+    let source = eye.length().max(n.length()) + k;
+    if (1.0 + source) * (1.0 + 4.0 * m) > FMAX / 16.0 {
+        return None;
+    }
     let mut bound = (-20f64).exp2() * (1.0 + want.abs().max_element() + k) * (1.0 + 4.0 * m);
     if c.generate == TexCoordGen::SphereMap {
         let r = reflection_vector(eye, n, scene.states.local_viewer);
         let divisor = 2.0 * (r - DVec3::Z).length();
         bound /= (divisor / 4.0).clamp(1e-4, 1.0).powi(2);
     }
-    bound
+    Some(bound)
 }
 
 /// A screen-filling quad whose 4-component set has w = `w` at every vertex (0, denormal,

@@ -96,15 +96,18 @@ impl Renderer {
         queue.write_buffer(uniform, 0, bytemuck::bytes_of(&staging.frame));
         let uploads = arrays.upload(&self.gpu.device, queue, staging.arrays(b));
         rebind |= uploads.any_grew();
+        // a group built before the shared mesh buffers were re-packed (by this view or
+        // another: render targets' views share them) binds stale buffers
+        let relocations = self.meshes.relocations();
         let bind_group = match &self.bind_group {
-            Some(group) if !rebind => group.clone(),
+            Some((group, built)) if !rebind && *built == relocations => group.clone(),
             _ => {
                 let group = self.bindings.bind_group(
                     &self.gpu.device,
                     &self.layouts.frame,
                     &self.meshes.texcoords.buffer,
                 );
-                self.bind_group = Some(group.clone());
+                self.bind_group = Some((group.clone(), relocations));
                 group
             }
         };

@@ -5,7 +5,8 @@
 use std::sync::Arc;
 
 use crate::sampler::{
-    SamplerStateError, SamplerStates, TextureAddress, Textures, MAX_TEXTURE_STAGES,
+    SamplerStateError, SamplerStates, TextureAddress, Textures, MAX_TEXCOORD_SETS,
+    MAX_TEXTURE_STAGES,
 };
 use crate::texcoord::StageCoords;
 use crate::texture::{TextureData, TextureShape};
@@ -235,11 +236,18 @@ impl<'a> TextureSetInterner<'a> {
         }
         for (stage, s) in textures.stages.iter().enumerate() {
             if let Some(s) = s {
-                s.sampler.check().map_err(|error| BadSamplerStates {
+                let bad = |error| BadSamplerStates {
                     entity,
                     stage,
                     error,
-                })?;
+                };
+                s.sampler.check().map_err(bad)?;
+                if s.texcoord_index as usize >= MAX_TEXCOORD_SETS {
+                    return Err(bad(SamplerStateError::TexcoordIndex(s.texcoord_index)));
+                }
+                if !s.coords.transform.is_finite() {
+                    return Err(bad(SamplerStateError::TransformNotFinite));
+                }
             }
         }
         let i = self.sets.len() as u32;

@@ -38,15 +38,33 @@ pub(crate) struct PreparedTarget {
 #[derive(Default)]
 pub(crate) struct ViewSlot {
     bindings: Option<FrameBindings>,
-    bind_group: Option<wgpu::BindGroup>,
+    bind_group: Option<(wgpu::BindGroup, usize)>,
     batcher: Batcher,
     frame: ExtractedFrame,
 }
 
 impl Renderer {
+    /// Prepares the target views `main` samples, then the main view itself. The views share
+    /// the mesh buffers: if preparing the main view re-packed them (a compaction moves
+    /// slots in place), the target views are prepared again so their draws see the new
+    /// slots (their meshes are then resident and packed: nothing moves again).
+    pub(crate) fn prepare_views(
+        &mut self,
+        scene: &Scene,
+        main: &ExtractedFrame,
+    ) -> Result<(Vec<PreparedTarget>, PreparedFrame), RenderError> {
+        let mut targets = self.prepare_targets(scene, main)?;
+        let relocations = self.meshes.relocations();
+        let prepared = self.prepare(scene, main, &[PassKind::Main], |k| k, None)?;
+        if !targets.is_empty() && self.meshes.relocations() != relocations {
+            targets = self.prepare_targets(scene, main)?;
+        }
+        Ok((targets, prepared))
+    }
+
     /// Prepares the view of every target camera whose texture `main` samples (entity
-    /// order); the others cost nothing.
-    pub(crate) fn prepare_targets(
+    /// order; of cameras sharing a target the first draws it); the others cost nothing.
+    fn prepare_targets(
         &mut self,
         scene: &Scene,
         main: &ExtractedFrame,
@@ -55,7 +73,7 @@ impl Renderer {
             .texture_sets
             .iter()
             .flat_map(|s| s.stages.iter())
-            .filter(|st| st.texture.render_target)
+            .filter(|st| st.texture.is_render_target())
             .map(|st| st.texture.id())
             .collect();
         if sampled.is_empty() {
@@ -69,6 +87,8 @@ impl Renderer {
             .map(|(e, c, t)| (e, *c, t.clone()))
             .collect();
         cameras.sort_by_key(|(e, _, _)| e.id());
+        let mut drawn = FxHashSet::default();
+        cameras.retain(|(_, _, t)| drawn.insert(t.texture().id()));
         let mut out = Vec::with_capacity(cameras.len());
         for (k, (_, camera, target)) in cameras.iter().enumerate() {
             if self.views.len() <= k {
@@ -147,7 +167,7 @@ pub(crate) fn target_passes<'a>(
         let Some((texture, view)) = textures.gpu_texture(t.texture) else {
             continue;
         };
-        let color = graph.import_texture("render target", Some(texture), view);
+        let color = graph.import_texture("target texture", Some(texture), view);
         let depth = graph.create_texture(TargetDesc::new(
             "target depth",
             t.width,

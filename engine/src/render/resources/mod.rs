@@ -7,3 +7,4 @@ pub mod grow_buffer;
 pub mod mesh_cache;
 pub mod targets;
 pub mod texture_cache;
+mod texture_upload;

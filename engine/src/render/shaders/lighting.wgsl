@@ -285,7 +285,7 @@ struct LitOutput {
 // The per-vertex outputs of an object-space vertex `position` / `normal` of `input`'s instance.
 fn lit_output(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitOutput {
     // camera-space position and normal: lit here, and the texture stages' generated
-    // coordinates start from them (@LIT_TEXCOORD_ARGS)
+    // coordinates start from them (the texcoord arguments after the colours)
     let eye = view_position(input.instance, position);
     let n = view_normal(input.instance, normal);
     let l = d3d9_light_vertex(input.instance, eye, n, vertex_color1(input), vertex_color2(input));

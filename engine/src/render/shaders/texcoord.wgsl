@@ -45,18 +45,21 @@ fn reflection_vector(eye: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
     if ((frame.flags & STATE_LOCAL_VIEWER) != 0u) {
         i = normalize_or_zero(eye);
     }
-    return finite3(i - 2.0 * dot(normal, i) * normal);
+    // 2 (N.I) clamped first: a huge normal then gives +-inf, clamped below, never inf * 0
+    let k = clamp(2.0 * dot(normal, i), -FLT_MAX, FLT_MAX);
+    return finite3(i - k * normal);
 }
 
 // The sphere-map coordinate of reflection vector `r`: (rx / m + 1/2, ry / m + 1/2) with
 // m = 2 |r - (0, 0, 1)| (Wine's form, which test_generated_texcoords confirms; (1/2, 1/2)
 // where r = (0, 0, 1) makes m = 0).
 fn sphere_map(r: vec3<f32>) -> vec4<f32> {
-    let m = 2.0 * length_scaled(r - vec3<f32>(0.0, 0.0, 1.0));
-    if (m == 0.0) {
+    // r / m as (r / |r - z|) / 2: m itself would overflow for a huge r
+    let len = length_scaled(r - vec3<f32>(0.0, 0.0, 1.0));
+    if (len == 0.0) {
         return vec4<f32>(0.5, 0.5, 0.0, 1.0);
     }
-    return vec4<f32>(r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0);
+    return vec4<f32>(r.x / len * 0.5 + 0.5, r.y / len * 0.5 + 0.5, 0.0, 1.0);
 }
 
 // Clamp to the finite f32 range (a huge normal squared would reach inf).

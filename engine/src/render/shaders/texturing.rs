@@ -119,7 +119,7 @@ fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
 pub fn texcoord_probes(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..2u8 {
-        let body = if s < t.stages {
+        let body = if s < t.stages && t.bound & (1 << s) != 0 {
             format!("stage{s}_coords(input, eye, n)")
         } else {
             "vec4<f32>(0.0)".to_string()
