@@ -25,9 +25,11 @@ use crate::mesh::{MeshData, Vertex};
 
 mod accessor;
 mod primitive;
+mod scene;
 mod structure;
 
 pub use primitive::computed_normals;
+pub use scene::{load_gltf_scene, GltfObject, GltfScene, COLOUR_PER_LUX, SUPPORTED_EXTENSIONS};
 
 /// A glTF file could not be imported.
 #[derive(Debug, thiserror::Error)]
@@ -145,15 +147,17 @@ fn parse(bytes: &[u8]) -> Result<gltf::Gltf, String> {
     Ok(gltf::Gltf { document, blob })
 }
 
-/// The primitives of the default scene's nodes (every node when the file has no scene),
-/// with the nodes' world transforms.
-fn collect_parts(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<Vec<GltfPart>, String> {
-    let mut parts = Vec::new();
+/// Visits every node of the default scene (every node when the file has no scene) with
+/// its world transform in glTF's right-handed convention; a hierarchy deeper than 64 (a
+/// cycle) or a non-finite world transform is an error naming the node.
+fn walk_nodes(
+    document: &gltf::Document,
+    mut visit: impl FnMut(&gltf::Node, Mat4) -> Result<(), String>,
+) -> Result<(), String> {
     let roots: Vec<gltf::Node> = match document.default_scene().or(document.scenes().next()) {
         Some(scene) => scene.nodes().collect(),
         None => document.nodes().collect(),
     };
-    let mirror = Mat4::from_scale(Vec3::new(1.0, 1.0, -1.0));
     let mut stack: Vec<(gltf::Node, Mat4, usize)> =
         roots.into_iter().map(|n| (n, Mat4::IDENTITY, 0)).collect();
     while let Some((node, parent, depth)) = stack.pop() {
@@ -170,19 +174,30 @@ fn collect_parts(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<Vec<G
                 node.index()
             ));
         }
+        visit(&node, world_rh)?;
+        for child in node.children() {
+            stack.push((child, world_rh, depth + 1));
+        }
+    }
+    Ok(())
+}
+
+/// The primitives of the default scene's nodes, with the nodes' world transforms.
+fn collect_parts(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<Vec<GltfPart>, String> {
+    let mut parts = Vec::new();
+    let mirror = Mat4::from_scale(Vec3::new(1.0, 1.0, -1.0));
+    walk_nodes(document, |node, world_rh| {
         if let Some(mesh) = node.mesh() {
             for primitive in mesh.primitives() {
-                let mut part = read_part(&node, &mesh, &primitive, buffers)?;
+                let mut part = read_part(node, &mesh, &primitive, buffers)?;
                 part.world_from_object = mirror * world_rh * mirror;
                 let site = format!("mesh {} primitive {}", mesh.index(), primitive.index());
                 check_world_positions(&part, node.index(), &site)?;
                 parts.push(part);
             }
         }
-        for child in node.children() {
-            stack.push((child, world_rh, depth + 1));
-        }
-    }
+        Ok(())
+    })?;
     Ok(parts)
 }
 

@@ -39,7 +39,9 @@ pub mod water;
 pub use camera::{Camera, CameraError, Projection};
 pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
 pub use error::{RenderError, ShaderError};
-pub use gltf_import::{load_gltf, load_gltf_bytes, GltfError, GltfModel, GltfPart};
+pub use gltf_import::{
+    load_gltf, load_gltf_bytes, load_gltf_scene, GltfError, GltfModel, GltfPart, GltfScene,
+};
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, TexcoordSet, TexcoordSetError, Vertex};

@@ -58,7 +58,21 @@ pub(super) fn read_primitive(
             texcoord: texcoords.as_ref().map_or(Vec2::ZERO, |t| t[i]),
         })
         .collect();
-    Ok(MeshData::new(vertices, indices, colors.is_some(), false))
+    let data = MeshData::new(vertices, indices, colors.is_some(), false);
+    // TEXCOORD_1: texture-coordinate set 1 (two components)
+    let Some(second) = reader.read_tex_coords(1) else {
+        return Ok(data);
+    };
+    let second: Vec<Vec2> = second.into_f32().map(Vec2::from_array).collect();
+    check_values(Some(&second), Vec2::is_finite, count, || {
+        name(Semantic::TexCoords(1))
+    })?;
+    let set = crate::mesh::TexcoordSet {
+        components: 2,
+        values: second.iter().map(|t| t.extend(0.0).extend(1.0)).collect(),
+    };
+    data.with_texcoord_set(set)
+        .map_err(|e| format!("{}: {e}", name(Semantic::TexCoords(1))))
 }
 
 /// `values` (one attribute's, if the primitive has it) has one element per vertex, all

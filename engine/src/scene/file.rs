@@ -30,8 +30,9 @@ pub struct SceneFile {
     pub clear_color: Vec4,
     /// Render states.
     pub states: RenderStates,
-    /// The camera.
-    pub camera: CameraFile,
+    /// The camera (absent: a whole glTF scene's first camera if an object imports one, else
+    /// the default look-at camera).
+    pub camera: Option<CameraFile>,
     /// Lights (any number: more than D3D9's 8 is an engine extension).
     pub lights: Vec<Light>,
     /// Drawn objects.
@@ -215,6 +216,12 @@ pub enum MeshFile {
     Gltf {
         /// Path relative to the scene file.
         path: String,
+        /// The whole glTF scene instead of its merged meshes: every mesh node as an object
+        /// with its material and textures, its cameras and `KHR_lights_punctual` lights
+        /// (`engine::load_gltf_scene`), all moved by this object's transform; the object's
+        /// own material, textures and program are not used.
+        #[serde(default)]
+        scene: bool,
     },
 }
 

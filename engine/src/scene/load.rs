@@ -5,7 +5,7 @@ use std::path::Path;
 use glam::{EulerRot, Quat, Vec3};
 
 use super::error::{plain_message, SceneError, SceneWarning};
-use super::file::{CameraFile, ObjectFile, ProgramFile, SceneFile, TransformFile};
+use super::file::{CameraFile, MeshFile, ObjectFile, ProgramFile, SceneFile, TransformFile};
 use super::locate::{Ctx, Step};
 use super::mesh_file::build_mesh;
 use super::texture_file::{build_textures, LoadedTextures};
@@ -82,6 +82,27 @@ fn parse(src: &str, file: &Path) -> Result<SceneFile, SceneError> {
     Ok(value)
 }
 
+/// Spawns the whole glTF scene of every `Gltf(path, scene: true)` object, moved by the
+/// object's transform (objects, lights and cameras alike).
+fn spawn_gltf_scenes(scene: &mut Scene, file: &SceneFile, ctx: &Ctx) -> Result<(), SceneError> {
+    for (i, o) in file.objects.iter().enumerate() {
+        let MeshFile::Gltf { path, scene: true } = &o.mesh else {
+            continue;
+        };
+        let base = ctx.file.parent().unwrap_or(Path::new(""));
+        let mut imported = crate::gltf_import::load_gltf_scene(base.join(path)).map_err(|e| {
+            let at = [Step::Field("objects"), Step::Index(i), Step::Field("mesh")];
+            ctx.error_at(&at, format!("objects[{i}].mesh"), e.to_string())
+        })?;
+        let m = build_transform(&o.transform).world_from_object;
+        if m != glam::Mat4::IDENTITY {
+            imported.transform(&m);
+        }
+        imported.spawn(&mut scene.world);
+    }
+    Ok(())
+}
+
 fn v3(a: [f32; 3]) -> Vec3 {
     Vec3::from_array(a)
 }
@@ -92,13 +113,25 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
     scene.states = file.states;
     scene.clear_color = file.clear_color;
     scene.time.seconds = file.time;
-    scene.world.spawn((build_camera(&file.camera, ctx)?,));
+    // a camera the file gives wins (spawned first, so it is the active one)
+    if let Some(camera) = &file.camera {
+        scene.world.spawn((build_camera(camera, ctx)?,));
+    }
+    spawn_gltf_scenes(&mut scene, &file, ctx)?;
+    if file.camera.is_none() && crate::Camera::active(&scene.world).is_none() {
+        scene
+            .world
+            .spawn((build_camera(&CameraFile::default(), ctx)?,));
+    }
     for (i, light) in file.lights.iter().enumerate() {
         check_light(light, i, ctx, &mut warnings)?;
         scene.world.spawn((*light,));
     }
     let mut textures = LoadedTextures::default();
     for (i, o) in file.objects.iter().enumerate() {
+        if matches!(o.mesh, MeshFile::Gltf { scene: true, .. }) {
+            continue; // spawned whole above
+        }
         let entity = spawn_object(&mut scene, o, i, ctx, &mut warnings)?;
         if let Some(t) = build_textures(o, i, ctx, &mut textures)? {
             if matches!(

@@ -89,7 +89,7 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
                 primitives::water_grid(*cells, *size)
             }
         }
-        MeshFile::Gltf { path } => {
+        MeshFile::Gltf { path, .. } => {
             let base = ctx.file.parent().unwrap_or(Path::new(""));
             let mesh = crate::gltf_import::load_gltf(base.join(path))
                 .map_err(|e| err("mesh", e.to_string()))?
