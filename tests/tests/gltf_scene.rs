@@ -313,3 +313,47 @@ fn scene_files_spawn_whole_gltf_scenes_and_may_override_the_camera() {
         "{lights:?}"
     );
 }
+
+/// An image in a buffer view (how .glb files embed them) loads like the file, and an
+/// orthographic camera's `ymag` is half the view height.
+#[test]
+fn buffer_view_images_and_orthographic_cameras() {
+    let mut buffer = quad_buffer();
+    let png = png_bytes();
+    let image_offset = buffer.len();
+    buffer.extend(&png);
+    let json = gltf_json("tex.png", "", NEAREST_CLAMP)
+        .replace(
+            r#""images": [{"uri": "tex.png"}]"#,
+            &format!(r#""images": [{{"bufferView": 4, "mimeType": "image/png"}}]"#),
+        )
+        .replace(
+            &format!(r#""byteLength": 140, "uri": "data:application/octet-stream;base64,{}""#, base64(&quad_buffer())),
+            &format!(r#""byteLength": {}, "uri": "data:application/octet-stream;base64,{}""#, buffer.len(), base64(&buffer)),
+        )
+        .replace(
+            r#"{"buffer": 0, "byteOffset": 128, "byteLength": 12}"#,
+            &format!(
+                r#"{{"buffer": 0, "byteOffset": 128, "byteLength": 12}}, {{"buffer": 0, "byteOffset": {image_offset}, "byteLength": {}}}"#,
+                png.len()
+            ),
+        )
+        .replace(
+            r#"{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 100.0}}"#,
+            r#"{"type": "orthographic", "orthographic": {"xmag": 2.0, "ymag": 1.5, "znear": 0.1, "zfar": 50.0}}"#,
+        );
+    assert!(json.contains(r#""bufferView": 4"#) && json.contains("orthographic"));
+    let scene = load_gltf_scene(write_file("view", &json)).unwrap();
+    let t = scene.objects[0].textures.as_ref().unwrap().stages[0]
+        .as_ref()
+        .unwrap();
+    assert_eq!(t.texture.levels[0].data, TEXELS.to_vec());
+    assert_eq!(
+        scene.cameras[0].projection,
+        Projection::Orthographic {
+            height: 3.0,
+            near: 0.1,
+            far: 50.0
+        }
+    );
+}
