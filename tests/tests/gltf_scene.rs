@@ -325,7 +325,7 @@ fn buffer_view_images_and_orthographic_cameras() {
     let json = gltf_json("tex.png", "", NEAREST_CLAMP)
         .replace(
             r#""images": [{"uri": "tex.png"}]"#,
-            &format!(r#""images": [{{"bufferView": 4, "mimeType": "image/png"}}]"#),
+            r#""images": [{"bufferView": 4, "mimeType": "image/png"}]"#,
         )
         .replace(
             &format!(r#""byteLength": 140, "uri": "data:application/octet-stream;base64,{}""#, base64(&quad_buffer())),
