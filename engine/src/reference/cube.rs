@@ -9,7 +9,7 @@
 use glam::{DVec2, DVec3};
 
 use super::sampler::{sample, RefSample};
-use super::texcoord::cube_face;
+use super::texcoord::{cube_face, face_coords};
 use crate::sampler::{SamplerStates, TextureAddress};
 use crate::texture::{CubeFace, TextureData};
 
@@ -24,20 +24,6 @@ pub struct CubeSample {
     pub st: DVec2,
     /// Distance to the nearest face edge in level-0 texels.
     pub edge_texels: f64,
-}
-
-/// The face coordinates of `d` on `face` (its major axis kept even where another axis is
-/// larger: for derivatives).
-fn on_face(face: CubeFace, d: DVec3) -> DVec2 {
-    let (sc, tc, ma) = match face {
-        CubeFace::PositiveX => (-d.z, -d.y, d.x),
-        CubeFace::NegativeX => (d.z, -d.y, -d.x),
-        CubeFace::PositiveY => (d.x, d.z, d.y),
-        CubeFace::NegativeY => (d.x, -d.z, -d.y),
-        CubeFace::PositiveZ => (d.x, -d.y, d.z),
-        CubeFace::NegativeZ => (-d.x, -d.y, -d.z),
-    };
-    DVec2::new((sc / ma + 1.0) * 0.5, (tc / ma + 1.0) * 0.5)
 }
 
 /// Samples the cube whose faces are `faces` (in D3D9's order, as `TextureData::face` gives
@@ -58,8 +44,8 @@ pub fn sample_cube(
         ..*states
     };
     let texture = &faces[face.index() as usize];
-    let dx = on_face(face, dir + ddx) - st;
-    let dy = on_face(face, dir + ddy) - st;
+    let dx = face_coords(face, dir + ddx) - st;
+    let dy = face_coords(face, dir + ddy) - st;
     let size = f64::from(texture.width());
     let edge = st.min(DVec2::ONE - st).min_element() * size;
     Some(CubeSample {

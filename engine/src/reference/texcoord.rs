@@ -166,31 +166,42 @@ pub fn projected(c: DVec4, projected: bool) -> DVec4 {
 /// as they like, z, then y, then x). `None` for a zero or non-finite direction, whose
 /// sample no API defines.
 pub fn cube_face(d: DVec3) -> Option<(CubeFace, DVec2)> {
+    if !d.is_finite() || d == DVec3::ZERO {
+        return None;
+    }
     let a = d.abs();
-    let (face, sc, tc, ma) = if a.z >= a.x && a.z >= a.y {
+    let face = if a.z >= a.x && a.z >= a.y {
         if d.z >= 0.0 {
-            (CubeFace::PositiveZ, d.x, -d.y, a.z)
+            CubeFace::PositiveZ
         } else {
-            (CubeFace::NegativeZ, -d.x, -d.y, a.z)
+            CubeFace::NegativeZ
         }
     } else if a.y >= a.x {
         if d.y >= 0.0 {
-            (CubeFace::PositiveY, d.x, d.z, a.y)
+            CubeFace::PositiveY
         } else {
-            (CubeFace::NegativeY, d.x, -d.z, a.y)
+            CubeFace::NegativeY
         }
     } else if d.x >= 0.0 {
-        (CubeFace::PositiveX, -d.z, -d.y, a.x)
+        CubeFace::PositiveX
     } else {
-        (CubeFace::NegativeX, d.z, -d.y, a.x)
+        CubeFace::NegativeX
     };
-    if ma == 0.0 || !d.is_finite() {
-        return None;
-    }
-    Some((
-        face,
-        DVec2::new((sc / ma + 1.0) * 0.5, (tc / ma + 1.0) * 0.5),
-    ))
+    Some((face, face_coords(face, d)))
+}
+
+/// The face coordinates `(s, t)` of direction `d` on `face` (`texture/cube.rs`'s table),
+/// `face`'s major axis kept even where another axis is larger (for derivatives).
+pub fn face_coords(face: CubeFace, d: DVec3) -> DVec2 {
+    let (sc, tc, ma) = match face {
+        CubeFace::PositiveX => (-d.z, -d.y, d.x),
+        CubeFace::NegativeX => (d.z, -d.y, -d.x),
+        CubeFace::PositiveY => (d.x, d.z, d.y),
+        CubeFace::NegativeY => (d.x, -d.z, -d.y),
+        CubeFace::PositiveZ => (d.x, -d.y, d.z),
+        CubeFace::NegativeZ => (-d.x, -d.y, -d.z),
+    };
+    DVec2::new((sc / ma + 1.0) * 0.5, (tc / ma + 1.0) * 0.5)
 }
 
 /// Texture stages 0 and 1's vertex coordinates of every vertex of `entity`'s mesh in f64
