@@ -259,12 +259,8 @@ fn load_buffers(gltf: &gltf::Gltf, dir: Option<&Path>) -> Result<Vec<Vec<u8>>, S
                 )
             })?,
             gltf::buffer::Source::Uri(uri) => {
-                if let Some(rest) = uri.strip_prefix("data:") {
-                    let (_, payload) = rest.split_once(";base64,").ok_or_else(|| {
-                        format!("buffer {}: data URI is not base64", buffer.index())
-                    })?;
-                    decode_base64(payload)
-                        .map_err(|e| format!("buffer {}: bad base64 ({e})", buffer.index()))?
+                if let Some(bytes) = data_uri(uri) {
+                    bytes.map_err(|e| format!("buffer {}: {e}", buffer.index()))?
                 } else {
                     let dir = dir.ok_or_else(|| {
                         format!(
@@ -295,6 +291,16 @@ fn load_buffers(gltf: &gltf::Gltf, dir: Option<&Path>) -> Result<Vec<Vec<u8>>, S
         out.push(data);
     }
     Ok(out)
+}
+
+/// The bytes of a `data:` URI (`None` for any other URI); an error says what is wrong
+/// (not base64, bad base64).
+fn data_uri(uri: &str) -> Option<Result<Vec<u8>, String>> {
+    let rest = uri.strip_prefix("data:")?;
+    Some(match rest.split_once(";base64,") {
+        None => Err("data URI is not base64".into()),
+        Some((_, payload)) => decode_base64(payload).map_err(|e| format!("bad base64 ({e})")),
+    })
 }
 
 /// Decodes a data URI's base64 payload (standard alphabet, padding optional, non-zero

@@ -320,13 +320,9 @@ impl Images<'_> {
                     })?;
                 load_texture_bytes(bytes, &format!("{} {what}", self.name), Default::default())
             }
-            gltf::image::Source::Uri { uri, .. } => match uri.strip_prefix("data:") {
-                Some(rest) => {
-                    let (_, payload) = rest
-                        .split_once(";base64,")
-                        .ok_or_else(|| format!("{what}: data URI is not base64"))?;
-                    let bytes = super::decode_base64(payload)
-                        .map_err(|e| format!("{what}: bad base64 ({e})"))?;
+            gltf::image::Source::Uri { uri, .. } => match super::data_uri(uri) {
+                Some(bytes) => {
+                    let bytes = bytes.map_err(|e| format!("{what}: {e}"))?;
                     load_texture_bytes(&bytes, &format!("{} {what}", self.name), Default::default())
                 }
                 None => load_texture(&self.dir.join(uri), TextureLoadOptions::default()),
