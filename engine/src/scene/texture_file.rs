@@ -99,40 +99,35 @@ fn load_stage_texture(
     let options = TextureLoadOptions {
         mip_levels: t.mip_levels,
     };
-    let canonical = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
-    match (t.path.is_empty(), t.faces.len()) {
-        (false, 0) => {
-            let path = base.join(&t.path);
-            // one load per file: `a/../b.png` and `b.png` are the same texture
-            let key = (vec![canonical(&path)], t.mip_levels);
-            if let Some(texture) = loaded.by_path.get(&key) {
-                return Ok(texture.clone());
-            }
-            let data = load_texture(&path, options).map_err(|e| ("path", e.to_string()))?;
-            let texture = Texture::new(data);
-            loaded.by_path.insert(key, texture.clone());
-            Ok(texture)
+    // which files, and the field errors name
+    let (paths, field): (Vec<PathBuf>, &'static str) = match (t.path.is_empty(), t.faces.len()) {
+        (false, 0) => (vec![base.join(&t.path)], "path"),
+        (true, 6) => (t.faces.iter().map(|f| base.join(f)).collect(), "faces"),
+        (true, 0) => {
+            let m = "give a file (`path`) or a cube's six `faces`";
+            return Err(("path", m.into()));
         }
-        (true, 6) => {
-            let paths: Vec<PathBuf> = t.faces.iter().map(|f| base.join(f)).collect();
-            let key = (paths.iter().map(|p| canonical(p)).collect(), t.mip_levels);
-            if let Some(texture) = loaded.by_path.get(&key) {
-                return Ok(texture.clone());
-            }
-            let refs: [&Path; 6] = std::array::from_fn(|i| paths[i].as_path());
-            let data = load_cube_faces(&refs, options).map_err(|e| ("faces", e.to_string()))?;
-            let texture = Texture::new(data);
-            loaded.by_path.insert(key, texture.clone());
-            Ok(texture)
+        (false, _) => return Err(("faces", "give `path` or `faces`, not both".into())),
+        (true, n) => {
+            let m = format!("{n} faces, but a cube has 6 (+x, -x, +y, -y, +z, -z)");
+            return Err(("faces", m));
         }
-        (true, 0) => Err((
-            "path",
-            "give a file (`path`) or a cube's six `faces`".into(),
-        )),
-        (false, _) => Err(("faces", "give `path` or `faces`, not both".into())),
-        (true, n) => Err((
-            "faces",
-            format!("{n} faces, but a cube has 6 (+x, -x, +y, -y, +z, -z)"),
-        )),
+    };
+    // one load per file set: `a/../b.png` and `b.png` are the same texture
+    let canonical = |p: &PathBuf| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone());
+    let key = (paths.iter().map(canonical).collect(), t.mip_levels);
+    if let Some(texture) = loaded.by_path.get(&key) {
+        return Ok(texture.clone());
     }
+    let data = match paths.as_slice() {
+        [one] => load_texture(one, options),
+        six => {
+            let refs: [&Path; 6] = std::array::from_fn(|i| six[i].as_path());
+            load_cube_faces(&refs, options)
+        }
+    }
+    .map_err(|e| (field, e.to_string()))?;
+    let texture = Texture::new(data);
+    loaded.by_path.insert(key, texture.clone());
+    Ok(texture)
 }
