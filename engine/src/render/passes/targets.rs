@@ -133,18 +133,12 @@ impl Renderer {
                 .iter()
                 .any(|s| s.texture.id() == id)
         });
-        let bindings = slot
-            .bindings
+        slot.bindings
             .get_or_insert_with(|| FrameBindings::new(&self.gpu.device));
-        std::mem::swap(&mut self.bindings, bindings);
-        std::mem::swap(&mut self.bind_group, &mut slot.bind_group);
-        std::mem::swap(&mut self.batcher, &mut slot.batcher);
+        // the view's bindings and batcher in, the main view's out, and back after
+        self.swap_view_state(slot);
         let prepared = self.prepare(scene, &slot.frame, &[PassKind::Main], |k| k, None);
-        if let Some(bindings) = slot.bindings.as_mut() {
-            std::mem::swap(&mut self.bindings, bindings);
-        }
-        std::mem::swap(&mut self.bind_group, &mut slot.bind_group);
-        std::mem::swap(&mut self.batcher, &mut slot.batcher);
+        self.swap_view_state(slot);
         Ok(PreparedTarget {
             texture: id,
             width: size.0,
@@ -152,6 +146,18 @@ impl Renderer {
             clear: target.clear_color.clamp(Vec4::ZERO, Vec4::ONE),
             prepared: prepared?,
         })
+    }
+}
+
+impl Renderer {
+    /// Exchanges the renderer's frame bindings, group-0 bind group and batcher with
+    /// `slot`'s (twice restores them).
+    fn swap_view_state(&mut self, slot: &mut ViewSlot) {
+        if let Some(bindings) = slot.bindings.as_mut() {
+            std::mem::swap(&mut self.bindings, bindings);
+        }
+        std::mem::swap(&mut self.bind_group, &mut slot.bind_group);
+        std::mem::swap(&mut self.batcher, &mut slot.batcher);
     }
 }
 
