@@ -158,3 +158,17 @@ pub fn color_match(a: u32, b: u32, max_diff: u32) -> bool {
 pub fn max_abs_diff(gpu: Vec4, reference: DVec4) -> f64 {
     (gpu.as_dvec4() - reference).abs().max_element()
 }
+
+/// `texels` pseudo-random RGBA8 texels (4 bytes each) from `seed` (xorshift32): the random
+/// textures of the sampling tests.
+pub fn random_rgba8(texels: u32, seed: u32) -> Vec<u8> {
+    let mut x = seed.wrapping_mul(2654435761).wrapping_add(12345);
+    (0..texels * 4)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            (x >> 24) as u8
+        })
+        .collect()
+}

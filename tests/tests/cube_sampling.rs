@@ -18,15 +18,7 @@ use engine::{
 use scene_tests::renderer;
 
 fn random_face(seed: u32, size: u32) -> TextureData {
-    let mut x = seed.wrapping_mul(2654435761) | 1;
-    let data = (0..size * size * 4)
-        .map(|_| {
-            x ^= x << 13;
-            x ^= x >> 17;
-            x ^= x << 5;
-            (x >> 24) as u8
-        })
-        .collect();
+    let data = scene_tests::random_rgba8(size * size, seed);
     TextureData::from_rgba8_levels(size, size, data, 1).unwrap()
 }
 

@@ -36,15 +36,7 @@ const SIZE: u32 = 48;
 
 /// A `w x h` texture of pseudo-random RGBA8 texels with a box-filtered mip chain.
 pub fn random_texture(w: u32, h: u32, seed: u32) -> Texture {
-    let mut x = seed.wrapping_mul(2654435761).wrapping_add(12345);
-    let data = (0..w * h * 4)
-        .map(|_| {
-            x ^= x << 13;
-            x ^= x >> 17;
-            x ^= x << 5;
-            (x >> 24) as u8
-        })
-        .collect();
+    let data = scene_tests::random_rgba8(w * h, seed);
     Texture::new(TextureData::from_rgba8(w, h, data).unwrap())
 }
 
