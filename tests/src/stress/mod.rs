@@ -17,6 +17,20 @@ pub mod water;
 
 use std::collections::BTreeMap;
 
+/// The stages' seeded xorshift64 generator; each stage draws its values from `next` with
+/// its own helpers (an `impl Rng` block in its module).
+pub(crate) struct Rng(pub(crate) u64);
+
+impl Rng {
+    /// The next 64 random bits.
+    pub(crate) fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+}
+
 /// Error statistics of one stage: every compared value's error and bound.
 #[derive(Default)]
 pub struct Stats {

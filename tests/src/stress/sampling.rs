@@ -27,20 +27,12 @@ use engine::{
     TextureFilter, Textures, Vertex,
 };
 
-use super::Stats;
+use super::{Rng, Stats};
 
 /// Target side in pixels (every pixel is a case).
 pub const SIZE: u32 = 16;
 
-struct Rng(u64);
-
 impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
     fn unit(&mut self) -> f64 {
         (self.next() >> 11) as f64 / (1u64 << 53) as f64
     }

@@ -24,33 +24,29 @@ use engine::{
     TextureTransform, Textures, Transform, TransformCount, Vertex,
 };
 
-use super::Stats;
-
-struct Rng(u64);
+use super::{Rng, Stats};
 
 impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn unit(&mut self) -> f32 {
+    fn unit_f32(&mut self) -> f32 {
         (self.next() >> 40) as f32 / (1u64 << 24) as f32
     }
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.unit()
+    fn range_f32(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * self.unit_f32()
     }
     fn pick<T: Copy>(&mut self, items: &[T]) -> T {
         items[(self.next() % items.len() as u64) as usize]
     }
     fn vec3(&mut self, r: f32) -> Vec3 {
-        Vec3::new(self.range(-r, r), self.range(-r, r), self.range(-r, r))
+        Vec3::new(
+            self.range_f32(-r, r),
+            self.range_f32(-r, r),
+            self.range_f32(-r, r),
+        )
     }
     /// A matrix of one magnitude, some rows zeroed (singular) now and then.
     fn matrix(&mut self) -> Mat4 {
         let scale = self.pick(&[1e-3f32, 1.0, 1.0, 30.0, 1e3]);
-        let mut m: [f32; 16] = std::array::from_fn(|_| self.range(-1.0, 1.0) * scale);
+        let mut m: [f32; 16] = std::array::from_fn(|_| self.range_f32(-1.0, 1.0) * scale);
         if self.next().is_multiple_of(4) {
             let row = (self.next() % 4) as usize;
             for c in 0..4 {
@@ -93,7 +89,7 @@ fn soup(rng: &mut Rng) -> MeshData {
                 rng.vec3(2.0)
             };
             Vertex {
-                texcoord: Vec2::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)),
+                texcoord: Vec2::new(rng.range_f32(-3.0, 3.0), rng.range_f32(-3.0, 3.0)),
                 ..Vertex::new(position, normal)
             }
         })
@@ -103,7 +99,7 @@ fn soup(rng: &mut Rng) -> MeshData {
     let mut data = MeshData::new(vertices, indices, false, false);
     for components in [3u8, 4] {
         let values = (0..n)
-            .map(|_| rng.vec3(3.0).extend(rng.range(-3.0, 3.0)))
+            .map(|_| rng.vec3(3.0).extend(rng.range_f32(-3.0, 3.0)))
             .collect();
         data = data
             .with_texcoord_set(TexcoordSet { components, values })
@@ -143,8 +139,8 @@ fn vertex_stage(r: &mut Renderer, rng: &mut Rng, stats: &mut Stats) {
     }
     let scale = rng.pick(&[1e-3f32, 1.0, 1.0, 1e3]);
     let world = Transform::from_scale_rotation_translation(
-        Vec3::splat(scale) * Vec3::new(1.0, rng.range(0.5, 2.0), 1.0),
-        Quat::from_rotation_y(rng.range(-3.0, 3.0)),
+        Vec3::splat(scale) * Vec3::new(1.0, rng.range_f32(0.5, 2.0), 1.0),
+        Quat::from_rotation_y(rng.range_f32(-3.0, 3.0)),
         Vec3::ZERO,
     );
     let e = scene.world.spawn((Mesh::new(soup(rng)), world, textures));
@@ -227,7 +223,7 @@ fn vertex_bound(
 /// tiny, negative), COUNT4 | PROJECTED: the pixel stage divides by it.
 fn projective_divide(r: &mut Renderer, rng: &mut Rng, stats: &mut Stats) {
     let w = rng.pick(&[0.0f32, 1e-40, -1e-40, 1e-30, 1e-20, -1e-7, 1e-3]);
-    let value = Vec4::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), 0.0, w);
+    let value = Vec4::new(rng.range_f32(-2.0, 2.0), rng.range_f32(-2.0, 2.0), 0.0, w);
     let mut quad = crate::screen_quad(Vec2::ZERO, Vec2::ONE, 0.0, 8);
     let n = quad.vertices.len();
     quad = quad
