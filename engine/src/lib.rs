@@ -31,6 +31,7 @@ pub mod render_target;
 pub mod sampler;
 pub mod scene;
 pub mod shader_program;
+pub mod stage_ops;
 pub mod texcoord;
 pub mod texture;
 pub mod transform;
@@ -55,6 +56,7 @@ pub use scene::{
     TimeRangeError,
 };
 pub use shader_program::{ProgramId, ShaderProgram};
+pub use stage_ops::{ArgSource, BumpEnv, ResultArg, StageOps, StageStates, TextureArg, TextureOp};
 pub use texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 pub use texture::{
     load_texture, TexelFormat, Texture, TextureData, TextureError, TextureLoadOptions,

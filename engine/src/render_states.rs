@@ -103,6 +103,10 @@ pub struct RenderStates {
     pub shade_mode: ShadeMode,
     /// Lighting frequency (engine extension, default per-vertex as D3D9).
     pub lighting_mode: LightingMode,
+    /// `D3DRS_TEXTUREFACTOR` RGBA in [0, 1] (default opaque white, D3D9's 0xffffffff): the
+    /// texture stages' TFACTOR argument and BLENDFACTORALPHA's alpha.
+    #[serde(deserialize_with = "checked::unit_vec4")]
+    pub texture_factor: Vec4,
 }
 
 impl Default for RenderStates {
@@ -124,6 +128,7 @@ impl Default for RenderStates {
             z_func: CompareFunc::LessEqual,
             shade_mode: ShadeMode::Gouraud,
             lighting_mode: LightingMode::PerVertex,
+            texture_factor: Vec4::ONE,
         }
     }
 }

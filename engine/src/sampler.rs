@@ -6,6 +6,7 @@
 use glam::Vec4;
 use serde::Deserialize;
 
+use crate::stage_ops::{StageOps, StageStates};
 use crate::texcoord::StageCoords;
 use crate::texture::Texture;
 
@@ -235,14 +236,16 @@ pub struct TextureStage {
     pub coords: StageCoords,
 }
 
-/// The textures component: what each of the 8 texture stages samples. Until the
-/// texture-stage operations land, stage 0 modulates the lit diffuse colour (D3D9's default
-/// COLOROP MODULATE(TEXTURE, CURRENT), ALPHAOP SELECTARG1(TEXTURE)) and stages 1-7 are
-/// bound but disabled (D3D9's default COLOROP DISABLE there).
+/// The textures component: what each of the 8 texture stages samples and how the stages
+/// combine (`ops`, D3D9's defaults: stage 0 COLOROP MODULATE(TEXTURE, CURRENT), ALPHAOP
+/// SELECTARG1(TEXTURE), stages 1-7 DISABLE). A component with no texture still sets the
+/// stage operations (a chain of TFACTOR, CONSTANT, DIFFUSE, SPECULAR arguments).
 #[derive(Clone, Debug, Default)]
 pub struct Textures {
     /// Stage `i` at index `i`; `None` for an empty stage.
     pub stages: [Option<TextureStage>; MAX_TEXTURE_STAGES],
+    /// The stages' operation states (`D3DTSS_COLOROP` ...).
+    pub ops: StageStates,
 }
 
 impl Textures {
@@ -272,6 +275,14 @@ impl Textures {
     pub fn set_coords(&mut self, stage: usize, coords: StageCoords) -> &mut Self {
         if let Some(Some(s)) = self.stages.get_mut(stage) {
             s.coords = coords;
+        }
+        self
+    }
+
+    /// Sets stage `stage`'s operation states (nothing past 7).
+    pub fn set_ops(&mut self, stage: usize, ops: StageOps) -> &mut Self {
+        if let Some(slot) = self.ops.0.get_mut(stage) {
+            *slot = ops;
         }
         self
     }

@@ -111,6 +111,17 @@ pub fn finite_vec4<'de, D: Deserializer<'de>>(d: D) -> Result<Vec4, D::Error> {
     finite4(d).map(Vec4::from_array)
 }
 
+/// A finite RGBA colour with every channel in [0, 1] (a D3DCOLOR render state).
+pub fn unit_vec4<'de, D: Deserializer<'de>>(d: D) -> Result<Vec4, D::Error> {
+    let v = finite4(d)?;
+    if v.iter().any(|c| !(0.0..=1.0).contains(c)) {
+        return Err(D::Error::custom(format!(
+            "{v:?} has a channel outside [0, 1] (a D3DCOLOR)"
+        )));
+    }
+    Ok(Vec4::from_array(v))
+}
+
 /// A finite f64 (times in seconds).
 pub fn finite64<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     let x = f64::deserialize(d)?;

@@ -15,6 +15,7 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::render_states::RenderStates;
 use crate::sampler::{SamplerStates, TextureAddress, TextureFilter};
+use crate::stage_ops::{BumpEnv, ResultArg, StageOps, TextureArg, TextureOp};
 use crate::texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 use crate::water::{SinCos, WaveSource};
 
@@ -235,8 +236,10 @@ pub struct TexcoordSetFile {
     pub values: Vec<Vec<f32>>,
 }
 
-/// One texture stage of an object: the texture file and its D3D9 sampler states (every
-/// state defaults to D3D9's; see [`SamplerStates`]). Stage `k` is the `k`-th entry.
+/// One texture stage of an object: the texture file, its D3D9 sampler states and its
+/// operation states (every state defaults to D3D9's; see [`SamplerStates`] and
+/// [`crate::StageOps`]). Stage `k` is the `k`-th entry; an entry without `path` or
+/// `faces` is a stage without a texture (its ops may still read DIFFUSE, TFACTOR, ...).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TextureFile {
@@ -290,6 +293,39 @@ pub struct TextureFile {
     /// MAXANISOTROPY, 1..=16.
     #[serde(default = "one")]
     pub max_anisotropy: u32,
+    /// `D3DTSS_COLOROP` (default: MODULATE on stage 0, DISABLE after).
+    #[serde(default)]
+    pub color_op: Option<TextureOp>,
+    /// `D3DTSS_COLORARG0` (default CURRENT).
+    #[serde(default)]
+    pub color_arg0: Option<TextureArg>,
+    /// `D3DTSS_COLORARG1` (default TEXTURE).
+    #[serde(default)]
+    pub color_arg1: Option<TextureArg>,
+    /// `D3DTSS_COLORARG2` (default CURRENT).
+    #[serde(default)]
+    pub color_arg2: Option<TextureArg>,
+    /// `D3DTSS_ALPHAOP` (default: SELECTARG1 on stage 0, DISABLE after).
+    #[serde(default)]
+    pub alpha_op: Option<TextureOp>,
+    /// `D3DTSS_ALPHAARG0` (default CURRENT).
+    #[serde(default)]
+    pub alpha_arg0: Option<TextureArg>,
+    /// `D3DTSS_ALPHAARG1` (default TEXTURE).
+    #[serde(default)]
+    pub alpha_arg1: Option<TextureArg>,
+    /// `D3DTSS_ALPHAARG2` (default CURRENT).
+    #[serde(default)]
+    pub alpha_arg2: Option<TextureArg>,
+    /// `D3DTSS_RESULTARG` (default Current).
+    #[serde(default)]
+    pub result_arg: ResultArg,
+    /// `D3DTSS_CONSTANT`, RGBA (default 0).
+    #[serde(default, deserialize_with = "checked::finite_vec4")]
+    pub constant: Vec4,
+    /// `BUMPENVMAT00..11`, `BUMPENVLSCALE`, `BUMPENVLOFFSET` (default 0).
+    #[serde(default)]
+    pub bump_env: BumpEnv,
 }
 
 fn point() -> TextureFilter {
@@ -323,6 +359,34 @@ fn identity() -> [f32; 16] {
 }
 
 impl TextureFile {
+    /// Whether the entry names a texture (`path` or `faces`).
+    pub fn has_texture(&self) -> bool {
+        !self.path.is_empty() || !self.faces.is_empty()
+    }
+
+    /// The operation states of stage `stage` (D3D9's defaults where a field is left out).
+    pub fn ops(&self, stage: usize) -> StageOps {
+        let d = StageOps::default_for(stage);
+        let pick = |given: Option<TextureArg>, default| given.unwrap_or(default);
+        StageOps {
+            color_op: self.color_op.unwrap_or(d.color_op),
+            color_args: [
+                pick(self.color_arg0, d.color_args[0]),
+                pick(self.color_arg1, d.color_args[1]),
+                pick(self.color_arg2, d.color_args[2]),
+            ],
+            alpha_op: self.alpha_op.unwrap_or(d.alpha_op),
+            alpha_args: [
+                pick(self.alpha_arg0, d.alpha_args[0]),
+                pick(self.alpha_arg1, d.alpha_args[1]),
+                pick(self.alpha_arg2, d.alpha_args[2]),
+            ],
+            result: self.result_arg,
+            constant: self.constant,
+            bump_env: self.bump_env,
+        }
+    }
+
     /// The coordinate generation and transform (a struct literal, as [`Self::sampler`]).
     pub fn coords(&self) -> StageCoords {
         StageCoords {

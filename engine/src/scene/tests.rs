@@ -77,6 +77,7 @@ fn full_states() -> RenderStates {
         z_func: CompareFunc::Greater,
         shade_mode: ShadeMode::Flat,
         lighting_mode: LightingMode::PerPixel,
+        texture_factor: Vec4::new(0.25, 0.5, 0.75, 0.125),
     }
 }
 
@@ -84,7 +85,7 @@ const FULL_STATES: &str = "(lighting: false, ambient: (0.05, 0.1, 0.15, 1.0),
     specular_enable: true, local_viewer: false, color_vertex: false, normalize_normals: true,
     diffuse_source: Material, specular_source: Color1, ambient_source: Color2,
     emissive_source: Color1, cull_mode: Cw, z_enable: false, z_write: false, z_func: Greater,
-    shade_mode: Flat, lighting_mode: PerPixel)";
+    shade_mode: Flat, lighting_mode: PerPixel, texture_factor: (0.25, 0.5, 0.75, 0.125))";
 
 #[test]
 fn every_field_given_equals_the_component_built_in_rust() {

@@ -74,6 +74,10 @@ pub(super) fn build_textures(
                 format!("{texcoord_index} is past the last texture-coordinate set (7)"),
             ));
         }
+        textures.ops.0[k] = t.ops(k);
+        if !t.has_texture() {
+            continue; // a stage without a texture: its ops only
+        }
         let texture =
             load_stage_texture(t, &base, loaded).map_err(|(field, m)| err(Some(k), field, m))?;
         if !t.coords().transform.is_finite() {

@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 240 bytes).
+/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 256 bytes).
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 pub struct FrameRaw {
@@ -24,6 +24,8 @@ pub struct FrameRaw {
     pub pixel_center_fixup: u32,
     /// Scene time, seconds (Ripple.vsh's c4.x).
     pub time: f32,
+    /// `D3DRS_TEXTUREFACTOR`, RGBA (the texture stages' TFACTOR).
+    pub texture_factor: [f32; 4],
 }
 
 /// `Frame.flags`: LIGHTING.
@@ -80,8 +82,8 @@ pub struct InstanceRaw {
     pub _pad: [u32; 2],
 }
 
-/// Twin of WGSL `StageParams` (storage, 112 bytes): one texture stage's sampler block and
-/// texture transform.
+/// Twin of WGSL `StageParams` (storage, 176 bytes): one texture stage's sampler block,
+/// texture transform and operation states.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
 pub struct StageParamsRaw {
@@ -99,6 +101,15 @@ pub struct StageParamsRaw {
     pub max_level: u32,
     /// `D3DTS_TEXTUREn` as a glam matrix (columns; `transform * c` is D3D9's `c * M`).
     pub transform: [[f32; 4]; 4],
+    /// `D3DTSS_CONSTANT`, RGBA.
+    pub constant: [f32; 4],
+    /// `BUMPENVMAT00, 01, 10, 11`.
+    pub bump_matrix: [f32; 4],
+    /// `BUMPENVLSCALE`, `BUMPENVLOFFSET`, 0, 0.
+    pub bump_luminance: [f32; 4],
+    /// The resolved stage's code (`StageCode::halves`), the set's chain length (in every
+    /// block), 0: the run-time combiner reads them.
+    pub chain: [u32; 4],
 }
 
 /// Twin of WGSL `Wave` (storage, 32 bytes): one wave source in object space.
@@ -196,10 +207,10 @@ mod tests {
     #[test]
     fn sizes_and_alignment_match_wgsl() {
         // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 64; Material = 4*16 + 16;
-        // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64.
-        assert_eq!(std::mem::size_of::<FrameRaw>(), 240);
+        // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64 + 4*16.
+        assert_eq!(std::mem::size_of::<FrameRaw>(), 256);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
-        assert_eq!(std::mem::size_of::<StageParamsRaw>(), 112);
+        assert_eq!(std::mem::size_of::<StageParamsRaw>(), 176);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);
         assert_eq!(std::mem::size_of::<MaterialRaw>(), 80);
         assert_eq!(std::mem::size_of::<LightRaw>(), 112);

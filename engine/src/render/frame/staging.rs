@@ -134,6 +134,7 @@ fn frame_raw(frame: &ExtractedFrame) -> FrameRaw {
         flags,
         pixel_center_fixup: frame.pixel_center_fixup as u32,
         time: frame.time as f32,
+        texture_factor: states.texture_factor.to_array(),
     }
 }
 

@@ -8,6 +8,7 @@ use crate::sampler::{
     SamplerStateError, SamplerStates, TextureAddress, Textures, MAX_TEXCOORD_SETS,
     MAX_TEXTURE_STAGES,
 };
+use crate::stage_ops::{resolve_chain, ResolvedChain, StageStates};
 use crate::texcoord::StageCoords;
 use crate::texture::{TextureData, TextureShape};
 use rustc_hash::FxHashMap;
@@ -29,11 +30,13 @@ pub struct ExtractedStage {
     pub coords: StageCoords,
 }
 
-/// A distinct set of bound stages.
+/// A distinct set of bound stages and stage operations.
 #[derive(Clone, Debug, Default)]
 pub struct ExtractedTextureSet {
     /// The bound stages, in stage order.
     pub stages: Vec<ExtractedStage>,
+    /// The stage operation states.
+    pub ops: StageStates,
 }
 
 impl ExtractedTextureSet {
@@ -42,11 +45,28 @@ impl ExtractedTextureSet {
         self.stages.last().map_or(0, |s| s.stage + 1)
     }
 
+    /// Bit `s`: stage `s` has a texture.
+    pub fn bound(&self) -> u8 {
+        self.stages.iter().fold(0, |b, s| b | 1 << s.stage)
+    }
+
+    /// The resolved stage chain ([`resolve_chain`]).
+    pub fn chain(&self) -> ResolvedChain {
+        resolve_chain(&self.ops, self.bound())
+    }
+
+    /// Stage blocks the set needs: every stage of the layout and every active stage (at
+    /// least one, so every set's first block holds its chain length).
+    pub fn block_count(&self) -> u32 {
+        self.stage_count().max(self.chain().len() as u32).max(1)
+    }
+
     /// The shader's texturing for this set: which stages are bound and which need the
     /// manual sampler (`border_native`: the device has wgpu's CLAMP_TO_BORDER).
     pub fn texturing(&self, border_native: bool) -> Texturing {
         let mut t = Texturing {
             stages: self.stage_count() as u8,
+            chain: self.chain(),
             ..Texturing::default()
         };
         for s in &self.stages {
@@ -85,6 +105,12 @@ pub struct Texturing {
     pub coords: [u8; 8],
     /// Bit `s`: stage `s` samples a cube texture (its binding is `texture_cube`).
     pub cube: u8,
+    /// The resolved stage operations, compiled into the pixel stage (all zero with
+    /// `dynamic_ops`).
+    pub chain: ResolvedChain,
+    /// The run-time combiner: the chain is read from the stage blocks and every stage of
+    /// the layout is sampled (the unspecialised "uber" shader, `RenderOptions::NAIVE`).
+    pub dynamic_ops: bool,
 }
 
 /// A stage's address codes (u | v << 4 | w << 8) and filter codes (mag | min << 4 |
@@ -96,9 +122,23 @@ pub fn manual_codes(s: &SamplerStates) -> u32 {
 }
 
 impl Texturing {
-    /// Whether stage 0 has a texture (its MODULATE then applies).
-    pub fn stage0(&self) -> bool {
-        self.bound & 1 != 0
+    /// The same texturing with the chain evaluated at run time ([`Texturing::dynamic_ops`]).
+    pub fn dynamic(mut self) -> Self {
+        self.dynamic_ops = true;
+        self.chain = ResolvedChain::default();
+        self
+    }
+
+    /// Whether the pixel stage reads the stage blocks (textures, the run-time chain or a
+    /// CONSTANT / bump state): its vertex outputs then carry the instance.
+    pub fn reads_blocks(&self) -> bool {
+        self.stages > 0
+            || self.dynamic_ops
+            || self
+                .chain
+                .0
+                .iter()
+                .any(|c| c.reads(crate::stage_ops::ArgSource::Constant) || c.color_op().is_bump())
     }
 }
 
@@ -217,6 +257,18 @@ impl<'a> TextureSetInterner<'a> {
             return Ok(0);
         };
         self.key.clear();
+        let default_ops = textures.ops == StageStates::default();
+        if !default_ops {
+            // the operation states as a leading pseudo-stage of the key
+            let bits = textures.ops.bits();
+            self.key
+                .push((u32::MAX, (bits.len() as u64, 0), [0; 13], 0, [0; 17]));
+            for chunk in bits.chunks(17) {
+                let mut b = [0; 17];
+                b[..chunk.len()].copy_from_slice(chunk);
+                self.key.push((u32::MAX, (0, 0), [0; 13], 0, b));
+            }
+        }
         for (i, stage) in textures.stages.iter().enumerate() {
             if let Some(s) = stage {
                 self.key.push((
@@ -233,6 +285,15 @@ impl<'a> TextureSetInterner<'a> {
         }
         if let Some(&i) = self.index.get(&self.key) {
             return Ok(i);
+        }
+        for (stage, ops) in textures.ops.0.iter().enumerate() {
+            if !ops.is_finite() {
+                return Err(BadSamplerStates {
+                    entity,
+                    stage,
+                    error: SamplerStateError::NotFinite("constant or bump_env"),
+                });
+            }
         }
         for (stage, s) in textures.stages.iter().enumerate() {
             if let Some(s) = s {
@@ -267,6 +328,7 @@ impl<'a> TextureSetInterner<'a> {
                     })
                 })
                 .collect(),
+            ops: textures.ops,
         });
         self.index.insert(self.key.clone(), i);
         Ok(i)

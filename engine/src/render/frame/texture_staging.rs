@@ -45,10 +45,17 @@ impl TextureStaging {
         self.set_offsets.clear();
         for set in &frame.texture_sets {
             self.set_offsets.push(self.stage_params.len() as u32);
-            for s in 0..set.stage_count() {
+            let chain = set.chain();
+            for s in 0..set.block_count() {
                 let bound = set.stages.iter().find(|st| st.stage == s);
-                self.stage_params
-                    .push(bound.map_or_else(|| unbound_stage(s), stage_params_raw));
+                let mut block = bound.map_or_else(|| unbound_stage(s), stage_params_raw);
+                let ops = &set.ops.0[s as usize];
+                let [lo, hi] = chain.0[s as usize].halves();
+                block.constant = ops.constant.to_array();
+                block.bump_matrix = ops.bump_env.matrix;
+                block.bump_luminance = [ops.bump_env.lscale, ops.bump_env.loffset, 0.0, 0.0];
+                block.chain = [lo, hi, chain.len() as u32, 0];
+                self.stage_params.push(block);
             }
         }
         self.draws.clear();
@@ -117,6 +124,7 @@ pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
             s.max_mip_level.saturating_sub(stage.lod).min(last)
         },
         transform: stage.coords.transform.matrix.to_cols_array_2d(),
+        ..StageParamsRaw::default()
     }
 }
 
@@ -132,5 +140,6 @@ fn unbound_stage(stage: u32) -> StageParamsRaw {
         filters: filter,
         max_level: 0,
         transform: glam::Mat4::IDENTITY.to_cols_array_2d(),
+        ..StageParamsRaw::default()
     }
 }

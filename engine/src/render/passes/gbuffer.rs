@@ -40,10 +40,13 @@ pub struct GBuffer {
     /// Texture stages 0 and 1: the value the stage sampled, before its operation (zero
     /// where the stage is not bound).
     pub sample: [Vec<Vec4>; 2],
+    /// The texture stages' combined colour (after SPECULARENABLE's add), as f32 before the
+    /// 8-bit target.
+    pub output: Vec<Vec4>,
 }
 
 impl Renderer {
-    /// Renders the per-pixel G-buffer of `scene` at `width x height` (five passes over
+    /// Renders the per-pixel G-buffer of `scene` at `width x height` (six passes over
     /// the same geometry with the scene's depth test, so each pixel shows the same fragment
     /// in all). Every drawn program needs the `fs_gbuffer0..4` entry points in its
     /// per-pixel variant (the fixed-function program has them).
@@ -59,16 +62,17 @@ impl Renderer {
         // however many probes run)
         self.pipelines.begin_frame();
         let frame = extract(scene, width, height, true)?;
-        // the texture probes (passes 3, 4) only when something is textured
+        // the texture probes (passes 3, 4, drawn last) only when something is textured
         let textured = frame.texture_sets.len() > 1;
         let all = [
             PassKind::GBuffer(0),
             PassKind::GBuffer(1),
             PassKind::GBuffer(2),
+            PassKind::GBuffer(5),
             PassKind::GBuffer(3),
             PassKind::GBuffer(4),
         ];
-        let kinds = &all[..if textured { 5 } else { 3 }];
+        let kinds = &all[..if textured { 6 } else { 4 }];
         let prepared = self.prepare(scene, &frame, kinds, pipelines::per_pixel, None)?;
         // position.w = -1 marks the background
         let clear = wgpu::Color {
@@ -88,8 +92,9 @@ impl Renderer {
             pass(0, "gbuffer0", ["gbuffer0.0", "gbuffer0.1"]),
             pass(1, "gbuffer1", ["gbuffer1.0", "gbuffer1.1"]),
             pass(2, "gbuffer2", ["gbuffer2.0", "gbuffer2.1"]),
-            pass(3, "gbuffer3", ["gbuffer3.0", "gbuffer3.1"]),
-            pass(4, "gbuffer4", ["gbuffer4.0", "gbuffer4.1"]),
+            pass(3, "gbuffer5", ["gbuffer5.0", "gbuffer5.1"]),
+            pass(4, "gbuffer3", ["gbuffer3.0", "gbuffer3.1"]),
+            pass(5, "gbuffer4", ["gbuffer4.0", "gbuffer4.1"]),
         ];
         let out = self.float_frame((width, height), &prepared, &passes[..kinds.len()]);
         scopes.pop()?;
@@ -121,8 +126,9 @@ impl Renderer {
             color2: column(1, 1),
             lit0: column(2, 0),
             lit1: column(2, 1),
-            texcoord: [column(3, 0), column(4, 0)],
-            sample: [column(3, 1), column(4, 1)],
+            texcoord: [column(4, 0), column(5, 0)],
+            sample: [column(4, 1), column(5, 1)],
+            output: column(3, 0),
         })
     }
 }

@@ -4,11 +4,12 @@
 //! so line numbers in errors stay those of the source) and the `@COLOR_INTERP` and
 //! `@SOURCES` placeholders filled in.
 
+use super::combiner::{chain_call, chain_function};
 use super::texturing::{
     stage_functions, texcoord_args, texcoord_fields, texcoord_probes, texture_probes,
 };
 use super::variant::{feature_names, Variant};
-use super::{templates, INTERFACE_WGSL, LIGHTING_WGSL, SAMPLING_WGSL, SINCOS_WGSL, TEXCOORD_WGSL};
+use super::{templates, PRELUDE};
 use crate::program_library::ProgramKind;
 use crate::render::frame::texture_sets::Texturing;
 use crate::render_states::{LightingMode, ShadeMode};
@@ -17,15 +18,8 @@ use crate::shader_program::ProgramSource;
 /// Lines of the prelude that [`compose`] puts before a program body.
 pub fn prelude_lines() -> u32 {
     // preprocess() ends every line with a newline; the prelude is joined with one more.
-    (INTERFACE_WGSL.lines().count()
-        + 1
-        + LIGHTING_WGSL.lines().count()
-        + 1
-        + SINCOS_WGSL.lines().count()
-        + 1
-        + SAMPLING_WGSL.lines().count()
-        + 1
-        + TEXCOORD_WGSL.lines().count()) as u32
+    let lines: usize = PRELUDE.iter().map(|f| f.lines().count()).sum();
+    (lines + PRELUDE.len() - 1) as u32
 }
 
 /// A preprocessor error: 1-based line in the text given to [`preprocess`] and a message.
@@ -93,13 +87,7 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         ShadeMode::Gouraud => "@interpolate(perspective, center)",
         ShadeMode::Flat => "@interpolate(flat)",
     };
-    let prelude = preprocess(
-        &format!(
-            "{INTERFACE_WGSL}\n{LIGHTING_WGSL}\n{SINCOS_WGSL}\n{SAMPLING_WGSL}\n{TEXCOORD_WGSL}"
-        ),
-        variant,
-    )
-    .map_err(|e| PreprocessError {
+    let prelude = preprocess(&PRELUDE.join("\n"), variant).map_err(|e| PreprocessError {
         line: 0,
         message: format!("engine prelude line {}: {}", e.line, e.message),
     })?;
@@ -123,6 +111,7 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     };
     out.push_str(&stage_functions(t));
     if lit {
+        out.push_str(&chain_function(t));
         out.push_str(&texcoord_probes(t));
     }
     if lit && variant.lighting == LightingMode::PerPixel {
@@ -139,5 +128,17 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         .replace("@TEXCOORD_FIELDS_AT_2", &texcoord_fields(t, 2, true))
         .replace("@TEXCOORD_FIELDS_AT_5", &texcoord_fields(t, 5, false))
         .replace("@LIT_TEXCOORD_ARGS", &texcoord_args(t, true))
+        .replace(
+            "@LIT_CHAIN",
+            &chain_call(
+                t,
+                "input.color0, input.color1",
+                t.reads_blocks().then_some("input.tex_instance"),
+            ),
+        )
+        .replace(
+            "@PIXEL_CHAIN",
+            &chain_call(t, "l.color0, l.color1", Some("input.instance")),
+        )
         .replace("@PIXEL_TEXCOORD_ARGS", &texcoord_args(t, false)))
 }

@@ -37,6 +37,8 @@ struct Frame {
     pixel_center_fixup: u32,
     // scene time in seconds (Ripple.vsh's c4.x)
     time: f32,
+    // D3DRS_TEXTUREFACTOR (the texture stages' TFACTOR)
+    texture_factor: vec4<f32>,
 };
 
 struct Instance {

@@ -187,27 +187,6 @@ fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>
 #endif
 }
 
-// D3D9's default texture stages without a texture: colour0 (+ colour1), saturated.
-fn texture_stages(color0: vec4<f32>, color1: vec4<f32>) -> vec4<f32> {
-    var rgb = color0.rgb;
-    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
-        rgb = rgb + color1.rgb;
-    }
-    return saturate(vec4<f32>(rgb, color0.a));
-}
-
-// D3D9's default texture stages with a texture at stage 0: COLOROP MODULATE(TEXTURE,
-// CURRENT) on the saturated diffuse, ALPHAOP SELECTARG1(TEXTURE), the stage result
-// saturated, then colour1 added (SPECULARENABLE) and saturated.
-fn texture_stages_modulated(color0: vec4<f32>, color1: vec4<f32>, texel: vec4<f32>) -> vec4<f32> {
-    let stage0 = saturate(vec4<f32>(saturate(color0.rgb) * texel.rgb, texel.a));
-    var rgb = stage0.rgb;
-    if ((frame.flags & STATE_SPECULAR_ENABLE) != 0u) {
-        rgb = rgb + color1.rgb;
-    }
-    return saturate(vec4<f32>(rgb, stage0.a));
-}
-
 // Per-pixel lighting's normal: the interpolated normal renormalised to the interpolated
 // length of the vertex normals (unit stays unit; scaled normals keep D3D9's scaling).
 fn pixel_normal(n: vec4<f32>) -> vec3<f32> {

@@ -7,6 +7,8 @@
 
 use crate::shader_program::ProgramKind;
 
+pub mod chain_samples;
+pub mod combiner;
 mod compose;
 pub mod pipeline_cache;
 pub mod pipelines;
@@ -35,6 +37,17 @@ pub const SINCOS_WGSL: &str = include_str!("sincos.wgsl");
 pub const SAMPLING_WGSL: &str = include_str!("sampling.wgsl");
 /// Texture-coordinate generation, transform and projection (`texcoord.wgsl`).
 pub const TEXCOORD_WGSL: &str = include_str!("texcoord.wgsl");
+/// The bump-environment helpers of the texture stages' combiner (`combiner.wgsl`).
+pub const COMBINER_WGSL: &str = include_str!("combiner.wgsl");
+/// The engine prelude, in the order [`compose`] joins it (one newline between files).
+pub const PRELUDE: [&str; 6] = [
+    INTERFACE_WGSL,
+    LIGHTING_WGSL,
+    SINCOS_WGSL,
+    SAMPLING_WGSL,
+    TEXCOORD_WGSL,
+    COMBINER_WGSL,
+];
 /// The Ripple.vsh program body.
 pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
 /// The lit water program body.
@@ -112,6 +125,45 @@ mod tests {
             }
         }
         assert!(count >= 4 * 8 * 6 * 4, "{count}");
+    }
+
+    #[test]
+    fn every_combiner_op_argument_and_position_validates() {
+        let library = ProgramLibrary::new();
+        let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
+        let variants = chain_samples::combiner_samples();
+        let start = std::time::Instant::now();
+        for v in &variants {
+            validate_variant(source, *v).unwrap_or_else(|e| panic!("{}: {e}", v.name()));
+        }
+        println!(
+            "{} combiner variants validated in {:.1} s",
+            variants.len(),
+            start.elapsed().as_secs_f64()
+        );
+        // 25 ops + 28 argument forms + 14 bump positions + 1 untextured + 9 run-time, x 2
+        assert_eq!(variants.len(), 2 * (25 + 28 + 14 + 1 + 9));
+        // specialised: an op not in the chain has no code; the run-time form has them all
+        let t = chain_samples::combiner_texturings();
+        let modulate = compose(
+            source,
+            Variant {
+                texturing: t[4],
+                ..Variant::default()
+            },
+        )
+        .unwrap();
+        assert!(modulate.contains("COLOROP MODULATE4X"));
+        assert!(!modulate.contains("a1.rgb + a2.rgb - 0.5"));
+        let uber = compose(
+            source,
+            Variant {
+                texturing: *t.last().unwrap(),
+                ..Variant::default()
+            },
+        )
+        .unwrap();
+        assert!(uber.contains("a1.rgb + a2.rgb - 0.5") && uber.contains("fn dynamic_arg"));
     }
 
     #[test]

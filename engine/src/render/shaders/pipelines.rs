@@ -173,7 +173,8 @@ pub fn entry_points(pass: PassKind) -> (&'static str, &'static str) {
         PassKind::ProbeTexcoords => ("vs_probe_texcoords", "fs_probe"),
         PassKind::GBuffer(i) => (
             "vs_main",
-            shaders::GBUFFER_ENTRY_POINTS[(i as usize).min(4)],
+            shaders::GBUFFER_ENTRY_POINTS
+                [(i as usize).min(shaders::GBUFFER_ENTRY_POINTS.len() - 1)],
         ),
     }
 }

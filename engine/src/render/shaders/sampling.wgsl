@@ -7,8 +7,8 @@
 // derivatives of uv, taken with dpdx/dpdy in uniform control flow. The manual path has no
 // anisotropy: ANISOTROPIC filters as LINEAR.
 
-// One texture stage's sampler block (a storage-buffer element, 48 bytes; its Rust twin is
-// filled from SamplerStates).
+// One texture stage's block (a storage-buffer element, 176 bytes; its Rust twin
+// StageParamsRaw is filled from SamplerStates, StageCoords and StageOps).
 struct StageParams {
     border: vec4<f32>,      // BORDERCOLOR, RGBA
     size: vec4<f32>,        // x, y: level-0 width, height (texels); z: level count; w: effective LOD bias (levels)
@@ -17,6 +17,10 @@ struct StageParams {
     filters: u32,           // mag | min << 4u | mip << 8u (FILTER_*; `filter` is a reserved word)
     max_level: u32,         // MAXMIPLEVEL capped at level count - 1 (0 with mip NONE)
     transform: mat4x4<f32>, // D3DTS_TEXTUREn (texcoord.wgsl)
+    constant: vec4<f32>,    // D3DTSS_CONSTANT
+    bump_matrix: vec4<f32>, // BUMPENVMAT00, 01, 10, 11
+    bump_luminance: vec4<f32>, // BUMPENVLSCALE, BUMPENVLOFFSET
+    chain: vec4<u32>,       // the stage's code (lo, hi), the chain length (run-time combiner)
 };
 
 // TextureAddress::code

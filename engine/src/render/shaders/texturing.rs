@@ -24,7 +24,7 @@ pub fn texcoord_fields(t: Texturing, first: u32, instance: bool) -> String {
             first + s
         );
     }
-    if instance && t.stages > 0 {
+    if instance && t.reads_blocks() {
         let _ = writeln!(
             out,
             "    @location({}) @interpolate(flat) tex_instance: u32,",
@@ -41,7 +41,7 @@ pub fn texcoord_args(t: Texturing, instance: bool) -> String {
     for s in 0..t.stages {
         let _ = write!(out, ", stage{s}_coords(input, eye, n)");
     }
-    if instance && t.stages > 0 {
+    if instance && t.reads_blocks() {
         out.push_str(", input.instance");
     }
     out
@@ -73,7 +73,14 @@ fn stage{s}_coords(input: VertexInput, eye: vec3<f32>, n: vec3<f32>) -> vec4<f32
 
 // Stage {s}'s texel at `texcoord` ({how}).
 fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
-    let uv = projected_texcoord(texcoord, {projected}).{swizzle};
+    return sample_stage{s}_at(texcoord, vec2<f32>(0.0), instance);
+}}
+
+// Stage {s}'s texel at `texcoord` moved by `offset` after the projective divide (the
+// previous stage's BUMPENVMAP).
+fn sample_stage{s}_at(texcoord: vec4<f32>, offset: vec2<f32>, instance: u32) -> vec4<f32> {{
+    var uv = projected_texcoord(texcoord, {projected}).{swizzle};
+    uv = vec{n}<f32>(uv.xy + offset{rest});
     let ddx = dpdx(uv);
     let ddy = dpdy(uv);
     let p = stage_params[instances[instance].stage_offset + {s}u];
@@ -86,6 +93,8 @@ fn sample_stage{s}(texcoord: vec4<f32>, instance: u32) -> vec4<f32> {{
                 "texture_2d<f32>"
             },
             swizzle = if cube { "xyz" } else { "xy" },
+            n = if cube { 3 } else { 2 },
+            rest = if cube { ", uv.z" } else { "" },
             sb = 2 * s as u32 + 1,
             how = if manual {
                 "manual sampler: sampling.wgsl"

@@ -99,14 +99,16 @@ pub fn has_entry_points(module: &naga::Module, names: &[&str]) -> bool {
 
 /// Entry points of the vertex probe.
 pub const PROBE_ENTRY_POINTS: [&str; 2] = ["vs_probe", "fs_probe"];
-/// Entry points of the five G-buffer passes (per-pixel variants): lighting inputs (0, 1),
-/// lit colours (2), texture stage 0 and 1 coordinates and samples (3, 4).
-pub const GBUFFER_ENTRY_POINTS: [&str; 5] = [
+/// Entry points of the six G-buffer passes (per-pixel variants): lighting inputs (0, 1),
+/// lit colours (2), texture stage 0 and 1 coordinates and samples (3, 4), the texture
+/// stages' combined colour (5).
+pub const GBUFFER_ENTRY_POINTS: [&str; 6] = [
     "fs_gbuffer0",
     "fs_gbuffer1",
     "fs_gbuffer2",
     "fs_gbuffer3",
     "fs_gbuffer4",
+    "fs_gbuffer5",
 ];
 
 /// Whether a validated module has the probe entry points (`vs_probe`, `fs_probe`).

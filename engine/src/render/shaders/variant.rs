@@ -4,6 +4,19 @@
 
 use crate::render::frame::texture_sets::Texturing;
 use crate::render_states::{LightingMode, ShadeMode};
+use crate::stage_ops::{resolve_chain, StageStates, TextureArg, TextureOp};
+
+/// Stage 0's default MODULATE, then stage 1 MODULATE(TEXTURE, CURRENT): both stages sample.
+fn two_stages() -> StageStates {
+    let mut s = StageStates::default();
+    s.0[1] = s.0[1].color(
+        TextureOp::Modulate,
+        TextureArg::new(crate::stage_ops::ArgSource::Texture),
+        TextureArg::new(crate::stage_ops::ArgSource::Current),
+    );
+    s.0[1].alpha_op = TextureOp::Modulate;
+    s
+}
 
 /// Every shade mode a program is built for.
 pub const SHADE_MODES: [ShadeMode; 2] = [ShadeMode::Gouraud, ShadeMode::Flat];
@@ -176,6 +189,8 @@ impl Variant {
                                 manual_codes,
                                 coords: [0; 8],
                                 cube: 0,
+                                chain: resolve_chain(&StageStates::default(), bound),
+                                dynamic_ops: false,
                             },
                             ..base
                         });
@@ -197,6 +212,7 @@ impl Variant {
                         manual: 0b10,
                         coords: [code; 8],
                         cube,
+                        chain: resolve_chain(&two_stages(), 0b11),
                         ..Texturing::default()
                     };
                     t.manual_codes[1] = 0x444 | 0x122 << 12;
@@ -246,6 +262,14 @@ impl Variant {
                 name.push_str(&format!("/s{s}:{c:06x}"));
             }
         }
+        if t.dynamic_ops {
+            name.push_str("/ops:run-time");
+        } else if !t.chain.is_empty() {
+            use std::hash::{Hash, Hasher};
+            let mut h = rustc_hash::FxHasher::default();
+            t.chain.hash(&mut h);
+            name.push_str(&format!("/ops{}:{:08x}", t.chain.len(), h.finish() as u32));
+        }
         name
     }
 }
@@ -277,7 +301,6 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("COLOR1", "c1", |v| v.features.color1),
     flag("COLOR2", "c2", |v| v.features.color2),
     flag("TEXTURED", "", |v| v.texturing.stages > 0),
-    flag("STAGE0", "", |v| v.texturing.stage0()),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

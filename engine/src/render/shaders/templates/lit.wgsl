@@ -17,11 +17,7 @@ fn vs_main(input: VertexInput) -> PixelVertex {
 @fragment
 fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
     let l = lit_pixel(input);
-#if STAGE0
-    return texture_stages_modulated(l.color0, l.color1, sample_stage0(input.texcoord0, input.instance));
-#else
-    return texture_stages(l.color0, l.color1);
-#endif
+    return @PIXEL_CHAIN;
 }
 #else
 @vertex
@@ -32,10 +28,6 @@ fn vs_main(input: VertexInput) -> LitOutput {
 
 @fragment
 fn fs_main(input: LitOutput) -> @location(0) vec4<f32> {
-#if STAGE0
-    return texture_stages_modulated(input.color0, input.color1, sample_stage0(input.texcoord0, input.tex_instance));
-#else
-    return texture_stages(input.color0, input.color1);
-#endif
+    return @LIT_CHAIN;
 }
 #endif

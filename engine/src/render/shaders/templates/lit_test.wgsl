@@ -53,4 +53,11 @@ fn fs_gbuffer3(input: PixelVertex) -> GBufferTargets {
 fn fs_gbuffer4(input: PixelVertex) -> GBufferTargets {
     return texture_probe1(input);
 }
+
+// The texture stages' combined colour, as fs_main outputs it before the 8-bit target.
+@fragment
+fn fs_gbuffer5(input: PixelVertex) -> GBufferTargets {
+    let l = lit_pixel(input);
+    return GBufferTargets(@PIXEL_CHAIN, vec4<f32>(0.0));
+}
 #endif
