@@ -179,11 +179,19 @@ impl Batcher {
         main_key: impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
     ) -> &Batch {
         self.out.reset(frame.lights.len());
-        // each texture set's shader texturing, once per frame (set 0, the empty set: none)
+        // each texture set's shader texturing, once per frame (set 0, the empty set: none);
+        // unspecialised, the stage chain is evaluated at run time
         let border = self.border_native;
         self.texturings.clear();
-        self.texturings
-            .extend(frame.texture_sets.iter().map(|s| s.texturing(border)));
+        self.texturings.extend(
+            frame
+                .texture_sets
+                .iter()
+                .map(|s| match options.specialisation {
+                    true => s.texturing(border),
+                    false => s.texturing(border).dynamic(),
+                }),
+        );
         self.order.clear();
         self.staged.clear();
         self.derived.begin_frame(frame);
