@@ -153,6 +153,9 @@ pub enum SamplerStateError {
     /// A stage's texture transform matrix with a NaN or infinite element.
     #[error("the texture transform matrix is not finite")]
     TransformNotFinite,
+    /// A stage's `D3DTSS_CONSTANT` with a channel outside [0, 1] (it is a D3DCOLOR).
+    #[error("`constant` {0:?} has a channel outside [0, 1] (a D3DCOLOR)")]
+    ConstantRange([f32; 4]),
 }
 
 impl SamplerStates {

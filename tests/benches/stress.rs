@@ -38,6 +38,12 @@ fn main() {
         scene_tests::stress::texcoords::run(&mut r, seed, &mut texcoords);
     }
     let texcoords_s = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    let mut combiner = Stats::default();
+    for seed in 600_000..600_000 + 60 * scale {
+        scene_tests::stress::combiner::run(&mut r, seed, &mut combiner);
+    }
+    let combiner_s = start.elapsed().as_secs_f64();
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());
@@ -48,6 +54,11 @@ fn main() {
     report.line(sampling.edge_line());
     report.line(texcoords.row("texture coordinates"));
     report.line(texcoords.edge_line());
+    report.line(combiner.row("texture stage chains"));
+    report.line(format!(
+        "time: texture stage chains {:.2} us per pixel ({combiner_s:.1} s)",
+        combiner_s * 1e6 / combiner.cases.max(1) as f64
+    ));
     report.line(format!(
         "time: texture coordinates {:.2} us per case ({texcoords_s:.1} s)",
         texcoords_s * 1e6 / texcoords.cases.max(1) as f64
@@ -67,5 +78,6 @@ fn main() {
     water.assert_clean();
     sampling.assert_clean("texture sampling");
     texcoords.assert_clean("texture coordinates");
+    combiner.assert_clean("texture stage chains");
     assert!(rejected.is_empty(), "{rejected:#?}");
 }

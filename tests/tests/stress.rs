@@ -154,3 +154,20 @@ fn texture_coordinates_stay_finite_and_within_their_bound() {
     assert!(stats.cases >= 5_000, "{} cases", stats.cases);
     stats.assert_clean("texture coordinates");
 }
+
+/// Random stage chains here (16 chains of 1-8 stages per seed, 4,096 pixels each seed,
+/// alternately specialised and run-time); the bench runs more.
+const COMBINER_SEEDS: u64 = 10;
+
+#[test]
+fn random_stage_chains_stay_finite_and_within_their_bound() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    for seed in 0..COMBINER_SEEDS {
+        scene_tests::stress::combiner::run(&mut r, seed, &mut stats);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("texture stage chains"));
+    assert!(stats.cases >= 40_000, "{} cases", stats.cases);
+    stats.assert_clean("texture stage chains");
+}

@@ -320,8 +320,8 @@ pub struct TextureFile {
     /// `D3DTSS_RESULTARG` (default Current).
     #[serde(default)]
     pub result_arg: ResultArg,
-    /// `D3DTSS_CONSTANT`, RGBA (default 0).
-    #[serde(default, deserialize_with = "checked::finite_vec4")]
+    /// `D3DTSS_CONSTANT`, RGBA in [0, 1] (default 0).
+    #[serde(default, deserialize_with = "checked::unit_vec4")]
     pub constant: Vec4,
     /// `BUMPENVMAT00..11`, `BUMPENVLSCALE`, `BUMPENVLOFFSET` (default 0).
     #[serde(default)]

@@ -63,6 +63,7 @@ pub(super) fn build_textures(
                 crate::sampler::SamplerStateError::BorderRange(_) => &"border_color",
                 crate::sampler::SamplerStateError::TexcoordIndex(_) => &"texcoord_index",
                 crate::sampler::SamplerStateError::TransformNotFinite => &"transform",
+                crate::sampler::SamplerStateError::ConstantRange(_) => &"constant",
             };
             return Err(err(Some(k), field, e.to_string()));
         }

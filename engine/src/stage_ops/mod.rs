@@ -251,7 +251,7 @@ pub struct StageOps {
     pub alpha_args: [TextureArg; 3],
     /// `D3DTSS_RESULTARG` (default CURRENT).
     pub result: ResultArg,
-    /// `D3DTSS_CONSTANT`, RGBA (default 0; finite, any range: saturation happens per stage).
+    /// `D3DTSS_CONSTANT`, RGBA in [0, 1] (default 0; a D3DCOLOR).
     pub constant: Vec4,
     /// The bump-environment states.
     pub bump_env: BumpEnv,
@@ -300,12 +300,21 @@ impl StageOps {
         self
     }
 
-    /// Whether every numeric state is finite.
-    pub fn is_finite(&self) -> bool {
-        self.constant.is_finite()
-            && self.bump_env.matrix.iter().all(|m| m.is_finite())
-            && self.bump_env.lscale.is_finite()
-            && self.bump_env.loffset.is_finite()
+    /// Checks the numeric states: CONSTANT in [0, 1] (a D3DCOLOR), the bump states finite.
+    pub fn check(&self) -> Result<(), crate::sampler::SamplerStateError> {
+        use crate::sampler::SamplerStateError as E;
+        let c = self.constant;
+        if !c.is_finite() || c.min_element() < 0.0 || c.max_element() > 1.0 {
+            return Err(E::ConstantRange(c.to_array()));
+        }
+        let b = &self.bump_env;
+        if !(b.matrix.iter().all(|m| m.is_finite())
+            && b.lscale.is_finite()
+            && b.loffset.is_finite())
+        {
+            return Err(E::NotFinite("bump_env"));
+        }
+        Ok(())
     }
 }
 

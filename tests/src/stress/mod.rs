@@ -9,6 +9,7 @@
 //! GPU stage (textures, texture stages, fog, blending, assembly, shadows) adds its stage
 //! here.
 
+pub mod combiner;
 pub mod draw;
 pub mod lighting;
 pub mod sampling;

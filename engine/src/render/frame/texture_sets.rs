@@ -287,13 +287,11 @@ impl<'a> TextureSetInterner<'a> {
             return Ok(i);
         }
         for (stage, ops) in textures.ops.0.iter().enumerate() {
-            if !ops.is_finite() {
-                return Err(BadSamplerStates {
-                    entity,
-                    stage,
-                    error: SamplerStateError::NotFinite("constant or bump_env"),
-                });
-            }
+            ops.check().map_err(|error| BadSamplerStates {
+                entity,
+                stage,
+                error,
+            })?;
         }
         for (stage, s) in textures.stages.iter().enumerate() {
             if let Some(s) = s {
