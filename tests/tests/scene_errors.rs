@@ -383,14 +383,16 @@ fn bad_textures_name_the_entry_the_field_and_the_file() {
             "objects[0].textures[0].faces",
             "not both",
         ),
-        (
-            "()".to_string(),
-            "objects[0].textures[0].path",
-            "six `faces`",
-        ),
     ] {
         check(entry, field, needle);
     }
+    // an entry without a file is a stage without a texture (its ops only)
+    let src = scene("(), (path: \"small.png\", color_op: Add)");
+    let loaded = engine::load_scene_str(&src, dir.join("scene.ron")).unwrap();
+    let mut q = loaded.scene.world.query::<&engine::Textures>();
+    let t = q.iter().next().unwrap();
+    assert!(t.stages[0].is_none() && t.stages[1].is_some());
+    assert_eq!(t.ops.0[1].color_op, engine::TextureOp::Add);
     // an unknown sampler state is a parse error at its line
     let e = load(scene("(path: \"a.png\", address: Wrap)"));
     assert_eq!(e.line, 6, "{e}");
@@ -399,4 +401,49 @@ fn bad_textures_name_the_entry_the_field_and_the_file() {
     let e = load(scene(&nine));
     assert!(e.to_string().contains("8"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_stage_states_name_their_field_and_line() {
+    let object = |stage: &str| {
+        format!("(\n  objects: [(mesh: Cube(size: 1.0),\n    textures: [\n      ({stage})])],\n)")
+    };
+    for (src, field, needle) in [
+        (
+            object("constant: (2.0, 0.0, 0.0, 1.0)"),
+            "objects[0].textures[0].constant",
+            "outside [0, 1]",
+        ),
+        (
+            object("bump_env: (matrix: (0.0, NaN, 0.0, 0.0))"),
+            "objects[0].textures[0].bump_env.matrix",
+            "finite",
+        ),
+        (
+            object("bump_env: (lscale: inf)"),
+            "objects[0].textures[0].bump_env.lscale",
+            "finite",
+        ),
+        (
+            "(\n  states: (\n    texture_factor: (0.5, 0.5, -0.1, 1.0)),\n)".to_string(),
+            "states.texture_factor",
+            "outside [0, 1]",
+        ),
+    ] {
+        let e = err(&src);
+        assert_eq!(e.field, field, "{e}");
+        assert!(e.line >= 3, "{e}");
+        assert!(e.to_string().contains(needle), "{e}");
+    }
+    // unknown ops and selectors are parse errors at their line, naming the value
+    for (stage, needle) in [
+        ("color_op: Multiply", "Multiply"),
+        ("alpha_arg1: Complement(Textures)", "Textures"),
+        ("result_arg: Diffuse", "Diffuse"),
+        ("color_arg0: AlphaReplicate", "AlphaReplicate"),
+    ] {
+        let e = err(&object(stage));
+        assert_eq!(e.line, 4, "{stage}: {e}");
+        assert!(e.to_string().contains(needle), "{stage}: {e}");
+    }
 }

@@ -217,7 +217,8 @@ pub enum ResultArg {
 #[serde(default, deny_unknown_fields)]
 pub struct BumpEnv {
     /// `BUMPENVMAT00, 01, 10, 11` (default 0): `u' = u + m00 du + m10 dv`,
-    /// `v' = v + m01 du + m11 dv` (finite, any range).
+    /// `v' = v + m01 du + m11 dv` (finite, any range; in scene files a tuple
+    /// `(m00, m01, m10, m11)`).
     #[serde(deserialize_with = "crate::scene::checked::finite4")]
     pub matrix: [f32; 4],
     /// `BUMPENVLSCALE` (default 0; finite).

@@ -139,7 +139,7 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats) {
         entities.push(scene.world.spawn((Mesh::new(mesh), t)));
     }
     let specialised = r.options.specialisation;
-    r.options.specialisation = seed % 2 == 0;
+    r.options.specialisation = seed.is_multiple_of(2);
     let g = r.gbuffer(&scene, SIZE, SIZE);
     r.options.specialisation = specialised;
     let g = g.unwrap();
