@@ -19,6 +19,13 @@ assets/textures/sky_{px,nx,py,ny,pz,nz}.png  64x64 faces of a night-sky cube map
                                 face order and orientation (+x, -x, +y, -y, +z, -z): stars
                                 above the horizon, a warm glow low towards +z (the
                                 lighthouse), dark sea below (environment maps)
+assets/textures/lightmap.png    64x64 a room's baked light: two warm pools on a dim base,
+                                0.5 = unlit (read with MODULATE2X by the light-mapped room)
+assets/textures/bricks_normal.png 128x128 tangent-space normal map of bricks.png's bricks
+                                (mortar grooves, bevelled edges), n * 0.5 + 0.5, +y along +v
+                                (DOT3 bump mapping)
+assets/textures/water_dudv.dds  64x64 V8U8 (D3DFMT_V8U8, DDPF_BUMPDUDV) displacement map of
+                                crossing ripples, |du|, |dv| <= 0.5 (BUMPENVMAP water)
 """
 import math, random, struct, zlib
 
@@ -186,6 +193,60 @@ def sky_faces(rng, out, size=64):
         png(out + "sky_" + name + ".png", size, size, image(size, size, f))
 
 
+def lightmap():
+    pools = [(18, 40, 14, (1.0, 0.85, 0.6)), (48, 22, 10, (0.6, 0.7, 1.0))]
+
+    def f(x, y):
+        c = [0.22, 0.22, 0.25]
+        for px, py, r, tint in pools:
+            g = math.exp(-((x - px) ** 2 + (y - py) ** 2) / (2 * r * r))
+            c = [c[i] + 0.85 * g * tint[i] for i in range(3)]
+        return tuple(min(255, int(v * 255 + 0.5)) for v in c)
+    return image(64, 64, f)
+
+
+def brick_height(x, y):
+    """bricks.png's layout as a height field: 0 in the mortar, rising to 1 over 3 texels."""
+    x, y = x % 128, y % 128
+    row = y // 16
+    off = 16 if row % 2 else 0
+    dy = min(y % 16 - 2, 15 - y % 16) if y % 16 >= 2 else -1
+    xx = (x + off) % 32
+    dx = min(xx - 2, 31 - xx) if xx >= 2 else -1
+    d = min(dx, dy)
+    return 0.0 if d < 0 else min(1.0, (d + 1) / 3.0)
+
+
+def bricks_normal():
+    def f(x, y):
+        gx = (brick_height(x + 1, y) - brick_height(x - 1, y)) * 1.5
+        gy = (brick_height(x, y + 1) - brick_height(x, y - 1)) * 1.5
+        n = (-gx, -gy, 1.0)
+        l = math.sqrt(sum(c * c for c in n))
+        return tuple(int((c / l * 0.5 + 0.5) * 255 + 0.5) for c in n)
+    return image(128, 128, f)
+
+
+def water_dudv(path, size=64):
+    """V8U8: U (low byte) and V (high byte) signed, two crossing ripple trains."""
+    data = b""
+    for y in range(size):
+        for x in range(size):
+            a = 2 * math.pi * (2 * x + y) / size
+            b = 2 * math.pi * (x - 3 * y) / size
+            du = 0.3 * math.sin(a) + 0.2 * math.sin(b)
+            dv = 0.3 * math.cos(a) - 0.2 * math.cos(b)
+            q = lambda v: int(round(v * 127)) & 0xff
+            data += struct.pack("<BB", q(du), q(dv))
+    flags = 0x1 | 0x2 | 0x4 | 0x1000 | 0x8   # caps height width pixelformat pitch
+    header = struct.pack("<4sIIIIIII", b"DDS ", 124, flags, size, size, size * 2, 0, 1)
+    header += b"\0" * 44
+    # DDPF_BUMPDUDV, 16 bits: U in 0x00ff, V in 0xff00
+    header += struct.pack("<II4sIIIII", 32, 0x80000, b"\0\0\0\0", 16, 0xff, 0xff00, 0, 0)
+    header += struct.pack("<IIIII", 0x1000, 0, 0, 0, 0)
+    open(path, "wb").write(header + data)
+
+
 def main():
     rng = random.Random(20261215)
     out = "assets/textures/"
@@ -198,6 +259,9 @@ def main():
     png(out + "stone.png", 64, 64, stone(rng))
     png(out + "lighthouse.png", 64, 64, lighthouse())
     sky_faces(rng, out)
+    png(out + "lightmap.png", 64, 64, lightmap())
+    png(out + "bricks_normal.png", 128, 128, bricks_normal())
+    water_dudv(out + "water_dudv.dds")
 
 
 if __name__ == "__main__":

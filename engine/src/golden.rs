@@ -215,7 +215,8 @@ fn measure(
     let mut diff = image::RgbaImage::new(image.width(), image.height());
     let (mut max_lsb, mut outliers) = (0u8, 0usize);
     for ((a, b), d) in image.pixels().zip(want.pixels()).zip(diff.pixels_mut()) {
-        let px = (0..4).map(|c| a.0[c].abs_diff(b.0[c])).max().unwrap_or(0);
+        // colour only: PNGs are written opaque (`image_io::encode_png`)
+        let px = (0..3).map(|c| a.0[c].abs_diff(b.0[c])).max().unwrap_or(0);
         max_lsb = max_lsb.max(px);
         let over = px > tolerance.max_lsb;
         outliers += over as usize;

@@ -11,8 +11,19 @@ use crate::file_output::{check_destination, write_atomic, Destination};
 
 const PNG_SIGNATURE: [u8; 8] = [0x89, b'P', b'N', b'G', 0x0d, 0x0a, 0x1a, 0x0a];
 
-/// Encodes `image` as PNG bytes.
+/// Encodes `image` as an opaque PNG: the render target's alpha (what the texture stages
+/// computed, what blending reads) is not part of the picture, so every pixel is written
+/// with alpha 255 (an image already opaque is written as it is).
 pub fn encode_png(image: &image::RgbaImage) -> Result<Vec<u8>, String> {
+    let opaque;
+    let image = if image.pixels().all(|p| p.0[3] == 255) {
+        image
+    } else {
+        let mut copy = image.clone();
+        copy.pixels_mut().for_each(|p| p.0[3] = 255);
+        opaque = copy;
+        &opaque
+    };
     let mut bytes = Vec::new();
     image
         .write_to(
