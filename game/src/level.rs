@@ -299,6 +299,7 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         ..Default::default()
     });
     let textures = LevelTextures::load(assets)?;
+    let ripples = crate::sea::ripple_map(assets)?;
     let water = scene.world.spawn((
         Mesh::new(primitives::water_grid(80, SEA * 2.0)),
         ShaderProgram::WATER,
@@ -311,27 +312,22 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         // the cove's calm water shows a planar reflection: a camera mirrored below the sea
         // draws into a render target, sampled by projection of the water's camera-space
         // position (TCI_CAMERASPACEPOSITION, COUNT4 | PROJECTED)
-        let (textures, reflection_camera) = planar_reflection(&scene)?;
+        let (reflection, reflection_camera) = planar_reflection(&scene)?;
         scene.world.spawn(reflection_camera);
-        let sea = Material {
-            emissive: Vec4::new(0.6, 0.65, 0.7, 1.0),
-            ..material([0.08, 0.2, 0.32], 0.9, 60.0)
-        };
+        let stages = crate::sea::sea_textures(&ripples, &reflection, Vec4::splat(0.8));
         scene
             .world
-            .insert(water, (textures, sea))
+            .insert(water, (stages,))
             .map_err(|e| e.to_string())?;
     }
     if number == 1 {
-        // the open sea mirrors the night sky (stars, the lighthouse glow): its lit colour,
-        // raised by an emissive term, modulates the sky along the reflection vector
-        let sea = Material {
-            emissive: Vec4::new(0.3, 0.35, 0.4, 1.0),
-            ..material([0.08, 0.2, 0.32], 0.9, 60.0)
-        };
+        // the open sea mirrors the night sky (stars, the lighthouse glow) along the
+        // reflection vector, moved by the ripple map, added to its lit colour
+        let stages =
+            crate::sea::sea_textures(&ripples, &textures.sky, Vec4::new(0.55, 0.6, 0.7, 1.0));
         scene
             .world
-            .insert(water, (textures.sky.clone(), sea))
+            .insert(water, (stages,))
             .map_err(|e| e.to_string())?;
     }
     // the lighthouse: an island, a tower and a lamp room

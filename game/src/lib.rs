@@ -7,3 +7,4 @@
 pub mod level;
 pub mod lighthouse;
 pub mod rng;
+pub mod sea;

@@ -384,6 +384,7 @@ impl Game for Lighthouse {
         self.time += dt;
         self.level.scene.time.seconds = self.time;
         self.level.scene.time.delta = dt;
+        crate::sea::animate(&mut self.level.scene, self.level.water, self.time);
         let input = step.input;
         if self.game_over {
             if input.just_pressed(Key::Enter) {
