@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use engine::glam::{DMat4, DVec2, DVec3, DVec4, Mat4};
 use engine::reference::{self, water, RefVertex};
 
-use crate::raster_texture::StageRef;
+use crate::raster_texture::{EntityStages, StageRef};
 use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
 /// Result of comparing a GPU image with the CPU raster.
@@ -230,13 +230,20 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         else {
             continue;
         };
-        let stage = StageRef::of(scene, e);
-        let texcoords: Vec<DVec4> = match &stage {
-            Some(st) => (0..mesh.vertices.len())
-                .map(|v| st.texcoord(&mesh, v))
-                .collect(),
-            None => Vec::new(),
-        };
+        let stages = EntityStages::of(scene, e);
+        // each bound stage's texture coordinates per vertex
+        let texcoords: Vec<Vec<DVec4>> = stages.as_ref().map_or(Vec::new(), |st| {
+            st.stages
+                .iter()
+                .map(|s| {
+                    s.as_ref().map_or(Vec::new(), |s| {
+                        (0..mesh.vertices.len())
+                            .map(|v| s.texcoord(&mesh, v))
+                            .collect()
+                    })
+                })
+                .collect()
+        });
         let screen = |c: DVec4| {
             DVec2::new(
                 (c.x / c.w + 1.0) * 0.5 * w as f64,
@@ -287,17 +294,22 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     }
                     let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
                     let spec = scene.states.specular_enable;
-                    let Some(st) = &stage else {
+                    let Some(st) = &stages else {
                         colour[idx] = reference::pixel_color(c0, c1, spec);
                         range[idx] = (colour[idx], colour[idx]);
                         excluded[idx] = false;
                         continue;
                     };
-                    let texel = textured_sample(st, &tri, &texcoords, (x, y));
-                    let shade = |tex| reference::textured_pixel_color(c0, c1, tex, spec);
-                    colour[idx] = shade(texel.value);
-                    range[idx] = (shade(texel.lo), shade(texel.hi));
-                    excluded[idx] = texel.excluded;
+                    let input = reference::combiner::CombinerInput {
+                        diffuse: c0,
+                        specular: c1,
+                        tfactor: scene.states.texture_factor.as_dvec4(),
+                        specular_enable: spec,
+                    };
+                    let px = combined_pixel(st, &input, &tri, &texcoords, (x, y));
+                    colour[idx] = px.value;
+                    range[idx] = (px.lo, px.hi);
+                    excluded[idx] = px.excluded;
                 }
             }
         }
@@ -363,14 +375,9 @@ fn lit_colours(shading: &Shading, scene: &Scene, tri: &Tri, ls: [f64; 3]) -> (DV
     }
 }
 
-/// Stage 0's sample at pixel (x, y): perspective-correct texture coordinates, and lavapipe's
+/// A stage's texture coordinates at pixel (x, y) (perspective-correct) and lavapipe's
 /// derivatives (per 2x2 quad, forward differences at its top-left pixel: coarse).
-fn textured_sample(
-    st: &StageRef,
-    tri: &Tri,
-    texcoords: &[DVec4],
-    (x, y): (usize, usize),
-) -> crate::raster_texture::TexelRef {
+fn stage_coords(tri: &Tri, texcoords: &[DVec4], (x, y): (usize, usize)) -> [DVec2; 3] {
     let uv_at = |q: DVec2| {
         tri.interp(tri.bary(q), |v| texcoords[v])
             .truncate()
@@ -378,11 +385,60 @@ fn textured_sample(
     };
     let q = DVec2::new(x as f64, y as f64);
     let q0 = DVec2::new((x & !1) as f64, (y & !1) as f64);
-    st.sample(
+    [
         uv_at(q),
         uv_at(q0 + DVec2::X) - uv_at(q0),
         uv_at(q0 + DVec2::Y) - uv_at(q0),
-    )
+    ]
+}
+
+/// One pixel through the texture stages: the f64 combiner on the exact samples, and the
+/// range it spans over every corner of the samples' GPU ranges (each sampled stage at its
+/// low or high end; 2^stages evaluations); excluded if any sample is at a texel edge or a
+/// mip switch.
+fn combined_pixel(
+    st: &EntityStages,
+    input: &reference::combiner::CombinerInput,
+    tri: &Tri,
+    texcoords: &[Vec<DVec4>],
+    xy: (usize, usize),
+) -> crate::raster_texture::TexelRef {
+    let coords: Vec<Option<[DVec2; 3]>> = st
+        .stages
+        .iter()
+        .enumerate()
+        .map(|(s, r)| r.as_ref().map(|_| stage_coords(tri, &texcoords[s], xy)))
+        .collect();
+    let mut excluded = false;
+    // corner None: the exact samples; Some(mask): bit s picks stage s's high end
+    let mut eval = |corner: Option<u32>| {
+        let mut texel = |s: usize, offset: DVec2| -> DVec4 {
+            let (Some(r), Some([uv, dx, dy])) = (&st.stages[s], coords[s]) else {
+                return DVec4::ONE; // the dummy texture of an empty stage
+            };
+            let t: crate::raster_texture::TexelRef = StageRef::sample(r, uv + offset, dx, dy);
+            excluded |= t.excluded;
+            match corner {
+                None => t.value,
+                Some(mask) if mask & (1 << s) != 0 => t.hi,
+                Some(_) => t.lo,
+            }
+        };
+        reference::combiner::combine(&st.chain, st.stages.len(), &st.ops, input, &mut texel)
+    };
+    let value = eval(None);
+    let (mut lo, mut hi) = (value, value);
+    for mask in 0..1u32 << st.stages.len() {
+        let v = eval(Some(mask));
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    crate::raster_texture::TexelRef {
+        value,
+        lo,
+        hi,
+        excluded,
+    }
 }
 
 /// How many drawn triangles share each edge (vertex pair, lower index first).

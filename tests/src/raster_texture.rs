@@ -1,6 +1,7 @@
-//! Texturing in the f64 raster: stage 0 of an entity's `Textures`, sampled with the f64
-//! sampler at the perspective-correct texture coordinates, then D3D9's
-//! default MODULATE (`reference::textured_pixel_color`). The screen derivatives are
+//! Texturing in the f64 raster: every stage of an entity's `Textures`, sampled with the f64
+//! sampler at the perspective-correct texture coordinates (a bump stage's next stage at the
+//! moved coordinates), then the f64 combiner (`reference::combiner`). The screen
+//! derivatives are
 //! lavapipe's: per 2x2 pixel quad, forward differences at its top-left pixel (coarse), one
 //! LOD for the quad.
 //!
@@ -13,7 +14,8 @@
 
 use engine::glam::{DVec2, DVec4};
 use engine::reference::sampler::sample;
-use engine::{Mesh, SamplerStates, Scene, TextureData, TextureFilter, Textures};
+use engine::stage_ops::{resolve_chain, ResolvedChain};
+use engine::{Mesh, SamplerStates, Scene, StageStates, TextureData, TextureFilter, Textures};
 
 /// Levels around a mip or mag/min switch within which a pixel is excluded: lavapipe's LOD
 /// tolerance (0.09) and a margin for f32 derivatives.
@@ -28,14 +30,53 @@ const LOD_TOLERANCE: f64 = 0.09;
 
 /// Whether the f64 raster covers every texture stage of `scene`: 2D textures read through
 /// their set as stored (generated or transformed coordinates and cube maps are checked per
-/// vertex and per sample instead: tests/texcoord_reference.rs, tests/wine_texcoords.rs).
+/// vertex and per sample instead: tests/texcoord_reference.rs, tests/wine_texcoords.rs),
+/// and a stage a bump stage moves sampled so that the footprint does not matter (one
+/// filter for magnification and minification, MIPFILTER NONE: the GPU's derivatives of
+/// the moved coordinates then change nothing).
 pub fn raster_covers(scene: &Scene) -> bool {
     scene.world.query::<&Textures>().iter().all(|t| {
-        t.stages.iter().flatten().all(|s| {
-            s.coords == engine::StageCoords::default()
-                && s.texture.shape == engine::texture::TextureShape::Flat
+        let bound = (0..8).fold(0u8, |b, s| b | (u8::from(t.stages[s].is_some()) << s));
+        let chain = resolve_chain(&t.ops, bound);
+        t.stages.iter().enumerate().all(|(k, s)| {
+            s.as_ref().is_none_or(|s| {
+                let footprint_free = s.sampler.mag_filter == s.sampler.min_filter
+                    && s.sampler.mip_filter == TextureFilter::None;
+                s.coords == engine::StageCoords::default()
+                    && s.texture.shape == engine::texture::TextureShape::Flat
+                    && (!chain.perturbed(k) || footprint_free)
+            })
         })
     })
+}
+
+/// Every stage of one entity ready to sample (`None` for a stage without a texture), its
+/// operation states and its resolved chain.
+pub struct EntityStages {
+    /// Stage `s` at index `s`, up to the last bound stage.
+    pub stages: Vec<Option<StageRef>>,
+    /// The operation states.
+    pub ops: StageStates,
+    /// The resolved chain.
+    pub chain: ResolvedChain,
+}
+
+impl EntityStages {
+    /// The stages of `e` (`None` without a `Textures` component).
+    pub fn of(scene: &Scene, e: hecs::Entity) -> Option<EntityStages> {
+        let textures = scene.world.get::<&Textures>(e).ok()?;
+        let stages: Vec<Option<StageRef>> = (0..textures.stage_count())
+            .map(|s| StageRef::of_stage(&textures, s))
+            .collect();
+        let bound = (0..8).fold(0u8, |b, s| {
+            b | (u8::from(textures.stages[s].is_some()) << s)
+        });
+        Some(EntityStages {
+            stages,
+            ops: textures.ops,
+            chain: resolve_chain(&textures.ops, bound),
+        })
+    }
 }
 
 /// Stage 0 of one entity, ready to sample.
@@ -59,10 +100,9 @@ pub struct TexelRef {
 }
 
 impl StageRef {
-    /// Stage 0 of `e`'s textures (`None`: untextured, or stage 0 empty).
-    pub fn of(scene: &Scene, e: hecs::Entity) -> Option<StageRef> {
-        let textures = scene.world.get::<&Textures>(e).ok()?;
-        let stage = textures.stages[0].as_ref()?;
+    /// Stage `s` of `textures` (`None`: the stage is empty).
+    pub fn of_stage(textures: &Textures, s: usize) -> Option<StageRef> {
+        let stage = textures.stages.get(s)?.as_ref()?;
         // the levels the stage sees (its texture LOD on), MAXMIPLEVEL counted from there
         let lod = stage.texture.lod();
         let texture = stage.texture.from_lod(lod).decoded().ok()?;

@@ -1,5 +1,6 @@
-//! The textured example scenes, 8-bit GPU images against the f64 raster extended with
-//! texturing (`scene_tests::raster_texture`): within 1 LSB away from silhouettes; pixels at
+//! The textured example scenes (texture stage chains included: light map, DOT3, bump-env),
+//! 8-bit GPU images against the f64 raster extended with texturing and the f64 combiner
+//! (`scene_tests::raster_texture`): within 1 LSB away from silhouettes; pixels at
 //! POINT texel edges and at mip switches are excluded and counted (printed).
 
 use scene_tests::raster::rasterize;
@@ -17,10 +18,17 @@ fn textured_scenes_match_the_f64_raster_within_one_lsb() {
         "textured_floor",
         "address_modes",
         "dds_checker",
+        "light_map",
+        "dot3_bump",
+        "bump_water",
     ] {
         let path = root().join("assets/scenes").join(format!("{name}.ron"));
         let loaded = engine::load_scene_file(&path).unwrap();
         let (w, h) = loaded.size.unwrap();
+        assert!(
+            scene_tests::raster_texture::raster_covers(&loaded.scene),
+            "{name}: the raster covers its stages"
+        );
         let img = r.render(&loaded.scene, w, h).unwrap();
         let diff = rasterize(&loaded.scene, w as usize, h as usize).compare(&img);
         println!(
