@@ -121,6 +121,23 @@ fn combiner_error(r: &mut Renderer, scene: &Scene) -> f64 {
     worst
 }
 
+/// Per row: the first frame of a chain not seen before less a warm frame of it (ms).
+fn build_ms(r: &mut Renderer, rows: &[(usize, bool)], textures: &[Texture]) -> Vec<f64> {
+    let mut out = Vec::new();
+    for (k, &(n, specialised)) in rows.iter().enumerate() {
+        r.options.specialisation = specialised;
+        let s = scene(n, textures, 100 + k);
+        let start = Instant::now();
+        r.render_and_wait(&s, W, H).unwrap();
+        let cold = start.elapsed().as_secs_f64() * 1e3;
+        let start = Instant::now();
+        r.render_and_wait(&s, W, H).unwrap();
+        let warm = start.elapsed().as_secs_f64() * 1e3;
+        out.push(cold - warm);
+    }
+    out
+}
+
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
     let adapter = r.gpu.describe();
@@ -132,19 +149,7 @@ fn main() {
         .iter()
         .flat_map(|&n| [(n, true), (n, false)])
         .collect();
-    // cold: the first frame of a chain not seen before, less a warm frame of it
-    let mut compile = Vec::new();
-    for (k, &(n, specialised)) in rows.iter().enumerate() {
-        r.options.specialisation = specialised;
-        let s = scene(n, &textures, 100 + k);
-        let start = Instant::now();
-        r.render_and_wait(&s, W, H).unwrap();
-        let cold = start.elapsed().as_secs_f64() * 1e3;
-        let start = Instant::now();
-        r.render_and_wait(&s, W, H).unwrap();
-        let warm = start.elapsed().as_secs_f64() * 1e3;
-        compile.push(cold - warm);
-    }
+    let compile = build_ms(&mut r, &rows, &textures);
     let scenes: Vec<Scene> = rows.iter().map(|&(n, _)| scene(n, &textures, 0)).collect();
     let mut times = vec![Vec::new(); rows.len()];
     for _round in 0..3 {

@@ -15,8 +15,8 @@ use engine::glam::{DVec2, DVec4, Vec2, Vec3, Vec4};
 use engine::reference::combiner::{combine, CombinerInput};
 use engine::stage_ops::resolve_chain;
 use engine::{
-    load_scene_str, ArgSource, Mesh, MeshData, ResultArg, SamplerStates, StageOps, StageStates,
-    TextureAddress, TextureArg, TextureOp, Textures, Vertex,
+    hecs, load_scene_str, ArgSource, Mesh, MeshData, ResultArg, SamplerStates, Scene, StageOps,
+    StageStates, TextureAddress, TextureArg, TextureOp, Textures, Vertex,
 };
 use scene_tests::{random_rgba8, renderer};
 
@@ -58,8 +58,9 @@ fn numbers(st: &mut StageStates) {
     for (s, o) in st.0.iter_mut().enumerate() {
         o.constant = Vec4::new(0.2 + 0.1 * s as f32, 0.7, 0.35, 0.6 - 0.05 * s as f32);
         o.bump_env.matrix = [0.3, -0.2, 0.1, 0.25];
-        o.bump_env.lscale = 0.8;
-        o.bump_env.loffset = 0.1;
+        // L = saturate(0.2 - 0.8 blue): the linear part and the lower clamp
+        o.bump_env.lscale = -0.8;
+        o.bump_env.loffset = 0.2;
     }
 }
 
@@ -167,9 +168,8 @@ fn stage1_texel(texels: &[u8], uv: DVec2) -> Option<DVec4> {
     })))
 }
 
-fn check(specialised: bool) {
-    let Some(mut r) = renderer() else { return };
-    r.options.specialisation = specialised;
+/// The grid scene: one cell per case; returns it, each cell's entity and stage 1's texels.
+fn grid_scene(cases: &[(StageStates, bool, bool)]) -> (Scene, Vec<hecs::Entity>, Vec<u8>) {
     let mut scene = load_scene_str(
         "(size: (320, 256), states: (lighting: false, z_enable: false, cull_mode: None, \
          specular_enable: true, texture_factor: (0.3, 0.8, 0.55, 0.45)))",
@@ -180,7 +180,6 @@ fn check(specialised: bool) {
     let tex0 = engine::Texture::from_rgba8(8, 8, random_rgba8(64, 7)).unwrap();
     let texels1 = random_rgba8(SIDE * SIDE, 11);
     let tex1 = engine::Texture::from_rgba8(SIDE, SIDE, texels1.clone()).unwrap();
-    let cases = cases();
     assert!(cases.len() as u32 <= COLUMNS * ROWS);
     let mut entities = Vec::new();
     for (i, (ops, bound0, bound1)) in cases.iter().enumerate() {
@@ -202,6 +201,14 @@ fn check(specialised: bool) {
                 .spawn((Mesh::new(cell(i as u32, 100 + i as u32)), t)),
         );
     }
+    (scene, entities, texels1)
+}
+
+fn check(specialised: bool) {
+    let Some(mut r) = renderer() else { return };
+    r.options.specialisation = specialised;
+    let cases = cases();
+    let (scene, entities, texels1) = grid_scene(&cases);
     let g = r.gbuffer(&scene, W, H).unwrap();
     let states = scene.states;
     let (mut checked, mut excluded, mut worst) = (vec![0u32; cases.len()], 0, 0.0f64);

@@ -36,7 +36,7 @@ fn the_texture_ops_sheet_matches_its_golden_specialised_and_at_run_time() {
     .unwrap_or_else(|e| panic!("{e}"));
     println!("{report}");
     assert!(
-        specialised_pipelines >= 25,
+        specialised_pipelines == 25,
         "{specialised_pipelines} pipelines"
     );
     // the run-time combiner draws the same sheet

@@ -11,9 +11,14 @@ use crate::sampler::MAX_TEXTURE_STAGES;
 /// arguments 0..2 (5 bits each, [`TextureArg::code`]) << 10 | alpha arguments << 25 |
 /// writes TEMP << 40. Arguments an op does not read are 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct StageCode(pub u64);
+pub struct StageCode(pub(crate) u64);
 
 impl StageCode {
+    /// The packed 64-bit code.
+    pub fn bits(self) -> u64 {
+        self.0
+    }
+
     /// The packed states as given (no rules applied; for hashing the raw states).
     pub fn raw(s: &StageOps) -> StageCode {
         Self::pack(
@@ -25,6 +30,7 @@ impl StageCode {
         )
     }
 
+    /// Packs resolved states (unused arguments must already be 0 for a canonical code).
     fn pack(
         cop: TextureOp,
         cargs: [TextureArg; 3],
@@ -104,9 +110,14 @@ impl StageCode {
 
 /// The resolved chain: stage `s` at index `s`, inactive from the first disabled stage on.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct ResolvedChain(pub [StageCode; MAX_TEXTURE_STAGES]);
+pub struct ResolvedChain(pub(crate) [StageCode; MAX_TEXTURE_STAGES]);
 
 impl ResolvedChain {
+    /// Stage `s` (0..=7; inactive past the chain).
+    pub fn stage(&self, s: usize) -> StageCode {
+        self.0.get(s).copied().unwrap_or_default()
+    }
+
     /// Number of active stages (0..=8).
     pub fn len(&self) -> usize {
         self.0.iter().take_while(|c| c.active()).count()
@@ -143,10 +154,10 @@ fn reads_missing_texture(op: TextureOp, args: &[TextureArg; 3]) -> bool {
         || (tex(0) && matches!(op, TextureOp::MultiplyAdd | TextureOp::Lerp))
 }
 
-/// SELECTARG1(CURRENT): what wined3d rewrites an op reading a missing texture to, and what
-/// ALPHAOP DISABLE with an enabled COLOROP amounts to (the alpha passes through).
+/// SELECTARG1(CURRENT), unused arguments zeroed (canonical): what wined3d rewrites an op
+/// reading a missing texture to.
 fn pass_through() -> (TextureOp, [TextureArg; 3]) {
-    let mut args = [TextureArg::default(); 3];
+    let mut args = [TextureArg::from_code(0); 3];
     args[1] = TextureArg::new(ArgSource::Current);
     (TextureOp::SelectArg1, args)
 }
@@ -245,6 +256,63 @@ mod tests {
         assert_eq!(with.0[0].alpha_arg(1).source, ArgSource::Texture);
         let without = resolve_chain(&d, 0);
         assert!(without.is_empty(), "SELECTARG1(CURRENT) alone is dropped");
+    }
+
+    #[test]
+    fn hand_resolved_chains() {
+        let t = TextureArg::new;
+        // a missing texture: COLOROP and ALPHAOP each become SELECTARG1(CURRENT) when they
+        // read it; ALPHAOP DISABLE stays (it keeps the destination's alpha)
+        let mut st = StageStates::default();
+        st.0[0] = st.0[0]
+            .color(
+                TextureOp::Modulate,
+                t(ArgSource::Diffuse),
+                t(ArgSource::Texture),
+            )
+            .alpha(
+                TextureOp::Add,
+                t(ArgSource::Diffuse),
+                t(ArgSource::Constant),
+            );
+        st.0[1] = st.0[1].color(TextureOp::Add, t(ArgSource::Current), t(ArgSource::TFactor));
+        let c = resolve_chain(&st, 0);
+        assert_eq!(c.len(), 2);
+        assert_eq!(c.0[0].color_op(), TextureOp::SelectArg1);
+        assert_eq!(c.0[0].color_arg(1), t(ArgSource::Current));
+        assert_eq!(
+            c.0[0].alpha_op(),
+            TextureOp::Add,
+            "the alpha reads no texture"
+        );
+        assert_eq!(c.0[1].alpha_op(), TextureOp::Disable);
+        assert_eq!(c.0[1].color_arg(2), t(ArgSource::TFactor));
+        // SELECTARG2 does not read arg1: TEXTURE there is no missing read
+        let mut st = StageStates::default();
+        st.0[0] = st.0[0].color(
+            TextureOp::SelectArg2,
+            t(ArgSource::Texture),
+            t(ArgSource::Diffuse),
+        );
+        let c = resolve_chain(&st, 0);
+        assert_eq!(c.0[0].color_op(), TextureOp::SelectArg2);
+        // trailing pass-through stages go; one before a non-identity stays
+        let mut st = StageStates::default();
+        st.0[1] = st.0[1].color(
+            TextureOp::SelectArg1,
+            t(ArgSource::Current),
+            t(ArgSource::Current),
+        );
+        assert_eq!(resolve_chain(&st, 0b01).len(), 1);
+        st.0[2] = st.0[2].color(
+            TextureOp::Add,
+            t(ArgSource::Current),
+            t(ArgSource::Specular),
+        );
+        assert_eq!(resolve_chain(&st, 0b01).len(), 3);
+        // a DISABLE ends the chain whatever follows
+        st.0[1].color_op = TextureOp::Disable;
+        assert_eq!(resolve_chain(&st, 0b01).len(), 1);
     }
 
     #[test]

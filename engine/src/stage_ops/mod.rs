@@ -19,7 +19,7 @@ pub use table::{OpRow, OP_TABLE};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
 pub enum TextureOp {
     /// `D3DTOP_DISABLE` (1): as COLOROP, ends the chain at this stage; as ALPHAOP with an
-    /// enabled COLOROP, the alpha passes through (`CURRENT`).
+    /// enabled COLOROP, the stage leaves its destination's alpha as it was.
     #[default]
     Disable,
     /// `D3DTOP_SELECTARG1` (2): `arg1`.
@@ -52,8 +52,8 @@ pub enum TextureOp {
     BlendTextureAlphaPm,
     /// `D3DTOP_BLENDCURRENTALPHA` (16): with CURRENT's alpha.
     BlendCurrentAlpha,
-    /// `D3DTOP_PREMODULATE` (17): modulate with the next stage's texture (as wined3d: the
-    /// stage passes `arg1` through; see [`OP_TABLE`]).
+    /// `D3DTOP_PREMODULATE` (17): `arg1`, and the next stage's CURRENT reads are modulated
+    /// by that stage's texel (DXVK; wined3d does not implement it).
     PreModulate,
     /// `D3DTOP_MODULATEALPHA_ADDCOLOR` (18): `arg1.rgb + arg1.a arg2.rgb`.
     ModulateAlphaAddColor,
@@ -221,10 +221,11 @@ pub struct BumpEnv {
     /// `(m00, m01, m10, m11)`).
     #[serde(deserialize_with = "crate::scene::checked::finite4")]
     pub matrix: [f32; 4],
-    /// `BUMPENVLSCALE` (default 0; finite).
+    /// `BUMPENVLSCALE` (default 0; finite): BUMPENVMAPLUMINANCE scales the next stage's
+    /// texel by `saturate(L * lscale + loffset)`, L the bump texel's blue channel.
     #[serde(deserialize_with = "crate::scene::checked::finite")]
     pub lscale: f32,
-    /// `BUMPENVLOFFSET` (default 0; finite).
+    /// `BUMPENVLOFFSET` (default 0; finite; see `lscale`).
     #[serde(deserialize_with = "crate::scene::checked::finite")]
     pub loffset: f32,
 }

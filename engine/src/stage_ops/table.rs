@@ -6,8 +6,11 @@
 //! In the formulas `a0`, `a1`, `a2` are the stage's arguments after their modifiers (vec4),
 //! `tex` its texel, `diffuse` the diffuse colour, `tfactor` TEXTUREFACTOR and `current`
 //! the register before the stage. Formulas follow wined3d's `shader_glsl_ffp_fragment_op`
-//! and DXVK's `D3D9FFShaderCompiler` (d3d9_fixed_function.cpp); both agree on every op
-//! listed. The stage's result is saturated after the formula (`chain`).
+//! and DXVK's fixed-function shaders, which agree on every op but PREMODULATE (wined3d
+//! does not implement it; this follows DXVK). Every stage's result is saturated after its
+//! formula (`render::shaders::combiner`), as the D3D9 rule has it: DXVK saturates
+//! every op; wined3d leaves SELECT, MODULATE, BLEND*ALPHA and LERP unclamped, which differs
+//! only for inputs outside [0, 1] (SNORM texels).
 
 use super::TextureOp;
 

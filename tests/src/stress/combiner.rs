@@ -6,7 +6,8 @@
 //! quads through the G-buffer, alternately specialised and run-time. Each pixel's combined
 //! colour must be finite and within 1e-4 of the f64 combiner fed the G-buffer's lit colours
 //! and texels (the bound of `tests/combiner_reference.rs`). Stage 1's texture is 1x1, so
-//! a bump-perturbed coordinate, however far, reads a known texel.
+//! a bump-perturbed coordinate, however far, reads a known texel: the perturbation itself
+//! is checked by `tests/combiner_reference.rs` (4x4 texels) and Wine's bump tests.
 
 use engine::glam::{DVec2, DVec4, Vec2, Vec3, Vec4};
 use engine::reference::combiner::{combine, CombinerInput};

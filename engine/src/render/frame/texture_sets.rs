@@ -85,8 +85,8 @@ impl ExtractedTextureSet {
 }
 
 /// What of the texture stages changes a pipeline: how many stages its layout binds, which
-/// are bound (an unbound stage below the last reads a 1x1 dummy and its operation reduces
-/// to CURRENT), and which sample through the manual sampler (`sampling.wgsl`) rather than
+/// are bound (an unbound stage below the last reads a 1x1 opaque white dummy; an op whose
+/// arguments read its TEXTURE becomes SELECTARG1(CURRENT), `stage_ops::chain`), and which sample through the manual sampler (`sampling.wgsl`) rather than
 /// wgpu's sampler.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Texturing {
@@ -256,59 +256,14 @@ impl<'a> TextureSetInterner<'a> {
         let Some(textures) = textures else {
             return Ok(0);
         };
-        self.key.clear();
-        let default_ops = textures.ops == StageStates::default();
-        if !default_ops {
-            // the operation states as a leading pseudo-stage of the key
-            let bits = textures.ops.bits();
-            self.key
-                .push((u32::MAX, (bits.len() as u64, 0), [0; 13], 0, [0; 17]));
-            for chunk in bits.chunks(17) {
-                let mut b = [0; 17];
-                b[..chunk.len()].copy_from_slice(chunk);
-                self.key.push((u32::MAX, (0, 0), [0; 13], 0, b));
-            }
-        }
-        for (i, stage) in textures.stages.iter().enumerate() {
-            if let Some(s) = stage {
-                self.key.push((
-                    i as u32,
-                    (s.texture.id(), s.texture.lod()),
-                    sampler_bits(&s.sampler),
-                    s.texcoord_index,
-                    coords_bits(&s.coords),
-                ));
-            }
-        }
+        stage_keys(&mut self.key, textures);
         if self.key.is_empty() {
             return Ok(0);
         }
         if let Some(&i) = self.index.get(&self.key) {
             return Ok(i);
         }
-        for (stage, ops) in textures.ops.0.iter().enumerate() {
-            ops.check().map_err(|error| BadSamplerStates {
-                entity,
-                stage,
-                error,
-            })?;
-        }
-        for (stage, s) in textures.stages.iter().enumerate() {
-            if let Some(s) = s {
-                let bad = |error| BadSamplerStates {
-                    entity,
-                    stage,
-                    error,
-                };
-                s.sampler.check().map_err(bad)?;
-                if s.texcoord_index as usize >= MAX_TEXCOORD_SETS {
-                    return Err(bad(SamplerStateError::TexcoordIndex(s.texcoord_index)));
-                }
-                if !s.coords.transform.is_finite() {
-                    return Err(bad(SamplerStateError::TransformNotFinite));
-                }
-            }
-        }
+        check_set(entity, textures)?;
         let i = self.sets.len() as u32;
         self.sets.push(ExtractedTextureSet {
             stages: textures
@@ -331,4 +286,58 @@ impl<'a> TextureSetInterner<'a> {
         self.index.insert(self.key.clone(), i);
         Ok(i)
     }
+}
+
+/// The dedupe key of a `Textures` component: its operation states (when not D3D9's
+/// defaults) as leading pseudo-stages, then each bound stage.
+fn stage_keys(key: &mut Vec<StageKey>, textures: &Textures) {
+    key.clear();
+    if textures.ops != StageStates::default() {
+        let bits = textures.ops.bits();
+        key.push((u32::MAX, (bits.len() as u64, 0), [0; 13], 0, [0; 17]));
+        for chunk in bits.chunks(17) {
+            let mut b = [0; 17];
+            b[..chunk.len()].copy_from_slice(chunk);
+            key.push((u32::MAX, (0, 0), [0; 13], 0, b));
+        }
+    }
+    for (i, stage) in textures.stages.iter().enumerate() {
+        if let Some(s) = stage {
+            key.push((
+                i as u32,
+                (s.texture.id(), s.texture.lod()),
+                sampler_bits(&s.sampler),
+                s.texcoord_index,
+                coords_bits(&s.coords),
+            ));
+        }
+    }
+}
+
+/// Checks a new set's states against D3D9's ranges, naming the entity and the stage.
+fn check_set(entity: hecs::Entity, textures: &Textures) -> Result<(), BadSamplerStates> {
+    for (stage, ops) in textures.ops.0.iter().enumerate() {
+        ops.check().map_err(|error| BadSamplerStates {
+            entity,
+            stage,
+            error,
+        })?;
+    }
+    for (stage, s) in textures.stages.iter().enumerate() {
+        if let Some(s) = s {
+            let bad = |error| BadSamplerStates {
+                entity,
+                stage,
+                error,
+            };
+            s.sampler.check().map_err(bad)?;
+            if s.texcoord_index as usize >= MAX_TEXCOORD_SETS {
+                return Err(bad(SamplerStateError::TexcoordIndex(s.texcoord_index)));
+            }
+            if !s.coords.transform.is_finite() {
+                return Err(bad(SamplerStateError::TransformNotFinite));
+            }
+        }
+    }
+    Ok(())
 }

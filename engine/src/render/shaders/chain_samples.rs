@@ -1,7 +1,8 @@
 //! Texturings that cover every code path of the combiner (`combiner.rs`) for naga's CPU
 //! validation: every op in every stage position, every argument selector with every
 //! modifier in every argument slot and position, TEMP results, bump stages before every
-//! position, untextured chains and the run-time combiner for every layout size.
+//! position, untextured chains (stages past the layout reading their texel) and the
+//! run-time combiner for every layout size.
 
 use super::variant::Variant;
 use crate::render::frame::texture_sets::Texturing;
@@ -101,6 +102,11 @@ pub fn combiner_texturings() -> Vec<Texturing> {
         t(ArgSource::Temp),
         t(ArgSource::Specular),
     );
+    // past the layout: an op reading the (absent) texel implicitly, and a PREMODULATE
+    let (cur, dif) = (t(ArgSource::Current), t(ArgSource::Diffuse));
+    st.0[2] = st.0[2].color(TextureOp::BlendTextureAlpha, cur, dif);
+    st.0[3] = st.0[3].color(TextureOp::PreModulate, cur, dif);
+    st.0[4] = st.0[4].color(TextureOp::Add, cur, dif);
     out.push(Texturing {
         chain: resolve_chain(&st, 0),
         ..Texturing::default()
