@@ -357,3 +357,38 @@ fn buffer_view_images_and_orthographic_cameras() {
         }
     );
 }
+
+#[test]
+fn an_emissive_texture_is_added_by_the_texture_stages() {
+    use engine::{ArgSource, TextureArg, TextureOp};
+    let with = |emissive: &str| {
+        let json = gltf_json("tex.png", "", NEAREST_CLAMP).replace(
+            r#""baseColorTexture": {"index": 0}}}"#,
+            &format!(r#""baseColorTexture": {{"index": 0}}}}, "emissiveTexture": {{"index": 0}}, {emissive}}}"#),
+        );
+        load_gltf_scene(write_file("emissive", &json)).unwrap()
+    };
+    // emissive <= 1: MULTIPLYADD(CURRENT, TEXTURE, CONSTANT = emissive), no material emissive
+    let scene = with(r#""emissiveFactor": [0.5, 0.25, 1.0]"#);
+    let o = &scene.objects[0];
+    assert_eq!(o.material.emissive.truncate(), Vec3::ZERO);
+    let t = o.textures.as_ref().unwrap();
+    assert!(t.stages[1].is_some(), "the emissive texture is stage 1");
+    let s1 = t.ops.0[1];
+    assert_eq!(s1.color_op, TextureOp::MultiplyAdd);
+    assert_eq!(
+        s1.color_args,
+        [ArgSource::Current, ArgSource::Texture, ArgSource::Constant].map(TextureArg::new)
+    );
+    assert_eq!(s1.constant, Vec4::new(0.5, 0.25, 1.0, 1.0));
+    // a channel above 1 (emissive strength 3): MODULATE4X by emissive / 4 into TEMP, then ADD
+    let scene = with(
+        r#""emissiveFactor": [1.0, 0.5, 0.0], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 3.0}}"#,
+    );
+    let t = scene.objects[0].textures.as_ref().unwrap();
+    assert_eq!(t.ops.0[1].color_op, TextureOp::Modulate4x);
+    assert_eq!(t.ops.0[1].constant, Vec4::new(0.75, 0.375, 0.0, 1.0));
+    assert_eq!(t.ops.0[1].result, engine::ResultArg::Temp);
+    assert_eq!(t.ops.0[2].color_op, TextureOp::Add);
+    assert_eq!(t.ops.0[2].color_args[2], TextureArg::new(ArgSource::Temp));
+}

@@ -173,8 +173,8 @@ fn graph_dumps_show_passes_versions_and_order() {
         dump.contains("order: main\n") && dump.contains("outputs: color@1"),
         "{dump}"
     );
-    // The G-buffer: three passes and six copies in one graph; the passes share one depth
-    // target, written in turn.
+    // The G-buffer: four passes (the lighting inputs, the lit colours, the combined colour)
+    // and eight copies in one graph; the passes share one depth target, written in turn.
     r.gbuffer(&scene, 16, 16).unwrap();
     let dump = r.last_graph_dump().unwrap().to_string();
     println!("{dump}");
@@ -182,12 +182,13 @@ fn graph_dumps_show_passes_versions_and_order() {
         "gbuffer0 reads [] writes [gbuffer0.0@1 gbuffer0.1@1 float_depth@1] -> runs 1",
         "gbuffer1 reads [] writes [gbuffer1.0@1 gbuffer1.1@1 float_depth@2]",
         "gbuffer2 reads [] writes [gbuffer2.0@1 gbuffer2.1@1 float_depth@3]",
-        "float_depth: transient 16x16 Depth32Float, versions 0..=3, used",
+        "gbuffer5 reads [] writes [gbuffer5.0@1 gbuffer5.1@1 float_depth@4]",
+        "float_depth: transient 16x16 Depth32Float, versions 0..=4, used",
     ] {
         assert!(dump.contains(line), "missing `{line}` in\n{dump}");
     }
     // untextured: no texture-probe passes
-    assert_eq!(dump.matches("float_readback reads").count(), 6, "{dump}");
+    assert_eq!(dump.matches("float_readback reads").count(), 8, "{dump}");
 }
 
 #[test]

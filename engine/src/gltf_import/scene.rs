@@ -6,9 +6,13 @@
 //!
 //! - **Materials**: `baseColorFactor` is the diffuse and ambient colour; `emissiveFactor`
 //!   times `KHR_materials_emissive_strength` the emissive colour. `baseColorTexture` is
-//!   stage 0 (D3D9's default MODULATE with the lit colour) and the emissive texture stage 1
-//!   (bound; the texture-stage operations that ADD it arrive with the stage-ops issue: until
-//!   then D3D9's default COLOROP DISABLE leaves it unused). Textures are sampled as stored
+//!   stage 0 (D3D9's default MODULATE with the lit colour) and the emissive texture stage 1,
+//!   which adds texel x emissive colour after it (glTF's `emissiveTexture x
+//!   emissiveFactor`): the material's emissive term is then 0 and stage 1 is
+//!   MULTIPLYADD(CURRENT, TEXTURE, CONSTANT = emissive); an emissive channel above 1 (the
+//!   strength extension) goes through MODULATE4X(TEXTURE, CONSTANT = emissive / 4) into
+//!   TEMP and an ADD(CURRENT, TEMP) stage, exact up to 4 (CONSTANT is a D3DCOLOR; higher
+//!   channels saturate). Textures are sampled as stored
 //!   (no sRGB decode: the engine writes UNORM as D3D9). glTF's UV origin is the image's top
 //!   left, as D3D9's: coordinates are not flipped. `TEXCOORD_1` is texture-coordinate set 1.
 //! - **Samplers**: REPEAT / MIRRORED_REPEAT / CLAMP_TO_EDGE are WRAP / MIRROR / CLAMP;
@@ -140,7 +144,7 @@ pub fn load_gltf_scene(path: impl AsRef<Path>) -> Result<GltfScene, GltfError> {
                 part.world_from_object = world;
                 let site = format!("mesh {} primitive {}", mesh.index(), primitive.index());
                 super::check_world_positions(&part, node.index(), &site)?;
-                scene.objects.push(GltfObject {
+                let object = GltfObject {
                     name: part.name,
                     mesh: Mesh::new(part.mesh),
                     transform: Transform {
@@ -148,7 +152,10 @@ pub fn load_gltf_scene(path: impl AsRef<Path>) -> Result<GltfScene, GltfError> {
                     },
                     material: material(&primitive.material()),
                     textures: images.textures(&primitive.material())?,
-                });
+                };
+                scene
+                    .objects
+                    .push(emissive_stages(object, &primitive.material()));
             }
         }
         if let Some(camera) = node.camera() {
@@ -188,6 +195,40 @@ fn material(m: &gltf::Material) -> Material {
         emissive: emissive.extend(1.0),
         ..Default::default()
     }
+}
+
+/// With an emissive texture at stage 1, the emissive colour moves from the material into
+/// the texture stages (module docs).
+fn emissive_stages(mut object: GltfObject, m: &gltf::Material) -> GltfObject {
+    use crate::stage_ops::{ArgSource, ResultArg, StageOps, TextureArg, TextureOp};
+    let Some(textures) = object.textures.as_mut() else {
+        return object;
+    };
+    if m.emissive_texture().is_none() || textures.stages[1].is_none() {
+        return object;
+    }
+    let emissive = object.material.emissive.truncate();
+    object.material.emissive = Vec4::new(0.0, 0.0, 0.0, 1.0);
+    let arg = TextureArg::new;
+    let (tex, cur, constant) = (
+        arg(ArgSource::Texture),
+        arg(ArgSource::Current),
+        arg(ArgSource::Constant),
+    );
+    let mut add = StageOps::default_for(1);
+    if emissive.max_element() <= 1.0 {
+        add.color_op = TextureOp::MultiplyAdd;
+        add.color_args = [cur, tex, constant];
+        add.constant = emissive.max(Vec3::ZERO).extend(1.0);
+        textures.set_ops(1, add);
+    } else {
+        let mut scaled = add.color(TextureOp::Modulate4x, tex, constant);
+        scaled.constant = (emissive / 4.0).clamp(Vec3::ZERO, Vec3::ONE).extend(1.0);
+        scaled.result = ResultArg::Temp;
+        let sum = StageOps::default_for(2).color(TextureOp::Add, cur, arg(ArgSource::Temp));
+        textures.set_ops(1, scaled).set_ops(2, sum);
+    }
+    object
 }
 
 /// A camera node's camera: the inverse of its (mirrored) world transform, its projection.
