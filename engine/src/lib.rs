@@ -15,6 +15,7 @@ pub mod d3d_matrix;
 pub mod error;
 pub mod file_input;
 pub mod file_output;
+pub mod fog;
 pub mod gltf_import;
 pub mod golden;
 pub mod image_io;
@@ -40,6 +41,7 @@ pub mod water;
 pub use camera::{Camera, CameraError, Projection};
 pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
 pub use error::{RenderError, ShaderError};
+pub use fog::{FogMode, FogSource};
 pub use gltf_import::{
     load_gltf, load_gltf_bytes, load_gltf_scene, GltfError, GltfModel, GltfPart, GltfScene,
 };

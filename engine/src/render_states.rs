@@ -3,6 +3,7 @@
 use glam::Vec4;
 use serde::{Deserialize, Serialize};
 
+use crate::fog::FogMode;
 use crate::material::MaterialSource;
 use crate::scene::checked;
 
@@ -107,6 +108,29 @@ pub struct RenderStates {
     /// texture stages' TFACTOR argument and BLENDFACTORALPHA's alpha.
     #[serde(deserialize_with = "checked::unit_vec4")]
     pub texture_factor: Vec4,
+    /// `D3DRS_FOGENABLE` (default off): fog after the texture stages and the specular add.
+    pub fog_enable: bool,
+    /// `D3DRS_FOGCOLOR` RGBA in [0, 1] (default 0; its alpha is unused: alpha is not fogged).
+    #[serde(deserialize_with = "checked::unit_vec4")]
+    pub fog_color: Vec4,
+    /// `D3DRS_FOGVERTEXMODE` (default None): per-vertex fog from the camera-space |z| (or the
+    /// distance with `range_fog_enable`).
+    pub fog_vertex_mode: FogMode,
+    /// `D3DRS_FOGTABLEMODE` (default None): per-pixel fog from the depth (affine
+    /// projections) or w; overrides the vertex mode.
+    pub fog_table_mode: FogMode,
+    /// `D3DRS_FOGSTART` (default 0): LINEAR's start, in camera-space units (vertex fog, w
+    /// fog) or depth units 0..1 (table fog with an affine projection). Finite.
+    #[serde(deserialize_with = "checked::finite")]
+    pub fog_start: f32,
+    /// `D3DRS_FOGEND` (default 1): LINEAR's end (units as `fog_start`). Finite.
+    #[serde(deserialize_with = "checked::finite")]
+    pub fog_end: f32,
+    /// `D3DRS_FOGDENSITY` (default 1): EXP / EXP2's density per unit. Finite.
+    #[serde(deserialize_with = "checked::finite")]
+    pub fog_density: f32,
+    /// `D3DRS_RANGEFOGENABLE` (default off): vertex fog from the eye distance, not |z|.
+    pub range_fog_enable: bool,
 }
 
 impl Default for RenderStates {
@@ -129,6 +153,14 @@ impl Default for RenderStates {
             shade_mode: ShadeMode::Gouraud,
             lighting_mode: LightingMode::PerVertex,
             texture_factor: Vec4::ONE,
+            fog_enable: false,
+            fog_color: Vec4::ZERO,
+            fog_vertex_mode: FogMode::None,
+            fog_table_mode: FogMode::None,
+            fog_start: 0.0,
+            fog_end: 1.0,
+            fog_density: 1.0,
+            range_fog_enable: false,
         }
     }
 }

@@ -139,7 +139,7 @@ fn systems_ms(
     let frame = &*frame;
     let b = batcher.batch(frame, options, |p, f, t| {
         let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
-        engine::render::bench::PipelineKey::main(hash, f, t, &frame.states)
+        engine::render::bench::PipelineKey::main(hash, f, t, &frame.states, frame.fog)
     });
     staging.build(frame, b, |_| Default::default());
     std::hint::black_box(&staging);

@@ -3,6 +3,7 @@
 pub mod combiner;
 pub mod cube;
 pub mod enclosure;
+pub mod fog;
 pub mod interval;
 pub mod lighting;
 pub mod sampler;

@@ -128,6 +128,8 @@ pub struct ExtractedFrame {
     pub camera_space_instances: bool,
     /// Render states.
     pub states: RenderStates,
+    /// The fog the states and the projection select.
+    pub fog: crate::fog::FogSource,
     /// Clear colour.
     pub clear_color: Vec4,
 }
@@ -310,6 +312,14 @@ pub fn extract_view_into(
     check_camera_matrices(out)?;
     out.camera_space_instances = camera_space_instances;
     out.states = scene.states;
+    let s = &scene.states;
+    out.fog = crate::fog::FogSource::of(
+        s.fog_enable,
+        s.fog_vertex_mode,
+        s.fog_table_mode,
+        s.range_fog_enable,
+        &out.clip_from_view,
+    );
     out.clear_color = scene.clear_color;
     extract_lights(&scene.world, &view64, &mut out.lights);
     extract_objects(scene, origin, out)?;

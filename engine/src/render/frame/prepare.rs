@@ -58,7 +58,7 @@ impl Renderer {
                 unknown.set(Some(program.0 .0));
                 SourceHash(0)
             });
-            PipelineKey::main(hash, features, texturing, &frame.states)
+            PipelineKey::main(hash, features, texturing, &frame.states, frame.fog)
         });
         let result = match unknown.get() {
             Some(id) => Err(RenderError::UnknownProgram(id)),

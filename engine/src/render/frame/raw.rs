@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 256 bytes).
+/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 288 bytes).
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 pub struct FrameRaw {
@@ -26,6 +26,10 @@ pub struct FrameRaw {
     pub time: f32,
     /// `D3DRS_TEXTUREFACTOR`, RGBA (the texture stages' TFACTOR).
     pub texture_factor: [f32; 4],
+    /// `D3DRS_FOGCOLOR`, RGBA.
+    pub fog_color: [f32; 4],
+    /// FOGSTART, FOGEND, FOGDENSITY, 0.
+    pub fog_params: [f32; 4],
 }
 
 /// `Frame.flags`: LIGHTING.
@@ -208,7 +212,7 @@ mod tests {
     fn sizes_and_alignment_match_wgsl() {
         // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 64; Material = 4*16 + 16;
         // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64 + 4*16.
-        assert_eq!(std::mem::size_of::<FrameRaw>(), 256);
+        assert_eq!(std::mem::size_of::<FrameRaw>(), 288);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
         assert_eq!(std::mem::size_of::<StageParamsRaw>(), 176);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);

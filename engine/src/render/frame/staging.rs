@@ -135,6 +135,8 @@ fn frame_raw(frame: &ExtractedFrame) -> FrameRaw {
         pixel_center_fixup: frame.pixel_center_fixup as u32,
         time: frame.time as f32,
         texture_factor: states.texture_factor.to_array(),
+        fog_color: states.fog_color.to_array(),
+        fog_params: [states.fog_start, states.fog_end, states.fog_density, 0.0],
     }
 }
 
@@ -250,6 +252,7 @@ mod tests {
             Features::ALL,
             Default::default(),
             &RenderStates::default(),
+            crate::fog::FogSource::Off,
         );
         let mesh = Arc::new(MeshData::new(Vec::new(), Vec::new(), false, false));
         let draw = |instances| DrawItem {

@@ -40,9 +40,11 @@ pub struct GBuffer {
     /// Texture stages 0 and 1: the value the stage sampled, before its operation (zero
     /// where the stage is not bound).
     pub sample: [Vec<Vec4>; 2],
-    /// The texture stages' combined colour (after SPECULARENABLE's add), as f32 before the
-    /// 8-bit target.
+    /// The texture stages' combined colour (after SPECULARENABLE's add and fog), as f32
+    /// before the 8-bit target.
     pub output: Vec<Vec4>,
+    /// The fog factor the pixel applied (1 without fog).
+    pub fog: Vec<f32>,
 }
 
 impl Renderer {
@@ -129,6 +131,7 @@ impl Renderer {
             texcoord: [column(4, 0), column(5, 0)],
             sample: [column(4, 1), column(5, 1)],
             output: column(3, 0),
+            fog: column(3, 1).iter().map(|v| v.x).collect(),
         })
     }
 }

@@ -5,6 +5,7 @@
 //! `@SOURCES` placeholders filled in.
 
 use super::combiner::{chain_call, chain_function};
+use super::fog_code::{fog_arg, fog_constants, fog_expr, fog_field};
 use super::texturing::{
     stage_functions, texcoord_args, texcoord_fields, texcoord_probes, texture_probes,
 };
@@ -94,6 +95,13 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     let body = preprocess(&source.wgsl, variant)?;
     let mut out = String::with_capacity(prelude.len() + body.len());
     out.push_str(&prelude);
+    // fog: lit programs only (fog.wgsl reads the constants in every program)
+    let fog = if source.kind == ProgramKind::Lit {
+        variant.fog
+    } else {
+        crate::fog::FogSource::Off
+    };
+    out.push_str(&fog_constants(fog));
     out.push_str(&body);
     for (name, text) in templates(source.kind) {
         let entry_points = preprocess(text, variant).map_err(|e| PreprocessError {
@@ -128,6 +136,17 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         .replace("@TEXCOORD_FIELDS_AT_2", &texcoord_fields(t, 2, true))
         .replace("@TEXCOORD_FIELDS_AT_5", &texcoord_fields(t, 5, false))
         .replace("@LIT_TEXCOORD_ARGS", &texcoord_args(t, true))
+        .replace(
+            "@FOG_FIELD_LIT",
+            &fog_field(fog, 2 + t.stages as u32 + u32::from(t.reads_blocks())),
+        )
+        .replace("@FOG_FIELD_PIXEL", &fog_field(fog, 5 + t.stages as u32))
+        .replace("@LIT_FOG_ARG", &fog_arg(fog, "l.color1.a"))
+        .replace(
+            "@PIXEL_FOG_ARG",
+            &fog_arg(fog, "saturate(vertex_color2(input).a)"),
+        )
+        .replace("@FOG_FACTOR", fog_expr(fog))
         .replace(
             "@LIT_CHAIN",
             &chain_call(

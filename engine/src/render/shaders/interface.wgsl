@@ -39,6 +39,10 @@ struct Frame {
     time: f32,
     // D3DRS_TEXTUREFACTOR (the texture stages' TFACTOR)
     texture_factor: vec4<f32>,
+    // D3DRS_FOGCOLOR
+    fog_color: vec4<f32>,
+    // FOGSTART, FOGEND, FOGDENSITY, 0 (fog.wgsl)
+    fog_params: vec4<f32>,
 };
 
 struct Instance {

@@ -259,6 +259,7 @@ struct LitOutput {
     @location(0) @COLOR_INTERP color0: vec4<f32>,
     @location(1) @COLOR_INTERP color1: vec4<f32>,
 @TEXCOORD_FIELDS_AT_2
+@FOG_FIELD_LIT
 };
 
 // The per-vertex outputs of an object-space vertex `position` / `normal` of `input`'s instance.
@@ -268,7 +269,7 @@ fn lit_output(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> Lit
     let eye = view_position(input.instance, position);
     let n = view_normal(input.instance, normal);
     let l = d3d9_light_vertex(input.instance, eye, n, vertex_color1(input), vertex_color2(input));
-    return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1 @LIT_TEXCOORD_ARGS);
+    return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1 @LIT_TEXCOORD_ARGS @LIT_FOG_ARG);
 }
 #endif
 
@@ -285,6 +286,7 @@ struct PixelVertex {
     @location(3) @COLOR_INTERP color2: vec4<f32>,
     @location(4) @interpolate(flat) instance: u32,
 @TEXCOORD_FIELDS_AT_5
+@FOG_FIELD_PIXEL
 };
 
 // The per-pixel outputs of an object-space vertex `position` / `normal` of `input`'s instance.
@@ -297,7 +299,7 @@ fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> P
         vec4<f32>(n, length_scaled(n)),
         vertex_color1(input),
         vertex_color2(input),
-        input.instance @PIXEL_TEXCOORD_ARGS
+        input.instance @PIXEL_TEXCOORD_ARGS @PIXEL_FOG_ARG
     );
 }
 

@@ -10,6 +10,7 @@ use crate::shader_program::ProgramKind;
 pub mod chain_samples;
 pub mod combiner;
 mod compose;
+pub mod fog_code;
 pub mod pipeline_cache;
 pub mod pipelines;
 pub mod simple_pipeline;
@@ -39,14 +40,17 @@ pub const SAMPLING_WGSL: &str = include_str!("sampling.wgsl");
 pub const TEXCOORD_WGSL: &str = include_str!("texcoord.wgsl");
 /// The bump-environment helpers of the texture stages' combiner (`combiner.wgsl`).
 pub const COMBINER_WGSL: &str = include_str!("combiner.wgsl");
+/// D3D9 fog (`fog.wgsl`).
+pub const FOG_WGSL: &str = include_str!("fog.wgsl");
 /// The engine prelude, in the order [`compose`] joins it (one newline between files).
-pub const PRELUDE: [&str; 6] = [
+pub const PRELUDE: [&str; 7] = [
     INTERFACE_WGSL,
     LIGHTING_WGSL,
     SINCOS_WGSL,
     SAMPLING_WGSL,
     TEXCOORD_WGSL,
     COMBINER_WGSL,
+    FOG_WGSL,
 ];
 /// The Ripple.vsh program body.
 pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
@@ -128,6 +132,34 @@ mod tests {
     }
 
     #[test]
+    fn every_fog_source_of_every_lit_program_validates() {
+        let library = ProgramLibrary::new();
+        let textured = chain_samples::combiner_texturings()[3];
+        let mut count = 0;
+        for (_, source) in library.iter() {
+            for fog in fog_code::all_fog_sources() {
+                for base in Variant::all() {
+                    for texturing in [Default::default(), textured] {
+                        let v = Variant {
+                            fog,
+                            texturing,
+                            ..base
+                        };
+                        validate_variant(source, v)
+                            .unwrap_or_else(|e| panic!("{} {}: {e}", source.name, v.name()));
+                        count += 1;
+                    }
+                }
+            }
+        }
+        assert!(count >= 14 * 8, "{count}");
+        // without fog there is no fog code in the pixel stage
+        let src = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
+        let plain = compose(src, Variant::default()).unwrap();
+        assert!(plain.contains("const FOG_KIND: u32 = 0u;") && !plain.contains("input.fog"));
+    }
+
+    #[test]
     fn every_combiner_op_argument_and_position_validates() {
         let library = ProgramLibrary::new();
         let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
@@ -206,6 +238,7 @@ mod tests {
                     lighting,
                     features: Features::ALL,
                     texturing: Default::default(),
+                    fog: Default::default(),
                 },
             )
         };

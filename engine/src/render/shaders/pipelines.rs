@@ -58,6 +58,7 @@ impl PipelineKey {
         features: Features,
         texturing: Texturing,
         states: &RenderStates,
+        fog: crate::fog::FogSource,
     ) -> Self {
         Self {
             program,
@@ -66,6 +67,7 @@ impl PipelineKey {
                 lighting: states.lighting_mode,
                 features,
                 texturing,
+                fog,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,

@@ -97,6 +97,8 @@ pub struct Variant {
     /// The texture stages the layout binds and how each samples (always part of the key:
     /// it fixes the bind group layout; untextured draws bind and sample nothing).
     pub texturing: Texturing,
+    /// The fog the pixel stage applies (Off: no fog code).
+    pub fog: crate::fog::FogSource,
 }
 
 impl Variant {
@@ -108,6 +110,7 @@ impl Variant {
                 lighting,
                 features: Features::ALL,
                 texturing: Texturing::default(),
+                fog: crate::fog::FogSource::Off,
             })
         })
     }
@@ -261,6 +264,9 @@ impl Variant {
             for (s, c) in t.manual_codes.iter().enumerate().filter(|(_, c)| **c != 0) {
                 name.push_str(&format!("/s{s}:{c:06x}"));
             }
+        }
+        if self.fog != crate::fog::FogSource::Off {
+            name.push_str(&format!("/fog:{:?}", self.fog).replace(' ', ""));
         }
         if t.dynamic_ops {
             name.push_str("/ops:run-time");

@@ -54,10 +54,11 @@ fn fs_gbuffer4(input: PixelVertex) -> GBufferTargets {
     return texture_probe1(input);
 }
 
-// The texture stages' combined colour, as fs_main outputs it before the 8-bit target.
+// The texture stages' combined and fogged colour, as fs_main outputs it before the 8-bit
+// target, and the fog factor.
 @fragment
 fn fs_gbuffer5(input: PixelVertex) -> GBufferTargets {
     let l = lit_pixel(input);
-    return GBufferTargets(@PIXEL_CHAIN, vec4<f32>(0.0));
+    return GBufferTargets(apply_fog(@PIXEL_CHAIN, @FOG_FACTOR), vec4<f32>(@FOG_FACTOR, 0.0, 0.0, 0.0));
 }
 #endif

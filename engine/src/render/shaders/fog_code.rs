@@ -1,0 +1,63 @@
+//! The fog code of a variant: the `FOG_*` constants `fog.wgsl` reads, the fog varying of
+//! the vertex outputs and the fog factor's expression in the pixel stage, per
+//! [`FogSource`]. A variant without fog gets `FOG_KIND = 0` and nothing else.
+
+use crate::fog::{FogMode, FogSource};
+
+/// The `FOG_KIND`, `FOG_MODE`, `FOG_RANGE` and `FOG_W` constants of `fog.wgsl`.
+pub fn fog_constants(fog: FogSource) -> String {
+    let (kind, mode, range, w) = match fog {
+        FogSource::Off => (0, FogMode::None, false, false),
+        FogSource::Specular => (1, FogMode::None, false, false),
+        FogSource::Vertex { mode, range } => (2, mode, range, false),
+        FogSource::Table { mode, w } => (3, mode, false, w),
+    };
+    format!(
+        "\n// this variant's fog ({fog:?})\nconst FOG_KIND: u32 = {kind}u;\nconst FOG_MODE: u32 = {}u;\n\
+         const FOG_RANGE: bool = {range};\nconst FOG_W: bool = {w};\n",
+        mode.code()
+    )
+}
+
+/// The fog varying of the vertex outputs at `location` (perspective-interpolated whatever
+/// SHADEMODE says: Wine's `test_fog_interpolation`), empty without one.
+pub fn fog_field(fog: FogSource, location: u32) -> String {
+    if fog.per_vertex() {
+        format!("    @location({location}) @interpolate(perspective, center) fog: f32,\n")
+    } else {
+        String::new()
+    }
+}
+
+/// The constructor argument filling [`fog_field`] (a leading comma; `eye` is the
+/// camera-space position, `specular_alpha` the vertex's specular alpha).
+pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
+    match fog {
+        FogSource::Vertex { .. } => ", vertex_fog(eye)".to_string(),
+        FogSource::Specular => format!(", {specular_alpha}"),
+        _ => String::new(),
+    }
+}
+
+/// The fog factor in the pixel stage.
+pub fn fog_expr(fog: FogSource) -> &'static str {
+    match fog {
+        FogSource::Off => "1.0",
+        FogSource::Specular | FogSource::Vertex { .. } => "input.fog",
+        FogSource::Table { .. } => "table_fog(input.position)",
+    }
+}
+
+/// Every fog source a variant may have: off, the specular alpha, each vertex mode with
+/// and without RANGEFOGENABLE, each table mode from z and from w.
+pub fn all_fog_sources() -> Vec<FogSource> {
+    let modes = [FogMode::Exp, FogMode::Exp2, FogMode::Linear];
+    let mut out = vec![FogSource::Off, FogSource::Specular];
+    for mode in modes {
+        for flag in [false, true] {
+            out.push(FogSource::Vertex { mode, range: flag });
+            out.push(FogSource::Table { mode, w: flag });
+        }
+    }
+    out
+}

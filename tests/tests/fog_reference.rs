@@ -1,0 +1,144 @@
+//! Fog against its f64 mirror (`engine::reference::fog`) through float readback: the
+//! G-buffer's sixth pass holds the fogged colour and the fog factor the pixel applied, its
+//! first pass the camera-space position it came from. A floor receding from 1 to 60 units
+//! under a perspective camera (table fog from w) and an orthographic one (table fog from the
+//! depth z), every table mode; vertex LINEAR fog (linear in |z|, so its interpolated factor
+//! is the factor of the interpolated z away from the clamp).
+//!
+//! Bound 1e-4 on the factor and the colour: the fog coordinate carries the f32
+//! interpolation's relative error (about 2^-16 of up to 60 units, 1e-3) times the factor's
+//! slope (at most density 0.05 here, 1/80 for LINEAR): below 5e-5.
+
+use engine::glam::{Vec3, Vec4};
+use engine::reference::fog::{apply_fog, fog_factor};
+use engine::{Camera, FogMode, Mesh, MeshData, Projection, RenderStates, Scene, Vertex};
+use scene_tests::renderer;
+
+const W: u32 = 160;
+const H: u32 = 120;
+const BOUND: f64 = 1e-4;
+
+fn floor_scene(states: RenderStates, projection: Projection) -> Scene {
+    let mut s = Scene::new();
+    s.clear_color = Vec4::new(0.0, 0.0, 0.0, 1.0);
+    s.states = states;
+    s.world.spawn((Camera::look_at(
+        Vec3::new(0.0, 2.0, 0.0),
+        Vec3::new(0.0, 0.5, 10.0),
+        Vec3::Y,
+        projection,
+    ),));
+    let v = |x: f32, z: f32, c: Vec4| Vertex {
+        color1: c,
+        ..Vertex::new(Vec3::new(x, 0.0, z), Vec3::ZERO)
+    };
+    let red = Vec4::new(0.9, 0.3, 0.1, 1.0);
+    let blue = Vec4::new(0.1, 0.4, 0.8, 0.5);
+    let vertices = vec![
+        v(-30.0, 1.0, red),
+        v(-30.0, 60.0, blue),
+        v(30.0, 1.0, red),
+        v(30.0, 60.0, blue),
+    ];
+    let mesh = MeshData::new(vertices, engine::mesh::strip_to_list(4), true, false);
+    s.world.spawn((Mesh::new(mesh),));
+    s
+}
+
+fn check(states: RenderStates, projection: Projection, table: bool, case: &str) -> usize {
+    let Some(mut r) = renderer() else { return 0 };
+    let scene = floor_scene(states, projection);
+    let g = r.gbuffer(&scene, W, H).unwrap();
+    let camera = Camera::active(&scene.world).unwrap();
+    let clip_from_view = camera.clip_from_view(W as f32 / H as f32).as_dmat4();
+    let (mut n, mut worst) = (0, 0.0f64);
+    let mode = if table {
+        states.fog_table_mode
+    } else {
+        states.fog_vertex_mode
+    };
+    let from_w = matches!(projection, Projection::Perspective { .. });
+    for p in 0..(W * H) as usize {
+        if g.entity[p].is_none() {
+            continue;
+        }
+        let eye = g.view_position[p].as_dvec3();
+        let clip = clip_from_view * eye.extend(1.0);
+        let d = match (table, from_w) {
+            (true, true) => clip.w,
+            (true, false) => clip.z / clip.w,
+            (false, _) => eye.z.abs(),
+        };
+        let f = fog_factor(&states, mode, d, table);
+        let pre = g.lit0[p]
+            .as_dvec4()
+            .clamp(engine::glam::DVec4::ZERO, engine::glam::DVec4::ONE);
+        let want = apply_fog(&states, pre, f);
+        let err_f = (f64::from(g.fog[p]) - f).abs();
+        let err_c = (g.output[p].as_dvec4() - want).abs().max_element();
+        worst = worst.max(err_f).max(err_c);
+        assert!(
+            err_f <= BOUND && err_c <= BOUND,
+            "{case}: pixel {p}: fog {} vs f64 {f}, colour {:?} vs {want:?}",
+            g.fog[p],
+            g.output[p]
+        );
+        n += 1;
+    }
+    println!("{case}: {n} pixels, worst {worst:.2e}");
+    assert!(n > (W * H / 3) as usize, "{case}: {n} pixels");
+    n
+}
+
+fn states(vertex: FogMode, table: FogMode) -> RenderStates {
+    RenderStates {
+        lighting: false,
+        cull_mode: engine::CullMode::None,
+        fog_enable: true,
+        fog_color: Vec4::new(0.3, 0.35, 0.5, 1.0),
+        fog_vertex_mode: vertex,
+        fog_table_mode: table,
+        fog_start: 5.0,
+        fog_end: 45.0,
+        fog_density: 0.05,
+        ..RenderStates::default()
+    }
+}
+
+#[test]
+fn table_fog_from_w_and_z_matches_f64_in_every_mode() {
+    let perspective = Projection::Perspective {
+        fov_y: 1.0,
+        near: 0.5,
+        far: 100.0,
+    };
+    let ortho = Projection::Orthographic {
+        height: 8.0,
+        near: 0.5,
+        far: 100.0,
+    };
+    for mode in [FogMode::Exp, FogMode::Exp2, FogMode::Linear] {
+        check(
+            states(FogMode::None, mode),
+            perspective,
+            true,
+            &format!("table {mode:?} from w"),
+        );
+        // from z: depth units, start and end in 0..1
+        let mut s = states(FogMode::None, mode);
+        (s.fog_start, s.fog_end, s.fog_density) = (0.1, 0.6, 3.0);
+        check(s, ortho, true, &format!("table {mode:?} from z"));
+    }
+}
+
+#[test]
+fn vertex_linear_fog_matches_f64() {
+    let perspective = Projection::Perspective {
+        fov_y: 1.0,
+        near: 0.5,
+        far: 100.0,
+    };
+    let mut s = states(FogMode::Linear, FogMode::None);
+    (s.fog_start, s.fog_end) = (-20.0, 80.0);
+    check(s, perspective, false, "vertex LINEAR");
+}
