@@ -231,6 +231,10 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
             continue;
         };
         let stages = EntityStages::of(scene, e);
+        let clip_from_view = camera.clip_from_view(w as f32 / h as f32).as_dmat4();
+        let fog = crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, |v| {
+            specular_alpha(&shading, v)
+        });
         // each bound stage's texture coordinates per vertex
         let texcoords: Vec<Vec<DVec4>> = stages.as_ref().map_or(Vec::new(), |st| {
             st.stages
@@ -294,21 +298,31 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     }
                     let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
                     let spec = scene.states.specular_enable;
-                    let Some(st) = &stages else {
-                        colour[idx] = reference::pixel_color(c0, c1, spec);
-                        range[idx] = (colour[idx], colour[idx]);
-                        excluded[idx] = false;
-                        continue;
+                    let px = match &stages {
+                        None => {
+                            let c = reference::pixel_color(c0, c1, spec);
+                            crate::raster_texture::TexelRef {
+                                value: c,
+                                lo: c,
+                                hi: c,
+                                excluded: false,
+                            }
+                        }
+                        Some(st) => {
+                            let input = reference::combiner::CombinerInput {
+                                diffuse: c0,
+                                specular: c1,
+                                tfactor: scene.states.texture_factor.as_dvec4(),
+                                specular_enable: spec,
+                            };
+                            combined_pixel(st, &input, &tri, &texcoords, (x, y))
+                        }
                     };
-                    let input = reference::combiner::CombinerInput {
-                        diffuse: c0,
-                        specular: c1,
-                        tfactor: scene.states.texture_factor.as_dvec4(),
-                        specular_enable: spec,
-                    };
-                    let px = combined_pixel(st, &input, &tri, &texcoords, (x, y));
-                    colour[idx] = px.value;
-                    range[idx] = (px.lo, px.hi);
+                    let per_vertex = tri.interp(ls, |v| DVec4::splat(fog.per_vertex[v])).x;
+                    let clip_w = tri.interp(ls, |v| DVec4::splat(clip[v].w)).x;
+                    let f = fog.factor(scene, per_vertex, z, clip_w);
+                    colour[idx] = fog.apply(scene, px.value, f);
+                    range[idx] = (fog.apply(scene, px.lo, f), fog.apply(scene, px.hi, f));
                     excluded[idx] = px.excluded;
                 }
             }
@@ -351,6 +365,14 @@ impl Tri<'_> {
             .map(|(l, v)| f(v) * (l / w(v)))
             .sum::<DVec4>()
             / inv_w
+    }
+}
+
+/// Vertex `v`'s specular alpha (the fog factor with both fog modes NONE).
+fn specular_alpha(shading: &Shading, v: usize) -> f64 {
+    match shading {
+        Shading::PerVertex(lit) => lit[v].1.w,
+        Shading::PerPixel(inputs) => inputs.vertices[v].color2.w,
     }
 }
 
