@@ -223,7 +223,7 @@ fn material(rgb: [f32; 3], spec: f32, power: f32) -> Material {
 pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String> {
     let mut scene = Scene::new();
     scene.states.specular_enable = true;
-    scene.clear_color = Vec4::new(0.01, 0.01, 0.03, 1.0);
+    crate::sea::sea_fog(&mut scene);
     scene.states.ambient = if number == 1 {
         Vec4::new(0.05, 0.06, 0.09, 1.0)
     } else {

@@ -3,7 +3,8 @@
 //! coordinates (BUMPENVMAP); stage 1 adds the reflection it samples there (the night sky's
 //! cube map on the open sea, the planar reflection target in the cove) to the lit colour:
 //! MULTIPLYADD(CURRENT, TEXTURE, CONSTANT), so the beam's lit disc stays as bright as the
-//! light makes it. The ripple map scrolls with time through stage 0's texture transform.
+//! light makes it. The ripple map scrolls with time through stage 0's texture transform;
+//! range fog ([`sea_fog`]) fades the far sea into the night.
 
 use std::path::Path;
 
@@ -69,4 +70,19 @@ pub fn animate(scene: &mut Scene, water: engine::hecs::Entity, time: f64) {
     if let Ok(mut t) = scene.world.get::<&mut Textures>(water) {
         t.set_coords(0, ripple_coords(time));
     }
+}
+
+/// The night's sea mist: D3D9 range fog (vertex LINEAR from the eye distance, so the far
+/// sea fades evenly across the wide view), its colour the sky's, which is also the clear
+/// colour (the horizon dissolves into the night).
+pub fn sea_fog(scene: &mut Scene) {
+    let mist = Vec4::new(0.03, 0.035, 0.07, 1.0);
+    scene.clear_color = mist;
+    let s = &mut scene.states;
+    s.fog_enable = true;
+    s.fog_color = mist;
+    s.fog_vertex_mode = engine::FogMode::Linear;
+    s.range_fog_enable = true;
+    s.fog_start = 28.0;
+    s.fog_end = 80.0;
 }
