@@ -31,7 +31,10 @@ fn main() {
         rows.push((label.to_lowercase(), fog_sheet::build_scene(i)));
     }
     let mut table_z = fog_sheet::build_scene(0);
-    (table_z.states.fog_vertex_mode, table_z.states.fog_table_mode) = (FogMode::None, FogMode::Exp);
+    (
+        table_z.states.fog_vertex_mode,
+        table_z.states.fog_table_mode,
+    ) = (FogMode::None, FogMode::Exp);
     rows.push(("table exp (w)".into(), table_z));
     let mut times = vec![Vec::new(); rows.len()];
     for _round in 0..3 {
@@ -60,7 +63,16 @@ fn main() {
         ));
         series.push(Series {
             label: name.clone(),
-            colour: [[40, 40, 40], [30, 90, 200], [200, 60, 40], [40, 150, 60], [150, 60, 170], [200, 140, 30], [20, 160, 170], [120, 120, 120]][i % 8],
+            colour: [
+                [40, 40, 40],
+                [30, 90, 200],
+                [200, 60, 40],
+                [40, 150, 60],
+                [150, 60, 170],
+                [200, 140, 30],
+                [20, 160, 170],
+                [120, 120, 120],
+            ][i % 8],
             filled: !name.starts_with("table"),
             points: vec![(ms, diff.rms_lsb.max(0.001))],
         });

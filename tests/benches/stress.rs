@@ -44,6 +44,10 @@ fn main() {
         scene_tests::stress::combiner::run(&mut r, seed, &mut combiner);
     }
     let combiner_s = start.elapsed().as_secs_f64();
+    let mut fog = Stats::default();
+    for seed in 700_000..700_000 + 200 * scale {
+        scene_tests::stress::fog::run(&mut r, seed, &mut fog);
+    }
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());
@@ -55,6 +59,7 @@ fn main() {
     report.line(texcoords.row("texture coordinates"));
     report.line(texcoords.edge_line());
     report.line(combiner.row("texture stage chains"));
+    report.line(fog.row("fog"));
     report.line(format!(
         "time: texture stage chains {:.2} us per pixel ({combiner_s:.1} s)",
         combiner_s * 1e6 / combiner.cases.max(1) as f64
@@ -79,5 +84,6 @@ fn main() {
     sampling.assert_clean("texture sampling");
     texcoords.assert_clean("texture coordinates");
     combiner.assert_clean("texture stage chains");
+    fog.assert_clean("fog");
     assert!(rejected.is_empty(), "{rejected:#?}");
 }

@@ -51,7 +51,7 @@ impl RasterFog {
     pub fn factor(&self, scene: &Scene, interpolated: f64, z: f64, w: f64) -> f64 {
         match self.source {
             FogSource::Off => 1.0,
-            FogSource::Specular | FogSource::Vertex { .. } => interpolated,
+            FogSource::Specular | FogSource::Vertex { .. } => interpolated.clamp(0.0, 1.0),
             FogSource::Table { mode, w: from_w } => table_fog(&scene.states, mode, from_w, z, w),
         }
     }

@@ -171,3 +171,20 @@ fn random_stage_chains_stay_finite_and_within_their_bound() {
     assert!(stats.cases >= 40_000, "{} cases", stats.cases);
     stats.assert_clean("texture stage chains");
 }
+
+/// Random fog configurations here (4 quads over a 48x48 G-buffer per seed); the bench runs
+/// more.
+const FOG_SEEDS: u64 = 40;
+
+#[test]
+fn random_fog_stays_finite_in_range_and_within_its_bound() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    for seed in 0..FOG_SEEDS {
+        scene_tests::stress::fog::run(&mut r, seed, &mut stats);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("fog"));
+    assert!(stats.cases >= 20_000, "{} cases", stats.cases);
+    stats.assert_clean("fog");
+}

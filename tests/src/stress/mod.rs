@@ -11,6 +11,7 @@
 
 pub mod combiner;
 pub mod draw;
+pub mod fog;
 pub mod lighting;
 pub mod sampling;
 pub mod texcoords;

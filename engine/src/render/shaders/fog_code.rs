@@ -39,11 +39,12 @@ pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
     }
 }
 
-/// The fog factor in the pixel stage.
+/// The fog factor in the pixel stage (an interpolated factor saturated again: the
+/// interpolation of factors in [0, 1] may round just outside).
 pub fn fog_expr(fog: FogSource) -> &'static str {
     match fog {
         FogSource::Off => "1.0",
-        FogSource::Specular | FogSource::Vertex { .. } => "input.fog",
+        FogSource::Specular | FogSource::Vertex { .. } => "saturate(input.fog)",
         FogSource::Table { .. } => "table_fog(input.position)",
     }
 }
