@@ -34,6 +34,18 @@ impl FogMode {
     }
 }
 
+/// LINEAR's scale `1 / (end - start)`, computed in f64 and clamped to f32's range; 0 when
+/// FOGSTART == FOGEND (or their difference is below f32's smallest normal): the fog
+/// shader's signal for D3D9's special case, and no inf / inf or 0 / 0 on the GPU.
+pub fn linear_scale(start: f32, end: f32) -> f32 {
+    let d = f64::from(end) - f64::from(start);
+    if d.abs() < f64::from(f32::MIN_POSITIVE) {
+        0.0
+    } else {
+        (1.0 / d).clamp(-f64::from(f32::MAX), f64::from(f32::MAX)) as f32
+    }
+}
+
 /// Which fog a draw computes: the specialisation key of the fog code.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum FogSource {
@@ -54,7 +66,7 @@ pub enum FogSource {
     },
     /// Table (pixel) fog (FOGTABLEMODE, which overrides the vertex mode): per pixel from the
     /// depth z when the projection is affine in w (`_14 = _24 = _34 = 0`, `_44 = 1`), else
-    /// from the clip w (Wine's `test_table_fog_zw`).
+    /// from the clip w (Wine's `fog_test` part 4b; MS "Pixel Fog (Direct3D 9)").
     Table {
         /// The mode (not NONE).
         mode: FogMode,
@@ -97,5 +109,42 @@ impl FogSource {
     /// both interpolated, never flat).
     pub fn per_vertex(self) -> bool {
         matches!(self, FogSource::Vertex { .. } | FogSource::Specular)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fog_source_follows_d3d9s_rules() {
+        let persp = Mat4::perspective_lh(1.0, 1.0, 0.1, 100.0);
+        let affine = Mat4::from_translation(glam::Vec3::new(0.0, 0.0, -1.0));
+        let (n, e, l) = (FogMode::None, FogMode::Exp, FogMode::Linear);
+        assert_eq!(FogSource::of(false, l, l, true, &persp), FogSource::Off);
+        assert_eq!(
+            FogSource::of(true, n, n, false, &persp),
+            FogSource::Specular
+        );
+        let v = FogSource::of(true, e, n, true, &persp);
+        assert_eq!(
+            v,
+            FogSource::Vertex {
+                mode: e,
+                range: true
+            }
+        );
+        // table overrides vertex; w under a perspective projection, z under an affine one
+        assert_eq!(
+            FogSource::of(true, e, l, true, &persp),
+            FogSource::Table { mode: l, w: true }
+        );
+        assert_eq!(
+            FogSource::of(true, n, l, false, &affine),
+            FogSource::Table { mode: l, w: false }
+        );
+        assert_eq!(linear_scale(0.5, 0.5), 0.0);
+        assert_eq!(linear_scale(0.0, 4.0), 0.25);
+        assert!(linear_scale(-3e38, 3e38).is_finite());
     }
 }

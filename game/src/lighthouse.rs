@@ -72,6 +72,21 @@ impl Lighthouse {
         self.level.strip_textures();
     }
 
+    /// Turns the sea mist off (D3D9's default fog states): the peer comparison's shared
+    /// description has no fog.
+    pub fn strip_fog(&mut self) {
+        let d = engine::RenderStates::default();
+        let s = &mut self.level.scene.states;
+        s.fog_enable = d.fog_enable;
+        s.fog_color = d.fog_color;
+        s.fog_vertex_mode = d.fog_vertex_mode;
+        s.fog_table_mode = d.fog_table_mode;
+        s.fog_start = d.fog_start;
+        s.fog_end = d.fog_end;
+        s.fog_density = d.fog_density;
+        s.range_fog_enable = d.range_fog_enable;
+    }
+
     /// A new night on `level` with a seeded random generator; assets from `assets`.
     pub fn new(level: u32, seed: u64, assets: &Path) -> Result<Self, String> {
         let mut rng = Rng::new(seed);

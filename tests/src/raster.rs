@@ -232,8 +232,13 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         };
         let stages = EntityStages::of(scene, e);
         let clip_from_view = camera.clip_from_view(w as f32 / h as f32).as_dmat4();
+        // the fog factor with both modes NONE: the vertex's own specular alpha
         let fog = crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, |v| {
-            specular_alpha(&shading, v)
+            if mesh.has_color2 {
+                f64::from(mesh.vertices[v].color2.w)
+            } else {
+                0.0
+            }
         });
         // each bound stage's texture coordinates per vertex
         let texcoords: Vec<Vec<DVec4>> = stages.as_ref().map_or(Vec::new(), |st| {
@@ -365,14 +370,6 @@ impl Tri<'_> {
             .map(|(l, v)| f(v) * (l / w(v)))
             .sum::<DVec4>()
             / inv_w
-    }
-}
-
-/// Vertex `v`'s specular alpha (the fog factor with both fog modes NONE).
-fn specular_alpha(shading: &Shading, v: usize) -> f64 {
-    match shading {
-        Shading::PerVertex(lit) => lit[v].1.w,
-        Shading::PerPixel(inputs) => inputs.vertices[v].color2.w,
     }
 }
 

@@ -36,6 +36,8 @@ impl RasterFog {
         let per_vertex = (0..clip.len())
             .map(|v| match source {
                 FogSource::Vertex { mode, range } => {
+                    // camera space from clip space (the raster's projections are invertible;
+                    // a singular one gives NaN, and the pixel is then not compared)
                     let eye = view_from_clip * clip[v];
                     vertex_fog(s, mode, range, eye.truncate() / eye.w)
                 }

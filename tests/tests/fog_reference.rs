@@ -6,8 +6,9 @@
 //! is the factor of the interpolated z away from the clamp).
 //!
 //! Bound 1e-4 on the factor and the colour: the fog coordinate carries the f32
-//! interpolation's relative error (about 2^-16 of up to 60 units, 1e-3) times the factor's
-//! slope (at most density 0.05 here, 1/80 for LINEAR): below 5e-5.
+//! interpolation's relative error (about 2^-20 of the coordinate: 6e-5 of 60 units, 1e-6 of
+//! a depth) times the factor's slope (density 0.05 and 1/40 per unit from w; density 3 and
+//! 2 per depth unit from z): below 1e-5.
 
 use engine::glam::{Vec3, Vec4};
 use engine::reference::fog::{apply_fog, fog_factor};
@@ -141,4 +142,58 @@ fn vertex_linear_fog_matches_f64() {
     let mut s = states(FogMode::Linear, FogMode::None);
     (s.fog_start, s.fog_end) = (-20.0, 80.0);
     check(s, perspective, false, "vertex LINEAR");
+}
+
+/// FOGENABLE with both modes NONE under LIGHTING: the factor is the vertex's own specular
+/// alpha (Wine: the specular attribute; DXVK: `in_Color1.w`), not the lit specular colour,
+/// per vertex and per pixel alike; 8-bit images against the f64 raster within 1 LSB.
+#[test]
+fn specular_alpha_fog_with_lighting_on_reads_the_vertex_specular() {
+    let Some(mut r) = renderer() else { return };
+    for mode in [
+        engine::LightingMode::PerVertex,
+        engine::LightingMode::PerPixel,
+    ] {
+        let mut s = Scene::new();
+        s.states.fog_enable = true;
+        s.states.fog_color = Vec4::new(0.0, 1.0, 0.0, 1.0);
+        s.states.ambient = Vec4::new(0.5, 0.5, 0.5, 1.0);
+        s.states.lighting_mode = mode;
+        s.states.cull_mode = engine::CullMode::None;
+        s.world.spawn((Camera::look_at(
+            Vec3::new(0.0, 0.0, -3.0),
+            Vec3::ZERO,
+            Vec3::Y,
+            Projection::Perspective {
+                fov_y: 1.0,
+                near: 0.5,
+                far: 100.0,
+            },
+        ),));
+        let v = |x: f32, y: f32, a: f32| Vertex {
+            color1: Vec4::new(1.0, 0.2, 0.1, 1.0),
+            color2: Vec4::new(0.0, 0.0, 0.0, a),
+            ..Vertex::new(Vec3::new(x, y, 0.0), Vec3::new(0.0, 0.0, -1.0))
+        };
+        let vertices = vec![
+            v(-1.0, -1.0, 1.0),
+            v(-1.0, 1.0, 1.0),
+            v(1.0, -1.0, 0.0),
+            v(1.0, 1.0, 0.0),
+        ];
+        let mesh = MeshData::new(vertices, engine::mesh::strip_to_list(4), true, true);
+        s.world.spawn((Mesh::new(mesh),));
+        let img = r.render(&s, W, H).unwrap();
+        let diff = scene_tests::raster::rasterize(&s, W as usize, H as usize).compare(&img);
+        assert!(
+            diff.compared > 4000 && diff.max_lsb <= 1,
+            "{mode:?}: {diff:?}"
+        );
+        // the left edge unfogged (the unlit black: no light, no material ambient), the
+        // right edge fully fogged green
+        let left = img.get_pixel(45, 60).0;
+        let right = img.get_pixel(114, 60).0;
+        assert!(left[1] < 40, "{mode:?}: {left:?}");
+        assert!(right[1] > 200 && right[0] < 30, "{mode:?}: {right:?}");
+    }
 }

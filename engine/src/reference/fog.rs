@@ -16,14 +16,19 @@ pub fn fog_factor(states: &RenderStates, mode: FogMode, d: f64, table: bool) -> 
         FogMode::None => 1.0,
         FogMode::Exp => (-density * d).exp(),
         FogMode::Exp2 => (-(density * d).powi(2)).exp(),
-        FogMode::Linear if start == end => {
-            if table && d < start {
-                1.0
+        FogMode::Linear => {
+            // fog.wgsl: the CPU's scale, 0 for START == END
+            let scale = f64::from(crate::fog::linear_scale(states.fog_start, states.fog_end));
+            if scale == 0.0 {
+                if table && d < start {
+                    1.0
+                } else {
+                    0.0
+                }
             } else {
-                0.0
+                (end - d) * scale
             }
         }
-        FogMode::Linear => (end - d) / (end - start),
     };
     f.clamp(0.0, 1.0)
 }

@@ -75,6 +75,7 @@ fn played_level_one(assets: &Path, steps: u64) -> Result<game::lighthouse::Light
     let mut level = game::lighthouse::Lighthouse::new(1, 1, assets).map_err(anyhow::Error::msg)?;
     level.play_unattended(0..steps, &mut engine::audio::Audio::silent());
     level.strip_textures();
+    level.strip_fog();
     Ok(level)
 }
 

@@ -28,6 +28,7 @@ use crate::render_states::ShadeMode;
 use crate::scene::Scene;
 
 use crate::render::frame::prepared::{PreparedDraw, PreparedFrame};
+use crate::shader_program::ProgramKind;
 
 impl Renderer {
     /// Batches and uploads `frame`, returning its draws with a pipeline for each of
@@ -58,7 +59,14 @@ impl Renderer {
                 unknown.set(Some(program.0 .0));
                 SourceHash(0)
             });
-            PipelineKey::main(hash, features, texturing, &frame.states, frame.fog)
+            // fog is compiled into lit programs only: other kinds keyed without it
+            let lit = scene.programs.get(program.0).map(|s| s.kind) == Some(ProgramKind::Lit);
+            let fog = if lit {
+                frame.fog
+            } else {
+                crate::fog::FogSource::Off
+            };
+            PipelineKey::main(hash, features, texturing, &frame.states, fog)
         });
         let result = match unknown.get() {
             Some(id) => Err(RenderError::UnknownProgram(id)),

@@ -28,7 +28,7 @@ pub struct FrameRaw {
     pub texture_factor: [f32; 4],
     /// `D3DRS_FOGCOLOR`, RGBA.
     pub fog_color: [f32; 4],
-    /// FOGSTART, FOGEND, FOGDENSITY, 0.
+    /// FOGSTART, FOGEND, FOGDENSITY, LINEAR's scale 1 / (end - start) (`fog::linear_scale`).
     pub fog_params: [f32; 4],
 }
 
@@ -210,7 +210,7 @@ mod tests {
 
     #[test]
     fn sizes_and_alignment_match_wgsl() {
-        // WGSL sizes: Frame = 3*64 + 2*16 + 16; Instance = 2*64 + 64; Material = 4*16 + 16;
+        // WGSL sizes: Frame = 3*64 + 2*16 + 16 + 3*16; Instance = 2*64 + 64; Material = 4*16 + 16;
         // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64 + 4*16.
         assert_eq!(std::mem::size_of::<FrameRaw>(), 288);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);

@@ -136,7 +136,12 @@ fn frame_raw(frame: &ExtractedFrame) -> FrameRaw {
         time: frame.time as f32,
         texture_factor: states.texture_factor.to_array(),
         fog_color: states.fog_color.to_array(),
-        fog_params: [states.fog_start, states.fog_end, states.fog_density, 0.0],
+        fog_params: [
+            states.fog_start,
+            states.fog_end,
+            states.fog_density,
+            crate::fog::linear_scale(states.fog_start, states.fog_end),
+        ],
     }
 }
 

@@ -96,12 +96,12 @@ fn texel_line(s: usize, perturbed: Option<TextureOp>) -> String {
         Some(op) => {
             let prev = s - 1;
             let mut line = format!(
-                "    let tex{s}_raw = sample_stage{s}_at(t{s}, bump_offset(tex{prev}, stage_params[base + {prev}u]), instance);\n"
+                "    let tex{s}_raw = sample_stage{s}_at(t{s}, d3d9_bump_offset(tex{prev}, stage_params[base + {prev}u]), instance);\n"
             );
             if op == TextureOp::BumpEnvMapLuminance {
                 let _ = writeln!(
                     line,
-                    "    let tex{s} = bump_luminance(tex{s}_raw, tex{prev}, stage_params[base + {prev}u]);"
+                    "    let tex{s} = d3d9_bump_luminance(tex{s}_raw, tex{prev}, stage_params[base + {prev}u]);"
                 );
             } else {
                 let _ = writeln!(line, "    let tex{s} = tex{s}_raw;");
@@ -317,13 +317,13 @@ fn dynamic_alpha(op: u32, a0: vec4<f32>, a1: vec4<f32>, a2: vec4<f32>, tex: vec4
 fn dynamic_offset(prev_texel: vec4<f32>, prev: StageParams) -> vec2<f32> {{
     let op = prev.chain.x & 31u;
     let on = op == {bump}u || op == {bump_l}u;
-    return select(vec2<f32>(0.0), bump_offset(prev_texel, prev), on);
+    return select(vec2<f32>(0.0), d3d9_bump_offset(prev_texel, prev), on);
 }}
 
 // The previous stage's luminance scale of this stage's texel (BUMPENVMAPLUMINANCE).
 fn dynamic_bump(texel: vec4<f32>, prev_texel: vec4<f32>, prev: StageParams) -> vec4<f32> {{
     let on = (prev.chain.x & 31u) == {bump_l}u;
-    return select(texel, bump_luminance(texel, prev_texel, prev), on);
+    return select(texel, d3d9_bump_luminance(texel, prev_texel, prev), on);
 }}
 ",
         bump = TextureOp::BumpEnvMap.code(),

@@ -101,7 +101,6 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     } else {
         crate::fog::FogSource::Off
     };
-    out.push_str(&fog_constants(fog));
     out.push_str(&body);
     for (name, text) in templates(source.kind) {
         let entry_points = preprocess(text, variant).map_err(|e| PreprocessError {
@@ -118,6 +117,8 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         Texturing::default()
     };
     out.push_str(&stage_functions(t));
+    // after the body, so error lines in the body stay the body's
+    out.push_str(&fog_constants(fog));
     if lit {
         out.push_str(&chain_function(t));
         out.push_str(&texcoord_probes(t));
@@ -141,7 +142,10 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
             &fog_field(fog, 2 + t.stages as u32 + u32::from(t.reads_blocks())),
         )
         .replace("@FOG_FIELD_PIXEL", &fog_field(fog, 5 + t.stages as u32))
-        .replace("@LIT_FOG_ARG", &fog_arg(fog, "l.color1.a"))
+        .replace(
+            "@LIT_FOG_ARG",
+            &fog_arg(fog, "saturate(vertex_color2(input).a)"),
+        )
         .replace(
             "@PIXEL_FOG_ARG",
             &fog_arg(fog, "saturate(vertex_color2(input).a)"),

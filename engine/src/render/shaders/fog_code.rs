@@ -1,10 +1,10 @@
 //! The fog code of a variant: the `FOG_*` constants `fog.wgsl` reads, the fog varying of
 //! the vertex outputs and the fog factor's expression in the pixel stage, per
-//! [`FogSource`]. A variant without fog gets `FOG_KIND = 0` and nothing else.
+//! [`FogSource`]. A variant without fog gets `D3D9_FOG_KIND = 0` and nothing else.
 
 use crate::fog::{FogMode, FogSource};
 
-/// The `FOG_KIND`, `FOG_MODE`, `FOG_RANGE` and `FOG_W` constants of `fog.wgsl`.
+/// The `D3D9_FOG_KIND`, `D3D9_FOG_MODE`, `D3D9_FOG_RANGE` and `D3D9_FOG_W` constants of `fog.wgsl`.
 pub fn fog_constants(fog: FogSource) -> String {
     let (kind, mode, range, w) = match fog {
         FogSource::Off => (0, FogMode::None, false, false),
@@ -13,8 +13,8 @@ pub fn fog_constants(fog: FogSource) -> String {
         FogSource::Table { mode, w } => (3, mode, false, w),
     };
     format!(
-        "\n// this variant's fog ({fog:?})\nconst FOG_KIND: u32 = {kind}u;\nconst FOG_MODE: u32 = {}u;\n\
-         const FOG_RANGE: bool = {range};\nconst FOG_W: bool = {w};\n",
+        "\n// this variant's fog ({fog:?})\nconst D3D9_FOG_KIND: u32 = {kind}u;\nconst D3D9_FOG_MODE: u32 = {}u;\n\
+         const D3D9_FOG_RANGE: bool = {range};\nconst D3D9_FOG_W: bool = {w};\n",
         mode.code()
     )
 }
@@ -33,7 +33,7 @@ pub fn fog_field(fog: FogSource, location: u32) -> String {
 /// camera-space position, `specular_alpha` the vertex's specular alpha).
 pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
     match fog {
-        FogSource::Vertex { .. } => ", vertex_fog(eye)".to_string(),
+        FogSource::Vertex { .. } => ", d3d9_vertex_fog(eye)".to_string(),
         FogSource::Specular => format!(", {specular_alpha}"),
         _ => String::new(),
     }
@@ -45,7 +45,7 @@ pub fn fog_expr(fog: FogSource) -> &'static str {
     match fog {
         FogSource::Off => "1.0",
         FogSource::Specular | FogSource::Vertex { .. } => "saturate(input.fog)",
-        FogSource::Table { .. } => "table_fog(input.position)",
+        FogSource::Table { .. } => "d3d9_table_fog(input.position)",
     }
 }
 

@@ -156,7 +156,7 @@ mod tests {
         // without fog there is no fog code in the pixel stage
         let src = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
         let plain = compose(src, Variant::default()).unwrap();
-        assert!(plain.contains("const FOG_KIND: u32 = 0u;") && !plain.contains("input.fog"));
+        assert!(plain.contains("const D3D9_FOG_KIND: u32 = 0u;") && !plain.contains("input.fog"));
     }
 
     #[test]

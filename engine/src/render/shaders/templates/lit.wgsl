@@ -17,7 +17,7 @@ fn vs_main(input: VertexInput) -> PixelVertex {
 @fragment
 fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
     let l = lit_pixel(input);
-    return apply_fog(@PIXEL_CHAIN, @FOG_FACTOR);
+    return d3d9_apply_fog(@PIXEL_CHAIN, @FOG_FACTOR);
 }
 #else
 @vertex
@@ -28,6 +28,6 @@ fn vs_main(input: VertexInput) -> LitOutput {
 
 @fragment
 fn fs_main(input: LitOutput) -> @location(0) vec4<f32> {
-    return apply_fog(@LIT_CHAIN, @FOG_FACTOR);
+    return d3d9_apply_fog(@LIT_CHAIN, @FOG_FACTOR);
 }
 #endif

@@ -59,6 +59,6 @@ fn fs_gbuffer4(input: PixelVertex) -> GBufferTargets {
 @fragment
 fn fs_gbuffer5(input: PixelVertex) -> GBufferTargets {
     let l = lit_pixel(input);
-    return GBufferTargets(apply_fog(@PIXEL_CHAIN, @FOG_FACTOR), vec4<f32>(@FOG_FACTOR, 0.0, 0.0, 0.0));
+    return GBufferTargets(d3d9_apply_fog(@PIXEL_CHAIN, @FOG_FACTOR), vec4<f32>(@FOG_FACTOR, 0.0, 0.0, 0.0));
 }
 #endif
