@@ -290,6 +290,17 @@ impl Textures {
         self
     }
 
+    /// Bit `s`: stage `s` has a texture.
+    pub fn bound(&self) -> u8 {
+        (0..MAX_TEXTURE_STAGES).fold(0, |b, s| b | u8::from(self.stages[s].is_some()) << s)
+    }
+
+    /// The stage operations as they resolve for these textures
+    /// ([`crate::stage_ops::resolve_chain`]).
+    pub fn chain(&self) -> crate::stage_ops::ResolvedChain {
+        crate::stage_ops::resolve_chain(&self.ops, self.bound())
+    }
+
     /// Number of stages up to the last bound one (0 when none is bound).
     pub fn stage_count(&self) -> usize {
         self.stages

@@ -16,7 +16,6 @@ use std::time::Instant;
 
 use engine::glam::{DVec2, DVec4, Vec2, Vec3, Vec4};
 use engine::reference::combiner::{combine, CombinerInput};
-use engine::stage_ops::resolve_chain;
 use engine::{
     load_scene_str, ArgSource, Mesh, MeshData, Renderer, SamplerStates, Scene, StageStates,
     Texture, TextureArg, TextureFilter, TextureOp, Textures, Vertex,
@@ -102,8 +101,7 @@ fn combiner_error(r: &mut Renderer, scene: &Scene) -> f64 {
     for p in 0..g.output.len() {
         let Some(e) = g.entity[p] else { continue };
         let t = scene.world.get::<&Textures>(e).unwrap();
-        let bound = (0..8).fold(0u8, |b, s| b | (u8::from(t.stages[s].is_some()) << s));
-        let chain = resolve_chain(&t.ops, bound);
+        let chain = t.chain();
         let input = CombinerInput {
             diffuse: g.lit0[p].as_dvec4(),
             specular: g.lit1[p].as_dvec4(),

@@ -14,7 +14,7 @@
 
 use engine::glam::{DVec2, DVec4};
 use engine::reference::sampler::sample;
-use engine::stage_ops::{resolve_chain, ResolvedChain};
+use engine::stage_ops::ResolvedChain;
 use engine::{Mesh, SamplerStates, Scene, StageStates, TextureData, TextureFilter, Textures};
 
 /// Levels around a mip or mag/min switch within which a pixel is excluded: lavapipe's LOD
@@ -36,8 +36,7 @@ const LOD_TOLERANCE: f64 = 0.09;
 /// the moved coordinates then change nothing).
 pub fn raster_covers(scene: &Scene) -> bool {
     scene.world.query::<&Textures>().iter().all(|t| {
-        let bound = (0..8).fold(0u8, |b, s| b | (u8::from(t.stages[s].is_some()) << s));
-        let chain = resolve_chain(&t.ops, bound);
+        let chain = t.chain();
         t.stages.iter().enumerate().all(|(k, s)| {
             s.as_ref().is_none_or(|s| {
                 let footprint_free = s.sampler.mag_filter == s.sampler.min_filter
@@ -68,13 +67,10 @@ impl EntityStages {
         let stages: Vec<Option<StageRef>> = (0..textures.stage_count())
             .map(|s| StageRef::of_stage(&textures, s))
             .collect();
-        let bound = (0..8).fold(0u8, |b, s| {
-            b | (u8::from(textures.stages[s].is_some()) << s)
-        });
         Some(EntityStages {
             stages,
             ops: textures.ops,
-            chain: resolve_chain(&textures.ops, bound),
+            chain: textures.chain(),
         })
     }
 }

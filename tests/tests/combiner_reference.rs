@@ -13,7 +13,6 @@
 
 use engine::glam::{DVec2, DVec4, Vec2, Vec3, Vec4};
 use engine::reference::combiner::{combine, CombinerInput};
-use engine::stage_ops::resolve_chain;
 use engine::{
     hecs, load_scene_str, ArgSource, Mesh, MeshData, ResultArg, SamplerStates, Scene, StageOps,
     StageStates, TextureAddress, TextureArg, TextureOp, Textures, Vertex,
@@ -217,12 +216,7 @@ fn check(specialised: bool) {
         let Some(e) = g.entity[p] else { continue };
         let case = entities.iter().position(|x| *x == e).unwrap();
         let t = scene.world.get::<&Textures>(e).unwrap();
-        let bound = t
-            .stages
-            .iter()
-            .enumerate()
-            .fold(0u8, |b, (s, x)| b | (u8::from(x.is_some()) << s));
-        let chain = resolve_chain(&t.ops, bound);
+        let (bound, chain) = (t.bound(), t.chain());
         let input = CombinerInput {
             diffuse: g.lit0[p].as_dvec4(),
             specular: g.lit1[p].as_dvec4(),

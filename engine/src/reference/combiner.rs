@@ -193,7 +193,7 @@ pub fn combine(
         r.tex = tex[s];
         r.constant = states.0[s].constant.as_dvec4();
         // CURRENT as the stage's arguments read it (modulated after a PREMODULATE)
-        let mut reads = Registers { ..r };
+        let mut reads = r;
         if chain.premodulated(s) {
             reads.current = r.current * r.tex;
         }

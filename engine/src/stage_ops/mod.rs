@@ -230,13 +230,18 @@ pub struct BumpEnv {
     pub loffset: f32,
 }
 
+impl BumpEnv {
+    /// D3D9's defaults: every state 0.
+    pub const ZERO: BumpEnv = BumpEnv {
+        matrix: [0.0; 4],
+        lscale: 0.0,
+        loffset: 0.0,
+    };
+}
+
 impl Default for BumpEnv {
     fn default() -> Self {
-        Self {
-            matrix: [0.0; 4],
-            lscale: 0.0,
-            loffset: 0.0,
-        }
+        Self::ZERO
     }
 }
 
@@ -269,7 +274,7 @@ pub const DEFAULT_ARGS: [TextureArg; 3] = [
 impl StageOps {
     /// D3D9's defaults for stage `stage`: stage 0 COLOROP MODULATE, ALPHAOP SELECTARG1;
     /// stages 1-7 DISABLE both.
-    pub fn default_for(stage: usize) -> Self {
+    pub const fn default_for(stage: usize) -> Self {
         let (color_op, alpha_op) = if stage == 0 {
             (TextureOp::Modulate, TextureOp::SelectArg1)
         } else {
@@ -282,7 +287,7 @@ impl StageOps {
             alpha_args: DEFAULT_ARGS,
             result: ResultArg::Current,
             constant: Vec4::ZERO,
-            bump_env: BumpEnv::default(),
+            bump_env: BumpEnv::ZERO,
         }
     }
 
@@ -327,11 +332,23 @@ pub struct StageStates(pub [StageOps; crate::sampler::MAX_TEXTURE_STAGES]);
 
 impl Default for StageStates {
     fn default() -> Self {
-        Self(std::array::from_fn(StageOps::default_for))
+        Self::DEFAULT
     }
 }
 
 impl StageStates {
+    /// D3D9's defaults for all eight stages ([`StageOps::default_for`]).
+    pub const DEFAULT: StageStates = StageStates([
+        StageOps::default_for(0),
+        StageOps::default_for(1),
+        StageOps::default_for(2),
+        StageOps::default_for(3),
+        StageOps::default_for(4),
+        StageOps::default_for(5),
+        StageOps::default_for(6),
+        StageOps::default_for(7),
+    ]);
+
     /// The bits of every state (for hashing: equal bits, equal combining).
     pub fn bits(&self) -> Vec<u32> {
         let mut out = Vec::with_capacity(8 * 14);

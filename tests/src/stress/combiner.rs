@@ -12,7 +12,7 @@
 use engine::glam::{DVec2, DVec4, Vec2, Vec3, Vec4};
 use engine::reference::combiner::{combine, CombinerInput};
 use engine::reference::interval::Interval;
-use engine::stage_ops::{resolve_chain, OP_TABLE};
+use engine::stage_ops::OP_TABLE;
 use engine::texture::{MipLevel, TexelFormat, Texture};
 use engine::{
     load_scene_str, ArgSource, Mesh, MeshData, Renderer, ResultArg, SamplerStates, StageStates,
@@ -148,8 +148,7 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats) {
     for p in 0..(SIZE * SIZE) as usize {
         let Some(e) = g.entity[p] else { continue };
         let t = scene.world.get::<&Textures>(e).unwrap();
-        let bound = (0..8).fold(0u8, |b, s| b | (u8::from(t.stages[s].is_some()) << s));
-        let chain = resolve_chain(&t.ops, bound);
+        let (bound, chain) = (t.bound(), t.chain());
         let input = CombinerInput {
             diffuse: g.lit0[p].as_dvec4(),
             specular: g.lit1[p].as_dvec4(),

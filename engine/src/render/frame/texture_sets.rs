@@ -292,7 +292,7 @@ impl<'a> TextureSetInterner<'a> {
 /// defaults) as leading pseudo-stages, then each bound stage.
 fn stage_keys(key: &mut Vec<StageKey>, textures: &Textures) {
     key.clear();
-    if textures.ops != StageStates::default() {
+    if textures.ops != StageStates::DEFAULT {
         let bits = textures.ops.bits();
         key.push((u32::MAX, (bits.len() as u64, 0), [0; 13], 0, [0; 17]));
         for chunk in bits.chunks(17) {
