@@ -102,12 +102,7 @@ fn combiner_error(r: &mut Renderer, scene: &Scene) -> f64 {
         let Some(e) = g.entity[p] else { continue };
         let t = scene.world.get::<&Textures>(e).unwrap();
         let chain = t.chain();
-        let input = CombinerInput {
-            diffuse: g.lit0[p].as_dvec4(),
-            specular: g.lit1[p].as_dvec4(),
-            tfactor: scene.states.texture_factor.as_dvec4(),
-            specular_enable: scene.states.specular_enable,
-        };
+        let input = CombinerInput::new(g.lit0[p].as_dvec4(), g.lit1[p].as_dvec4(), &scene.states);
         // stages 2.. are not in the G-buffer: only chains of up to 2 stages are checked
         if t.stage_count() > 2 {
             return f64::NAN;

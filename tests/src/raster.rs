@@ -314,12 +314,8 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                             }
                         }
                         Some(st) => {
-                            let input = reference::combiner::CombinerInput {
-                                diffuse: c0,
-                                specular: c1,
-                                tfactor: scene.states.texture_factor.as_dvec4(),
-                                specular_enable: spec,
-                            };
+                            let input =
+                                reference::combiner::CombinerInput::new(c0, c1, &scene.states);
                             combined_pixel(st, &input, &tri, &texcoords, (x, y))
                         }
                     };

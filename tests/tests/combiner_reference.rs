@@ -217,12 +217,7 @@ fn check(specialised: bool) {
         let case = entities.iter().position(|x| *x == e).unwrap();
         let t = scene.world.get::<&Textures>(e).unwrap();
         let (bound, chain) = (t.bound(), t.chain());
-        let input = CombinerInput {
-            diffuse: g.lit0[p].as_dvec4(),
-            specular: g.lit1[p].as_dvec4(),
-            tfactor: states.texture_factor.as_dvec4(),
-            specular_enable: states.specular_enable,
-        };
+        let input = CombinerInput::new(g.lit0[p].as_dvec4(), g.lit1[p].as_dvec4(), &states);
         let mut edge = false;
         let mut texel = |s: usize, offset: DVec2| -> DVec4 {
             if bound & (1 << s) == 0 {

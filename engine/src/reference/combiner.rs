@@ -21,6 +21,19 @@ pub struct CombinerInput {
     pub specular_enable: bool,
 }
 
+impl CombinerInput {
+    /// The input of a pixel with lit colours `diffuse`, `specular` under `states` (their
+    /// TEXTUREFACTOR and SPECULARENABLE).
+    pub fn new(diffuse: DVec4, specular: DVec4, states: &crate::RenderStates) -> Self {
+        Self {
+            diffuse,
+            specular,
+            tfactor: states.texture_factor.as_dvec4(),
+            specular_enable: states.specular_enable,
+        }
+    }
+}
+
 /// WGSL `saturate` per channel.
 fn saturate4(v: DVec4) -> DVec4 {
     v.clamp(DVec4::ZERO, DVec4::ONE)

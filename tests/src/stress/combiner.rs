@@ -149,12 +149,7 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats) {
         let Some(e) = g.entity[p] else { continue };
         let t = scene.world.get::<&Textures>(e).unwrap();
         let (bound, chain) = (t.bound(), t.chain());
-        let input = CombinerInput {
-            diffuse: g.lit0[p].as_dvec4(),
-            specular: g.lit1[p].as_dvec4(),
-            tfactor: states.texture_factor.as_dvec4(),
-            specular_enable: states.specular_enable,
-        };
+        let input = CombinerInput::new(g.lit0[p].as_dvec4(), g.lit1[p].as_dvec4(), &states);
         // stage 0 is never perturbed; stage 1 is 1x1: any coordinate reads its texel
         let mut texel = |s: usize, _offset: DVec2| -> DVec4 {
             if bound & (1 << s) == 0 {
