@@ -44,6 +44,13 @@ pub enum RenderError {
     /// The scene references a program that is not in its library.
     #[error("entity uses shader program {0} which is not registered")]
     UnknownProgram(u32),
+    /// A pre-transformed (`D3DFVF_XYZRHW`) mesh is drawn by a program that is not lit: only
+    /// lit programs (the fixed-function one) draw screen-space vertices.
+    #[error(
+        "a pre-transformed (XYZRHW) mesh is drawn by shader program `{0}`, which is not a lit \
+         program: only lit programs (such as the fixed-function one) draw pre-transformed vertices"
+    )]
+    PretransformedProgram(String),
     /// A pipeline key names a program source the scene's library does not hold.
     #[error("no program with source hash {0:016x} in the scene's library")]
     UnknownProgramSource(u64),

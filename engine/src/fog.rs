@@ -73,6 +73,13 @@ pub enum FogSource {
         /// From w (else from z).
         w: bool,
     },
+    /// Table fog of pre-transformed (`D3DFVF_XYZRHW`) vertices: from the vertex z as given
+    /// (not w = 1/rhw, independent of ZENABLE), interpolated (Wine's `test_table_fog_zw`,
+    /// wined3d's fog coordinate `ec_pos.z`).
+    ScreenZ {
+        /// The mode (not NONE).
+        mode: FogMode,
+    },
 }
 
 impl FogSource {
@@ -105,10 +112,24 @@ impl FogSource {
         FogSource::Specular
     }
 
-    /// Whether the vertex stage outputs a fog factor (vertex fog, or the specular alpha:
-    /// both interpolated, never flat).
+    /// Whether the vertex stage outputs a fog varying (vertex fog or the specular alpha,
+    /// the factor; the screen z of [`FogSource::ScreenZ`]): interpolated, never flat.
     pub fn per_vertex(self) -> bool {
-        matches!(self, FogSource::Vertex { .. } | FogSource::Specular)
+        matches!(
+            self,
+            FogSource::Vertex { .. } | FogSource::Specular | FogSource::ScreenZ { .. }
+        )
+    }
+
+    /// The fog of pre-transformed (`D3DFVF_XYZRHW`) vertices under this frame fog: vertex
+    /// modes read the specular alpha (FOGSTART / FOGEND ignored: `fog_test` part 2), table
+    /// modes the vertex z ([`FogSource::ScreenZ`]: `test_table_fog_zw`).
+    pub fn pretransformed(self) -> FogSource {
+        match self {
+            FogSource::Vertex { .. } => FogSource::Specular,
+            FogSource::Table { mode, .. } => FogSource::ScreenZ { mode },
+            other => other,
+        }
     }
 }
 
@@ -143,6 +164,13 @@ mod tests {
             FogSource::of(true, n, l, false, &affine),
             FogSource::Table { mode: l, w: false }
         );
+        // pre-transformed vertices: vertex fog from the specular alpha, table fog from z
+        assert_eq!(v.pretransformed(), FogSource::Specular);
+        assert_eq!(
+            FogSource::Table { mode: l, w: true }.pretransformed(),
+            FogSource::ScreenZ { mode: l }
+        );
+        assert_eq!(FogSource::Off.pretransformed(), FogSource::Off);
         assert_eq!(linear_scale(0.5, 0.5), 0.0);
         assert_eq!(linear_scale(0.0, 4.0), 0.25);
         assert!(linear_scale(-3e38, 3e38).is_finite());

@@ -47,7 +47,7 @@ pub use gltf_import::{
 };
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
-pub use mesh::{Mesh, MeshData, TexcoordSet, TexcoordSetError, Vertex};
+pub use mesh::{Mesh, MeshData, PretransformedVertex, TexcoordSet, TexcoordSetError, Vertex};
 pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};

@@ -32,6 +32,21 @@ impl Vertex {
     }
 }
 
+/// One `D3DFVF_XYZRHW` vertex (see [`MeshData::pretransformed`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PretransformedVertex {
+    /// Screen x, y (pixels of the render target, pixel centres at integers), depth z
+    /// (0..1; outside it clamps) and rhw (1 / w: the weight of perspective-correct
+    /// interpolation; 0 reads as 1).
+    pub position: Vec4,
+    /// `D3DFVF_DIFFUSE` colour1.
+    pub color1: Vec4,
+    /// `D3DFVF_SPECULAR` colour2 (its alpha is the vertex fog factor).
+    pub color2: Vec4,
+    /// Texture coordinate set 0.
+    pub texcoord: Vec2,
+}
+
 /// The mesh budget: most vertices one mesh may have (2^24 = 16,777,216, 1 GiB of the
 /// engine's 64-byte vertices on the CPU and as much in the GPU's shared vertex buffer).
 /// Up to 2^24 every vertex number is exact in f32, so the built-in grids and spheres (whose
@@ -103,6 +118,12 @@ pub struct MeshData {
     pub has_color2: bool,
     /// Texture-coordinate sets 1..=7 (index 0 here is set 1); set 0 is [`Vertex::texcoord`].
     pub texcoord_sets: Vec<TexcoordSet>,
+    /// `D3DFVF_XYZRHW`: the vertices are pre-transformed (built by
+    /// [`MeshData::pretransformed`]): each `position` is the screen position (x, y in
+    /// pixels of the render target, D3D9 pixel centres at integers; z the depth, 0..1) and
+    /// `normal.x` its reciprocal w (rhw). No transform, no lighting, no frustum culling;
+    /// only lit programs (the fixed-function one) draw them.
+    pub pretransformed: bool,
     bounds: std::sync::OnceLock<(Vec3, f32)>,
 }
 
@@ -123,7 +144,34 @@ impl MeshData {
             has_color1,
             has_color2,
             texcoord_sets: Vec::new(),
+            pretransformed: false,
             bounds: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// Builds a pre-transformed (`D3DFVF_XYZRHW`) mesh: screen-space vertices that skip the
+    /// transform and lighting, as D3D9 draws them. Their colours pass through saturated;
+    /// vertex fog reads the specular alpha and table fog the vertex z (Wine's `fog_test`,
+    /// `test_table_fog_zw`). An `rhw` of 0 (or below f32's smallest normal) reads as 1.
+    pub fn pretransformed(
+        vertices: &[PretransformedVertex],
+        indices: Vec<u32>,
+        has_color1: bool,
+        has_color2: bool,
+    ) -> Self {
+        let vertices = vertices
+            .iter()
+            .map(|v| Vertex {
+                position: v.position.truncate(),
+                normal: Vec3::new(v.position.w, 0.0, 0.0),
+                color1: v.color1,
+                color2: v.color2,
+                texcoord: v.texcoord,
+            })
+            .collect();
+        Self {
+            pretransformed: true,
+            ..Self::new(vertices, indices, has_color1, has_color2)
         }
     }
 

@@ -132,7 +132,11 @@ fn entity_raster_inputs(
     world: Mat4,
     clip_from_world: &DMat4,
     exact: bool,
+    size: (usize, usize),
 ) -> Option<(Vec<DVec4>, Shading)> {
+    if mesh.pretransformed {
+        return Some(pretransformed_inputs(mesh, size));
+    }
     let per_pixel = scene.states.lighting_mode == LightingMode::PerPixel;
     let clip_from_object = *clip_from_world * world.as_dmat4();
     let program = scene
@@ -194,6 +198,46 @@ fn entity_raster_inputs(
     Some((clip, shading))
 }
 
+/// A pre-transformed (XYZRHW) mesh's clip positions in a `size` target (the WGSL's
+/// `pretransformed_clip`, without the half-pixel shift: the raster samples D3D9's integer
+/// centres) and its colours, passed through saturated (D3D9's defaults for absent streams).
+fn pretransformed_inputs(mesh: &Mesh, (w, h): (usize, usize)) -> (Vec<DVec4>, Shading) {
+    let clip = mesh
+        .vertices
+        .iter()
+        .map(|v| {
+            let rhw = f64::from(v.normal.x);
+            let cw = if rhw.abs() >= f64::from(f32::MIN_POSITIVE) {
+                1.0 / rhw
+            } else {
+                1.0
+            };
+            let p = v.position.as_dvec3();
+            let ndc = engine::glam::DVec3::new(
+                p.x * 2.0 / w as f64 - 1.0,
+                1.0 - p.y * 2.0 / h as f64,
+                p.z.clamp(0.0, 1.0),
+            );
+            (ndc * cw).extend(cw)
+        })
+        .collect();
+    let colour = |has: bool, c: engine::glam::Vec4, default: DVec4| match has {
+        true => c.as_dvec4().clamp(DVec4::ZERO, DVec4::ONE),
+        false => default,
+    };
+    let lit = mesh
+        .vertices
+        .iter()
+        .map(|v| {
+            (
+                colour(mesh.has_color1, v.color1, DVec4::ONE),
+                colour(mesh.has_color2, v.color2, DVec4::ZERO),
+            )
+        })
+        .collect();
+    (clip, Shading::PerVertex(lit))
+}
+
 /// [`rasterize`], choosing exact (`true`) or seed sin/cos for the water programs.
 pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImage {
     fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
@@ -226,20 +270,13 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
     entities.sort_by_key(|(e, _, _)| e.id());
     for (e, mesh, world) in entities {
         let Some((clip, shading)) =
-            entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact)
+            entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact, (w, h))
         else {
             continue;
         };
         let stages = EntityStages::of(scene, e);
         let clip_from_view = camera.clip_from_view(w as f32 / h as f32).as_dmat4();
-        // the fog factor with both modes NONE: the vertex's own specular alpha
-        let fog = crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, |v| {
-            if mesh.has_color2 {
-                f64::from(mesh.vertices[v].color2.w)
-            } else {
-                0.0
-            }
-        });
+        let fog = crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, &mesh);
         // each bound stage's texture coordinates per vertex
         let texcoords: Vec<Vec<DVec4>> = stages.as_ref().map_or(Vec::new(), |st| {
             st.stages

@@ -4,34 +4,38 @@
 //! the clip w (table fog).
 
 use engine::glam::{DMat4, DVec4};
-use engine::reference::fog::{apply_fog, table_fog, vertex_fog};
-use engine::{FogSource, Scene};
+use engine::reference::fog::{apply_fog, fog_factor, table_fog, vertex_fog};
+use engine::{FogSource, Mesh, Scene};
 
 /// The fog of one entity in the raster.
 pub struct RasterFog {
     /// The fog source of the frame.
     pub source: FogSource,
-    /// Per vertex: its factor (vertex fog, specular alpha), else 1.
+    /// Per vertex: its factor (vertex fog, specular alpha), its z (screen-z table fog),
+    /// else 1.
     pub per_vertex: Vec<f64>,
 }
 
 impl RasterFog {
-    /// The fog of an entity whose vertices are at `clip`, with `specular_alpha(v)` the
-    /// alpha of vertex `v`'s specular colour.
-    pub fn new(
-        scene: &Scene,
-        clip_from_view: &DMat4,
-        clip: &[DVec4],
-        specular_alpha: impl Fn(usize) -> f64,
-    ) -> RasterFog {
+    /// The fog of an entity drawing `mesh` whose vertices are at `clip` (a pre-transformed
+    /// mesh: vertex fog from the specular alpha, table fog from the vertex z).
+    pub fn new(scene: &Scene, clip_from_view: &DMat4, clip: &[DVec4], mesh: &Mesh) -> RasterFog {
         let s = &scene.states;
-        let source = FogSource::of(
+        let mut source = FogSource::of(
             s.fog_enable,
             s.fog_vertex_mode,
             s.fog_table_mode,
             s.range_fog_enable,
             &clip_from_view.as_mat4(),
         );
+        if mesh.pretransformed {
+            source = source.pretransformed();
+        }
+        // the specular alpha (0 without the stream: D3D9's black default)
+        let specular_alpha = |v: usize| match mesh.has_color2 {
+            true => f64::from(mesh.vertices[v].color2.w).clamp(0.0, 1.0),
+            false => 0.0,
+        };
         let view_from_clip = clip_from_view.inverse();
         let per_vertex = (0..clip.len())
             .map(|v| match source {
@@ -41,7 +45,9 @@ impl RasterFog {
                     let eye = view_from_clip * clip[v];
                     vertex_fog(s, mode, range, eye.truncate() / eye.w)
                 }
-                FogSource::Specular => specular_alpha(v).clamp(0.0, 1.0),
+                FogSource::Specular => specular_alpha(v),
+                // the vertex z as given, interpolated
+                FogSource::ScreenZ { .. } => f64::from(mesh.vertices[v].position.z),
                 _ => 1.0,
             })
             .collect();
@@ -55,6 +61,7 @@ impl RasterFog {
             FogSource::Off => 1.0,
             FogSource::Specular | FogSource::Vertex { .. } => interpolated.clamp(0.0, 1.0),
             FogSource::Table { mode, w: from_w } => table_fog(&scene.states, mode, from_w, z, w),
+            FogSource::ScreenZ { mode } => fog_factor(&scene.states, mode, interpolated, true),
         }
     }
 

@@ -197,3 +197,83 @@ fn specular_alpha_fog_with_lighting_on_reads_the_vertex_specular() {
         assert!(right[1] > 200 && right[0] < 30, "{mode:?}: {right:?}");
     }
 }
+
+/// Pre-transformed (XYZRHW) vertices: table fog from the vertex z as given, interpolated
+/// perspective-correct with weight rhw (z 0.1 at rhw 1 on the left, 0.9 at rhw 0.25 on
+/// the right), and vertex fog from the specular alpha (1 to 0). The factor against the
+/// analytic interpolation at each pixel's D3D9 centre (the same 1e-4 bound: f32
+/// interpolation, slope 1), the 8-bit image against the f64 raster within 1 LSB.
+#[test]
+fn pretransformed_fog_reads_the_interpolated_vertex_z_or_specular_alpha() {
+    let Some(mut r) = renderer() else { return };
+    let (z0, r0, z1, r1) = (0.1f64, 1.0f64, 0.9f64, 0.25f64);
+    let corner = |x: f32, y: f32| {
+        let right = x > 0.0;
+        engine::PretransformedVertex {
+            position: Vec4::new(
+                x,
+                y,
+                [z0, z1][right as usize] as f32,
+                [r0, r1][right as usize] as f32,
+            ),
+            color1: Vec4::new(0.9, 0.3, 0.1, 1.0),
+            color2: Vec4::new(0.0, 0.0, 0.0, if right { 0.0 } else { 1.0 }),
+            ..Default::default()
+        }
+    };
+    let (w, h) = (W as f32, H as f32);
+    let quad = [
+        corner(0.0, 0.0),
+        corner(w, 0.0),
+        corner(w, h),
+        corner(0.0, h),
+    ];
+    for (vertex, table) in [
+        (FogMode::None, FogMode::Linear),
+        (FogMode::Linear, FogMode::None),
+    ] {
+        let mut s = Scene::new();
+        s.states = RenderStates {
+            fog_start: 0.0,
+            fog_end: 1.0,
+            ..states(vertex, table)
+        };
+        s.world.spawn((Camera::default(),));
+        let mesh = MeshData::pretransformed(&quad, vec![0, 1, 2, 2, 3, 0], true, true);
+        s.world.spawn((Mesh::new(mesh),));
+        let g = r.gbuffer(&s, W, H).unwrap();
+        let mut n = 0;
+        let mut worst = 0.0f64;
+        for p in 0..(W * H) as usize {
+            if g.entity[p].is_none() {
+                continue;
+            }
+            let (x, y) = (p as u32 % W, p as u32 / W);
+            let t = f64::from(x) / f64::from(W);
+            let persp =
+                |a: f64, b: f64| ((1.0 - t) * a * r0 + t * b * r1) / ((1.0 - t) * r0 + t * r1);
+            let want = if table == FogMode::Linear {
+                1.0 - persp(z0, z1)
+            } else {
+                persp(1.0, 0.0)
+            };
+            let err = (f64::from(g.fog[p]) - want).abs();
+            let bound = if y * W == x * H { 2e-4 } else { 1e-6 };
+            assert!(
+                err <= bound,
+                "table {table:?}: ({x}, {y}): fog {} vs {want}",
+                g.fog[p]
+            );
+            worst = worst.max(err);
+            n += 1;
+        }
+        println!("table {table:?}: {n} pixels, worst {worst:.2e}");
+        assert!(n > (W * H * 9 / 10) as usize, "{n} pixels");
+        let img = r.render(&s, W, H).unwrap();
+        let diff = scene_tests::raster::rasterize(&s, W as usize, H as usize).compare(&img);
+        assert!(
+            diff.compared > (W * H * 9 / 10) as usize && diff.max_lsb <= 1,
+            "table {table:?}: {diff:?}"
+        );
+    }
+}

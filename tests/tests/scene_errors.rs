@@ -447,3 +447,38 @@ fn bad_stage_states_name_their_field_and_line() {
         assert!(e.to_string().contains(needle), "{stage}: {e}");
     }
 }
+
+/// Bad pre-transformed (`rhw`) meshes: normals with rhw, a wrong count, a non-finite rhw;
+/// each names `objects[0].<field>` and its line.
+#[test]
+fn bad_pretransformed_meshes_name_their_field_and_line() {
+    let tri = "positions: [(0.0, 0.0, 0.5), (64.0, 0.0, 0.5), (0.0, 64.0, 0.5)],";
+    for (fields, field, line, needle) in [
+        (
+            "rhw: [1.0, 1.0, 1.0],\n    normals: [(0.0, 0.0, -1.0), (0.0, 0.0, -1.0), (0.0, 0.0, -1.0)]",
+            "objects[0].normals",
+            4,
+            "D3DFVF_XYZRHW excludes D3DFVF_NORMAL",
+        ),
+        (
+            "rhw: [1.0, 1.0]",
+            "objects[0].rhw",
+            3,
+            "has 2 entries but there are 3 positions",
+        ),
+        ("rhw: [1.0, inf, 1.0]", "objects[0].rhw", 3, "finite"),
+    ] {
+        let src = format!("(\n  objects: [(mesh: Vertices({tri}\n    {fields}))],\n)\n");
+        let e = err(&src);
+        assert_eq!(e.field, field, "{e}");
+        assert_eq!(e.line, line, "{e}");
+        assert!(e.to_string().contains(needle), "{e}");
+    }
+    // a good one loads as a pre-transformed mesh
+    let src = format!("(\n  objects: [(mesh: Vertices({tri}\n    rhw: [1.0, 1.0, 0.5]))],\n)\n");
+    let scene = load_scene_str(&src, "ok.ron").unwrap();
+    let mut q = scene.scene.world.query::<&engine::Mesh>();
+    let mesh = q.iter().next().unwrap();
+    assert!(mesh.pretransformed);
+    assert_eq!(mesh.vertices[2].normal.x, 0.5);
+}

@@ -3,18 +3,18 @@
 //! `fog_test` (the untransformed parts: the fog sources, FOGSTART == FOGEND, reversed fog,
 //! table fog through a world matrix and an affine projection, RANGEFOGENABLE),
 //! `fog_special_test` (its fixed-function rows), `test_fog_interpolation` (all 8 rows,
-//! FLAT included) and `test_negative_fixedfunction_fog` (its untransformed rows).
+//! FLAT included), `test_negative_fixedfunction_fog` (all four rows) and
+//! `test_table_fog_zw` (all eight rows); the pre-transformed (`D3DFVF_XYZRHW`) quads of
+//! `fog_test` parts 1 and 2 are drawn as Wine draws them, in the same frame.
 //!
-//! Pending: the pre-transformed (XYZRHW) parts (`fog_test`'s transformed quads,
-//! `test_table_fog_zw`, `test_negative_fixedfunction_fog` rows 0-1) wait for
-//! pre-transformed vertices; `fog_special_test` rows 1-3 and 5-7 and `fog_with_shader_test`
-//! wait for the shader assemblers. D3D9 sets fog states between draws; here the render
+//! Pending: `fog_special_test` rows 1-3 and 5-7 and `fog_with_shader_test` (all rows) wait
+//! for the shader assemblers (vs_1_1 and ps_1_x). D3D9 sets fog states between draws; here the render
 //! states are the scene's, so each state change is a scene of its own.
 
 use engine::glam::{Mat4, Vec3, Vec4};
 use engine::{
-    d3d_from_mat4, ArgSource, Camera, FogMode, Mesh, MeshData, RenderStates, Scene, ShadeMode,
-    StageOps, TextureArg, TextureOp, Textures, Transform, Vertex,
+    d3d_from_mat4, ArgSource, Camera, FogMode, Mesh, MeshData, PretransformedVertex, RenderStates,
+    Scene, ShadeMode, StageOps, TextureArg, TextureOp, Textures, Transform, Vertex,
 };
 use scene_tests::{color_match, d3dcolor, pixel, renderer};
 
@@ -32,6 +32,42 @@ fn mesh(vertices: &[V], indices: Vec<u32>) -> Mesh {
         .collect();
     Mesh::new(MeshData::new(v, indices, true, true))
 }
+
+/// A pre-transformed (XYZRHW) quad of 4 corners (x, y, z, rhw) drawn with Wine's indices
+/// {0, 1, 2, 2, 3, 0}; specular absent when `specular` is `None`.
+fn screen_quad(corners: [[f32; 4]; 4], diffuse: u32, specular: Option<u32>) -> Mesh {
+    let v: Vec<PretransformedVertex> = corners
+        .iter()
+        .map(|&p| PretransformedVertex {
+            position: Vec4::from_array(p),
+            color1: d3dcolor(diffuse),
+            color2: d3dcolor(specular.unwrap_or(0)),
+            ..Default::default()
+        })
+        .collect();
+    let indices = vec![0, 1, 2, 2, 3, 0];
+    Mesh::new(MeshData::pretransformed(
+        &v,
+        indices,
+        true,
+        specular.is_some(),
+    ))
+}
+
+/// `fog_test`'s transformed_1 (upper-right quarter) and transformed_2 (lower-right).
+const UPPER_RIGHT_SCREEN: [[f32; 4]; 4] = [
+    [320.0, 0.0, 1.0, 1.0],
+    [640.0, 0.0, 1.0, 1.0],
+    [640.0, 240.0, 1.0, 1.0],
+    [320.0, 240.0, 1.0, 1.0],
+];
+const LOWER_RIGHT_SCREEN: [[f32; 4]; 4] = [
+    [320.0, 240.0, 1.0, 1.0],
+    [640.0, 240.0, 1.0, 1.0],
+    [640.0, 480.0, 1.0, 1.0],
+    [320.0, 480.0, 1.0, 1.0],
+];
+const YELLOW: u32 = 0xffffff00;
 
 /// A quad of 4 corners drawn with Wine's indices {0, 1, 2, 2, 3, 0}.
 fn quad(corners: [[f32; 3]; 4], diffuse: u32, specular: u32) -> Mesh {
@@ -88,7 +124,7 @@ const RED: u32 = 0xffff0000;
 const SPEC: u32 = 0xff000000;
 
 #[test]
-fn fog_test_untransformed_parts() {
+fn fog_test_parts_1_to_5() {
     let Some(mut r) = renderer() else { return };
     let mut draw = |states: RenderStates, clear: u32, proj: Mat4, objects: Vec<(Mesh, Mat4)>| {
         let mut s = scene(clear, states, proj);
@@ -126,6 +162,28 @@ fn fog_test_untransformed_parts() {
         vec![(quad(UPPER_LEFT(1.0), RED, SPEC), id)],
     );
     check(&img, (160, 120), 0x00ff00, 1, "vertex LINEAR at z = 1");
+    // part 1, XYZRHW: vertex LINEAR reads the specular alpha (1: unfogged); table LINEAR
+    // the vertex z (1: fully fogged)
+    let img = draw(
+        fog_states(lin, none, 0.0, 1.0),
+        0xffff00ff,
+        id,
+        vec![(screen_quad(UPPER_RIGHT_SCREEN, YELLOW, Some(SPEC)), id)],
+    );
+    check(&img, (480, 120), 0xffff00, 0, "XYZRHW, vertex LINEAR");
+    let img = draw(
+        fog_states(lin, lin, 0.0, 1.0),
+        0xffff00ff,
+        id,
+        vec![(screen_quad(LOWER_RIGHT_SCREEN, YELLOW, Some(SPEC)), id)],
+    );
+    check(
+        &img,
+        (480, 360),
+        0x00ff00,
+        1,
+        "XYZRHW, table LINEAR at z = 1",
+    );
     // part 2: FOGSTART == FOGEND: vertex fog fogs everything
     let img = draw(
         fog_states(lin, none, 512.0, 512.0),
@@ -134,10 +192,18 @@ fn fog_test_untransformed_parts() {
         vec![
             (quad(LOWER_LEFT(0.1), RED, SPEC), id),
             (quad(UPPER_LEFT(1.0), RED, SPEC), id),
+            (screen_quad(UPPER_RIGHT_SCREEN, YELLOW, Some(SPEC)), id),
         ],
     );
     check(&img, (160, 360), 0x00ff00, 1, "start == end, z = 0.1");
     check(&img, (160, 120), 0x00ff00, 1, "start == end, z = 1");
+    check(
+        &img,
+        (480, 120),
+        0xffff00,
+        0,
+        "start == end, XYZRHW: specular alpha",
+    );
     // part 3: reversed (start 0.8 > end 0.2): the formula, then clamped
     let blue = 0x000000ff;
     let q = |c: [[f32; 3]; 4]| (quad(c, blue, 0), id);
@@ -316,6 +382,65 @@ fn test_fog_interpolation_all_rows() {
         check(&img, (0, 240), 0x0000ff, 2, &case);
         check(&img, (320, 240), middle, 2, &case);
         check(&img, (639, 240), 0x00fd02, 2, &case);
+    }
+}
+
+#[test]
+fn test_negative_fixedfunction_fog_pretransformed_rows() {
+    let Some(mut r) = renderer() else { return };
+    // table fog from the screen z = -0.5 as given: no abs (rows 0 and 1)
+    let tquad = [
+        [0.0, 0.0, -0.5, 1.0],
+        [640.0, 0.0, -0.5, 1.0],
+        [640.0, 480.0, -0.5, 1.0],
+        [0.0, 480.0, -0.5, 1.0],
+    ];
+    for (start, end, want) in [(0.0, 1.0, 0xff0000), (-1.0, 0.0, 0x808000)] {
+        let mut states = fog_states(FogMode::None, FogMode::Linear, start, end);
+        states.fog_color = d3dcolor(0x0000ff00);
+        let mut s = scene(0x000000ff, states, Mat4::IDENTITY);
+        s.world.spawn((screen_quad(tquad, RED, None),));
+        let img = r.render(&s, 640, 480).unwrap();
+        let case = format!("XYZRHW, table LINEAR from z = -0.5, start {start}, end {end}");
+        check(&img, (320, 240), want, 2, &case);
+    }
+}
+
+#[test]
+fn test_table_fog_zw_all_rows() {
+    let Some(mut r) = renderer() else { return };
+    // table fog of XYZRHW vertices from z whatever the rhw and ZENABLE
+    let rows = [
+        (0.7, 0.0, true, 0x4cb200),
+        (0.7, 0.0, false, 0x4cb200),
+        (0.7, 0.3, true, 0x4cb200),
+        (0.7, 0.3, false, 0x4cb200),
+        (0.7, 3.0, true, 0x4cb200),
+        (0.7, 3.0, false, 0x4cb200),
+        (0.3, 0.0, true, 0xb24c00),
+        (0.3, 0.0, false, 0xb24c00),
+    ];
+    for (z, rhw, z_enable, want) in rows {
+        let states = RenderStates {
+            lighting: false,
+            z_enable,
+            cull_mode: engine::CullMode::None,
+            fog_enable: true,
+            fog_color: d3dcolor(0x0000ff00),
+            fog_table_mode: FogMode::Linear,
+            ..RenderStates::default()
+        };
+        let mut s = scene(0x000000ff, states, Mat4::IDENTITY);
+        let corners = [
+            [0.0, 0.0, z, rhw],
+            [640.0, 0.0, z, rhw],
+            [640.0, 480.0, z, rhw],
+            [0.0, 480.0, z, rhw],
+        ];
+        s.world.spawn((screen_quad(corners, RED, None),));
+        let img = r.render(&s, 640, 480).unwrap();
+        let case = format!("XYZRHW z {z}, rhw {rhw}, ZENABLE {z_enable}");
+        check(&img, (320, 240), want, 2, &case);
     }
 }
 

@@ -172,8 +172,13 @@ pub enum MeshFile {
     },
     /// Explicit vertex streams, as a D3D9 vertex buffer would hold them.
     Vertices {
-        /// Positions.
+        /// Positions: object space, or with `rhw` the screen position (x, y in pixels of
+        /// the render target, pixel centres at integers; z the depth, 0..1).
         positions: Vec<[f32; 3]>,
+        /// `D3DFVF_XYZRHW`: one reciprocal w per vertex; present, the vertices are
+        /// pre-transformed (no transform, no lighting, no normals; `engine::MeshData::pretransformed`).
+        #[serde(default)]
+        rhw: Option<Vec<f32>>,
         /// Normals (absent: zero normals, as a D3DFVF without D3DFVF_NORMAL).
         #[serde(default)]
         normals: Option<Vec<[f32; 3]>>,

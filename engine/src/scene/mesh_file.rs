@@ -131,6 +131,7 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
     let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
     let MeshFile::Vertices {
         positions,
+        rhw,
         normals,
         color1,
         color2,
@@ -148,7 +149,19 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
     if !positions.iter().all(|p| finite(p)) {
         return Err(err("positions", "every component must be finite".into()));
     }
+    if rhw.is_some() && normals.is_some() {
+        return Err(err(
+            "normals",
+            "a pre-transformed mesh (with `rhw`) has no normals: D3DFVF_XYZRHW excludes \
+             D3DFVF_NORMAL"
+                .into(),
+        ));
+    }
+    if !rhw.iter().flatten().all(|w| w.is_finite()) {
+        return Err(err("rhw", "every rhw must be finite".into()));
+    }
     for (name, len) in [
+        ("rhw", rhw.as_ref().map(Vec::len)),
         ("normals", normals.as_ref().map(Vec::len)),
         ("color1", color1.as_ref().map(Vec::len)),
         ("color2", color2.as_ref().map(Vec::len)),
@@ -190,6 +203,18 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
         })
         .collect();
     let mut mesh = MeshData::new(vertices, indices, color1.is_some(), color2.is_some());
+    if let Some(rhw) = rhw {
+        let screen: Vec<_> = (mesh.vertices.iter().zip(rhw))
+            .map(|(v, &w)| crate::mesh::PretransformedVertex {
+                position: v.position.extend(w),
+                color1: v.color1,
+                color2: v.color2,
+                texcoord: v.texcoord,
+            })
+            .collect();
+        let (c1, c2) = (mesh.has_color1, mesh.has_color2);
+        mesh = MeshData::pretransformed(&screen, std::mem::take(&mut mesh.indices), c1, c2);
+    }
     for set in sets {
         mesh = mesh
             .with_texcoord_set(set)

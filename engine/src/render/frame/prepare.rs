@@ -54,7 +54,8 @@ impl Renderer {
         // The batcher's scratch is reused across frames; take it out while self is borrowed.
         let mut batcher = std::mem::take(&mut self.batcher);
         let unknown = std::cell::Cell::new(None);
-        let batch = batcher.batch(frame, options, |program, features, texturing| {
+        let unlit_pretransformed = std::cell::Cell::new(None);
+        let batch = batcher.batch(frame, options, |program, features, texturing, xyzrhw| {
             let hash = scene.programs.hash(program.0).unwrap_or_else(|| {
                 unknown.set(Some(program.0 .0));
                 SourceHash(0)
@@ -66,11 +67,17 @@ impl Renderer {
             } else {
                 crate::fog::FogSource::Off
             };
+            if xyzrhw && !lit {
+                let name = scene.programs.get(program.0).map(|s| s.name.clone());
+                unlit_pretransformed.set(Some(name.unwrap_or_default()));
+            }
             PipelineKey::main(hash, features, texturing, &frame.states, fog)
+                .with_pretransformed(xyzrhw)
         });
-        let result = match unknown.get() {
-            Some(id) => Err(RenderError::UnknownProgram(id)),
-            None => self.upload_batch(scene, frame, batch, (passes, key_for), only, t0),
+        let result = match (unknown.get(), unlit_pretransformed.take()) {
+            (Some(id), _) => Err(RenderError::UnknownProgram(id)),
+            (None, Some(id)) => Err(RenderError::PretransformedProgram(id)),
+            (None, None) => self.upload_batch(scene, frame, batch, (passes, key_for), only, t0),
         };
         self.batcher = batcher;
         result

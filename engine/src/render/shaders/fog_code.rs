@@ -11,6 +11,7 @@ pub fn fog_constants(fog: FogSource) -> String {
         FogSource::Specular => (1, FogMode::None, false, false),
         FogSource::Vertex { mode, range } => (2, mode, range, false),
         FogSource::Table { mode, w } => (3, mode, false, w),
+        FogSource::ScreenZ { mode } => (4, mode, false, false),
     };
     format!(
         "\n// this variant's fog ({fog:?})\nconst D3D9_FOG_KIND: u32 = {kind}u;\nconst D3D9_FOG_MODE: u32 = {}u;\n\
@@ -30,10 +31,12 @@ pub fn fog_field(fog: FogSource, location: u32) -> String {
 }
 
 /// The constructor argument filling [`fog_field`] (a leading comma; `eye` is the
-/// camera-space position, `specular_alpha` the vertex's specular alpha).
+/// camera-space position, the screen position of a pre-transformed vertex;
+/// `specular_alpha` the vertex's specular alpha).
 pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
     match fog {
         FogSource::Vertex { .. } => ", d3d9_vertex_fog(eye)".to_string(),
+        FogSource::ScreenZ { .. } => ", eye.z".to_string(),
         FogSource::Specular => format!(", {specular_alpha}"),
         _ => String::new(),
     }
@@ -46,11 +49,12 @@ pub fn fog_expr(fog: FogSource) -> &'static str {
         FogSource::Off => "1.0",
         FogSource::Specular | FogSource::Vertex { .. } => "saturate(input.fog)",
         FogSource::Table { .. } => "d3d9_table_fog(input.position)",
+        FogSource::ScreenZ { .. } => "d3d9_fog_factor(D3D9_FOG_MODE, input.fog, true)",
     }
 }
 
 /// Every fog source a variant may have: off, the specular alpha, each vertex mode with
-/// and without RANGEFOGENABLE, each table mode from z and from w.
+/// and without RANGEFOGENABLE, each table mode from z, from w and from the screen z.
 pub fn all_fog_sources() -> Vec<FogSource> {
     let modes = [FogMode::Exp, FogMode::Exp2, FogMode::Linear];
     let mut out = vec![FogSource::Off, FogSource::Specular];
@@ -59,6 +63,7 @@ pub fn all_fog_sources() -> Vec<FogSource> {
             out.push(FogSource::Vertex { mode, range: flag });
             out.push(FogSource::Table { mode, w: flag });
         }
+        out.push(FogSource::ScreenZ { mode });
     }
     out
 }

@@ -157,6 +157,19 @@ fn clip_position(instance: u32, position: vec3<f32>) -> vec4<f32> {
     return frame.clip_from_world * (instances[instance].world_from_object * vec4<f32>(position, 1.0));
 }
 
+// The clip position of a pre-transformed (D3DFVF_XYZRHW) vertex: screen x, y in pixels of
+// the target (D3D9 pixel centres at integers; d3d9_pixel_center shifts them), depth z
+// clamped to [0, 1] (D3D9 does not clip them by z), w = 1 / rhw (1 for an rhw of 0 or
+// below f32's smallest normal) so the varyings interpolate with weight rhw (wined3d, DXVK).
+fn pretransformed_clip(p: vec3<f32>, rhw: f32) -> vec4<f32> {
+    var w = 1.0;
+    if (abs(rhw) >= FLT_MIN_POSITIVE) {
+        w = clamp(1.0 / rhw, -FLT_MAX, FLT_MAX);
+    }
+    let ndc = vec3<f32>(p.x * 2.0 * frame.viewport.z - 1.0, 1.0 - p.y * 2.0 * frame.viewport.w, saturate(p.z));
+    return clamp(vec4<f32>(ndc * w, w), vec4<f32>(-FLT_MAX), vec4<f32>(FLT_MAX));
+}
+
 // D3D9 samples pixels at integer coordinates, wgpu at +0.5: shift by half a pixel right
 // and down, as Wine and DXVK do.
 fn d3d9_pixel_center(clip: vec4<f32>) -> vec4<f32> {

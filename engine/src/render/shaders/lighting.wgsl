@@ -242,7 +242,11 @@ fn vertex_color2(input: VertexInput) -> vec4<f32> {
 
 // D3D9 lighting of an object-space vertex `position` / `normal` of `input`'s instance (the
 // programs pass the mesh's, or a displaced surface's).
+// Pre-transformed vertices are not lit: their colours pass through.
 fn light_object_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitVertex {
+#if PRETRANSFORMED
+    return LitVertex(saturate(vertex_color1(input)), saturate(vertex_color2(input)));
+#else
     return d3d9_light_vertex(
         input.instance,
         view_position(input.instance, position),
@@ -250,6 +254,7 @@ fn light_object_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32
         vertex_color1(input),
         vertex_color2(input),
     );
+#endif
 }
 
 #if !PER_PIXEL
@@ -264,12 +269,22 @@ struct LitOutput {
 
 // The per-vertex outputs of an object-space vertex `position` / `normal` of `input`'s instance.
 fn lit_output(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> LitOutput {
+#if PRETRANSFORMED
+    // D3DFVF_XYZRHW: screen position and rhw (in normal.x); no transform, no lighting; the
+    // fog and the generated coordinates see the screen position as `eye`
+    let eye = position;
+    let n = vec3<f32>(0.0);
+    let l = LitVertex(saturate(vertex_color1(input)), saturate(vertex_color2(input)));
+    let clip = d3d9_pixel_center(pretransformed_clip(position, normal.x));
+#else
     // camera-space position and normal: lit here, and the texture stages' generated
     // coordinates start from them (the texcoord arguments after the colours)
     let eye = view_position(input.instance, position);
     let n = view_normal(input.instance, normal);
     let l = d3d9_light_vertex(input.instance, eye, n, vertex_color1(input), vertex_color2(input));
-    return LitOutput(d3d9_pixel_center(clip_position(input.instance, position)), l.color0, l.color1 @LIT_TEXCOORD_ARGS @LIT_FOG_ARG);
+    let clip = d3d9_pixel_center(clip_position(input.instance, position));
+#endif
+    return LitOutput(clip, l.color0, l.color1 @LIT_TEXCOORD_ARGS @LIT_FOG_ARG);
 }
 #endif
 
@@ -291,20 +306,37 @@ struct PixelVertex {
 
 // The per-pixel outputs of an object-space vertex `position` / `normal` of `input`'s instance.
 fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> PixelVertex {
+#if PRETRANSFORMED
+    // D3DFVF_XYZRHW, as lit_output: the colours saturated per vertex, as D3D9's
+    let eye = position;
+    let n = vec3<f32>(0.0);
+    let clip = d3d9_pixel_center(pretransformed_clip(position, normal.x));
+    let c1 = saturate(vertex_color1(input));
+    let c2 = saturate(vertex_color2(input));
+#else
     let eye = view_position(input.instance, position);
     let n = view_normal(input.instance, normal);
+    let clip = d3d9_pixel_center(clip_position(input.instance, position));
+    let c1 = vertex_color1(input);
+    let c2 = vertex_color2(input);
+#endif
     return PixelVertex(
-        d3d9_pixel_center(clip_position(input.instance, position)),
+        clip,
         eye,
         vec4<f32>(n, length_scaled(n)),
-        vertex_color1(input),
-        vertex_color2(input),
+        c1,
+        c2,
         input.instance @PIXEL_TEXCOORD_ARGS @PIXEL_FOG_ARG
     );
 }
 
-// D3D9 lighting of one fragment from the interpolated inputs.
+// D3D9 lighting of one fragment from the interpolated inputs (none for pre-transformed
+// vertices: their colours pass through).
 fn lit_pixel(v: PixelVertex) -> LitVertex {
+#if PRETRANSFORMED
+    return LitVertex(v.color1, v.color2);
+#else
     return d3d9_light_vertex(v.instance, v.view_position, pixel_normal(v.view_normal), v.color1, v.color2);
+#endif
 }
 #endif

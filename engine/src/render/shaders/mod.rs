@@ -139,10 +139,16 @@ mod tests {
         for (_, source) in library.iter() {
             for fog in fog_code::all_fog_sources() {
                 for base in Variant::all() {
-                    for texturing in [Default::default(), textured] {
+                    for (texturing, pretransformed) in [
+                        (Default::default(), false),
+                        (textured, false),
+                        (Default::default(), true),
+                        (textured, true),
+                    ] {
                         let v = Variant {
                             fog,
                             texturing,
+                            pretransformed,
                             ..base
                         };
                         validate_variant(source, v)
@@ -152,7 +158,7 @@ mod tests {
                 }
             }
         }
-        assert!(count >= 14 * 8, "{count}");
+        assert!(count >= 17 * 16, "{count}");
         // without fog there is no fog code in the pixel stage
         let src = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
         let plain = compose(src, Variant::default()).unwrap();
@@ -239,6 +245,7 @@ mod tests {
                     features: Features::ALL,
                     texturing: Default::default(),
                     fog: Default::default(),
+                    pretransformed: false,
                 },
             )
         };

@@ -68,6 +68,7 @@ impl PipelineKey {
                 features,
                 texturing,
                 fog,
+                pretransformed: false,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
@@ -75,6 +76,20 @@ impl PipelineKey {
             z_write: states.z_write,
             z_func: states.z_func,
         }
+    }
+}
+
+impl PipelineKey {
+    /// This key for a pre-transformed (`D3DFVF_XYZRHW`) mesh when `pretransformed`: the
+    /// `PRETRANSFORMED` vertex stage, and its fog ([`FogSource::pretransformed`]).
+    ///
+    /// [`FogSource::pretransformed`]: crate::fog::FogSource::pretransformed
+    pub fn with_pretransformed(mut self, pretransformed: bool) -> Self {
+        if pretransformed {
+            self.variant.pretransformed = true;
+            self.variant.fog = self.variant.fog.pretransformed();
+        }
+        self
     }
 }
 

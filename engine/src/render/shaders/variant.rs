@@ -99,6 +99,9 @@ pub struct Variant {
     pub texturing: Texturing,
     /// The fog the pixel stage applies (Off: no fog code).
     pub fog: crate::fog::FogSource,
+    /// `PRETRANSFORMED`: the mesh's vertices are `D3DFVF_XYZRHW` (screen position and rhw;
+    /// no transform, no lighting). Always part of the key: the vertex stage differs.
+    pub pretransformed: bool,
 }
 
 impl Variant {
@@ -111,6 +114,7 @@ impl Variant {
                 features: Features::ALL,
                 texturing: Texturing::default(),
                 fog: crate::fog::FogSource::Off,
+                pretransformed: false,
             })
         })
     }
@@ -265,6 +269,9 @@ impl Variant {
                 name.push_str(&format!("/s{s}:{c:06x}"));
             }
         }
+        if self.pretransformed {
+            name.push_str("/xyzrhw");
+        }
         if self.fog != crate::fog::FogSource::Off {
             name.push_str(&format!("/fog:{:?}", self.fog).replace(' ', ""));
         }
@@ -307,6 +314,7 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("COLOR1", "c1", |v| v.features.color1),
     flag("COLOR2", "c2", |v| v.features.color2),
     flag("TEXTURED", "", |v| v.texturing.stages > 0),
+    flag("PRETRANSFORMED", "", |v| v.pretransformed),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

@@ -36,10 +36,11 @@ fn max_stretch(m: &glam::Mat3) -> f32 {
 }
 
 /// Camera-space bounding sphere of an object (centre, radius, largest stretch), `None`
-/// when `view_from_object` is not affine (a projective matrix has no bounded image) or the
-/// sphere is not finite in f32.
+/// when `view_from_object` is not affine (a projective matrix has no bounded image), the
+/// mesh is pre-transformed or the sphere is not finite in f32.
 pub(super) fn view_sphere(view_from_object: &Mat4, mesh: &MeshData) -> Option<(Vec3, f32, f32)> {
-    if !is_affine(view_from_object) {
+    // pre-transformed vertices are in screen space: object-space bounds say nothing
+    if !is_affine(view_from_object) || mesh.pretransformed {
         return None;
     }
     let (centre, radius) = mesh.bounding_sphere();

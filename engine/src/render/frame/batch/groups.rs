@@ -9,9 +9,23 @@ use crate::render::shaders::Features;
 use crate::shader_program::ShaderProgram;
 use rustc_hash::FxHashMap;
 
-/// What decides an object's group: its program, whether its mesh has colour1, colour2, and
-/// its texture stages' layout and sampling paths.
-pub(super) type GroupId = (ShaderProgram, bool, bool, Texturing);
+/// What decides an object's group (and so its pipeline key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(super) struct GroupId {
+    /// The program.
+    pub program: ShaderProgram,
+    /// The mesh has colour1.
+    pub color1: bool,
+    /// The mesh has colour2.
+    pub color2: bool,
+    /// The mesh is pre-transformed (`D3DFVF_XYZRHW`).
+    pub pretransformed: bool,
+    /// Its texture stages' layout and sampling paths.
+    pub texturing: Texturing,
+}
+
+/// Makes the pipeline key of a new group: (program, features, texturing, pre-transformed).
+pub(super) type MainKey<'a> = dyn Fn(ShaderProgram, Features, Texturing, bool) -> PipelineKey + 'a;
 
 /// What decides an object's rank (its draw within a group): mesh id and texture set.
 pub(super) type RankId = (u64, u32);
@@ -77,17 +91,17 @@ impl Groups {
         };
     }
 
-    /// The group of an object drawn by `program` with a mesh with colour1 `c1` and colour2
-    /// `c2`, and its packed sources. A new group gets its pipeline key from `main_key`:
+    /// The group of an object of group id `id`, and its packed sources. A new group gets its pipeline key from `main_key`:
     /// fixed function specialised to the mesh's streams and sources when `specialise`,
     /// else every feature.
-    pub fn group_of(
-        &mut self,
-        id: GroupId,
-        specialise: bool,
-        main_key: &impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
-    ) -> (u32, u32) {
-        let (program, c1, c2, texturing) = id;
+    pub fn group_of(&mut self, id: GroupId, specialise: bool, main_key: &MainKey) -> (u32, u32) {
+        let GroupId {
+            program,
+            color1: c1,
+            color2: c2,
+            pretransformed,
+            texturing,
+        } = id;
         let sources = self.sources[c1 as usize | (c2 as usize) << 1];
         if let Some((last, group)) = self.last {
             if last == id {
@@ -108,7 +122,12 @@ impl Groups {
             } else {
                 Features::ALL
             };
-            keys.push(main_key(program, features.normalized(), texturing));
+            keys.push(main_key(
+                program,
+                features.normalized(),
+                texturing,
+                pretransformed,
+            ));
             next
         });
         self.last = Some((id, group));

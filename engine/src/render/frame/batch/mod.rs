@@ -171,12 +171,12 @@ pub struct Batcher {
 
 impl Batcher {
     /// Builds the frame's instanced draws. `main_key` gives the pipeline key of a program
-    /// with a feature set.
+    /// with a feature set, texturing and whether the mesh is pre-transformed.
     pub fn batch(
         &mut self,
         frame: &ExtractedFrame,
         options: RenderOptions,
-        main_key: impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
+        main_key: impl Fn(ShaderProgram, Features, Texturing, bool) -> PipelineKey,
     ) -> &Batch {
         self.out.reset(frame.lights.len());
         // each texture set's shader texturing, once per frame (set 0, the empty set: none);
@@ -225,7 +225,7 @@ impl Batcher {
         &mut self,
         frame: &ExtractedFrame,
         options: RenderOptions,
-        main_key: &impl Fn(ShaderProgram, Features, Texturing) -> PipelineKey,
+        main_key: &groups::MainKey,
     ) {
         let planes = cull::frustum_planes_of(frame);
         let grouped = options.batching && frame.states.z_enable;
@@ -254,11 +254,14 @@ impl Batcher {
             self.out.light_refs += light_count as usize;
             let (c1, c2) = (mesh.has_color1, mesh.has_color2);
             let texturing = self.texturings[object.texture_set as usize];
-            let (group, sources) = self.groups.group_of(
-                (object.program, c1, c2, texturing),
-                options.specialisation,
-                main_key,
-            );
+            let id = groups::GroupId {
+                program: object.program,
+                color1: c1,
+                color2: c2,
+                pretransformed: mesh.pretransformed,
+                texturing,
+            };
+            let (group, sources) = self.groups.group_of(id, options.specialisation, main_key);
             let rank = self.groups.rank_of((mesh.id(), object.texture_set));
             let sort_key = if grouped {
                 ((group as u64) << 56) | ((rank as u64) << 32) | index as u64
