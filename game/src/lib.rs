@@ -8,3 +8,4 @@ pub mod level;
 pub mod lighthouse;
 pub mod rng;
 pub mod sea;
+pub mod sky;

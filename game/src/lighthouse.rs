@@ -63,6 +63,8 @@ pub struct Lighthouse {
     stone_ripples: Vec<(Vec2, f64)>,
     pending_sounds: Vec<&'static str>,
     last_mouse: Vec2,
+    /// The pre-transformed night sky, fitted to the window in `update`.
+    sky: Option<crate::sky::Sky>,
 }
 
 impl Lighthouse {
@@ -72,9 +74,10 @@ impl Lighthouse {
         self.level.strip_textures();
     }
 
-    /// Turns the sea mist off (D3D9's default fog states): the peer comparison's shared
-    /// description has no fog.
+    /// Turns the sea mist off (D3D9's default fog states) and removes the misty sky: the
+    /// peer comparison's shared description has neither.
     pub fn strip_fog(&mut self) {
+        crate::sky::remove(&mut self.level.scene, &mut self.sky);
         let d = engine::RenderStates::default();
         let s = &mut self.level.scene.states;
         s.fog_enable = d.fog_enable;
@@ -108,6 +111,7 @@ impl Lighthouse {
             stone_ripples: Vec::new(),
             pending_sounds: Vec::new(),
             last_mouse: Vec2::ZERO,
+            sky: None,
         })
     }
 
@@ -401,6 +405,9 @@ impl Game for Lighthouse {
         self.level.scene.time.delta = dt;
         crate::sea::animate(&mut self.level.scene, self.level.water, self.time);
         let input = step.input;
+        if self.level.scene.states.fog_enable {
+            crate::sky::fit(&mut self.level.scene, &mut self.sky, input.window_size);
+        }
         if self.game_over {
             if input.just_pressed(Key::Enter) {
                 self.restart(self.level.number);

@@ -72,11 +72,14 @@ pub fn animate(scene: &mut Scene, water: engine::hecs::Entity, time: f64) {
     }
 }
 
+/// The sea mist's colour (linear 0..1): the fog colour and the clear colour.
+pub const MIST: Vec4 = Vec4::new(0.03, 0.035, 0.07, 1.0);
+
 /// The night's sea mist: D3D9 range fog (vertex LINEAR from the eye distance, so the far
 /// sea fades evenly across the wide view), its colour the sky's, which is also the clear
 /// colour (the horizon dissolves into the night).
 pub fn sea_fog(scene: &mut Scene) {
-    let mist = Vec4::new(0.03, 0.035, 0.07, 1.0);
+    let mist = MIST;
     scene.clear_color = mist;
     let s = &mut scene.states;
     s.fog_enable = true;

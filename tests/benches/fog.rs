@@ -1,23 +1,51 @@
 //! Fog: GPU frame time of each fog mode against no fog, on the fog sheet's avenue
 //! (`engine/examples/fog_sheet.rs`, 640x360), with each image's error against the f64 raster
-//! with fog (`scene_tests::raster_fog`: max and rms LSB away from silhouettes).
+//! with fog (`scene_tests::raster_fog`: max and rms LSB away from silhouettes). Three more
+//! rows draw 96 pre-transformed (XYZRHW) screen quads alone, unfogged, fogged from their
+//! specular alpha (vertex LINEAR) and from their screen z (table LINEAR), against the
+//! unfogged quads.
 //!
 //! Timing as the textures bench: median of 30 frames, each timed until `device.poll`
 //! reports the GPU finished, rows round-robin over 3 rounds, the median round kept.
 //!
-//! `cargo bench -p scene-tests --bench fog` (writes target/bench/fog.md and fog.png).
+//! `cargo bench -p scene-tests --bench fog` (writes target/bench/fog.md, fog.png and
+//! fog_xyzrhw.png).
 
 #[path = "../../engine/examples/fog_sheet.rs"]
 #[allow(dead_code)] // reason: only build_scene and TILES are used here
 mod fog_sheet;
 
-use engine::{FogMode, Renderer, Scene};
+use engine::glam::Vec4;
+use engine::{FogMode, Mesh, MeshData, PretransformedVertex, Renderer, Scene};
 use scene_tests::plot::{save_pareto_plot, Labels, Series};
 use scene_tests::raster::rasterize;
 use scene_tests::{gpu_frame_ms, median};
 
 const W: u32 = 640;
 const H: u32 = 360;
+
+/// 96 screen quads (16 x 6, 40 x 20 pixels, 38 x 18 drawn): depth 0.05 to 0.95 and
+/// specular alpha 1 to 0 across, rhw 1.
+fn overlay() -> Mesh {
+    let (mut vertices, mut indices) = (Vec::new(), Vec::new());
+    for j in 0..6 {
+        for i in 0..16 {
+            let t = i as f32 / 15.0;
+            let (x, y) = (i as f32 * 40.0, 240.0 + j as f32 * 20.0);
+            let base = vertices.len() as u32;
+            for (dx, dy) in [(0.0, 0.0), (38.0, 0.0), (38.0, 18.0), (0.0, 18.0)] {
+                vertices.push(PretransformedVertex {
+                    position: Vec4::new(x + dx, y + dy, 0.05 + 0.9 * t, 1.0),
+                    color1: Vec4::new(0.91, 0.81, 0.31, 1.0),
+                    color2: Vec4::new(0.0, 0.0, 0.0, 1.0 - t),
+                    ..Default::default()
+                });
+            }
+            indices.extend([0, 1, 2, 0, 2, 3].map(|k| base + k));
+        }
+    }
+    Mesh::new(MeshData::pretransformed(&vertices, indices, true, true))
+}
 
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
@@ -36,6 +64,25 @@ fn main() {
         table_z.states.fog_table_mode,
     ) = (FogMode::None, FogMode::Exp);
     rows.push(("table exp (w)".into(), table_z));
+    // the pre-transformed rows: the quads alone, against themselves without fog
+    let first_overlay = rows.len();
+    for (name, table) in [
+        ("xyzrhw, no fog", None),
+        ("xyzrhw, vertex (spec. alpha)", Some(false)),
+        ("xyzrhw, table (screen z)", Some(true)),
+    ] {
+        let mut s = Scene::new();
+        s.world.spawn((engine::Camera::default(),));
+        s.states.lighting = false;
+        s.states.fog_enable = table.is_some();
+        s.states.fog_color = Vec4::new(0.3, 0.35, 0.5, 1.0);
+        (s.states.fog_vertex_mode, s.states.fog_table_mode) = match table {
+            Some(true) => (FogMode::None, FogMode::Linear),
+            _ => (FogMode::Linear, FogMode::None),
+        };
+        s.world.spawn((overlay(),));
+        rows.push((name.into(), s));
+    }
     let mut times = vec![Vec::new(); rows.len()];
     for _round in 0..3 {
         for (i, (_, s)) in rows.iter().enumerate() {
@@ -49,9 +96,9 @@ fn main() {
     ));
     report.line("| fog | GPU frame ms | vs no fog | max LSB vs f64 raster | rms LSB |".into());
     report.line("|---|---|---|---|---|".into());
-    let base = median(times[0].clone());
     let mut series = Vec::new();
     for (i, (name, s)) in rows.iter().enumerate() {
+        let base = median(times[if i < first_overlay { 0 } else { first_overlay }].clone());
         let ms = median(times[i].clone());
         let img = r.render(s, W, H).unwrap();
         let diff = rasterize(s, W as usize, H as usize).compare(&img);
@@ -72,19 +119,31 @@ fn main() {
                 [200, 140, 30],
                 [20, 160, 170],
                 [120, 120, 120],
-            ][i % 8],
-            filled: !name.starts_with("table"),
+            ][(if i < first_overlay {
+                i
+            } else {
+                i - first_overlay
+            }) % 8],
+            filled: !name.contains("table"),
             points: vec![(ms, diff.rms_lsb.max(0.001))],
         });
     }
     report.save("fog.md");
-    let path = scene_tests::BenchReport::dir().join("fog.png");
-    let title = format!("Fog modes {W}x{H}: error against GPU frame time\n{adapter}");
-    let labels = Labels {
-        title: &title,
-        x: "GPU frame time (ms)",
-        y: "RMS error vs f64 raster (8-bit LSB, floor 0.001)",
-    };
-    save_pareto_plot(&labels, &series, &path).unwrap();
-    println!("plot: {}", path.display());
+    // two plots: the avenue's modes, and the pre-transformed quads (another scene)
+    let overlay = series.split_off(first_overlay);
+    for (file, what, series) in [
+        ("fog.png", "the avenue", series),
+        ("fog_xyzrhw.png", "96 pre-transformed quads", overlay),
+    ] {
+        let path = scene_tests::BenchReport::dir().join(file);
+        let title =
+            format!("Fog modes, {what} at {W}x{H}: error against GPU frame time\n{adapter}");
+        let labels = Labels {
+            title: &title,
+            x: "GPU frame time (ms)",
+            y: "RMS error vs f64 raster (8-bit LSB, floor 0.001)",
+        };
+        save_pareto_plot(&labels, &series, &path).unwrap();
+        println!("plot: {}", path.display());
+    }
 }

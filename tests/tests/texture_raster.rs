@@ -22,6 +22,7 @@ fn textured_scenes_match_the_f64_raster_within_one_lsb() {
         "dot3_bump",
         "bump_water",
         "fog_floor",
+        "pretransformed",
     ] {
         let path = root().join("assets/scenes").join(format!("{name}.ron"));
         let loaded = engine::load_scene_file(&path).unwrap();
