@@ -91,6 +91,6 @@ mod tests {
         assert_eq!(mesh.vertices[5].position.x, 1280.0);
         drop(mesh);
         remove(&mut scene, &mut sky);
-        assert!(sky.is_none() && scene.world.len() == 0);
+        assert!(sky.is_none() && scene.world.is_empty());
     }
 }
