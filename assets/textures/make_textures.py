@@ -26,6 +26,11 @@ assets/textures/bricks_normal.png 128x128 tangent-space normal map of bricks.png
                                 (DOT3 bump mapping)
 assets/textures/water_dudv.dds  64x64 V8U8 (D3DFMT_V8U8, DDPF_BUMPDUDV) displacement map of
                                 crossing ripples, |du|, |dv| <= 0.5 (BUMPENVMAP water)
+assets/textures/leaves.png      64x64 RGBA fern fronds: alpha falls from 255 at each leaflet's
+                                spine to 0 past its edge (alpha-tested foliage: ALPHAREF
+                                picks the outline)
+assets/textures/glow.png        64x64 a soft round halo, white, alpha = brightness (additive
+                                lantern glows and halos)
 """
 import math, random, struct, zlib
 
@@ -247,6 +252,42 @@ def water_dudv(path, size=64):
     open(path, "wb").write(header + data)
 
 
+def leaves(rng):
+    """Fronds from the bottom centre: leaflets along curved spines, alpha from the distance
+    to the nearest leaflet's spine (255 on it, 0 from 1.0 leaflet half-widths out)."""
+    fronds = [(-0.9 + 0.45 * i + rng.uniform(-0.1, 0.1), rng.uniform(0.7, 1.0)) for i in range(5)]
+    px = []
+    for y in range(64):
+        for x in range(64):
+            u, v = (x + 0.5) / 32 - 1, 1 - (y + 0.5) / 64  # u -1..1, v 0 (bottom) .. 1
+            best = 9.0
+            for lean, length in fronds:
+                # the spine: from (0, 0) leaning by `lean`, curving outwards
+                for k in range(1, 9):
+                    t = k / 9 * length
+                    sx, sy = lean * t + 0.3 * lean * t * t, t
+                    half = 0.11 * (1 - t / (length + 0.1))
+                    for side in (-1, 1):
+                        lx, ly = sx + side * half * 1.6, sy + half * 0.8
+                        d = math.hypot((u - (sx + lx) / 2) / (half * 1.2 + 1e-6),
+                                       (v - (sy + ly) / 2) / (half * 0.7 + 1e-6))
+                        best = min(best, d)
+            a = max(0.0, min(1.0, 1.0 - best))
+            g = 90 + 100 * a + rng.uniform(-10, 10)
+            px += [int(30 + 40 * a), max(0, min(255, int(g))), int(25 + 20 * a), int(a * 255 + 0.5)]
+    return px
+
+
+def glow():
+    px = []
+    for y in range(64):
+        for x in range(64):
+            r = math.hypot((x + 0.5) / 32 - 1, (y + 0.5) / 32 - 1)
+            a = max(0.0, 1 - r) ** 2
+            px += [255, 255, 255, int(a * 255 + 0.5)]
+    return px
+
+
 def main():
     rng = random.Random(20261215)
     out = "assets/textures/"
@@ -262,6 +303,8 @@ def main():
     png(out + "lightmap.png", 64, 64, lightmap())
     png(out + "bricks_normal.png", 128, 128, bricks_normal())
     water_dudv(out + "water_dudv.dds")
+    png(out + "leaves.png", 64, 64, leaves(random.Random(7)))
+    png(out + "glow.png", 64, 64, glow())
 
 
 if __name__ == "__main__":

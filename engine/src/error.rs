@@ -51,6 +51,14 @@ pub enum RenderError {
          program: only lit programs (such as the fixed-function one) draw pre-transformed vertices"
     )]
     PretransformedProgram(String),
+    /// An entity's draw states are refused.
+    #[error("entity {entity:?}: draw states: {error}")]
+    DrawStates {
+        /// The entity.
+        entity: hecs::Entity,
+        /// What is wrong.
+        error: crate::draw_states::DrawStatesError,
+    },
     /// A pipeline key names a program source the scene's library does not hold.
     #[error("no program with source hash {0:016x} in the scene's library")]
     UnknownProgramSource(u64),

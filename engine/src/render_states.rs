@@ -131,6 +131,11 @@ pub struct RenderStates {
     pub fog_density: f32,
     /// `D3DRS_RANGEFOGENABLE` (default off): vertex fog from the eye distance, not |z|.
     pub range_fog_enable: bool,
+    /// Draw the transparent phase (entities with `DrawStates::alpha_blend_enable`, after
+    /// every opaque one) back to front by the camera-space z of their bounding sphere's
+    /// centre, ties in entity order (an engine extension; default off: entity order, as
+    /// D3D9 submits them).
+    pub sort_blended: bool,
 }
 
 impl Default for RenderStates {
@@ -161,6 +166,7 @@ impl Default for RenderStates {
             fog_end: 1.0,
             fog_density: 1.0,
             range_fog_enable: false,
+            sort_blended: false,
         }
     }
 }

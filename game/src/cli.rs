@@ -156,6 +156,10 @@ pub struct RenderArgs {
         allow_negative_numbers = true
     )]
     pub time: Option<f64>,
+    /// Keep the render target's alpha in the PNG (by default it is written opaque, as a
+    /// D3D9 back buffer is presented; the alpha is what the pixel stages wrote).
+    #[arg(long)]
+    pub keep_alpha: bool,
 }
 
 /// `--lighting`: how a scene is lit (the engine's [`engine::LightingMode`]).

@@ -61,12 +61,16 @@ fn render(args: RenderArgs) -> Result<()> {
         args.scene.display(),
         renderer.gpu.describe()
     );
+    let alpha = match args.keep_alpha {
+        true => engine::image_io::PngAlpha::Keep,
+        false => engine::image_io::PngAlpha::Opaque,
+    };
     if to_stdout {
-        engine::image_io::write_png(&image, std::io::stdout().lock())?;
+        engine::image_io::write_png_with(&image, std::io::stdout().lock(), alpha)?;
         // The PNG is on stdout: the report goes to stderr.
         eprintln!("{done} -> standard output");
     } else {
-        engine::image_io::save_png(&image, &args.out)?;
+        engine::image_io::save_png_with(&image, &args.out, alpha)?;
         println!("{done} -> {}", args.out.display());
     }
     Ok(())

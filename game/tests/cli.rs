@@ -498,3 +498,33 @@ fn scripts_with_trailing_words_are_errors_and_stdin_scripts_play() {
     );
     assert!(out.join("state.txt").is_file());
 }
+
+/// A Ripple.vsh render writes alpha (1 - cos) / 2: opaque by default, kept with
+/// `--keep-alpha`.
+#[test]
+fn render_writes_opaque_pngs_unless_asked_to_keep_alpha() {
+    if let Err(e) = engine::Renderer::headless() {
+        panic!("no GPU adapter: {e}. Install mesa-vulkan-drivers (see README).");
+    }
+    let ripple = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scenes/ripple.ron");
+    for keep in [false, true] {
+        let mut cmd = render(&ripple, "-");
+        cmd.args(["--size", "32x24"]);
+        if keep {
+            cmd.arg("--keep-alpha");
+        }
+        let run = run_bounded(cmd, b"");
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let img = image::load_from_memory(&run.stdout).unwrap().to_rgba8();
+        let translucent = img.pixels().filter(|p| p.0[3] < 255).count();
+        if keep {
+            assert!(translucent > 0, "--keep-alpha keeps the written alpha");
+        } else {
+            assert_eq!(translucent, 0, "opaque by default");
+        }
+    }
+}

@@ -137,10 +137,13 @@ fn systems_ms(
     let t = Instant::now();
     extract_into(scene, W, H, true, frame).unwrap();
     let frame = &*frame;
-    let b = batcher.batch(frame, options, |p, f, t, xyzrhw| {
-        let hash = scene.programs.hash(p.0).unwrap_or(engine::SourceHash(0));
-        engine::render::bench::PipelineKey::main(hash, f, t, &frame.states, frame.fog)
-            .with_pretransformed(xyzrhw)
+    let b = batcher.batch(frame, options, |id, f| {
+        let hash = scene
+            .programs
+            .hash(id.program.0)
+            .unwrap_or(engine::SourceHash(0));
+        let kind = scene.programs.get(id.program.0).map(|s| s.kind);
+        engine::render::bench::PipelineKey::of_group(hash, kind, id, f, frame)
     });
     staging.build(frame, b, |_| Default::default());
     std::hint::black_box(&staging);

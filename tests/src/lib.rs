@@ -3,6 +3,7 @@
 pub mod bench_scenes;
 pub mod plot;
 pub mod raster;
+pub mod raster_blend;
 pub mod raster_fog;
 pub mod raster_texture;
 pub mod stress;

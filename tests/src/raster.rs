@@ -268,7 +268,9 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         })
         .collect();
     entities.sort_by_key(|(e, _, _)| e.id());
+    let entities = crate::raster_blend::draw_order(scene, &camera.view_from_world_f64(), entities);
     for (e, mesh, world) in entities {
+        let output = crate::raster_blend::RasterOutput::of(scene, e);
         let Some((clip, shading)) =
             entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact, (w, h))
         else {
@@ -331,12 +333,10 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                         .zip(t)
                         .map(|(l, &v)| l * clip[v].z / clip[v].w)
                         .sum();
+                    let z = output.depth(z, p, t.map(|v| clip[v].z / clip[v].w));
                     let idx = y * w + x;
                     if scene.states.z_enable && z > depth[idx] {
                         continue;
-                    }
-                    if scene.states.z_enable && scene.states.z_write {
-                        depth[idx] = z;
                     }
                     let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
                     let spec = scene.states.specular_enable;
@@ -359,9 +359,23 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     let per_vertex = tri.interp(ls, |v| DVec4::splat(fog.per_vertex[v])).x;
                     let clip_w = tri.interp(ls, |v| DVec4::splat(clip[v].w)).x;
                     let f = fog.factor(scene, per_vertex, z, clip_w);
-                    colour[idx] = fog.apply(scene, px.value, f);
-                    range[idx] = (fog.apply(scene, px.lo, f), fog.apply(scene, px.hi, f));
-                    excluded[idx] = px.excluded;
+                    let value = fog.apply(scene, px.value, f);
+                    let px_range = (fog.apply(scene, px.lo, f), fog.apply(scene, px.hi, f));
+                    let Some(pass) = output.alpha_test(value.w, px_range.0.w, px_range.1.w) else {
+                        excluded[idx] = true;
+                        continue;
+                    };
+                    if !pass {
+                        continue;
+                    }
+                    if scene.states.z_enable && scene.states.z_write {
+                        depth[idx] = z;
+                    }
+                    (colour[idx], range[idx]) =
+                        output.write(value, px_range, (colour[idx], range[idx]));
+                    // a blended pixel keeps what it blends over (and its doubts)
+                    excluded[idx] =
+                        px.excluded || (output.states.alpha_blend_enable && excluded[idx]);
                 }
             }
         }

@@ -1,5 +1,6 @@
 //! The f64 CPU reference of the engine's equations, independent of the GPU path.
 
+pub mod blend;
 pub mod combiner;
 pub mod cube;
 pub mod enclosure;

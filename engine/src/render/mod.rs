@@ -27,7 +27,7 @@ pub use resources::gpu::GpuContext;
 /// The frame's systems one by one, for benchmarks that time them without the GPU (the
 /// batching bench compares them with a raw hecs loop). Not needed to render.
 pub mod bench {
-    pub use super::frame::batch::{Batch, Batcher};
+    pub use super::frame::batch::{Batch, Batcher, GroupId};
     pub use super::frame::extract::{extract_into, normal_matrix, packed_sources, ExtractedFrame};
     pub use super::frame::raw::InstanceRaw;
     pub use super::frame::staging::FrameStaging;

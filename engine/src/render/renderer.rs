@@ -214,8 +214,8 @@ impl Renderer {
         (wgpu::Texture, wgpu::TextureView),
         (wgpu::Texture, wgpu::TextureView),
     ) {
-        let [color, depth] = main_targets(width, height);
         let device = &self.gpu.device;
+        let [color, depth] = main_targets(device, width, height);
         (
             self.targets.get(device, color),
             self.targets.get(device, depth),
@@ -278,6 +278,7 @@ impl Renderer {
         // render targets the main view samples first (own bindings, batcher), then the main
         let views = self.prepare_views(scene, &frame);
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
+        let (clear_stencil, clear_depth) = (frame.clear_stencil, frame.clear_depth);
         let light_count = frame.lights.len();
         self.frame_scratch = frame;
         let (targets, prepared) = views?;
@@ -290,7 +291,8 @@ impl Renderer {
         let overlay = self.prepare_overlay(request.overlay, width, height)?;
         let mut present_error = None;
         let mut graph = RenderGraph::new();
-        let sampled_targets = target_passes(&mut graph, &self.textures, &targets);
+        let depth = crate::render::shaders::pipelines::depth_format(&self.gpu.device);
+        let sampled_targets = target_passes(&mut graph, &self.textures, &targets, depth);
         let outputs = main_graph(
             &mut graph,
             MainFrame {
@@ -298,6 +300,8 @@ impl Renderer {
                 width,
                 height,
                 clear,
+                clear_stencil,
+                clear_depth,
                 prepared: &prepared,
                 overlay: overlay.as_ref().zip(self.overlay_pass.as_ref()),
                 readback: readback.as_ref(),

@@ -323,4 +323,8 @@ pub struct ObjectFile {
     /// Texture stages 0.. (at most 8).
     #[serde(default)]
     pub textures: Vec<TextureFile>,
+    /// Its draw states (alpha test, blending, colour writes, stencil, depth bias; D3D9
+    /// names and defaults: `engine::DrawStates`).
+    #[serde(default)]
+    pub draw: Option<crate::DrawStates>,
 }

@@ -220,6 +220,13 @@ fn spawn_object(
     let entity = scene
         .world
         .spawn((Mesh::new(mesh), material, transform, program, o.sincos));
+    if let Some(draw) = o.draw {
+        draw.check().map_err(|e| {
+            let path = [Step::Field("objects"), Step::Index(i), Step::Field("draw")];
+            ctx.error_at(&path, format!("objects[{i}].draw"), e.to_string())
+        })?;
+        let _ = scene.world.insert_one(entity, draw);
+    }
     if !o.waves.is_empty() {
         let mut waves = WaterWaves::default();
         for w in &o.waves {

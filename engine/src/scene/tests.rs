@@ -86,6 +86,7 @@ fn full_states() -> RenderStates {
         fog_end: 40.0,
         fog_density: 0.05,
         range_fog_enable: true,
+        sort_blended: true,
     }
 }
 
@@ -95,7 +96,8 @@ const FULL_STATES: &str = "(lighting: false, ambient: (0.05, 0.1, 0.15, 1.0),
     emissive_source: Color1, cull_mode: Cw, z_enable: false, z_write: false, z_func: Greater,
     shade_mode: Flat, lighting_mode: PerPixel, texture_factor: (0.25, 0.5, 0.75, 0.125),
     fog_enable: true, fog_color: (0.1, 0.2, 0.3, 1.0), fog_vertex_mode: Exp, fog_table_mode: Linear,
-    fog_start: 2.0, fog_end: 40.0, fog_density: 0.05, range_fog_enable: true)";
+    fog_start: 2.0, fog_end: 40.0, fog_density: 0.05, range_fog_enable: true,
+    sort_blended: true)";
 
 #[test]
 fn every_field_given_equals_the_component_built_in_rust() {

@@ -73,6 +73,12 @@ pub struct Scene {
     pub states: RenderStates,
     /// Colour the target is cleared to (unbounded; saturated when written).
     pub clear_color: Vec4,
+    /// The value the stencil buffer is cleared to each frame (D3D9 `Clear`'s Stencil;
+    /// default 0).
+    pub clear_stencil: u8,
+    /// The depth the depth buffer is cleared to each frame (D3D9 `Clear`'s Z, 0..=1;
+    /// default 1).
+    pub clear_depth: f32,
     /// Shader programs entities may use.
     pub programs: ProgramLibrary,
     /// Scene time.
@@ -86,6 +92,8 @@ impl Scene {
             world: hecs::World::new(),
             states: RenderStates::default(),
             clear_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            clear_stencil: 0,
+            clear_depth: 1.0,
             programs: ProgramLibrary::new(),
             time: Time::default(),
         }

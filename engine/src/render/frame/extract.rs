@@ -88,6 +88,35 @@ pub struct ExtractedObject {
     pub wave_count: u32,
     /// How far the program may move vertices from the mesh (bounds grow by it).
     pub bounds_growth: f32,
+    /// Index of its draw states in [`ExtractedFrame::draws`] (0: D3D9's defaults).
+    pub draw: u32,
+}
+
+/// An entity's [`DrawStates`](crate::DrawStates) as the pipeline and the shader use them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct ExtractedDraw {
+    /// Blending, colour writes, stencil.
+    pub key: crate::render::shaders::draw_key::DrawKey,
+    /// The alpha test (function, 8-bit reference).
+    pub alpha_test: Option<(crate::render_states::CompareFunc, u8)>,
+    /// DEPTHBIAS and SLOPESCALEDEPTHBIAS bits, when either is non-zero.
+    pub depth_bias: Option<(u32, u32)>,
+    /// The entity's own CULLMODE.
+    pub cull_mode: Option<crate::render_states::CullMode>,
+}
+
+impl ExtractedDraw {
+    /// The extracted form of `s` (checked already).
+    pub fn of(s: &crate::DrawStates) -> Self {
+        Self {
+            key: crate::render::shaders::draw_key::DrawKey::of(s),
+            alpha_test: s.alpha_test(),
+            depth_bias: s
+                .biased()
+                .then(|| (s.depth_bias.to_bits(), s.slope_scale_depth_bias.to_bits())),
+            cull_mode: s.cull_mode,
+        }
+    }
 }
 
 /// Everything one frame needs, detached from the world.
@@ -113,6 +142,10 @@ pub struct ExtractedFrame {
     pub materials: Vec<Material>,
     /// The distinct texture sets of the drawn entities; set 0 is the empty set.
     pub texture_sets: Vec<ExtractedTextureSet>,
+    /// The distinct draw states of the drawn entities; 0 is D3D9's defaults.
+    pub draws: Vec<ExtractedDraw>,
+    /// Draw states -> index (dedupe scratch).
+    draw_index: FxHashMap<ExtractedDraw, u32>,
     /// Texture-set key -> index (dedupe scratch).
     texture_set_index: FxHashMap<Vec<StageKey>, u32>,
     /// Material bits -> index (dedupe scratch, reused across frames).
@@ -132,6 +165,10 @@ pub struct ExtractedFrame {
     pub fog: crate::fog::FogSource,
     /// Clear colour.
     pub clear_color: Vec4,
+    /// Stencil clear value.
+    pub clear_stencil: u8,
+    /// Depth clear value, 0..=1 (1 for a NaN).
+    pub clear_depth: f32,
 }
 
 /// Whether `m`'s last row is (0, 0, 0, 1): no projective part.
@@ -321,6 +358,12 @@ pub fn extract_view_into(
         &out.clip_from_view,
     );
     out.clear_color = scene.clear_color;
+    out.clear_stencil = scene.clear_stencil;
+    out.clear_depth = if scene.clear_depth.is_nan() {
+        1.0
+    } else {
+        scene.clear_depth.clamp(0.0, 1.0)
+    };
     extract_lights(&scene.world, &view64, &mut out.lights);
     extract_objects(scene, origin, out)?;
     Ok(())
@@ -375,6 +418,7 @@ fn extract_objects(
     let mut materials = MaterialInterner::new(&mut out.materials, &mut out.material_index);
     let mut texture_sets =
         TextureSetInterner::new(&mut out.texture_sets, &mut out.texture_set_index);
+    let mut draws = super::interners::DrawInterner::new(&mut out.draws, &mut out.draw_index);
     let mut query = scene.world.query::<(
         hecs::Entity,
         &Mesh,
@@ -384,8 +428,16 @@ fn extract_objects(
         Option<&WaterWaves>,
         Option<&SinCos>,
         Option<&Textures>,
+        Option<&crate::DrawStates>,
     )>();
-    for (entity, mesh, transform, material, program, water, sincos, textures) in query.iter() {
+    for (entity, mesh, transform, material, program, water, sincos, textures, draw) in query.iter()
+    {
+        let draw = match draw {
+            Some(d) => draws
+                .index_of(d)
+                .map_err(|error| RenderError::DrawStates { entity, error })?,
+            None => 0,
+        };
         let mut world = transform.map_or(Mat4::IDENTITY, |t| t.world_from_object);
         if shifted {
             world = (DMat4::from_translation(-origin) * world.as_dmat4()).as_mat4();
@@ -411,6 +463,7 @@ fn extract_objects(
             wave_offset,
             wave_count,
             bounds_growth,
+            draw,
         });
     }
     if out.materials.is_empty() {

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use crate::material::Material;
 use crate::mesh::{Mesh, MeshData};
-use crate::render::frame::extract::material_bits;
+use crate::render::frame::extract::{material_bits, ExtractedDraw};
 use rustc_hash::FxHashMap;
 
 /// Dedupes the frame's meshes by id.
@@ -90,5 +90,53 @@ impl<'a> MaterialInterner<'a> {
         self.recent.rotate_right(1);
         self.recent[0] = (m, i);
         i
+    }
+}
+
+/// Dedupes the frame's draw states (index 0: D3D9's defaults, always present).
+pub(crate) struct DrawInterner<'a> {
+    draws: &'a mut Vec<ExtractedDraw>,
+    index: &'a mut FxHashMap<ExtractedDraw, u32>,
+    /// The last lookup (runs of entities share their states).
+    last: Option<(crate::DrawStates, u32)>,
+}
+
+impl<'a> DrawInterner<'a> {
+    pub(crate) fn new(
+        draws: &'a mut Vec<ExtractedDraw>,
+        index: &'a mut FxHashMap<ExtractedDraw, u32>,
+    ) -> Self {
+        draws.clear();
+        index.clear();
+        let default = ExtractedDraw::of(&crate::DrawStates::default());
+        draws.push(default);
+        index.insert(default, 0);
+        Self {
+            draws,
+            index,
+            last: None,
+        }
+    }
+
+    /// The index of `states` in the frame's draws (added when new), or why they are refused.
+    pub(crate) fn index_of(
+        &mut self,
+        states: &crate::DrawStates,
+    ) -> Result<u32, crate::draw_states::DrawStatesError> {
+        if let Some((last, i)) = self.last {
+            if last == *states {
+                return Ok(i);
+            }
+        }
+        states.check()?;
+        let e = ExtractedDraw::of(states);
+        let next = self.draws.len() as u32;
+        let draws = &mut *self.draws;
+        let i = *self.index.entry(e).or_insert_with(|| {
+            draws.push(e);
+            next
+        });
+        self.last = Some((*states, i));
+        Ok(i)
     }
 }

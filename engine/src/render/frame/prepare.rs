@@ -55,24 +55,18 @@ impl Renderer {
         let mut batcher = std::mem::take(&mut self.batcher);
         let unknown = std::cell::Cell::new(None);
         let unlit_pretransformed = std::cell::Cell::new(None);
-        let batch = batcher.batch(frame, options, |program, features, texturing, xyzrhw| {
-            let hash = scene.programs.hash(program.0).unwrap_or_else(|| {
-                unknown.set(Some(program.0 .0));
+        let batch = batcher.batch(frame, options, |id, features| {
+            let program = id.program.0;
+            let hash = scene.programs.hash(program).unwrap_or_else(|| {
+                unknown.set(Some(program.0));
                 SourceHash(0)
             });
-            // fog is compiled into lit programs only: other kinds keyed without it
-            let lit = scene.programs.get(program.0).map(|s| s.kind) == Some(ProgramKind::Lit);
-            let fog = if lit {
-                frame.fog
-            } else {
-                crate::fog::FogSource::Off
-            };
-            if xyzrhw && !lit {
-                let name = scene.programs.get(program.0).map(|s| s.name.clone());
+            let kind = scene.programs.get(program).map(|s| s.kind);
+            if id.pretransformed && kind != Some(ProgramKind::Lit) {
+                let name = scene.programs.get(program).map(|s| s.name.clone());
                 unlit_pretransformed.set(Some(name.unwrap_or_default()));
             }
-            PipelineKey::main(hash, features, texturing, &frame.states, fog)
-                .with_pretransformed(xyzrhw)
+            PipelineKey::of_group(hash, kind, id, features, frame)
         });
         let result = match (unknown.get(), unlit_pretransformed.take()) {
             (Some(id), _) => Err(RenderError::UnknownProgram(id)),
@@ -126,7 +120,8 @@ impl Renderer {
                 group
             }
         };
-        let pipelines = self.select_draws(scene, b, &mut draws, (passes, key_for), only)?;
+        let (pipelines, transparent_start) =
+            self.select_draws(scene, b, &mut draws, (passes, key_for), only)?;
         let t2 = Instant::now();
         self.stats.instances = b.drawn;
         self.stats.instances_uploaded = uploads.instances.written;
@@ -136,6 +131,7 @@ impl Renderer {
         self.stats.upload_seconds = (t2 - t1).as_secs_f64();
         Ok(PreparedFrame {
             draws,
+            transparent_start,
             pipelines,
             passes: passes.len(),
             bind_group,
@@ -185,6 +181,8 @@ impl Renderer {
                     slot,
                     instances: d.instances.clone(),
                     textures: set_groups[set].clone(),
+                    stencil_reference: d.key.draw.stencil.map_or(0, |s| u32::from(s.reference)),
+                    blend_constant: d.key.draw.blend_constant(),
                 })
             })
             .collect::<Result<Vec<_>, RenderError>>()?;
@@ -192,7 +190,8 @@ impl Renderer {
     }
 
     /// Keeps the draws to record (with `only`, just that entity's instance) and returns
-    /// their pipelines, one per pass kind each.
+    /// their pipelines, one per pass kind each, and how many kept draws are opaque (the
+    /// transparent phase's first draw).
     fn select_draws(
         &mut self,
         scene: &Scene,
@@ -200,10 +199,10 @@ impl Renderer {
         draws: &mut Vec<PreparedDraw>,
         (passes, key_for): (&[PassKind], fn(PipelineKey) -> PipelineKey),
         only: Option<hecs::Entity>,
-    ) -> Result<Vec<wgpu::RenderPipeline>, RenderError> {
+    ) -> Result<(Vec<wgpu::RenderPipeline>, usize), RenderError> {
         let device = self.gpu.device.clone();
         let mut pipelines = Vec::with_capacity(draws.len() * passes.len());
-        let mut kept = 0;
+        let (mut kept, mut opaque) = (0, 0);
         for (i, d) in b.draws.iter().enumerate() {
             let instances = match only {
                 None => d.instances.clone(),
@@ -231,15 +230,15 @@ impl Renderer {
                     )?,
                 );
             }
-            draws[kept] = PreparedDraw {
-                slot: draws[i].slot,
-                instances,
-                textures: draws[i].textures.clone(),
-            };
+            draws.swap(kept, i);
+            draws[kept].instances = instances;
+            if i < b.transparent_start {
+                opaque = kept + 1;
+            }
             kept += 1;
         }
         draws.truncate(kept);
-        Ok(pipelines)
+        Ok((pipelines, opaque))
     }
 }
 

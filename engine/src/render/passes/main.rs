@@ -1,5 +1,6 @@
-//! The main frame's graph: main -> overlay (when there is text) -> readback and/or
-//! present, and the render-pass helper every engine pass begins with.
+//! The main frame's graph: main (the opaque phase) -> transparent (the blended draws, when
+//! there are any) -> overlay (when there is text) -> readback and/or present, and the
+//! render-pass helpers every engine pass begins with.
 
 use glam::Vec4;
 
@@ -10,7 +11,7 @@ use crate::render::graph::{PassContext, RenderGraph, Resource, TextureHandle};
 use crate::render::passes::present::PresentPass;
 use crate::render::passes::readback::{readback_pass, ReadbackBuffer};
 use crate::render::resources::targets::TargetDesc;
-use crate::render::shaders::pipelines::{COLOR_FORMAT, DEPTH_FORMAT};
+use crate::render::shaders::pipelines::{depth_format, COLOR_FORMAT};
 
 /// What the main frame's graph is built from.
 pub(crate) struct MainFrame<'a, 'e> {
@@ -18,6 +19,10 @@ pub(crate) struct MainFrame<'a, 'e> {
     pub(crate) width: u32,
     pub(crate) height: u32,
     pub(crate) clear: Vec4,
+    /// The stencil clear value.
+    pub(crate) clear_stencil: u8,
+    /// The depth clear value.
+    pub(crate) clear_depth: f32,
     pub(crate) prepared: &'a PreparedFrame,
     pub(crate) overlay: Option<(&'a PreparedOverlay, &'a OverlayPass)>,
     pub(crate) readback: Option<&'a ReadbackBuffer>,
@@ -34,7 +39,7 @@ pub(crate) struct MainFrame<'a, 'e> {
 /// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
 /// the outputs the request asks for (the colour target itself when nothing else).
 pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) -> Vec<Resource> {
-    let [color, depth] = main_targets(f.width, f.height).map(|d| graph.create_texture(d));
+    let [color, depth] = main_targets(f.device, f.width, f.height).map(|d| graph.create_texture(d));
     let mut main = graph.add_pass("main");
     for &t in &f.sampled_targets {
         main.read(t);
@@ -42,14 +47,26 @@ pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) 
     let color = main.write(color);
     let depth = main.write(depth);
     let (clear, prepared) = (f.clear, f.prepared);
+    let (stencil, z) = (u32::from(f.clear_stencil), f.clear_depth);
     main.record(move |ctx| {
-        let mut pass = begin_pass(ctx, "main", &[color], Some(depth), clear_color(clear));
-        prepared.record(&mut pass, 0, true);
+        let clear = (clear_color(clear), stencil, z);
+        let mut pass = begin_pass(ctx, "main", &[color], Some(depth), clear);
+        prepared.record_range(&mut pass, 0, true, prepared.opaque());
     });
     let mut color_out = color;
+    if !prepared.transparent().is_empty() {
+        // the transparent phase: blends over the opaque picture, tests against its depth
+        let mut p = graph.add_pass("transparent");
+        color_out = p.modify(color);
+        let depth = p.modify(depth);
+        p.record(move |ctx| {
+            let mut pass = continue_pass(ctx, "transparent", color_out, depth);
+            prepared.record_range(&mut pass, 0, true, prepared.transparent());
+        });
+    }
     if let Some((overlay, pass)) = f.overlay {
         let mut p = graph.add_pass("overlay");
-        color_out = p.modify(color);
+        color_out = p.modify(color_out);
         p.record(move |ctx| pass.record(ctx.encoder, ctx.view(color_out), overlay));
     }
     let mut outputs = Vec::new();
@@ -79,10 +96,10 @@ pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) 
 
 /// The main pass's colour and depth targets at `width x height` (the frame's graph and
 /// [`crate::Renderer::last_frame`] take the same ones from the pool).
-pub(crate) fn main_targets(width: u32, height: u32) -> [TargetDesc; 2] {
+pub(crate) fn main_targets(device: &wgpu::Device, width: u32, height: u32) -> [TargetDesc; 2] {
     [
         TargetDesc::new("color", width, height, COLOR_FORMAT),
-        TargetDesc::new("depth", width, height, DEPTH_FORMAT),
+        TargetDesc::new("depth", width, height, depth_format(device)),
     ]
 }
 
@@ -96,13 +113,53 @@ pub(crate) fn clear_color(c: Vec4) -> wgpu::Color {
     }
 }
 
-/// Begins a render pass that clears `colors` to `clear` and `depth` to 1.
+/// Begins a render pass that keeps what `color` and `depth` (and its stencil) hold.
+pub(crate) fn continue_pass<'p>(
+    ctx: &'p mut PassContext<'_>,
+    label: &'static str,
+    color: TextureHandle,
+    depth: TextureHandle,
+) -> wgpu::RenderPass<'p> {
+    let res = ctx.resources;
+    let keep = wgpu::StoreOp::Store;
+    let color_attachment = wgpu::RenderPassColorAttachment {
+        view: res.view(color),
+        depth_slice: None,
+        resolve_target: None,
+        ops: wgpu::Operations {
+            load: wgpu::LoadOp::Load,
+            store: keep,
+        },
+    };
+    let depth_stencil_attachment = Some(wgpu::RenderPassDepthStencilAttachment {
+        view: res.view(depth),
+        depth_ops: Some(wgpu::Operations {
+            load: wgpu::LoadOp::Load,
+            store: keep,
+        }),
+        stencil_ops: Some(wgpu::Operations {
+            load: wgpu::LoadOp::Load,
+            store: keep,
+        }),
+    });
+    ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(color_attachment)],
+        depth_stencil_attachment,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// Begins a render pass that clears `colors` to `clear.0`, `depth`'s stencil to `clear.1`
+/// and its depth to `clear.2`.
 pub(crate) fn begin_pass<'p>(
     ctx: &'p mut PassContext<'_>,
     label: &'static str,
     colors: &[TextureHandle],
     depth: Option<TextureHandle>,
-    clear: wgpu::Color,
+    (clear, stencil, z): (wgpu::Color, u32, f32),
 ) -> wgpu::RenderPass<'p> {
     let res = ctx.resources;
     let attachments: Vec<_> = colors
@@ -122,10 +179,13 @@ pub(crate) fn begin_pass<'p>(
     let depth_stencil_attachment = depth.map(|d| wgpu::RenderPassDepthStencilAttachment {
         view: res.view(d),
         depth_ops: Some(wgpu::Operations {
-            load: wgpu::LoadOp::Clear(1.0),
+            load: wgpu::LoadOp::Clear(z),
             store: wgpu::StoreOp::Store,
         }),
-        stencil_ops: None,
+        stencil_ops: Some(wgpu::Operations {
+            load: wgpu::LoadOp::Clear(stencil),
+            store: wgpu::StoreOp::Store,
+        }),
     });
     ctx.encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),

@@ -12,7 +12,7 @@ use crate::render::passes::main::begin_pass;
 use crate::render::passes::readback::{readback_pass, Readback, ReadbackBuffer};
 use crate::render::renderer::Renderer;
 use crate::render::resources::targets::TargetDesc;
-use crate::render::shaders::pipelines::{PassKind, DEPTH_FORMAT, PROBE_FORMAT};
+use crate::render::shaders::pipelines::{depth_format, PassKind, PROBE_FORMAT};
 use crate::scene::Scene;
 
 /// The lit colours of one vertex, exactly as the vertex stage output them.
@@ -65,7 +65,7 @@ impl Renderer {
             .collect();
         let target = |name, format| TargetDesc::new(name, width, height, format);
         let mut graph = RenderGraph::new();
-        let mut depth = graph.create_texture(target("float_depth", DEPTH_FORMAT));
+        let mut depth = graph.create_texture(target("float_depth", depth_format(&device)));
         let mut outputs = Vec::new();
         for (pass, rbs) in passes.iter().zip(&readbacks) {
             let [a, b] = pass
@@ -80,7 +80,7 @@ impl Renderer {
             let (kind, triangles, clear, label) =
                 (pass.kind, pass.triangles, pass.clear, pass.label);
             p.record(move |ctx| {
-                let mut rp = begin_pass(ctx, label, &colors, depth_used, clear);
+                let mut rp = begin_pass(ctx, label, &colors, depth_used, (clear, 0, 1.0));
                 prepared.record(&mut rp, kind, triangles);
             });
             for (color, rb) in colors.into_iter().zip(rbs) {

@@ -18,7 +18,7 @@ use crate::render::passes::main::{begin_pass, clear_color};
 use crate::render::renderer::Renderer;
 use crate::render::resources::targets::TargetDesc;
 use crate::render::resources::texture_cache::TextureCache;
-use crate::render::shaders::pipelines::{PassKind, DEPTH_FORMAT};
+use crate::render::shaders::pipelines::PassKind;
 use crate::render_states::CullMode;
 use crate::render_target::RenderTarget;
 use crate::scene::Scene;
@@ -162,11 +162,13 @@ impl Renderer {
 }
 
 /// Declares one pass per prepared target view drawing into the target's texture (an
-/// imported graph resource); returns the written versions, for the main pass to read.
+/// imported graph resource) with a `depth` format depth-stencil target; returns the written
+/// versions, for the main pass to read.
 pub(crate) fn target_passes<'a>(
     graph: &mut RenderGraph<'a>,
     textures: &'a TextureCache,
     targets: &'a [PreparedTarget],
+    depth: wgpu::TextureFormat,
 ) -> Vec<TextureHandle> {
     let mut out = Vec::with_capacity(targets.len());
     for t in targets {
@@ -174,18 +176,13 @@ pub(crate) fn target_passes<'a>(
             continue;
         };
         let color = graph.import_texture("target texture", Some(texture), view);
-        let depth = graph.create_texture(TargetDesc::new(
-            "target depth",
-            t.width,
-            t.height,
-            DEPTH_FORMAT,
-        ));
+        let depth = graph.create_texture(TargetDesc::new("target depth", t.width, t.height, depth));
         let mut p = graph.add_pass("render target");
         let color = p.write(color);
         let depth = p.write(depth);
         p.record(move |ctx| {
             let clear = clear_color(t.clear);
-            let mut pass = begin_pass(ctx, "render target", &[color], Some(depth), clear);
+            let mut pass = begin_pass(ctx, "render target", &[color], Some(depth), (clear, 0, 1.0));
             t.prepared.record(&mut pass, 0, true);
         });
         out.push(color);

@@ -52,9 +52,11 @@ impl GpuContext {
     ) -> Result<Self, RenderError> {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("engine device"),
-            // BC textures, border colours and filtered f32 textures where the adapter has them
+            // BC textures, border colours and filtered f32 textures where the adapter has
+            // them; 32-bit float depth with stencil (pipelines::depth_format)
             required_features: adapter.features()
-                & crate::render::resources::texture_cache::TextureCaps::WANTED,
+                & (crate::render::resources::texture_cache::TextureCaps::WANTED
+                    | wgpu::Features::DEPTH32FLOAT_STENCIL8),
             required_limits: limits,
             ..Default::default()
         }))

@@ -119,6 +119,7 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     out.push_str(&stage_functions(t));
     // after the body, so error lines in the body stay the body's
     out.push_str(&fog_constants(fog));
+    out.push_str(&super::output_code::output_constants(variant));
     if lit {
         out.push_str(&chain_function(t));
         out.push_str(&texcoord_probes(t));

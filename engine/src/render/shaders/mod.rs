@@ -10,7 +10,9 @@ use crate::shader_program::ProgramKind;
 pub mod chain_samples;
 pub mod combiner;
 mod compose;
+pub mod draw_key;
 pub mod fog_code;
+pub mod output_code;
 pub mod pipeline_cache;
 pub mod pipelines;
 pub mod simple_pipeline;
@@ -42,8 +44,10 @@ pub const TEXCOORD_WGSL: &str = include_str!("texcoord.wgsl");
 pub const COMBINER_WGSL: &str = include_str!("combiner.wgsl");
 /// D3D9 fog (`fog.wgsl`).
 pub const FOG_WGSL: &str = include_str!("fog.wgsl");
+/// The alpha test and depth bias (`output.wgsl`).
+pub const OUTPUT_WGSL: &str = include_str!("output.wgsl");
 /// The engine prelude, in the order [`compose`] joins it (one newline between files).
-pub const PRELUDE: [&str; 7] = [
+pub const PRELUDE: [&str; 8] = [
     INTERFACE_WGSL,
     LIGHTING_WGSL,
     SINCOS_WGSL,
@@ -51,6 +55,7 @@ pub const PRELUDE: [&str; 7] = [
     TEXCOORD_WGSL,
     COMBINER_WGSL,
     FOG_WGSL,
+    OUTPUT_WGSL,
 ];
 /// The Ripple.vsh program body.
 pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
@@ -246,6 +251,8 @@ mod tests {
                     texturing: Default::default(),
                     fog: Default::default(),
                     pretransformed: false,
+                    alpha_test: None,
+                    depth_bias: None,
                 },
             )
         };

@@ -9,8 +9,19 @@ use crate::render_states::{CompareFunc, CullMode, LightingMode, RenderStates};
 
 /// The colour target format of the main pass: 8-bit UNORM, no sRGB encode (as D3D9).
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-/// Depth buffer format.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The depth-stencil format on `device`: 32-bit float depth with 8 stencil bits where the
+/// device has `DEPTH32FLOAT_STENCIL8` (the depth every golden was made with), else
+/// `Depth24PlusStencil8` (D3D9's D24S8).
+pub fn depth_format(device: &wgpu::Device) -> wgpu::TextureFormat {
+    if device
+        .features()
+        .contains(wgpu::Features::DEPTH32FLOAT_STENCIL8)
+    {
+        wgpu::TextureFormat::Depth32FloatStencil8
+    } else {
+        wgpu::TextureFormat::Depth24PlusStencil8
+    }
+}
 /// Format of the vertex-probe targets (exact f32 vertex outputs).
 pub const PROBE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 
@@ -48,6 +59,8 @@ pub struct PipelineKey {
     pub z_write: bool,
     /// Depth compare.
     pub z_func: CompareFunc,
+    /// Blending, colour writes and stencil (main pass only; the other passes write data).
+    pub draw: super::draw_key::DrawKey,
 }
 
 impl PipelineKey {
@@ -69,17 +82,53 @@ impl PipelineKey {
                 texturing,
                 fog,
                 pretransformed: false,
+                alpha_test: None,
+                depth_bias: None,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
             z_enable: states.z_enable,
             z_write: states.z_write,
             z_func: states.z_func,
+            draw: Default::default(),
         }
     }
 }
 
 impl PipelineKey {
+    /// The main-pass key of a batch group `id` drawn by a program of source `program` and
+    /// `kind` (`None`: unknown) with `features` in `frame`: fog for lit programs only, the
+    /// pre-transformed vertex stage, the draw states (alpha test and depth bias in the
+    /// shader of templated programs; a raw program's own `fs_main` does its own).
+    pub fn of_group(
+        program: SourceHash,
+        kind: Option<crate::ProgramKind>,
+        id: &crate::render::frame::batch::GroupId,
+        features: Features,
+        frame: &crate::render::frame::extract::ExtractedFrame,
+    ) -> Self {
+        let fog = match kind {
+            Some(crate::ProgramKind::Lit) => frame.fog,
+            _ => crate::fog::FogSource::Off,
+        };
+        let mut key = Self::main(program, features, id.texturing, &frame.states, fog)
+            .with_pretransformed(id.pretransformed);
+        let draw = frame
+            .draws
+            .get(id.draw as usize)
+            .copied()
+            .unwrap_or_default();
+        key.draw = draw.key;
+        if let Some(cull) = draw.cull_mode {
+            key.cull = cull;
+        }
+        if kind != Some(crate::ProgramKind::Raw) {
+            key.variant.alpha_test = draw.alpha_test;
+            key.variant.depth_bias = draw.depth_bias;
+        }
+        key
+    }
+
     /// This key for a pre-transformed (`D3DFVF_XYZRHW`) mesh when `pretransformed`: the
     /// `PRETRANSFORMED` vertex stage, and its fog ([`FogSource::pretransformed`]).
     ///
@@ -96,19 +145,6 @@ impl PipelineKey {
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
     0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x4, 4 => Float32x2
 ];
-
-fn compare(f: CompareFunc) -> wgpu::CompareFunction {
-    match f {
-        CompareFunc::Never => wgpu::CompareFunction::Never,
-        CompareFunc::Less => wgpu::CompareFunction::Less,
-        CompareFunc::Equal => wgpu::CompareFunction::Equal,
-        CompareFunc::LessEqual => wgpu::CompareFunction::LessEqual,
-        CompareFunc::Greater => wgpu::CompareFunction::Greater,
-        CompareFunc::NotEqual => wgpu::CompareFunction::NotEqual,
-        CompareFunc::GreaterEqual => wgpu::CompareFunction::GreaterEqual,
-        CompareFunc::Always => wgpu::CompareFunction::Always,
-    }
-}
 
 /// Builds the render pipeline of `key` (pass and states) from its validated `module`.
 pub fn build_pipeline(
@@ -128,7 +164,7 @@ pub fn build_pipeline(
         Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
         Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
     ];
-    let main_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
+    let main_targets = [Some(key.draw.color_target(COLOR_FORMAT))];
     let probe = matches!(key.pass, PassKind::Probe | PassKind::ProbeTexcoords);
     let (targets, topology): (&[Option<wgpu::ColorTargetState>], _) = match key.pass {
         PassKind::Main => (&main_targets, wgpu::PrimitiveTopology::TriangleList),
@@ -142,15 +178,21 @@ pub fn build_pipeline(
         CullMode::Ccw => Some(wgpu::Face::Back),
         CullMode::Cw => Some(wgpu::Face::Front),
     };
+    let main = key.pass == PassKind::Main;
     let depth_stencil = (!probe).then(|| wgpu::DepthStencilState {
-        format: DEPTH_FORMAT,
+        format: depth_format(device),
         depth_write_enabled: Some(key.z_enable && key.z_write),
         depth_compare: Some(if key.z_enable {
-            compare(key.z_func)
+            super::draw_key::compare(key.z_func)
         } else {
             wgpu::CompareFunction::Always
         }),
-        stencil: wgpu::StencilState::default(),
+        // D3D9's depth bias is exact in the shader (output.wgsl), not wgpu's format-scaled one
+        stencil: if main {
+            key.draw.stencil_state()
+        } else {
+            wgpu::StencilState::default()
+        },
         bias: wgpu::DepthBiasState::default(),
     });
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {

@@ -102,6 +102,10 @@ pub struct Variant {
     /// `PRETRANSFORMED`: the mesh's vertices are `D3DFVF_XYZRHW` (screen position and rhw;
     /// no transform, no lighting). Always part of the key: the vertex stage differs.
     pub pretransformed: bool,
+    /// `ALPHA_TEST`: D3D9's alpha test (function, 8-bit reference); `None`: no discard.
+    pub alpha_test: Option<(crate::render_states::CompareFunc, u8)>,
+    /// `DEPTH_BIAS`: DEPTHBIAS and SLOPESCALEDEPTHBIAS as f32 bits; `None`: no depth output.
+    pub depth_bias: Option<(u32, u32)>,
 }
 
 impl Variant {
@@ -115,6 +119,8 @@ impl Variant {
                 texturing: Texturing::default(),
                 fog: crate::fog::FogSource::Off,
                 pretransformed: false,
+                alpha_test: None,
+                depth_bias: None,
             })
         })
     }
@@ -272,6 +278,13 @@ impl Variant {
         if self.pretransformed {
             name.push_str("/xyzrhw");
         }
+        if let Some((func, reference)) = self.alpha_test {
+            name.push_str(&format!("/atest:{func:?}{reference}"));
+        }
+        if let Some((bias, slope)) = self.depth_bias {
+            let (b, s) = (f32::from_bits(bias), f32::from_bits(slope));
+            name.push_str(&format!("/bias:{b:e},{s:e}"));
+        }
         if self.fog != crate::fog::FogSource::Off {
             name.push_str(&format!("/fog:{:?}", self.fog).replace(' ', ""));
         }
@@ -315,6 +328,8 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("COLOR2", "c2", |v| v.features.color2),
     flag("TEXTURED", "", |v| v.texturing.stages > 0),
     flag("PRETRANSFORMED", "", |v| v.pretransformed),
+    flag("ALPHA_TEST", "", |v| v.alpha_test.is_some()),
+    flag("DEPTH_BIAS", "", |v| v.depth_bias.is_some()),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

@@ -59,7 +59,8 @@ impl Buckets {
         let id = |b: usize| (group_keys[b / ranks], rank_meshes[b % ranks]);
         self.counts.clear();
         self.counts.resize(buckets, 0);
-        for st in staged {
+        // blended objects are the transparent phase, in no bucket
+        for st in staged.iter().filter(|st| !st.blended) {
             self.counts[dense(st)] += 1;
         }
         let len = self.assign_slots(id);
@@ -71,7 +72,7 @@ impl Buckets {
         }
         order.clear();
         order.resize(len as usize, (0, HOLE));
-        for (i, st) in staged.iter().enumerate() {
+        for (i, st) in staged.iter().enumerate().filter(|(_, st)| !st.blended) {
             let next = &mut self.counts[dense(st)];
             order[*next as usize] = (0, i as u32);
             *next += 1;

@@ -11,7 +11,7 @@ use rustc_hash::FxHashMap;
 
 /// What decides an object's group (and so its pipeline key).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub(super) struct GroupId {
+pub struct GroupId {
     /// The program.
     pub program: ShaderProgram,
     /// The mesh has colour1.
@@ -20,12 +20,14 @@ pub(super) struct GroupId {
     pub color2: bool,
     /// The mesh is pre-transformed (`D3DFVF_XYZRHW`).
     pub pretransformed: bool,
+    /// Its draw states ([`ExtractedFrame::draws`]).
+    pub draw: u32,
     /// Its texture stages' layout and sampling paths.
     pub texturing: Texturing,
 }
 
-/// Makes the pipeline key of a new group: (program, features, texturing, pre-transformed).
-pub(super) type MainKey<'a> = dyn Fn(ShaderProgram, Features, Texturing, bool) -> PipelineKey + 'a;
+/// Makes the pipeline key of a new group from its id and its (specialised) features.
+pub(super) type MainKey<'a> = dyn Fn(&GroupId, Features) -> PipelineKey + 'a;
 
 /// What decides an object's rank (its draw within a group): mesh id and texture set.
 pub(super) type RankId = (u64, u32);
@@ -99,8 +101,7 @@ impl Groups {
             program,
             color1: c1,
             color2: c2,
-            pretransformed,
-            texturing,
+            ..
         } = id;
         let sources = self.sources[c1 as usize | (c2 as usize) << 1];
         if let Some((last, group)) = self.last {
@@ -122,12 +123,7 @@ impl Groups {
             } else {
                 Features::ALL
             };
-            keys.push(main_key(
-                program,
-                features.normalized(),
-                texturing,
-                pretransformed,
-            ));
+            keys.push(main_key(&id, features.normalized()));
             next
         });
         self.last = Some((id, group));

@@ -12,6 +12,7 @@ impl Batch {
         self.instances.clear();
         self.entities.clear();
         self.draws.clear();
+        self.transparent_start = 0;
         self.light_indices.clear();
         self.light_indices.extend(0..light_count as u32);
         self.frustum_culled = 0;

@@ -19,6 +19,8 @@ mod buckets;
 mod cull;
 mod derived;
 mod groups;
+
+pub use groups::GroupId;
 mod instances;
 mod lights;
 
@@ -32,7 +34,6 @@ use crate::render::frame::extract::{ExtractedFrame, ExtractedObject};
 use crate::render::frame::texture_sets::Texturing;
 use crate::render::shaders::pipelines::PipelineKey;
 use crate::render::shaders::Features;
-use crate::shader_program::ShaderProgram;
 use crate::water::SinCos;
 
 /// Which optimisations a frame uses. [`RenderOptions::default`] turns all on; every
@@ -125,8 +126,11 @@ pub struct Batch {
     pub entities: Vec<hecs::Entity>,
     /// Light lists (indices into the frame's lights); the full list comes first.
     pub light_indices: Vec<u32>,
-    /// The draws.
+    /// The draws: the opaque phase, then from [`Batch::transparent_start`] the blended
+    /// draws (the transparent phase).
     pub draws: Vec<DrawItem>,
+    /// The first draw of the transparent phase (`draws.len()` when there is none).
+    pub transparent_start: usize,
     /// Objects skipped by frustum culling.
     pub frustum_culled: usize,
     /// Light-list entries over all instances (lights x objects actually evaluated).
@@ -145,6 +149,8 @@ struct Staged {
     group: u32,
     /// Its mesh's rank.
     rank: u32,
+    /// It blends: drawn in the transparent phase (not in a bucket).
+    blended: bool,
     /// Its instance.
     instance: Instance,
 }
@@ -156,6 +162,8 @@ pub struct Batcher {
     out: Batch,
     /// (sort key, index into `staged`) in draw order (`buckets::HOLE` for unused slots).
     order: Vec<(u64, u32)>,
+    /// The same for the transparent phase (its objects are not in `order`).
+    blended: Vec<(u64, u32)>,
     staged: Vec<Staged>,
     derived: derived::DerivedCache,
     lights: lights::LightCuller,
@@ -170,13 +178,13 @@ pub struct Batcher {
 }
 
 impl Batcher {
-    /// Builds the frame's instanced draws. `main_key` gives the pipeline key of a program
-    /// with a feature set, texturing and whether the mesh is pre-transformed.
+    /// Builds the frame's instanced draws. `main_key` gives the pipeline key of a group
+    /// ([`GroupId`]) with its feature set.
     pub fn batch(
         &mut self,
         frame: &ExtractedFrame,
         options: RenderOptions,
-        main_key: impl Fn(ShaderProgram, Features, Texturing, bool) -> PipelineKey,
+        main_key: impl Fn(&GroupId, Features) -> PipelineKey,
     ) -> &Batch {
         self.out.reset(frame.lights.len());
         // each texture set's shader texturing, once per frame (set 0, the empty set: none);
@@ -193,6 +201,7 @@ impl Batcher {
                 }),
         );
         self.order.clear();
+        self.blended.clear();
         self.staged.clear();
         self.derived.begin_frame(frame);
         self.lights.begin_frame(&frame.lights);
@@ -204,13 +213,14 @@ impl Batcher {
         let grouped = options.batching && frame.states.z_enable;
         self.buckets
             .order(&mut self.order, &self.staged, &self.groups, grouped);
-        self.out.emit(
-            &self.order,
-            &self.staged,
-            frame,
-            self.groups.keys(),
-            options.batching,
-        );
+        let keys = self.groups.keys();
+        self.out
+            .emit(&self.order, &self.staged, frame, keys, options.batching);
+        // the transparent phase after the opaque one: entity order, or back to front
+        self.out.transparent_start = self.out.draws.len();
+        self.blended.sort_unstable_by_key(|(k, _)| *k);
+        self.out
+            .emit(&self.blended, &self.staged, frame, keys, options.batching);
         &self.out
     }
 
@@ -259,21 +269,33 @@ impl Batcher {
                 color1: c1,
                 color2: c2,
                 pretransformed: mesh.pretransformed,
+                draw: object.draw,
                 texturing,
             };
             let (group, sources) = self.groups.group_of(id, options.specialisation, main_key);
             let rank = self.groups.rank_of((mesh.id(), object.texture_set));
-            let sort_key = if grouped {
-                ((group as u64) << 56) | ((rank as u64) << 32) | index as u64
+            // With ZENABLE off every draw keeps the entity order (the order is the
+            // picture); else blended objects are the transparent phase.
+            let blended = frame.states.z_enable && frame.draws[object.draw as usize].key.blended();
+            let slot = self.staged.len() as u32;
+            if blended {
+                let depth = sphere.map_or(f32::NEG_INFINITY, |(c, _)| c.z);
+                self.blended
+                    .push((transparent_key(frame, depth, index), slot));
             } else {
-                // naive, or painter's order: merge only consecutive runs
-                index as u64
-            };
-            self.order.push((sort_key, self.staged.len() as u32));
+                let sort_key = if grouped {
+                    ((group as u64) << 56) | ((rank as u64) << 32) | index as u64
+                } else {
+                    // naive, or painter's order: merge only consecutive runs
+                    index as u64
+                };
+                self.order.push((sort_key, slot));
+            }
             self.staged.push(Staged {
                 object: index as u32,
                 group,
                 rank,
+                blended,
                 instance: Instance {
                     instance_from_object,
                     normal_from_object,
@@ -290,6 +312,24 @@ impl Batcher {
             });
         }
     }
+}
+
+/// The sort key of a blended object (entity number `index`, its bounding sphere's centre at
+/// camera-space `depth`): the entity order, or with `RenderStates::sort_blended` farthest
+/// first (larger camera-space z first; objects without a sphere, pre-transformed or under
+/// a projective transform, count as at the eye and come last), ties in entity order.
+fn transparent_key(frame: &ExtractedFrame, depth: f32, index: usize) -> u64 {
+    if !frame.states.sort_blended {
+        return index as u64;
+    }
+    // f32 to an order-preserving u32, then reversed: far first
+    let bits = depth.to_bits();
+    let ordered = if bits & 0x8000_0000 != 0 {
+        !bits
+    } else {
+        bits | 0x8000_0000
+    };
+    (u64::from(!ordered) << 32) | index as u64
 }
 
 /// The matrix an object's instance carries: `view_from_object` when the frame's instances

@@ -15,9 +15,9 @@ fn vs_main(input: VertexInput) -> PixelVertex {
 }
 
 @fragment
-fn fs_main(input: PixelVertex) -> @location(0) vec4<f32> {
+fn fs_main(input: PixelVertex) -> D3d9Output {
     let l = lit_pixel(input);
-    return d3d9_apply_fog(@PIXEL_CHAIN, @FOG_FACTOR);
+    return d3d9_output(d3d9_apply_fog(@PIXEL_CHAIN, @FOG_FACTOR), input.position);
 }
 #else
 @vertex
@@ -27,7 +27,7 @@ fn vs_main(input: VertexInput) -> LitOutput {
 }
 
 @fragment
-fn fs_main(input: LitOutput) -> @location(0) vec4<f32> {
-    return d3d9_apply_fog(@LIT_CHAIN, @FOG_FACTOR);
+fn fs_main(input: LitOutput) -> D3d9Output {
+    return d3d9_output(d3d9_apply_fog(@LIT_CHAIN, @FOG_FACTOR), input.position);
 }
 #endif

@@ -20,6 +20,6 @@ fn vs_main(input: VertexInput) -> VertexOutput {
 }
 
 @fragment
-fn fs_main(input: VertexOutput) -> @location(0) vec4<f32> {
-    return input.color;
+fn fs_main(input: VertexOutput) -> D3d9Output {
+    return d3d9_output(input.color, input.position);
 }
