@@ -167,6 +167,9 @@ pub struct DrawStates {
     /// `D3DRS_CULLMODE` for this entity (`None`, the default: the scene's
     /// `RenderStates::cull_mode`).
     pub cull_mode: Option<crate::render_states::CullMode>,
+    /// `D3DRS_ZWRITEENABLE` for this entity (`None`, the default: the scene's
+    /// `RenderStates::z_write`; glows and halos turn it off).
+    pub z_write_enable: Option<bool>,
 }
 
 impl Default for DrawStates {
@@ -195,6 +198,7 @@ impl Default for DrawStates {
             depth_bias: 0.0,
             slope_scale_depth_bias: 0.0,
             cull_mode: None,
+            z_write_enable: None,
         }
     }
 }

@@ -17,6 +17,12 @@ use crate::rng::Rng;
 pub const LIGHTHOUSE: Vec3 = Vec3::new(-8.0, 0.0, -15.0);
 /// The lamp at the top of the lighthouse.
 pub const LAMP: Vec3 = Vec3::new(-8.0, 7.5, -15.0);
+/// Where the camera is.
+pub const CAMERA_EYE: Vec3 = Vec3::new(0.0, 17.0, -31.0);
+/// What the camera looks at.
+pub const CAMERA_TARGET: Vec3 = Vec3::new(0.0, 0.0, 1.0);
+/// A boat lantern's glow, world units across.
+pub const LANTERN_GLOW: f32 = 2.4;
 /// Centre of the harbour mouth boats must reach.
 pub const HARBOUR: Vec2 = Vec2::new(0.0, -13.0);
 /// Half-width of the harbour mouth.
@@ -51,12 +57,21 @@ pub struct Level {
     pub boat_mesh: Mesh,
     /// The boats' planks texture (one upload, many boats: one draw).
     pub boat_textures: Textures,
+    /// The light halos (`None` once stripped for the peer comparison).
+    pub glows: Option<crate::glow::Glows>,
 }
 
 impl Level {
-    /// Spawns a boat of `colour` (planks texture, shared mesh: one draw for all boats) and
-    /// its lantern; returns (boat, lantern).
-    pub fn spawn_boat(&mut self, colour: Vec4) -> (hecs::Entity, hecs::Entity) {
+    /// Spawns a boat of `colour` (planks texture, shared mesh: one draw for all boats), its
+    /// lantern and the lantern's glow; returns (boat, lantern, glow).
+    pub fn spawn_boat(
+        &mut self,
+        colour: Vec4,
+    ) -> (hecs::Entity, hecs::Entity, Option<hecs::Entity>) {
+        let glow = self.glows.as_ref().map(|g| {
+            let warm = Vec4::new(1.0, 0.72, 0.35, 1.0) * 0.9;
+            g.spawn(&mut self.scene, Vec3::ZERO, LANTERN_GLOW, warm)
+        });
         let world = &mut self.scene.world;
         let boat = world.spawn((
             self.boat_mesh.clone(),
@@ -79,13 +94,16 @@ impl Level {
             attenuation2: 0.4,
             ..Default::default()
         },));
-        (boat, lantern)
+        (boat, lantern, glow)
     }
 
     /// Removes every texture from the level, and gives boats that come later none: the
     /// form of the level the peer comparison shares with Bevy (its scene description has no
     /// textures yet; `peers/README.md`).
     pub fn strip_textures(&mut self) {
+        // the glows are textured blended quads: gone too
+        crate::glow::remove_all(&mut self.scene);
+        self.glows = None;
         let world = &mut self.scene.world;
         let textured: Vec<hecs::Entity> = world
             .query::<(hecs::Entity, &Textures)>()
@@ -230,8 +248,8 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         Vec4::new(0.035, 0.035, 0.05, 1.0)
     };
     scene.world.spawn((Camera::look_at_perspective(
-        Vec3::new(0.0, 17.0, -31.0),
-        Vec3::new(0.0, 0.0, 1.0),
+        CAMERA_EYE,
+        CAMERA_TARGET,
         Vec3::Y,
         48f32.to_radians(),
         0.5,
@@ -414,7 +432,19 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
             .map_err(|e| e.to_string())?
             .merged(),
     ));
+    let glows = crate::glow::Glows::load(assets, CAMERA_EYE, CAMERA_TARGET)?;
+    // the lighthouse lamp's halo, and each harbour lamp's in its colour
+    glows.spawn(&mut scene, LAMP, 7.0, Vec4::new(1.0, 0.85, 0.5, 1.0));
+    for &(lamp, position, _) in &lamps {
+        let colour = scene
+            .world
+            .get::<&Light>(lamp)
+            .map(|l| l.diffuse)
+            .unwrap_or(Vec4::ONE);
+        glows.spawn(&mut scene, position, 5.0, colour * 0.8);
+    }
     Ok(Level {
+        glows: Some(glows),
         number,
         scene,
         water,

@@ -4,6 +4,7 @@
 
 #![warn(missing_docs)]
 
+pub mod glow;
 pub mod level;
 pub mod lighthouse;
 pub mod rng;

@@ -19,6 +19,7 @@ use crate::rng::Rng;
 pub struct Boat {
     entity: hecs::Entity,
     lantern: hecs::Entity,
+    glow: Option<hecs::Entity>,
     /// Position on the water.
     pub position: Vec2,
     heading: f32,
@@ -216,11 +217,12 @@ impl Lighthouse {
             0.3,
             1.0,
         );
-        let (entity, lantern) = self.level.spawn_boat(colour);
+        let (entity, lantern, glow) = self.level.spawn_boat(colour);
         let speed = 2.0 + 0.08 * self.score as f32;
         self.boats.push(Boat {
             entity,
             lantern,
+            glow,
             position: Vec2::new(x, SEA - 2.0),
             heading,
             speed,
@@ -278,6 +280,9 @@ impl Lighthouse {
             let boat = self.boats.remove(i);
             let _ = self.level.scene.world.despawn(boat.entity);
             let _ = self.level.scene.world.despawn(boat.lantern);
+            if let Some(glow) = boat.glow {
+                let _ = self.level.scene.world.despawn(glow);
+            }
             if saved {
                 self.score += 1;
                 self.tally.saved += 1;
@@ -389,6 +394,11 @@ impl Lighthouse {
             }
             if let Ok(mut l) = world.get::<&mut Light>(boat.lantern) {
                 l.position = at + Vec3::new(0.0, 1.2, 0.0);
+            }
+            if let (Some(glow), Some(glows)) = (boat.glow, &self.level.glows) {
+                if let Ok(mut t) = world.get::<&mut Transform>(glow) {
+                    *t = glows.transform(at + Vec3::new(0.0, 1.2, 0.0), crate::level::LANTERN_GLOW);
+                }
             }
         }
     }

@@ -14,6 +14,10 @@ use engine::reference::{self, water, RefVertex};
 use crate::raster_texture::{EntityStages, StageRef};
 use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
+/// Depths closer than this (a few f32 steps of a 0..1 depth) are a tie the GPU may break
+/// either way: such pixels are not compared.
+const DEPTH_TIE: f64 = 4e-7;
+
 /// Result of comparing a GPU image with the CPU raster.
 #[derive(Debug, Default)]
 pub struct RasterDiff {
@@ -255,6 +259,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
     let mut near_silhouette = vec![false; w * h];
     let mut range = vec![(clear, clear); w * h];
     let mut excluded = vec![false; w * h];
+    let mut uncertain = vec![false; w * h];
     let mut entities: Vec<(hecs::Entity, Mesh, Mat4)> = scene
         .world
         .query::<(hecs::Entity, &Mesh, Option<&Transform>)>()
@@ -298,7 +303,22 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                 (1.0 - c.y / c.w) * 0.5 * h as f64,
             )
         };
-        let (drawn, edge_count) = drawn_triangles(&mesh, &clip, &screen, scene.states.cull_mode);
+        // a pixel on an edge two of the mesh's triangles share is one fragment (the GPU's
+        // fill rule): blending it twice would double it
+        let mut covered = vec![
+            false;
+            if output.states.alpha_blend_enable {
+                w * h
+            } else {
+                0
+            }
+        ];
+        let (drawn, edge_count) = drawn_triangles(
+            &mesh,
+            &clip,
+            &screen,
+            output.states.cull_mode.unwrap_or(scene.states.cull_mode),
+        );
         for t in &drawn {
             let p = t.map(|i| screen(clip[i]));
             let area = (p[1] - p[0]).perp_dot(p[2] - p[0]);
@@ -324,7 +344,9 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                         clip: &clip,
                     };
                     let ls = tri.bary(q);
-                    if ls.iter().any(|l| *l < 0.0) {
+                    // a centre on a shared edge belongs to some triangle: f64 rounding must
+                    // not leave it to none
+                    if ls.iter().any(|l| *l < -1e-12) {
                         continue;
                     }
                     // NDC depth is linear on screen: no perspective division
@@ -335,7 +357,16 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                         .sum();
                     let z = output.depth(z, p, t.map(|v| clip[v].z / clip[v].w));
                     let idx = y * w + x;
+                    if let Some(seen) = covered.get_mut(idx) {
+                        if std::mem::replace(seen, true) {
+                            continue;
+                        }
+                    }
+                    // a depth tie (crossing surfaces) within f32 depth precision: either
+                    // side may win on the GPU, so the pixel is not compared
+                    let tie = scene.states.z_enable && (z - depth[idx]).abs() < DEPTH_TIE;
                     if scene.states.z_enable && z > depth[idx] {
+                        excluded[idx] |= tie;
                         continue;
                     }
                     let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
@@ -362,23 +393,29 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     let value = fog.apply(scene, px.value, f);
                     let px_range = (fog.apply(scene, px.lo, f), fog.apply(scene, px.hi, f));
                     let Some(pass) = output.alpha_test(value.w, px_range.0.w, px_range.1.w) else {
-                        excluded[idx] = true;
+                        // the GPU may have kept it (and its depth): the pixel stays
+                        // uncertain whatever comes later
+                        uncertain[idx] = true;
                         continue;
                     };
                     if !pass {
                         continue;
                     }
-                    if scene.states.z_enable && scene.states.z_write {
+                    let z_write = output.states.z_write_enable.unwrap_or(scene.states.z_write);
+                    if scene.states.z_enable && z_write {
                         depth[idx] = z;
                     }
                     (colour[idx], range[idx]) =
                         output.write(value, px_range, (colour[idx], range[idx]));
                     // a blended pixel keeps what it blends over (and its doubts)
                     excluded[idx] =
-                        px.excluded || (output.states.alpha_blend_enable && excluded[idx]);
+                        px.excluded || tie || (output.states.alpha_blend_enable && excluded[idx]);
                 }
             }
         }
+    }
+    for (e, u) in excluded.iter_mut().zip(&uncertain) {
+        *e |= *u;
     }
     RefImage {
         width: w,

@@ -6,6 +6,11 @@ use engine::glam::{DMat4, DVec2, DVec4};
 use engine::reference::blend::{alpha_passes, biased_depth, quantize, write_pixel};
 use engine::{DrawStates, Mesh, Scene};
 
+/// How far (8-bit steps) a texture-filtered alpha may be from the f64 one before the
+/// alpha test: llvmpipe filters in 8-bit fixed point (weights and texels), about 1 step,
+/// plus the f32 rounding of the shader's `round` at a tie.
+pub const ALPHA_MARGIN: f64 = 1.5;
+
 /// One entity's draw states in the raster.
 pub struct RasterOutput {
     /// The states (D3D9's defaults without the component).
@@ -42,20 +47,18 @@ impl RasterOutput {
     }
 
     /// Whether a pixel of alpha `a` (the range `lo..hi` the GPU may produce) survives the
-    /// alpha test: `Some(pass)`, or `None` when the range straddles the reference (the
-    /// pixel is then not compared).
+    /// alpha test: `Some(pass)`, or `None` when the decision is not certain (the pixel is
+    /// then not compared): the range widened by [`ALPHA_MARGIN`] straddles the reference.
     pub fn alpha_test(&self, a: f64, lo: f64, hi: f64) -> Option<bool> {
         let Some((func, reference)) = self.states.alpha_test() else {
             return Some(true);
         };
-        // within half an 8-bit step of a rounding boundary the GPU's f32 may round the
-        // other way
         let pass = alpha_passes(func, reference, a);
-        let edge = |x: f64| ((x.clamp(0.0, 1.0) * 255.0).fract() - 0.5).abs() < 1e-3;
-        let agree = [lo, hi]
+        let m = ALPHA_MARGIN / 255.0;
+        let agree = [lo - m, a - m, a + m, hi + m]
             .iter()
             .all(|&x| alpha_passes(func, reference, x) == pass);
-        (agree && !edge(a)).then_some(pass)
+        agree.then_some(pass)
     }
 
     /// The target's new value, and its range, for a pixel `px` (with its range) written

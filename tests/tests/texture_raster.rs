@@ -23,6 +23,7 @@ fn textured_scenes_match_the_f64_raster_within_one_lsb() {
         "bump_water",
         "fog_floor",
         "pretransformed",
+        "foliage",
     ] {
         let path = root().join("assets/scenes").join(format!("{name}.ron"));
         let loaded = engine::load_scene_file(&path).unwrap();

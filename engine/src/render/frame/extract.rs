@@ -103,6 +103,8 @@ pub struct ExtractedDraw {
     pub depth_bias: Option<(u32, u32)>,
     /// The entity's own CULLMODE.
     pub cull_mode: Option<crate::render_states::CullMode>,
+    /// The entity's own ZWRITEENABLE.
+    pub z_write: Option<bool>,
 }
 
 impl ExtractedDraw {
@@ -115,6 +117,7 @@ impl ExtractedDraw {
                 .biased()
                 .then(|| (s.depth_bias.to_bits(), s.slope_scale_depth_bias.to_bits())),
             cull_mode: s.cull_mode,
+            z_write: s.z_write_enable,
         }
     }
 }

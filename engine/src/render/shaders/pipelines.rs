@@ -122,6 +122,9 @@ impl PipelineKey {
         if let Some(cull) = draw.cull_mode {
             key.cull = cull;
         }
+        if let Some(z_write) = draw.z_write {
+            key.z_write = z_write;
+        }
         if kind != Some(crate::ProgramKind::Raw) {
             key.variant.alpha_test = draw.alpha_test;
             key.variant.depth_bias = draw.depth_bias;

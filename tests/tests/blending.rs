@@ -1,0 +1,228 @@
+//! The transparent phase and the draw states beyond Wine's tables: blended entities after
+//! the opaque ones, sorted back to front with `sort_blended`; random blend states against
+//! the f64 raster; scene-file `draw` states and their errors; the alpha-tested foliage
+//! scene.
+
+use engine::glam::{Vec3, Vec4};
+use engine::{
+    BlendFactor, BlendOp, Camera, DrawStates, Mesh, MeshData, Projection, Scene, Transform, Vertex,
+};
+use scene_tests::raster::rasterize;
+use scene_tests::renderer;
+
+const W: u32 = 160;
+const H: u32 = 120;
+
+fn quad(c: Vec4) -> Mesh {
+    let v = |x: f32, y: f32| Vertex {
+        color1: c,
+        ..Vertex::new(Vec3::new(x, y, 0.0), Vec3::ZERO)
+    };
+    let vertices = vec![v(-1.0, -1.0), v(-1.0, 1.0), v(1.0, -1.0), v(1.0, 1.0)];
+    Mesh::new(MeshData::new(
+        vertices,
+        engine::mesh::strip_to_list(4),
+        true,
+        false,
+    ))
+}
+
+fn base_scene(sort: bool) -> Scene {
+    let mut s = Scene::new();
+    s.states.lighting = false;
+    s.states.cull_mode = engine::CullMode::None;
+    s.states.sort_blended = sort;
+    s.clear_color = Vec4::new(0.2, 0.2, 0.2, 1.0);
+    s.world.spawn((Camera::look_at(
+        Vec3::new(0.0, 0.0, -6.0),
+        Vec3::ZERO,
+        Vec3::Y,
+        Projection::Perspective {
+            fov_y: 0.8,
+            near: 0.5,
+            far: 50.0,
+        },
+    ),));
+    s
+}
+
+/// Three overlapping translucent quads at depths 0, 1, 2 (offset so each overlaps the
+/// next), spawned in `order` (indices into near-to-far).
+fn three_quads(sort: bool, order: [usize; 3]) -> Scene {
+    let mut s = base_scene(sort);
+    let colours = [
+        Vec4::new(1.0, 0.1, 0.1, 0.5),
+        Vec4::new(0.1, 1.0, 0.1, 0.5),
+        Vec4::new(0.1, 0.2, 1.0, 0.5),
+    ];
+    let draw = DrawStates {
+        alpha_blend_enable: true,
+        src_blend: BlendFactor::SrcAlpha,
+        dest_blend: BlendFactor::InvSrcAlpha,
+        ..DrawStates::default()
+    };
+    for i in order {
+        let at = Vec3::new(-0.5 + 0.5 * i as f32, 0.3 - 0.3 * i as f32, i as f32);
+        s.world.spawn((
+            quad(colours[i]),
+            draw,
+            Transform::from_scale_rotation_translation(
+                Vec3::splat(1.0),
+                engine::glam::Quat::IDENTITY,
+                at,
+            ),
+        ));
+    }
+    s
+}
+
+#[test]
+fn sorted_blending_draws_back_to_front_whatever_the_spawn_order() {
+    let Some(mut r) = renderer() else { return };
+    // the reference: spawned back to front (far first), entity order = right order
+    let reference = r.render(&three_quads(false, [2, 1, 0]), W, H).unwrap();
+    for order in [[0, 1, 2], [1, 0, 2], [2, 0, 1], [0, 2, 1]] {
+        let sorted = r.render(&three_quads(true, order), W, H).unwrap();
+        assert_eq!(sorted, reference, "sorted, spawned {order:?}");
+        assert!(
+            r.stats().passes.contains(&"transparent"),
+            "{:?}",
+            r.stats().passes
+        );
+    }
+    // unsorted, near first: a different picture (the far quads blend over the near)
+    let unsorted = r.render(&three_quads(false, [0, 1, 2]), W, H).unwrap();
+    assert_ne!(unsorted, reference);
+    // and each matches the f64 raster, which draws the transparent phase the same way
+    for s in [three_quads(true, [0, 2, 1]), three_quads(false, [0, 1, 2])] {
+        let img = r.render(&s, W, H).unwrap();
+        let diff = rasterize(&s, W as usize, H as usize).compare(&img);
+        assert!(diff.compared > 4000 && diff.max_lsb <= 1, "{diff:?}");
+    }
+}
+
+#[test]
+fn blended_entities_draw_after_opaque_ones_submitted_later() {
+    let Some(mut r) = renderer() else { return };
+    // a translucent quad in front, spawned before an opaque one behind it: the opaque one
+    // is drawn first, so the translucent one blends over it (not over the clear colour)
+    let mut s = base_scene(false);
+    let draw = DrawStates {
+        alpha_blend_enable: true,
+        src_blend: BlendFactor::SrcAlpha,
+        dest_blend: BlendFactor::InvSrcAlpha,
+        ..DrawStates::default()
+    };
+    s.world.spawn((quad(Vec4::new(1.0, 0.0, 0.0, 0.5)), draw));
+    s.world.spawn((
+        quad(Vec4::new(0.0, 0.0, 1.0, 1.0)),
+        Transform::from_scale_rotation_translation(
+            Vec3::splat(2.0),
+            engine::glam::Quat::IDENTITY,
+            Vec3::new(0.0, 0.0, 3.0),
+        ),
+    ));
+    let img = r.render(&s, W, H).unwrap();
+    let p = img.get_pixel(W / 2, H / 2).0;
+    assert!(p[0] > 120 && p[2] > 120, "red over blue: {p:?}");
+    let diff = rasterize(&s, W as usize, H as usize).compare(&img);
+    assert!(diff.max_lsb <= 1, "{diff:?}");
+}
+
+/// Random blend states (every factor and op, separate alpha, colour writes, BLENDFACTOR)
+/// of two overlapping quads over the clear colour (with alpha 0.4): the GPU within 1 LSB
+/// of the f64 raster blending in 8-bit steps (the raster blends the target's stored 8-bit
+/// value, as the GPU does).
+#[test]
+fn random_blend_states_match_the_f64_raster() {
+    let Some(mut r) = renderer() else { return };
+    use BlendFactor as F;
+    let factors = [
+        F::Zero,
+        F::One,
+        F::SrcColor,
+        F::InvSrcColor,
+        F::SrcAlpha,
+        F::InvSrcAlpha,
+        F::DestAlpha,
+        F::InvDestAlpha,
+        F::DestColor,
+        F::InvDestColor,
+        F::SrcAlphaSat,
+        F::BlendFactor,
+        F::InvBlendFactor,
+    ];
+    let ops = [
+        BlendOp::Add,
+        BlendOp::Subtract,
+        BlendOp::RevSubtract,
+        BlendOp::Min,
+        BlendOp::Max,
+    ];
+    let mut seed = 0x2026_1215_u64;
+    let mut next = |n: usize| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 33) % n as u64) as usize
+    };
+    let mut worst = 0;
+    for case in 0..24 {
+        let mut s = base_scene(false);
+        s.clear_color = Vec4::new(0.3, 0.6, 0.2, 0.4);
+        let states = |next: &mut dyn FnMut(usize) -> usize| DrawStates {
+            alpha_blend_enable: true,
+            src_blend: factors[next(factors.len())],
+            dest_blend: factors[next(factors.len())],
+            blend_op: ops[next(ops.len())],
+            separate_alpha_blend_enable: next(2) == 1,
+            src_blend_alpha: factors[next(factors.len())],
+            dest_blend_alpha: factors[next(factors.len())],
+            blend_op_alpha: ops[next(ops.len())],
+            blend_factor: Vec4::new(0.25, 0.5, 0.75, 0.6),
+            color_write_enable: [0xf, 0xf, 0x7, 0xb][next(4)],
+            ..DrawStates::default()
+        };
+        let a = states(&mut next);
+        let b = states(&mut next);
+        s.world.spawn((quad(Vec4::new(0.9, 0.3, 0.15, 0.7)), a));
+        s.world.spawn((
+            quad(Vec4::new(0.2, 0.4, 0.95, 0.35)),
+            b,
+            Transform::from_scale_rotation_translation(
+                Vec3::splat(1.0),
+                engine::glam::Quat::IDENTITY,
+                Vec3::new(0.6, -0.4, -0.5),
+            ),
+        ));
+        let img = r.render(&s, W, H).unwrap();
+        let diff = rasterize(&s, W as usize, H as usize).compare(&img);
+        assert!(
+            diff.compared > 4000 && diff.max_lsb <= 1,
+            "case {case} {a:?} {b:?}: {diff:?}"
+        );
+        worst = worst.max(diff.max_lsb);
+    }
+    println!("24 random blend cases: worst {worst} LSB");
+}
+
+#[test]
+fn scene_file_draw_states_load_and_bad_ones_name_their_field() {
+    let ok = "(\n  objects: [(mesh: Cube(size: 1.0),\n    draw: (alpha_blend_enable: true, src_blend: SrcAlpha,\n      dest_blend: InvSrcAlpha, stencil: (func: Equal), cull_mode: Some(None)))],\n)\n";
+    let loaded = engine::load_scene_str(ok, "ok.ron").unwrap();
+    let mut q = loaded.scene.world.query::<&DrawStates>();
+    let d = *q.iter().next().unwrap();
+    assert!(d.alpha_blend_enable && d.src_blend == BlendFactor::SrcAlpha);
+    assert_eq!(d.stencil.func, engine::CompareFunc::Equal);
+    for (draw, needle) in [
+        ("blend_factor: (2.0, 0.0, 0.0, 1.0)", "blend_factor"),
+        ("color_write_enable: 16", "color_write_enable"),
+        ("dest_blend: BothSrcAlpha", "dest_blend"),
+        ("src_blend: Sideways", "Sideways"),
+    ] {
+        let src = format!("(\n  objects: [(mesh: Cube(size: 1.0),\n    draw: ({draw}))],\n)\n");
+        let e = engine::load_scene_str(&src, "bad.ron").err().unwrap();
+        assert_eq!(e.line, 3, "{draw}: {e}");
+        assert!(e.to_string().contains(needle), "{draw}: {e}");
+    }
+}
