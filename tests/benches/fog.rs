@@ -17,8 +17,6 @@ mod fog_sheet;
 
 use engine::glam::Vec4;
 use engine::{FogMode, Mesh, MeshData, PretransformedVertex, Renderer, Scene};
-use scene_tests::plot::{save_pareto_plot, Labels, Series};
-use scene_tests::raster::rasterize;
 use scene_tests::{gpu_frame_ms, median};
 
 const W: u32 = 640;
@@ -100,50 +98,27 @@ fn main() {
     for (i, (name, s)) in rows.iter().enumerate() {
         let base = median(times[if i < first_overlay { 0 } else { first_overlay }].clone());
         let ms = median(times[i].clone());
-        let img = r.render(s, W, H).unwrap();
-        let diff = rasterize(s, W as usize, H as usize).compare(&img);
-        report.line(format!(
-            "| {name} | {ms:.3} | {:.2}x | {} | {:.3} |",
-            ms / base,
-            diff.max_lsb,
-            diff.rms_lsb
-        ));
-        series.push(Series {
-            label: name.clone(),
-            colour: [
-                [40, 40, 40],
-                [30, 90, 200],
-                [200, 60, 40],
-                [40, 150, 60],
-                [150, 60, 170],
-                [200, 140, 30],
-                [20, 160, 170],
-                [120, 120, 120],
-            ][(if i < first_overlay {
-                i
-            } else {
-                i - first_overlay
-            }) % 8],
-            filled: !name.contains("table"),
-            points: vec![(ms, diff.rms_lsb.max(0.001))],
-        });
+        let colour = if i < first_overlay {
+            i
+        } else {
+            i - first_overlay
+        };
+        let (row, point) = scene_tests::error_row(
+            &mut r,
+            (name, s),
+            (W, H),
+            (ms, base),
+            (colour, !name.contains("table")),
+        );
+        report.line(row);
+        series.push(point);
     }
     report.save("fog.md");
     // two plots: the avenue's modes, and the pre-transformed quads (another scene)
     let overlay = series.split_off(first_overlay);
-    for (file, what, series) in [
+    let plots = vec![
         ("fog.png", "the avenue", series),
         ("fog_xyzrhw.png", "96 pre-transformed quads", overlay),
-    ] {
-        let path = scene_tests::BenchReport::dir().join(file);
-        let title =
-            format!("Fog modes, {what} at {W}x{H}: error against GPU frame time\n{adapter}");
-        let labels = Labels {
-            title: &title,
-            x: "GPU frame time (ms)",
-            y: "RMS error vs f64 raster (8-bit LSB, floor 0.001)",
-        };
-        save_pareto_plot(&labels, &series, &path).unwrap();
-        println!("plot: {}", path.display());
-    }
+    ];
+    scene_tests::save_error_plots("Fog modes", (W, H), &adapter, plots);
 }

@@ -115,6 +115,56 @@ pub fn screen_quad(
     engine::MeshData::new(vertices, engine::mesh::strip_to_list(4), false, false)
 }
 
+/// One row of a time-and-error bench table: `scene` rendered at `size` against the f64
+/// raster, `ms` its GPU frame time and `base` its baseline's: the Markdown row
+/// `| name | ms | ratio | max LSB | rms LSB |`, and the plot series (the `colour`-th of
+/// [`plot::PALETTE`], filled or hollow) with its point (ms, rms LSB floored at 0.001).
+pub fn error_row(
+    r: &mut Renderer,
+    (name, scene): (&str, &engine::Scene),
+    size: (u32, u32),
+    (ms, base): (f64, f64),
+    (colour, filled): (usize, bool),
+) -> (String, plot::Series) {
+    let img = r.render(scene, size.0, size.1).unwrap();
+    let diff = raster::rasterize(scene, size.0 as usize, size.1 as usize).compare(&img);
+    let row = format!(
+        "| {name} | {ms:.3} | {:.2}x | {} | {:.3} |",
+        ms / base,
+        diff.max_lsb,
+        diff.rms_lsb
+    );
+    let series = plot::Series {
+        label: name.to_string(),
+        colour: plot::PALETTE[colour % plot::PALETTE.len()],
+        filled,
+        points: vec![(ms, diff.rms_lsb.max(0.001))],
+    };
+    (row, series)
+}
+
+/// Saves a time-and-error plot per scene of a bench (`target/bench/FILE`): each entry is
+/// (file name, what the scene is, its series), titled `"{bench}, {what} at {w}x{h}"` with
+/// the adapter; the axes are GPU frame time and RMS error against the f64 raster.
+pub fn save_error_plots(
+    bench: &str,
+    (w, h): (u32, u32),
+    adapter: &str,
+    plots: Vec<(&str, &str, Vec<plot::Series>)>,
+) {
+    for (file, what, series) in plots {
+        let path = BenchReport::dir().join(file);
+        let title = format!("{bench}, {what} at {w}x{h}: error against GPU frame time\n{adapter}");
+        let labels = plot::Labels {
+            title: &title,
+            x: "GPU frame time (ms)",
+            y: "RMS error vs f64 raster (8-bit LSB, floor 0.001)",
+        };
+        plot::save_pareto_plot(&labels, &series, &path).unwrap();
+        println!("plot: {}", path.display());
+    }
+}
+
 /// Median of a sample (benchmarks report medians).
 pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

@@ -33,6 +33,18 @@ const MARKER_RADIUS: i32 = 5;
 /// lowers its labels by this much to line them up with the markers.
 const TEXT_DROP: i32 = 3;
 
+/// Marker colours (RGB) for a plot's series, in order.
+pub const PALETTE: [[u8; 3]; 8] = [
+    [40, 40, 40],
+    [30, 90, 200],
+    [200, 60, 40],
+    [40, 150, 60],
+    [150, 60, 170],
+    [200, 140, 30],
+    [20, 160, 170],
+    [120, 120, 120],
+];
+
 /// One named series of a plot: its points share a legend entry and a marker style.
 #[derive(Clone, Debug)]
 pub struct Series {

@@ -226,3 +226,109 @@ fn scene_file_draw_states_load_and_bad_ones_name_their_field() {
         assert!(e.to_string().contains(needle), "{draw}: {e}");
     }
 }
+
+/// The alpha test over every 8-bit alpha: a 256-pixel-wide ramp whose column `i` has alpha
+/// exactly `i / 255` (pre-transformed, one texel-free colour per column pair), tested with
+/// every function at references 0, 1, 127, 128, 254, 255 and 0x1ff (masked to 0xff): each
+/// column is kept exactly when `i FUNC ref`.
+#[test]
+fn the_alpha_test_decides_every_8_bit_alpha_exactly() {
+    let Some(mut r) = renderer() else { return };
+    use engine::CompareFunc::*;
+    // 256 one-pixel columns, each a quad of constant alpha i / 255
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    for i in 0..256u32 {
+        let a = i as f32 / 255.0;
+        let base = vertices.len() as u32;
+        for (dx, dy) in [(0.0, 0.0), (1.0, 0.0), (1.0, 4.0), (0.0, 4.0)] {
+            vertices.push(engine::PretransformedVertex {
+                position: Vec4::new(i as f32 - 0.5 + dx, -0.5 + dy, 0.5, 1.0),
+                color1: Vec4::new(1.0, 1.0, 1.0, a),
+                ..Default::default()
+            });
+        }
+        indices.extend([0, 1, 2, 0, 2, 3].map(|k| base + k));
+    }
+    let ramp = Mesh::new(MeshData::pretransformed(&vertices, indices, true, false));
+    for func in [
+        Never,
+        Less,
+        Equal,
+        LessEqual,
+        Greater,
+        NotEqual,
+        GreaterEqual,
+        Always,
+    ] {
+        for reference in [0u32, 1, 127, 128, 254, 255, 0x1ff] {
+            let mut s = Scene::new();
+            s.states.lighting = false;
+            s.world.spawn((Camera::default(),));
+            let d = DrawStates {
+                alpha_test_enable: true,
+                alpha_func: func,
+                alpha_ref: reference,
+                ..DrawStates::default()
+            };
+            s.world.spawn((ramp.clone(), d));
+            let img = r.render(&s, 256, 4).unwrap();
+            for i in 0..256u32 {
+                let kept = img.get_pixel(i, 1).0[0] == 255;
+                let want = engine::reference::blend::alpha_passes(
+                    func,
+                    (reference & 0xff) as u8,
+                    f64::from(i) / 255.0,
+                );
+                assert_eq!(kept, want, "{func:?} ref {reference:#x}: alpha {i}");
+            }
+        }
+    }
+}
+
+/// Depth bias at the extremes (±1e30 constant and slope, tiny and huge slopes): the biased
+/// depth saturates to [0, 1], no NaN reaches the depth test, and the image matches the f64
+/// raster (which clamps the same way).
+#[test]
+fn extreme_depth_biases_clamp_and_match_the_raster() {
+    let Some(mut r) = renderer() else { return };
+    for (bias, slope) in [
+        (1e30f32, 0.0f32),
+        (-1e30, 0.0),
+        (0.0, 1e30),
+        (0.0, -1e30),
+        (1e-30, 1e-30),
+        (-0.3, 50.0),
+    ] {
+        let mut s = base_scene(false);
+        // an opaque quad behind, then the biased one tilted in depth in front of it
+        s.world.spawn((
+            quad(Vec4::new(0.1, 0.2, 0.9, 1.0)),
+            Transform::from_scale_rotation_translation(
+                Vec3::splat(2.0),
+                engine::glam::Quat::IDENTITY,
+                Vec3::new(0.0, 0.0, 2.0),
+            ),
+        ));
+        let d = DrawStates {
+            depth_bias: bias,
+            slope_scale_depth_bias: slope,
+            ..DrawStates::default()
+        };
+        s.world.spawn((
+            quad(Vec4::new(0.9, 0.4, 0.1, 1.0)),
+            d,
+            Transform::from_scale_rotation_translation(
+                Vec3::splat(1.0),
+                engine::glam::Quat::from_rotation_y(0.8),
+                Vec3::ZERO,
+            ),
+        ));
+        let img = r.render(&s, W, H).unwrap();
+        let diff = rasterize(&s, W as usize, H as usize).compare(&img);
+        assert!(
+            diff.compared > 4000 && diff.max_lsb <= 1,
+            "bias {bias}, slope {slope}: {diff:?}"
+        );
+    }
+}

@@ -183,7 +183,7 @@ fn graph_dumps_show_passes_versions_and_order() {
         "gbuffer1 reads [] writes [gbuffer1.0@1 gbuffer1.1@1 float_depth@2]",
         "gbuffer2 reads [] writes [gbuffer2.0@1 gbuffer2.1@1 float_depth@3]",
         "gbuffer5 reads [] writes [gbuffer5.0@1 gbuffer5.1@1 float_depth@4]",
-        "float_depth: transient 16x16 Depth32Float, versions 0..=4, used",
+        "float_depth: transient 16x16 Depth32FloatStencil8, versions 0..=4, used",
     ] {
         assert!(dump.contains(line), "missing `{line}` in\n{dump}");
     }

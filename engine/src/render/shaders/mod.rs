@@ -171,6 +171,55 @@ mod tests {
     }
 
     #[test]
+    fn every_alpha_test_and_depth_bias_variant_validates_and_off_costs_nothing() {
+        use crate::render_states::CompareFunc;
+        let library = ProgramLibrary::new();
+        let funcs = [
+            CompareFunc::Never,
+            CompareFunc::Less,
+            CompareFunc::Equal,
+            CompareFunc::LessEqual,
+            CompareFunc::Greater,
+            CompareFunc::NotEqual,
+            CompareFunc::GreaterEqual,
+        ];
+        let mut count = 0;
+        for (_, source) in library.iter() {
+            for base in Variant::all() {
+                for alpha_test in funcs.iter().map(|&f| Some((f, 0x80))).chain([None]) {
+                    for depth_bias in [None, Some(((-0.25f32).to_bits(), 1e-3f32.to_bits()))] {
+                        let v = Variant {
+                            alpha_test,
+                            depth_bias,
+                            ..base
+                        };
+                        validate_variant(source, v)
+                            .unwrap_or_else(|e| panic!("{} {}: {e}", source.name, v.name()));
+                        count += 1;
+                    }
+                }
+            }
+        }
+        assert!(count >= 4 * 4 * 8 * 2, "{count}");
+        // off: no discard and no depth output in the module, so early depth stays
+        let src = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
+        let plain = compose(src, Variant::default()).unwrap();
+        assert!(!plain.contains("discard;") && !plain.contains("@builtin(frag_depth)"));
+        let tested = compose(
+            src,
+            Variant {
+                alpha_test: Some((CompareFunc::Equal, 0x80)),
+                depth_bias: Some((0.5f32.to_bits(), 0)),
+                ..Variant::default()
+            },
+        )
+        .unwrap();
+        assert!(tested.contains("discard;") && tested.contains("@builtin(frag_depth)"));
+        assert!(tested.contains("const D3D9_ALPHA_FUNC: u32 = 2u;"));
+        assert!(tested.contains("const D3D9_DEPTH_BIAS: f32 = 0.5f;"));
+    }
+
+    #[test]
     fn every_combiner_op_argument_and_position_validates() {
         let library = ProgramLibrary::new();
         let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
