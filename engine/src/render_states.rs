@@ -19,6 +19,17 @@ pub enum CullMode {
     Ccw,
 }
 
+impl CullMode {
+    /// The mode that culls the same triangles of a mirrored view (CW and CCW swap).
+    pub fn flipped(self) -> Self {
+        match self {
+            CullMode::Cw => CullMode::Ccw,
+            CullMode::Ccw => CullMode::Cw,
+            CullMode::None => CullMode::None,
+        }
+    }
+}
+
 /// `D3DRS_SHADEMODE`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum ShadeMode {

@@ -24,6 +24,7 @@ pub struct RenderTarget {
     texture: Texture,
     /// The view's clear colour, RGBA in [0, 1] (default opaque black).
     pub clear_color: Vec4,
+    alpha: bool,
 }
 
 impl RenderTarget {
@@ -33,7 +34,24 @@ impl RenderTarget {
         Ok(Self {
             texture: Texture::new(TextureData::render_target(width, height)?),
             clear_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            alpha: true,
         })
+    }
+
+    /// A `width x height` target without alpha (D3D9's `D3DFMT_X8R8G8B8`): its alpha is
+    /// cleared to 1 and never written, so DESTALPHA reads 1 (ONE; INVDESTALPHA is ZERO)
+    /// and sampling it gives alpha 1, as wined3d and DXVK treat X8 targets. Errors as
+    /// [`RenderTarget::new`].
+    pub fn without_alpha(width: u32, height: u32) -> Result<Self, TextureError> {
+        Ok(Self {
+            alpha: false,
+            ..Self::new(width, height)?
+        })
+    }
+
+    /// Whether the target stores alpha (false: [`RenderTarget::without_alpha`]).
+    pub fn has_alpha(&self) -> bool {
+        self.alpha
     }
 
     /// The texture the view is drawn into: bind it to a stage like any texture.

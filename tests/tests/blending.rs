@@ -225,6 +225,17 @@ fn scene_file_draw_states_load_and_bad_ones_name_their_field() {
         assert_eq!(e.line, 3, "{draw}: {e}");
         assert!(e.to_string().contains(needle), "{draw}: {e}");
     }
+    // D3D9 Clear's Z and Stencil
+    let src = "(\n  clear_depth: 0.5,\n  clear_stencil: 8,\n)\n";
+    let loaded = engine::load_scene_str(src, "clear.ron").unwrap();
+    assert_eq!(
+        (loaded.scene.clear_depth, loaded.scene.clear_stencil),
+        (0.5, 8)
+    );
+    let e = engine::load_scene_str("(\n  clear_depth: 1.5,\n)\n", "clear.ron")
+        .err()
+        .unwrap();
+    assert!(e.line == 2 && e.to_string().contains("clear_depth"), "{e}");
 }
 
 /// The alpha test over every 8-bit alpha: a 256-pixel-wide ramp whose column `i` has alpha

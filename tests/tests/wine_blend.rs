@@ -5,14 +5,14 @@
 //!
 //! - `alphatest_test`: the fixed-function loop, all 8 functions at ALPHAREF 0x90, 0x80,
 //!   0x70 and 0xff70 (masked to 0x70).
-//! - `test_blend`: the back-buffer half (SRCALPHA / INVSRCALPHA, and DESTALPHA /
-//!   INVDESTALPHA against the target's alpha 0x80).
+//! - `test_blend`: both halves (SRCALPHA / INVSRCALPHA, and DESTALPHA / INVDESTALPHA
+//!   against the back buffer's alpha 0x80 and on an X8R8G8B8 render target, where
+//!   DESTALPHA is ONE).
 //! - `stencil_cull_test`: all three parts (one-sided and two-sided stencil under each
 //!   CULLMODE, the reference's low byte).
 //! - `test_depthbias`: the bias row on the engine's depth format.
 //!
-//! Pending: `alphatest_test`'s ps_1_1 loop (the ps_1_x assembler issue) and `test_blend`'s
-//! X8R8G8B8 render-target half (a target without alpha).
+//! Pending: `alphatest_test`'s ps_1_1 loop (the ps_1_x assembler issue).
 
 use engine::glam::Vec3;
 use engine::{
@@ -105,10 +105,25 @@ fn alphatest_test_fixed_function_loop() {
 }
 
 #[test]
-fn test_blend_back_buffer_half() {
+fn test_blend_both_halves() {
     let Some(mut r) = renderer() else { return };
-    // the target cleared with alpha 0x80: DESTALPHA reads it
-    let mut s = scene(0x80ff0000, RenderStates::default());
+    // The back buffer cleared with alpha 0x80 (DESTALPHA reads it), a 128x128 X8R8G8B8
+    // target cleared the same (its alpha reads 1), both drawing the two blended quads;
+    // then the target composited over the right half. Every draw is at z 0.1 under
+    // LESSEQUAL, so each passes: ZENABLE off gives the same picture in Wine's draw order
+    // (the composite after the quads, not in a transparent phase after it).
+    let mut s = scene(
+        0x80ff0000,
+        RenderStates {
+            z_enable: false,
+            ..RenderStates::default()
+        },
+    );
+    let mut target = engine::RenderTarget::without_alpha(128, 128).unwrap();
+    target.clear_color = d3dcolor(0x80ff0000);
+    let id = engine::d3d_from_mat4(&engine::glam::Mat4::IDENTITY);
+    s.world
+        .spawn((engine::Camera::from_d3d(&id, &id), target.clone()));
     let lower = [
         [-1.0, -1.0, 0.1],
         [-1.0, 0.0, 0.1],
@@ -124,10 +139,8 @@ fn test_blend_back_buffer_half() {
     // TSS0 SELECTARG1(TEXTURE) with no texture: the diffuse colour
     let mut t = Textures::default();
     let tex = TextureArg::new(ArgSource::Texture);
-    t.set_ops(
-        0,
-        StageOps::default_for(0).color(TextureOp::SelectArg1, tex, tex),
-    );
+    let select = StageOps::default_for(0).color(TextureOp::SelectArg1, tex, tex);
+    t.set_ops(0, select);
     let blend = |src, dst| DrawStates {
         alpha_blend_enable: true,
         src_blend: src,
@@ -144,6 +157,29 @@ fn test_blend_back_buffer_half() {
         blend(BlendFactor::DestAlpha, BlendFactor::InvDestAlpha),
         t,
     ));
+    // the composite: the right half, XYZ | TEX1, POINT, blending off
+    let corners = [
+        ([0.0, -1.0, 0.1], [0.0, 1.0]),
+        ([0.0, 1.0, 0.1], [0.0, 0.0]),
+        ([1.0, -1.0, 0.1], [1.0, 1.0]),
+        ([1.0, 1.0, 0.1], [1.0, 0.0]),
+    ];
+    let v = corners
+        .iter()
+        .map(|&(p, uv)| Vertex {
+            texcoord: engine::glam::Vec2::from(uv),
+            ..Vertex::new(Vec3::from_array(p), Vec3::ZERO)
+        })
+        .collect();
+    let composite = Mesh::new(MeshData::new(
+        v,
+        engine::mesh::strip_to_list(4),
+        false,
+        false,
+    ));
+    let mut ct = Textures::single(target.texture().clone(), engine::SamplerStates::default());
+    ct.set_ops(0, select);
+    s.world.spawn((composite, ct));
     let img = r.render(&s, 640, 480).unwrap();
     check(
         &img,
@@ -158,6 +194,14 @@ fn test_blend_back_buffer_half() {
         0x7f0080,
         2,
         "DESTALPHA on the frame buffer",
+    );
+    check(&img, (480, 360), 0xbf4000, 1, "SRCALPHA on the X8 target");
+    check(
+        &img,
+        (480, 120),
+        0x0000ff,
+        1,
+        "DESTALPHA on the X8 target: ONE, INVDESTALPHA ZERO",
     );
 }
 

@@ -29,6 +29,10 @@ pub struct SceneFile {
     /// Clear colour.
     #[serde(deserialize_with = "checked::finite_vec4")]
     pub clear_color: Vec4,
+    /// The depth the depth buffer is cleared to, 0..=1 (absent: 1; D3D9 `Clear`'s Z).
+    pub clear_depth: Option<f32>,
+    /// The stencil clear value, 0..=255 (default 0; D3D9 `Clear`'s Stencil).
+    pub clear_stencil: u8,
     /// Render states.
     pub states: RenderStates,
     /// The camera (absent: a whole glTF scene's first camera if an object imports one, else

@@ -112,6 +112,18 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
     let mut warnings = Vec::new();
     scene.states = file.states;
     scene.clear_color = file.clear_color;
+    scene.clear_stencil = file.clear_stencil;
+    if let Some(z) = file.clear_depth {
+        if !(0.0..=1.0).contains(&z) {
+            let path = [Step::Field("clear_depth")];
+            return Err(ctx.error_at(
+                &path,
+                "clear_depth".into(),
+                format!("{z} is outside the depth range 0..=1"),
+            ));
+        }
+        scene.clear_depth = z;
+    }
     scene.time.seconds = file.time;
     // a camera the file gives wins (spawned first, so it is the active one)
     if let Some(camera) = &file.camera {

@@ -172,6 +172,11 @@ pub struct ExtractedFrame {
     pub clear_stencil: u8,
     /// Depth clear value, 0..=1 (1 for a NaN).
     pub clear_depth: f32,
+    /// The target stores alpha (false for an X8R8G8B8-style render target: its alpha is
+    /// never written and reads 1, so DESTALPHA is ONE there).
+    pub target_alpha: bool,
+    /// The view mirrors (a reflection): CULLMODE is flipped, the entities' own too.
+    pub mirrored: bool,
 }
 
 /// Whether `m`'s last row is (0, 0, 0, 1): no projective part.
@@ -352,6 +357,8 @@ pub fn extract_view_into(
     check_camera_matrices(out)?;
     out.camera_space_instances = camera_space_instances;
     out.states = scene.states;
+    out.target_alpha = true;
+    out.mirrored = false;
     let s = &scene.states;
     out.fog = crate::fog::FogSource::of(
         s.fog_enable,

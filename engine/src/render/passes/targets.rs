@@ -19,7 +19,6 @@ use crate::render::renderer::Renderer;
 use crate::render::resources::targets::TargetDesc;
 use crate::render::resources::texture_cache::TextureCache;
 use crate::render::shaders::pipelines::PassKind;
-use crate::render_states::CullMode;
 use crate::render_target::RenderTarget;
 use crate::scene::Scene;
 
@@ -119,12 +118,10 @@ impl Renderer {
         if camera.view_from_world.determinant() < 0.0 {
             // a mirrored view (a reflection) turns every triangle's winding around: flip
             // CULLMODE for it, as D3D9 games do when they draw a reflection
-            slot.frame.states.cull_mode = match slot.frame.states.cull_mode {
-                CullMode::Cw => CullMode::Ccw,
-                CullMode::Ccw => CullMode::Cw,
-                CullMode::None => CullMode::None,
-            };
+            slot.frame.states.cull_mode = slot.frame.states.cull_mode.flipped();
+            slot.frame.mirrored = true;
         }
+        slot.frame.target_alpha = target.has_alpha();
         // what samples this target is not drawn into it
         let (sets, id) = (&slot.frame.texture_sets, data.id());
         slot.frame.objects.retain(|o| {
@@ -143,7 +140,10 @@ impl Renderer {
             texture: id,
             width: size.0,
             height: size.1,
-            clear: target.clear_color.clamp(Vec4::ZERO, Vec4::ONE),
+            clear: match target.has_alpha() {
+                true => target.clear_color.clamp(Vec4::ZERO, Vec4::ONE),
+                false => target.clear_color.clamp(Vec4::ZERO, Vec4::ONE).with_w(1.0),
+            },
             prepared: prepared?,
         })
     }

@@ -120,7 +120,11 @@ impl PipelineKey {
             .unwrap_or_default();
         key.draw = draw.key;
         if let Some(cull) = draw.cull_mode {
-            key.cull = cull;
+            key.cull = if frame.mirrored { cull.flipped() } else { cull };
+        }
+        if !frame.target_alpha {
+            // an X8 target: its alpha stays the clear's 1
+            key.draw.write_mask &= 0b0111;
         }
         if let Some(z_write) = draw.z_write {
             key.z_write = z_write;
