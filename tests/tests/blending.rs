@@ -343,3 +343,35 @@ fn extreme_depth_biases_clamp_and_match_the_raster() {
         );
     }
 }
+
+/// Blended entities that share a pipeline and a mesh batch into one instanced draw in
+/// entity order (and with sorting on, when the sorted order keeps them adjacent).
+#[test]
+fn consecutive_blended_entities_batch() {
+    let Some(mut r) = renderer() else { return };
+    for sort in [false, true] {
+        let mut s = base_scene(sort);
+        let mesh = quad(Vec4::new(1.0, 0.5, 0.2, 0.3));
+        let draw = DrawStates {
+            alpha_blend_enable: true,
+            src_blend: BlendFactor::SrcAlpha,
+            dest_blend: BlendFactor::One,
+            ..DrawStates::default()
+        };
+        for k in 0..50 {
+            let at = Vec3::new(-1.5 + 0.06 * k as f32, 0.0, 5.0 - 0.1 * k as f32);
+            s.world.spawn((
+                mesh.clone(),
+                draw,
+                Transform::from_scale_rotation_translation(
+                    Vec3::splat(0.3),
+                    engine::glam::Quat::IDENTITY,
+                    at,
+                ),
+            ));
+        }
+        r.render(&s, W, H).unwrap();
+        assert_eq!(r.stats().instances, 50, "sorted {sort}");
+        assert_eq!(r.stats().draws, 1, "sorted {sort}: one instanced draw");
+    }
+}
