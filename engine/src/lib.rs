@@ -37,6 +37,7 @@ pub mod stage_ops;
 pub mod texcoord;
 pub mod texture;
 pub mod transform;
+pub mod vs_asm;
 pub mod water;
 
 pub use camera::{Camera, CameraError, Projection};

@@ -10,6 +10,7 @@ pub mod lighting;
 pub mod sampler;
 pub mod sincos;
 pub mod texcoord;
+pub mod vs_interp;
 pub mod water;
 
 use glam::{DMat4, DVec3, DVec4};

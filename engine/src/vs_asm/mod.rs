@@ -1,0 +1,148 @@
+//! vs_1_1 vertex shader assembly, the language the seed tables and Ripple.vsh is written
+//! in: [`assemble`] parses and checks the text into a [`VertexProgram`] (every error names
+//! `file:line:column`, the token and the rule). `reference::vs_interp` runs a program in
+//! f64. Game-facing (no wgpu types).
+//!
+//! Accepted: `vs_1_1` (inputs declared with `dcl_*`) or the DirectX 8 form `vs.1.1`
+//! (no `dcl`; the inputs are bound by a declaration given with the program); `def c#, x, y,
+//! z, w`; every instruction of [`isa::INSTRUCTIONS`] including the macros; write masks,
+//! swizzles (1 to 4 components, the last repeating), negation, `c[a0.x + n]`; comments `;`
+//! and `//`.
+
+mod check;
+pub mod isa;
+mod parse;
+pub mod program;
+
+pub use program::{Decl, Dst, Instr, RegFile, Src, Usage, Version, VertexProgram};
+
+use parse::{At, Statement};
+
+/// A vs_1_1 text the assembler refuses: where, the token and the rule it breaks.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{file}:{line}:{column}: `{token}`: {rule}")]
+pub struct AsmError {
+    /// The file (or the name given for a string).
+    pub file: String,
+    /// 1-based line.
+    pub line: u32,
+    /// 1-based column of the token.
+    pub column: u32,
+    /// The offending token.
+    pub token: String,
+    /// The rule it breaks.
+    pub rule: String,
+}
+
+/// Most bytes of program text read (a vs_1_1 program of 128 slots is a few kilobytes).
+pub const MAX_TEXT: usize = 1 << 20;
+
+/// Parses and checks vs_1_1 `text` (named `file` in errors).
+pub fn assemble(text: &str, file: &str) -> Result<VertexProgram, AsmError> {
+    let fail = |line: u32, column: u32, token: &str, rule: String| AsmError {
+        file: file.to_string(),
+        line,
+        column,
+        token: token.to_string(),
+        rule,
+    };
+    if text.len() > MAX_TEXT {
+        return Err(fail(
+            1,
+            1,
+            "",
+            format!("the program is over {MAX_TEXT} bytes"),
+        ));
+    }
+    let mut version = None;
+    let mut program = VertexProgram {
+        version: Version::Vs11,
+        defs: Vec::new(),
+        decls: Vec::new(),
+        instrs: Vec::new(),
+        slots: 0,
+    };
+    let mut written = [0u8; isa::TEMPS as usize];
+    for (n, line) in text.lines().enumerate() {
+        let at = At {
+            file,
+            line: n as u32 + 1,
+        };
+        let Some(statement) = parse::parse_line(line, &at)? else {
+            continue;
+        };
+        let column = line.len() - line.trim_start().len() + 1;
+        let token = line.split_whitespace().next().unwrap_or("");
+        let here = |rule: String| fail(at.line, column as u32, token, rule);
+        match (statement, version) {
+            (Statement::Version(v), None) => {
+                version = Some(v);
+                program.version = v;
+            }
+            (Statement::Version(_), Some(_)) => return Err(here("a second version line".into())),
+            (_, None) => {
+                return Err(here(
+                    "the program starts with its version, vs_1_1 (or vs.1.1)".into(),
+                ))
+            }
+            (Statement::Def(index, v), Some(_)) => {
+                if index >= isa::CONSTANTS {
+                    return Err(here(format!(
+                        "there are {} constants (c0..=c95)",
+                        isa::CONSTANTS
+                    )));
+                }
+                program.defs.push((index, v));
+            }
+            (Statement::Decl(d), Some(v)) => {
+                if v == Version::Dx8 {
+                    return Err(here("the vs.1.1 (DirectX 8) form declares no dcl_: its inputs come with the program".into()));
+                }
+                if !program.instrs.is_empty() {
+                    return Err(here("dcl_ comes before the first instruction".into()));
+                }
+                if d.register >= isa::INPUTS {
+                    return Err(here("there are 16 inputs (v0..=v15)".into()));
+                }
+                program.decls.push(d);
+            }
+            (Statement::Instr { info, dst, src }, Some(v)) => {
+                let undeclared = src.iter().find(|s| {
+                    s.file == RegFile::Input
+                        && v == Version::Vs11
+                        && !program.decls.iter().any(|d| d.register == s.index)
+                });
+                if let Some(s) = undeclared {
+                    return Err(here(format!(
+                        "reads v{} without a dcl_ for it (vs_1_1 declares its inputs)",
+                        s.index
+                    )));
+                }
+                if let Some(d) = &dst {
+                    check::check_instr(info, d, &src, &mut written).map_err(here)?;
+                }
+                program.slots += u32::from(info.slots);
+                if program.slots > isa::MAX_SLOTS {
+                    return Err(here(format!(
+                        "the program takes {} instruction slots, over vs_1_1's {}",
+                        program.slots,
+                        isa::MAX_SLOTS
+                    )));
+                }
+                program.instrs.push(Instr {
+                    op: info.op,
+                    dst,
+                    src,
+                    line: at.line,
+                });
+            }
+        }
+    }
+    if version.is_none() {
+        return Err(fail(1, 1, "", "no version line (vs_1_1)".into()));
+    }
+    Ok(program)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,182 @@
+//! The assembler's rules, one error per rule (with its line, column and token), and the
+//! f64 interpreter: D3D9's special cases, and Ripple.vsh from its own text against the
+//! ripple program's f64 reference.
+
+use super::*;
+use crate::reference::vs_interp::{self, FLT_MAX};
+
+fn err(text: &str) -> AsmError {
+    match assemble(text, "t.vsh") {
+        Ok(p) => panic!("assembled, expected an error:\n{text}\n{p:?}"),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn every_rule_is_an_error_naming_line_column_token_and_rule() {
+    for (text, line, column, token, needle) in [
+        ("mov r0, v0", 1, 1, "mov", "starts with its version"),
+        ("vs_1_1\nfoo r0, r1", 2, 1, "foo", "unknown instruction"),
+        ("vs_1_1\nfract r0.xy, c0.x", 2, 1, "fract", "frc"),
+        ("vs_1_1\nmov r0", 2, 1, "mov", "takes 2 operand"),
+        ("vs_1_1\nmov r12, c0", 2, 1, "mov", "12 such registers"),
+        ("vs_1_1\nmov r0, c96", 2, 1, "mov", "96 such registers"),
+        ("vs_1_1\nmov r0, v0", 2, 1, "mov", "without a dcl_"),
+        ("vs_1_1\nmov r0.yx, c0", 2, 5, "r0.yx", "write mask"),
+        ("vs_1_1\nmov r0, c0.xq", 2, 9, "c0.xq", "swizzle"),
+        (
+            "vs_1_1\nadd r0, r1, c0",
+            2,
+            1,
+            "add",
+            "reads r1.xyzw before",
+        ),
+        (
+            "vs_1_1\nadd r0, c0, c1",
+            2,
+            1,
+            "add",
+            "one constant read port",
+        ),
+        ("vs_1_1\nmov v0, c0", 2, 1, "mov", "read-only"),
+        ("vs_1_1\nmov r0, oPos", 2, 1, "mov", "write-only"),
+        ("vs_1_1\nadd a0.x, c0, c0", 2, 1, "add", "mov a0.x"),
+        ("vs_1_1\nrcp r0, c0", 2, 1, "rcp", "replicate swizzle"),
+        ("vs_1_1\nmov oFog, c0", 2, 1, "mov", "scalars"),
+        ("vs_1_1\nm4x4 r0, c0, c93", 2, 1, "m4x4", "passes c95"),
+        ("vs_1_1\ndef c0, 1.0, 2.0, inf, 0.0", 2, 19, "inf", "finite"),
+        ("vs.1.1\ndcl_position v0", 2, 1, "dcl_position", "DirectX 8"),
+        ("vs_1_1\ndcl_wobble v0", 2, 1, "dcl_wobble", "unknown usage"),
+        (
+            "vs_1_1\nmov r0, c[a0.y + 2]",
+            2,
+            9,
+            "c[a0.y + 2]",
+            "relative addressing",
+        ),
+        ("vs_1_1\nvs_1_1", 2, 1, "vs_1_1", "second version"),
+        ("vs_1_1\n  frc r0.z, c0", 2, 3, "frc", "x and y only"),
+    ] {
+        let e = err(text);
+        assert_eq!((e.line, e.column), (line, column), "{text}: {e}");
+        assert_eq!(e.token, token, "{text}: {e}");
+        assert!(e.rule.contains(needle), "{text}: {e}");
+        assert!(e
+            .to_string()
+            .starts_with(&format!("t.vsh:{line}:{column}: `{token}`")));
+    }
+    // the slot limit counts macros as their expansion: 32 m4x4 = 128 slots fit, one more not
+    let body = "m4x4 r0, c0, c0\n".repeat(32);
+    let ok = format!("vs_1_1\n{body}");
+    assert_eq!(assemble(&ok, "t.vsh").unwrap().slots, 128);
+    let e = err(&format!("{ok}mov r0, c0\n"));
+    assert!(e.rule.contains("129 instruction slots"), "{e}");
+}
+
+#[test]
+fn comments_swizzles_masks_negation_and_relative_addressing_parse() {
+    let text = "vs_1_1 // the version\ndcl_position v0 ; a comment\ndef c5, 1, 2, 3, 4\n\
+                mov a0.x, c5.y\nmov r0.xw, -c[a0.x + 3].zy\nmov r1, c[2 + a0.x]\nnop\n";
+    let p = assemble(text, "t.vsh").unwrap();
+    assert_eq!(p.defs, vec![(5, [1.0, 2.0, 3.0, 4.0])]);
+    assert_eq!(p.decls[0].usage, Usage::Position);
+    let src = p.instrs[1].src[0];
+    assert!(src.negate && src.relative && src.index == 3);
+    assert_eq!(src.swizzle, [2, 1, 1, 1]);
+    assert_eq!(p.instrs[1].dst.unwrap().mask, 0b1001);
+    assert_eq!(p.slots, 3);
+}
+
+fn run1(text: &str, c: &[(usize, [f64; 4])]) -> vs_interp::VsOutputs {
+    let p = assemble(text, "t.vsh").unwrap();
+    let mut constants = [[0.0; 4]; 96];
+    for &(i, v) in c {
+        constants[i] = v;
+    }
+    vs_interp::run(&p, &[[0.0, 0.0, 0.0, 1.0]; 16], &constants)
+}
+
+#[test]
+fn the_interpreter_keeps_d3d9s_special_cases() {
+    let out = run1(
+        "vs_1_1\nrcp oT0, c0.x\nrsq oT1, c0.y\nrcp oT2.x, c0.z\nrsq oT2.y, c0.z\n\
+         log oT3, c0.x\nlog oT4, c0.w\nrsq oT5, c0.w\nmov oPos, c0",
+        &[(0, [0.0, 1.0, 1.0, -4.0])],
+    );
+    assert_eq!(out.tex[0], [FLT_MAX; 4], "rcp(0) = FLT_MAX");
+    assert_eq!(out.tex[1], [1.0; 4], "rsq(1) = 1 exactly");
+    assert_eq!(out.tex[2][..2], [1.0, 1.0], "rcp(1) = rsq(1) = 1");
+    assert_eq!(out.tex[3], [-FLT_MAX; 4], "log(0) = -FLT_MAX");
+    assert_eq!(out.tex[4], [2.0; 4], "log uses |x|");
+    assert_eq!(out.tex[5], [0.5; 4], "rsq uses |x|");
+    // unwritten colours: oD0 white, oD1 black; oFog 0 (fully fogged)
+    assert_eq!(out.color, [[1.0; 4], [0.0; 4]]);
+    assert_eq!(out.fog, 0.0);
+    // frc of negatives, mova floors, a relative read past c95 reads 0, lit's clamp
+    let out = run1(
+        "vs_1_1\nfrc oT0.xy, c0\nmov a0.x, c1.x\nmov oT1, c[a0.x + 1]\nmov a0.x, c1.y\n\
+         mov oT2, c[a0.x + 95]\nlit oT3, c3\nexpp oT4, c1.z\nlogp oT5, c1.w\nmov r1, c4\ndst oT6, r1, c5\n\
+         mov oD0, c6\nmov a0.x, c1.w\nmov oT7, c[a0.x + 95]\nmov oPos, c0",
+        &[
+            (0, [-0.25, -1.75, 0.0, 0.0]),
+            (1, [1.7, -0.5, 2.5, 6.0]),
+            (3, [0.5, 0.5, 0.0, 300.0]),
+            (4, [9.0, 2.0, 4.0, 9.0]),
+            (5, [9.0, 3.0, 9.0, 0.25]),
+            (6, [2.0, -1.0, 0.5, 1.0]),
+            (94, [7.0; 4]),
+        ],
+    );
+    assert_eq!(out.tex[0][..2], [0.75, 0.25], "frc(-0.25), frc(-1.75)");
+    assert_eq!(
+        out.tex[1],
+        [0.0, 0.0, 0.0, 0.0],
+        "a0 = floor(1.7) = 1: c2 (zeros)"
+    );
+    assert_eq!(
+        out.tex[2], [7.0; 4],
+        "a0 = floor(-0.5) = -1: c[-1 + 95] = c94"
+    );
+    assert_eq!(
+        out.tex[3],
+        [1.0, 0.5, 0.5f64.powf(128.0), 1.0],
+        "lit clamps the power"
+    );
+    assert_eq!(out.tex[4], [4.0, 0.5, 2.5f64.exp2(), 1.0], "expp");
+    assert_eq!(out.tex[5], [2.0, 1.5, 6.0f64.log2(), 1.0], "logp");
+    assert_eq!(out.tex[6], [1.0, 6.0, 4.0, 0.25], "dst");
+    assert_eq!(out.color[0], [1.0, 0.0, 0.5, 1.0], "oD0 saturated");
+    assert_eq!(out.tex[7], [0.0; 4], "c[6 + 95] is past c95: zeros");
+}
+
+/// Ripple.vsh from `assets/shaders/ripple.vsh` (the seed's lines and the completion):
+/// its interpreted height and colour match the ripple program's f64 reference (the seed's
+/// wrapped Taylor series) at grid points and times, within 1e-12.
+#[test]
+fn ripple_vsh_from_its_text_matches_the_ripple_reference() {
+    let text = include_str!("../../../assets/shaders/ripple.vsh");
+    let p = assemble(text, "ripple.vsh").unwrap();
+    use std::f64::consts::PI;
+    let mut c = [[0.0; 4]; 96];
+    for (k, row) in c.iter_mut().take(4).enumerate() {
+        row[k] = 1.0; // identity view-projection (rows c0..c3)
+    }
+    c[7] = [PI, 1.0 / (2.0 * PI), 2.0 * PI, 0.05];
+    c[10] = [1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0];
+    c[11] = [1.0, -1.0 / 2.0, 1.0 / 24.0, -1.0 / 720.0];
+    let mut worst = 0.0f64;
+    for t in [0.0, 0.5, 12.0, 1000.0] {
+        c[4] = [t, 0.0, 0.5, 1.0];
+        for (x, z) in [(0.0, 0.0), (0.3, -0.7), (-1.0, 1.0), (0.05, 0.9)] {
+            let mut v = [[0.0, 0.0, 0.0, 1.0]; 16];
+            v[0] = [x, z, 0.0, 1.0];
+            let out = vs_interp::run(&p, &v, &c);
+            let (height, colour, _) = crate::reference::water::ripple_vertex(x, z, t, false);
+            worst = worst
+                .max((out.pos[1] - height).abs())
+                .max((out.color[0][0] - colour.clamp(0.0, 1.0)).abs());
+            assert_eq!((out.pos[0], out.pos[2], out.pos[3]), (x, z, 1.0));
+        }
+    }
+    assert!(worst < 1e-12, "worst {worst:e}");
+}
