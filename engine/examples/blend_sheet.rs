@@ -49,7 +49,7 @@ pub const TILES: [(&str, F, F, BlendOp); 12] = [
     ("MAX", F::One, F::One, BlendOp::Max),
 ];
 
-/// A z = `z` quad of `size` at (`x`, `y`) with one colour per corner.
+/// A z = `z` quad of `size` at (`x`, `y`) in colour `c`.
 fn quad(x: f32, y: f32, (w, h): (f32, f32), z: f32, c: Vec4) -> Mesh {
     let v = |px: f32, py: f32| Vertex {
         color1: c,

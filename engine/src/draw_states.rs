@@ -1,6 +1,6 @@
 //! `DrawStates`: the D3D9 render states of the pixel pipeline's end, per entity (D3D9 sets
 //! them between draws): the alpha test, alpha blending, colour writes, the stencil test and
-//! depth bias. Game-facing (no wgpu types); `render/frame/draw_key.rs` turns them into
+//! depth bias. Game-facing (no wgpu types); `render/shaders/draw_key.rs` turns them into
 //! pipeline state, and `reference::blend` is their f64 mirror.
 //!
 //! An entity without the component draws with D3D9's defaults ([`DrawStates::default`]):

@@ -5,6 +5,8 @@ pub mod plot;
 pub mod raster;
 pub mod raster_blend;
 pub mod raster_fog;
+mod raster_image;
+mod raster_screen;
 pub mod raster_texture;
 pub mod stress;
 

@@ -18,102 +18,10 @@ use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 /// either way: such pixels are not compared.
 const DEPTH_TIE: f64 = 4e-7;
 
-/// Result of comparing a GPU image with the CPU raster.
-#[derive(Debug, Default)]
-pub struct RasterDiff {
-    /// Pixels compared away from silhouettes.
-    pub compared: usize,
-    /// Of those, pixels off by more than 1 LSB in some channel.
-    pub over_one_lsb: usize,
-    /// Largest channel difference (LSB) away from silhouettes.
-    pub max_lsb: u32,
-    /// Root mean square of the per-channel (rgb) difference in LSB, away from silhouettes.
-    pub rms_lsb: f64,
-    /// Pixels within one pixel of a silhouette edge (not compared).
-    pub silhouette: usize,
-    /// Textured pixels at a POINT texel edge or a mip switch (not compared).
-    pub excluded: usize,
-}
-
-/// The f64 reference image of a scene.
-#[derive(Clone, Debug)]
-pub struct RefImage {
-    /// Width in pixels.
-    pub width: usize,
-    /// Height in pixels.
-    pub height: usize,
-    /// Colour per pixel in [0, 1], row-major.
-    pub colour: Vec<DVec4>,
-    /// Pixels within one pixel of a silhouette edge.
-    pub near_silhouette: Vec<bool>,
-    /// Per pixel, the lowest and highest colour the GPU may produce (equal to `colour`
-    /// except where a texture's wgpu LINEAR sample has an implementation tolerance).
-    pub range: Vec<(DVec4, DVec4)>,
-    /// Textured pixels at a POINT texel edge or a mip switch (see `raster_texture`).
-    pub excluded: Vec<bool>,
-}
-
-impl RefImage {
-    /// Compares an 8-bit GPU image (rgb) with this reference.
-    pub fn compare(&self, image: &image::RgbaImage) -> RasterDiff {
-        let mut diff = RasterDiff::default();
-        let mut sum_sq = 0.0;
-        for idx in 0..self.colour.len() {
-            if self.near_silhouette[idx] {
-                diff.silhouette += 1;
-                continue;
-            }
-            if self.excluded[idx] {
-                diff.excluded += 1;
-                continue;
-            }
-            let px = image
-                .get_pixel((idx % self.width) as u32, (idx / self.width) as u32)
-                .0;
-            let (lo, hi) = self.range[idx];
-            let (lo, hi) = ((lo * 255.0).round(), (hi * 255.0).round());
-            let mut lsb = 0;
-            for ch in 0..3 {
-                let v = px[ch] as f64;
-                let d = (lo[ch] - v).max(v - hi[ch]).max(0.0);
-                sum_sq += d * d;
-                lsb = lsb.max(d as u32);
-            }
-            diff.compared += 1;
-            diff.max_lsb = diff.max_lsb.max(lsb);
-            if lsb > 1 {
-                diff.over_one_lsb += 1;
-            }
-        }
-        diff.rms_lsb = (sum_sq / (3 * diff.compared.max(1)) as f64).sqrt();
-        diff
-    }
-
-    /// Largest and RMS per-channel (rgb) difference to `other` in [0, 1] units, away from
-    /// both images' silhouettes.
-    pub fn difference(&self, other: &RefImage) -> (f64, f64) {
-        let (mut max, mut sum_sq, mut n) = (0.0f64, 0.0, 0usize);
-        for i in 0..self.colour.len() {
-            if self.near_silhouette[i] || other.near_silhouette[i] {
-                continue;
-            }
-            let d = (self.colour[i] - other.colour[i]).truncate().abs();
-            max = max.max(d.max_element());
-            sum_sq += d.length_squared();
-            n += 3;
-        }
-        (max, (sum_sq / n.max(1) as f64).sqrt())
-    }
-}
-
-/// Rasterises the fixed-function and unlit entities of `scene` on the CPU and compares with
-/// `image` pixel by pixel.
-pub fn compare_with_reference(scene: &Scene, image: &image::RgbaImage) -> RasterDiff {
-    rasterize(scene, image.width() as usize, image.height() as usize).compare(image)
-}
+pub use crate::raster_image::{compare_with_reference, RasterDiff, RefImage};
 
 /// What each vertex of an entity carries into the raster.
-enum Shading {
+pub(crate) enum Shading {
     /// Lit colours per vertex.
     PerVertex(Vec<(DVec4, DVec4)>),
     /// Lighting inputs per vertex.
@@ -139,7 +47,7 @@ fn entity_raster_inputs(
     size: (usize, usize),
 ) -> Option<(Vec<DVec4>, Shading)> {
     if mesh.pretransformed {
-        return Some(pretransformed_inputs(mesh, size));
+        return Some(crate::raster_screen::pretransformed_inputs(mesh, size));
     }
     let per_pixel = scene.states.lighting_mode == LightingMode::PerPixel;
     let clip_from_object = *clip_from_world * world.as_dmat4();
@@ -200,46 +108,6 @@ fn entity_raster_inputs(
         Shading::PerVertex(reference::light_entity(scene, e)?)
     };
     Some((clip, shading))
-}
-
-/// A pre-transformed (XYZRHW) mesh's clip positions in a `size` target (the WGSL's
-/// `pretransformed_clip`, without the half-pixel shift: the raster samples D3D9's integer
-/// centres) and its colours, passed through saturated (D3D9's defaults for absent streams).
-fn pretransformed_inputs(mesh: &Mesh, (w, h): (usize, usize)) -> (Vec<DVec4>, Shading) {
-    let clip = mesh
-        .vertices
-        .iter()
-        .map(|v| {
-            let rhw = f64::from(v.normal.x);
-            let cw = if rhw.abs() >= f64::from(f32::MIN_POSITIVE) {
-                1.0 / rhw
-            } else {
-                1.0
-            };
-            let p = v.position.as_dvec3();
-            let ndc = engine::glam::DVec3::new(
-                p.x * 2.0 / w as f64 - 1.0,
-                1.0 - p.y * 2.0 / h as f64,
-                p.z.clamp(0.0, 1.0),
-            );
-            (ndc * cw).extend(cw)
-        })
-        .collect();
-    let colour = |has: bool, c: engine::glam::Vec4, default: DVec4| match has {
-        true => c.as_dvec4().clamp(DVec4::ZERO, DVec4::ONE),
-        false => default,
-    };
-    let lit = mesh
-        .vertices
-        .iter()
-        .map(|v| {
-            (
-                colour(mesh.has_color1, v.color1, DVec4::ONE),
-                colour(mesh.has_color2, v.color2, DVec4::ZERO),
-            )
-        })
-        .collect();
-    (clip, Shading::PerVertex(lit))
 }
 
 /// [`rasterize`], choosing exact (`true`) or seed sin/cos for the water programs.

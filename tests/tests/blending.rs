@@ -1,7 +1,8 @@
 //! The transparent phase and the draw states beyond Wine's tables: blended entities after
-//! the opaque ones, sorted back to front with `sort_blended`; random blend states against
-//! the f64 raster; scene-file `draw` states and their errors; the alpha-tested foliage
-//! scene.
+//! the opaque ones, sorted back to front with `sort_blended`, batched when adjacent;
+//! order-dependent opaque draws in entity order; random blend states, every 8-bit alpha
+//! test and extreme depth biases against the f64 raster; scene-file `draw` states and their
+//! errors (the alpha-tested foliage scene is in `texture_raster.rs`).
 
 use engine::glam::{Vec3, Vec4};
 use engine::{
@@ -374,4 +375,87 @@ fn consecutive_blended_entities_batch() {
         assert_eq!(r.stats().instances, 50, "sorted {sort}");
         assert_eq!(r.stats().draws, 1, "sorted {sort}: one instanced draw");
     }
+}
+
+/// Two entities of one mesh whose draw states give one pipeline (an own ZWRITEENABLE equal
+/// to the scene's) share a bucket without losing either: both drawn.
+#[test]
+fn equal_pipelines_from_different_draw_states_share_a_bucket() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = base_scene(false);
+    let mesh = quad(Vec4::new(0.9, 0.9, 0.2, 1.0));
+    for (x, d) in [
+        (-1.2, DrawStates::default()),
+        (
+            1.2,
+            DrawStates {
+                z_write_enable: Some(true),
+                ..DrawStates::default()
+            },
+        ),
+    ] {
+        s.world.spawn((
+            mesh.clone(),
+            d,
+            Transform::from_scale_rotation_translation(
+                Vec3::splat(0.8),
+                engine::glam::Quat::IDENTITY,
+                Vec3::new(x, 0.0, 0.0),
+            ),
+        ));
+    }
+    let img = r.render(&s, W, H).unwrap();
+    assert_eq!(r.stats().instances, 2);
+    let diff = rasterize(&s, W as usize, H as usize).compare(&img);
+    assert!(diff.compared > 4000 && diff.max_lsb <= 1, "{diff:?}");
+}
+
+/// Opaque stencil draws keep their entity order with ZENABLE on and batching: INCR (A),
+/// a test for stencil == 1 (T), INCR again with A's states (A'). Grouped, A' would join A
+/// before T and T would see 2. Every RenderOptions combination gives the same picture.
+#[test]
+fn order_dependent_opaque_draws_keep_entity_order() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = base_scene(false);
+    let incr = DrawStates {
+        stencil_enable: true,
+        stencil: engine::StencilFace {
+            pass: engine::StencilOp::Incr,
+            ..Default::default()
+        },
+        color_write_enable: 0,
+        ..DrawStates::default()
+    };
+    let test = DrawStates {
+        stencil_enable: true,
+        stencil_ref: 1,
+        stencil: engine::StencilFace {
+            func: engine::CompareFunc::Equal,
+            ..Default::default()
+        },
+        ..DrawStates::default()
+    };
+    let mesh = quad(Vec4::new(0.2, 0.9, 0.3, 1.0));
+    let near = |z: f32| {
+        Transform::from_scale_rotation_translation(
+            Vec3::ONE,
+            engine::glam::Quat::IDENTITY,
+            Vec3::new(0.0, 0.0, z),
+        )
+    };
+    s.world.spawn((mesh.clone(), incr, near(1.0)));
+    s.world.spawn((mesh.clone(), test, near(0.5)));
+    s.world.spawn((mesh.clone(), incr, near(0.0)));
+    let mut images = Vec::new();
+    for options in [
+        engine::RenderOptions::OPTIMISED,
+        engine::RenderOptions::NAIVE,
+    ] {
+        r.options = options;
+        images.push(r.render(&s, W, H).unwrap());
+    }
+    r.options = engine::RenderOptions::default();
+    assert_eq!(images[0], images[1]);
+    let p = images[0].get_pixel(W / 2, H / 2).0;
+    assert!(p[1] > 200, "the test passed with stencil 1: {p:?}");
 }

@@ -6,6 +6,7 @@
 pub mod batch;
 pub mod bindings;
 pub mod extract;
+pub mod extracted_draw;
 mod interners;
 pub mod prepare;
 pub mod prepared;

@@ -70,6 +70,32 @@ impl DrawKey {
         }
     }
 
+    /// This key without its per-draw dynamic values (the stencil reference and the blend
+    /// constant, which draws set): what the pipeline itself depends on.
+    pub fn without_dynamic(mut self) -> Self {
+        if let Some(s) = self.stencil.as_mut() {
+            s.reference = 0;
+        }
+        self.blend_constant = [0; 4];
+        self
+    }
+
+    /// Whether the result of its draws depends on their order among opaque draws:
+    /// stencil, no depth writes or partial colour writes (`z_write`: the draw's effective
+    /// ZWRITEENABLE).
+    pub fn order_dependent(&self, z_write: bool) -> bool {
+        self.stencil.is_some() || !z_write || self.write_mask != 0xf
+    }
+
+    /// The key of the same draw in a mirrored view: its faces swap, so the two-sided
+    /// stencil's front and back states do too.
+    pub fn mirrored(mut self) -> Self {
+        if let Some(s) = self.stencil.as_mut() {
+            std::mem::swap(&mut s.front, &mut s.back);
+        }
+        self
+    }
+
     /// Whether blending is on (the draw belongs to the transparent phase).
     pub fn blended(&self) -> bool {
         self.blend.is_some()

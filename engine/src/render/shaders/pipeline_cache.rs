@@ -103,9 +103,12 @@ impl PipelineCache {
             return Ok(p.pipeline.clone());
         }
         let module_hash = self.module(device, programs, key.program, key.variant)?;
+        // one pipeline whatever the per-draw dynamic values (stencil reference, blend
+        // constant): draws set them
         let shared = PipelineKey {
             program: module_hash,
             variant: Variant::default(),
+            draw: key.draw.without_dynamic(),
             ..key
         };
         let pipeline = match self.shared.get(&shared) {

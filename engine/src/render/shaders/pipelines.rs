@@ -118,7 +118,11 @@ impl PipelineKey {
             .get(id.draw as usize)
             .copied()
             .unwrap_or_default();
-        key.draw = draw.key;
+        key.draw = if frame.mirrored {
+            draw.key.mirrored()
+        } else {
+            draw.key
+        };
         if let Some(cull) = draw.cull_mode {
             key.cull = if frame.mirrored { cull.flipped() } else { cull };
         }

@@ -38,6 +38,8 @@ pub(super) struct Groups {
     groups: FxHashMap<GroupId, u32>,
     /// The pipeline key of each group.
     keys: Vec<PipelineKey>,
+    /// The group of each pipeline key.
+    by_key: FxHashMap<PipelineKey, u32>,
     /// The last lookup: runs of equal groups skip the map.
     last: Option<(GroupId, u32)>,
     /// Packed sources by `has_color1 | has_color2 << 1`, for this frame's states.
@@ -57,6 +59,7 @@ impl Default for Groups {
         Self {
             groups: FxHashMap::default(),
             keys: Vec::new(),
+            by_key: FxHashMap::default(),
             last: None,
             sources: [0; 4],
             features: Features::ALL,
@@ -73,6 +76,7 @@ impl Groups {
     pub fn begin_frame(&mut self, frame: &ExtractedFrame) {
         self.groups.clear();
         self.keys.clear();
+        self.by_key.clear();
         self.last = None;
         self.ranks.clear();
         self.recent = [((0, 0), 0); 4];
@@ -110,7 +114,7 @@ impl Groups {
             }
         }
         let next = self.keys.len() as u32;
-        let keys = &mut self.keys;
+        let (keys, by_key) = (&mut self.keys, &mut self.by_key);
         let features = self.features;
         let group = *self.groups.entry(id).or_insert_with(|| {
             let features = if specialise && program == ShaderProgram::FIXED_FUNCTION {
@@ -123,8 +127,13 @@ impl Groups {
             } else {
                 Features::ALL
             };
-            keys.push(main_key(&id, features.normalized()));
-            next
+            // group ids with equal keys (an entity's own CULLMODE equal to the scene's,
+            // say) are one group: buckets are keyed by pipeline key and mesh
+            let key = main_key(&id, features.normalized());
+            *by_key.entry(key).or_insert_with(|| {
+                keys.push(key);
+                next
+            })
         });
         self.last = Some((id, group));
         (group, sources)

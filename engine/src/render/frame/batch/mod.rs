@@ -209,8 +209,9 @@ impl Batcher {
         self.stage_objects(frame, options, &main_key);
         self.recomputed = self.derived.recomputed;
         self.groups.finish_frame();
-        // With ZENABLE off the entity order is the picture: merge consecutive runs only.
-        let grouped = options.batching && frame.states.z_enable;
+        // With ZENABLE off (or an order-dependent opaque draw) the entity order is the
+        // picture: merge consecutive runs only.
+        let grouped = grouped_order(frame, options);
         self.buckets
             .order(&mut self.order, &self.staged, &self.groups, grouped);
         let keys = self.groups.keys();
@@ -238,7 +239,7 @@ impl Batcher {
         main_key: &groups::MainKey,
     ) {
         let planes = cull::frustum_planes_of(frame);
-        let grouped = options.batching && frame.states.z_enable;
+        let grouped = grouped_order(frame, options);
         for (index, object) in frame.objects.iter().enumerate() {
             let mesh = &frame.meshes[object.mesh as usize];
             let (derived, computed_instance_from) = self.derived.get(frame, object, mesh);
@@ -312,6 +313,18 @@ impl Batcher {
             });
         }
     }
+}
+
+/// Whether the opaque phase may be drawn grouped by pipeline and mesh: batching on,
+/// ZENABLE on, and no opaque draw whose result depends on its order (stencil, no depth
+/// writes, partial colour writes: `DrawKey::order_dependent`); else entity order.
+fn grouped_order(frame: &ExtractedFrame, options: RenderOptions) -> bool {
+    let dependent = frame.draws.iter().any(|d| {
+        !d.key.blended()
+            && d.key
+                .order_dependent(d.z_write.unwrap_or(frame.states.z_write))
+    });
+    options.batching && frame.states.z_enable && !dependent
 }
 
 /// The sort key of a blended object (entity number `index`, its bounding sphere's centre at
