@@ -3,14 +3,18 @@
 //! Wine's tests pin them:
 //! - `rcp`: 1 / x, with rcp(0) = FLT_MAX and rcp(1) = 1 exactly (no absolute value).
 //! - `rsq`: 1 / sqrt(|x|), rsq(0) = FLT_MAX, rsq(1) = 1.
-//! - `log`: log2 |x|, log(0) = -FLT_MAX. `logp`: (floor(log2 |x|), |x| / 2^floor, log2 |x|, 1).
+//! - `log`: log2 |x|, log(0) = -FLT_MAX. `logp`: the same, replicated (the DirectX 9
+//!   documentation, wined3d, DXVK and MojoShader; the DirectX 8.1 pages described a
+//!   four-part result no implementation follows).
 //! - `exp`: 2^x. `expp`: (2^floor(x), x - floor(x), 2^x, 1). The partial-precision forms
 //!   are exact here; D3D9 promises about 10 bits for their z.
-//! - `lit`: (1, max(x, 0), x > 0 ? max(y, 0)^p : 0, 1), the power `p = w` clamped to
-//!   [-128, 128] (D3D9's pseudo-code; 127.9961 is the largest 8.8 fixed-point value some
-//!   hardware keeps: the clamp to 128 is the documented one).
+//! - `lit`: (1, max(x, 0), x > 0 && y > 0 ? y^p : 0, 1), the power `p = w` clamped to
+//!   [-127.9961, 127.9961]: the bound of the DirectX 9 reference pseudo-code (DXVK and
+//!   MojoShader use it; wined3d clamps to 128): 127.9961 = 128 - 1/256, the largest 8.8
+//!   fixed-point value, what the hardware of the time kept of the power.
 //! - `dst`: (1, a.y b.y, a.z, b.w). `frc`: x - floor(x) (in [0, 1) also for negatives).
-//! - `mov a0.x, s`: floor(s.x) (Wine's `test_mova`; the documentation says round).
+//! - `mov a0.x, s`: floor(s.x) (Wine's `test_mova`, wined3d and DXVK; the documentation
+//!   says round to nearest, which only vs_2_0's `mova` does).
 //! - A constant read through a0 outside c0..c95 reads 0 (D3D9 leaves it undefined).
 //! - Constants are never clamped; `oD0` / `oD1` are saturated when the program ends;
 //!   unwritten `oD0` reads white, `oD1` black, `oFog` 0 (fully fogged).
@@ -156,11 +160,14 @@ pub fn log(x: f64) -> f64 {
     }
 }
 
+/// lit's power bound: 128 - 1/256 (the DirectX 9 pseudo-code's 127.9961).
+pub const LIT_POWER_MAX: f64 = 128.0 - 1.0 / 256.0;
+
 /// `lit` of (N.L, N.H, -, power).
 pub fn lit(s: [f64; 4]) -> [f64; 4] {
-    let power = s[3].clamp(-128.0, 128.0);
-    let specular = if s[0] > 0.0 {
-        s[1].max(0.0).powf(power)
+    let power = s[3].clamp(-LIT_POWER_MAX, LIT_POWER_MAX);
+    let specular = if s[0] > 0.0 && s[1] > 0.0 {
+        s[1].powf(power)
     } else {
         0.0
     };
@@ -199,20 +206,11 @@ fn execute(st: &State<'_>, op: Op, src: &[Src]) -> [f64; 4] {
         Op::Rcp => splat(rcp(s(0)[0])),
         Op::Rsq => splat(rsq(s(0)[0])),
         Op::Exp => splat(s(0)[0].exp2()),
-        Op::Log => splat(log(s(0)[0])),
         Op::Expp => {
             let x = s(0)[0];
             [x.floor().exp2(), x - x.floor(), x.exp2(), 1.0]
         }
-        Op::Logp => {
-            let a = s(0)[0].abs();
-            if a == 0.0 {
-                [-FLT_MAX, 1.0, -FLT_MAX, 1.0]
-            } else {
-                let e = a.log2().floor();
-                [e, a / e.exp2(), a.log2(), 1.0]
-            }
-        }
+        Op::Log | Op::Logp => splat(log(s(0)[0])),
         Op::M3x2 => matrix(st, s(0), &src[1], 2, 3),
         Op::M3x3 => matrix(st, s(0), &src[1], 3, 3),
         Op::M3x4 => matrix(st, s(0), &src[1], 4, 3),

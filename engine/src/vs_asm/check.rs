@@ -111,8 +111,10 @@ fn check_dst(info: &OpInfo, d: &Dst) -> Result<(), String> {
     if matches!(d.file, RegFile::Fog | RegFile::PointSize) && d.mask != 1 {
         return Err("oFog and oPts are scalars: write .x".into());
     }
-    if info.op == Op::Frc && d.mask & !0b0011 != 0 {
-        return Err("vs_1_1's frc writes x and y only (.x, .y or .xy)".into());
+    if info.op == Op::Frc && !matches!(d.mask, 0b0010 | 0b0011) {
+        return Err(
+            "vs_1_1's frc writes .y or .xy (the documented masks; .x is not allowed)".into(),
+        );
     }
     Ok(())
 }

@@ -18,13 +18,14 @@ pub enum Op {
     Exp,
     /// `expp d, a.s`: (2^floor(a), frac(a), 2^a to about 10 bits, 1).
     Expp,
-    /// `frc d, a`: a - floor(a) (a macro of 3 slots; vs_1_1 writes x and y only).
+    /// `frc d, a`: a - floor(a) (a macro of 3 slots; vs_1_1's write masks are .y and .xy).
     Frc,
-    /// `lit d, a`: (1, max(a.x, 0), a.x > 0 ? max(a.y, 0)^a.w : 0, 1), the power clamped.
+    /// `lit d, a`: (1, max(a.x, 0), a.x > 0 && a.y > 0 ? a.y^a.w : 0, 1), the power clamped
+    /// to +-127.9961.
     Lit,
     /// `log d, a.s`: full-precision log2 |a| (log 0 = -FLT_MAX).
     Log,
-    /// `logp d, a.s`: (exponent of |a|, mantissa in [1, 2), log2 |a| to about 10 bits, 1).
+    /// `logp d, a.s`: log2 |a| replicated (partial precision: about 10 bits promised).
     Logp,
     /// `m3x2 d, a, c#`: two dp3 with c#, c#+1.
     M3x2,

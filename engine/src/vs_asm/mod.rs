@@ -146,3 +146,6 @@ pub fn assemble(text: &str, file: &str) -> Result<VertexProgram, AsmError> {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod wine_tests;

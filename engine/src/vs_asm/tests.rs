@@ -55,7 +55,7 @@ fn every_rule_is_an_error_naming_line_column_token_and_rule() {
             "relative addressing",
         ),
         ("vs_1_1\nvs_1_1", 2, 1, "vs_1_1", "second version"),
-        ("vs_1_1\n  frc r0.z, c0", 2, 3, "frc", "x and y only"),
+        ("vs_1_1\n  frc r0.x, c0", 2, 3, "frc", ".y or .xy"),
     ] {
         let e = err(text);
         assert_eq!((e.line, e.column), (line, column), "{text}: {e}");
@@ -139,11 +139,11 @@ fn the_interpreter_keeps_d3d9s_special_cases() {
     );
     assert_eq!(
         out.tex[3],
-        [1.0, 0.5, 0.5f64.powf(128.0), 1.0],
-        "lit clamps the power"
+        [1.0, 0.5, 0.5f64.powf(vs_interp::LIT_POWER_MAX), 1.0],
+        "lit clamps the power to 127.9961"
     );
     assert_eq!(out.tex[4], [4.0, 0.5, 2.5f64.exp2(), 1.0], "expp");
-    assert_eq!(out.tex[5], [2.0, 1.5, 6.0f64.log2(), 1.0], "logp");
+    assert_eq!(out.tex[5], [6.0f64.log2(); 4], "logp: log2 |x| replicated");
     assert_eq!(out.tex[6], [1.0, 6.0, 4.0, 0.25], "dst");
     assert_eq!(out.color[0], [1.0, 0.0, 0.5, 1.0], "oD0 saturated");
     assert_eq!(out.tex[7], [0.0; 4], "c[6 + 95] is past c95: zeros");
