@@ -80,6 +80,21 @@ impl ProgramLibrary {
         self.register(name, ProgramKind::Raw, wgsl)
     }
 
+    /// Registers vs_1_1 assembly `text` (named `name` in errors) as an unlit program: its
+    /// oPos and oD0 draw (`vs_asm::wgsl`), with the host's `constants` (the program's `def`s
+    /// over them) and the engine's `bindings` over those.
+    pub fn register_vertex_assembly(
+        &mut self,
+        name: &str,
+        text: &str,
+        constants: &[[f32; 4]; crate::vs_asm::isa::CONSTANTS as usize],
+        bindings: crate::vs_asm::wgsl::VsBindings,
+    ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
+        let program = crate::vs_asm::assemble(text, name)?;
+        let wgsl = crate::vs_asm::wgsl::translate(&program, constants, bindings);
+        Ok(self.register(name, ProgramKind::Unlit, &wgsl)?)
+    }
+
     /// Registers a program body of `kind` (a lit or unlit body gets the engine's entry
     /// points) after validating every variant with naga.
     pub fn register(

@@ -13,6 +13,7 @@ mod check;
 pub mod isa;
 mod parse;
 pub mod program;
+pub mod wgsl;
 
 pub use program::{Decl, Dst, Instr, RegFile, Src, Usage, Version, VertexProgram};
 
@@ -32,6 +33,17 @@ pub struct AsmError {
     pub token: String,
     /// The rule it breaks.
     pub rule: String,
+}
+
+/// A vertex-assembly program the library refuses: its text, or (an engine bug) its WGSL.
+#[derive(Debug, thiserror::Error)]
+pub enum VsProgramError {
+    /// The text breaks a rule.
+    #[error(transparent)]
+    Assembly(#[from] AsmError),
+    /// The translation failed naga validation.
+    #[error(transparent)]
+    Shader(#[from] crate::error::ShaderError),
 }
 
 /// Most bytes of program text read (a vs_1_1 program of 128 slots is a few kilobytes).

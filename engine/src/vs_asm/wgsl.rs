@@ -1,0 +1,281 @@
+//! vs_1_1 to WGSL: a [`VertexProgram`] as the body of an unlit program
+//! (`ProgramKind::Unlit`: `unlit_vertex(input)` gives oPos, oD0 and, for the probe, oD1),
+//! instruction for instruction, with D3D9's special cases as `reference::vs_interp` has
+//! them (the f64 mirror the GPU is held to).
+//!
+//! Registers: `r#` are a private array (zero at the start: reading one before a write is
+//! refused by the checker anyway); `v#` come from the mesh by their `dcl_` usage
+//! (position `(x, y, z, 1)`, normal `(x, y, z, 1)`, color0 / color1 the diffuse and
+//! specular streams with D3D9's white / black defaults, texcoord0 `(u, v, 0, 1)`; other
+//! usages read D3D9's default `(0, 0, 0, 1)`); the DirectX 8 form binds the fixed-function
+//! FVF order (v0 position, v3 normal, v5 diffuse, v6 specular, v7 texcoord0). `c#` are the
+//! host's constants with the program's `def`s over them, baked into the module, and the
+//! engine's [`VsBindings`] over those. Not yet driven: oD1 beyond the probe, oT#, oFog,
+//! oPts (the pixel stage of an unlit program is its colour).
+
+use std::fmt::Write;
+
+use super::isa::{self, Op};
+use super::program::{RegFile, Src, Usage, Version, VertexProgram};
+
+/// Values the engine writes into constant registers (over `def` and the host's values).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct VsBindings {
+    /// `c[n..n+4]`: the transposed world-view-projection matrix (the DirectX SDK
+    /// convention: `m4x4 oPos, v0, c[n]` gives the clip position).
+    pub world_view_projection: Option<u16>,
+    /// `c[n].x`: the scene time in seconds (y, z, w keep their constant values).
+    pub time: Option<u16>,
+}
+
+/// The WGSL body of `program` with host constants `constants` and `bindings`.
+pub fn translate(
+    program: &VertexProgram,
+    constants: &[[f32; 4]; isa::CONSTANTS as usize],
+    bindings: VsBindings,
+) -> String {
+    let mut c = *constants;
+    for &(i, v) in &program.defs {
+        c[i as usize] = v;
+    }
+    let mut out = String::new();
+    out.push_str("// vs_1_1, translated (vs_asm/wgsl.rs)\n");
+    out.push_str(&constant_table(&c));
+    out.push_str(&constant_reader(bindings));
+    out.push_str(HELPERS);
+    out.push_str("fn unlit_vertex(input: VertexInput) -> UnlitVertex {\n");
+    out.push_str("    let inst = instances[input.instance];\n");
+    out.push_str("    let wvp = frame.clip_from_world * inst.world_from_object;\n");
+    out.push_str("    var r: array<vec4<f32>, 12>;\n    var a0 = 0;\n");
+    out.push_str("    var opos = vec4<f32>(0.0);\n    var od0 = vec4<f32>(1.0);\n");
+    out.push_str("    var od1 = vec4<f32>(0.0);\n    var ot: array<vec4<f32>, 8>;\n");
+    out.push_str("    var ofog = 0.0;\n    var opts = 1.0;\n");
+    for k in 0..isa::INPUTS {
+        if let Some(expr) = input_expr(program, k) {
+            let _ = writeln!(out, "    let v{k} = {expr};");
+        }
+    }
+    for instr in &program.instrs {
+        let Some(d) = instr.dst else { continue };
+        let value = op_expr(instr.op, &instr.src);
+        let _ = writeln!(out, "    // line {}", instr.line);
+        let _ = writeln!(out, "    {{\n        let t = {value};");
+        let _ = writeln!(
+            out,
+            "        {}\n    }}",
+            write_stmt(d.file, d.index, d.mask)
+        );
+    }
+    out.push_str("    return UnlitVertex(opos, od0, od1);\n}\n");
+    out
+}
+
+fn constant_table(c: &[[f32; 4]; isa::CONSTANTS as usize]) -> String {
+    let rows: Vec<String> = c
+        .iter()
+        .map(|v| {
+            let [x, y, z, w] = v.map(|f| format!("{f:?}f"));
+            format!("vec4<f32>({x}, {y}, {z}, {w})")
+        })
+        .collect();
+    format!(
+        "var<private> VSASM_C: array<vec4<f32>, 96> = array<vec4<f32>, 96>(\n    {}\n);\n",
+        rows.join(",\n    ")
+    )
+}
+
+fn constant_reader(b: VsBindings) -> String {
+    let mut s = String::from("fn vsasm_c(i: i32, wvp: mat4x4<f32>) -> vec4<f32> {\n");
+    s.push_str("    if (i < 0 || i >= 96) {\n        return vec4<f32>(0.0);\n    }\n");
+    if let Some(n) = b.world_view_projection {
+        let _ = writeln!(
+            s,
+            "    if (i >= {n} && i < {}) {{\n        let k = i - {n};\n        \
+             return vec4<f32>(wvp[0][k], wvp[1][k], wvp[2][k], wvp[3][k]);\n    }}",
+            n + 4
+        );
+    }
+    if let Some(n) = b.time {
+        let _ = writeln!(
+            s,
+            "    if (i == {n}) {{\n        return vec4<f32>(frame.time, VSASM_C[{n}].yzw);\n    }}"
+        );
+    }
+    s.push_str("    return VSASM_C[i];\n}\n");
+    s
+}
+
+/// D3D9's special cases (reference/vs_interp.rs's `rcp`, `rsq`, `log`, `lit`).
+const HELPERS: &str = "
+fn vsasm_rcp(x: f32) -> f32 {
+    if (x == 1.0) { return 1.0; }
+    if (x == 0.0) { return FLT_MAX; }
+    return 1.0 / x;
+}
+fn vsasm_rsq(x: f32) -> f32 {
+    let a = abs(x);
+    if (a == 1.0) { return 1.0; }
+    if (a == 0.0) { return FLT_MAX; }
+    return inverseSqrt(a);
+}
+fn vsasm_log(x: f32) -> f32 {
+    let a = abs(x);
+    if (a == 0.0) { return -FLT_MAX; }
+    return log2(a);
+}
+fn vsasm_lit(s: vec4<f32>) -> vec4<f32> {
+    let p = clamp(s.w, -127.99609375, 127.99609375);
+    var z = 0.0;
+    if (s.x > 0.0 && s.y > 0.0) { z = pow(s.y, p); }
+    return vec4<f32>(1.0, max(s.x, 0.0), z, 1.0);
+}
+fn vsasm_expp(x: f32) -> vec4<f32> {
+    let f = floor(x);
+    return vec4<f32>(exp2(f), x - f, exp2(x), 1.0);
+}
+";
+
+/// The WGSL of input register `v{k}`, `None` when the program declares no such input.
+fn input_expr(program: &VertexProgram, k: u16) -> Option<String> {
+    let usage = match program.version {
+        Version::Vs11 => program
+            .decls
+            .iter()
+            .find(|d| d.register == k)
+            .map(|d| (d.usage, d.usage_index))?,
+        Version::Dx8 => match k {
+            0 => (Usage::Position, 0),
+            3 => (Usage::Normal, 0),
+            5 => (Usage::Color, 0),
+            6 => (Usage::Color, 1),
+            7 => (Usage::Texcoord, 0),
+            _ => return Some("vec4<f32>(0.0, 0.0, 0.0, 1.0)".into()),
+        },
+    };
+    Some(
+        match usage {
+            (Usage::Position, 0) => "vec4<f32>(input.position, 1.0)",
+            (Usage::Normal, 0) => "vec4<f32>(input.normal, 1.0)",
+            (Usage::Color, 0) => "vertex_color1(input)",
+            (Usage::Color, 1) => "vertex_color2(input)",
+            (Usage::Texcoord, 0) => "vec4<f32>(input.texcoord, 0.0, 1.0)",
+            _ => "vec4<f32>(0.0, 0.0, 0.0, 1.0)",
+        }
+        .into(),
+    )
+}
+
+fn src_expr(s: &Src) -> String {
+    let base = match s.file {
+        RegFile::Temp => format!("r[{}]", s.index),
+        RegFile::Input => format!("v{}", s.index),
+        RegFile::Const if s.relative => format!("vsasm_c(a0 + {}, wvp)", s.index),
+        RegFile::Const => format!("vsasm_c({}, wvp)", s.index),
+        _ => "vec4<f32>(0.0)".into(),
+    };
+    let sw: String = s
+        .swizzle
+        .iter()
+        .map(|&k| ['x', 'y', 'z', 'w'][k as usize])
+        .collect();
+    let e = format!("{base}.{sw}");
+    if s.negate {
+        format!("(-{e})")
+    } else {
+        e
+    }
+}
+
+/// Row `row` of a matrix operand (the next constant registers).
+fn row_expr(m: &Src, row: u16) -> String {
+    src_expr(&Src {
+        index: m.index + row,
+        ..*m
+    })
+}
+
+fn op_expr(op: Op, src: &[Src]) -> String {
+    let s = |i: usize| src_expr(&src[i]);
+    let splat = |e: String| format!("vec4<f32>({e})");
+    let matrix = |rows: u16, three: bool| {
+        let comps: Vec<String> = (0..4)
+            .map(|k| {
+                if k >= rows {
+                    return "0.0".to_string();
+                }
+                let (a, b) = (s(0), row_expr(&src[1], k));
+                if three {
+                    format!("dot(({a}).xyz, ({b}).xyz)")
+                } else {
+                    format!("dot({a}, {b})")
+                }
+            })
+            .collect();
+        format!("vec4<f32>({})", comps.join(", "))
+    };
+    match op {
+        Op::Add => format!("{} + {}", s(0), s(1)),
+        Op::Sub => format!("{} - {}", s(0), s(1)),
+        Op::Mul => format!("{} * {}", s(0), s(1)),
+        Op::Mad => format!("{} * {} + {}", s(0), s(1), s(2)),
+        Op::Min => format!("min({}, {})", s(0), s(1)),
+        Op::Max => format!("max({}, {})", s(0), s(1)),
+        Op::Sge => format!(
+            "select(vec4<f32>(0.0), vec4<f32>(1.0), {} >= {})",
+            s(0),
+            s(1)
+        ),
+        Op::Slt => format!(
+            "select(vec4<f32>(0.0), vec4<f32>(1.0), {} < {})",
+            s(0),
+            s(1)
+        ),
+        Op::Mov => s(0),
+        Op::Dp3 => splat(format!("dot(({}).xyz, ({}).xyz)", s(0), s(1))),
+        Op::Dp4 => splat(format!("dot({}, {})", s(0), s(1))),
+        Op::Dst => format!(
+            "vec4<f32>(1.0, ({a}).y * ({b}).y, ({a}).z, ({b}).w)",
+            a = s(0),
+            b = s(1)
+        ),
+        Op::Frc => format!("{a} - floor({a})", a = s(0)),
+        Op::Lit => format!("vsasm_lit({})", s(0)),
+        Op::Rcp => splat(format!("vsasm_rcp(({}).x)", s(0))),
+        Op::Rsq => splat(format!("vsasm_rsq(({}).x)", s(0))),
+        Op::Exp => splat(format!("exp2(({}).x)", s(0))),
+        Op::Log | Op::Logp => splat(format!("vsasm_log(({}).x)", s(0))),
+        Op::Expp => format!("vsasm_expp(({}).x)", s(0)),
+        Op::M3x2 => matrix(2, true),
+        Op::M3x3 => matrix(3, true),
+        Op::M3x4 => matrix(4, true),
+        Op::M4x3 => matrix(3, false),
+        Op::M4x4 => matrix(4, false),
+        Op::Nop => "vec4<f32>(0.0)".into(),
+    }
+}
+
+/// The statement writing `t`'s components `mask` into a register.
+fn write_stmt(file: RegFile, index: u16, mask: u8) -> String {
+    let target = match file {
+        RegFile::Temp => format!("r[{index}]"),
+        RegFile::Pos => "opos".into(),
+        RegFile::Color if index == 0 => "od0".into(),
+        RegFile::Color => "od1".into(),
+        RegFile::Tex => format!("ot[{index}]"),
+        RegFile::Fog => return "ofog = t.x;".into(),
+        RegFile::PointSize => return "opts = t.x;".into(),
+        RegFile::Addr => return "a0 = i32(clamp(floor(t.x), -1e9, 1e9));".into(),
+        RegFile::Input | RegFile::Const => return String::new(),
+    };
+    let comps: Vec<String> = (0..4)
+        .map(|k| {
+            let c = ['x', 'y', 'z', 'w'][k];
+            if mask & (1 << k) != 0 {
+                format!("t.{c}")
+            } else {
+                format!("{target}.{c}")
+            }
+        })
+        .collect();
+    format!("{target} = vec4<f32>({});", comps.join(", "))
+}
