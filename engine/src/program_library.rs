@@ -65,6 +65,7 @@ impl ProgramLibrary {
                     name: (*name).into(),
                     wgsl: (*wgsl).into(),
                     kind: *kind,
+                    vertex_asm: None,
                 };
                 let hash = SourceHash::of_program(&source);
                 (source, hash)
@@ -92,7 +93,17 @@ impl ProgramLibrary {
     ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
         let program = crate::vs_asm::assemble(text, name)?;
         let wgsl = crate::vs_asm::wgsl::translate(&program, constants, bindings);
-        Ok(self.register(name, ProgramKind::Unlit, &wgsl)?)
+        let asm = crate::vs_asm::VsAsm {
+            program,
+            constants: *constants,
+            bindings,
+        };
+        Ok(self.register_source(ProgramSource {
+            name: name.into(),
+            wgsl,
+            kind: ProgramKind::Unlit,
+            vertex_asm: Some(std::sync::Arc::new(asm)),
+        })?)
     }
 
     /// Registers a program body of `kind` (a lit or unlit body gets the engine's entry
@@ -103,11 +114,16 @@ impl ProgramLibrary {
         kind: ProgramKind,
         wgsl: &str,
     ) -> Result<ShaderProgram, ShaderError> {
-        let source = ProgramSource {
+        self.register_source(ProgramSource {
             name: name.into(),
             wgsl: wgsl.into(),
             kind,
-        };
+            vertex_asm: None,
+        })
+    }
+
+    /// Registers `source` after validating every variant with naga.
+    fn register_source(&mut self, source: ProgramSource) -> Result<ShaderProgram, ShaderError> {
         shaders::validate_program(&source)?;
         let id = ProgramId(self.programs.len() as u32);
         let hash = SourceHash::of_program(&source);

@@ -57,4 +57,7 @@ pub struct ProgramSource {
     pub wgsl: String,
     /// What the body provides.
     pub kind: ProgramKind,
+    /// The vs_1_1 program it was translated from (`ProgramLibrary::register_vertex_assembly`),
+    /// for the f64 interpreter (`reference::vs_interp`).
+    pub vertex_asm: Option<std::sync::Arc<crate::vs_asm::VsAsm>>,
 }

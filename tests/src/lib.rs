@@ -3,6 +3,7 @@
 pub mod bench_scenes;
 pub mod plot;
 pub mod raster;
+mod raster_asm;
 pub mod raster_blend;
 pub mod raster_fog;
 mod raster_image;

@@ -57,6 +57,18 @@ fn entity_raster_inputs(
         .map(|p| *p)
         .unwrap_or_default();
     let t = scene.time.seconds;
+    if let Some(asm) = scene
+        .programs
+        .get(program.0)
+        .and_then(|s| s.vertex_asm.clone())
+    {
+        return Some(crate::raster_asm::asm_inputs(
+            scene,
+            &asm,
+            mesh,
+            &clip_from_object,
+        ));
+    }
     if program == ShaderProgram::RIPPLE {
         let (clip, lit) = mesh
             .vertices

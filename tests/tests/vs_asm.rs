@@ -1,6 +1,6 @@
 //! vs_1_1 assembly on the GPU (`ProgramLibrary::register_vertex_assembly`): the seed's
 //! Ripple.vsh from its own text (`assets/shaders/ripple.vsh`) against the built-in ripple
-//! program, and Wine's vs_1_1 conformance shaders (`test_mova`, `test_constant_clamp_vs`,
+//! program and against the f64 raster driving the interpreter, and Wine's vs_1_1 conformance shaders (`test_mova`, `test_constant_clamp_vs`,
 //! `test_compare_instructions`) at Wine's pixels and tolerances. The same shaders run on
 //! the f64 interpreter in `engine/src/vs_asm/wine_tests.rs`.
 
@@ -54,6 +54,12 @@ fn ripple_vsh_from_its_text_draws_what_the_ripple_program_draws() {
         let img = r.render(&asm, 320, 240).unwrap();
         let worst = scene_tests::max_lsb_diff(&img, &reference, 3);
         assert!(worst <= 1, "t = {t}: {worst} LSB from the built-in program");
+        // and the f64 raster driving the interpreter over the same text
+        let diff = scene_tests::raster::rasterize(&asm, 320, 240).compare(&img);
+        assert!(
+            diff.compared > 20_000 && diff.max_lsb <= 1,
+            "t = {t}: against the interpreter: {diff:?}"
+        );
     }
 }
 

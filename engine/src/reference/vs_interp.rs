@@ -227,14 +227,31 @@ pub fn run(
     v: &[[f64; 4]; isa::INPUTS as usize],
     c: &[[f64; 4]; isa::CONSTANTS as usize],
 ) -> VsOutputs {
+    run_with_constants(program, v, &with_defs(program, c))
+}
+
+/// The host's constants `c` with the program's `def`s over them.
+pub fn with_defs(
+    program: &VertexProgram,
+    c: &[[f64; 4]; isa::CONSTANTS as usize],
+) -> [[f64; 4]; isa::CONSTANTS as usize] {
     let mut constants = *c;
     for &(i, d) in &program.defs {
         constants[i as usize] = d.map(f64::from);
     }
+    constants
+}
+
+/// Runs `program` with the final constant table `constants` (defs and bindings applied).
+pub fn run_with_constants(
+    program: &VertexProgram,
+    v: &[[f64; 4]; isa::INPUTS as usize],
+    constants: &[[f64; 4]; isa::CONSTANTS as usize],
+) -> VsOutputs {
     let mut st = State {
         r: [[0.0; 4]; isa::TEMPS as usize],
         v,
-        c: &constants,
+        c: constants,
         a0: 0,
         out: VsOutputs {
             pos: [0.0; 4],

@@ -276,7 +276,7 @@ impl Default for TransformFile {
 }
 
 /// Built-in programs by name, or a WGSL file relative to the scene file.
-#[derive(Debug, Deserialize, Default, Clone, PartialEq, Eq)]
+#[derive(Debug, Deserialize, Default, Clone, PartialEq)]
 pub enum ProgramFile {
     /// D3D9 fixed-function lighting.
     #[default]
@@ -295,6 +295,21 @@ pub enum ProgramFile {
     LitWgsl(String),
     /// A custom unlit WGSL body (`ProgramKind::Unlit`: defines `unlit_vertex`).
     UnlitWgsl(String),
+    /// vs_1_1 assembly (`engine::vs_asm`; oPos and oD0 draw).
+    Asm {
+        /// The `.vsh` file, relative to the scene file.
+        vs: String,
+        /// Host constants `(register, (x, y, z, w))`, as SetVertexShaderConstantF (the
+        /// program's `def`s override them).
+        #[serde(default)]
+        constants: Vec<(u16, [f32; 4])>,
+        /// Bind the transposed world-view-projection to c[n..n+4].
+        #[serde(default)]
+        bind_world_view_projection: Option<u16>,
+        /// Bind the scene time (seconds) to c[n].x.
+        #[serde(default)]
+        bind_time: Option<u16>,
+    },
 }
 
 /// A drawn object.

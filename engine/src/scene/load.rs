@@ -283,7 +283,63 @@ fn build_program(
                 .register(&path.display().to_string(), kind, &wgsl)
                 .map_err(|e| err(e.to_string()))?
         }
+        ProgramFile::Asm {
+            vs,
+            constants,
+            bind_world_view_projection,
+            bind_time,
+        } => build_asm(
+            scene,
+            (vs, constants),
+            (*bind_world_view_projection, *bind_time),
+            i,
+            ctx,
+        )?,
     })
+}
+
+/// An `Asm` program: the `.vsh` file read (capped), its constants checked, registered.
+fn build_asm(
+    scene: &mut Scene,
+    (vs, constants): (&str, &[(u16, [f32; 4])]),
+    (wvp, time): (Option<u16>, Option<u16>),
+    i: usize,
+    ctx: &Ctx,
+) -> Result<ShaderProgram, SceneError> {
+    let err = |message: String| {
+        let path = [
+            Step::Field("objects"),
+            Step::Index(i),
+            Step::Field("program"),
+        ];
+        ctx.error_at(&path, format!("objects[{i}].program"), message)
+    };
+    let mut c = [[0.0f32; 4]; crate::vs_asm::isa::CONSTANTS as usize];
+    for &(n, v) in constants {
+        if n >= crate::vs_asm::isa::CONSTANTS || !v.iter().all(|x| x.is_finite()) {
+            return Err(err(format!(
+                "constant c{n}: registers are c0..=c95 and values finite"
+            )));
+        }
+        c[n as usize] = v;
+    }
+    if wvp.is_some_and(|n| n + 4 > crate::vs_asm::isa::CONSTANTS)
+        || time.is_some_and(|n| n >= crate::vs_asm::isa::CONSTANTS)
+    {
+        return Err(err("a binding names registers past c95".into()));
+    }
+    let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
+    let path = base.join(vs);
+    let text = read_text(&path, crate::vs_asm::MAX_TEXT as u64, "vs_1_1 program")
+        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
+    let bindings = crate::vs_asm::wgsl::VsBindings {
+        world_view_projection: wvp,
+        time,
+    };
+    scene
+        .programs
+        .register_vertex_assembly(&path.display().to_string(), &text, &c, bindings)
+        .map_err(|e| err(e.to_string()))
 }
 
 fn build_transform(transform: &TransformFile) -> Transform {

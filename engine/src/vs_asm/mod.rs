@@ -35,6 +35,18 @@ pub struct AsmError {
     pub rule: String,
 }
 
+/// A registered vs_1_1 program as the f64 interpreter runs it: the program, the host's
+/// constants and the engine's bindings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VsAsm {
+    /// The assembled program.
+    pub program: VertexProgram,
+    /// The host's constants (before the program's `def`s).
+    pub constants: [[f32; 4]; isa::CONSTANTS as usize],
+    /// The engine's bindings.
+    pub bindings: wgsl::VsBindings,
+}
+
 /// A vertex-assembly program the library refuses: its text, or (an engine bug) its WGSL.
 #[derive(Debug, thiserror::Error)]
 pub enum VsProgramError {

@@ -1,0 +1,74 @@
+//! vs_1_1 programs in the f64 raster: each vertex run through the f64 interpreter
+//! (`engine::reference::vs_interp`) with the inputs, constants and bindings the WGSL
+//! translation (`engine::vs_asm::wgsl`) gives it.
+
+use engine::glam::{DMat4, DVec4};
+use engine::reference::vs_interp;
+use engine::vs_asm::{Usage, Version, VsAsm};
+use engine::{Mesh, Scene};
+
+use crate::raster::Shading;
+
+/// The value of input `v{k}` for vertex `i` of `mesh` (wgsl.rs's `input_expr`).
+fn input(asm: &VsAsm, mesh: &Mesh, i: usize, k: u16) -> [f64; 4] {
+    let p = &asm.program;
+    let usage = match p.version {
+        Version::Vs11 => p
+            .decls
+            .iter()
+            .find(|d| d.register == k)
+            .map(|d| (d.usage, d.usage_index)),
+        Version::Dx8 => match k {
+            0 => Some((Usage::Position, 0)),
+            3 => Some((Usage::Normal, 0)),
+            5 => Some((Usage::Color, 0)),
+            6 => Some((Usage::Color, 1)),
+            7 => Some((Usage::Texcoord, 0)),
+            _ => None,
+        },
+    };
+    let v = &mesh.vertices[i];
+    let w1 = |a: [f32; 3]| [a[0], a[1], a[2], 1.0].map(f64::from);
+    match usage {
+        Some((Usage::Position, 0)) => w1(v.position.to_array()),
+        Some((Usage::Normal, 0)) => w1(v.normal.to_array()),
+        Some((Usage::Color, 0)) if mesh.has_color1 => v.color1.as_dvec4().to_array(),
+        Some((Usage::Color, 0)) => [1.0; 4],
+        Some((Usage::Color, 1)) if mesh.has_color2 => v.color2.as_dvec4().to_array(),
+        Some((Usage::Color, 1)) => [0.0; 4],
+        Some((Usage::Texcoord, 0)) => [v.texcoord.x, v.texcoord.y, 0.0, 1.0].map(f64::from),
+        _ => [0.0, 0.0, 0.0, 1.0],
+    }
+}
+
+/// The clip positions and colours (oD0; no specular) of `mesh` drawn by `asm` with
+/// `clip_from_object`.
+pub(crate) fn asm_inputs(
+    scene: &Scene,
+    asm: &VsAsm,
+    mesh: &Mesh,
+    clip_from_object: &DMat4,
+) -> (Vec<DVec4>, Shading) {
+    let host = asm.constants.map(|c| c.map(f64::from));
+    let mut c = vs_interp::with_defs(&asm.program, &host);
+    if let Some(n) = asm.bindings.world_view_projection {
+        for k in 0..4 {
+            c[n as usize + k] = clip_from_object.row(k).to_array();
+        }
+    }
+    if let Some(n) = asm.bindings.time {
+        // the GPU reads the frame's f32 time
+        c[n as usize][0] = f64::from(scene.time.seconds as f32);
+    }
+    let (clip, lit) = (0..mesh.vertices.len())
+        .map(|i| {
+            let v = std::array::from_fn(|k| input(asm, mesh, i, k as u16));
+            let out = vs_interp::run_with_constants(&asm.program, &v, &c);
+            (
+                DVec4::from_array(out.pos),
+                (DVec4::from_array(out.color[0]), DVec4::ZERO),
+            )
+        })
+        .unzip();
+    (clip, Shading::PerVertex(lit))
+}
