@@ -38,10 +38,19 @@ pub fn translate(
     for &(i, v) in &program.defs {
         c[i as usize] = v;
     }
+    let ctx = Ctx { c: &c, bindings };
+    let relative = program
+        .instrs
+        .iter()
+        .any(|i| i.src.iter().any(|s| s.relative));
     let mut out = String::new();
     out.push_str("// vs_1_1, translated (vs_asm/wgsl.rs)\n");
-    out.push_str(&constant_table(&c));
-    out.push_str(&constant_reader(bindings));
+    if relative {
+        // only c[a0.x + n] reads index the table at run time; every other read is a
+        // literal or a binding in place
+        out.push_str(&constant_table(&c));
+        out.push_str(&constant_reader(bindings));
+    }
     out.push_str(HELPERS);
     out.push_str("fn unlit_vertex(input: VertexInput) -> UnlitVertex {\n");
     out.push_str("    let inst = instances[input.instance];\n");
@@ -57,7 +66,7 @@ pub fn translate(
     }
     for instr in &program.instrs {
         let Some(d) = instr.dst else { continue };
-        let value = op_expr(instr.op, &instr.src);
+        let value = op_expr(&ctx, instr.op, &instr.src);
         let _ = writeln!(out, "    // line {}", instr.line);
         let _ = writeln!(out, "    {{\n        let t = {value};");
         let _ = writeln!(
@@ -165,12 +174,36 @@ fn input_expr(program: &VertexProgram, k: u16) -> Option<String> {
     )
 }
 
-fn src_expr(s: &Src) -> String {
+/// What constant reads compile to: the final table (host values, `def`s over them) and
+/// the bindings over that.
+struct Ctx<'a> {
+    c: &'a [[f32; 4]; isa::CONSTANTS as usize],
+    bindings: VsBindings,
+}
+
+impl Ctx<'_> {
+    /// The WGSL of constant register `i` read directly.
+    fn constant(&self, i: u16) -> String {
+        if let Some(n) = self.bindings.world_view_projection {
+            if (n..n + 4).contains(&i) {
+                let k = i - n;
+                return format!("vec4<f32>(wvp[0][{k}], wvp[1][{k}], wvp[2][{k}], wvp[3][{k}])");
+            }
+        }
+        let [x, y, z, w] = self.c[i as usize].map(|f| format!("{f:?}f"));
+        if self.bindings.time == Some(i) {
+            return format!("vec4<f32>(frame.time, {y}, {z}, {w})");
+        }
+        format!("vec4<f32>({x}, {y}, {z}, {w})")
+    }
+}
+
+fn src_expr(ctx: &Ctx<'_>, s: &Src) -> String {
     let base = match s.file {
         RegFile::Temp => format!("r[{}]", s.index),
         RegFile::Input => format!("v{}", s.index),
         RegFile::Const if s.relative => format!("vsasm_c(a0 + {}, wvp)", s.index),
-        RegFile::Const => format!("vsasm_c({}, wvp)", s.index),
+        RegFile::Const => format!("({})", ctx.constant(s.index)),
         _ => "vec4<f32>(0.0)".into(),
     };
     let sw: String = s
@@ -187,15 +220,18 @@ fn src_expr(s: &Src) -> String {
 }
 
 /// Row `row` of a matrix operand (the next constant registers).
-fn row_expr(m: &Src, row: u16) -> String {
-    src_expr(&Src {
-        index: m.index + row,
-        ..*m
-    })
+fn row_expr(ctx: &Ctx<'_>, m: &Src, row: u16) -> String {
+    src_expr(
+        ctx,
+        &Src {
+            index: m.index + row,
+            ..*m
+        },
+    )
 }
 
-fn op_expr(op: Op, src: &[Src]) -> String {
-    let s = |i: usize| src_expr(&src[i]);
+fn op_expr(ctx: &Ctx<'_>, op: Op, src: &[Src]) -> String {
+    let s = |i: usize| src_expr(ctx, &src[i]);
     let splat = |e: String| format!("vec4<f32>({e})");
     let matrix = |rows: u16, three: bool| {
         let comps: Vec<String> = (0..4)
@@ -203,7 +239,7 @@ fn op_expr(op: Op, src: &[Src]) -> String {
                 if k >= rows {
                     return "0.0".to_string();
                 }
-                let (a, b) = (s(0), row_expr(&src[1], k));
+                let (a, b) = (s(0), row_expr(ctx, &src[1], k));
                 if three {
                     format!("dot(({a}).xyz, ({b}).xyz)")
                 } else {
