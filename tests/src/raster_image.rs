@@ -75,6 +75,27 @@ impl RefImage {
         diff
     }
 
+    /// The largest alpha difference (LSB) from `image` over the pixels [`RefImage::compare`]
+    /// compares (the target's alpha: what DESTALPHA reads and separate alpha blending
+    /// writes).
+    pub fn alpha_lsb(&self, image: &image::RgbaImage) -> u32 {
+        let mut worst = 0;
+        for idx in 0..self.colour.len() {
+            if self.near_silhouette[idx] || self.excluded[idx] {
+                continue;
+            }
+            let a = f64::from(
+                image
+                    .get_pixel((idx % self.width) as u32, (idx / self.width) as u32)
+                    .0[3],
+            );
+            let (lo, hi) = self.range[idx];
+            let (lo, hi) = ((lo.w * 255.0).round(), (hi.w * 255.0).round());
+            worst = worst.max((lo - a).max(a - hi).max(0.0) as u32);
+        }
+        worst
+    }
+
     /// Largest and RMS per-channel (rgb) difference to `other` in [0, 1] units, away from
     /// both images' silhouettes.
     pub fn difference(&self, other: &RefImage) -> (f64, f64) {

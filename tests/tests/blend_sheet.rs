@@ -1,7 +1,7 @@
 //! Keeps `engine/examples/blend_sheet.rs` (each blend mode over one backdrop) working: its
 //! golden image (2 LSB, 0.1 % outliers, as every golden), and each tile's 8-bit image
 //! against the f64 raster with blending in 8-bit steps (`scene_tests::raster_blend`):
-//! within 1 LSB away from silhouettes.
+//! within 1 LSB away from silhouettes, the target's alpha too.
 
 #[path = "../../engine/examples/blend_sheet.rs"]
 #[allow(dead_code)] // the example's `main` is not called here
@@ -32,7 +32,10 @@ fn the_blend_sheet_matches_its_golden_and_each_tile_the_f64_raster() {
         let (tw, th) = example::TILE;
         let scene = example::build_scene(i);
         let img = r.render(&scene, tw, th).unwrap();
-        let diff = rasterize(&scene, tw as usize, th as usize).compare(&img);
+        let reference = rasterize(&scene, tw as usize, th as usize);
+        let diff = reference.compare(&img);
+        let alpha = reference.alpha_lsb(&img);
+        assert!(alpha <= 1, "{label}: the target's alpha {alpha} LSB off");
         println!(
             "| {label} | {} | {} | {} | {:.3} |",
             diff.compared, diff.silhouette, diff.max_lsb, diff.rms_lsb

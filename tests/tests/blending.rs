@@ -197,11 +197,15 @@ fn random_blend_states_match_the_f64_raster() {
             ),
         ));
         let img = r.render(&s, W, H).unwrap();
-        let diff = rasterize(&s, W as usize, H as usize).compare(&img);
+        let reference = rasterize(&s, W as usize, H as usize);
+        let diff = reference.compare(&img);
         assert!(
             diff.compared > 4000 && diff.max_lsb <= 1,
             "case {case} {a:?} {b:?}: {diff:?}"
         );
+        // and the alpha the target keeps (separate alpha, the alpha write bit)
+        let alpha = reference.alpha_lsb(&img);
+        assert!(alpha <= 1, "case {case} {a:?} {b:?}: alpha {alpha} LSB");
         worst = worst.max(diff.max_lsb);
     }
     println!("24 random blend cases: worst {worst} LSB");
