@@ -62,12 +62,9 @@ fn entity_raster_inputs(
         .get(program.0)
         .and_then(|s| s.vertex_asm.clone())
     {
-        return Some(crate::raster_asm::asm_inputs(
-            scene,
-            &asm,
-            mesh,
-            &clip_from_object,
-        ));
+        let world = world.as_dmat4();
+        let matrices = (&clip_from_object, &world);
+        return Some(crate::raster_asm::asm_inputs(scene, &asm, mesh, matrices));
     }
     if program == ShaderProgram::RIPPLE {
         let (clip, lit) = mesh

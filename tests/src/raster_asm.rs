@@ -47,13 +47,18 @@ pub(crate) fn asm_inputs(
     scene: &Scene,
     asm: &VsAsm,
     mesh: &Mesh,
-    clip_from_object: &DMat4,
+    (clip_from_object, world): (&DMat4, &DMat4),
 ) -> (Vec<DVec4>, Shading) {
     let host = asm.constants.map(|c| c.map(f64::from));
     let mut c = vs_interp::with_defs(&asm.program, &host);
     if let Some(n) = asm.bindings.world_view_projection {
         for k in 0..4 {
             c[n as usize + k] = clip_from_object.row(k).to_array();
+        }
+    }
+    if let Some(n) = asm.bindings.world {
+        for k in 0..4 {
+            c[n as usize + k] = world.row(k).to_array();
         }
     }
     if let Some(n) = asm.bindings.time {

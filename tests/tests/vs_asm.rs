@@ -37,6 +37,7 @@ fn ripple_vsh_from_its_text_draws_what_the_ripple_program_draws() {
         let bindings = VsBindings {
             world_view_projection: Some(0),
             time: Some(4),
+            world: None,
         };
         let program = asm
             .programs
@@ -176,4 +177,20 @@ fn test_compare_instructions_all_four() {
     check(&img, (480, 360), 0x00ff00, 0, "slt vector");
     check(&img, (160, 120), 0xffffff, 0, "sge scalar");
     check(&img, (480, 160), 0x0000ff, 0, "slt scalar");
+}
+
+/// `assets/scenes/point_vsh.ron`: D3D9's per-vertex point light in vs_1_1 assembly draws
+/// `point.ron`'s fixed-function picture within 1 LSB, and the raster driving the
+/// interpreter agrees.
+#[test]
+fn a_point_light_in_assembly_matches_the_fixed_function() {
+    let Some(mut r) = renderer() else { return };
+    let load = |f: &str| engine::load_scene_file(root().join("assets/scenes").join(f)).unwrap();
+    let fixed = r.render(&load("point.ron").scene, 320, 240).unwrap();
+    let asm = load("point_vsh.ron").scene;
+    let img = r.render(&asm, 320, 240).unwrap();
+    let worst = scene_tests::max_lsb_diff(&img, &fixed, 3);
+    assert!(worst <= 1, "{worst} LSB from the fixed function");
+    let diff = scene_tests::raster::rasterize(&asm, 320, 240).compare(&img);
+    assert!(diff.compared > 20_000 && diff.max_lsb <= 1, "{diff:?}");
 }

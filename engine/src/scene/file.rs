@@ -309,6 +309,9 @@ pub enum ProgramFile {
         /// Bind the scene time (seconds) to c[n].x.
         #[serde(default)]
         bind_time: Option<u16>,
+        /// Bind the transposed world matrix to c[n..n+4].
+        #[serde(default)]
+        bind_world: Option<u16>,
     },
 }
 

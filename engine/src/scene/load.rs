@@ -288,13 +288,15 @@ fn build_program(
             constants,
             bind_world_view_projection,
             bind_time,
-        } => build_asm(
-            scene,
-            (vs, constants),
-            (*bind_world_view_projection, *bind_time),
-            i,
-            ctx,
-        )?,
+            bind_world,
+        } => {
+            let bindings = crate::vs_asm::wgsl::VsBindings {
+                world_view_projection: *bind_world_view_projection,
+                time: *bind_time,
+                world: *bind_world,
+            };
+            build_asm(scene, (vs, constants), bindings, i, ctx)?
+        }
     })
 }
 
@@ -302,7 +304,7 @@ fn build_program(
 fn build_asm(
     scene: &mut Scene,
     (vs, constants): (&str, &[(u16, [f32; 4])]),
-    (wvp, time): (Option<u16>, Option<u16>),
+    bindings: crate::vs_asm::wgsl::VsBindings,
     i: usize,
     ctx: &Ctx,
 ) -> Result<ShaderProgram, SceneError> {
@@ -323,8 +325,9 @@ fn build_asm(
         }
         c[n as usize] = v;
     }
-    if wvp.is_some_and(|n| n + 4 > crate::vs_asm::isa::CONSTANTS)
-        || time.is_some_and(|n| n >= crate::vs_asm::isa::CONSTANTS)
+    let past =
+        |base: Option<u16>, len: u16| base.is_some_and(|n| n + len > crate::vs_asm::isa::CONSTANTS);
+    if past(bindings.world_view_projection, 4) || past(bindings.world, 4) || past(bindings.time, 1)
     {
         return Err(err("a binding names registers past c95".into()));
     }
@@ -332,10 +335,6 @@ fn build_asm(
     let path = base.join(vs);
     let text = read_text(&path, crate::vs_asm::MAX_TEXT as u64, "vs_1_1 program")
         .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
-    let bindings = crate::vs_asm::wgsl::VsBindings {
-        world_view_projection: wvp,
-        time,
-    };
     scene
         .programs
         .register_vertex_assembly(&path.display().to_string(), &text, &c, bindings)

@@ -26,6 +26,9 @@ pub struct VsBindings {
     pub world_view_projection: Option<u16>,
     /// `c[n].x`: the scene time in seconds (y, z, w keep their constant values).
     pub time: Option<u16>,
+    /// `c[n..n+4]`: the transposed world matrix (`m4x3 r, v0, c[n]` gives the world
+    /// position, `m3x3 r, v3, c[n]` a rigid transform's world normal).
+    pub world: Option<u16>,
 }
 
 /// The WGSL body of `program` with host constants `constants` and `bindings`.
@@ -94,15 +97,18 @@ fn constant_table(c: &[[f32; 4]; isa::CONSTANTS as usize]) -> String {
 }
 
 fn constant_reader(b: VsBindings) -> String {
-    let mut s = String::from("fn vsasm_c(i: i32, wvp: mat4x4<f32>) -> vec4<f32> {\n");
+    let mut s =
+        String::from("fn vsasm_c(i: i32, wvp: mat4x4<f32>, world: mat4x4<f32>) -> vec4<f32> {\n");
     s.push_str("    if (i < 0 || i >= 96) {\n        return vec4<f32>(0.0);\n    }\n");
-    if let Some(n) = b.world_view_projection {
-        let _ = writeln!(
-            s,
-            "    if (i >= {n} && i < {}) {{\n        let k = i - {n};\n        \
-             return vec4<f32>(wvp[0][k], wvp[1][k], wvp[2][k], wvp[3][k]);\n    }}",
-            n + 4
-        );
+    for (base, m) in [(b.world_view_projection, "wvp"), (b.world, "world")] {
+        if let Some(n) = base {
+            let _ = writeln!(
+                s,
+                "    if (i >= {n} && i < {}) {{\n        let k = i - {n};\n        \
+                 return vec4<f32>({m}[0][k], {m}[1][k], {m}[2][k], {m}[3][k]);\n    }}",
+                n + 4
+            );
+        }
     }
     if let Some(n) = b.time {
         let _ = writeln!(
@@ -184,10 +190,13 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     /// The WGSL of constant register `i` read directly.
     fn constant(&self, i: u16) -> String {
-        if let Some(n) = self.bindings.world_view_projection {
-            if (n..n + 4).contains(&i) {
+        for (base, m) in [
+            (self.bindings.world_view_projection, "wvp"),
+            (self.bindings.world, "inst.world_from_object"),
+        ] {
+            if let Some(n) = base.filter(|n| (*n..*n + 4).contains(&i)) {
                 let k = i - n;
-                return format!("vec4<f32>(wvp[0][{k}], wvp[1][{k}], wvp[2][{k}], wvp[3][{k}])");
+                return format!("vec4<f32>({m}[0][{k}], {m}[1][{k}], {m}[2][{k}], {m}[3][{k}])");
             }
         }
         let [x, y, z, w] = self.c[i as usize].map(|f| format!("{f:?}f"));
@@ -202,7 +211,9 @@ fn src_expr(ctx: &Ctx<'_>, s: &Src) -> String {
     let base = match s.file {
         RegFile::Temp => format!("r[{}]", s.index),
         RegFile::Input => format!("v{}", s.index),
-        RegFile::Const if s.relative => format!("vsasm_c(a0 + {}, wvp)", s.index),
+        RegFile::Const if s.relative => {
+            format!("vsasm_c(a0 + {}, wvp, inst.world_from_object)", s.index)
+        }
         RegFile::Const => format!("({})", ctx.constant(s.index)),
         _ => "vec4<f32>(0.0)".into(),
     };
