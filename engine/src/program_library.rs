@@ -83,7 +83,8 @@ impl ProgramLibrary {
 
     /// Registers vs_1_1 assembly `text` (named `name` in errors) as an unlit program: its
     /// oPos and oD0 draw (`vs_asm::wgsl`), with the host's `constants` (the program's `def`s
-    /// over them) and the engine's `bindings` over those.
+    /// over them, each finite) and the engine's `bindings` over those (within c0..c95, not
+    /// overlapping).
     pub fn register_vertex_assembly(
         &mut self,
         name: &str,
@@ -91,6 +92,16 @@ impl ProgramLibrary {
         constants: &[[f32; 4]; crate::vs_asm::isa::CONSTANTS as usize],
         bindings: crate::vs_asm::wgsl::VsBindings,
     ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
+        use crate::vs_asm::VsProgramError;
+        bindings.check().map_err(VsProgramError::Constants)?;
+        if let Some(k) = constants
+            .iter()
+            .position(|c| !c.iter().all(|x| x.is_finite()))
+        {
+            return Err(VsProgramError::Constants(format!(
+                "constant c{k} is not finite"
+            )));
+        }
         let program = crate::vs_asm::assemble(text, name)?;
         let wgsl = crate::vs_asm::wgsl::translate(&program, constants, bindings);
         let asm = crate::vs_asm::VsAsm {

@@ -1,5 +1,5 @@
 //! The vs_1_1 assembler (`engine::vs_asm::assemble`) on arbitrary text, then the f64
-//! interpreter on what it accepts: an error names the file, a line that exists and a
+//! interpreter and the WGSL translation on what it accepts: an error names the file, a line that exists and a
 //! column within it; an accepted program runs to the end (no panic) with its colour
 //! outputs saturated (or NaN from an inf - inf) and at most 128 slots.
 #![no_main]
@@ -21,6 +21,10 @@ fuzz_target!(|data: &[u8]| {
             let v = std::array::from_fn(|i| std::array::from_fn(|k| pick(i * 4 + k)));
             let c = std::array::from_fn(|i| std::array::from_fn(|k| pick(64 + i * 4 + k)));
             let out = vs_interp::run(&program, &v, &c);
+            // the translation never panics either (naga validates translations in the
+            // engine's unit tests: too slow per input here)
+            let wgsl = engine::vs_asm::wgsl::translate(&program, &[[0.0; 4]; 96], Default::default());
+            assert!(wgsl.contains("fn unlit_vertex"));
             for x in out.color.iter().flatten() {
                 assert!(x.is_nan() || (0.0..=1.0).contains(x), "colour {x}");
             }

@@ -15,7 +15,10 @@
 //! - `dst`: (1, a.y b.y, a.z, b.w). `frc`: x - floor(x) (in [0, 1) also for negatives).
 //! - `mov a0.x, s`: floor(s.x) (Wine's `test_mova`, wined3d and DXVK; the documentation
 //!   says round to nearest, which only vs_2_0's `mova` does).
-//! - A constant read through a0 outside c0..c95 reads 0 (D3D9 leaves it undefined).
+//! - A constant read through a0 outside c0..c95 reads 0 (D3D9 leaves it undefined); a0
+//!   from a NaN is 0.
+//! - Subnormal inputs are kept here; a GPU that flushes them to 0 gives rcp / rsq of one
+//!   FLT_MAX (the fuzz target's 1e-40 edge value is such an input).
 //! - Constants are never clamped; `oD0` / `oD1` are saturated when the program ends;
 //!   unwritten `oD0` reads white, `oD1` black, `oFog` 0 (fully fogged).
 
@@ -102,6 +105,7 @@ impl State<'_> {
                 return;
             }
             RegFile::Addr => {
+                // NaN as i64 is 0
                 self.a0 = value[0].floor().clamp(-1e9, 1e9) as i64;
                 return;
             }

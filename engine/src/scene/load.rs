@@ -325,12 +325,6 @@ fn build_asm(
         }
         c[n as usize] = v;
     }
-    let past =
-        |base: Option<u16>, len: u16| base.is_some_and(|n| n + len > crate::vs_asm::isa::CONSTANTS);
-    if past(bindings.world_view_projection, 4) || past(bindings.world, 4) || past(bindings.time, 1)
-    {
-        return Err(err("a binding names registers past c95".into()));
-    }
     let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
     let path = base.join(vs);
     let text = read_text(&path, crate::vs_asm::MAX_TEXT as u64, "vs_1_1 program")

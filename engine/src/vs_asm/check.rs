@@ -2,8 +2,9 @@
 //! them: register counts (96 c, 12 r, 16 v, one a0, 8 oT, 2 oD), which files an operand may
 //! name (outputs are write-only, inputs and constants read-only, `a0` only as `mov a0.x`,
 //! relative addressing only on `c`), the read ports (one constant and one input register
-//! per instruction), a temporary's component read before any write, the scalar sources,
-//! and the instruction-slot limit (macros as their expansion).
+//! per instruction; a matrix macro's rows take the constant port), a temporary's component
+//! read before any write, the scalar sources and the matrix macros' operands. The version,
+//! `def` / `dcl_` placement, undeclared inputs and the slot limit are `mod.rs`'s.
 
 use super::isa::{self, Op, OpInfo};
 use super::program::{Dst, RegFile, Src};
@@ -30,6 +31,29 @@ pub(super) fn check_instr(
         ));
     }
     if info.matrix_rows > 0 {
+        let rows_mask = (1u8 << info.matrix_rows) - 1;
+        if dst.mask != rows_mask {
+            let want = &"xyzw"[..info.matrix_rows as usize];
+            return Err(format!(
+                "{} writes .{want}: give its destination that mask",
+                info.name
+            ));
+        }
+        if src[0].file == RegFile::Const {
+            return Err(format!(
+                "{}'s vector is not a constant: its rows already read the constant port",
+                info.name
+            ));
+        }
+        if src[0].file == dst.file && src[0].index == dst.index && dst.file == RegFile::Temp {
+            return Err(format!("{} cannot write the register it reads", info.name));
+        }
+        if src[1].negate || src[1].swizzle != [0, 1, 2, 3] {
+            return Err(format!(
+                "{}'s matrix takes no modifier or swizzle",
+                info.name
+            ));
+        }
         let m = &src[1];
         if m.file != RegFile::Const
             || m.relative && m.index + u16::from(info.matrix_rows) > isa::CONSTANTS
@@ -51,8 +75,12 @@ pub(super) fn check_instr(
     }
     read_ports(src)?;
     // every temporary component read must have been written before
-    for s in src.iter().filter(|s| s.file == RegFile::Temp) {
-        let reads = reads_of(info, s, dst.mask);
+    for (position, s) in src
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.file == RegFile::Temp)
+    {
+        let reads = reads_of(info, s, dst.mask, position);
         let have = written[s.index as usize];
         if reads & !have != 0 {
             let missing: String = (0..4)
@@ -71,15 +99,16 @@ pub(super) fn check_instr(
     Ok(())
 }
 
-/// The components of `s` an instruction writing `mask` reads (its swizzle over the lanes
-/// the op uses: the written lanes for a per-component op).
-fn reads_of(info: &OpInfo, s: &Src, mask: u8) -> u8 {
+/// The components of `s`, source number `position`, that an instruction writing `mask`
+/// reads (its swizzle over the lanes the op uses: the written lanes for a per-component op).
+fn reads_of(info: &OpInfo, s: &Src, mask: u8, position: usize) -> u8 {
     let lanes: u8 = match info.op {
+        Op::Dst if position == 0 => 0b0110,
+        Op::Dst => 0b1010,
         Op::Dp3 | Op::M3x2 | Op::M3x3 | Op::M3x4 => 0b0111,
         Op::Dp4 | Op::M4x3 | Op::M4x4 => 0b1111,
         _ if info.scalar => 0b0001,
         Op::Lit => 0b1011,
-        Op::Dst => 0b1110,
         _ => mask,
     };
     (0..4)
@@ -108,8 +137,8 @@ fn check_dst(info: &OpInfo, d: &Dst) -> Result<(), String> {
             limit - 1
         ));
     }
-    if matches!(d.file, RegFile::Fog | RegFile::PointSize) && d.mask != 1 {
-        return Err("oFog and oPts are scalars: write .x".into());
+    if matches!(d.file, RegFile::Fog | RegFile::PointSize) && !matches!(d.mask, 0b0001 | 0b1111) {
+        return Err("oFog and oPts are scalars: write them whole or .x".into());
     }
     if info.op == Op::Frc && !matches!(d.mask, 0b0010 | 0b0011) {
         return Err(

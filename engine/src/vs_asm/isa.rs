@@ -1,7 +1,7 @@
 //! The vs_1_1 instruction set as one table ([`INSTRUCTIONS`]): each instruction's name,
 //! operand count, instruction slots (macros count as their expansion, as the seed's table
-//! lists them) and whether its source is a replicated scalar. The parser, the slot count
-//! and the interpreter all read this table.
+//! lists them) and whether its source is a replicated scalar. The parser, the checker and
+//! the slot count read this table; the interpreter and the translator match on its `Op`.
 
 /// A vs_1_1 operation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -126,7 +126,7 @@ pub const INSTRUCTIONS: &[OpInfo] = &[
     op("min", Op::Min, 2, 1),
     op("mov", Op::Mov, 1, 1),
     op("mul", Op::Mul, 2, 1),
-    op("nop", Op::Nop, 0, 0),
+    op("nop", Op::Nop, 0, 1),
     scalar("rcp", Op::Rcp, 1),
     scalar("rsq", Op::Rsq, 1),
     op("sge", Op::Sge, 2, 1),

@@ -56,6 +56,9 @@ pub enum VsProgramError {
     /// The translation failed naga validation.
     #[error(transparent)]
     Shader(#[from] crate::error::ShaderError),
+    /// The bindings or the host constants are refused.
+    #[error("{0}")]
+    Constants(String),
 }
 
 /// Most bytes of program text read (a vs_1_1 program of 128 slots is a few kilobytes).
@@ -87,6 +90,7 @@ pub fn assemble(text: &str, file: &str) -> Result<VertexProgram, AsmError> {
         slots: 0,
     };
     let mut written = [0u8; isa::TEMPS as usize];
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (n, line) in text.lines().enumerate() {
         let at = At {
             file,
@@ -95,8 +99,9 @@ pub fn assemble(text: &str, file: &str) -> Result<VertexProgram, AsmError> {
         let Some(statement) = parse::parse_line(line, &at)? else {
             continue;
         };
-        let column = line.len() - line.trim_start().len() + 1;
-        let token = line.split_whitespace().next().unwrap_or("");
+        let code = parse::strip_comment(line);
+        let column = code.len() - code.trim_start().len() + 1;
+        let token = code.split_whitespace().next().unwrap_or("");
         let here = |rule: String| fail(at.line, column as u32, token, rule);
         match (statement, version) {
             (Statement::Version(v), None) => {

@@ -1,7 +1,7 @@
 //! Parsing vs_1_1 text into [`Statement`]s, one per line: the version, `def`, `dcl_*` and
 //! instructions, with their operands. Comments run from `;` or `//` to the end of the line.
-//! Every error names its line, column and token (the rules on registers and limits are
-//! `check.rs`'s).
+//! Mnemonics, register names, masks and swizzles are case-insensitive. Every error names
+//! its line, column and token (the rules beyond syntax are `check.rs`'s and `mod.rs`'s).
 
 use super::isa::{self, OpInfo};
 use super::program::{Decl, Dst, RegFile, Src, Usage, Version, USAGES};
@@ -53,7 +53,7 @@ impl At<'_> {
 }
 
 /// The line without its comment.
-fn strip_comment(line: &str) -> &str {
+pub(super) fn strip_comment(line: &str) -> &str {
     let cut = [line.find(';'), line.find("//")]
         .into_iter()
         .flatten()
@@ -262,7 +262,7 @@ fn dst_register(t: Tok<'_>, at: &At<'_>) -> Result<(RegFile, u16, u8), AsmError>
 fn write_mask(m: &str) -> Option<u8> {
     let mut mask = 0u8;
     let mut last = -1i32;
-    for c in m.chars() {
+    for c in m.to_ascii_lowercase().chars() {
         let k = "xyzw".find(c)? as i32;
         if k <= last {
             return None;
@@ -332,6 +332,7 @@ fn swizzle_of(s: &str) -> Option<[u8; 4]> {
         return None;
     }
     let picks: Vec<u8> = s
+        .to_ascii_lowercase()
         .chars()
         .map(|c| "xyzw".find(c).map(|k| k as u8))
         .collect::<Option<_>>()?;

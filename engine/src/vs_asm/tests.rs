@@ -42,8 +42,37 @@ fn every_rule_is_an_error_naming_line_column_token_and_rule() {
         ("vs_1_1\nmov r0, oPos", 2, 1, "mov", "write-only"),
         ("vs_1_1\nadd a0.x, c0, c0", 2, 1, "add", "mov a0.x"),
         ("vs_1_1\nrcp r0, c0", 2, 1, "rcp", "replicate swizzle"),
-        ("vs_1_1\nmov oFog, c0", 2, 1, "mov", "scalars"),
-        ("vs_1_1\nm4x4 r0, c0, c93", 2, 1, "m4x4", "passes c95"),
+        ("vs_1_1\nmov oFog.y, c0", 2, 1, "mov", "scalars"),
+        (
+            "vs_1_1\ndcl_position v0\nm4x4 r0, v0, c93",
+            3,
+            1,
+            "m4x4",
+            "passes c95",
+        ),
+        (
+            "vs_1_1\ndcl_position v0\nm4x3 r0, v0, c0",
+            3,
+            1,
+            "m4x3",
+            "writes .xyz",
+        ),
+        ("vs_1_1\nm4x4 r0, c0, c4", 2, 1, "m4x4", "not a constant"),
+        (
+            "vs_1_1\nmov r0, c0\nm4x4 r0, r0, c4",
+            3,
+            1,
+            "m4x4",
+            "cannot write",
+        ),
+        (
+            "vs_1_1\nmov r0, c0\nm4x4 r1, r0, -c4",
+            3,
+            1,
+            "m4x4",
+            "no modifier",
+        ),
+        ("vs_1_1\nvs_1_1 ; again", 2, 1, "vs_1_1", "second version"),
         ("vs_1_1\ndef c0, 1.0, 2.0, inf, 0.0", 2, 19, "inf", "finite"),
         ("vs.1.1\ndcl_position v0", 2, 1, "dcl_position", "DirectX 8"),
         ("vs_1_1\ndcl_wobble v0", 2, 1, "dcl_wobble", "unknown usage"),
@@ -66,8 +95,8 @@ fn every_rule_is_an_error_naming_line_column_token_and_rule() {
             .starts_with(&format!("t.vsh:{line}:{column}: `{token}`")));
     }
     // the slot limit counts macros as their expansion: 32 m4x4 = 128 slots fit, one more not
-    let body = "m4x4 r0, c0, c0\n".repeat(32);
-    let ok = format!("vs_1_1\n{body}");
+    let body = "m4x4 r0, v0, c0\n".repeat(32);
+    let ok = format!("vs_1_1\ndcl_position v0\n{body}");
     assert_eq!(assemble(&ok, "t.vsh").unwrap().slots, 128);
     let e = err(&format!("{ok}mov r0, c0\n"));
     assert!(e.rule.contains("129 instruction slots"), "{e}");
@@ -84,7 +113,20 @@ fn comments_swizzles_masks_negation_and_relative_addressing_parse() {
     assert!(src.negate && src.relative && src.index == 3);
     assert_eq!(src.swizzle, [2, 1, 1, 1]);
     assert_eq!(p.instrs[1].dst.unwrap().mask, 0b1001);
-    assert_eq!(p.slots, 3);
+    assert_eq!(p.slots, 4, "nop takes a slot");
+    // case-insensitive masks and swizzles; a byte-order mark before the version
+    let p = assemble(
+        "\u{feff}VS_1_1\nMOV A0.X, C0.Y\nmov r0.XW, c1.ZYXW\n",
+        "t.vsh",
+    )
+    .unwrap();
+    assert_eq!(p.instrs[1].src[0].swizzle, [2, 1, 0, 3]);
+    // dst reads src0.yz and src1.yw only
+    assemble(
+        "vs_1_1\nmov r4.yz, c0\nmov r5.yw, c0\ndst r3, r4, r5\n",
+        "t.vsh",
+    )
+    .unwrap();
 }
 
 fn run1(text: &str, c: &[(usize, [f64; 4])]) -> vs_interp::VsOutputs {
@@ -179,4 +221,73 @@ fn ripple_vsh_from_its_text_matches_the_ripple_reference() {
         }
     }
     assert!(worst < 1e-12, "worst {worst:e}");
+}
+
+/// Every instruction, relative addressing, each binding, a nop-only program and the DX8
+/// form translate to WGSL that naga validates in every variant (no GPU needed); bad
+/// bindings and constants are refused.
+#[test]
+fn translations_validate_with_naga_and_bad_bindings_are_refused() {
+    use crate::vs_asm::wgsl::VsBindings;
+    let every_op = "vs_1_1\ndcl_position v0\ndcl_normal v3\ndcl_color v5\ndcl_texcoord v7\n\
+        def c20, 1, 2, 3, 4\nmov r0, v0\nadd r1, r0, c20\nsub r1, r1, v3\nmul r2, r1, c20\n\
+        mad r2, r2, r1, c20\nmin r3, r2, r1\nmax r3, r3, -r2\nsge r4, r3, c20\nslt r4, r4, v5\n\
+        dp3 r5, r4, c20\ndp4 r5, r5, v7\ndst r6, r5, r4\nfrc r6.xy, r6\nlit r7, r6\n\
+        rcp r7.x, r7.y\nrsq r7.y, r7.x\nexp r7.z, r7.w\nlog r7.w, r7.z\nexpp r8, r7.x\n\
+        logp r8.y, r8.x\nmov a0.x, r8.x\nmov r9, c[a0.x + 20]\nm3x2 r10.xy, r9, c0\n\
+        m3x3 r10.xyz, r9, c4\nm3x4 r11, r9, c8\nm4x3 r11.xyz, r9, c12\nm4x4 oPos, r9, c0\n\
+        mov oD0, r11\nmov oD1.xyz, r10\nmov oT0, r9\nmov oFog, r8.x\nmov oPts, r7.x\nnop\n";
+    let nop_only = "vs_1_1\nnop\n";
+    let dx8 = "vs.1.1\nmov oPos, v0\nmov oD0, v5\n";
+    let all = VsBindings {
+        world_view_projection: Some(0),
+        world: Some(4),
+        time: Some(30),
+    };
+    let zero = [[0.0f32; 4]; 96];
+    let mut library = crate::ProgramLibrary::new();
+    for (text, bindings) in [
+        (every_op, all),
+        (nop_only, VsBindings::default()),
+        (dx8, all),
+    ] {
+        library
+            .register_vertex_assembly("t.vsh", text, &zero, bindings)
+            .unwrap_or_else(|e| panic!("{text}: {e}"));
+    }
+    for (bindings, needle) in [
+        (
+            VsBindings {
+                time: Some(96),
+                ..VsBindings::default()
+            },
+            "passes c95",
+        ),
+        (
+            VsBindings {
+                world: Some(65533),
+                ..VsBindings::default()
+            },
+            "passes c95",
+        ),
+        (
+            VsBindings {
+                world: Some(2),
+                world_view_projection: Some(0),
+                ..VsBindings::default()
+            },
+            "overlap",
+        ),
+    ] {
+        let e = library
+            .register_vertex_assembly("t.vsh", nop_only, &zero, bindings)
+            .unwrap_err();
+        assert!(e.to_string().contains(needle), "{bindings:?}: {e}");
+    }
+    let mut bad = zero;
+    bad[3][1] = f32::NAN;
+    let e = library
+        .register_vertex_assembly("t.vsh", nop_only, &bad, VsBindings::default())
+        .unwrap_err();
+    assert!(e.to_string().contains("c3 is not finite"), "{e}");
 }

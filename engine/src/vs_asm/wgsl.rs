@@ -1,10 +1,11 @@
 //! vs_1_1 to WGSL: a [`VertexProgram`] as the body of an unlit program
-//! (`ProgramKind::Unlit`: `unlit_vertex(input)` gives oPos, oD0 and, for the probe, oD1),
+//! (`ProgramKind::Unlit`: `unlit_vertex(input)` gives oPos, oD0 and, for the probe, oD1,
+//! both colours saturated),
 //! instruction for instruction, with D3D9's special cases as `reference::vs_interp` has
 //! them (the f64 mirror the GPU is held to).
 //!
-//! Registers: `r#` are a private array (zero at the start: reading one before a write is
-//! refused by the checker anyway); `v#` come from the mesh by their `dcl_` usage
+//! Registers: `r#` are a function-local array (zero at the start: reading one before a
+//! write is refused by the checker anyway); `v#` come from the mesh by their `dcl_` usage
 //! (position `(x, y, z, 1)`, normal `(x, y, z, 1)`, color0 / color1 the diffuse and
 //! specular streams with D3D9's white / black defaults, texcoord0 `(u, v, 0, 1)`; other
 //! usages read D3D9's default `(0, 0, 0, 1)`); the DirectX 8 form binds the fixed-function
@@ -31,7 +32,32 @@ pub struct VsBindings {
     pub world: Option<u16>,
 }
 
-/// The WGSL body of `program` with host constants `constants` and `bindings`.
+impl VsBindings {
+    /// Checks that every binding lies within c0..c95 and that no two overlap.
+    pub fn check(&self) -> Result<(), String> {
+        let ranges: Vec<(&str, u32, u32)> = [
+            ("world_view_projection", self.world_view_projection, 4),
+            ("world", self.world, 4),
+            ("time", self.time, 1),
+        ]
+        .into_iter()
+        .filter_map(|(name, base, len)| base.map(|n| (name, u32::from(n), u32::from(n) + len)))
+        .collect();
+        for &(name, start, end) in &ranges {
+            if end > u32::from(isa::CONSTANTS) {
+                return Err(format!("the {name} binding c{start}.. passes c95"));
+            }
+        }
+        for (k, a) in ranges.iter().enumerate() {
+            if let Some(b) = ranges[k + 1..].iter().find(|b| a.1 < b.2 && b.1 < a.2) {
+                return Err(format!("the {} and {} bindings overlap", a.0, b.0));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The WGSL body of `program` with host constants `constants` and `bindings` (checked).
 pub fn translate(
     program: &VertexProgram,
     constants: &[[f32; 4]; isa::CONSTANTS as usize],
@@ -78,7 +104,7 @@ pub fn translate(
             write_stmt(d.file, d.index, d.mask)
         );
     }
-    out.push_str("    return UnlitVertex(opos, od0, od1);\n}\n");
+    out.push_str("    return UnlitVertex(opos, od0, saturate(od1));\n}\n");
     out
 }
 
@@ -311,7 +337,10 @@ fn write_stmt(file: RegFile, index: u16, mask: u8) -> String {
         RegFile::Tex => format!("ot[{index}]"),
         RegFile::Fog => return "ofog = t.x;".into(),
         RegFile::PointSize => return "opts = t.x;".into(),
-        RegFile::Addr => return "a0 = i32(clamp(floor(t.x), -1e9, 1e9));".into(),
+        // floor, clamped; NaN reads as 0 (as the interpreter's)
+        RegFile::Addr => {
+            return "a0 = select(i32(clamp(floor(t.x), -1e9, 1e9)), 0, t.x != t.x);".into()
+        }
         RegFile::Input | RegFile::Const => return String::new(),
     };
     let comps: Vec<String> = (0..4)

@@ -1,7 +1,7 @@
 //! Wine's vs_1_1 conformance shaders (`dlls/d3d9/tests/visual.c`), written back as
 //! assembly from their tokens, run on the f64 interpreter with Wine's constants: the
 //! colour each quad gets, as the 8-bit target stores it, against Wine's expectation.
-//! (The same tables run on the GPU once the WGSL translation lands.)
+//! (`tests/tests/vs_asm.rs` runs the same tables on the GPU.)
 
 use super::assemble;
 use crate::reference::vs_interp::run;
