@@ -16,14 +16,25 @@ fuzz_target!(|data: &[u8]| {
         Ok(program) => {
             assert!(program.slots <= 128, "{} slots", program.slots);
             // inputs and constants from the text's bytes: edge values included
-            let edge = [0.0, -0.0, 1.0, -1.0, 0.5, 1e30, -1e30, f64::from(f32::MAX), 1e-40];
+            let edge = [
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                0.5,
+                1e30,
+                -1e30,
+                f64::from(f32::MAX),
+                1e-40,
+            ];
             let pick = |i: usize| edge[data.get(i).map_or(0, |b| *b as usize) % edge.len()];
             let v = std::array::from_fn(|i| std::array::from_fn(|k| pick(i * 4 + k)));
             let c = std::array::from_fn(|i| std::array::from_fn(|k| pick(64 + i * 4 + k)));
             let out = vs_interp::run(&program, &v, &c);
             // the translation never panics either (naga validates translations in the
             // engine's unit tests: too slow per input here)
-            let wgsl = engine::vs_asm::wgsl::translate(&program, &[[0.0; 4]; 96], Default::default());
+            let wgsl =
+                engine::vs_asm::wgsl::translate(&program, &[[0.0; 4]; 96], Default::default());
             assert!(wgsl.contains("fn unlit_vertex"));
             for x in out.color.iter().flatten() {
                 assert!(x.is_nan() || (0.0..=1.0).contains(x), "colour {x}");
