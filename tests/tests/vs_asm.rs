@@ -194,3 +194,28 @@ fn a_point_light_in_assembly_matches_the_fixed_function() {
     let diff = scene_tests::raster::rasterize(&asm, 320, 240).compare(&img);
     assert!(diff.compared > 20_000 && diff.max_lsb <= 1, "{diff:?}");
 }
+
+/// An oD0 written only in part keeps 1 in its other components (Wine's
+/// `test_uninitialized_varyings`: an unwritten oD0 component reads 1.0), on the GPU and
+/// in the interpreter.
+#[test]
+fn a_partly_written_od0_keeps_one_elsewhere() {
+    let Some(mut r) = renderer() else { return };
+    let text = "vs_1_1\ndcl_position v0\nmov oPos, v0\nmov oD0.y, c0.x\n";
+    let mut s = scene(0x00000000);
+    let p = register(&mut s, text, &[(0, [0.25, 0.0, 0.0, 0.0])]);
+    quad(&mut s, (-1.0, 1.0), (-1.0, 1.0), p);
+    let img = r.render(&s, 64, 48).unwrap();
+    check(
+        &img,
+        (32, 24),
+        0xff40ff,
+        1,
+        "oD0.y written, x and z unwritten",
+    );
+    let program = engine::vs_asm::assemble(text, "t.vsh").unwrap();
+    let mut c = [[0.0; 4]; 96];
+    c[0][0] = 0.25;
+    let out = engine::reference::vs_interp::run(&program, &[[0.0, 0.0, 0.0, 1.0]; 16], &c);
+    assert_eq!(out.color[0], [1.0, 0.25, 1.0, 1.0]);
+}
