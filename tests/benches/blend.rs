@@ -17,7 +17,7 @@
 mod blend_sheet;
 
 use engine::{DrawStates, Renderer, Scene};
-use scene_tests::{gpu_frame_ms, median, root};
+use scene_tests::root;
 
 const W: u32 = 640;
 const H: u32 = 480;
@@ -66,12 +66,8 @@ fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
     let adapter = r.gpu.describe();
     let rows = rows();
-    let mut times = vec![Vec::new(); rows.len()];
-    for _round in 0..3 {
-        for (i, (_, s)) in rows.iter().enumerate() {
-            times[i].push(gpu_frame_ms(&mut r, s, W, H));
-        }
-    }
+    let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
+    let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
     let mut report = scene_tests::BenchReport::default();
     report.line(format!("adapter: {adapter}\n"));
     report.line(format!(
@@ -87,8 +83,8 @@ fn main() {
         .position(|(n, _)| n.starts_with("foliage"))
         .unwrap();
     for (i, (name, s)) in rows.iter().enumerate() {
-        let base = median(times[if i < foliage { 0 } else { foliage }].clone());
-        let ms = median(times[i].clone());
+        let base = times[if i < foliage { 0 } else { foliage }];
+        let ms = times[i];
         let (row, point) = scene_tests::error_row(
             &mut r,
             (name, s),

@@ -17,7 +17,6 @@ mod fog_sheet;
 
 use engine::glam::Vec4;
 use engine::{FogMode, Mesh, MeshData, PretransformedVertex, Renderer, Scene};
-use scene_tests::{gpu_frame_ms, median};
 
 const W: u32 = 640;
 const H: u32 = 360;
@@ -81,12 +80,8 @@ fn main() {
         s.world.spawn((overlay(),));
         rows.push((name.into(), s));
     }
-    let mut times = vec![Vec::new(); rows.len()];
-    for _round in 0..3 {
-        for (i, (_, s)) in rows.iter().enumerate() {
-            times[i].push(gpu_frame_ms(&mut r, s, W, H));
-        }
-    }
+    let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
+    let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
     let mut report = scene_tests::BenchReport::default();
     report.line(format!("adapter: {adapter}\n"));
     report.line(format!(
@@ -96,8 +91,8 @@ fn main() {
     report.line("|---|---|---|---|---|".into());
     let mut series = Vec::new();
     for (i, (name, s)) in rows.iter().enumerate() {
-        let base = median(times[if i < first_overlay { 0 } else { first_overlay }].clone());
-        let ms = median(times[i].clone());
+        let base = times[if i < first_overlay { 0 } else { first_overlay }];
+        let ms = times[i];
         let colour = if i < first_overlay {
             i
         } else {

@@ -9,7 +9,7 @@
 //! vs_asm.png).
 
 use engine::{primitives, Mesh, Renderer, Scene};
-use scene_tests::{gpu_frame_ms, median, root};
+use scene_tests::root;
 
 const W: u32 = 640;
 const H: u32 = 360;
@@ -39,12 +39,8 @@ fn main() {
             scene("ripple_vsh.ron", cells),
         ));
     }
-    let mut times = vec![Vec::new(); rows.len()];
-    for _round in 0..3 {
-        for (i, (_, s)) in rows.iter().enumerate() {
-            times[i].push(gpu_frame_ms(&mut r, s, W, H));
-        }
-    }
+    let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
+    let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
     let mut report = scene_tests::BenchReport::default();
     report.line(format!("adapter: {adapter}\n"));
     report.line(format!(
@@ -55,8 +51,8 @@ fn main() {
     report.line("|---|---|---|---|---|".into());
     let mut series = Vec::new();
     for (i, (name, s)) in rows.iter().enumerate() {
-        let base = median(times[i - i % 2].clone());
-        let ms = median(times[i].clone());
+        let base = times[i - i % 2];
+        let ms = times[i];
         let (row, point) =
             scene_tests::error_row(&mut r, (name, s), (W, H), (ms, base), (i, i % 2 == 1));
         report.line(row);

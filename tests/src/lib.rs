@@ -168,6 +168,23 @@ pub fn save_error_plots(
     }
 }
 
+/// Each of `scenes`' GPU frame time ([`gpu_frame_ms`]) timed round-robin over 3 rounds
+/// (so lavapipe's drift hits every scene alike), the median round of each kept, ms.
+pub fn interleaved_frame_ms(
+    r: &mut Renderer,
+    scenes: &[&engine::Scene],
+    w: u32,
+    h: u32,
+) -> Vec<f64> {
+    let mut times = vec![Vec::new(); scenes.len()];
+    for _round in 0..3 {
+        for (t, s) in times.iter_mut().zip(scenes) {
+            t.push(gpu_frame_ms(r, s, w, h));
+        }
+    }
+    times.into_iter().map(median).collect()
+}
+
 /// Median of a sample (benchmarks report medians).
 pub fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
