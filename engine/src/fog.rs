@@ -80,6 +80,10 @@ pub enum FogSource {
         /// The mode (not NONE).
         mode: FogMode,
     },
+    /// Vertex fog after a vertex shader: `f` is the shader's oFog, saturated per vertex and
+    /// interpolated (FOGVERTEXMODE and FOGSTART / FOGEND do not apply; 0, fully fogged,
+    /// when the shader does not write oFog).
+    Shader,
 }
 
 impl FogSource {
@@ -117,8 +121,24 @@ impl FogSource {
     pub fn per_vertex(self) -> bool {
         matches!(
             self,
-            FogSource::Vertex { .. } | FogSource::Specular | FogSource::ScreenZ { .. }
+            FogSource::Vertex { .. }
+                | FogSource::Specular
+                | FogSource::ScreenZ { .. }
+                | FogSource::Shader
         )
+    }
+
+    /// The fog of a vertex shader's draws under this frame fog (Wine's
+    /// `fog_with_shader_test`): vertex fog, whatever FOGVERTEXMODE says (NONE included), is
+    /// the shader's oFog ([`FogSource::Shader`]); table fog ignores oFog and is per pixel
+    /// from the depth z (oPos.z / oPos.w), never w: the camera's projection does not
+    /// describe the shader's oPos.
+    pub fn vertex_shader(self) -> FogSource {
+        match self {
+            FogSource::Vertex { .. } | FogSource::Specular => FogSource::Shader,
+            FogSource::Table { mode, .. } => FogSource::Table { mode, w: false },
+            other => other,
+        }
     }
 
     /// The fog of pre-transformed (`D3DFVF_XYZRHW`) vertices under this frame fog: vertex
@@ -171,6 +191,14 @@ mod tests {
             FogSource::ScreenZ { mode: l }
         );
         assert_eq!(FogSource::Off.pretransformed(), FogSource::Off);
+        // a vertex shader: oFog whatever the vertex mode, table fog from z
+        assert_eq!(v.vertex_shader(), FogSource::Shader);
+        assert_eq!(FogSource::Specular.vertex_shader(), FogSource::Shader);
+        assert_eq!(
+            FogSource::Table { mode: l, w: true }.vertex_shader(),
+            FogSource::Table { mode: l, w: false }
+        );
+        assert_eq!(FogSource::Off.vertex_shader(), FogSource::Off);
         assert_eq!(linear_scale(0.5, 0.5), 0.0);
         assert_eq!(linear_scale(0.0, 4.0), 0.25);
         assert!(linear_scale(-3e38, 3e38).is_finite());

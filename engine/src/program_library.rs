@@ -81,8 +81,9 @@ impl ProgramLibrary {
         self.register(name, ProgramKind::Raw, wgsl)
     }
 
-    /// Registers vs_1_1 assembly `text` (named `name` in errors) as an unlit program: its
-    /// oPos and oD0 draw (`vs_asm::wgsl`), with the host's `constants` (the program's `def`s
+    /// Registers vs_1_1 assembly `text` (named `name` in errors) as a vertex-shader program
+    /// ([`ProgramKind::VertexShader`]: the fixed-function pixel stage follows its outputs;
+    /// `vs_asm::wgsl`), with the host's `constants` (the program's `def`s
     /// over them, each finite) and the engine's `bindings` over those (within c0..c95, not
     /// overlapping).
     pub fn register_vertex_assembly(
@@ -112,7 +113,7 @@ impl ProgramLibrary {
         Ok(self.register_source(ProgramSource {
             name: name.into(),
             wgsl,
-            kind: ProgramKind::Unlit,
+            kind: ProgramKind::VertexShader,
             vertex_asm: Some(std::sync::Arc::new(asm)),
         })?)
     }

@@ -40,6 +40,13 @@ pub enum ProgramKind {
     /// position, colour, probe value); the engine adds the entry points
     /// (`render/shaders/templates/unlit*.wgsl`).
     Unlit,
+    /// A vertex shader (vs_1_1 assembly, `ProgramLibrary::register_vertex_assembly`): the
+    /// body defines `fn shader_vertex(input: VertexInput) -> ShaderVertex` (oPos, oD0, oD1,
+    /// oT0..oT7, oFog, oPts); the engine adds the fixed-function pixel stage after it, as
+    /// D3D9 does: the texture stages read oT[TEXCOORDINDEX], SPECULARENABLE adds oD1, fog
+    /// takes oFog as its factor (`render/shaders/templates/shaded*.wgsl`). Always drawn
+    /// per vertex: the lighting mode does not apply.
+    VertexShader,
     /// The body defines its own entry points: `vs_main`/`fs_main`, plus
     /// `vs_probe`/`fs_probe` to be probed (user WGSL registered with `register_wgsl`).
     #[default]

@@ -11,6 +11,7 @@ use std::collections::HashMap;
 use engine::glam::{DMat4, DVec2, DVec3, DVec4, Mat4};
 use engine::reference::{self, water, RefVertex};
 
+use crate::raster_asm::AsmVaryings;
 use crate::raster_texture::{EntityStages, StageRef};
 use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
@@ -34,8 +35,8 @@ pub fn rasterize(scene: &Scene, w: usize, h: usize) -> RefImage {
     rasterize_with(scene, w, h, false)
 }
 
-/// Clip positions and shading of one entity, or `None` for a program without a reference.
-/// `exact`: the water programs use the true sin/cos (the ideal surface) instead of the seed's
+/// Clip positions and shading of one entity (and a vertex shader's other outputs), or
+/// `None` for a program without a reference. `exact`: the water programs use the true sin/cos (the ideal surface) instead of the seed's
 /// series.
 fn entity_raster_inputs(
     scene: &Scene,
@@ -45,9 +46,10 @@ fn entity_raster_inputs(
     clip_from_world: &DMat4,
     exact: bool,
     size: (usize, usize),
-) -> Option<(Vec<DVec4>, Shading)> {
+) -> Option<(Vec<DVec4>, Shading, Option<AsmVaryings>)> {
+    let plain = |(clip, shading)| Some((clip, shading, None));
     if mesh.pretransformed {
-        return Some(crate::raster_screen::pretransformed_inputs(mesh, size));
+        return plain(crate::raster_screen::pretransformed_inputs(mesh, size));
     }
     let per_pixel = scene.states.lighting_mode == LightingMode::PerPixel;
     let clip_from_object = *clip_from_world * world.as_dmat4();
@@ -64,7 +66,9 @@ fn entity_raster_inputs(
     {
         let world = world.as_dmat4();
         let matrices = (&clip_from_object, &world);
-        return Some(crate::raster_asm::asm_inputs(scene, &asm, mesh, matrices));
+        let (clip, shading, varyings) =
+            crate::raster_asm::asm_inputs(scene, &asm, mesh, matrices);
+        return Some((clip, shading, Some(varyings)));
     }
     if program == ShaderProgram::RIPPLE {
         let (clip, lit) = mesh
@@ -80,7 +84,7 @@ fn entity_raster_inputs(
                 )
             })
             .unzip();
-        return Some((clip, Shading::PerVertex(lit)));
+        return plain((clip, Shading::PerVertex(lit)));
     }
     if program == ShaderProgram::WATER {
         let waves = scene.world.get::<&engine::WaterWaves>(e).ok()?.clone();
@@ -94,7 +98,7 @@ fn entity_raster_inputs(
             })
             .collect();
         if per_pixel {
-            return Some((clip, Shading::PerPixel(inputs)));
+            return plain((clip, Shading::PerPixel(inputs)));
         }
         let lit = inputs
             .vertices
@@ -103,7 +107,7 @@ fn entity_raster_inputs(
                 engine::reference::light_vertex(&v, &inputs.material, &scene.states, &inputs.lights)
             })
             .collect();
-        return Some((clip, Shading::PerVertex(lit)));
+        return plain((clip, Shading::PerVertex(lit)));
     }
     let inputs = reference::entity_inputs(scene, e)?;
     let clip = mesh
@@ -116,7 +120,7 @@ fn entity_raster_inputs(
     } else {
         Shading::PerVertex(reference::light_entity(scene, e)?)
     };
-    Some((clip, shading))
+    plain((clip, shading))
 }
 
 /// [`rasterize`], choosing exact (`true`) or seed sin/cos for the water programs.
@@ -153,22 +157,28 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
     let entities = crate::raster_blend::draw_order(scene, &camera.view_from_world_f64(), entities);
     for (e, mesh, world) in entities {
         let output = crate::raster_blend::RasterOutput::of(scene, e);
-        let Some((clip, shading)) =
+        let Some((clip, shading, shader)) =
             entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact, (w, h))
         else {
             continue;
         };
         let stages = EntityStages::of(scene, e);
         let clip_from_view = camera.clip_from_view(w as f32 / h as f32).as_dmat4();
-        let fog = crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, &mesh);
-        // each bound stage's texture coordinates per vertex
+        let shader_fog = shader.as_ref().map(|s| s.fog.as_slice());
+        let fog =
+            crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, &mesh, shader_fog);
+        // each bound stage's texture coordinates per vertex (a vertex shader's
+        // oT[TEXCOORDINDEX])
         let texcoords: Vec<Vec<DVec4>> = stages.as_ref().map_or(Vec::new(), |st| {
             st.stages
                 .iter()
                 .map(|s| {
                     s.as_ref().map_or(Vec::new(), |s| {
                         (0..mesh.vertices.len())
-                            .map(|v| s.texcoord(&mesh, v))
+                            .map(|v| match &shader {
+                                Some(out) => out.tex[v][(s.texcoord_index() & 7) as usize],
+                                None => s.texcoord(&mesh, v),
+                            })
                             .collect()
                     })
                 })

@@ -41,14 +41,22 @@ fn input(asm: &VsAsm, mesh: &Mesh, i: usize, k: u16) -> [f64; 4] {
     }
 }
 
-/// The clip positions and colours (oD0; no specular) of `mesh` drawn by `asm` with
-/// `clip_from_object`.
+/// A vertex shader's outputs past its position and colours, per vertex.
+pub(crate) struct AsmVaryings {
+    /// oT0..oT7 as written.
+    pub tex: Vec<[DVec4; 8]>,
+    /// oFog as written (0 when unwritten).
+    pub fog: Vec<f64>,
+}
+
+/// The clip positions, colours (oD0, oD1, saturated) and other outputs of `mesh` drawn by
+/// `asm` with `clip_from_object` and `world`.
 pub(crate) fn asm_inputs(
     scene: &Scene,
     asm: &VsAsm,
     mesh: &Mesh,
     (clip_from_object, world): (&DMat4, &DMat4),
-) -> (Vec<DVec4>, Shading) {
+) -> (Vec<DVec4>, Shading, AsmVaryings) {
     let host = asm.constants.map(|c| c.map(f64::from));
     let mut c = vs_interp::with_defs(&asm.program, &host);
     if let Some(n) = asm.bindings.world_view_projection {
@@ -65,15 +73,23 @@ pub(crate) fn asm_inputs(
         // the GPU reads the frame's f32 time
         c[n as usize][0] = f64::from(scene.time.seconds as f32);
     }
-    let (clip, lit) = (0..mesh.vertices.len())
-        .map(|i| {
-            let v = std::array::from_fn(|k| input(asm, mesh, i, k as u16));
-            let out = vs_interp::run_with_constants(&asm.program, &v, &c);
-            (
-                DVec4::from_array(out.pos),
-                (DVec4::from_array(out.color[0]), DVec4::ZERO),
-            )
-        })
-        .unzip();
-    (clip, Shading::PerVertex(lit))
+    let n = mesh.vertices.len();
+    let mut clip = Vec::with_capacity(n);
+    let mut lit = Vec::with_capacity(n);
+    let mut varyings = AsmVaryings {
+        tex: Vec::with_capacity(n),
+        fog: Vec::with_capacity(n),
+    };
+    for i in 0..n {
+        let v = std::array::from_fn(|k| input(asm, mesh, i, k as u16));
+        let out = vs_interp::run_with_constants(&asm.program, &v, &c);
+        clip.push(DVec4::from_array(out.pos));
+        lit.push((
+            DVec4::from_array(out.color[0]),
+            DVec4::from_array(out.color[1]),
+        ));
+        varyings.tex.push(out.tex.map(DVec4::from_array));
+        varyings.fog.push(out.fog);
+    }
+    (clip, Shading::PerVertex(lit), varyings)
 }

@@ -18,8 +18,15 @@ pub struct RasterFog {
 
 impl RasterFog {
     /// The fog of an entity drawing `mesh` whose vertices are at `clip` (a pre-transformed
-    /// mesh: vertex fog from the specular alpha, table fog from the vertex z).
-    pub fn new(scene: &Scene, clip_from_view: &DMat4, clip: &[DVec4], mesh: &Mesh) -> RasterFog {
+    /// mesh: vertex fog from the specular alpha, table fog from the vertex z; a vertex
+    /// shader's, `shader_fog` its oFog per vertex: vertex fog from it, table fog from z).
+    pub fn new(
+        scene: &Scene,
+        clip_from_view: &DMat4,
+        clip: &[DVec4],
+        mesh: &Mesh,
+        shader_fog: Option<&[f64]>,
+    ) -> RasterFog {
         let s = &scene.states;
         let mut source = FogSource::of(
             s.fog_enable,
@@ -30,6 +37,9 @@ impl RasterFog {
         );
         if mesh.pretransformed {
             source = source.pretransformed();
+        }
+        if shader_fog.is_some() {
+            source = source.vertex_shader();
         }
         // the specular alpha (0 without the stream: D3D9's black default)
         let specular_alpha = |v: usize| match mesh.has_color2 {
@@ -48,6 +58,8 @@ impl RasterFog {
                 FogSource::Specular => specular_alpha(v),
                 // the vertex z as given, interpolated
                 FogSource::ScreenZ { .. } => f64::from(mesh.vertices[v].position.z),
+                // the shader's oFog, saturated per vertex
+                FogSource::Shader => shader_fog.map_or(0.0, |f| f[v].clamp(0.0, 1.0)),
                 _ => 1.0,
             })
             .collect();
@@ -59,7 +71,9 @@ impl RasterFog {
     pub fn factor(&self, scene: &Scene, interpolated: f64, z: f64, w: f64) -> f64 {
         match self.source {
             FogSource::Off => 1.0,
-            FogSource::Specular | FogSource::Vertex { .. } => interpolated.clamp(0.0, 1.0),
+            FogSource::Specular | FogSource::Vertex { .. } | FogSource::Shader => {
+                interpolated.clamp(0.0, 1.0)
+            }
             FogSource::Table { mode, w: from_w } => table_fog(&scene.states, mode, from_w, z, w),
             FogSource::ScreenZ { mode } => fog_factor(&scene.states, mode, interpolated, true),
         }

@@ -7,8 +7,9 @@
 //! `test_table_fog_zw` (all eight rows); the pre-transformed (`D3DFVF_XYZRHW`) quads of
 //! `fog_test` parts 1 and 2 are drawn as Wine draws them, in the same frame.
 //!
-//! Pending: `fog_special_test` rows 1-3 and 5-7 and `fog_with_shader_test` (all rows) wait
-//! for the shader assemblers (vs_1_1 and ps_1_x). D3D9 sets fog states between draws; here the render
+//! `fog_with_shader_test`'s vs_1_1 rows without a pixel shader are `wine_fog_shader.rs`.
+//! Pending: `fog_special_test` rows 1-3 and 5-7 and the pixel-shader rows wait for the
+//! ps_1_x assembler. D3D9 sets fog states between draws; here the render
 //! states are the scene's, so each state change is a scene of its own.
 
 use engine::glam::{Mat4, Vec3, Vec4};

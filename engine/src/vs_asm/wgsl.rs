@@ -1,7 +1,6 @@
-//! vs_1_1 to WGSL: a [`VertexProgram`] as the body of an unlit program
-//! (`ProgramKind::Unlit`: `unlit_vertex(input)` gives oPos, oD0 and, for the probe, oD1,
-//! both colours saturated),
-//! instruction for instruction, with D3D9's special cases as `reference::vs_interp` has
+//! vs_1_1 to WGSL: a [`VertexProgram`] as the body of a vertex-shader program
+//! (`ProgramKind::VertexShader`: `shader_vertex(input)` gives oPos, oD0, oD1, oT0..oT7,
+//! oFog and oPts, and the fixed-function pixel stage follows), instruction for instruction, with D3D9's special cases as `reference::vs_interp` has
 //! them (the f64 mirror the GPU is held to).
 //!
 //! Registers: `r#` are a function-local array (zero at the start: reading one before a
@@ -11,8 +10,8 @@
 //! usages read D3D9's default `(0, 0, 0, 1)`); the DirectX 8 form binds the fixed-function
 //! FVF order (v0 position, v3 normal, v5 diffuse, v6 specular, v7 texcoord0). `c#` are the
 //! host's constants with the program's `def`s over them, baked into the module, and the
-//! engine's [`VsBindings`] over those. Not yet driven: oD1 beyond the probe, oT#, oFog,
-//! oPts (the pixel stage of an unlit program is its colour).
+//! engine's [`VsBindings`] over those. Unwritten outputs: oD0 white, oD1 black, oT# and
+//! oFog 0 (fully fogged), oPts 1.
 
 use std::fmt::Write;
 
@@ -81,7 +80,7 @@ pub fn translate(
         out.push_str(&constant_reader(bindings));
     }
     out.push_str(HELPERS);
-    out.push_str("fn unlit_vertex(input: VertexInput) -> UnlitVertex {\n");
+    out.push_str("fn shader_vertex(input: VertexInput) -> ShaderVertex {\n");
     out.push_str("    let inst = instances[input.instance];\n");
     out.push_str("    let wvp = frame.clip_from_world * inst.world_from_object;\n");
     out.push_str("    var r: array<vec4<f32>, 12>;\n    var a0 = 0;\n");
@@ -104,7 +103,7 @@ pub fn translate(
             write_stmt(d.file, d.index, d.mask)
         );
     }
-    out.push_str("    return UnlitVertex(opos, od0, saturate(od1));\n}\n");
+    out.push_str("    return ShaderVertex(opos, od0, od1, ot, ofog, opts);\n}\n");
     out
 }
 

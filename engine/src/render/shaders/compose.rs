@@ -7,7 +7,7 @@
 use super::combiner::{chain_call, chain_function};
 use super::fog_code::{fog_arg, fog_constants, fog_expr, fog_field};
 use super::texturing::{
-    stage_functions, texcoord_args, texcoord_fields, texcoord_probes, texture_probes,
+    shaded_texcoord_args, stage_functions, texcoord_args, texcoord_fields, texcoord_probes, texture_probes,
 };
 use super::variant::{feature_names, Variant};
 use super::{templates, PRELUDE};
@@ -96,7 +96,9 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     let mut out = String::with_capacity(prelude.len() + body.len());
     out.push_str(&prelude);
     // fog: lit programs only (fog.wgsl reads the constants in every program)
-    let fog = if source.kind == ProgramKind::Lit {
+    // the fixed-function pixel stage: lit programs and vertex shaders
+    let fixed_pixel = matches!(source.kind, ProgramKind::Lit | ProgramKind::VertexShader);
+    let fog = if fixed_pixel {
         variant.fog
     } else {
         crate::fog::FogSource::Off
@@ -109,9 +111,10 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         })?;
         out.push_str(&entry_points);
     }
-    // Texture stages: lit programs only (other kinds ignore a Textures component).
+    // Texture stages: lit programs and vertex shaders only (other kinds ignore a Textures
+    // component).
     let lit = source.kind == ProgramKind::Lit;
-    let t = if lit {
+    let t = if fixed_pixel {
         variant.texturing
     } else {
         Texturing::default()
@@ -120,13 +123,21 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     // after the body, so error lines in the body stay the body's
     out.push_str(&fog_constants(fog));
     out.push_str(&super::output_code::output_constants(variant));
-    if lit {
+    if fixed_pixel {
         out.push_str(&chain_function(t));
+    }
+    if lit {
         out.push_str(&texcoord_probes(t));
     }
     if lit && variant.lighting == LightingMode::PerPixel {
         out.push_str(&texture_probes(t));
     }
+    // the prelude's lit vertex outputs (unused by a vertex shader, whose fog is oFog): the
+    // same fog field, filled from the specular alpha
+    let prelude_fog = match fog {
+        crate::fog::FogSource::Shader => crate::fog::FogSource::Specular,
+        other => other,
+    };
     let sources = if variant.features.dynamic {
         "inst.sources".to_string()
     } else {
@@ -138,6 +149,8 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         .replace("@TEXCOORD_FIELDS_AT_2", &texcoord_fields(t, 2, true))
         .replace("@TEXCOORD_FIELDS_AT_5", &texcoord_fields(t, 5, false))
         .replace("@LIT_TEXCOORD_ARGS", &texcoord_args(t, true))
+        .replace("@SHADED_TEXCOORD_ARGS", &shaded_texcoord_args(t))
+        .replace("@SHADED_FOG_ARG", &fog_arg(fog, "saturate(v.specular.a)"))
         .replace(
             "@FOG_FIELD_LIT",
             &fog_field(fog, 2 + t.stages as u32 + u32::from(t.reads_blocks())),
@@ -145,11 +158,11 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         .replace("@FOG_FIELD_PIXEL", &fog_field(fog, 5 + t.stages as u32))
         .replace(
             "@LIT_FOG_ARG",
-            &fog_arg(fog, "saturate(vertex_color2(input).a)"),
+            &fog_arg(prelude_fog, "saturate(vertex_color2(input).a)"),
         )
         .replace(
             "@PIXEL_FOG_ARG",
-            &fog_arg(fog, "saturate(vertex_color2(input).a)"),
+            &fog_arg(prelude_fog, "saturate(vertex_color2(input).a)"),
         )
         .replace("@FOG_FACTOR", fog_expr(fog))
         .replace(

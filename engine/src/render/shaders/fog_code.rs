@@ -12,6 +12,7 @@ pub fn fog_constants(fog: FogSource) -> String {
         FogSource::Vertex { mode, range } => (2, mode, range, false),
         FogSource::Table { mode, w } => (3, mode, false, w),
         FogSource::ScreenZ { mode } => (4, mode, false, false),
+        FogSource::Shader => (5, FogMode::None, false, false),
     };
     format!(
         "\n// this variant's fog ({fog:?})\nconst D3D9_FOG_KIND: u32 = {kind}u;\nconst D3D9_FOG_MODE: u32 = {}u;\n\
@@ -38,6 +39,8 @@ pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
         FogSource::Vertex { .. } => ", d3d9_vertex_fog(eye)".to_string(),
         FogSource::ScreenZ { .. } => ", eye.z".to_string(),
         FogSource::Specular => format!(", {specular_alpha}"),
+        // a vertex shader's oFog (`v`: its outputs in templates/shaded.wgsl)
+        FogSource::Shader => ", saturate(v.fog)".to_string(),
         _ => String::new(),
     }
 }
@@ -47,13 +50,16 @@ pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
 pub fn fog_expr(fog: FogSource) -> &'static str {
     match fog {
         FogSource::Off => "1.0",
-        FogSource::Specular | FogSource::Vertex { .. } => "saturate(input.fog)",
+        FogSource::Specular | FogSource::Vertex { .. } | FogSource::Shader => {
+            "saturate(input.fog)"
+        }
         FogSource::Table { .. } => "d3d9_table_fog(input.position)",
         FogSource::ScreenZ { .. } => "d3d9_fog_factor(D3D9_FOG_MODE, input.fog, true)",
     }
 }
 
-/// Every fog source a variant may have: off, the specular alpha, each vertex mode with
+/// Every fog source a lit variant may have (a vertex shader's [`FogSource::Shader`] is
+/// the vertex-shader kind's alone: `vs_asm` validates it): off, the specular alpha, each vertex mode with
 /// and without RANGEFOGENABLE, each table mode from z, from w and from the screen z.
 pub fn all_fog_sources() -> Vec<FogSource> {
     let modes = [FogMode::Exp, FogMode::Exp2, FogMode::Linear];

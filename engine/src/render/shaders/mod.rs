@@ -74,6 +74,10 @@ pub const LIT_TEST_TEMPLATE_WGSL: &str = include_str!("templates/lit_test.wgsl")
 pub const UNLIT_TEMPLATE_WGSL: &str = include_str!("templates/unlit.wgsl");
 /// Test-only entry point of unlit programs (vertex probe).
 pub const UNLIT_TEST_TEMPLATE_WGSL: &str = include_str!("templates/unlit_test.wgsl");
+/// Entry points of vertex-shader programs ([`ProgramKind::VertexShader`]).
+pub const SHADED_TEMPLATE_WGSL: &str = include_str!("templates/shaded.wgsl");
+/// Test-only entry points of vertex-shader programs (vertex and texture-coordinate probes).
+pub const SHADED_TEST_TEMPLATE_WGSL: &str = include_str!("templates/shaded_test.wgsl");
 /// The vertex probe's fragment stage, shared by lit and unlit programs.
 pub const PROBE_TEMPLATE_WGSL: &str = include_str!("templates/probe.wgsl");
 
@@ -89,6 +93,11 @@ pub fn templates(kind: ProgramKind) -> &'static [(&'static str, &'static str)] {
         ProgramKind::Unlit => &[
             ("unlit.wgsl", UNLIT_TEMPLATE_WGSL),
             ("unlit_test.wgsl", UNLIT_TEST_TEMPLATE_WGSL),
+            ("probe.wgsl", PROBE_TEMPLATE_WGSL),
+        ],
+        ProgramKind::VertexShader => &[
+            ("shaded.wgsl", SHADED_TEMPLATE_WGSL),
+            ("shaded_test.wgsl", SHADED_TEST_TEMPLATE_WGSL),
             ("probe.wgsl", PROBE_TEMPLATE_WGSL),
         ],
         ProgramKind::Raw => &[],

@@ -97,7 +97,8 @@ impl PipelineKey {
 
 impl PipelineKey {
     /// The main-pass key of a batch group `id` drawn by a program of source `program` and
-    /// `kind` (`None`: unknown) with `features` in `frame`: fog for lit programs only, the
+    /// `kind` (`None`: unknown) with `features` in `frame`: fog for lit programs and vertex
+    /// shaders (oFog) only, the
     /// pre-transformed vertex stage, the draw states (alpha test and depth bias in the
     /// shader of templated programs; a raw program's own `fs_main` does its own).
     pub fn of_group(
@@ -109,10 +110,15 @@ impl PipelineKey {
     ) -> Self {
         let fog = match kind {
             Some(crate::ProgramKind::Lit) => frame.fog,
+            Some(crate::ProgramKind::VertexShader) => frame.fog.vertex_shader(),
             _ => crate::fog::FogSource::Off,
         };
         let mut key = Self::main(program, features, id.texturing, &frame.states, fog)
             .with_pretransformed(id.pretransformed);
+        if kind == Some(crate::ProgramKind::VertexShader) {
+            // a vertex shader draws per vertex in either lighting mode: one pipeline
+            key.variant.lighting = crate::render_states::LightingMode::PerVertex;
+        }
         let draw = frame
             .draws
             .get(id.draw as usize)

@@ -47,6 +47,24 @@ pub fn texcoord_args(t: Texturing, instance: bool) -> String {
     out
 }
 
+/// [`texcoord_args`] of a vertex-shader program (`templates/shaded.wgsl`): each stage's
+/// oT[TEXCOORDINDEX] from the shader's outputs `v`, its COUNT and PROJECTED as constants.
+pub fn shaded_texcoord_args(t: Texturing) -> String {
+    let mut out = String::new();
+    for s in 0..t.stages {
+        let code = u32::from(t.coords[s as usize]);
+        let (count, projected) = ((code >> 3) & 7, code & 64 != 0);
+        let _ = write!(
+            out,
+            ", shaded_texcoord(v.tex, stage_params[instances[input.instance].stage_offset + {s}u].texcoord, {count}u, {projected})"
+        );
+    }
+    if t.reads_blocks() {
+        out.push_str(", input.instance");
+    }
+    out
+}
+
 /// The bindings, `stage{s}_coords` (vertex stage: its coordinate, `texcoord.wgsl`) and
 /// `sample_stage{s}` (pixel stage) functions of every stage of the layout, each with the
 /// stage's modes as constants.

@@ -1,0 +1,49 @@
+// The entry points of a vertex-shader program (ProgramKind::VertexShader), appended to its
+// body. The body defines `shader_vertex(input)`: D3D9's vertex shader outputs; the
+// fixed-function pixel stage follows them as in D3D9 (texture stages, specular add, fog,
+// alpha test). Mirrored in f64 by tests/src/raster_asm.rs over reference/vs_interp.rs.
+
+struct ShaderVertex {
+    // oPos
+    clip: vec4<f32>,
+    // oD0 and oD1 as written (saturated here, before interpolation)
+    diffuse: vec4<f32>,
+    specular: vec4<f32>,
+    // oT0..oT7 as written (texture coordinates are not clamped)
+    tex: array<vec4<f32>, 8>,
+    // oFog: the fog factor (saturated here)
+    fog: f32,
+    // oPts (point lists only; triangles ignore it)
+    point_size: f32,
+};
+
+struct ShadedOutput {
+    @builtin(position) position: vec4<f32>,
+    @location(0) @COLOR_INTERP color0: vec4<f32>,
+    @location(1) @COLOR_INTERP color1: vec4<f32>,
+@TEXCOORD_FIELDS_AT_2
+@FOG_FIELD_LIT
+};
+
+// A stage's coordinate after a vertex shader: oT[TEXCOORDINDEX] as written (no generation
+// and no texture matrix: D3D9 applies neither to a vertex shader's outputs); PROJECTED
+// divides by w, or with COUNT2 / COUNT3 by that count's last component (wined3d).
+fn shaded_texcoord(tex: array<vec4<f32>, 8>, index: u32, count: u32, projected: bool) -> vec4<f32> {
+    var all = tex;
+    var t = all[index & 7u];
+    if (projected && count >= 2u && count < 4u) {
+        t.w = t[count - 1u];
+    }
+    return t;
+}
+
+@vertex
+fn vs_main(input: VertexInput) -> ShadedOutput {
+    let v = shader_vertex(input);
+    return ShadedOutput(d3d9_pixel_center(v.clip), saturate(v.diffuse), saturate(v.specular) @SHADED_TEXCOORD_ARGS @SHADED_FOG_ARG);
+}
+
+@fragment
+fn fs_main(input: ShadedOutput) -> D3d9Output {
+    return d3d9_output(d3d9_apply_fog(@LIT_CHAIN, @FOG_FACTOR), input.position);
+}
