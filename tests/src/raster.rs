@@ -66,8 +66,7 @@ fn entity_raster_inputs(
     {
         let world = world.as_dmat4();
         let matrices = (&clip_from_object, &world);
-        let (clip, shading, varyings) =
-            crate::raster_asm::asm_inputs(scene, &asm, mesh, matrices);
+        let (clip, shading, varyings) = crate::raster_asm::asm_inputs(scene, &asm, mesh, matrices);
         return Some((clip, shading, Some(varyings)));
     }
     if program == ShaderProgram::RIPPLE {

@@ -7,7 +7,8 @@
 use super::combiner::{chain_call, chain_function};
 use super::fog_code::{fog_arg, fog_constants, fog_expr, fog_field};
 use super::texturing::{
-    shaded_texcoord_args, stage_functions, texcoord_args, texcoord_fields, texcoord_probes, texture_probes,
+    shaded_texcoord_args, stage_functions, texcoord_args, texcoord_fields, texcoord_probes,
+    texture_probes,
 };
 use super::variant::{feature_names, Variant};
 use super::{templates, PRELUDE};

@@ -50,9 +50,7 @@ pub fn fog_arg(fog: FogSource, specular_alpha: &str) -> String {
 pub fn fog_expr(fog: FogSource) -> &'static str {
     match fog {
         FogSource::Off => "1.0",
-        FogSource::Specular | FogSource::Vertex { .. } | FogSource::Shader => {
-            "saturate(input.fog)"
-        }
+        FogSource::Specular | FogSource::Vertex { .. } | FogSource::Shader => "saturate(input.fog)",
         FogSource::Table { .. } => "d3d9_table_fog(input.position)",
         FogSource::ScreenZ { .. } => "d3d9_fog_factor(D3D9_FOG_MODE, input.fog, true)",
     }
