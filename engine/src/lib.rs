@@ -32,6 +32,7 @@ pub mod render_states;
 pub mod render_target;
 pub mod sampler;
 pub mod scene;
+pub mod shader_constants;
 pub mod shader_program;
 pub mod stage_ops;
 pub mod texcoord;
@@ -60,6 +61,7 @@ pub use scene::{
     load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
     TimeRangeError,
 };
+pub use shader_constants::{ConstantError, ShaderConstants};
 pub use shader_program::{ProgramId, ShaderProgram};
 pub use stage_ops::{ArgSource, BumpEnv, ResultArg, StageOps, StageStates, TextureArg, TextureOp};
 pub use texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};

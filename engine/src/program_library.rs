@@ -105,11 +105,7 @@ impl ProgramLibrary {
         }
         let program = crate::vs_asm::assemble(text, name)?;
         let wgsl = crate::vs_asm::wgsl::translate(&program, constants, bindings);
-        let asm = crate::vs_asm::VsAsm {
-            program,
-            constants: *constants,
-            bindings,
-        };
+        let asm = crate::vs_asm::VsAsm::new(program, *constants, bindings);
         Ok(self.register_source(ProgramSource {
             name: name.into(),
             wgsl,

@@ -65,8 +65,10 @@ fn entity_raster_inputs(
         .and_then(|s| s.vertex_asm.clone())
     {
         let world = world.as_dmat4();
-        let matrices = (&clip_from_object, &world);
-        let (clip, shading, varyings) = crate::raster_asm::asm_inputs(scene, &asm, mesh, matrices);
+        let view = engine::Camera::active(&scene.world)?.view_from_world_f64();
+        let matrices = (&clip_from_object, &world, &view);
+        let (clip, shading, varyings) =
+            crate::raster_asm::asm_inputs(scene, e, &asm, mesh, matrices);
         return Some((clip, shading, Some(varyings)));
     }
     if program == ShaderProgram::RIPPLE {

@@ -4,8 +4,9 @@
 
 use engine::glam::{DMat4, DVec4};
 use engine::reference::vs_interp;
+use engine::vs_asm::bindings::BoundValues;
 use engine::vs_asm::{Usage, Version, VsAsm};
-use engine::{Mesh, Scene};
+use engine::{Mesh, Scene, ShaderConstants};
 
 use crate::raster::Shading;
 
@@ -49,30 +50,20 @@ pub(crate) struct AsmVaryings {
     pub fog: Vec<f64>,
 }
 
-/// The clip positions, colours (oD0, oD1, saturated) and other outputs of `mesh` drawn by
-/// `asm` with `clip_from_object` and `world`.
+/// The clip positions, colours (oD0, oD1, saturated) and other outputs of `entity`'s
+/// `mesh` drawn by `asm` with `clip_from_object`, `world` and `view_from_world` (its
+/// constants as `VsAsm::constant_file` resolves them).
 pub(crate) fn asm_inputs(
     scene: &Scene,
+    entity: engine::hecs::Entity,
     asm: &VsAsm,
     mesh: &Mesh,
-    (clip_from_object, world): (&DMat4, &DMat4),
+    (clip_from_object, world, view_from_world): (&DMat4, &DMat4, &DMat4),
 ) -> (Vec<DVec4>, Shading, AsmVaryings) {
-    let host = asm.constants.map(|c| c.map(f64::from));
-    let mut c = vs_interp::with_defs(&asm.program, &host);
-    if let Some(n) = asm.bindings.world_view_projection {
-        for k in 0..4 {
-            c[n as usize + k] = clip_from_object.row(k).to_array();
-        }
-    }
-    if let Some(n) = asm.bindings.world {
-        for k in 0..4 {
-            c[n as usize + k] = world.row(k).to_array();
-        }
-    }
-    if let Some(n) = asm.bindings.time {
-        // the GPU reads the frame's f32 time
-        c[n as usize][0] = f64::from(scene.time.seconds as f32);
-    }
+    let values =
+        BoundValues::of_entity(scene, entity, view_from_world, (*clip_from_object, *world));
+    let constants = scene.world.get::<&ShaderConstants>(entity).ok();
+    let c = asm.constant_file(constants.as_deref(), &values);
     let n = mesh.vertices.len();
     let mut clip = Vec::with_capacity(n);
     let mut lit = Vec::with_capacity(n);

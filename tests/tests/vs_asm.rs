@@ -37,7 +37,7 @@ fn ripple_vsh_from_its_text_draws_what_the_ripple_program_draws() {
         let bindings = VsBindings {
             world_view_projection: Some(0),
             time: Some(4),
-            world: None,
+            ..VsBindings::default()
         };
         let program = asm
             .programs

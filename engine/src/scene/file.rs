@@ -295,7 +295,7 @@ pub enum ProgramFile {
     LitWgsl(String),
     /// A custom unlit WGSL body (`ProgramKind::Unlit`: defines `unlit_vertex`).
     UnlitWgsl(String),
-    /// vs_1_1 assembly (`engine::vs_asm`; oPos and oD0 draw).
+    /// vs_1_1 assembly (`engine::vs_asm`; the fixed-function pixel stage follows).
     Asm {
         /// The `.vsh` file, relative to the scene file.
         vs: String,
@@ -312,6 +312,17 @@ pub enum ProgramFile {
         /// Bind the transposed world matrix to c[n..n+4].
         #[serde(default)]
         bind_world: Option<u16>,
+        /// Bind the transposed world-view matrix to c[n..n+4].
+        #[serde(default)]
+        bind_world_view: Option<u16>,
+        /// Bind the entity's material to c[n..n+5] (diffuse, ambient, specular, emissive,
+        /// (power, 0, 0, 0)).
+        #[serde(default)]
+        bind_material: Option<u16>,
+        /// `(n, k)`: bind the scene's light `k` (entity order) to c[n..n+6] (camera-space
+        /// position and direction, diffuse, specular, ambient, (att0, att1, att2, range)).
+        #[serde(default)]
+        bind_light: Option<(u16, u8)>,
     },
 }
 
@@ -349,4 +360,8 @@ pub struct ObjectFile {
     /// names and defaults: `engine::DrawStates`).
     #[serde(default)]
     pub draw: Option<crate::DrawStates>,
+    /// Its vertex-shader constants `(register, (x, y, z, w))` over its `Asm` program's
+    /// (`engine::ShaderConstants`, as SetVertexShaderConstantF before its draw).
+    #[serde(default)]
+    pub shader_constants: Vec<(u16, [f32; 4])>,
 }

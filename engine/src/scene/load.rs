@@ -239,6 +239,29 @@ fn spawn_object(
         })?;
         let _ = scene.world.insert_one(entity, draw);
     }
+    if !o.shader_constants.is_empty() {
+        let constants = crate::ShaderConstants::from_values(&o.shader_constants).map_err(|e| {
+            let path = [
+                Step::Field("objects"),
+                Step::Index(i),
+                Step::Field("shader_constants"),
+            ];
+            ctx.error_at(
+                &path,
+                format!("objects[{i}].shader_constants"),
+                e.to_string(),
+            )
+        })?;
+        if !matches!(o.program, ProgramFile::Asm { .. }) {
+            warnings.push(SceneWarning {
+                field: format!("objects[{i}].shader_constants"),
+                message: "only vertex-shader (Asm) programs read constants: this object's \
+                          program ignores them"
+                    .into(),
+            });
+        }
+        let _ = scene.world.insert_one(entity, constants);
+    }
     if !o.waves.is_empty() {
         let mut waves = WaterWaves::default();
         for w in &o.waves {
@@ -289,11 +312,17 @@ fn build_program(
             bind_world_view_projection,
             bind_time,
             bind_world,
+            bind_world_view,
+            bind_material,
+            bind_light,
         } => {
             let bindings = crate::vs_asm::wgsl::VsBindings {
                 world_view_projection: *bind_world_view_projection,
                 time: *bind_time,
                 world: *bind_world,
+                world_view: *bind_world_view,
+                material: *bind_material,
+                light: *bind_light,
             };
             build_asm(scene, (vs, constants), bindings, i, ctx)?
         }

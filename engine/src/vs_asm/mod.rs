@@ -9,11 +9,13 @@
 //! swizzles (1 to 4 components, the last repeating), negation, `c[a0.x + n]`; comments `;`
 //! and `//`.
 
+pub mod bindings;
 mod check;
 pub mod isa;
 mod parse;
 pub mod program;
 pub mod wgsl;
+mod wgsl_constants;
 
 pub use program::{Decl, Dst, Instr, RegFile, Src, Usage, Version, VertexProgram};
 
@@ -45,6 +47,60 @@ pub struct VsAsm {
     pub constants: [[f32; 4]; isa::CONSTANTS as usize],
     /// The engine's bindings.
     pub bindings: wgsl::VsBindings,
+    /// The layout of an entity's constant block (`ShaderConstants`): the register of each
+    /// slot.
+    pub entity_registers: Vec<u16>,
+}
+
+impl VsAsm {
+    /// The program with its host constants and bindings, and the entity block's layout.
+    pub fn new(
+        program: VertexProgram,
+        constants: [[f32; 4]; isa::CONSTANTS as usize],
+        bindings: wgsl::VsBindings,
+    ) -> Self {
+        let entity_registers = wgsl_constants::entity_registers(&program, &bindings);
+        Self {
+            program,
+            constants,
+            bindings,
+            entity_registers,
+        }
+    }
+
+    /// The constant file one entity's draw sees, in f64: the host's values, the entity's
+    /// `ShaderConstants` over them, the bindings over those, the `def`s over everything
+    /// (see `bindings`).
+    pub fn constant_file(
+        &self,
+        entity: Option<&crate::ShaderConstants>,
+        values: &bindings::BoundValues,
+    ) -> [[f64; 4]; isa::CONSTANTS as usize] {
+        let mut c = self.constants.map(|v| v.map(f64::from));
+        for (r, v) in entity.into_iter().flat_map(|e| e.iter()) {
+            c[r as usize] = v.map(f64::from);
+        }
+        for (_, b, n) in self.bindings.ranges() {
+            for k in 0..b.rows() {
+                let row = values.row(b, k);
+                let reg = &mut c[(n + k) as usize];
+                match b {
+                    bindings::Bound::Time => reg[0] = row[0],
+                    _ => *reg = row,
+                }
+            }
+        }
+        crate::reference::vs_interp::with_defs(&self.program, &c)
+    }
+
+    /// The block of `entity`'s constants as the GPU reads it (`vs_constants`): the entity's
+    /// value or the host's for each register of [`VsAsm::entity_registers`].
+    pub fn entity_block(&self, entity: &crate::ShaderConstants) -> Vec<[f32; 4]> {
+        self.entity_registers
+            .iter()
+            .map(|&r| entity.get(r).unwrap_or(self.constants[r as usize]))
+            .collect()
+    }
 }
 
 /// A vertex-assembly program the library refuses: its text, or (an engine bug) its WGSL.

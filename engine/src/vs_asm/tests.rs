@@ -243,6 +243,9 @@ fn translations_validate_with_naga_and_bad_bindings_are_refused() {
         world_view_projection: Some(0),
         world: Some(4),
         time: Some(30),
+        world_view: Some(40),
+        material: Some(50),
+        light: Some((60, 1)),
     };
     let zero = [[0.0f32; 4]; 96];
     let mut library = crate::ProgramLibrary::new();
@@ -290,4 +293,86 @@ fn translations_validate_with_naga_and_bad_bindings_are_refused() {
         .register_vertex_assembly("t.vsh", nop_only, &bad, VsBindings::default())
         .unwrap_err();
     assert!(e.to_string().contains("c3 is not finite"), "{e}");
+}
+
+/// A vertex shader's forms past the plain one: its constants per entity
+/// (`ENTITY_CONSTANTS`), oFog as the fog factor or table fog over it, texture stages
+/// reading oT#; with direct and relative reads, every binding and `def`s over bindings.
+#[test]
+fn entity_constant_fog_and_textured_forms_validate_with_naga() {
+    use crate::fog::{FogMode, FogSource};
+    use crate::render::shaders::{validate_variant, Variant};
+    use crate::vs_asm::wgsl::VsBindings;
+    let direct = "vs_1_1\ndcl_position v0\ndcl_texcoord v7\ndef c1, 1, 2, 3, 4\n\
+        m4x4 oPos, v0, c0\nmov oD0, c8\nmov r0, c9\nmul r1, r0, c50\nadd oD1, r1, c4\n\
+        mov oT0, v7\nmov oT1, c61\nmov oFog, c4.y\nmov oT2, c1\n";
+    let relative = "vs_1_1\ndcl_position v0\ndef c41, 1, 2, 3, 4\nm4x4 oPos, v0, c0\n\
+        mov a0.x, c8.x\nmov oD0, c[a0.x + 40]\nmov oT0, c[a0.x + 3]\nmov oFog, c4.x\n";
+    let bindings = VsBindings {
+        world_view_projection: Some(0),
+        time: Some(4),
+        world_view: Some(40),
+        material: Some(50),
+        light: Some((60, 0)),
+        ..VsBindings::default()
+    };
+    let textured = crate::render::shaders::chain_samples::combiner_texturings()[3];
+    let mut library = crate::ProgramLibrary::new();
+    let mut count = 0;
+    for text in [direct, relative] {
+        let p = library
+            .register_vertex_assembly("t.vsh", text, &[[0.5; 4]; 96], bindings)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let source = library.get(p.0).unwrap().clone();
+        assert_eq!(source.kind, crate::ProgramKind::VertexShader);
+        for base in Variant::all() {
+            for entity_constants in [false, true] {
+                for fog in [
+                    FogSource::Off,
+                    FogSource::Shader,
+                    FogSource::Table {
+                        mode: FogMode::Linear,
+                        w: false,
+                    },
+                ] {
+                    for texturing in [Default::default(), textured] {
+                        let v = Variant {
+                            entity_constants,
+                            fog,
+                            texturing,
+                            ..base
+                        };
+                        validate_variant(&source, v)
+                            .unwrap_or_else(|e| panic!("{}: {e}", v.name()));
+                        count += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(count, 2 * 4 * 2 * 3 * 2);
+    // the entity block: c4 (time's y, z, w), c8 and c9; c61 (the light binding is
+    // c60..c65) and c50 (material) are bound, c1 is def'd
+    let asm = crate::vs_asm::VsAsm::new(
+        crate::vs_asm::assemble(direct, "t.vsh").unwrap(),
+        [[0.5; 4]; 96],
+        bindings,
+    );
+    assert_eq!(asm.entity_registers, vec![4, 8, 9]);
+    // a def wins over a binding (c41 inside the world-view binding)
+    let asm = crate::vs_asm::VsAsm::new(
+        crate::vs_asm::assemble(relative, "t.vsh").unwrap(),
+        [[0.5; 4]; 96],
+        bindings,
+    );
+    let values = crate::vs_asm::bindings::BoundValues {
+        view_from_object: glam::DMat4::from_cols_array(&[7.0; 16]),
+        ..Default::default()
+    };
+    let c = asm.constant_file(None, &values);
+    assert_eq!(
+        (c[41], c[40], c[8]),
+        ([1.0, 2.0, 3.0, 4.0], [7.0; 4], [0.5; 4])
+    );
+    assert_eq!(asm.entity_registers.len(), 96);
 }

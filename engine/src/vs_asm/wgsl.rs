@@ -18,43 +18,8 @@ use std::fmt::Write;
 use super::isa::{self, Op};
 use super::program::{RegFile, Src, Usage, Version, VertexProgram};
 
-/// Values the engine writes into constant registers (over `def` and the host's values).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct VsBindings {
-    /// `c[n..n+4]`: the transposed world-view-projection matrix (the DirectX SDK
-    /// convention: `m4x4 oPos, v0, c[n]` gives the clip position).
-    pub world_view_projection: Option<u16>,
-    /// `c[n].x`: the scene time in seconds (y, z, w keep their constant values).
-    pub time: Option<u16>,
-    /// `c[n..n+4]`: the transposed world matrix (`m4x3 r, v0, c[n]` gives the world
-    /// position, `m3x3 r, v3, c[n]` a rigid transform's world normal).
-    pub world: Option<u16>,
-}
-
-impl VsBindings {
-    /// Checks that every binding lies within c0..c95 and that no two overlap.
-    pub fn check(&self) -> Result<(), String> {
-        let ranges: Vec<(&str, u32, u32)> = [
-            ("world_view_projection", self.world_view_projection, 4),
-            ("world", self.world, 4),
-            ("time", self.time, 1),
-        ]
-        .into_iter()
-        .filter_map(|(name, base, len)| base.map(|n| (name, u32::from(n), u32::from(n) + len)))
-        .collect();
-        for &(name, start, end) in &ranges {
-            if end > u32::from(isa::CONSTANTS) {
-                return Err(format!("the {name} binding c{start}.. passes c95"));
-            }
-        }
-        for (k, a) in ranges.iter().enumerate() {
-            if let Some(b) = ranges[k + 1..].iter().find(|b| a.1 < b.2 && b.1 < a.2) {
-                return Err(format!("the {} and {} bindings overlap", a.0, b.0));
-            }
-        }
-        Ok(())
-    }
-}
+pub use super::bindings::VsBindings;
+use super::wgsl_constants::Ctx;
 
 /// The WGSL body of `program` with host constants `constants` and `bindings` (checked).
 pub fn translate(
@@ -63,10 +28,18 @@ pub fn translate(
     bindings: VsBindings,
 ) -> String {
     let mut c = *constants;
+    let mut defined = [false; isa::CONSTANTS as usize];
     for &(i, v) in &program.defs {
         c[i as usize] = v;
+        defined[i as usize] = true;
     }
-    let ctx = Ctx { c: &c, bindings };
+    let ctx = Ctx {
+        c: &c,
+        defined,
+        bindings,
+        entity: super::wgsl_constants::entity_registers(program, &bindings),
+        direct: super::wgsl_constants::direct_reads(program, &bindings),
+    };
     let relative = program
         .instrs
         .iter()
@@ -75,14 +48,18 @@ pub fn translate(
     out.push_str("// vs_1_1, translated (vs_asm/wgsl.rs)\n");
     if relative {
         // only c[a0.x + n] reads index the table at run time; every other read is a
-        // literal or a binding in place
-        out.push_str(&constant_table(&c));
-        out.push_str(&constant_reader(bindings));
+        // literal, a binding or the entity's value in place
+        out.push_str(&ctx.relative_reader());
     }
     out.push_str(HELPERS);
+    out.push_str(super::bindings::BINDING_HELPERS);
     out.push_str("fn shader_vertex(input: VertexInput) -> ShaderVertex {\n");
     out.push_str("    let inst = instances[input.instance];\n");
     out.push_str("    let wvp = frame.clip_from_world * inst.world_from_object;\n");
+    out.push_str("    let world = frame.world_from_instance * inst.world_from_object;\n");
+    out.push_str("    let wv = frame.view_from_world * inst.world_from_object;\n");
+    out.push_str("    let mat = materials[inst.material];\n");
+    out.push_str(&ctx.lets());
     out.push_str("    var r: array<vec4<f32>, 12>;\n    var a0 = 0;\n");
     out.push_str("    var opos = vec4<f32>(0.0);\n    var od0 = vec4<f32>(1.0);\n");
     out.push_str("    var od1 = vec4<f32>(0.0);\n    var ot: array<vec4<f32>, 8>;\n");
@@ -105,44 +82,6 @@ pub fn translate(
     }
     out.push_str("    return ShaderVertex(opos, od0, od1, ot, ofog, opts);\n}\n");
     out
-}
-
-fn constant_table(c: &[[f32; 4]; isa::CONSTANTS as usize]) -> String {
-    let rows: Vec<String> = c
-        .iter()
-        .map(|v| {
-            let [x, y, z, w] = v.map(|f| format!("{f:?}f"));
-            format!("vec4<f32>({x}, {y}, {z}, {w})")
-        })
-        .collect();
-    format!(
-        "var<private> VSASM_C: array<vec4<f32>, 96> = array<vec4<f32>, 96>(\n    {}\n);\n",
-        rows.join(",\n    ")
-    )
-}
-
-fn constant_reader(b: VsBindings) -> String {
-    let mut s =
-        String::from("fn vsasm_c(i: i32, wvp: mat4x4<f32>, world: mat4x4<f32>) -> vec4<f32> {\n");
-    s.push_str("    if (i < 0 || i >= 96) {\n        return vec4<f32>(0.0);\n    }\n");
-    for (base, m) in [(b.world_view_projection, "wvp"), (b.world, "world")] {
-        if let Some(n) = base {
-            let _ = writeln!(
-                s,
-                "    if (i >= {n} && i < {}) {{\n        let k = i - {n};\n        \
-                 return vec4<f32>({m}[0][k], {m}[1][k], {m}[2][k], {m}[3][k]);\n    }}",
-                n + 4
-            );
-        }
-    }
-    if let Some(n) = b.time {
-        let _ = writeln!(
-            s,
-            "    if (i == {n}) {{\n        return vec4<f32>(frame.time, VSASM_C[{n}].yzw);\n    }}"
-        );
-    }
-    s.push_str("    return VSASM_C[i];\n}\n");
-    s
 }
 
 /// D3D9's special cases (reference/vs_interp.rs's `rcp`, `rsq`, `log`, `lit`).
@@ -205,39 +144,15 @@ fn input_expr(program: &VertexProgram, k: u16) -> Option<String> {
     )
 }
 
-/// What constant reads compile to: the final table (host values, `def`s over them) and
-/// the bindings over that.
-struct Ctx<'a> {
-    c: &'a [[f32; 4]; isa::CONSTANTS as usize],
-    bindings: VsBindings,
-}
-
-impl Ctx<'_> {
-    /// The WGSL of constant register `i` read directly.
-    fn constant(&self, i: u16) -> String {
-        for (base, m) in [
-            (self.bindings.world_view_projection, "wvp"),
-            (self.bindings.world, "inst.world_from_object"),
-        ] {
-            if let Some(n) = base.filter(|n| (*n..*n + 4).contains(&i)) {
-                let k = i - n;
-                return format!("vec4<f32>({m}[0][{k}], {m}[1][{k}], {m}[2][{k}], {m}[3][{k}])");
-            }
-        }
-        let [x, y, z, w] = self.c[i as usize].map(|f| format!("{f:?}f"));
-        if self.bindings.time == Some(i) {
-            return format!("vec4<f32>(frame.time, {y}, {z}, {w})");
-        }
-        format!("vec4<f32>({x}, {y}, {z}, {w})")
-    }
-}
-
 fn src_expr(ctx: &Ctx<'_>, s: &Src) -> String {
     let base = match s.file {
         RegFile::Temp => format!("r[{}]", s.index),
         RegFile::Input => format!("v{}", s.index),
         RegFile::Const if s.relative => {
-            format!("vsasm_c(a0 + {}, wvp, inst.world_from_object)", s.index)
+            format!(
+                "vsasm_c(a0 + {}, wvp, world, wv, mat, inst.constant_offset)",
+                s.index
+            )
         }
         RegFile::Const => format!("({})", ctx.constant(s.index)),
         _ => "vec4<f32>(0.0)".into(),

@@ -89,6 +89,8 @@ frame_arrays! {
     waves: WaveRaw = binding 5, initial 16;
     /// The texture stages of every texture set (sampler blocks).
     stage_params: StageParamsRaw = binding 6, initial 8;
+    /// The per-entity vertex-shader constants (`ShaderConstants`), one block per entity.
+    vs_constants: [f32; 4] = binding 8, initial 16;
 }
 
 /// Binding of the meshes' extra texture-coordinate sets (1..=7): the mesh cache's storage

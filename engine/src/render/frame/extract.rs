@@ -86,10 +86,14 @@ pub struct ExtractedObject {
     pub wave_offset: u32,
     /// Number of wave sources.
     pub wave_count: u32,
-    /// How far the program may move vertices from the mesh (bounds grow by it).
+    /// How far the program may move vertices from the mesh (bounds grow by it; infinite:
+    /// unbounded, as a vertex shader's oPos).
     pub bounds_growth: f32,
     /// Index of its draw states in [`ExtractedFrame::draws`] (0: D3D9's defaults).
     pub draw: u32,
+    /// First of its constant block in [`ExtractedFrame::vs_constants`]: a vertex shader
+    /// drawn with a `ShaderConstants` component (else `None`: the compiled-in constants).
+    pub constant_offset: Option<u32>,
 }
 
 pub use super::extracted_draw::ExtractedDraw;
@@ -111,6 +115,11 @@ pub struct ExtractedFrame {
     pub objects: Vec<ExtractedObject>,
     /// Wave sources of the water entities, in object space.
     pub waves: Vec<ExtractedWave>,
+    /// The vertex-shader constant blocks of the entities with `ShaderConstants`.
+    pub vs_constants: Vec<[f32; 4]>,
+    /// World from the instances' space (the inverse view in camera-space mode, the render
+    /// origin's translation otherwise).
+    pub world_from_instance: Mat4,
     /// The distinct meshes of the drawn entities.
     pub meshes: Vec<Arc<MeshData>>,
     /// The distinct materials of the drawn entities (at least one).
@@ -328,6 +337,11 @@ pub fn extract_view_into(
     out.clip_from_view = camera.clip_from_view(width as f32 / height as f32);
     check_camera_matrices(out)?;
     out.camera_space_instances = camera_space_instances;
+    out.world_from_instance = if camera_space_instances {
+        view64.inverse().as_mat4()
+    } else {
+        DMat4::from_translation(origin).as_mat4()
+    };
     out.states = scene.states;
     out.target_alpha = true;
     out.mirrored = false;
@@ -396,6 +410,7 @@ fn extract_objects(
     let shifted = origin != DVec3::ZERO;
     out.objects.clear();
     out.waves.clear();
+    out.vs_constants.clear();
     let mut meshes = MeshInterner::new(&mut out.meshes, &mut out.mesh_index);
     let mut materials = MaterialInterner::new(&mut out.materials, &mut out.material_index);
     let mut texture_sets =
@@ -411,8 +426,10 @@ fn extract_objects(
         Option<&SinCos>,
         Option<&Textures>,
         Option<&crate::DrawStates>,
+        Option<&crate::ShaderConstants>,
     )>();
-    for (entity, mesh, transform, material, program, water, sincos, textures, draw) in query.iter()
+    for (entity, mesh, transform, material, program, water, sincos, textures, draw, constants) in
+        query.iter()
     {
         let draw = match draw {
             Some(d) => draws
@@ -432,6 +449,10 @@ fn extract_objects(
         if program == ShaderProgram::RIPPLE {
             bounds_growth = bounds_growth.max(0.05); // Ripple.vsh's height scale c7.w
         }
+        if scene.programs.get(program.0).map(|p| p.kind) == Some(crate::ProgramKind::VertexShader) {
+            // a vertex shader's oPos is its own: no bounds (never culled, every light kept)
+            bounds_growth = f32::INFINITY;
+        }
         out.objects.push(ExtractedObject {
             entity,
             mesh: meshes.index_of(mesh),
@@ -446,6 +467,8 @@ fn extract_objects(
             wave_count,
             bounds_growth,
             draw,
+            constant_offset: constants
+                .and_then(|c| entity_constants(scene, program, c, &mut out.vs_constants)),
         });
     }
     if out.materials.is_empty() {
@@ -461,6 +484,20 @@ fn extract_objects(
 
 /// Appends the (at most [`WaterWaves::MAX_SOURCES`]) wave sources of a water entity at
 /// `time`; returns their offset, their count and how far they displace the surface.
+/// Appends the constant block of an entity drawn by `program` with `constants` (a vertex
+/// shader only: other programs ignore the component) and returns where it starts.
+fn entity_constants(
+    scene: &Scene,
+    program: ShaderProgram,
+    constants: &crate::ShaderConstants,
+    out: &mut Vec<[f32; 4]>,
+) -> Option<u32> {
+    let asm = scene.programs.get(program.0)?.vertex_asm.as_ref()?;
+    let offset = out.len() as u32;
+    out.extend(asm.entity_block(constants));
+    Some(offset)
+}
+
 fn extract_waves(water: &WaterWaves, time: f64, waves: &mut Vec<ExtractedWave>) -> (u32, u32, f32) {
     let offset = waves.len() as u32;
     waves.extend(

@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 288 bytes).
+/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 352 bytes).
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 pub struct FrameRaw {
@@ -30,6 +30,9 @@ pub struct FrameRaw {
     pub fog_color: [f32; 4],
     /// FOGSTART, FOGEND, FOGDENSITY, LINEAR's scale 1 / (end - start) (`fog::linear_scale`).
     pub fog_params: [f32; 4],
+    /// World from the instances' space (the inverse view in camera-space mode, the render
+    /// origin's translation otherwise), column-major: vertex shaders' world bindings.
+    pub world_from_instance: [[f32; 4]; 4],
 }
 
 /// `Frame.flags`: LIGHTING.
@@ -82,8 +85,10 @@ pub struct InstanceRaw {
     /// Components of each texture-coordinate set, 3 bits per set (set `k` at bits
     /// `3k..3k+3`; set 0 has 2): how D3D9 pads the set for the texture transform.
     pub texcoord_dims: u32,
+    /// First of its vertex-shader constants in the constant buffer (`ShaderConstants`).
+    pub constant_offset: u32,
     /// Padding.
-    pub _pad: [u32; 2],
+    pub _pad: u32,
 }
 
 /// Twin of WGSL `StageParams` (storage, 176 bytes): one texture stage's sampler block,
@@ -210,9 +215,9 @@ mod tests {
 
     #[test]
     fn sizes_and_alignment_match_wgsl() {
-        // WGSL sizes: Frame = 3*64 + 2*16 + 16 + 3*16; Instance = 2*64 + 64; Material = 4*16 + 16;
+        // WGSL sizes: Frame = 3*64 + 2*16 + 16 + 3*16 + 64; Instance = 2*64 + 64; Material = 4*16 + 16;
         // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64 + 4*16.
-        assert_eq!(std::mem::size_of::<FrameRaw>(), 288);
+        assert_eq!(std::mem::size_of::<FrameRaw>(), 352);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
         assert_eq!(std::mem::size_of::<StageParamsRaw>(), 176);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);

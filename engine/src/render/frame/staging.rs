@@ -27,6 +27,8 @@ pub struct FrameStaging {
     pub materials: Vec<MaterialRaw>,
     /// The wave sources.
     pub waves: Vec<WaveRaw>,
+    /// The per-entity vertex-shader constant blocks.
+    pub vs_constants: Vec<[f32; 4]>,
     /// The texture stages' blocks and where each draw's texturing data is.
     pub textures: TextureStaging,
 }
@@ -48,6 +50,8 @@ impl FrameStaging {
             .extend(frame.materials.iter().map(material_raw));
         self.waves.clear();
         self.waves.extend(frame.waves.iter().map(wave_raw));
+        self.vs_constants.clear();
+        self.vs_constants.extend_from_slice(&frame.vs_constants);
         self.textures.build(frame, batch, &slot);
         let textures = &self.textures.draws;
         instance_raws(
@@ -66,6 +70,7 @@ impl FrameStaging {
             light_indices: &batch.light_indices,
             waves: &self.waves,
             stage_params: &self.textures.stage_params,
+            vs_constants: &self.vs_constants,
         }
     }
 }
@@ -142,6 +147,7 @@ fn frame_raw(frame: &ExtractedFrame) -> FrameRaw {
             states.fog_density,
             crate::fog::linear_scale(states.fog_start, states.fog_end),
         ],
+        world_from_instance: mat(&frame.world_from_instance),
     }
 }
 
@@ -213,7 +219,8 @@ fn instance_raw(
         texcoord_base: t.texcoord_base,
         texcoord_sets: t.texcoord_sets,
         texcoord_dims: t.texcoord_dims,
-        _pad: [0; 2],
+        constant_offset: instance.constant_offset,
+        _pad: 0,
     }
 }
 
@@ -245,6 +252,7 @@ mod tests {
             sincos: SinCos::Native,
             wave_offset: 5,
             wave_count: 1,
+            constant_offset: 7,
         }
     }
 

@@ -43,6 +43,9 @@ struct Frame {
     fog_color: vec4<f32>,
     // FOGSTART, FOGEND, FOGDENSITY, 0 (fog.wgsl)
     fog_params: vec4<f32>,
+    // world from the instances' space (inverse view in camera-space mode, else the render
+    // origin's translation): the vertex shaders' world bindings (vs_asm/bindings.rs)
+    world_from_instance: mat4x4<f32>,
 };
 
 struct Instance {
@@ -73,7 +76,8 @@ struct Instance {
     texcoord_sets: u32,
     // components of each set, 3 bits per set (set 0: 2): D3D9's padding for the transform
     texcoord_dims: u32,
-    _pad0: u32,
+    // this instance's vertex-shader constants: vs_constants[constant_offset ..]
+    constant_offset: u32,
     _pad1: u32,
 };
 
@@ -124,6 +128,8 @@ struct Light {
 // StageParams: sampling.wgsl (storage, not uniform: see FRAME_BINDING)
 @group(0) @binding(6) var<storage, read> stage_params: array<StageParams>;
 @group(0) @binding(7) var<storage, read> texcoords: array<vec4<f32>>;
+// per-entity vertex-shader constants (ShaderConstants; storage, not uniform: see FRAME_BINDING)
+@group(0) @binding(8) var<storage, read> vs_constants: array<vec4<f32>>;
 
 struct VertexInput {
     @location(0) position: vec3<f32>,

@@ -311,6 +311,7 @@ mod tests {
                     pretransformed: false,
                     alpha_test: None,
                     depth_bias: None,
+                    entity_constants: false,
                 },
             )
         };

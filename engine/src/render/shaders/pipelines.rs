@@ -84,6 +84,7 @@ impl PipelineKey {
                 pretransformed: false,
                 alpha_test: None,
                 depth_bias: None,
+                entity_constants: false,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
@@ -118,6 +119,7 @@ impl PipelineKey {
         if kind == Some(crate::ProgramKind::VertexShader) {
             // a vertex shader draws per vertex in either lighting mode: one pipeline
             key.variant.lighting = crate::render_states::LightingMode::PerVertex;
+            key.variant.entity_constants = id.entity_constants;
         }
         let draw = frame
             .draws

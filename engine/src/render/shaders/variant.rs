@@ -106,6 +106,9 @@ pub struct Variant {
     pub alpha_test: Option<(crate::render_states::CompareFunc, u8)>,
     /// `DEPTH_BIAS`: DEPTHBIAS and SLOPESCALEDEPTHBIAS as f32 bits; `None`: no depth output.
     pub depth_bias: Option<(u32, u32)>,
+    /// `ENTITY_CONSTANTS`: a vertex shader reads its constants from each instance's block
+    /// (`ShaderConstants`) instead of its compiled-in literals.
+    pub entity_constants: bool,
 }
 
 impl Variant {
@@ -121,6 +124,7 @@ impl Variant {
                 pretransformed: false,
                 alpha_test: None,
                 depth_bias: None,
+                entity_constants: false,
             })
         })
     }
@@ -278,6 +282,9 @@ impl Variant {
         if self.pretransformed {
             name.push_str("/xyzrhw");
         }
+        if self.entity_constants {
+            name.push_str("/entity-constants");
+        }
         if let Some((func, reference)) = self.alpha_test {
             name.push_str(&format!("/atest:{func:?}{reference}"));
         }
@@ -330,6 +337,7 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("PRETRANSFORMED", "", |v| v.pretransformed),
     flag("ALPHA_TEST", "", |v| v.alpha_test.is_some()),
     flag("DEPTH_BIAS", "", |v| v.depth_bias.is_some()),
+    flag("ENTITY_CONSTANTS", "", |v| v.entity_constants),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

@@ -24,6 +24,8 @@ pub struct GroupId {
     pub draw: u32,
     /// Its texture stages' layout and sampling paths.
     pub texturing: Texturing,
+    /// It draws with its own vertex-shader constants (`ShaderConstants`).
+    pub entity_constants: bool,
 }
 
 /// Makes the pipeline key of a new group from its id and its (specialised) features.

@@ -114,6 +114,8 @@ pub struct Instance {
     pub wave_offset: u32,
     /// Number of wave sources.
     pub wave_count: u32,
+    /// First of its vertex-shader constants in the frame's constant blocks.
+    pub constant_offset: u32,
 }
 
 /// A frame's instanced draws and the data their instances index.
@@ -244,8 +246,10 @@ impl Batcher {
             let mesh = &frame.meshes[object.mesh as usize];
             let (derived, computed_instance_from) = self.derived.get(frame, object, mesh);
             // Programs that move vertices (water) grow the bounds by their reach.
+            // (an unbounded program, a vertex shader, has no sphere: never culled)
             let sphere = derived
                 .sphere
+                .filter(|_| object.bounds_growth.is_finite())
                 .map(|(c, r, scale)| (c, r + object.bounds_growth * scale));
             let normal_from_object = derived.normal;
             if options.frustum_culling {
@@ -272,6 +276,7 @@ impl Batcher {
                 pretransformed: mesh.pretransformed,
                 draw: object.draw,
                 texturing,
+                entity_constants: object.constant_offset.is_some(),
             };
             let (group, sources) = self.groups.group_of(id, options.specialisation, main_key);
             let rank = self.groups.rank_of((mesh.id(), object.texture_set));
@@ -309,6 +314,7 @@ impl Batcher {
                     sincos: object.sincos,
                     wave_offset: object.wave_offset,
                     wave_count: object.wave_count,
+                    constant_offset: object.constant_offset.unwrap_or(0),
                 },
             });
         }
