@@ -83,13 +83,25 @@ impl ProgramLibrary {
 
     /// Registers vs_1_1 assembly `text` (named `name` in errors) as a vertex-shader program
     /// ([`ProgramKind::VertexShader`]: the fixed-function pixel stage follows its outputs;
-    /// `vs_asm::wgsl`), with the host's `constants` (the program's `def`s
-    /// over them, each finite) and the engine's `bindings` over those (within c0..c95, not
-    /// overlapping).
+    /// `vs_asm::wgsl`), with the host's `constants` (the program's `def`s over them, each
+    /// finite) and the engine's `bindings` over those (within c0..c95, not overlapping).
     pub fn register_vertex_assembly(
         &mut self,
         name: &str,
         text: &str,
+        constants: &[[f32; 4]; crate::vs_asm::isa::CONSTANTS as usize],
+        bindings: crate::vs_asm::wgsl::VsBindings,
+    ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
+        self.register_vertex_assembly_declared(name, text, &[], constants, bindings)
+    }
+
+    /// [`ProgramLibrary::register_vertex_assembly`] for a DirectX 8 `vs.1.1` program with
+    /// its vertex `declaration` (`vs_asm::parse_declaration`; empty: the FVF order).
+    pub fn register_vertex_assembly_declared(
+        &mut self,
+        name: &str,
+        text: &str,
+        declaration: &[crate::vs_asm::Decl],
         constants: &[[f32; 4]; crate::vs_asm::isa::CONSTANTS as usize],
         bindings: crate::vs_asm::wgsl::VsBindings,
     ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
@@ -103,7 +115,7 @@ impl ProgramLibrary {
                 "constant c{k} is not finite"
             )));
         }
-        let program = crate::vs_asm::assemble(text, name)?;
+        let program = crate::vs_asm::assemble_declared(text, name, declaration)?;
         let wgsl = crate::vs_asm::wgsl::translate(&program, constants, bindings);
         let asm = crate::vs_asm::VsAsm::new(program, *constants, bindings);
         Ok(self.register_source(ProgramSource {

@@ -5,32 +5,16 @@
 use engine::glam::{DMat4, DVec4};
 use engine::reference::vs_interp;
 use engine::vs_asm::bindings::BoundValues;
-use engine::vs_asm::{Usage, Version, VsAsm};
+use engine::vs_asm::{Usage, VsAsm};
 use engine::{Mesh, Scene, ShaderConstants};
 
 use crate::raster::Shading;
 
 /// The value of input `v{k}` for vertex `i` of `mesh` (wgsl.rs's `input_expr`).
 fn input(asm: &VsAsm, mesh: &Mesh, i: usize, k: u16) -> [f64; 4] {
-    let p = &asm.program;
-    let usage = match p.version {
-        Version::Vs11 => p
-            .decls
-            .iter()
-            .find(|d| d.register == k)
-            .map(|d| (d.usage, d.usage_index)),
-        Version::Dx8 => match k {
-            0 => Some((Usage::Position, 0)),
-            3 => Some((Usage::Normal, 0)),
-            5 => Some((Usage::Color, 0)),
-            6 => Some((Usage::Color, 1)),
-            7 => Some((Usage::Texcoord, 0)),
-            _ => None,
-        },
-    };
     let v = &mesh.vertices[i];
     let w1 = |a: [f32; 3]| [a[0], a[1], a[2], 1.0].map(f64::from);
-    match usage {
+    match asm.program.input_usage(k) {
         Some((Usage::Position, 0)) => w1(v.position.to_array()),
         Some((Usage::Normal, 0)) => w1(v.normal.to_array()),
         Some((Usage::Color, 0)) if mesh.has_color1 => v.color1.as_dvec4().to_array(),
@@ -38,6 +22,10 @@ fn input(asm: &VsAsm, mesh: &Mesh, i: usize, k: u16) -> [f64; 4] {
         Some((Usage::Color, 1)) if mesh.has_color2 => v.color2.as_dvec4().to_array(),
         Some((Usage::Color, 1)) => [0.0; 4],
         Some((Usage::Texcoord, 0)) => [v.texcoord.x, v.texcoord.y, 0.0, 1.0].map(f64::from),
+        Some((Usage::Texcoord, n)) => mesh
+            .texcoord_sets
+            .get(n as usize - 1)
+            .map_or([0.0, 0.0, 0.0, 1.0], |s| s.read(i).as_dvec4().to_array()),
         _ => [0.0, 0.0, 0.0, 1.0],
     }
 }

@@ -51,6 +51,16 @@ fn out_of_domain_values_name_their_field_and_line() {
             "objects[0].material.power",
             3,
         ),
+        (
+            "(\n  objects: [(mesh: Cube(size: 1.0),\n    shader_constants: [(96, (0.0, 0.0, 0.0, 0.0))])],\n)",
+            "objects[0].shader_constants",
+            3,
+        ),
+        (
+            "(\n  objects: [(mesh: Cube(size: 1.0),\n    shader_constants: [(3, (0.0, NaN, 0.0, 0.0))])],\n)",
+            "objects[0].shader_constants",
+            3,
+        ),
     ] {
         let e = err(src);
         assert_eq!(e.field, field, "{e}");

@@ -323,6 +323,10 @@ pub enum ProgramFile {
         /// position and direction, diffuse, specular, ambient, (att0, att1, att2, range)).
         #[serde(default)]
         bind_light: Option<(u16, u8)>,
+        /// A DirectX 8 (`vs.1.1`) program's vertex declaration: `dcl_usageN vK` lines
+        /// (`"dcl_position v0\ndcl_texcoord1 v2"`); none: the FVF order.
+        #[serde(default)]
+        declaration: Option<String>,
     },
 }
 

@@ -315,6 +315,7 @@ fn build_program(
             bind_world_view,
             bind_material,
             bind_light,
+            declaration,
         } => {
             let bindings = crate::vs_asm::wgsl::VsBindings {
                 world_view_projection: *bind_world_view_projection,
@@ -324,7 +325,13 @@ fn build_program(
                 material: *bind_material,
                 light: *bind_light,
             };
-            build_asm(scene, (vs, constants), bindings, i, ctx)?
+            build_asm(
+                scene,
+                (vs, constants, declaration.as_deref()),
+                bindings,
+                i,
+                ctx,
+            )?
         }
     })
 }
@@ -332,7 +339,7 @@ fn build_program(
 /// An `Asm` program: the `.vsh` file read (capped), its constants checked, registered.
 fn build_asm(
     scene: &mut Scene,
-    (vs, constants): (&str, &[(u16, [f32; 4])]),
+    (vs, constants, declaration): (&str, &[(u16, [f32; 4])], Option<&str>),
     bindings: crate::vs_asm::wgsl::VsBindings,
     i: usize,
     ctx: &Ctx,
@@ -358,9 +365,18 @@ fn build_asm(
     let path = base.join(vs);
     let text = read_text(&path, crate::vs_asm::MAX_TEXT as u64, "vs_1_1 program")
         .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
+    let field = format!("objects[{i}].program.declaration");
+    let declaration = crate::vs_asm::parse_declaration(declaration.unwrap_or(""), &field)
+        .map_err(|e| err(e.to_string()))?;
     scene
         .programs
-        .register_vertex_assembly(&path.display().to_string(), &text, &c, bindings)
+        .register_vertex_assembly_declared(
+            &path.display().to_string(),
+            &text,
+            &declaration,
+            &c,
+            bindings,
+        )
         .map_err(|e| err(e.to_string()))
 }
 

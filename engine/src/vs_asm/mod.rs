@@ -229,6 +229,87 @@ pub fn assemble(text: &str, file: &str) -> Result<VertexProgram, AsmError> {
     Ok(program)
 }
 
+/// Parses a DirectX 8 vertex declaration given with a `vs.1.1` program: one `dcl_usageN
+/// vK` line per input register (comments allowed), the same syntax as vs_1_1's `dcl_`
+/// (named `file` in errors).
+pub fn parse_declaration(text: &str, file: &str) -> Result<Vec<Decl>, AsmError> {
+    let mut out: Vec<Decl> = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let at = At {
+            file,
+            line: n as u32 + 1,
+        };
+        let code = parse::strip_comment(line);
+        let column = (code.len() - code.trim_start().len() + 1) as u32;
+        let token = code.split_whitespace().next().unwrap_or("");
+        let fail = |rule: String| AsmError {
+            file: file.to_string(),
+            line: at.line,
+            column,
+            token: token.to_string(),
+            rule,
+        };
+        match parse::parse_line(line, &at)? {
+            None => {}
+            Some(Statement::Decl(d)) if d.register >= isa::INPUTS => {
+                return Err(fail("there are 16 inputs (v0..=v15)".into()))
+            }
+            Some(Statement::Decl(d)) if out.iter().any(|o| o.register == d.register) => {
+                return Err(fail(format!("v{} is declared twice", d.register)))
+            }
+            Some(Statement::Decl(d)) => out.push(d),
+            Some(_) => return Err(fail("a declaration holds dcl_ lines only".into())),
+        }
+    }
+    Ok(out)
+}
+
+/// [`assemble`] a DirectX 8 `vs.1.1` program with its vertex `declaration` (its inputs'
+/// usages, [`parse_declaration`]): every input register the program reads must be
+/// declared. An empty declaration keeps the fixed-function FVF order
+/// ([`VertexProgram::input_usage`]); a `vs_1_1` program declares its own inputs and takes
+/// none.
+pub fn assemble_declared(
+    text: &str,
+    file: &str,
+    declaration: &[Decl],
+) -> Result<VertexProgram, AsmError> {
+    let mut program = assemble(text, file)?;
+    if declaration.is_empty() {
+        return Ok(program);
+    }
+    let fail = |line: u32, token: String, rule: String| AsmError {
+        file: file.to_string(),
+        line,
+        column: 1,
+        token,
+        rule,
+    };
+    if program.version == Version::Vs11 {
+        return Err(fail(
+            1,
+            "vs_1_1".into(),
+            "a vs_1_1 program declares its inputs with dcl_: a declaration goes with the \
+             vs.1.1 (DirectX 8) form"
+                .into(),
+        ));
+    }
+    for instr in &program.instrs {
+        let read = instr.src.iter().find(|s| {
+            s.file == RegFile::Input && !declaration.iter().any(|d| d.register == s.index)
+        });
+        if let Some(s) = read {
+            return Err(fail(
+                instr.line,
+                format!("v{}", s.index),
+                format!("reads v{} that the declaration does not bind", s.index),
+            ));
+        }
+    }
+    program.decls = declaration.to_vec();
+    Ok(program)
+}
+
 #[cfg(test)]
 mod tests;
 

@@ -150,6 +150,27 @@ pub struct VertexProgram {
 }
 
 impl VertexProgram {
+    /// The stream input register `v{k}` reads (usage and index): its `dcl_` (vs_1_1), the
+    /// declaration given with a DirectX 8 program, or without one the fixed-function FVF
+    /// order (v0 position, v3 normal, v5 diffuse, v6 specular, v7 texcoord0); `None`: not
+    /// declared (it reads D3D9's default (0, 0, 0, 1)).
+    pub fn input_usage(&self, k: u16) -> Option<(Usage, u8)> {
+        if self.version == Version::Dx8 && self.decls.is_empty() {
+            return match k {
+                0 => Some((Usage::Position, 0)),
+                3 => Some((Usage::Normal, 0)),
+                5 => Some((Usage::Color, 0)),
+                6 => Some((Usage::Color, 1)),
+                7 => Some((Usage::Texcoord, 0)),
+                _ => None,
+            };
+        }
+        self.decls
+            .iter()
+            .find(|d| d.register == k)
+            .map(|d| (d.usage, d.usage_index))
+    }
+
     /// Whether it writes any component of `file` register `index`.
     pub fn writes(&self, file: RegFile, index: u16) -> bool {
         self.instrs

@@ -376,3 +376,48 @@ fn entity_constant_fog_and_textured_forms_validate_with_naga() {
     );
     assert_eq!(asm.entity_registers.len(), 96);
 }
+
+/// A DirectX 8 program's declaration: its own `dcl_` lines, checked and located; the
+/// program may read only what it binds; a vs_1_1 program takes none.
+#[test]
+fn a_dx8_declaration_binds_the_inputs_and_its_errors_are_located() {
+    use crate::vs_asm::{assemble_declared, parse_declaration, Usage};
+    let decl = parse_declaration("dcl_position v0 ; the corners\ndcl_texcoord1 v2\n", "d").unwrap();
+    let text = "vs.1.1\nmov oPos, v0\nmov oD0, v2\n";
+    let program = assemble_declared(text, "t.vsh", &decl).unwrap();
+    assert_eq!(program.input_usage(2), Some((Usage::Texcoord, 1)));
+    assert_eq!(
+        program.input_usage(5),
+        None,
+        "no FVF defaults with a declaration"
+    );
+    // without one: the FVF order
+    let fvf = assemble_declared(text, "t.vsh", &[]).unwrap();
+    assert_eq!(fvf.input_usage(5), Some((Usage::Color, 0)));
+    for (declaration, needle) in [
+        (
+            "dcl_position v0\ndcl_normal v0\n",
+            "d:2:1: `dcl_normal`: v0 is declared twice",
+        ),
+        (
+            "dcl_position v0\nmov r0, v0\n",
+            "d:2:1: `mov`: a declaration holds dcl_ lines only",
+        ),
+        ("dcl_position v16\n", "d:1:1"),
+    ] {
+        let e = parse_declaration(declaration, "d").unwrap_err().to_string();
+        assert!(e.starts_with(needle), "{e}");
+    }
+    let only_position = parse_declaration("dcl_position v0\n", "d").unwrap();
+    let e = assemble_declared(text, "t.vsh", &only_position).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "t.vsh:3:1: `v2`: reads v2 that the declaration does not bind"
+    );
+    let e =
+        assemble_declared("vs_1_1\ndcl_position v0\nmov oPos, v0\n", "t.vsh", &decl).unwrap_err();
+    assert!(
+        e.to_string().contains("a declaration goes with the vs.1.1"),
+        "{e}"
+    );
+}

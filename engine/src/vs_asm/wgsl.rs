@@ -16,7 +16,7 @@
 use std::fmt::Write;
 
 use super::isa::{self, Op};
-use super::program::{RegFile, Src, Usage, Version, VertexProgram};
+use super::program::{RegFile, Src, Usage, VertexProgram};
 
 pub use super::bindings::VsBindings;
 use super::wgsl_constants::Ctx;
@@ -114,34 +114,28 @@ fn vsasm_expp(x: f32) -> vec4<f32> {
 }
 ";
 
-/// The WGSL of input register `v{k}`, `None` when the program declares no such input.
+/// The WGSL of input register `v{k}`, `None` when the program does not read it: the
+/// mesh stream of its usage ([`VertexProgram::input_usage`]): position and normal as
+/// `(x, y, z, 1)`, color0 / color1 the diffuse and specular streams (D3D9's white / black
+/// when absent), texcoordN the mesh's set N (`(u, v, 0, 1)` for set 0; `(0, 0, 0, 1)`
+/// when absent); anything else D3D9's default `(0, 0, 0, 1)`.
 fn input_expr(program: &VertexProgram, k: u16) -> Option<String> {
-    let usage = match program.version {
-        Version::Vs11 => program
-            .decls
+    let reads = program.instrs.iter().any(|i| {
+        i.src
             .iter()
-            .find(|d| d.register == k)
-            .map(|d| (d.usage, d.usage_index))?,
-        Version::Dx8 => match k {
-            0 => (Usage::Position, 0),
-            3 => (Usage::Normal, 0),
-            5 => (Usage::Color, 0),
-            6 => (Usage::Color, 1),
-            7 => (Usage::Texcoord, 0),
-            _ => return Some("vec4<f32>(0.0, 0.0, 0.0, 1.0)".into()),
-        },
-    };
-    Some(
-        match usage {
-            (Usage::Position, 0) => "vec4<f32>(input.position, 1.0)",
-            (Usage::Normal, 0) => "vec4<f32>(input.normal, 1.0)",
-            (Usage::Color, 0) => "vertex_color1(input)",
-            (Usage::Color, 1) => "vertex_color2(input)",
-            (Usage::Texcoord, 0) => "vec4<f32>(input.texcoord, 0.0, 1.0)",
-            _ => "vec4<f32>(0.0, 0.0, 0.0, 1.0)",
-        }
-        .into(),
-    )
+            .any(|s| s.file == RegFile::Input && s.index == k)
+    });
+    if !reads {
+        return None;
+    }
+    Some(match program.input_usage(k) {
+        Some((Usage::Position, 0)) => "vec4<f32>(input.position, 1.0)".into(),
+        Some((Usage::Normal, 0)) => "vec4<f32>(input.normal, 1.0)".into(),
+        Some((Usage::Color, 0)) => "vertex_color1(input)".into(),
+        Some((Usage::Color, 1)) => "vertex_color2(input)".into(),
+        Some((Usage::Texcoord, n)) if n < 8 => format!("vertex_texcoord(input, {n}u)"),
+        _ => "vec4<f32>(0.0, 0.0, 0.0, 1.0)".into(),
+    })
 }
 
 fn src_expr(ctx: &Ctx<'_>, s: &Src) -> String {
