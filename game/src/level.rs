@@ -432,7 +432,7 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
             .map_err(|e| e.to_string())?
             .merged(),
     ));
-    let glows = crate::glow::Glows::load(assets, CAMERA_EYE, CAMERA_TARGET)?;
+    let glows = crate::glow::Glows::load(assets, &mut scene, CAMERA_EYE, CAMERA_TARGET)?;
     // the lighthouse lamp's halo, and each harbour lamp's in its colour
     glows.spawn(&mut scene, LAMP, 7.0, Vec4::new(1.0, 0.85, 0.5, 1.0));
     for &(lamp, position, _) in &lamps {
