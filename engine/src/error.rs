@@ -176,6 +176,9 @@ pub enum RenderError {
     /// The scene's time is outside the range frames are drawn at.
     #[error(transparent)]
     Time(#[from] crate::scene::TimeRangeError),
+    /// The point states are not finite and non-negative.
+    #[error("render states: {0}")]
+    PointStates(String),
 }
 
 /// Errors writing images.

@@ -24,6 +24,7 @@ pub mod light;
 pub mod material;
 pub mod mesh;
 pub mod overlay;
+pub mod points;
 pub mod primitives;
 pub mod program_library;
 pub mod reference;
@@ -52,6 +53,7 @@ pub use gltf_import::{
 pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, PretransformedVertex, TexcoordSet, TexcoordSetError, Vertex};
+pub use points::PointStates;
 pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};

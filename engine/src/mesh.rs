@@ -124,6 +124,10 @@ pub struct MeshData {
     /// `normal.x` its reciprocal w (rhw). No transform, no lighting, no frustum culling;
     /// only lit programs (the fixed-function one) draw them.
     pub pretransformed: bool,
+    /// `D3DPT_POINTLIST` (built by [`MeshData::points`]): every point is four copies of
+    /// its vertex (corners in [`crate::points::corner`] order) and two triangles, which
+    /// the vertex stage spreads into its square (`crate::points`). Never culled.
+    pub points: bool,
     bounds: std::sync::OnceLock<(Vec3, f32)>,
 }
 
@@ -145,8 +149,44 @@ impl MeshData {
             has_color2,
             texcoord_sets: Vec::new(),
             pretransformed: false,
+            points: false,
             bounds: std::sync::OnceLock::new(),
         }
+    }
+
+    /// Builds a point list (`D3DPT_POINTLIST`): each of `points` drawn as a square of the
+    /// point size (see [`crate::points`]). `None` past [`MAX_MESH_VERTICES`] / 4 points.
+    pub fn points(points: &[Vertex], has_color1: bool, has_color2: bool) -> Option<Self> {
+        if points.len() as u64 > MAX_MESH_VERTICES / 4 {
+            return None;
+        }
+        let vertices = points.iter().flat_map(|v| [*v; 4]).collect();
+        let indices = (0..points.len() as u32)
+            .flat_map(|p| {
+                let b = 4 * p;
+                // top-left, top-right, bottom-left; bottom-left, top-right, bottom-right:
+                // clockwise on screen (y up)
+                [b, b + 1, b + 2, b + 2, b + 1, b + 3]
+            })
+            .collect();
+        Some(Self {
+            points: true,
+            ..Self::new(vertices, indices, has_color1, has_color2)
+        })
+    }
+
+    /// Builds a pre-transformed point list: [`MeshData::pretransformed`] vertices drawn as
+    /// points ([`MeshData::points`]).
+    pub fn pretransformed_points(
+        points: &[PretransformedVertex],
+        has_color1: bool,
+        has_color2: bool,
+    ) -> Option<Self> {
+        let screen = Self::pretransformed(points, Vec::new(), has_color1, has_color2);
+        Some(Self {
+            pretransformed: true,
+            ..Self::points(&screen.vertices, has_color1, has_color2)?
+        })
     }
 
     /// Builds a pre-transformed (`D3DFVF_XYZRHW`) mesh: screen-space vertices that skip the

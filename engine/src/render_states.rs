@@ -147,6 +147,8 @@ pub struct RenderStates {
     /// centre, ties in entity order (an engine extension; default off: entity order, as
     /// D3D9 submits them).
     pub sort_blended: bool,
+    /// The point states (`D3DRS_POINTSIZE` and the rest: [`crate::points`]).
+    pub points: crate::points::PointStates,
 }
 
 impl Default for RenderStates {
@@ -178,6 +180,7 @@ impl Default for RenderStates {
             fog_density: 1.0,
             range_fog_enable: false,
             sort_blended: false,
+            points: crate::points::PointStates::default(),
         }
     }
 }

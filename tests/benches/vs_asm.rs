@@ -1,14 +1,21 @@
-//! vs_1_1 assembly against the built-in program it matches: GPU frame time of Ripple.vsh
+//! vs_1_1 assembly against what it matches, in pairs: GPU frame time of Ripple.vsh
 //! translated from its text (`assets/scenes/ripple_vsh.ron`) and of the built-in ripple
-//! program (`assets/scenes/ripple.ron`) on grids of 64 and 256 cells a side, at 640x360,
-//! with each image's error against the f64 raster (the interpreter drives the assembly's).
+//! program (`assets/scenes/ripple.ron`) on grids of 64 and 256 cells a side; the point
+//! light in assembly (`point_vsh.ron`) and the fixed function (`point.ron`); the fixed-
+//! function pixel stage after a vertex shader (`vsh_stages.ron`: texture, specular, oFog)
+//! and after the fixed function (`fog_floor.ron`); 400 quads of one program with their own
+//! `ShaderConstants` (read per instance) and with its compiled-in constants (moved by
+//! their transforms). At 640x360, with each image's error against the f64 raster (the
+//! interpreter drives the assembly's).
 //! Timing as the fog bench: median of 30 frames until `device.poll` reports the GPU
 //! finished, rows round-robin over 3 rounds.
 //!
 //! `cargo bench -p scene-tests --bench vs_asm` (writes target/bench/vs_asm.md and
 //! vs_asm.png).
 
-use engine::{primitives, Mesh, Renderer, Scene};
+use engine::glam::Vec3;
+use engine::vs_asm::wgsl::VsBindings;
+use engine::{primitives, Camera, Mesh, Renderer, Scene, ShaderConstants, Transform};
 use scene_tests::root;
 
 const W: u32 = 640;
@@ -21,6 +28,50 @@ fn scene(file: &str, cells: u32) -> Scene {
         .scene;
     for mesh in s.world.query_mut::<&mut Mesh>() {
         *mesh = Mesh::new(primitives::ripple_grid(cells, 2.0));
+    }
+    s
+}
+
+/// A program moving each quad by c8 and colouring it c9.
+const TINT: &str = "vs_1_1\ndcl_position v0\nadd r0, v0, c8\nm4x4 oPos, r0, c0\nmov oD0, c9\n";
+
+/// 400 quads in a 20x20 grid drawn by one program: placed and coloured by their own
+/// constants (`per_entity`), or by their transforms with the program's constants.
+fn quads(per_entity: bool) -> Scene {
+    let mut s = Scene::new();
+    s.world.spawn((Camera::look_at_perspective(
+        Vec3::new(0.0, 0.0, -12.0),
+        Vec3::ZERO,
+        Vec3::Y,
+        60f32.to_radians(),
+        0.1,
+        100.0,
+    ),));
+    let mut c = [[0.0f32; 4]; 96];
+    c[9] = [0.8, 0.6, 0.3, 1.0];
+    let bindings = VsBindings {
+        world_view_projection: Some(0),
+        ..VsBindings::default()
+    };
+    let p = s
+        .programs
+        .register_vertex_assembly("tint.vsh", TINT, &c, bindings)
+        .unwrap();
+    let quad = Mesh::new(primitives::grid(1, 1, 0.4, 0.4));
+    for k in 0..400 {
+        let at = [
+            (k % 20) as f32 * 0.5 - 4.75,
+            (k / 20) as f32 * 0.5 - 4.75,
+            0.0,
+            0.0,
+        ];
+        if per_entity {
+            let constants = ShaderConstants::from_values(&[(8, at), (9, c[9])]).unwrap();
+            s.world.spawn((quad.clone(), p, constants));
+        } else {
+            let t = Transform::from_translation(Vec3::new(at[0], at[1], 0.0));
+            s.world.spawn((quad.clone(), p, t));
+        }
     }
     s
 }
@@ -39,15 +90,30 @@ fn main() {
             scene("ripple_vsh.ron", cells),
         ));
     }
+    let load = |f: &str| {
+        engine::load_scene_file(root().join("assets/scenes").join(f))
+            .unwrap()
+            .scene
+    };
+    rows.push(("fixed-function point light".into(), load("point.ron")));
+    rows.push(("point_light.vsh".into(), load("point_vsh.ron")));
+    rows.push(("fog floor, fixed function".into(), load("fog_floor.ron")));
+    rows.push((
+        "tide_floor.vsh (oT0, oD1, oFog)".into(),
+        load("vsh_stages.ron"),
+    ));
+    rows.push(("400 quads, compiled constants".into(), quads(false)));
+    rows.push(("400 quads, ShaderConstants".into(), quads(true)));
     let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
     let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
     let mut report = scene_tests::BenchReport::default();
     report.line(format!("adapter: {adapter}\n"));
     report.line(format!(
-        "{W}x{H}, t = 12 s; each assembly row against the built-in above it\n"
+        "{W}x{H}; each second row against the one above it\n"
     ));
-    report
-        .line("| program | GPU frame ms | vs built-in | max LSB vs f64 raster | rms LSB |".into());
+    report.line(
+        "| program | GPU frame ms | vs the row above | max LSB vs f64 raster | rms LSB |".into(),
+    );
     report.line("|---|---|---|---|---|".into());
     let mut series = Vec::new();
     for (i, (name, s)) in rows.iter().enumerate() {
@@ -59,6 +125,6 @@ fn main() {
         series.push(point);
     }
     report.save("vs_asm.md");
-    let plots = vec![("vs_asm.png", "Ripple.vsh", series)];
+    let plots = vec![("vs_asm.png", "vs_1_1 programs", series)];
     scene_tests::save_error_plots("vs_1_1 assembly", (W, H), &adapter, plots);
 }

@@ -7,6 +7,7 @@ mod raster_asm;
 pub mod raster_blend;
 pub mod raster_fog;
 mod raster_image;
+mod raster_points;
 mod raster_screen;
 pub mod raster_texture;
 pub mod stress;

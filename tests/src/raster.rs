@@ -158,11 +158,16 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
     let entities = crate::raster_blend::draw_order(scene, &camera.view_from_world_f64(), entities);
     for (e, mesh, world) in entities {
         let output = crate::raster_blend::RasterOutput::of(scene, e);
-        let Some((clip, shading, shader)) =
+        let Some((mut clip, shading, shader)) =
             entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact, (w, h))
         else {
             continue;
         };
+        if mesh.points {
+            let view_from_object = camera.view_from_world_f64() * world.as_dmat4();
+            let out = shader.as_ref();
+            crate::raster_points::spread(scene, &mesh, &view_from_object, &mut clip, out, (w, h));
+        }
         let stages = EntityStages::of(scene, e);
         let clip_from_view = camera.clip_from_view(w as f32 / h as f32).as_dmat4();
         let shader_fog = shader.as_ref().map(|s| s.fog.as_slice());
@@ -177,6 +182,9 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     s.as_ref().map_or(Vec::new(), |s| {
                         (0..mesh.vertices.len())
                             .map(|v| match &shader {
+                                _ if mesh.points && scene.states.points.sprite_enable => {
+                                    crate::raster_points::sprite_coord(v)
+                                }
                                 Some(out) => out.tex[v][(s.texcoord_index() & 7) as usize],
                                 None => s.texcoord(&mesh, v),
                             })
@@ -205,7 +213,11 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
             &mesh,
             &clip,
             &screen,
-            output.states.cull_mode.unwrap_or(scene.states.cull_mode),
+            // D3D9 never culls points
+            match mesh.points {
+                true => CullMode::None,
+                false => output.states.cull_mode.unwrap_or(scene.states.cull_mode),
+            },
         );
         for t in &drawn {
             let p = t.map(|i| screen(clip[i]));

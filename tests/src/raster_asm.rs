@@ -36,6 +36,8 @@ pub(crate) struct AsmVaryings {
     pub tex: Vec<[DVec4; 8]>,
     /// oFog as written (0 when unwritten).
     pub fog: Vec<f64>,
+    /// oPts as written (D3DRS_POINTSIZE when unwritten), before the clamp.
+    pub point_size: Vec<f64>,
 }
 
 /// The clip positions, colours (oD0, oD1, saturated) and other outputs of `entity`'s
@@ -58,7 +60,9 @@ pub(crate) fn asm_inputs(
     let mut varyings = AsmVaryings {
         tex: Vec::with_capacity(n),
         fog: Vec::with_capacity(n),
+        point_size: Vec::with_capacity(n),
     };
+    let writes_pts = asm.program.writes(engine::vs_asm::RegFile::PointSize, 0);
     for i in 0..n {
         let v = std::array::from_fn(|k| input(asm, mesh, i, k as u16));
         let out = vs_interp::run_with_constants(&asm.program, &v, &c);
@@ -69,6 +73,10 @@ pub(crate) fn asm_inputs(
         ));
         varyings.tex.push(out.tex.map(DVec4::from_array));
         varyings.fog.push(out.fog);
+        varyings.point_size.push(match writes_pts {
+            true => out.point_size,
+            false => f64::from(scene.states.points.size),
+        });
     }
     (clip, Shading::PerVertex(lit), varyings)
 }

@@ -139,6 +139,9 @@ pub enum Topology {
     TriangleList,
     /// D3DPT_TRIANGLESTRIP over the vertices in order (indices must be omitted).
     TriangleStrip,
+    /// D3DPT_POINTLIST: each vertex a point of the point states' size (`engine::points`;
+    /// indices and texture-coordinate sets must be omitted).
+    PointList,
 }
 
 /// The mesh of an object.

@@ -111,6 +111,10 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
     let mut scene = Scene::new();
     let mut warnings = Vec::new();
     scene.states = file.states;
+    scene.states.points.check().map_err(|e| {
+        let path = [Step::Field("states"), Step::Field("points")];
+        ctx.error_at(&path, "states.points".into(), e)
+    })?;
     scene.clear_color = file.clear_color;
     scene.clear_stencil = file.clear_stencil;
     if let Some(z) = file.clear_depth {

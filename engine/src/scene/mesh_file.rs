@@ -191,7 +191,7 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
     }
     let sets = texcoord_set_values(texcoord_sets, n, &|msg| err("texcoord_sets", msg))?;
     let indices = vertex_indices(*topology, indices.as_deref(), n, i, ctx)?;
-    let vertices = (0..n)
+    let vertices: Vec<Vertex> = (0..n)
         .map(|k| Vertex {
             position: v3(positions[k]),
             normal: normals.as_ref().map_or(Vec3::ZERO, |v| v3(v[k])),
@@ -202,7 +202,32 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
                 .map_or(glam::Vec2::ZERO, |t| glam::Vec2::from(t[k])),
         })
         .collect();
-    let mut mesh = MeshData::new(vertices, indices, color1.is_some(), color2.is_some());
+    let (c1, c2) = (color1.is_some(), color2.is_some());
+    if *topology == Topology::PointList {
+        if !sets.is_empty() {
+            return Err(err(
+                "texcoord_sets",
+                "a PointList takes texture-coordinate set 0 only".into(),
+            ));
+        }
+        let budget = |m: &str| err("positions", m.into());
+        return match rhw {
+            None => MeshData::points(&vertices, c1, c2),
+            Some(rhw) => {
+                let screen: Vec<_> = (vertices.iter().zip(rhw))
+                    .map(|(v, &w)| crate::mesh::PretransformedVertex {
+                        position: v.position.extend(w),
+                        color1: v.color1,
+                        color2: v.color2,
+                        texcoord: v.texcoord,
+                    })
+                    .collect();
+                MeshData::pretransformed_points(&screen, c1, c2)
+            }
+        }
+        .ok_or_else(|| budget("too many points for the mesh budget"));
+    }
+    let mut mesh = MeshData::new(vertices, indices, c1, c2);
     if let Some(rhw) = rhw {
         let screen: Vec<_> = (mesh.vertices.iter().zip(rhw))
             .map(|(v, &w)| crate::mesh::PretransformedVertex {
@@ -284,6 +309,13 @@ fn vertex_indices(
 ) -> Result<Vec<u32>, SceneError> {
     let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
     let count = match (topology, indices) {
+        (Topology::PointList, None) => 6 * n,
+        (Topology::PointList, Some(_)) => {
+            return Err(err(
+                "indices",
+                "a PointList draws every vertex once, in order; omit indices".into(),
+            ))
+        }
         (Topology::TriangleStrip, None) => 3 * n.saturating_sub(2),
         (Topology::TriangleStrip, Some(_)) => {
             return Err(err(
@@ -294,8 +326,17 @@ fn vertex_indices(
         (Topology::TriangleList, Some(ix)) => ix.len(),
         (Topology::TriangleList, None) => n,
     };
-    check_mesh_budget(Some(n as u64), Some(count as u64))
+    let vertices = if topology == Topology::PointList {
+        4 * n
+    } else {
+        n
+    };
+    check_mesh_budget(Some(vertices as u64), Some(count as u64))
         .map_err(|e| budget_error(ctx, i, "indices", e))?;
+    if topology == Topology::PointList {
+        // built by MeshData::points
+        return Ok(Vec::new());
+    }
     // Without indices the positions themselves make the triangles: blame them, not the
     // indices the file does not have.
     match (topology, indices) {

@@ -87,6 +87,16 @@ fn full_states() -> RenderStates {
         fog_density: 0.05,
         range_fog_enable: true,
         sort_blended: true,
+        points: crate::points::PointStates {
+            size: 8.0,
+            size_min: 2.0,
+            size_max: 32.0,
+            sprite_enable: true,
+            scale_enable: true,
+            scale_a: 0.5,
+            scale_b: 0.25,
+            scale_c: 0.125,
+        },
     }
 }
 
@@ -97,7 +107,8 @@ const FULL_STATES: &str = "(lighting: false, ambient: (0.05, 0.1, 0.15, 1.0),
     shade_mode: Flat, lighting_mode: PerPixel, texture_factor: (0.25, 0.5, 0.75, 0.125),
     fog_enable: true, fog_color: (0.1, 0.2, 0.3, 1.0), fog_vertex_mode: Exp, fog_table_mode: Linear,
     fog_start: 2.0, fog_end: 40.0, fog_density: 0.05, range_fog_enable: true,
-    sort_blended: true)";
+    sort_blended: true, points: (size: 8.0, size_min: 2.0, size_max: 32.0, sprite_enable: true,
+    scale_enable: true, scale_a: 0.5, scale_b: 0.25, scale_c: 0.125))";
 
 #[test]
 fn every_field_given_equals_the_component_built_in_rust() {

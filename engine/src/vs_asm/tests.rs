@@ -335,11 +335,12 @@ fn entity_constant_fog_and_textured_forms_validate_with_naga() {
                         w: false,
                     },
                 ] {
-                    for texturing in [Default::default(), textured] {
+                    for (texturing, points) in [(Default::default(), false), (textured, true)] {
                         let v = Variant {
                             entity_constants,
                             fog,
                             texturing,
+                            points,
                             ..base
                         };
                         validate_variant(&source, v)

@@ -11,13 +11,14 @@
 //! FVF order (v0 position, v3 normal, v5 diffuse, v6 specular, v7 texcoord0). `c#` are the
 //! host's constants with the program's `def`s over them, baked into the module, and the
 //! engine's [`VsBindings`] over those. Unwritten outputs: oD0 white, oD1 black, oT# and
-//! oFog 0 (fully fogged), oPts 1.
+//! oFog 0 (fully fogged), oPts D3DRS_POINTSIZE.
 
 use std::fmt::Write;
 
 use super::isa::{self, Op};
 use super::program::{RegFile, Src, Usage, VertexProgram};
 
+use super::bindings::Bound;
 pub use super::bindings::VsBindings;
 use super::wgsl_constants::Ctx;
 
@@ -56,14 +57,24 @@ pub fn translate(
     out.push_str("fn shader_vertex(input: VertexInput) -> ShaderVertex {\n");
     out.push_str("    let inst = instances[input.instance];\n");
     out.push_str("    let wvp = frame.clip_from_world * inst.world_from_object;\n");
-    out.push_str("    let world = frame.world_from_instance * inst.world_from_object;\n");
-    out.push_str("    let wv = frame.view_from_world * inst.world_from_object;\n");
-    out.push_str("    let mat = materials[inst.material];\n");
+    // the bindings' values, only those the program reads (all for relative reads)
+    let bound: Vec<Bound> = bindings.ranges().into_iter().map(|(_, b, _)| b).collect();
+    let needs = |b: Bound| relative || bound.contains(&b);
+    if needs(Bound::World) {
+        out.push_str("    let world = frame.world_from_instance * inst.world_from_object;\n");
+    }
+    if needs(Bound::WorldView) {
+        out.push_str("    let wv = frame.view_from_world * inst.world_from_object;\n");
+    }
+    if needs(Bound::Material) {
+        out.push_str("    let mat = materials[inst.material];\n");
+    }
     out.push_str(&ctx.lets());
     out.push_str("    var r: array<vec4<f32>, 12>;\n    var a0 = 0;\n");
     out.push_str("    var opos = vec4<f32>(0.0);\n    var od0 = vec4<f32>(1.0);\n");
     out.push_str("    var od1 = vec4<f32>(0.0);\n    var ot: array<vec4<f32>, 8>;\n");
-    out.push_str("    var ofog = 0.0;\n    var opts = 1.0;\n");
+    // an unwritten oPts is D3DRS_POINTSIZE
+    out.push_str("    var ofog = 0.0;\n    var opts = frame.point.x;\n");
     for k in 0..isa::INPUTS {
         if let Some(expr) = input_expr(program, k) {
             let _ = writeln!(out, "    let v{k} = {expr};");

@@ -324,6 +324,11 @@ pub fn extract_view_into(
 ) -> Result<(), RenderError> {
     let camera = *camera;
     crate::scene::Time::check_seconds(scene.time.seconds)?;
+    scene
+        .states
+        .points
+        .check()
+        .map_err(RenderError::PointStates)?;
     let view64 = camera.view_from_world_f64();
     let origin = render_origin(&camera);
     let camera_space_instances = origin.is_none();

@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 352 bytes).
+/// Twin of WGSL `Frame` (the frame block, a read-only storage buffer, 384 bytes).
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 #[repr(C)]
 pub struct FrameRaw {
@@ -33,6 +33,10 @@ pub struct FrameRaw {
     /// World from the instances' space (the inverse view in camera-space mode, the render
     /// origin's translation otherwise), column-major: vertex shaders' world bindings.
     pub world_from_instance: [[f32; 4]; 4],
+    /// POINTSIZE, POINTSIZE_MIN, POINTSIZE_MAX, POINTSPRITEENABLE (0 or 1).
+    pub point: [f32; 4],
+    /// POINTSCALE_A, _B, _C, POINTSCALEENABLE (0 or 1).
+    pub point_scale: [f32; 4],
 }
 
 /// `Frame.flags`: LIGHTING.
@@ -215,9 +219,9 @@ mod tests {
 
     #[test]
     fn sizes_and_alignment_match_wgsl() {
-        // WGSL sizes: Frame = 3*64 + 2*16 + 16 + 3*16 + 64; Instance = 2*64 + 64; Material = 4*16 + 16;
+        // WGSL sizes: Frame = 3*64 + 2*16 + 16 + 3*16 + 64 + 2*16; Instance = 2*64 + 64; Material = 4*16 + 16;
         // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64 + 4*16.
-        assert_eq!(std::mem::size_of::<FrameRaw>(), 352);
+        assert_eq!(std::mem::size_of::<FrameRaw>(), 384);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
         assert_eq!(std::mem::size_of::<StageParamsRaw>(), 176);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);

@@ -148,6 +148,18 @@ fn frame_raw(frame: &ExtractedFrame) -> FrameRaw {
             crate::fog::linear_scale(states.fog_start, states.fog_end),
         ],
         world_from_instance: mat(&frame.world_from_instance),
+        point: [
+            states.points.size,
+            states.points.size_min,
+            states.points.size_max,
+            f32::from(u8::from(states.points.sprite_enable)),
+        ],
+        point_scale: [
+            states.points.scale_a,
+            states.points.scale_b,
+            states.points.scale_c,
+            f32::from(u8::from(states.points.scale_enable)),
+        ],
     }
 }
 

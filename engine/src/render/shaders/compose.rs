@@ -139,18 +139,42 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         crate::fog::FogSource::Shader => crate::fog::FogSource::Specular,
         other => other,
     };
+    // a vertex shader that never writes oD1: no specular varying (its black adds nothing)
+    let writes_od1 = source
+        .vertex_asm
+        .as_ref()
+        .is_none_or(|a| a.program.writes(crate::vs_asm::RegFile::Color, 1));
+    let shaded_specular = if writes_od1 {
+        (
+            "    @location(1) @COLOR_INTERP color1: vec4<f32>,",
+            ", saturate(v.specular)",
+            "input.color0, input.color1",
+        )
+    } else {
+        ("", "", "input.color0, vec4<f32>(0.0)")
+    };
     let sources = if variant.features.dynamic {
         "inst.sources".to_string()
     } else {
         format!("{}u", variant.features.sources)
     };
     Ok(out
+        .replace("@SHADED_COLOR1_FIELD", shaded_specular.0)
         .replace("@COLOR_INTERP", interp)
         .replace("@SOURCES", &sources)
         .replace("@TEXCOORD_FIELDS_AT_2", &texcoord_fields(t, 2, true))
         .replace("@TEXCOORD_FIELDS_AT_5", &texcoord_fields(t, 5, false))
         .replace("@LIT_TEXCOORD_ARGS", &texcoord_args(t, true))
         .replace("@SHADED_TEXCOORD_ARGS", &shaded_texcoord_args(t))
+        .replace("@SHADED_COLOR1_ARG", shaded_specular.1)
+        .replace(
+            "@SHADED_CHAIN",
+            &chain_call(
+                t,
+                shaded_specular.2,
+                t.reads_blocks().then_some("input.tex_instance"),
+            ),
+        )
         .replace("@SHADED_FOG_ARG", &fog_arg(fog, "saturate(v.specular.a)"))
         .replace(
             "@FOG_FIELD_LIT",
@@ -178,5 +202,13 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
             "@PIXEL_CHAIN",
             &chain_call(t, "l.color0, l.color1", Some("input.instance")),
         )
-        .replace("@PIXEL_TEXCOORD_ARGS", &texcoord_args(t, false)))
+        .replace("@PIXEL_TEXCOORD_ARGS", &texcoord_args(t, false))
+        .replace("@POINT_SPRITE_COORDS", &sprite_coords(t)))
+}
+
+/// POINTSPRITEENABLE's replacement of every stage's coordinate in a POINTS vertex stage.
+fn sprite_coords(t: Texturing) -> String {
+    (0..t.stages)
+        .map(|s| format!("    out.texcoord{s} = d3d9_sprite_coord(input, out.texcoord{s});\n"))
+        .collect()
 }

@@ -46,6 +46,10 @@ struct Frame {
     // world from the instances' space (inverse view in camera-space mode, else the render
     // origin's translation): the vertex shaders' world bindings (vs_asm/bindings.rs)
     world_from_instance: mat4x4<f32>,
+    // POINTSIZE, POINTSIZE_MIN, POINTSIZE_MAX, POINTSPRITEENABLE (points.wgsl)
+    point: vec4<f32>,
+    // POINTSCALE_A, _B, _C, POINTSCALEENABLE
+    point_scale: vec4<f32>,
 };
 
 struct Instance {

@@ -46,8 +46,10 @@ pub const COMBINER_WGSL: &str = include_str!("combiner.wgsl");
 pub const FOG_WGSL: &str = include_str!("fog.wgsl");
 /// The alpha test and depth bias (`output.wgsl`).
 pub const OUTPUT_WGSL: &str = include_str!("output.wgsl");
+/// D3D9 point lists: the POINTS variant's corner spread, sizes and sprite coordinates.
+pub const POINTS_WGSL: &str = include_str!("points.wgsl");
 /// The engine prelude, in the order [`compose`] joins it (one newline between files).
-pub const PRELUDE: [&str; 8] = [
+pub const PRELUDE: [&str; 9] = [
     INTERFACE_WGSL,
     LIGHTING_WGSL,
     SINCOS_WGSL,
@@ -56,6 +58,7 @@ pub const PRELUDE: [&str; 8] = [
     COMBINER_WGSL,
     FOG_WGSL,
     OUTPUT_WGSL,
+    POINTS_WGSL,
 ];
 /// The Ripple.vsh program body.
 pub const RIPPLE_WGSL: &str = include_str!("ripple.wgsl");
@@ -177,6 +180,35 @@ mod tests {
         let src = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
         let plain = compose(src, Variant::default()).unwrap();
         assert!(plain.contains("const D3D9_FOG_KIND: u32 = 0u;") && !plain.contains("input.fog"));
+    }
+
+    /// Point lists in every program and form: per vertex and per pixel, textured (sprite
+    /// coordinates), pre-transformed.
+    #[test]
+    fn every_points_variant_validates() {
+        let library = ProgramLibrary::new();
+        let textured = chain_samples::combiner_texturings()[3];
+        let mut count = 0;
+        for (_, source) in library.iter() {
+            for base in Variant::all() {
+                for (texturing, pretransformed) in [
+                    (Default::default(), false),
+                    (textured, false),
+                    (textured, true),
+                ] {
+                    let v = Variant {
+                        points: true,
+                        texturing,
+                        pretransformed,
+                        ..base
+                    };
+                    validate_variant(source, v)
+                        .unwrap_or_else(|e| panic!("{} {}: {e}", source.name, v.name()));
+                    count += 1;
+                }
+            }
+        }
+        assert_eq!(count, 4 * 4 * 3);
     }
 
     #[test]
@@ -312,6 +344,7 @@ mod tests {
                     alpha_test: None,
                     depth_bias: None,
                     entity_constants: false,
+                    points: false,
                 },
             )
         };

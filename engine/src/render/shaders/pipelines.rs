@@ -85,6 +85,7 @@ impl PipelineKey {
                 alpha_test: None,
                 depth_bias: None,
                 entity_constants: false,
+                points: false,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
@@ -116,6 +117,11 @@ impl PipelineKey {
         };
         let mut key = Self::main(program, features, id.texturing, &frame.states, fog)
             .with_pretransformed(id.pretransformed);
+        if id.points {
+            // D3D9 never culls points
+            key.variant.points = true;
+            key.cull = CullMode::None;
+        }
         if kind == Some(crate::ProgramKind::VertexShader) {
             // a vertex shader draws per vertex in either lighting mode: one pipeline
             key.variant.lighting = crate::render_states::LightingMode::PerVertex;
@@ -131,7 +137,7 @@ impl PipelineKey {
         } else {
             draw.key
         };
-        if let Some(cull) = draw.cull_mode {
+        if let Some(cull) = draw.cull_mode.filter(|_| !id.points) {
             key.cull = if frame.mirrored { cull.flipped() } else { cull };
         }
         if !frame.target_alpha {

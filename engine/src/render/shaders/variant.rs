@@ -109,6 +109,9 @@ pub struct Variant {
     /// `ENTITY_CONSTANTS`: a vertex shader reads its constants from each instance's block
     /// (`ShaderConstants`) instead of its compiled-in literals.
     pub entity_constants: bool,
+    /// `POINTS`: the mesh is a point list (`MeshData::points`): its squares spread in the
+    /// vertex stage.
+    pub points: bool,
 }
 
 impl Variant {
@@ -125,6 +128,7 @@ impl Variant {
                 alpha_test: None,
                 depth_bias: None,
                 entity_constants: false,
+                points: false,
             })
         })
     }
@@ -285,6 +289,9 @@ impl Variant {
         if self.entity_constants {
             name.push_str("/entity-constants");
         }
+        if self.points {
+            name.push_str("/points");
+        }
         if let Some((func, reference)) = self.alpha_test {
             name.push_str(&format!("/atest:{func:?}{reference}"));
         }
@@ -338,6 +345,7 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("ALPHA_TEST", "", |v| v.alpha_test.is_some()),
     flag("DEPTH_BIAS", "", |v| v.depth_bias.is_some()),
     flag("ENTITY_CONSTANTS", "", |v| v.entity_constants),
+    flag("POINTS", "", |v| v.points),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

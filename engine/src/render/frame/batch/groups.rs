@@ -26,6 +26,8 @@ pub struct GroupId {
     pub texturing: Texturing,
     /// It draws with its own vertex-shader constants (`ShaderConstants`).
     pub entity_constants: bool,
+    /// The mesh is a point list.
+    pub points: bool,
 }
 
 /// Makes the pipeline key of a new group from its id and its (specialised) features.

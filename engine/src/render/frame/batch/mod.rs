@@ -246,10 +246,11 @@ impl Batcher {
             let mesh = &frame.meshes[object.mesh as usize];
             let (derived, computed_instance_from) = self.derived.get(frame, object, mesh);
             // Programs that move vertices (water) grow the bounds by their reach.
-            // (an unbounded program, a vertex shader, has no sphere: never culled)
+            // (an unbounded program, a vertex shader, and points, whose squares are pixels
+            // across, have no sphere: never culled)
             let sphere = derived
                 .sphere
-                .filter(|_| object.bounds_growth.is_finite())
+                .filter(|_| object.bounds_growth.is_finite() && !mesh.points)
                 .map(|(c, r, scale)| (c, r + object.bounds_growth * scale));
             let normal_from_object = derived.normal;
             if options.frustum_culling {
@@ -277,6 +278,7 @@ impl Batcher {
                 draw: object.draw,
                 texturing,
                 entity_constants: object.constant_offset.is_some(),
+                points: mesh.points,
             };
             let (group, sources) = self.groups.group_of(id, options.specialisation, main_key);
             let rank = self.groups.rank_of((mesh.id(), object.texture_set));

@@ -1,6 +1,7 @@
 // The entry points of a lit program (ProgramKind::Lit), appended to its body. The body
 // defines `object_surface(input)`: the object-space position and normal D3D9's lighting
 // lights (the mesh's own for the fixed-function program, a displaced surface for water).
+// POINTS: each vertex spreads to its corner of the point's square (points.wgsl).
 
 struct ObjectSurface {
     position: vec3<f32>,
@@ -11,7 +12,12 @@ struct ObjectSurface {
 @vertex
 fn vs_main(input: VertexInput) -> PixelVertex {
     let s = object_surface(input);
-    return pixel_vertex(input, s.position, s.normal);
+    var out = pixel_vertex(input, s.position, s.normal);
+#if POINTS
+    out.position = d3d9_point_clip(out.position, input, d3d9_fixed_point_size(input, s.position));
+@POINT_SPRITE_COORDS
+#endif
+    return out;
 }
 
 @fragment
@@ -23,7 +29,12 @@ fn fs_main(input: PixelVertex) -> D3d9Output {
 @vertex
 fn vs_main(input: VertexInput) -> LitOutput {
     let s = object_surface(input);
-    return lit_output(input, s.position, s.normal);
+    var out = lit_output(input, s.position, s.normal);
+#if POINTS
+    out.position = d3d9_point_clip(out.position, input, d3d9_fixed_point_size(input, s.position));
+@POINT_SPRITE_COORDS
+#endif
+    return out;
 }
 
 @fragment

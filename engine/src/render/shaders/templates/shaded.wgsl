@@ -17,10 +17,11 @@ struct ShaderVertex {
     point_size: f32,
 };
 
+// (no oD1 varying when the shader never writes oD1: its black adds nothing)
 struct ShadedOutput {
     @builtin(position) position: vec4<f32>,
     @location(0) @COLOR_INTERP color0: vec4<f32>,
-    @location(1) @COLOR_INTERP color1: vec4<f32>,
+@SHADED_COLOR1_FIELD
 @TEXCOORD_FIELDS_AT_2
 @FOG_FIELD_LIT
 };
@@ -40,10 +41,16 @@ fn shaded_texcoord(tex: array<vec4<f32>, 8>, index: u32, count: u32, projected: 
 @vertex
 fn vs_main(input: VertexInput) -> ShadedOutput {
     let v = shader_vertex(input);
-    return ShadedOutput(d3d9_pixel_center(v.clip), saturate(v.diffuse), saturate(v.specular) @SHADED_TEXCOORD_ARGS @SHADED_FOG_ARG);
+    var out = ShadedOutput(d3d9_pixel_center(v.clip), saturate(v.diffuse) @SHADED_COLOR1_ARG @SHADED_TEXCOORD_ARGS @SHADED_FOG_ARG);
+#if POINTS
+    // oPts (the shader's, else D3DRS_POINTSIZE), clamped
+    out.position = d3d9_point_clip(out.position, input, d3d9_point_size(v.point_size));
+@POINT_SPRITE_COORDS
+#endif
+    return out;
 }
 
 @fragment
 fn fs_main(input: ShadedOutput) -> D3d9Output {
-    return d3d9_output(d3d9_apply_fog(@LIT_CHAIN, @FOG_FACTOR), input.position);
+    return d3d9_output(d3d9_apply_fog(@SHADED_CHAIN, @FOG_FACTOR), input.position);
 }

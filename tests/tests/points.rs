@@ -1,0 +1,243 @@
+//! Point lists (`MeshData::points`, `engine::points`): Wine's `test_pointsize` rebuilt with
+//! its setup (640x480, `D3DFVF_XYZ` white points on a blue clear, a projection that maps
+//! (x, y) to pixel (x, y), lighting off) and its checks (`point_match`: the pixels r from
+//! the centre along both axes are white, those r + 1 away blue, tolerance 1): POINTSIZE 15,
+//! 31, 30.75, 63, 62.75 and 1, POINTSIZE_MAX below POINTSIZE, POINTSIZE_MIN above it; the
+//! point sprites of two stages (size 32, their 2x2 textures added). D3D9 sets the states
+//! between draws; here each state change is a frame of its own. Then a vs_1_1 program's
+//! oPts (written, and unwritten: POINTSIZE), and every frame against the f64 raster.
+
+use engine::glam::Vec3;
+use engine::vs_asm::wgsl::VsBindings;
+use engine::{
+    d3d_from_mat4, ArgSource, Camera, Mesh, MeshData, PointStates, RenderStates, SamplerStates,
+    Scene, StageOps, Texture, TextureArg, TextureOp, Textures, Vertex,
+};
+use scene_tests::{color_match, d3dcolor, pixel, renderer};
+
+/// Wine's `matrix`: (x, y) in pixels of a `w x h` target to clip space.
+fn pixel_projection(w: f32, h: f32) -> [f32; 16] {
+    [
+        2.0 / w,
+        0.0,
+        0.0,
+        0.0, //
+        0.0,
+        -2.0 / h,
+        0.0,
+        0.0, //
+        0.0,
+        0.0,
+        1.0,
+        0.0, //
+        -1.0,
+        1.0,
+        0.0,
+        1.0,
+    ]
+}
+
+/// A frame with one white point at pixel (x, 64) and `points` states.
+fn frame(x: f32, points: PointStates) -> Scene {
+    let mut s = Scene::new();
+    s.clear_color = d3dcolor(0xff0000ff);
+    s.states = RenderStates {
+        lighting: false,
+        points,
+        ..RenderStates::default()
+    };
+    let id = d3d_from_mat4(&engine::glam::Mat4::IDENTITY);
+    s.world
+        .spawn((Camera::from_d3d(&id, &pixel_projection(640.0, 480.0)),));
+    let v = Vertex::new(Vec3::new(x, 64.0, 0.1), Vec3::ZERO);
+    s.world
+        .spawn((Mesh::new(MeshData::points(&[v], false, false).unwrap()),));
+    s
+}
+
+/// Wine's `point_match`.
+fn point_match(img: &image::RgbaImage, (x, y): (u32, u32), r: u32) -> bool {
+    let at = |px: u32, py: u32, want: u32| color_match(pixel(img, px, py), want, 1);
+    [(x + r, y), (x - r, y), (x, y + r), (x, y - r)]
+        .iter()
+        .all(|&(px, py)| at(px, py, 0xffffff))
+        && [
+            (x + r + 1, y),
+            (x - r - 1, y),
+            (x, y + r + 1),
+            (x, y - r - 1),
+        ]
+        .iter()
+        .all(|&(px, py)| at(px, py, 0x0000ff))
+}
+
+fn raster_matches(s: &Scene, img: &image::RgbaImage, what: &str) {
+    let diff = scene_tests::raster::rasterize(s, 640, 480).compare(img);
+    assert!(
+        diff.compared > 300_000 && diff.max_lsb <= 1,
+        "{what}: {diff:?}"
+    );
+}
+
+#[test]
+fn test_pointsize_sizes_and_their_clamps() {
+    let Some(mut r) = renderer() else { return };
+    let d = PointStates::default();
+    let sized = |size| PointStates { size, ..d };
+    // (Wine's point x, states, point_match radius)
+    let rows = [
+        (64.0, sized(15.0), 7),
+        (128.0, sized(31.0), 15),
+        (192.0, sized(30.75), 15),
+        (256.0, sized(63.0), 31),
+        (384.0, sized(62.75), 31),
+        (320.0, sized(1.0), 0),
+        (
+            448.0,
+            PointStates {
+                size: 15.0,
+                size_max: 1.0,
+                ..d
+            },
+            0,
+        ),
+        (
+            512.0,
+            PointStates {
+                size: 1.0,
+                size_min: 15.0,
+                ..d
+            },
+            7,
+        ),
+    ];
+    for (x, states, radius) in rows {
+        let s = frame(x, states);
+        let img = r.render(&s, 640, 480).unwrap();
+        assert!(
+            point_match(&img, (x as u32, 64), radius),
+            "point at {x} with {states:?}: expected radius {radius}"
+        );
+        raster_matches(&s, &img, &format!("point at {x}"));
+    }
+}
+
+/// A 2x2 texture of `texels` (0x00RRGGBB, row by row; alpha 0 as Wine's).
+fn texture(texels: [u32; 4]) -> Texture {
+    let rgba: Vec<u8> = texels
+        .iter()
+        .flat_map(|&c| [(c >> 16) as u8, (c >> 8) as u8, c as u8, (c >> 24) as u8])
+        .collect();
+    Texture::from_rgba8(2, 2, rgba).unwrap()
+}
+
+#[test]
+fn test_pointsize_sprites_give_each_stage_its_coordinates() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = frame(
+        64.0,
+        PointStates {
+            size: 32.0,
+            sprite_enable: true,
+            ..PointStates::default()
+        },
+    );
+    let mut textures = Textures::single(
+        texture([0x00ff0000, 0x00ff0000, 0x00000000, 0x00000000]),
+        SamplerStates::default(),
+    );
+    textures.set(
+        1,
+        texture([0x00000000, 0x0000ff00, 0x00000000, 0x0000ff00]),
+        SamplerStates::default(),
+    );
+    let arg = TextureArg::new;
+    textures.set_ops(
+        0,
+        StageOps::default_for(0).color(
+            TextureOp::SelectArg1,
+            arg(ArgSource::Texture),
+            arg(ArgSource::Current),
+        ),
+    );
+    textures.set_ops(
+        1,
+        StageOps::default_for(1).color(
+            TextureOp::Add,
+            arg(ArgSource::Texture),
+            arg(ArgSource::Current),
+        ),
+    );
+    let point = s
+        .world
+        .query::<(engine::hecs::Entity, &Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
+    s.world.insert_one(point, textures).unwrap();
+    let img = r.render(&s, 640, 480).unwrap();
+    for ((x, y), want) in [
+        ((60, 60), 0xff0000),
+        ((60, 68), 0x000000),
+        ((68, 68), 0x00ff00),
+        ((68, 60), 0xffff00),
+    ] {
+        assert_eq!(pixel(&img, x, y), want, "sprite texel at ({x}, {y})");
+    }
+    raster_matches(&s, &img, "sprites");
+}
+
+#[test]
+fn a_vertex_shaders_opts_sizes_its_points() {
+    let Some(mut r) = renderer() else { return };
+    let text = "vs_1_1\ndcl_position v0\nm4x4 oPos, v0, c0\nmov oD0, c5\nmov oPts, c4.x\n";
+    let unwritten = "vs_1_1\ndcl_position v0\nm4x4 oPos, v0, c0\nmov oD0, c5\n";
+    let bindings = VsBindings {
+        world_view_projection: Some(0),
+        ..VsBindings::default()
+    };
+    // (program, oPts, POINTSIZE, point_match radius)
+    for (program, pts, state, radius) in [
+        (text, 31.0, 5.0, 15),
+        // clamped to POINTSIZE_MAX, 64 (even: checked below)
+        (text, 200.0, 5.0, 0),
+        (unwritten, 0.0, 15.0, 7),
+    ] {
+        let mut s = frame(
+            320.0,
+            PointStates {
+                size: state,
+                ..PointStates::default()
+            },
+        );
+        let mut c = [[0.0f32; 4]; 96];
+        c[4] = [pts, 0.0, 0.0, 0.0];
+        c[5] = [1.0; 4];
+        let p = s
+            .programs
+            .register_vertex_assembly("pts.vsh", program, &c, bindings)
+            .unwrap();
+        let point = s
+            .world
+            .query::<(engine::hecs::Entity, &Mesh)>()
+            .iter()
+            .map(|(e, _)| e)
+            .next()
+            .unwrap();
+        s.world.insert_one(point, p).unwrap();
+        let img = r.render(&s, 640, 480).unwrap();
+        if pts <= 64.0 {
+            assert!(
+                point_match(&img, (320, 64), radius),
+                "oPts {pts}, POINTSIZE {state}: expected radius {radius}"
+            );
+        } else {
+            // 64 pixels: the centre pixel's column spans 288..=351 (a half-open
+            // [288, 352) square by the top-left rule)
+            let white = |x| pixel(&img, x, 64) == 0xffffff;
+            assert!(white(288) && white(351) && !white(287) && !white(352));
+        }
+        raster_matches(&s, &img, &format!("oPts {pts}"));
+    }
+}
