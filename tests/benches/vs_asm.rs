@@ -125,6 +125,6 @@ fn main() {
         series.push(point);
     }
     report.save("vs_asm.md");
-    let plots = vec![("vs_asm.png", "vs_1_1 programs", series)];
+    let plots = vec![("vs_asm.png", "each program beside what it matches", series)];
     scene_tests::save_error_plots("vs_1_1 assembly", (W, H), &adapter, plots);
 }

@@ -200,9 +200,11 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
             )
         };
         // a pixel on an edge two of the mesh's triangles share is one fragment (the GPU's
-        // fill rule): blending it twice would double it
+        // fill rule): blending it twice would double it. The owner of each pixel's fragment:
+        // the mesh (1), or for a point list the point (its number + 1), whose squares may
+        // overlap and then each blends
         let mut covered = vec![
-            false;
+            0u32;
             if output.states.alpha_blend_enable {
                 w * h
             } else {
@@ -257,8 +259,9 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                         .sum();
                     let z = output.depth(z, p, t.map(|v| clip[v].z / clip[v].w));
                     let idx = y * w + x;
+                    let owner = if mesh.points { t[0] as u32 / 4 + 1 } else { 1 };
                     if let Some(seen) = covered.get_mut(idx) {
-                        if std::mem::replace(seen, true) {
+                        if std::mem::replace(seen, owner) == owner {
                             continue;
                         }
                     }

@@ -241,3 +241,15 @@ fn a_vertex_shaders_opts_sizes_its_points() {
         raster_matches(&s, &img, &format!("oPts {pts}"));
     }
 }
+
+/// `assets/scenes/point_sprites.ron`: glow sprites scaled with the eye distance, blended
+/// additively, against the raster (through the reference sampler and blending).
+#[test]
+fn the_point_sprite_example_matches_the_raster() {
+    let Some(mut r) = renderer() else { return };
+    let path = scene_tests::root().join("assets/scenes/point_sprites.ron");
+    let s = engine::load_scene_file(&path).unwrap().scene;
+    let img = r.render(&s, 320, 240).unwrap();
+    let diff = scene_tests::raster::rasterize(&s, 320, 240).compare(&img);
+    assert!(diff.compared > 60_000 && diff.max_lsb <= 1, "{diff:?}");
+}
