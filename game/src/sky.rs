@@ -3,7 +3,9 @@
 //! transformed or lit; under the sea mist's vertex fog a pre-transformed vertex's fog factor
 //! is its specular alpha (Wine's `fog_test`), so the strip fades from the deep night at the
 //! top (alpha 1, unfogged) into the mist colour [`MIST`](crate::sea::MIST) towards the
-//! horizon (alpha 0 from [`MIST_LINE`] of the height down, fully fogged).
+//! horizon (alpha 0 from [`MIST_LINE`] of the height down, fully fogged). Its stars are a
+//! pre-transformed point list (`D3DPT_POINTLIST`, one pixel each at D3D9's default
+//! POINTSIZE) above the mist line, fading into the mist the same way.
 
 use engine::glam::Vec4;
 use engine::{Mesh, MeshData, PretransformedVertex, Scene};
@@ -14,11 +16,42 @@ pub const NIGHT: Vec4 = Vec4::new(0.004, 0.005, 0.02, 1.0);
 /// Where the mist is complete: this fraction of the screen height from the top.
 pub const MIST_LINE: f32 = 0.42;
 
-/// The sky's entity and the screen size its vertices were built for.
+/// Stars in the sky.
+pub const STARS: u32 = 180;
+
+/// The sky's and its stars' entities and the screen size their vertices were built for.
 #[derive(Clone, Copy, Debug)]
 pub struct Sky {
     entity: hecs::Entity,
+    stars: hecs::Entity,
     size: (u32, u32),
+}
+
+/// The stars for a `size` target: [`STARS`] points scattered (the same in every run) above
+/// the mist line, just in front of the sky strip, dimmer and more fogged towards the mist.
+pub fn star_mesh(size: (u32, u32)) -> Mesh {
+    let (w, h) = (size.0 as f32, size.1 as f32);
+    let hash = |k: u32, salt: f32| {
+        let s = (k as f32 * 12.9898 + salt * 78.233).sin() * 43758.545;
+        s - s.floor()
+    };
+    let points: Vec<PretransformedVertex> = (0..STARS)
+        .map(|k| {
+            let (x, y) = (hash(k, 1.0) * w, hash(k, 2.0) * h * MIST_LINE);
+            let height = 1.0 - y / (h * MIST_LINE);
+            let brightness = 0.35 + 0.65 * hash(k, 3.0);
+            PretransformedVertex {
+                position: Vec4::new(x.floor(), y.floor(), 0.999_9, 1.0),
+                color1: Vec4::new(0.8, 0.85, 1.0, 1.0) * brightness,
+                color2: Vec4::new(0.0, 0.0, 0.0, height),
+                ..Default::default()
+            }
+        })
+        .collect();
+    // STARS is far within the mesh budget
+    let data = MeshData::pretransformed_points(&points, true, true)
+        .unwrap_or_else(|| MeshData::pretransformed(&[], Vec::new(), true, true));
+    Mesh::new(data)
 }
 
 /// The sky strip for a `size` (pixels) target: rows at the top, at [`MIST_LINE`] and at the
@@ -51,11 +84,19 @@ pub fn fit(scene: &mut Scene, sky: &mut Option<Sky>, size: (u32, u32)) {
             if let Ok(mut mesh) = scene.world.get::<&mut Mesh>(s.entity) {
                 *mesh = sky_mesh(size);
             }
+            if let Ok(mut mesh) = scene.world.get::<&mut Mesh>(s.stars) {
+                *mesh = star_mesh(size);
+            }
             s.size = size;
         }
         None => {
             let entity = scene.world.spawn((sky_mesh(size),));
-            *sky = Some(Sky { entity, size });
+            let stars = scene.world.spawn((star_mesh(size),));
+            *sky = Some(Sky {
+                entity,
+                stars,
+                size,
+            });
         }
     }
 }
@@ -64,6 +105,7 @@ pub fn fit(scene: &mut Scene, sky: &mut Option<Sky>, size: (u32, u32)) {
 pub fn remove(scene: &mut Scene, sky: &mut Option<Sky>) {
     if let Some(s) = sky.take() {
         let _ = scene.world.despawn(s.entity);
+        let _ = scene.world.despawn(s.stars);
     }
 }
 
@@ -90,6 +132,14 @@ mod tests {
         let mesh = scene.world.get::<&Mesh>(e).unwrap();
         assert_eq!(mesh.vertices[5].position.x, 1280.0);
         drop(mesh);
+        let stars = scene.world.get::<&Mesh>(sky.unwrap().stars).unwrap();
+        assert!(stars.points && stars.pretransformed);
+        assert_eq!(stars.vertices.len(), 4 * STARS as usize);
+        assert!(stars
+            .vertices
+            .iter()
+            .all(|v| v.position.x < 1280.0 && v.position.y <= 720.0 * MIST_LINE));
+        drop(stars);
         remove(&mut scene, &mut sky);
         assert!(sky.is_none() && scene.world.is_empty());
     }
