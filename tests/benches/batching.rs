@@ -118,7 +118,8 @@ fn raw_loop_ms(scene: &Scene, out: &mut Vec<InstanceRaw>) -> f64 {
                 texcoord_base: 0,
                 texcoord_sets: 0,
                 texcoord_dims: 2,
-                _pad: [0; 2],
+                constant_offset: 0,
+                _pad: 0,
             });
         }
         std::hint::black_box(&out);

@@ -329,21 +329,31 @@ fn build_program(
                 material: *bind_material,
                 light: *bind_light,
             };
-            build_asm(
-                scene,
-                (vs, constants, declaration.as_deref()),
-                bindings,
-                i,
-                ctx,
-            )?
+            let source = AsmSource {
+                vs,
+                constants,
+                declaration: declaration.as_deref(),
+            };
+            build_asm(scene, source, bindings, i, ctx)?
         }
     })
+}
+
+/// An `Asm` program's fields: the `.vsh` path, the host constants, the declaration.
+struct AsmSource<'a> {
+    vs: &'a str,
+    constants: &'a [(u16, [f32; 4])],
+    declaration: Option<&'a str>,
 }
 
 /// An `Asm` program: the `.vsh` file read (capped), its constants checked, registered.
 fn build_asm(
     scene: &mut Scene,
-    (vs, constants, declaration): (&str, &[(u16, [f32; 4])], Option<&str>),
+    AsmSource {
+        vs,
+        constants,
+        declaration,
+    }: AsmSource<'_>,
     bindings: crate::vs_asm::wgsl::VsBindings,
     i: usize,
     ctx: &Ctx,
