@@ -51,6 +51,13 @@ pub enum RenderError {
          program: only lit programs (such as the fixed-function one) draw pre-transformed vertices"
     )]
     PretransformedProgram(String),
+    /// A point list is drawn by a program with its own entry points (WGSL `Raw`), which
+    /// cannot spread points into squares.
+    #[error(
+        "a point list is drawn by shader program `{0}`, whose own entry points cannot draw \
+         points: use a lit, unlit or vertex-shader program"
+    )]
+    PointListProgram(String),
     /// An entity's draw states are refused.
     #[error("entity {entity:?}: draw states: {error}")]
     DrawStates {

@@ -33,8 +33,9 @@ pub fn flicker_constants(at: Vec3, n: u32, colour: Vec4) -> ShaderConstants {
     let seed = (at.x * 12.9898 + at.z * 78.233 + n as f32 * 3.7).sin() * 43758.545;
     let fract = seed - seed.floor();
     let rate = 1.5 + 2.0 * fract;
+    // scaled so the brightest moment of the wave is `colour` (oD0 saturates above 1)
     let values = [
-        (8, colour.to_array()),
+        (8, (colour / (1.0 + FLICKER_DEPTH / 2.0)).to_array()),
         (9, [rate, fract, FLICKER_DEPTH, 1.0 - FLICKER_DEPTH / 2.0]),
     ];
     // registers 8 and 9 and finite values: cannot fail
@@ -148,7 +149,8 @@ mod tests {
     }
 
     /// The flicker program's brightness, through the f64 interpreter over a second of
-    /// time, swings within 1 +- depth / 2 of the glow's colour, each glow at its own rate.
+    /// time, swings between (1 - depth / 2) and (1 + depth / 2) of colour / (1 + depth / 2),
+    /// so its peak is the glow's colour, never clipped; each glow at its own rate.
     #[test]
     fn glows_flicker_within_their_depth_at_rates_of_their_own() {
         let mut scene = Scene::new();
@@ -164,8 +166,7 @@ mod tests {
             .get(glows.program.0)
             .and_then(|p| p.vertex_asm.clone())
             .unwrap();
-        // below 1 / (1 + depth / 2): oD0 saturates
-        let colour = Vec4::new(0.5, 0.4, 0.2, 1.0);
+        let colour = Vec4::new(1.0, 0.85, 0.5, 1.0);
         let mut rates = Vec::new();
         for (n, at) in [Vec3::new(3.0, 1.0, 4.0), Vec3::ZERO, Vec3::ZERO]
             .iter()
@@ -188,7 +189,9 @@ mod tests {
                 let c = asm.constant_file(Some(&constants), &values);
                 let v = [[0.0, 0.0, 0.0, 1.0]; 16];
                 let out = engine::reference::vs_interp::run_with_constants(&asm.program, &v, &c);
-                let b = out.color[0][0] / f64::from(colour.x);
+                // relative to the colour at the peak (never clipped)
+                let b =
+                    out.color[0][0] / f64::from(colour.x) * (1.0 + f64::from(FLICKER_DEPTH) / 2.0);
                 (lo, hi) = (lo.min(b), hi.max(b));
                 assert_eq!(out.fog, 1.0, "glows are not fogged");
             }

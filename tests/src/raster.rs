@@ -173,26 +173,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         let shader_fog = shader.as_ref().map(|s| s.fog.as_slice());
         let fog =
             crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, &mesh, shader_fog);
-        // each bound stage's texture coordinates per vertex (a vertex shader's
-        // oT[TEXCOORDINDEX])
-        let texcoords: Vec<Vec<DVec4>> = stages.as_ref().map_or(Vec::new(), |st| {
-            st.stages
-                .iter()
-                .map(|s| {
-                    s.as_ref().map_or(Vec::new(), |s| {
-                        (0..mesh.vertices.len())
-                            .map(|v| match &shader {
-                                _ if mesh.points && scene.states.points.sprite_enable => {
-                                    crate::raster_points::sprite_coord(v)
-                                }
-                                Some(out) => out.tex[v][(s.texcoord_index() & 7) as usize],
-                                None => s.texcoord(&mesh, v),
-                            })
-                            .collect()
-                    })
-                })
-                .collect()
-        });
+        let texcoords = stage_texcoords(scene, &mesh, stages.as_ref(), shader.as_ref());
         let screen = |c: DVec4| {
             DVec2::new(
                 (c.x / c.w + 1.0) * 0.5 * w as f64,
@@ -328,6 +309,36 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         range,
         excluded,
     }
+}
+
+/// Each bound stage's texture coordinates per vertex of `mesh`: its set, a vertex shader's
+/// oT[stage] (TEXCOORDINDEX stays at its default with a vertex shader), or a point
+/// sprite's corner.
+fn stage_texcoords(
+    scene: &Scene,
+    mesh: &Mesh,
+    stages: Option<&EntityStages>,
+    shader: Option<&AsmVaryings>,
+) -> Vec<Vec<DVec4>> {
+    let Some(st) = stages else {
+        return Vec::new();
+    };
+    let sprites = mesh.points && scene.states.points.sprite_enable;
+    st.stages
+        .iter()
+        .enumerate()
+        .map(|(stage, s)| {
+            s.as_ref().map_or(Vec::new(), |s| {
+                (0..mesh.vertices.len())
+                    .map(|v| match shader {
+                        _ if sprites => crate::raster_points::sprite_coord(v),
+                        Some(out) => out.tex[v][stage],
+                        None => s.texcoord(mesh, v),
+                    })
+                    .collect()
+            })
+        })
+        .collect()
 }
 
 /// One drawn triangle on screen: its vertices' pixel positions, signed area, indices and

@@ -115,11 +115,6 @@ impl StageRef {
         })
     }
 
-    /// The stage's TEXCOORDINDEX (the set it reads, a vertex shader's oT#).
-    pub fn texcoord_index(&self) -> u32 {
-        self.texcoord_index
-    }
-
     /// The texture coordinates vertex `v` of `mesh` gives this stage (x, y, z, w).
     pub fn texcoord(&self, mesh: &Mesh, v: usize) -> DVec4 {
         match self.texcoord_index {

@@ -253,3 +253,34 @@ fn the_point_sprite_example_matches_the_raster() {
     let diff = scene_tests::raster::rasterize(&s, 320, 240).compare(&img);
     assert!(diff.compared > 60_000 && diff.max_lsb <= 1, "{diff:?}");
 }
+
+/// The unlit program draws point lists too (POINTSIZE, its colour1).
+#[test]
+fn unlit_points_draw_their_squares() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = frame(
+        128.0,
+        PointStates {
+            size: 15.0,
+            ..PointStates::default()
+        },
+    );
+    let old: Vec<_> = s
+        .world
+        .query::<(engine::hecs::Entity, &Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .collect();
+    for e in old {
+        s.world.despawn(e).unwrap();
+    }
+    let v = Vertex {
+        color1: engine::glam::Vec4::ONE,
+        ..Vertex::new(Vec3::new(128.0, 64.0, 0.1), Vec3::ZERO)
+    };
+    let mesh = Mesh::new(MeshData::points(&[v], true, false).unwrap());
+    s.world.spawn((mesh, engine::ShaderProgram::UNLIT));
+    let img = r.render(&s, 640, 480).unwrap();
+    assert!(point_match(&img, (128, 64), 7));
+    raster_matches(&s, &img, "unlit point");
+}

@@ -180,3 +180,50 @@ fn a_vertex_shader_moving_its_mesh_into_view_is_not_culled() {
     assert_eq!(r.stats().frustum_culled, 0);
     assert_eq!(scene_tests::pixel(&img, 80, 60) & 0xffffff, 0xffffff);
 }
+
+/// Two programs with different constant-block layouts in one frame: one addressing its
+/// constants relatively (its block is all 96 registers; an entity's own colour table entry
+/// and selector) and reading the time binding's y from the entity, one reading three
+/// registers directly; every entity draws its own values (the raster, <= 1 LSB).
+#[test]
+fn relative_reads_time_bindings_and_two_layouts_read_each_entitys_block() {
+    let Some(mut r) = renderer() else { return };
+    let relative = "vs_1_1\ndcl_position v0\nadd r0, v0, c8\nm4x4 oPos, r0, c0\n\
+                    mov a0.x, c20.x\nmov r1, c[a0.x + 10]\nmul oD0, r1, c4.y\n";
+    let (mut s, _) = scene(false);
+    let mut c = host();
+    for k in 0..4 {
+        c[10 + k] = [0.25 * k as f32, 1.0 - 0.25 * k as f32, 0.5, 1.0];
+    }
+    c[4] = [0.0, 1.0, 0.0, 0.0];
+    let bindings = VsBindings {
+        world_view_projection: Some(0),
+        time: Some(4),
+        ..VsBindings::default()
+    };
+    let p = s
+        .programs
+        .register_vertex_assembly("relative.vsh", relative, &c, bindings)
+        .unwrap();
+    let quad = Mesh::new(engine::primitives::grid(1, 1, 0.5, 0.5));
+    for k in 0..4 {
+        let mut constants = ShaderConstants::from_values(&[
+            (8, [k as f32 * 0.7 - 1.05, 1.3, 0.0, 0.0]),
+            (20, [k as f32, 0.0, 0.0, 0.0]),
+            (4, [99.0, 0.5 + 0.15 * k as f32, 0.0, 0.0]),
+        ])
+        .unwrap();
+        if k == 2 {
+            // its own entry in the colour table
+            constants.set(12, [1.0, 0.0, 1.0, 1.0]).unwrap();
+        }
+        s.world.spawn((quad.clone(), p, constants));
+    }
+    s.time.set_seconds(3.0).unwrap();
+    r.options = RenderOptions::OPTIMISED;
+    let img = r.render(&s, 160, 120).unwrap();
+    // the tint program's own batch, its 2 without constants, the relative program's batch
+    assert_eq!(r.stats().draws, 3);
+    let diff = scene_tests::raster::rasterize(&s, 160, 120).compare(&img);
+    assert!(diff.compared > 10_000 && diff.max_lsb <= 1, "{diff:?}");
+}

@@ -6,6 +6,7 @@ use glam::{EulerRot, Quat, Vec3};
 
 use super::error::{plain_message, SceneError, SceneWarning};
 use super::file::{CameraFile, MeshFile, ObjectFile, ProgramFile, SceneFile, TransformFile};
+use super::load_asm::{build_asm, AsmSource};
 use super::locate::{Ctx, Step};
 use super::mesh_file::build_mesh;
 use super::texture_file::{build_textures, LoadedTextures};
@@ -337,61 +338,6 @@ fn build_program(
             build_asm(scene, source, bindings, i, ctx)?
         }
     })
-}
-
-/// An `Asm` program's fields: the `.vsh` path, the host constants, the declaration.
-struct AsmSource<'a> {
-    vs: &'a str,
-    constants: &'a [(u16, [f32; 4])],
-    declaration: Option<&'a str>,
-}
-
-/// An `Asm` program: the `.vsh` file read (capped), its constants checked, registered.
-fn build_asm(
-    scene: &mut Scene,
-    AsmSource {
-        vs,
-        constants,
-        declaration,
-    }: AsmSource<'_>,
-    bindings: crate::vs_asm::wgsl::VsBindings,
-    i: usize,
-    ctx: &Ctx,
-) -> Result<ShaderProgram, SceneError> {
-    let err = |message: String| {
-        let path = [
-            Step::Field("objects"),
-            Step::Index(i),
-            Step::Field("program"),
-        ];
-        ctx.error_at(&path, format!("objects[{i}].program"), message)
-    };
-    let mut c = [[0.0f32; 4]; crate::vs_asm::isa::CONSTANTS as usize];
-    for &(n, v) in constants {
-        if n >= crate::vs_asm::isa::CONSTANTS || !v.iter().all(|x| x.is_finite()) {
-            return Err(err(format!(
-                "constant c{n}: registers are c0..=c95 and values finite"
-            )));
-        }
-        c[n as usize] = v;
-    }
-    let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
-    let path = base.join(vs);
-    let text = read_text(&path, crate::vs_asm::MAX_TEXT as u64, "vs_1_1 program")
-        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
-    let field = format!("objects[{i}].program.declaration");
-    let declaration = crate::vs_asm::parse_declaration(declaration.unwrap_or(""), &field)
-        .map_err(|e| err(e.to_string()))?;
-    scene
-        .programs
-        .register_vertex_assembly_declared(
-            &path.display().to_string(),
-            &text,
-            &declaration,
-            &c,
-            bindings,
-        )
-        .map_err(|e| err(e.to_string()))
 }
 
 fn build_transform(transform: &TransformFile) -> Transform {

@@ -210,22 +210,8 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
                 "a PointList takes texture-coordinate set 0 only".into(),
             ));
         }
-        let budget = |m: &str| err("positions", m.into());
-        return match rhw {
-            None => MeshData::points(&vertices, c1, c2),
-            Some(rhw) => {
-                let screen: Vec<_> = (vertices.iter().zip(rhw))
-                    .map(|(v, &w)| crate::mesh::PretransformedVertex {
-                        position: v.position.extend(w),
-                        color1: v.color1,
-                        color2: v.color2,
-                        texcoord: v.texcoord,
-                    })
-                    .collect();
-                MeshData::pretransformed_points(&screen, c1, c2)
-            }
-        }
-        .ok_or_else(|| budget("too many points for the mesh budget"));
+        return point_mesh(&vertices, rhw.as_deref(), (c1, c2))
+            .ok_or_else(|| err("positions", "too many points for the mesh budget".into()));
     }
     let mut mesh = MeshData::new(vertices, indices, c1, c2);
     if let Some(rhw) = rhw {
@@ -246,6 +232,26 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
             .map_err(|m| err("texcoord_sets", m.to_string()))?;
     }
     Ok(mesh)
+}
+
+/// A `PointList` of `vertices` (with `rhw`: pre-transformed); `None` past the mesh budget.
+fn point_mesh(
+    vertices: &[Vertex],
+    rhw: Option<&[f32]>,
+    (c1, c2): (bool, bool),
+) -> Option<MeshData> {
+    let Some(rhw) = rhw else {
+        return MeshData::points(vertices, c1, c2);
+    };
+    let screen: Vec<_> = (vertices.iter().zip(rhw))
+        .map(|(v, &w)| crate::mesh::PretransformedVertex {
+            position: v.position.extend(w),
+            color1: v.color1,
+            color2: v.color2,
+            texcoord: v.texcoord,
+        })
+        .collect();
+    MeshData::pretransformed_points(&screen, c1, c2)
 }
 
 /// The extra texture-coordinate sets of a `Vertices` mesh of `n` vertices, checked: at

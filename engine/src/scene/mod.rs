@@ -4,6 +4,7 @@ pub mod checked;
 pub mod error;
 pub mod file;
 pub mod load;
+mod load_asm;
 mod locate;
 mod mesh_file;
 mod texture_file;

@@ -258,7 +258,9 @@ fn write_stmt(file: RegFile, index: u16, mask: u8) -> String {
         RegFile::PointSize => return "opts = t.x;".into(),
         // floor, clamped; NaN reads as 0 (as the interpreter's)
         RegFile::Addr => {
-            return "a0 = select(i32(clamp(floor(t.x), -1e9, 1e9)), 0, t.x != t.x);".into()
+            return "a0 = select(i32(clamp(floor(t.x), -1e9, 1e9)), 0, \
+                    (bitcast<u32>(t.x) & 0x7fffffffu) > 0x7f800000u);"
+                .into()
         }
         RegFile::Input | RegFile::Const => return String::new(),
     };

@@ -448,7 +448,7 @@ fn extract_objects(
         }
         let program = program.copied().unwrap_or_default();
         let (wave_offset, wave_count, mut bounds_growth) = match water {
-            Some(w) => extract_waves(w, time, &mut out.waves),
+            Some(w) => super::extract_program_data::extract_waves(w, time, &mut out.waves),
             None => (0, 0, 0.0),
         };
         if program == ShaderProgram::RIPPLE {
@@ -472,8 +472,14 @@ fn extract_objects(
             wave_count,
             bounds_growth,
             draw,
-            constant_offset: constants
-                .and_then(|c| entity_constants(scene, program, c, &mut out.vs_constants)),
+            constant_offset: constants.and_then(|c| {
+                super::extract_program_data::entity_constants(
+                    scene,
+                    program,
+                    c,
+                    &mut out.vs_constants,
+                )
+            }),
         });
     }
     if out.materials.is_empty() {
@@ -485,44 +491,6 @@ fn extract_objects(
         out.objects.sort_unstable_by_key(|o| o.entity.id());
     }
     Ok(())
-}
-
-/// Appends the (at most [`WaterWaves::MAX_SOURCES`]) wave sources of a water entity at
-/// `time`; returns their offset, their count and how far they displace the surface.
-/// Appends the constant block of an entity drawn by `program` with `constants` (a vertex
-/// shader only: other programs ignore the component) and returns where it starts.
-fn entity_constants(
-    scene: &Scene,
-    program: ShaderProgram,
-    constants: &crate::ShaderConstants,
-    out: &mut Vec<[f32; 4]>,
-) -> Option<u32> {
-    let asm = scene.programs.get(program.0)?.vertex_asm.as_ref()?;
-    let offset = out.len() as u32;
-    out.extend(asm.entity_block(constants));
-    Some(offset)
-}
-
-fn extract_waves(water: &WaterWaves, time: f64, waves: &mut Vec<ExtractedWave>) -> (u32, u32, f32) {
-    let offset = waves.len() as u32;
-    waves.extend(
-        water
-            .sources
-            .iter()
-            .take(WaterWaves::MAX_SOURCES)
-            .map(|s| ExtractedWave {
-                position: s.position,
-                amplitude: s.amplitude_at(time) as f32,
-                wavenumber: s.wavenumber,
-                phase: s.phase_at(time) as f32,
-                spatial_damping: s.spatial_damping,
-            }),
-    );
-    (
-        offset,
-        waves.len() as u32 - offset,
-        water.max_displacement(time),
-    )
 }
 
 #[cfg(test)]

@@ -6,6 +6,7 @@
 pub mod batch;
 pub mod bindings;
 pub mod extract;
+mod extract_program_data;
 pub mod extracted_draw;
 mod interners;
 pub mod prepare;

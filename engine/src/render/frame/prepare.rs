@@ -55,6 +55,7 @@ impl Renderer {
         let mut batcher = std::mem::take(&mut self.batcher);
         let unknown = std::cell::Cell::new(None);
         let unlit_pretransformed = std::cell::Cell::new(None);
+        let raw_points = std::cell::Cell::new(None);
         let batch = batcher.batch(frame, options, |id, features| {
             let program = id.program.0;
             let hash = scene.programs.hash(program).unwrap_or_else(|| {
@@ -66,12 +67,23 @@ impl Renderer {
                 let name = scene.programs.get(program).map(|s| s.name.clone());
                 unlit_pretransformed.set(Some(name.unwrap_or_default()));
             }
+            if id.points && kind == Some(ProgramKind::Raw) {
+                let name = scene.programs.get(program).map(|s| s.name.clone());
+                raw_points.set(Some(name.unwrap_or_default()));
+            }
             PipelineKey::of_group(hash, kind, id, features, frame)
         });
-        let result = match (unknown.get(), unlit_pretransformed.take()) {
-            (Some(id), _) => Err(RenderError::UnknownProgram(id)),
-            (None, Some(id)) => Err(RenderError::PretransformedProgram(id)),
-            (None, None) => self.upload_batch(scene, frame, batch, (passes, key_for), only, t0),
+        let result = match (
+            unknown.get(),
+            unlit_pretransformed.take(),
+            raw_points.take(),
+        ) {
+            (Some(id), _, _) => Err(RenderError::UnknownProgram(id)),
+            (None, Some(id), _) => Err(RenderError::PretransformedProgram(id)),
+            (None, None, Some(id)) => Err(RenderError::PointListProgram(id)),
+            (None, None, None) => {
+                self.upload_batch(scene, frame, batch, (passes, key_for), only, t0)
+            }
         };
         self.batcher = batcher;
         result

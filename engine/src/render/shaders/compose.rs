@@ -124,6 +124,10 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     // after the body, so error lines in the body stay the body's
     out.push_str(&fog_constants(fog));
     out.push_str(&super::output_code::output_constants(variant));
+    out.push_str(&format!(
+        "const MAX_POINT_SIZE: f32 = {:?};\n",
+        crate::points::MAX_POINT_SIZE
+    ));
     if fixed_pixel {
         out.push_str(&chain_function(t));
     }
@@ -139,43 +143,17 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         crate::fog::FogSource::Shader => crate::fog::FogSource::Specular,
         other => other,
     };
-    // a vertex shader that never writes oD1: no specular varying (its black adds nothing)
-    let writes_od1 = source
-        .vertex_asm
-        .as_ref()
-        .is_none_or(|a| a.program.writes(crate::vs_asm::RegFile::Color, 1));
-    let shaded_specular = if writes_od1 {
-        (
-            "    @location(1) @COLOR_INTERP color1: vec4<f32>,",
-            ", saturate(v.specular)",
-            "input.color0, input.color1",
-        )
-    } else {
-        ("", "", "input.color0, vec4<f32>(0.0)")
-    };
     let sources = if variant.features.dynamic {
         "inst.sources".to_string()
     } else {
         format!("{}u", variant.features.sources)
     };
-    Ok(out
-        .replace("@SHADED_COLOR1_FIELD", shaded_specular.0)
+    Ok(shaded_placeholders(out, source, t, fog)
         .replace("@COLOR_INTERP", interp)
         .replace("@SOURCES", &sources)
         .replace("@TEXCOORD_FIELDS_AT_2", &texcoord_fields(t, 2, true))
         .replace("@TEXCOORD_FIELDS_AT_5", &texcoord_fields(t, 5, false))
         .replace("@LIT_TEXCOORD_ARGS", &texcoord_args(t, true))
-        .replace("@SHADED_TEXCOORD_ARGS", &shaded_texcoord_args(t))
-        .replace("@SHADED_COLOR1_ARG", shaded_specular.1)
-        .replace(
-            "@SHADED_CHAIN",
-            &chain_call(
-                t,
-                shaded_specular.2,
-                t.reads_blocks().then_some("input.tex_instance"),
-            ),
-        )
-        .replace("@SHADED_FOG_ARG", &fog_arg(fog, "saturate(v.specular.a)"))
         .replace(
             "@FOG_FIELD_LIT",
             &fog_field(fog, 2 + t.stages as u32 + u32::from(t.reads_blocks())),
@@ -204,6 +182,36 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         )
         .replace("@PIXEL_TEXCOORD_ARGS", &texcoord_args(t, false))
         .replace("@POINT_SPRITE_COORDS", &sprite_coords(t)))
+}
+
+/// `out` with the vertex-shader template's placeholders filled (`templates/shaded.wgsl`):
+/// its texture coordinates, fog, and the specular varying, which a shader that never
+/// writes oD1 does not have (its black adds nothing).
+fn shaded_placeholders(
+    out: String,
+    source: &ProgramSource,
+    t: Texturing,
+    fog: crate::fog::FogSource,
+) -> String {
+    let writes_od1 = source
+        .vertex_asm
+        .as_ref()
+        .is_none_or(|a| a.program.writes(crate::vs_asm::RegFile::Color, 1));
+    let (field, arg, colours) = if writes_od1 {
+        (
+            "    @location(1) @COLOR_INTERP color1: vec4<f32>,",
+            ", saturate(v.specular)",
+            "input.color0, input.color1",
+        )
+    } else {
+        ("", "", "input.color0, vec4<f32>(0.0)")
+    };
+    let blocks = t.reads_blocks().then_some("input.tex_instance");
+    out.replace("@SHADED_COLOR1_FIELD", field)
+        .replace("@SHADED_COLOR1_ARG", arg)
+        .replace("@SHADED_TEXCOORD_ARGS", &shaded_texcoord_args(t))
+        .replace("@SHADED_CHAIN", &chain_call(t, colours, blocks))
+        .replace("@SHADED_FOG_ARG", &fog_arg(fog, "saturate(v.specular.a)"))
 }
 
 /// POINTSPRITEENABLE's replacement of every stage's coordinate in a POINTS vertex stage.

@@ -4,7 +4,7 @@
 // side. Frame.point = (POINTSIZE, POINTSIZE_MIN, POINTSIZE_MAX, POINTSPRITEENABLE),
 // Frame.point_scale = (POINTSCALE_A, _B, _C, POINTSCALEENABLE).
 
-const MAX_POINT_SIZE: f32 = 256.0;
+// MAX_POINT_SIZE (points.rs) is appended by compose.rs.
 
 // This vertex's corner of its point's square: x, y in {-1, 1}, y up.
 fn d3d9_point_corner(input: VertexInput) -> vec2<f32> {
@@ -16,7 +16,8 @@ fn d3d9_point_corner(input: VertexInput) -> vec2<f32> {
 fn d3d9_point_size(size: f32) -> f32 {
     let hi = min(frame.point.z, MAX_POINT_SIZE);
     let lo = min(frame.point.y, hi);
-    if (size != size) {
+    // NaN, by its bits (a comparison may be assumed NaN-free)
+    if ((bitcast<u32>(size) & 0x7fffffffu) > 0x7f800000u) {
         return 0.0;
     }
     return clamp(size, lo, hi);

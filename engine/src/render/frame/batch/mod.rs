@@ -287,7 +287,8 @@ impl Batcher {
             let blended = frame.states.z_enable && frame.draws[object.draw as usize].key.blended();
             let slot = self.staged.len() as u32;
             if blended {
-                let depth = sphere.map_or(f32::NEG_INFINITY, |(c, _)| c.z);
+                // the mesh's own bounds (points and vertex shaders too: culling skips them)
+                let depth = derived.sphere.map_or(f32::NEG_INFINITY, |(c, _, _)| c.z);
                 self.blended
                     .push((transparent_key(frame, depth, index), slot));
             } else {

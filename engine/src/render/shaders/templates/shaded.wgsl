@@ -26,14 +26,14 @@ struct ShadedOutput {
 @FOG_FIELD_LIT
 };
 
-// A stage's coordinate after a vertex shader: oT[TEXCOORDINDEX] as written (no generation
-// and no texture matrix: D3D9 applies neither to a vertex shader's outputs); PROJECTED
-// divides by w, or with COUNT2 / COUNT3 by that count's last component (wined3d).
-fn shaded_texcoord(tex: array<vec4<f32>, 8>, index: u32, count: u32, projected: bool) -> vec4<f32> {
+// Stage `stage`'s coordinate after a vertex shader: oT[stage] as written (D3D9 requires
+// TEXCOORDINDEX at its default with a vertex shader; no generation and no texture matrix
+// apply to its outputs); PROJECTED divides by w, with COUNT3 by z (wined3d).
+fn shaded_texcoord(tex: array<vec4<f32>, 8>, stage: u32, count: u32, projected: bool) -> vec4<f32> {
     var all = tex;
-    var t = all[index & 7u];
-    if (projected && count >= 2u && count < 4u) {
-        t.w = t[count - 1u];
+    var t = all[stage & 7u];
+    if (projected && count == 3u) {
+        t.w = t.z;
     }
     return t;
 }

@@ -16,7 +16,12 @@ struct VertexOutput {
 @vertex
 fn vs_main(input: VertexInput) -> VertexOutput {
     let v = unlit_vertex(input);
-    return VertexOutput(d3d9_pixel_center(v.clip), saturate(v.color));
+    var out = VertexOutput(d3d9_pixel_center(v.clip), saturate(v.color));
+#if POINTS
+    // POINTSIZE (scaled at the mesh vertex's eye distance)
+    out.position = d3d9_point_clip(out.position, input, d3d9_fixed_point_size(input, input.position));
+#endif
+    return out;
 }
 
 @fragment
