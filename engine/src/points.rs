@@ -6,7 +6,8 @@
 //! coordinate runs (0, 0) at the square's top-left to (1, 1) at its bottom-right.
 //!
 //! The size, as D3D9 computes it: a vertex shader's oPts (D3DRS_POINTSIZE when the shader
-//! does not write it), else D3DRS_POINTSIZE, scaled with POINTSCALEENABLE by
+//! does not write it; never scaled: Wine's `test_pointsize`), else D3DRS_POINTSIZE, scaled
+//! with POINTSCALEENABLE by
 //! `viewport height * sqrt(1 / (A + B De + C De^2))` (De the eye distance; not for
 //! pre-transformed vertices), then clamped to [POINTSIZE_MIN, min(POINTSIZE_MAX,
 //! [`MAX_POINT_SIZE`])]. The WGSL is `render/shaders/points.wgsl`.

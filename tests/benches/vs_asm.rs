@@ -5,7 +5,8 @@
 //! function pixel stage after a vertex shader (`vsh_stages.ron`: texture, specular, oFog)
 //! and after the fixed function (`fog_floor.ron`); 400 quads of one program with their own
 //! `ShaderConstants` (read per instance) and with its compiled-in constants (moved by
-//! their transforms). At 640x360, with each image's error against the f64 raster (the
+//! their transforms); 2,000 point sprites sized by the fixed function's POINTSIZE and by a
+//! vertex shader's oPts. At 640x360, with each image's error against the f64 raster (the
 //! interpreter drives the assembly's).
 //! Timing as the fog bench: median of 30 frames until `device.poll` reports the GPU
 //! finished, rows round-robin over 3 rounds.
@@ -76,6 +77,56 @@ fn quads(per_entity: bool) -> Scene {
     s
 }
 
+/// 2,000 additive glow sprites of 12 pixels in a box in front of the camera: sized by
+/// POINTSIZE (`shader` false) or by a vs_1_1 program's oPts.
+fn sprites(shader: bool) -> Scene {
+    let mut s = engine::load_scene_file(root().join("assets/scenes/point_sprites.ron"))
+        .unwrap()
+        .scene;
+    s.states.points.scale_enable = false;
+    s.states.points.size = 12.0;
+    let points: Vec<engine::Vertex> = (0..2000u32)
+        .map(|k| {
+            let h = |salt: f32| {
+                let v = (k as f32 * 12.9898 + salt * 78.233).sin() * 43758.545;
+                v - v.floor()
+            };
+            engine::Vertex {
+                color1: engine::glam::Vec4::new(1.0, 0.5 + 0.5 * h(4.0), 0.3, 1.0),
+                ..engine::Vertex::new(
+                    Vec3::new(h(1.0) * 6.0 - 3.0, h(2.0) * 3.0 - 1.5, h(3.0) * 4.0),
+                    Vec3::ZERO,
+                )
+            }
+        })
+        .collect();
+    let mesh = Mesh::new(engine::MeshData::points(&points, true, false).unwrap());
+    let e = s
+        .world
+        .query::<(engine::hecs::Entity, &Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
+    s.world.insert_one(e, mesh).unwrap();
+    if shader {
+        let text = "vs_1_1\ndcl_position v0\ndcl_color v5\nm4x4 oPos, v0, c0\nmov oD0, v5\n\
+                    mov oPts, c4.x\n";
+        let mut c = [[0.0f32; 4]; 96];
+        c[4] = [12.0, 0.0, 0.0, 0.0];
+        let bindings = VsBindings {
+            world_view_projection: Some(0),
+            ..VsBindings::default()
+        };
+        let p = s
+            .programs
+            .register_vertex_assembly("sprites.vsh", text, &c, bindings)
+            .unwrap();
+        s.world.insert_one(e, p).unwrap();
+    }
+    s
+}
+
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
     let adapter = r.gpu.describe();
@@ -104,6 +155,8 @@ fn main() {
     ));
     rows.push(("400 quads, compiled constants".into(), quads(false)));
     rows.push(("400 quads, ShaderConstants".into(), quads(true)));
+    rows.push(("2,000 sprites, POINTSIZE".into(), sprites(false)));
+    rows.push(("2,000 sprites, oPts".into(), sprites(true)));
     let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
     let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
     let mut report = scene_tests::BenchReport::default();

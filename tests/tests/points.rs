@@ -142,32 +142,7 @@ fn test_pointsize_sprites_give_each_stage_its_coordinates() {
             ..PointStates::default()
         },
     );
-    let mut textures = Textures::single(
-        texture([0x00ff0000, 0x00ff0000, 0x00000000, 0x00000000]),
-        SamplerStates::default(),
-    );
-    textures.set(
-        1,
-        texture([0x00000000, 0x0000ff00, 0x00000000, 0x0000ff00]),
-        SamplerStates::default(),
-    );
-    let arg = TextureArg::new;
-    textures.set_ops(
-        0,
-        StageOps::default_for(0).color(
-            TextureOp::SelectArg1,
-            arg(ArgSource::Texture),
-            arg(ArgSource::Current),
-        ),
-    );
-    textures.set_ops(
-        1,
-        StageOps::default_for(1).color(
-            TextureOp::Add,
-            arg(ArgSource::Texture),
-            arg(ArgSource::Current),
-        ),
-    );
+    let textures = sprite_textures();
     let point = s
         .world
         .query::<(engine::hecs::Entity, &Mesh)>()
@@ -283,4 +258,172 @@ fn unlit_points_draw_their_squares() {
     let img = r.render(&s, 640, 480).unwrap();
     assert!(point_match(&img, (128, 64), 7));
     raster_matches(&s, &img, "unlit point");
+}
+
+/// Wine's `test_pointsize` part 3, the setups without a pixel shader (fixed function, and
+/// vs_1_1 writing no oPts): a 128x128 target, the pixel projection, point sprites of the
+/// two stages, POINTSCALE A = B = C = 1. POINTSIZE 32 draws 32 pixels; scaled, 45 for the
+/// fixed function (128 * 32 * sqrt(1 / (1 + De + De^2)), De = |(64, 64, 0.1)|) and 32
+/// after a vertex shader (no scale); POINTSIZE_MIN 63 clamps both to 63; size 0 draws
+/// nothing. Checked as Wine does: every pixel but the square's edges and centre lines, by
+/// sprite quadrant, and the corners just inside and outside (tolerance 0).
+#[test]
+fn test_pointsize_scaled_sprites_with_and_without_a_vertex_shader() {
+    let Some(mut r) = renderer() else { return };
+    let vs1 = "vs_1_1\ndcl_position v0\nmul r0, v0.x, c0\nmad r0, v0.y, c1, r0\n\
+               mad r0, v0.z, c2, r0\nmad oPos, v0.w, c3, r0\nmov oT0, v0\nmov oT1, v0\n";
+    let projection = [
+        1.0 / 64.0,
+        0.0,
+        0.0,
+        0.0, //
+        0.0,
+        -1.0 / 64.0,
+        0.0,
+        0.0, //
+        0.0,
+        0.0,
+        1.0,
+        0.0, //
+        -1.0,
+        1.0,
+        0.0,
+        1.0,
+    ];
+    // (vertex shader, scaled size)
+    for (shader, scaled) in [(None, 45), (Some(vs1), 32)] {
+        // (zero size, scale, MIN 63)
+        for (zero, scale, min63) in [
+            (false, false, false),
+            (false, true, false),
+            (false, false, true),
+            (true, false, false),
+        ] {
+            let size: u32 = if min63 {
+                63
+            } else if zero {
+                0
+            } else if scale {
+                scaled
+            } else {
+                32
+            };
+            let states = PointStates {
+                size: if zero { 0.0 } else { 32.0 },
+                size_min: if min63 {
+                    63.0
+                } else if zero {
+                    0.0
+                } else {
+                    1.0
+                },
+                sprite_enable: true,
+                scale_enable: scale,
+                scale_a: 1.0,
+                scale_b: 1.0,
+                scale_c: 1.0,
+                ..PointStates::default()
+            };
+            let mut s = Scene::new();
+            s.clear_color = d3dcolor(0xff00ffff);
+            s.states = RenderStates {
+                lighting: false,
+                points: states,
+                ..RenderStates::default()
+            };
+            let id = d3d_from_mat4(&engine::glam::Mat4::IDENTITY);
+            s.world.spawn((Camera::from_d3d(&id, &projection),));
+            let v = Vertex::new(Vec3::new(64.0, 64.0, 0.1), Vec3::ZERO);
+            let e = s.world.spawn((
+                Mesh::new(MeshData::points(&[v], false, false).unwrap()),
+                sprite_textures(),
+            ));
+            if let Some(text) = shader {
+                let mut c = [[0.0f32; 4]; 96];
+                for (row, k) in c.iter_mut().zip(0..4) {
+                    row.copy_from_slice(&projection[4 * k..4 * k + 4]);
+                }
+                let p = s
+                    .programs
+                    .register_vertex_assembly("vs1.vsh", text, &c, VsBindings::default())
+                    .unwrap();
+                s.world.insert_one(e, p).unwrap();
+            }
+            let img = r.render(&s, 128, 128).unwrap();
+            let case = format!("vs {}, size {size}", shader.is_some());
+            let argb = |x: u32, y: u32| {
+                let p = img.get_pixel(x, y).0;
+                u32::from_be_bytes([p[3], p[0], p[1], p[2]])
+            };
+            if size == 0 {
+                for (x, y) in [(64, 64), (63, 64), (65, 64), (64, 63), (64, 65)] {
+                    assert_eq!(argb(x, y), 0xff00ffff, "{case}: ({x}, {y}) drawn");
+                }
+                continue;
+            }
+            let (lo, hi) = (64 - size / 2, 64 + size / 2);
+            for y in (0..128).filter(|&y| y != lo && y != hi && y != 64) {
+                for x in (0..128).filter(|&x| x != lo && x != hi && x != 64) {
+                    let inside = x > lo && x < hi && y > lo && y < hi;
+                    let want = match (inside, y < 64, x < 64) {
+                        (false, _, _) => 0xff00ffff,
+                        (true, true, true) => 0x00ff0000,
+                        (true, false, true) => 0x00000000,
+                        (true, true, false) => 0x00ffff00,
+                        (true, false, false) => 0x0000ff00,
+                    };
+                    assert_eq!(argb(x, y), want, "{case}: ({x}, {y})");
+                }
+            }
+            for (x, y, want) in [
+                (lo + 1, lo + 1, 0x00ff0000),
+                (hi - 1, lo + 1, 0x00ffff00),
+                (lo + 1, hi - 1, 0x00000000),
+                (hi - 1, hi - 1, 0x0000ff00),
+                (lo - 1, lo - 1, 0xff00ffff),
+                (hi + 1, lo - 1, 0xff00ffff),
+                (lo - 1, hi + 1, 0xff00ffff),
+                (hi + 1, hi + 1, 0xff00ffff),
+            ] {
+                assert_eq!(argb(x, y), want, "{case}: corner ({x}, {y})");
+            }
+            let diff = scene_tests::raster::rasterize(&s, 128, 128).compare(&img);
+            assert!(
+                diff.compared > 10_000 && diff.max_lsb <= 1,
+                "{case}: {diff:?}"
+            );
+        }
+    }
+}
+
+/// Part 2's textures on stages 0 (SELECTARG1 TEXTURE: red top row) and 1 (ADD: green
+/// right column).
+fn sprite_textures() -> Textures {
+    let mut textures = Textures::single(
+        texture([0x00ff0000, 0x00ff0000, 0x00000000, 0x00000000]),
+        SamplerStates::default(),
+    );
+    textures.set(
+        1,
+        texture([0x00000000, 0x0000ff00, 0x00000000, 0x0000ff00]),
+        SamplerStates::default(),
+    );
+    let arg = TextureArg::new;
+    textures.set_ops(
+        0,
+        StageOps::default_for(0).color(
+            TextureOp::SelectArg1,
+            arg(ArgSource::Texture),
+            arg(ArgSource::Current),
+        ),
+    );
+    textures.set_ops(
+        1,
+        StageOps::default_for(1).color(
+            TextureOp::Add,
+            arg(ArgSource::Texture),
+            arg(ArgSource::Current),
+        ),
+    );
+    textures
 }
