@@ -37,10 +37,17 @@ fn pixel_projection(w: f32, h: f32) -> [f32; 16] {
     ]
 }
 
-/// A frame with one white point at pixel (x, 64) and `points` states.
-fn frame(x: f32, points: PointStates) -> Scene {
+/// A scene cleared to `clear` with one white point at pixel `(x, y)` (z 0.1) of a
+/// `w x h` target through Wine's pixel projection, lighting off, `points` states; and
+/// the point's entity.
+fn point_scene(
+    clear: u32,
+    (x, y): (f32, f32),
+    (w, h): (f32, f32),
+    points: PointStates,
+) -> (Scene, engine::hecs::Entity) {
     let mut s = Scene::new();
-    s.clear_color = d3dcolor(0xff0000ff);
+    s.clear_color = d3dcolor(clear);
     s.states = RenderStates {
         lighting: false,
         points,
@@ -48,11 +55,17 @@ fn frame(x: f32, points: PointStates) -> Scene {
     };
     let id = d3d_from_mat4(&engine::glam::Mat4::IDENTITY);
     s.world
-        .spawn((Camera::from_d3d(&id, &pixel_projection(640.0, 480.0)),));
-    let v = Vertex::new(Vec3::new(x, 64.0, 0.1), Vec3::ZERO);
-    s.world
+        .spawn((Camera::from_d3d(&id, &pixel_projection(w, h)),));
+    let v = Vertex::new(Vec3::new(x, y, 0.1), Vec3::ZERO);
+    let e = s
+        .world
         .spawn((Mesh::new(MeshData::points(&[v], false, false).unwrap()),));
-    s
+    (s, e)
+}
+
+/// Part 1's frame: one white point at pixel (x, 64) of 640x480 on blue, `points` states.
+fn frame(x: f32, points: PointStates) -> (Scene, engine::hecs::Entity) {
+    point_scene(0xff0000ff, (x, 64.0), (640.0, 480.0), points)
 }
 
 /// Wine's `point_match`.
@@ -112,7 +125,7 @@ fn test_pointsize_sizes_and_their_clamps() {
         ),
     ];
     for (x, states, radius) in rows {
-        let s = frame(x, states);
+        let (s, _) = frame(x, states);
         let img = r.render(&s, 640, 480).unwrap();
         assert!(
             point_match(&img, (x as u32, 64), radius),
@@ -134,7 +147,7 @@ fn texture(texels: [u32; 4]) -> Texture {
 #[test]
 fn test_pointsize_sprites_give_each_stage_its_coordinates() {
     let Some(mut r) = renderer() else { return };
-    let mut s = frame(
+    let (mut s, point) = frame(
         64.0,
         PointStates {
             size: 32.0,
@@ -142,15 +155,7 @@ fn test_pointsize_sprites_give_each_stage_its_coordinates() {
             ..PointStates::default()
         },
     );
-    let textures = sprite_textures();
-    let point = s
-        .world
-        .query::<(engine::hecs::Entity, &Mesh)>()
-        .iter()
-        .map(|(e, _)| e)
-        .next()
-        .unwrap();
-    s.world.insert_one(point, textures).unwrap();
+    s.world.insert_one(point, sprite_textures()).unwrap();
     let img = r.render(&s, 640, 480).unwrap();
     for ((x, y), want) in [
         ((60, 60), 0xff0000),
@@ -179,7 +184,7 @@ fn a_vertex_shaders_opts_sizes_its_points() {
         (text, 200.0, 5.0, 0),
         (unwritten, 0.0, 15.0, 7),
     ] {
-        let mut s = frame(
+        let (mut s, point) = frame(
             320.0,
             PointStates {
                 size: state,
@@ -192,13 +197,6 @@ fn a_vertex_shaders_opts_sizes_its_points() {
         let p = s
             .programs
             .register_vertex_assembly("pts.vsh", program, &c, bindings)
-            .unwrap();
-        let point = s
-            .world
-            .query::<(engine::hecs::Entity, &Mesh)>()
-            .iter()
-            .map(|(e, _)| e)
-            .next()
             .unwrap();
         s.world.insert_one(point, p).unwrap();
         let img = r.render(&s, 640, 480).unwrap();
@@ -229,32 +227,25 @@ fn the_point_sprite_example_matches_the_raster() {
     assert!(diff.compared > 60_000 && diff.max_lsb <= 1, "{diff:?}");
 }
 
-/// The unlit program draws point lists too (POINTSIZE, its colour1).
+/// The unlit program draws point lists too (POINTSIZE, the material's diffuse colour: the
+/// mesh has no colour1).
 #[test]
 fn unlit_points_draw_their_squares() {
     let Some(mut r) = renderer() else { return };
-    let mut s = frame(
+    let (mut s, point) = frame(
         128.0,
         PointStates {
             size: 15.0,
             ..PointStates::default()
         },
     );
-    let old: Vec<_> = s
-        .world
-        .query::<(engine::hecs::Entity, &Mesh)>()
-        .iter()
-        .map(|(e, _)| e)
-        .collect();
-    for e in old {
-        s.world.despawn(e).unwrap();
-    }
-    let v = Vertex {
-        color1: engine::glam::Vec4::ONE,
-        ..Vertex::new(Vec3::new(128.0, 64.0, 0.1), Vec3::ZERO)
+    let white = engine::Material {
+        diffuse: engine::glam::Vec4::ONE,
+        ..Default::default()
     };
-    let mesh = Mesh::new(MeshData::points(&[v], true, false).unwrap());
-    s.world.spawn((mesh, engine::ShaderProgram::UNLIT));
+    s.world
+        .insert(point, (engine::ShaderProgram::UNLIT, white))
+        .unwrap();
     let img = r.render(&s, 640, 480).unwrap();
     assert!(point_match(&img, (128, 64), 7));
     raster_matches(&s, &img, "unlit point");
@@ -272,24 +263,7 @@ fn test_pointsize_scaled_sprites_with_and_without_a_vertex_shader() {
     let Some(mut r) = renderer() else { return };
     let vs1 = "vs_1_1\ndcl_position v0\nmul r0, v0.x, c0\nmad r0, v0.y, c1, r0\n\
                mad r0, v0.z, c2, r0\nmad oPos, v0.w, c3, r0\nmov oT0, v0\nmov oT1, v0\n";
-    let projection = [
-        1.0 / 64.0,
-        0.0,
-        0.0,
-        0.0, //
-        0.0,
-        -1.0 / 64.0,
-        0.0,
-        0.0, //
-        0.0,
-        0.0,
-        1.0,
-        0.0, //
-        -1.0,
-        1.0,
-        0.0,
-        1.0,
-    ];
+    let projection = pixel_projection(128.0, 128.0);
     // (vertex shader, scaled size)
     for (shader, scaled) in [(None, 45), (Some(vs1), 32)] {
         // (zero size, scale, MIN 63)
@@ -324,20 +298,8 @@ fn test_pointsize_scaled_sprites_with_and_without_a_vertex_shader() {
                 scale_c: 1.0,
                 ..PointStates::default()
             };
-            let mut s = Scene::new();
-            s.clear_color = d3dcolor(0xff00ffff);
-            s.states = RenderStates {
-                lighting: false,
-                points: states,
-                ..RenderStates::default()
-            };
-            let id = d3d_from_mat4(&engine::glam::Mat4::IDENTITY);
-            s.world.spawn((Camera::from_d3d(&id, &projection),));
-            let v = Vertex::new(Vec3::new(64.0, 64.0, 0.1), Vec3::ZERO);
-            let e = s.world.spawn((
-                Mesh::new(MeshData::points(&[v], false, false).unwrap()),
-                sprite_textures(),
-            ));
+            let (mut s, e) = point_scene(0xff00ffff, (64.0, 64.0), (128.0, 128.0), states);
+            s.world.insert_one(e, sprite_textures()).unwrap();
             if let Some(text) = shader {
                 let mut c = [[0.0f32; 4]; 96];
                 for (row, k) in c.iter_mut().zip(0..4) {

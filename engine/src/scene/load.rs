@@ -238,25 +238,13 @@ fn spawn_object(
         .world
         .spawn((Mesh::new(mesh), material, transform, program, o.sincos));
     if let Some(draw) = o.draw {
-        draw.check().map_err(|e| {
-            let path = [Step::Field("objects"), Step::Index(i), Step::Field("draw")];
-            ctx.error_at(&path, format!("objects[{i}].draw"), e.to_string())
-        })?;
+        draw.check()
+            .map_err(|e| ctx.object_error(i, "draw", e.to_string()))?;
         let _ = scene.world.insert_one(entity, draw);
     }
     if !o.shader_constants.is_empty() {
-        let constants = crate::ShaderConstants::from_values(&o.shader_constants).map_err(|e| {
-            let path = [
-                Step::Field("objects"),
-                Step::Index(i),
-                Step::Field("shader_constants"),
-            ];
-            ctx.error_at(
-                &path,
-                format!("objects[{i}].shader_constants"),
-                e.to_string(),
-            )
-        })?;
+        let constants = crate::ShaderConstants::from_values(&o.shader_constants)
+            .map_err(|e| ctx.object_error(i, "shader_constants", e.to_string()))?;
         if !matches!(o.program, ProgramFile::Asm { .. }) {
             warnings.push(SceneWarning {
                 field: format!("objects[{i}].shader_constants"),
@@ -294,14 +282,7 @@ fn build_program(
                 ProgramFile::UnlitWgsl(_) => ProgramKind::Unlit,
                 _ => ProgramKind::Raw,
             };
-            let err = |message: String| {
-                let path = [
-                    Step::Field("objects"),
-                    Step::Index(i),
-                    Step::Field("program"),
-                ];
-                ctx.error_at(&path, format!("objects[{i}].program"), message)
-            };
+            let err = |message: String| ctx.object_error(i, "program", message);
             let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
             let path = base.join(rel);
             let wgsl = read_text(&path, WGSL_LIMIT, "WGSL program")

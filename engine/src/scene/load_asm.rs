@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use super::error::SceneError;
-use super::locate::{Ctx, Step};
+use super::locate::Ctx;
 use crate::file_input::read_text;
 use crate::scene::Scene;
 use crate::shader_program::ShaderProgram;
@@ -29,14 +29,7 @@ pub(super) fn build_asm(
     i: usize,
     ctx: &Ctx,
 ) -> Result<ShaderProgram, SceneError> {
-    let err = |message: String| {
-        let path = [
-            Step::Field("objects"),
-            Step::Index(i),
-            Step::Field("program"),
-        ];
-        ctx.error_at(&path, format!("objects[{i}].program"), message)
-    };
+    let err = |message: String| ctx.object_error(i, "program", message);
     let mut c = [[0.0f32; 4]; crate::vs_asm::isa::CONSTANTS as usize];
     for &(n, v) in constants {
         if n >= crate::vs_asm::isa::CONSTANTS || !v.iter().all(|x| x.is_finite()) {

@@ -296,6 +296,17 @@ pub(super) struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
+    /// An error at field `field` of object `i` (`objects[i].field`).
+    pub(super) fn object_error(
+        &self,
+        i: usize,
+        field: &'static str,
+        message: String,
+    ) -> SceneError {
+        let path = [Step::Field("objects"), Step::Index(i), Step::Field(field)];
+        self.error_at(&path, format!("objects[{i}].{field}"), message)
+    }
+
     /// An error at `path` in the text (see [`Locator::locate`]), reported as `field`.
     pub(super) fn error_at(&self, path: &[Step], field: String, message: String) -> SceneError {
         let (line, column) = line_col(self.src, Locator::new(self.src).locate(path));

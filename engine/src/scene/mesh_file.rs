@@ -215,14 +215,7 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
     }
     let mut mesh = MeshData::new(vertices, indices, c1, c2);
     if let Some(rhw) = rhw {
-        let screen: Vec<_> = (mesh.vertices.iter().zip(rhw))
-            .map(|(v, &w)| crate::mesh::PretransformedVertex {
-                position: v.position.extend(w),
-                color1: v.color1,
-                color2: v.color2,
-                texcoord: v.texcoord,
-            })
-            .collect();
+        let screen = screen_vertices(&mesh.vertices, rhw);
         let (c1, c2) = (mesh.has_color1, mesh.has_color2);
         mesh = MeshData::pretransformed(&screen, std::mem::take(&mut mesh.indices), c1, c2);
     }
@@ -243,15 +236,19 @@ fn point_mesh(
     let Some(rhw) = rhw else {
         return MeshData::points(vertices, c1, c2);
     };
-    let screen: Vec<_> = (vertices.iter().zip(rhw))
+    MeshData::pretransformed_points(&screen_vertices(vertices, rhw), c1, c2)
+}
+
+/// `vertices` as pre-transformed (XYZRHW) vertices with reciprocal w's `rhw`.
+fn screen_vertices(vertices: &[Vertex], rhw: &[f32]) -> Vec<crate::mesh::PretransformedVertex> {
+    (vertices.iter().zip(rhw))
         .map(|(v, &w)| crate::mesh::PretransformedVertex {
             position: v.position.extend(w),
             color1: v.color1,
             color2: v.color2,
             texcoord: v.texcoord,
         })
-        .collect();
-    MeshData::pretransformed_points(&screen, c1, c2)
+        .collect()
 }
 
 /// The extra texture-coordinate sets of a `Vertices` mesh of `n` vertices, checked: at
