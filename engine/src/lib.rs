@@ -27,6 +27,7 @@ pub mod overlay;
 pub mod points;
 pub mod primitives;
 pub mod program_library;
+pub mod ps_asm;
 pub mod reference;
 pub mod render;
 pub mod render_states;
@@ -54,7 +55,9 @@ pub use light::{Light, LightKind};
 pub use material::{Material, MaterialSource};
 pub use mesh::{Mesh, MeshData, PretransformedVertex, TexcoordSet, TexcoordSetError, Vertex};
 pub use points::PointStates;
-pub use program_library::{ProgramKind, ProgramLibrary, ProgramSource, SourceHash};
+pub use program_library::{
+    ProgramKind, ProgramLibrary, ProgramSource, PsSource, SourceHash, VsSource,
+};
 pub use render::{FrameRequest, GBuffer, GpuContext, ProbedVertex, RenderOptions, Renderer};
 pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, ShadeMode};
 pub use render_target::RenderTarget;

@@ -24,6 +24,10 @@ impl SourceHash {
         let mut h = std::collections::hash_map::DefaultHasher::new();
         source.kind.hash(&mut h);
         source.wgsl.hash(&mut h);
+        // a pixel shader is translated per variant: its program is part of the identity
+        if let Some(ps) = &source.pixel_asm {
+            format!("{:?}", ps.as_ref()).hash(&mut h);
+        }
         Self(h.finish())
     }
 
@@ -34,6 +38,29 @@ impl SourceHash {
         text.hash(&mut h);
         Self(h.finish())
     }
+}
+
+/// The vertex half of an assembly pair ([`ProgramLibrary::register_assembly`]).
+#[derive(Clone, Copy, Debug)]
+pub struct VsSource<'a> {
+    /// The vs_1_1 (or DirectX 8 vs.1.1) text.
+    pub text: &'a str,
+    /// A vs.1.1 program's vertex declaration (empty: the FVF order).
+    pub declaration: &'a [crate::vs_asm::Decl],
+    /// The host's constants c0..c95 (finite; the `def`s go over them).
+    pub constants: &'a [[f32; 4]; crate::vs_asm::isa::CONSTANTS as usize],
+    /// The engine's bindings over the constants.
+    pub bindings: crate::vs_asm::wgsl::VsBindings,
+}
+
+/// The pixel half of an assembly pair ([`ProgramLibrary::register_assembly`]).
+#[derive(Clone, Copy, Debug)]
+pub struct PsSource<'a> {
+    /// The ps_1_1 .. ps_1_4 text.
+    pub text: &'a str,
+    /// The host's constants c0..c7 (finite; the `def`s go over them; every value is
+    /// clamped to [-1, 1] when read, as in D3D9).
+    pub constants: &'a [[f32; 4]; crate::ps_asm::isa::CONSTANTS as usize],
 }
 
 /// The built-in programs, in [`ProgramId`] order: (name, kind, WGSL body).
@@ -66,6 +93,7 @@ impl ProgramLibrary {
                     wgsl: (*wgsl).into(),
                     kind: *kind,
                     vertex_asm: None,
+                    pixel_asm: None,
                 };
                 let hash = SourceHash::of_program(&source);
                 (source, hash)
@@ -105,25 +133,87 @@ impl ProgramLibrary {
         constants: &[[f32; 4]; crate::vs_asm::isa::CONSTANTS as usize],
         bindings: crate::vs_asm::wgsl::VsBindings,
     ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
+        self.register_assembly(
+            name,
+            Some(VsSource {
+                text,
+                declaration,
+                constants,
+                bindings,
+            }),
+            None,
+        )
+    }
+
+    /// Registers an assembly pair (named `name` in errors): a vs_1_1 vertex shader
+    /// ([`ProgramLibrary::register_vertex_assembly_declared`]), a ps_1_x pixel shader
+    /// (`ps_asm`: it replaces the texture stages; fog, alpha test and blending follow it),
+    /// or both. Without `vs` the fixed-function vertex stage (lighting, texture-coordinate
+    /// generation and transforms) feeds the pixel shader; without `ps` the fixed-function
+    /// texture stages follow the vertex shader. At least one half is given.
+    pub fn register_assembly(
+        &mut self,
+        name: &str,
+        vs: Option<VsSource<'_>>,
+        ps: Option<PsSource<'_>>,
+    ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
         use crate::vs_asm::VsProgramError;
-        bindings.check().map_err(VsProgramError::Constants)?;
-        if let Some(k) = constants
-            .iter()
-            .position(|c| !c.iter().all(|x| x.is_finite()))
-        {
-            return Err(VsProgramError::Constants(format!(
-                "constant c{k} is not finite"
-            )));
-        }
-        let program = crate::vs_asm::assemble_declared(text, name, declaration)?;
-        let wgsl = crate::vs_asm::wgsl::translate(&program, constants, bindings);
-        let asm = crate::vs_asm::VsAsm::new(program, *constants, bindings);
-        Ok(self.register_source(ProgramSource {
-            name: name.into(),
-            wgsl,
-            kind: ProgramKind::VertexShader,
-            vertex_asm: Some(std::sync::Arc::new(asm)),
-        })?)
+        let pixel_asm = match ps {
+            Some(ps) => {
+                if let Some(k) = ps
+                    .constants
+                    .iter()
+                    .position(|c| !c.iter().all(|x| x.is_finite()))
+                {
+                    return Err(VsProgramError::Constants(format!(
+                        "pixel shader constant c{k} is not finite"
+                    )));
+                }
+                let program = crate::ps_asm::assemble(ps.text, name)?;
+                Some(std::sync::Arc::new(crate::ps_asm::PsAsm {
+                    program,
+                    constants: *ps.constants,
+                }))
+            }
+            None => None,
+        };
+        let source = match vs {
+            Some(vs) => {
+                vs.bindings.check().map_err(VsProgramError::Constants)?;
+                if let Some(k) = vs
+                    .constants
+                    .iter()
+                    .position(|c| !c.iter().all(|x| x.is_finite()))
+                {
+                    return Err(VsProgramError::Constants(format!(
+                        "constant c{k} is not finite"
+                    )));
+                }
+                let program = crate::vs_asm::assemble_declared(vs.text, name, vs.declaration)?;
+                let wgsl = crate::vs_asm::wgsl::translate(&program, vs.constants, vs.bindings);
+                let asm = crate::vs_asm::VsAsm::new(program, *vs.constants, vs.bindings);
+                ProgramSource {
+                    name: name.into(),
+                    wgsl,
+                    kind: ProgramKind::VertexShader,
+                    vertex_asm: Some(std::sync::Arc::new(asm)),
+                    pixel_asm,
+                }
+            }
+            None if pixel_asm.is_some() => ProgramSource {
+                name: name.into(),
+                wgsl: shaders::FIXED_FUNCTION_WGSL.into(),
+                kind: ProgramKind::Lit,
+                vertex_asm: None,
+                pixel_asm,
+            },
+            None => {
+                return Err(VsProgramError::Constants(
+                    "an assembly program has a vertex shader, a pixel shader or both".into(),
+                ))
+            }
+        };
+        Ok(self.register_source(source)?)
     }
 
     /// Registers a program body of `kind` (a lit or unlit body gets the engine's entry
@@ -139,6 +229,7 @@ impl ProgramLibrary {
             wgsl: wgsl.into(),
             kind,
             vertex_asm: None,
+            pixel_asm: None,
         })
     }
 

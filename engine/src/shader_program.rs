@@ -21,6 +21,20 @@ impl ShaderProgram {
     pub const WATER: Self = Self(ProgramId(3));
 }
 
+impl ShaderProgram {
+    /// Registers an assembly pair in `library`: a vs_1_1 vertex shader, a ps_1_x pixel
+    /// shader, or both; the fixed-function stage stands in for an absent half (see
+    /// [`crate::ProgramLibrary::register_assembly`]).
+    pub fn assembly(
+        library: &mut crate::ProgramLibrary,
+        name: &str,
+        vs: Option<crate::program_library::VsSource<'_>>,
+        ps: Option<crate::program_library::PsSource<'_>>,
+    ) -> Result<Self, crate::vs_asm::VsProgramError> {
+        library.register_assembly(name, vs, ps)
+    }
+}
+
 impl Default for ShaderProgram {
     fn default() -> Self {
         Self::FIXED_FUNCTION
@@ -67,4 +81,9 @@ pub struct ProgramSource {
     /// The vs_1_1 program it was translated from (`ProgramLibrary::register_vertex_assembly`),
     /// for the f64 interpreter (`reference::vs_interp`).
     pub vertex_asm: Option<std::sync::Arc<crate::vs_asm::VsAsm>>,
+    /// The ps_1_x program that replaces the fixed-function texture stages
+    /// (`ProgramLibrary::register_assembly`): its translation (`ps_asm::wgsl`) is composed
+    /// per variant, after the vertex stage of `kind` (a vertex shader, or the fixed-function
+    /// vertex stage of a [`ProgramKind::Lit`] body).
+    pub pixel_asm: Option<std::sync::Arc<crate::ps_asm::PsAsm>>,
 }

@@ -7,6 +7,7 @@ pub mod enclosure;
 pub mod fog;
 pub mod interval;
 pub mod lighting;
+pub mod ps_interp;
 pub mod sampler;
 pub mod sincos;
 pub mod texcoord;

@@ -454,7 +454,11 @@ fn extract_objects(
         if program == ShaderProgram::RIPPLE {
             bounds_growth = bounds_growth.max(0.05); // Ripple.vsh's height scale c7.w
         }
-        if scene.programs.get(program.0).map(|p| p.kind) == Some(crate::ProgramKind::VertexShader) {
+        let source = scene.programs.get(program.0);
+        let min_stages = source
+            .and_then(|p| p.pixel_asm.as_ref())
+            .map_or(0, |ps| u32::from(ps.program.stage_count()));
+        if source.map(|p| p.kind) == Some(crate::ProgramKind::VertexShader) {
             // a vertex shader's oPos is its own: no bounds (never culled, every light kept)
             bounds_growth = f32::INFINITY;
         }
@@ -465,7 +469,7 @@ fn extract_objects(
             world_from_object: world,
             material: materials.index_of(material.copied().unwrap_or_default()),
             texture_set: texture_sets
-                .index_of(entity, textures)
+                .index_of(entity, textures, min_stages)
                 .map_err(RenderError::BadSamplerStates)?,
             sincos: sincos.copied().unwrap_or_default(),
             wave_offset,

@@ -37,12 +37,18 @@ pub struct ExtractedTextureSet {
     pub stages: Vec<ExtractedStage>,
     /// The stage operation states.
     pub ops: StageStates,
+    /// Stages the layout has at least: those a pixel shader reads (coordinates or
+    /// samples), bound or not.
+    pub min_stages: u32,
 }
 
 impl ExtractedTextureSet {
-    /// Stages up to the last bound one.
+    /// Stages up to the last bound one, and at least [`ExtractedTextureSet::min_stages`].
     pub fn stage_count(&self) -> u32 {
-        self.stages.last().map_or(0, |s| s.stage + 1)
+        self.stages
+            .last()
+            .map_or(0, |s| s.stage + 1)
+            .max(self.min_stages)
     }
 
     /// Bit `s`: stage `s` has a texture.
@@ -246,17 +252,31 @@ impl<'a> TextureSetInterner<'a> {
         }
     }
 
-    /// The index of `entity`'s `textures` set (0 for none or no bound stage); a new set's
-    /// sampler states are checked first ([`SamplerStates::check`]).
+    /// The index of `entity`'s `textures` set with at least `min_stages` stages (its
+    /// pixel shader's; 0 for none or no bound stage and no minimum); a new set's sampler
+    /// states are checked first ([`SamplerStates::check`]).
     pub(crate) fn index_of(
         &mut self,
         entity: hecs::Entity,
         textures: Option<&Textures>,
+        min_stages: u32,
     ) -> Result<u32, BadSamplerStates> {
-        let Some(textures) = textures else {
-            return Ok(0);
+        let empty = Textures::default();
+        let textures = match textures {
+            Some(t) => t,
+            None if min_stages > 0 => &empty,
+            None => return Ok(0),
         };
         stage_keys(&mut self.key, textures);
+        if min_stages > 0 {
+            self.key.push((
+                u32::MAX - 1,
+                (u64::from(min_stages), 0),
+                [0; 13],
+                0,
+                [0; 17],
+            ));
+        }
         if self.key.is_empty() {
             return Ok(0);
         }
@@ -282,6 +302,7 @@ impl<'a> TextureSetInterner<'a> {
                 })
                 .collect(),
             ops: textures.ops,
+            min_stages,
         });
         self.index.insert(self.key.clone(), i);
         Ok(i)

@@ -85,6 +85,17 @@ pub fn preprocess(text: &str, variant: Variant) -> Result<String, PreprocessErro
 /// The complete WGSL module of a program variant: prelude, body, then its kind's entry
 /// points ([`super::templates`]; errors there name the template's line).
 pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, PreprocessError> {
+    let ps = source.pixel_asm.as_deref();
+    let mut variant = variant;
+    if let Some(ps) = ps {
+        // the stages the pixel shader reads are in the layout (extract adds them); a
+        // depth-writing program has the depth output (bias 0 unless the draw sets one)
+        variant.texturing.stages = variant.texturing.stages.max(ps.program.stage_count());
+        if ps.program.writes_depth() && variant.depth_bias.is_none() {
+            variant.depth_bias = Some((0, 0));
+        }
+    }
+    let variant = variant;
     let interp = match variant.shade {
         ShadeMode::Gouraud => "@interpolate(perspective, center)",
         ShadeMode::Flat => "@interpolate(flat)",
@@ -131,6 +142,9 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     if fixed_pixel {
         out.push_str(&chain_function(t));
     }
+    if let Some(ps) = ps {
+        out.push_str(&crate::ps_asm::wgsl::translate(ps, t.stages, t.bound));
+    }
     if lit {
         out.push_str(&texcoord_probes(t));
     }
@@ -147,6 +161,19 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         "inst.sources".to_string()
     } else {
         format!("{}u", variant.features.sources)
+    };
+    let out = match ps {
+        // the pixel shader replaces the texture stages in the colour pass
+        Some(_) => out.replace(
+            "d3d9_output(d3d9_apply_fog(@",
+            "d3d9_output_ps(d3d9_apply_fog(@PS_",
+        ),
+        None => out,
+    };
+    let out = if ps.is_some() {
+        ps_placeholders(out, source, t)
+    } else {
+        out
     };
     Ok(shaded_placeholders(out, source, t, fog)
         .replace("@COLOR_INTERP", interp)
@@ -212,6 +239,30 @@ fn shaded_placeholders(
         .replace("@SHADED_TEXCOORD_ARGS", &shaded_texcoord_args(t))
         .replace("@SHADED_CHAIN", &chain_call(t, colours, blocks))
         .replace("@SHADED_FOG_ARG", &fog_arg(fog, "saturate(v.specular.a)"))
+}
+
+/// The pixel shader's calls in the colour pass (`@PS_LIT_CHAIN` ...): `pixel_shader` with
+/// the chain's arguments (`ps_asm::wgsl`).
+fn ps_placeholders(out: String, source: &ProgramSource, t: Texturing) -> String {
+    let ps = |colors: &str, instance: Option<&str>| {
+        chain_call(t, colors, instance).replacen("texture_chain(", "pixel_shader(", 1)
+    };
+    let blocks = t.reads_blocks().then_some("input.tex_instance");
+    let writes_od1 = source
+        .vertex_asm
+        .as_ref()
+        .is_none_or(|a| a.program.writes(crate::vs_asm::RegFile::Color, 1));
+    let shaded = if writes_od1 {
+        "input.color0, input.color1"
+    } else {
+        "input.color0, vec4<f32>(0.0)"
+    };
+    out.replace("@PS_LIT_CHAIN", &ps("input.color0, input.color1", blocks))
+        .replace(
+            "@PS_PIXEL_CHAIN",
+            &ps("l.color0, l.color1", Some("input.instance")),
+        )
+        .replace("@PS_SHADED_CHAIN", &ps(shaded, blocks))
 }
 
 /// POINTSPRITEENABLE's replacement of every stage's coordinate in a POINTS vertex stage.
