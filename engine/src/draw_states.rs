@@ -170,6 +170,9 @@ pub struct DrawStates {
     /// `D3DRS_ZWRITEENABLE` for this entity (`None`, the default: the scene's
     /// `RenderStates::z_write`; glows and halos turn it off).
     pub z_write_enable: Option<bool>,
+    /// `D3DRS_ZFUNC` for this entity (`None`, the default: the scene's
+    /// `RenderStates::z_func`).
+    pub z_func: Option<CompareFunc>,
 }
 
 impl Default for DrawStates {
@@ -199,6 +202,7 @@ impl Default for DrawStates {
             slope_scale_depth_bias: 0.0,
             cull_mode: None,
             z_write_enable: None,
+            z_func: None,
         }
     }
 }

@@ -157,7 +157,26 @@ impl ProgramLibrary {
         vs: Option<VsSource<'_>>,
         ps: Option<PsSource<'_>>,
     ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
+        self.register_assembly_named(name, (name, name), vs, ps)
+    }
+
+    /// [`ProgramLibrary::register_assembly`] with each half's own file name in its errors
+    /// (`files`: the vertex and the pixel shader's; an empty one is `name`).
+    pub fn register_assembly_named(
+        &mut self,
+        name: &str,
+        files: (&str, &str),
+        vs: Option<VsSource<'_>>,
+        ps: Option<PsSource<'_>>,
+    ) -> Result<ShaderProgram, crate::vs_asm::VsProgramError> {
         use crate::vs_asm::VsProgramError;
+        let file = |f: &'_ str| {
+            if f.is_empty() {
+                name.to_string()
+            } else {
+                f.to_string()
+            }
+        };
         let pixel_asm = match ps {
             Some(ps) => {
                 if let Some(k) = ps
@@ -169,7 +188,7 @@ impl ProgramLibrary {
                         "pixel shader constant c{k} is not finite"
                     )));
                 }
-                let program = crate::ps_asm::assemble(ps.text, name)?;
+                let program = crate::ps_asm::assemble(ps.text, &file(files.1))?;
                 Some(std::sync::Arc::new(crate::ps_asm::PsAsm {
                     program,
                     constants: *ps.constants,
@@ -189,7 +208,8 @@ impl ProgramLibrary {
                         "constant c{k} is not finite"
                     )));
                 }
-                let program = crate::vs_asm::assemble_declared(vs.text, name, vs.declaration)?;
+                let program =
+                    crate::vs_asm::assemble_declared(vs.text, &file(files.0), vs.declaration)?;
                 let wgsl = crate::vs_asm::wgsl::translate(&program, vs.constants, vs.bindings);
                 let asm = crate::vs_asm::VsAsm::new(program, *vs.constants, vs.bindings);
                 ProgramSource {

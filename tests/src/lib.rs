@@ -8,6 +8,7 @@ pub mod raster_blend;
 pub mod raster_fog;
 mod raster_image;
 mod raster_points;
+pub mod raster_ps;
 mod raster_screen;
 pub mod raster_texture;
 pub mod stress;

@@ -174,6 +174,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         let fog =
             crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, &mesh, shader_fog);
         let texcoords = stage_texcoords(scene, &mesh, stages.as_ref(), shader.as_ref());
+        let pixel_shader = crate::raster_ps::PsRaster::of(scene, e, &mesh, shader.as_ref());
         let screen = |c: DVec4| {
             DVec2::new(
                 (c.x / c.w + 1.0) * 0.5 * w as f64,
@@ -249,14 +250,23 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                     // a depth tie (crossing surfaces) within f32 depth precision: either
                     // side may win on the GPU, so the pixel is not compared
                     let tie = scene.states.z_enable && (z - depth[idx]).abs() < DEPTH_TIE;
-                    if scene.states.z_enable && z > depth[idx] {
+                    let z_func = output.states.z_func.unwrap_or(scene.states.z_func);
+                    if scene.states.z_enable && !depth_passes(z_func, z, depth[idx]) {
                         excluded[idx] |= tie;
                         continue;
                     }
                     let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
                     let spec = scene.states.specular_enable;
-                    let px = match &stages {
-                        None => {
+                    let px = match (&pixel_shader, &stages) {
+                        (Some(ps), _) => {
+                            let interp = |f: &dyn Fn(usize) -> DVec4| tri.interp(ls, f);
+                            let coords_at = |c: &[DVec4]| stage_coords(&tri, c, (x, y));
+                            match ps.pixel(&interp, &coords_at, (c0, c1)) {
+                                Some(px) => px,
+                                None => continue, // texkill
+                            }
+                        }
+                        (None, None) => {
                             let c = reference::pixel_color(c0, c1, spec);
                             crate::raster_texture::TexelRef {
                                 value: c,
@@ -265,7 +275,7 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
                                 excluded: false,
                             }
                         }
-                        Some(st) => {
+                        (None, Some(st)) => {
                             let input =
                                 reference::combiner::CombinerInput::new(c0, c1, &scene.states);
                             combined_pixel(st, &input, &tri, &texcoords, (x, y))
@@ -308,6 +318,21 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         near_silhouette,
         range,
         excluded,
+    }
+}
+
+/// Whether depth `z` passes ZFUNC `f` against the stored `stored`.
+fn depth_passes(f: engine::CompareFunc, z: f64, stored: f64) -> bool {
+    use engine::CompareFunc as C;
+    match f {
+        C::Never => false,
+        C::Less => z < stored,
+        C::Equal => z == stored,
+        C::LessEqual => z <= stored,
+        C::Greater => z > stored,
+        C::NotEqual => z != stored,
+        C::GreaterEqual => z >= stored,
+        C::Always => true,
     }
 }
 

@@ -8,8 +8,10 @@
 //! are NONE; table fog ignores oFog and uses z whatever the vertex mode; without table fog
 //! oFog is the factor whatever FOGVERTEXMODE says. The same frames through the f64 raster
 //! driving the interpreter (`scene_tests::raster`) land within 1 LSB of the GPU.
-//! Pending: the rows with a pixel shader (ps_1_1, issue 22) and vs_2_0 (not an assembler
-//! this engine has).
+//! The rows with the ps_1_1 pixel shader `mov r0, v0` (0-4 after the fixed-function
+//! vertex stage, 10-19, 28-31 and 44-46 after these vertex shaders) land on the same
+//! curves: the fixed-function fog still applies after a pixel shader. Not here: the rows
+//! with vs_2_0 or ps_2_0 (not assemblers this engine has).
 
 use engine::glam::{Mat4, Vec3};
 use engine::vs_asm::wgsl::VsBindings;
@@ -49,8 +51,89 @@ const ROWS: [(u32, &str, FogMode, FogMode, [u32; 11]); 9] = [
     (23, FOGGY, FogMode::Linear, FogMode::None, SHADER_FOG),
 ];
 
+/// The exponential table fog curves (density 1) over j = 0..10.
+const TABLE_EXP: [u32; 11] = [
+    0xff0000, 0xe71800, 0xd12e00, 0xbd4200, 0xab5400, 0x9b6400, 0x8d7200, 0x7f8000, 0x738c00,
+    0x689700, 0x5ea100,
+];
+const TABLE_EXP2: [u32; 11] = [
+    0xfd0200, 0xf50200, 0xf50a00, 0xe91600, 0xd92600, 0xc73800, 0xb24d00, 0x9c6300, 0x867900,
+    0x728d00, 0x5ea100,
+];
+
+/// `pixel_shader_code1`: ps_1_1 `mov r0, v0`.
+const PS_1_1: &str = "ps_1_1\nmov r0, v0";
+
+/// The rows with the ps_1_1 shader: (Wine's row, vertex shader (None: fixed function),
+/// FOGVERTEXMODE, FOGTABLEMODE, expected colours).
+const PS_ROWS: [(u32, Option<&str>, FogMode, FogMode, [u32; 11]); 22] = [
+    (0, None, FogMode::None, FogMode::Linear, TABLE_LIN),
+    (1, None, FogMode::Exp, FogMode::Linear, TABLE_LIN),
+    (2, None, FogMode::Exp2, FogMode::Linear, TABLE_LIN),
+    (3, None, FogMode::Linear, FogMode::None, TABLE_LIN),
+    (4, None, FogMode::Linear, FogMode::Linear, TABLE_LIN),
+    (10, Some(NON_FOGGY), FogMode::None, FogMode::None, ALL_GREEN),
+    (
+        11,
+        Some(NON_FOGGY),
+        FogMode::Linear,
+        FogMode::None,
+        ALL_GREEN,
+    ),
+    (12, Some(NON_FOGGY), FogMode::Exp, FogMode::None, ALL_GREEN),
+    (13, Some(NON_FOGGY), FogMode::Exp2, FogMode::None, ALL_GREEN),
+    (
+        14,
+        Some(NON_FOGGY),
+        FogMode::None,
+        FogMode::Linear,
+        TABLE_LIN,
+    ),
+    (
+        15,
+        Some(NON_FOGGY),
+        FogMode::Exp,
+        FogMode::Linear,
+        TABLE_LIN,
+    ),
+    (
+        16,
+        Some(NON_FOGGY),
+        FogMode::Exp2,
+        FogMode::Linear,
+        TABLE_LIN,
+    ),
+    (
+        17,
+        Some(NON_FOGGY),
+        FogMode::Linear,
+        FogMode::Linear,
+        TABLE_LIN,
+    ),
+    (18, Some(NON_FOGGY), FogMode::None, FogMode::Exp, TABLE_EXP),
+    (
+        19,
+        Some(NON_FOGGY),
+        FogMode::None,
+        FogMode::Exp2,
+        TABLE_EXP2,
+    ),
+    (28, Some(FOGGY), FogMode::None, FogMode::None, SHADER_FOG),
+    (29, Some(FOGGY), FogMode::Exp, FogMode::None, SHADER_FOG),
+    (30, Some(FOGGY), FogMode::Exp2, FogMode::None, SHADER_FOG),
+    (31, Some(FOGGY), FogMode::Linear, FogMode::None, SHADER_FOG),
+    (44, Some(FOGGY), FogMode::None, FogMode::Exp, TABLE_EXP),
+    (45, Some(FOGGY), FogMode::None, FogMode::Exp2, TABLE_EXP2),
+    (46, Some(FOGGY), FogMode::None, FogMode::Linear, TABLE_LIN),
+];
+
 /// Row `(vfog, tfog)`'s frame `j`: the quad at its z drawn by `shader`.
 fn frame(shader: &str, vfog: FogMode, tfog: FogMode, j: u32) -> Scene {
+    frame_with(Some(shader), None, vfog, tfog, j)
+}
+
+/// [`frame`] with either shader optional.
+fn frame_with(vs: Option<&str>, ps: Option<&str>, vfog: FogMode, tfog: FogMode, j: u32) -> Scene {
     let mut s = Scene::new();
     s.clear_color = d3dcolor(0xffff00ff);
     s.states = RenderStates {
@@ -72,9 +155,19 @@ fn frame(shader: &str, vfog: FogMode, tfog: FogMode, j: u32) -> Scene {
     };
     let vertices = vec![v(-1.0, -1.0), v(-1.0, 1.0), v(1.0, -1.0), v(1.0, 1.0)];
     let mesh = MeshData::new(vertices, engine::mesh::strip_to_list(4), true, false);
+    let vs = vs.map(|text| engine::VsSource {
+        text,
+        declaration: &[],
+        constants: &[[0.0; 4]; 96],
+        bindings: VsBindings::default(),
+    });
+    let ps = ps.map(|text| engine::PsSource {
+        text,
+        constants: &[[0.0; 4]; 8],
+    });
     let program = s
         .programs
-        .register_vertex_assembly("wine.vsh", shader, &[[0.0; 4]; 96], VsBindings::default())
+        .register_assembly("wine", vs, ps)
         .unwrap_or_else(|e| panic!("{e}"));
     s.world.spawn((Mesh::new(mesh), program));
     s
@@ -110,6 +203,23 @@ fn fog_with_shader_test_frames_match_the_f64_raster() {
             assert!(
                 diff.compared > 2500 && diff.max_lsb <= 1,
                 "row {row} j = {j}: {diff:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn fog_with_shader_test_ps_1_1_rows() {
+    let Some(mut r) = renderer() else { return };
+    for (row, vs, vfog, tfog, want) in PS_ROWS {
+        for (j, &want) in want.iter().enumerate() {
+            let s = frame_with(vs, Some(PS_1_1), vfog, tfog, j as u32);
+            let img = r.render(&s, 640, 480).unwrap();
+            let got = pixel(&img, 128, 240);
+            assert!(
+                color_match(got, want, 13),
+                "ps_1_1 row {row} ({vfog:?} / {tfog:?}) j = {j}: 0x{got:06x}, Wine expects \
+                 0x{want:06x} (tolerance 13)"
             );
         }
     }

@@ -298,10 +298,21 @@ pub enum ProgramFile {
     LitWgsl(String),
     /// A custom unlit WGSL body (`ProgramKind::Unlit`: defines `unlit_vertex`).
     UnlitWgsl(String),
-    /// vs_1_1 assembly (`engine::vs_asm`; the fixed-function pixel stage follows).
+    /// Shader assembly: a vs_1_1 vertex shader (`engine::vs_asm`), a ps_1_x pixel shader
+    /// (`engine::ps_asm`), or both; the fixed-function stage stands in for the absent half.
     Asm {
-        /// The `.vsh` file, relative to the scene file.
-        vs: String,
+        /// The `.vsh` file, relative to the scene file (absent: the fixed-function vertex
+        /// stage).
+        #[serde(default, deserialize_with = "plain_some")]
+        vs: Option<String>,
+        /// The `.psh` file, relative to the scene file (absent: the fixed-function texture
+        /// stages).
+        #[serde(default, deserialize_with = "plain_some")]
+        ps: Option<String>,
+        /// The pixel shader's host constants `(register, (r, g, b, a))`, c0..c7, as
+        /// SetPixelShaderConstantF (its `def`s override them; all are clamped to [-1, 1]).
+        #[serde(default)]
+        ps_constants: Vec<(u8, [f32; 4])>,
         /// Host constants `(register, (x, y, z, w))`, as SetVertexShaderConstantF (the
         /// program's `def`s override them).
         #[serde(default)]
@@ -331,6 +342,11 @@ pub enum ProgramFile {
         #[serde(default)]
         declaration: Option<String>,
     },
+}
+
+/// A path written plainly (`vs: "ripple.vsh"`) as `Some`.
+fn plain_some<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<String>, D::Error> {
+    String::deserialize(d).map(Some)
 }
 
 /// A drawn object.

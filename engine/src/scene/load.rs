@@ -294,6 +294,8 @@ fn build_program(
         }
         ProgramFile::Asm {
             vs,
+            ps,
+            ps_constants,
             constants,
             bind_world_view_projection,
             bind_time,
@@ -312,7 +314,9 @@ fn build_program(
                 light: *bind_light,
             };
             let source = AsmSource {
-                vs,
+                vs: vs.as_deref(),
+                ps: ps.as_deref(),
+                ps_constants,
                 constants,
                 declaration: declaration.as_deref(),
             };

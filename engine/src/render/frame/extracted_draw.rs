@@ -14,6 +14,8 @@ pub struct ExtractedDraw {
     pub cull_mode: Option<crate::render_states::CullMode>,
     /// The entity's own ZWRITEENABLE.
     pub z_write: Option<bool>,
+    /// The entity's own ZFUNC.
+    pub z_func: Option<crate::render_states::CompareFunc>,
 }
 
 impl ExtractedDraw {
@@ -27,6 +29,7 @@ impl ExtractedDraw {
                 .then(|| (s.depth_bias.to_bits(), s.slope_scale_depth_bias.to_bits())),
             cull_mode: s.cull_mode,
             z_write: s.z_write_enable,
+            z_func: s.z_func,
         }
     }
 }

@@ -147,6 +147,9 @@ impl PipelineKey {
         if let Some(z_write) = draw.z_write {
             key.z_write = z_write;
         }
+        if let Some(z_func) = draw.z_func {
+            key.z_func = z_func;
+        }
         if kind != Some(crate::ProgramKind::Raw) {
             key.variant.alpha_test = draw.alpha_test;
             key.variant.depth_bias = draw.depth_bias;

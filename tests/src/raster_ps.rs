@@ -1,0 +1,182 @@
+//! ps_1_x programs in the f64 raster: each pixel run through the f64 interpreter
+//! (`engine::reference::ps_interp`) with the interpolated colours and texture coordinates
+//! the WGSL translation (`engine::ps_asm::wgsl`) gets, its texels from the f64 sampler.
+//! A stage without a texture reads (0, 0, 0, 1). The texel ranges the GPU may return
+//! (`raster_texture`) are carried through by running the program on the low and the high
+//! ends too. Texture coordinates are the stage's set as stored or a vertex shader's oT[s]
+//! (generation, transforms and PROJECTED are not modelled: `covers` says so); the depth a
+//! program writes is not modelled either.
+
+use engine::glam::{DVec2, DVec4};
+use engine::ps_asm::PsAsm;
+use engine::reference::ps_interp::{self, PsInputs, PsTextures};
+use engine::stage_ops::BumpEnv;
+use engine::{Mesh, Scene, ShaderProgram, Textures};
+
+use crate::raster_asm::AsmVaryings;
+use crate::raster_texture::{StageRef, TexelRef};
+
+/// One entity's pixel shader ready to run per pixel.
+pub(crate) struct PsRaster {
+    asm: std::sync::Arc<PsAsm>,
+    constants: [[f64; 4]; 8],
+    /// Per stage the program reads: the coordinate of each vertex.
+    coords: Vec<Vec<DVec4>>,
+    stages: Vec<Option<StageRef>>,
+    bump: Vec<BumpEnv>,
+}
+
+/// Whether the raster models `scene`'s pixel shaders (none writes depth).
+pub fn covers(scene: &Scene) -> bool {
+    scene
+        .programs
+        .iter()
+        .filter_map(|(_, p)| p.pixel_asm.as_ref())
+        .all(|p| !p.program.writes_depth())
+}
+
+impl PsRaster {
+    /// `e`'s pixel shader, if its program has one.
+    pub(crate) fn of(
+        scene: &Scene,
+        e: engine::hecs::Entity,
+        mesh: &Mesh,
+        shader: Option<&AsmVaryings>,
+    ) -> Option<PsRaster> {
+        let program = scene
+            .world
+            .get::<&ShaderProgram>(e)
+            .map(|p| *p)
+            .unwrap_or_default();
+        let asm = scene.programs.get(program.0)?.pixel_asm.clone()?;
+        let textures = scene.world.get::<&Textures>(e).ok();
+        let n = usize::from(asm.program.stage_count());
+        let stages: Vec<Option<StageRef>> = (0..n)
+            .map(|s| textures.as_ref().and_then(|t| StageRef::of_stage(t, s)))
+            .collect();
+        let bump = (0..n)
+            .map(|s| {
+                textures
+                    .as_ref()
+                    .map_or(BumpEnv::ZERO, |t| t.ops.0[s].bump_env)
+            })
+            .collect();
+        let coords = (0..n)
+            .map(|s| {
+                (0..mesh.vertices.len())
+                    .map(|v| match (shader, &stages[s]) {
+                        (Some(out), _) => out.tex[v][s],
+                        (None, Some(r)) => r.texcoord(mesh, v),
+                        (None, None) => set_coord(mesh, s, v),
+                    })
+                    .collect()
+            })
+            .collect();
+        Some(PsRaster {
+            constants: asm.constant_file(),
+            asm,
+            coords,
+            stages,
+            bump,
+        })
+    }
+
+    /// The pixel at barycentrics `ls` of the triangle: `interp` interpolates a per-vertex
+    /// value there, `coords_at(s)` gives stage s's (uv, ddx, ddy); `colors` are v0 and v1.
+    /// `None`: texkill discarded it.
+    pub(crate) fn pixel(
+        &self,
+        interp: &dyn Fn(&dyn Fn(usize) -> DVec4) -> DVec4,
+        coords_at: &dyn Fn(&[DVec4]) -> [DVec2; 3],
+        colors: (DVec4, DVec4),
+    ) -> Option<TexelRef> {
+        let mut texcoord = [[0.0, 0.0, 0.0, 1.0]; 6];
+        let mut footprints = Vec::with_capacity(self.coords.len());
+        for (s, c) in self.coords.iter().enumerate() {
+            texcoord[s] = interp(&|v| c[v]).to_array();
+            footprints.push(coords_at(c));
+        }
+        let inputs = PsInputs {
+            color: [colors.0.to_array(), colors.1.to_array()],
+            texcoord,
+        };
+        let mut excluded = false;
+        let mut run = |end: End| {
+            let mut t = Texels {
+                raster: self,
+                footprints: &footprints,
+                end,
+                excluded: false,
+            };
+            let out = ps_interp::run(&self.asm.program, &self.constants, &inputs, &mut t);
+            excluded |= t.excluded;
+            out
+        };
+        let exact = run(End::Exact);
+        if exact.killed {
+            return None;
+        }
+        let (lo, hi) = (run(End::Low), run(End::High));
+        let value = DVec4::from_array(exact.color);
+        let (a, b) = (DVec4::from_array(lo.color), DVec4::from_array(hi.color));
+        Some(TexelRef {
+            value,
+            lo: value.min(a).min(b),
+            hi: value.max(a).max(b),
+            // a pixel texkill may keep or discard on the GPU is not compared
+            excluded: excluded || lo.killed != hi.killed,
+        })
+    }
+}
+
+/// Texture-coordinate set `s` of vertex `v` (TEXCOORDINDEX at its default, `s`).
+fn set_coord(mesh: &Mesh, s: usize, v: usize) -> DVec4 {
+    match s {
+        0 => mesh.vertices[v].texcoord.as_dvec2().extend(0.0).extend(1.0),
+        k => mesh
+            .texcoord_sets
+            .get(k - 1)
+            .map_or(DVec4::new(0.0, 0.0, 0.0, 1.0), |set| set.read(v).as_dvec4()),
+    }
+}
+
+/// Which end of the GPU's texel range a run reads.
+#[derive(Clone, Copy)]
+enum End {
+    Exact,
+    Low,
+    High,
+}
+
+struct Texels<'a> {
+    raster: &'a PsRaster,
+    footprints: &'a [[DVec2; 3]],
+    end: End,
+    excluded: bool,
+}
+
+impl PsTextures for Texels<'_> {
+    fn sample(&mut self, stage: usize, coord: [f64; 4], offset: [f64; 2]) -> [f64; 4] {
+        let Some(Some(r)) = self.raster.stages.get(stage) else {
+            return [0.0, 0.0, 0.0, 1.0];
+        };
+        let [_, dx, dy] = self.footprints[stage];
+        let uv = DVec2::new(coord[0] + offset[0], coord[1] + offset[1]);
+        let t = r.sample(uv, dx, dy);
+        self.excluded |= t.excluded;
+        match self.end {
+            End::Exact => t.value,
+            End::Low => t.lo,
+            End::High => t.hi,
+        }
+        .to_array()
+    }
+
+    fn bump(&self, stage: usize) -> BumpEnv {
+        self.raster
+            .bump
+            .get(stage)
+            .copied()
+            .unwrap_or(BumpEnv::ZERO)
+    }
+}
