@@ -116,7 +116,7 @@ fn entity_raster_inputs(
         .iter()
         .map(|v| clip_from_object * v.position.as_dvec3().extend(1.0))
         .collect();
-    let shading = if per_pixel && inputs.program == ShaderProgram::FIXED_FUNCTION {
+    let shading = if per_pixel && reference::fixed_function_vertex(scene, inputs.program) {
         Shading::PerPixel(inputs)
     } else {
         Shading::PerVertex(reference::light_entity(scene, e)?)

@@ -16,6 +16,9 @@ use engine::{Mesh, Scene, ShaderProgram, Textures};
 use crate::raster_asm::AsmVaryings;
 use crate::raster_texture::{StageRef, TexelRef};
 
+/// The perspective-correct interpolation at a pixel of a per-vertex value.
+pub(crate) type Interp<'a> = dyn Fn(&dyn Fn(usize) -> DVec4) -> DVec4 + 'a;
+
 /// One entity's pixel shader ready to run per pixel.
 pub(crate) struct PsRaster {
     asm: std::sync::Arc<PsAsm>,
@@ -86,7 +89,7 @@ impl PsRaster {
     /// `None`: texkill discarded it.
     pub(crate) fn pixel(
         &self,
-        interp: &dyn Fn(&dyn Fn(usize) -> DVec4) -> DVec4,
+        interp: &Interp<'_>,
         coords_at: &dyn Fn(&[DVec4]) -> [DVec2; 3],
         colors: (DVec4, DVec4),
     ) -> Option<TexelRef> {
@@ -101,22 +104,30 @@ impl PsRaster {
             texcoord,
         };
         let mut excluded = false;
-        let mut run = |end: End| {
+        let mut run = |inputs: &PsInputs, end: End| {
             let mut t = Texels {
                 raster: self,
                 footprints: &footprints,
                 end,
                 excluded: false,
             };
-            let out = ps_interp::run(&self.asm.program, &self.constants, &inputs, &mut t);
+            let out = ps_interp::run(&self.asm.program, &self.constants, inputs, &mut t);
             excluded |= t.excluded;
             out
         };
-        let exact = run(End::Exact);
-        if exact.killed {
+        let exact = run(&inputs, End::Exact);
+        // texkill on a value within f32 interpolation error of 0 may go either way
+        let unsure = [KILL_MARGIN, -KILL_MARGIN].iter().any(|&e| {
+            let mut nudged = inputs;
+            for c in nudged.texcoord.iter_mut().flatten() {
+                *c += e * c.abs().max(1.0);
+            }
+            run(&nudged, End::Exact).killed != exact.killed
+        });
+        if exact.killed && !unsure {
             return None;
         }
-        let (lo, hi) = (run(End::Low), run(End::High));
+        let (lo, hi) = (run(&inputs, End::Low), run(&inputs, End::High));
         let value = DVec4::from_array(exact.color);
         let (a, b) = (DVec4::from_array(lo.color), DVec4::from_array(hi.color));
         Some(TexelRef {
@@ -124,10 +135,14 @@ impl PsRaster {
             lo: value.min(a).min(b),
             hi: value.max(a).max(b),
             // a pixel texkill may keep or discard on the GPU is not compared
-            excluded: excluded || lo.killed != hi.killed,
+            excluded: excluded || unsure || lo.killed != hi.killed,
         })
     }
 }
+
+/// The relative error of the GPU's interpolated coordinates a texkill decision must clear
+/// (f32 perspective-correct interpolation, as `raster_texture`'s UV_RELATIVE_ERROR).
+const KILL_MARGIN: f64 = 1.0 / 65536.0;
 
 /// Texture-coordinate set `s` of vertex `v` (TEXCOORDINDEX at its default, `s`).
 fn set_coord(mesh: &Mesh, s: usize, v: usize) -> DVec4 {

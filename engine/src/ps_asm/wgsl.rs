@@ -11,7 +11,7 @@
 use std::fmt::Write;
 
 use super::isa::Op;
-use super::program::{samples, PixelProgram, PsDst, PsFile, PsInstr, PsSrc, PsVersion, SrcMod};
+use super::program::{PixelProgram, PsDst, PsFile, PsInstr, PsSrc, PsVersion, SrcMod};
 use super::PsAsm;
 
 /// A WGSL f32 literal of `x` (finite).
@@ -324,7 +324,7 @@ fn body(out: &mut String, p: &PixelProgram) {
     let mut rows = 0u8;
     let mut pending: Option<(PsDst, String)> = None;
     for (k, i) in p.instrs.iter().enumerate() {
-        let is_arith = !super::program::is_texture_op(i.op) || i.op == Op::Texbeml && false;
+        let is_arith = !super::program::is_texture_op(i.op);
         if !is_arith || i.op == Op::Nop {
             if let Some((d, name)) = pending.take() {
                 write(out, &d, &name, v);
@@ -351,7 +351,6 @@ fn body(out: &mut String, p: &PixelProgram) {
     if let Some((d, name)) = pending {
         write(out, &d, &name, v);
     }
-    let _ = samples;
 }
 
 const HELPERS: &str = "

@@ -117,7 +117,7 @@ pub fn entity_inputs(scene: &Scene, entity: hecs::Entity) -> Option<EntityInputs
 }
 
 /// Vertex outputs (colour0, colour1) of every vertex of `entity`'s mesh in f64, for the
-/// built-in programs (fixed function: D3D9 lighting; unlit: colour1 or material diffuse,
+/// built-in programs (fixed function: D3D9 lighting, also under a pixel shader; unlit: colour1 or material diffuse,
 /// colour1 output 0). `None` if the entity has no mesh, the scene no camera, or the
 /// entity uses a custom program (which has no reference here).
 pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, DVec4)>> {
@@ -130,7 +130,7 @@ pub fn light_entity(scene: &Scene, entity: hecs::Entity) -> Option<Vec<(DVec4, D
         };
         return Some(inputs.vertices.iter().map(colour).collect());
     }
-    if inputs.program != ShaderProgram::FIXED_FUNCTION {
+    if !fixed_function_vertex(scene, inputs.program) {
         return None;
     }
     Some(
@@ -258,4 +258,13 @@ pub fn enclose_entity(
         })
         .collect();
     Some(out)
+}
+
+/// Whether `program` runs D3D9's fixed-function vertex stage: the built-in program, or a
+/// pixel shader registered without a vertex shader (`ProgramLibrary::register_assembly`).
+pub fn fixed_function_vertex(scene: &Scene, program: ShaderProgram) -> bool {
+    program == ShaderProgram::FIXED_FUNCTION
+        || scene.programs.get(program.0).is_some_and(|p| {
+            p.pixel_asm.is_some() && p.vertex_asm.is_none() && p.kind == crate::ProgramKind::Lit
+        })
 }
