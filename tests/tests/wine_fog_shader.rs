@@ -64,9 +64,12 @@ const TABLE_EXP2: [u32; 11] = [
 /// `pixel_shader_code1`: ps_1_1 `mov r0, v0`.
 const PS_1_1: &str = "ps_1_1\nmov r0, v0";
 
+/// A row with the ps_1_1 shader.
+type PsRow = (u32, Option<&'static str>, FogMode, FogMode, [u32; 11]);
+
 /// The rows with the ps_1_1 shader: (Wine's row, vertex shader (None: fixed function),
 /// FOGVERTEXMODE, FOGTABLEMODE, expected colours).
-const PS_ROWS: [(u32, Option<&str>, FogMode, FogMode, [u32; 11]); 22] = [
+const PS_ROWS: [PsRow; 22] = [
     (0, None, FogMode::None, FogMode::Linear, TABLE_LIN),
     (1, None, FogMode::Exp, FogMode::Linear, TABLE_LIN),
     (2, None, FogMode::Exp2, FogMode::Linear, TABLE_LIN),
