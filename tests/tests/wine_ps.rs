@@ -421,7 +421,10 @@ fn texbem_test_plain_projected_and_double() {
 fn texdepth_test_ps_1_4() {
     let Some(mut r) = renderer() else { return };
     let text = "ps_1_4\ndef c1, 0, 0, 1, 1\nmov r5, c0\nphase\ntexdepth r5\nmov r0, c1";
-    let rows: [(Option<u32>, [f32; 2], &[(u32, u32, u32)]); 7] = [
+    // (the colour the target is cleared to, keeping the depth (None: the white depth
+    // fill stays), c0.rg, the checks (x, y, RGB))
+    type Row = (Option<u32>, [f32; 2], &'static [(u32, u32, u32)]);
+    let rows: [Row; 7] = [
         (
             None,
             [0.25, 2.0],
