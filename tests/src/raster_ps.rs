@@ -2,8 +2,7 @@
 //! (`engine::reference::ps_interp`) with the interpolated colours and texture coordinates
 //! the WGSL translation (`engine::ps_asm::wgsl`) gets, its texels from the f64 sampler.
 //! A stage without a texture reads (0, 0, 0, 1). The texel ranges the GPU may return
-//! (`raster_texture`) are carried through by running the program on the low and the high
-//! ends too. Texture coordinates are the stage's set as stored or a vertex shader's oT[s]
+//! (`raster_texture`) are carried through by running the program on their corners too. Texture coordinates are the stage's set as stored or a vertex shader's oT[s]
 //! (generation, transforms and PROJECTED are not modelled: `covers` says so); the depth a
 //! program writes is not modelled either.
 
@@ -127,15 +126,32 @@ impl PsRaster {
         if exact.killed && !unsure {
             return None;
         }
-        let (lo, hi) = (run(&inputs, End::Low), run(&inputs, End::High));
+        // the program over the corners of the texels' ranges: each channel of each stage at
+        // its low or high end (16 channel patterns, flipped per stage for the first two
+        // stages): a dot product's extremes lie at corners whose channels differ
         let value = DVec4::from_array(exact.color);
-        let (a, b) = (DVec4::from_array(lo.color), DVec4::from_array(hi.color));
+        let (mut lo, mut hi) = (value, value);
+        let mut kill_varies = false;
+        let flips = 1u32 << self.coords.len().min(2);
+        let patterns = if self.asm.program.sampled_stages() == 0 {
+            0 // nothing sampled: no range to sweep
+        } else {
+            16
+        };
+        for channels in 0..patterns {
+            for stages in 0..flips {
+                let out = run(&inputs, End::Corner(channels, stages));
+                kill_varies |= out.killed;
+                let v = DVec4::from_array(out.color);
+                (lo, hi) = (lo.min(v), hi.max(v));
+            }
+        }
         Some(TexelRef {
             value,
-            lo: value.min(a).min(b),
-            hi: value.max(a).max(b),
+            lo,
+            hi,
             // a pixel texkill may keep or discard on the GPU is not compared
-            excluded: excluded || unsure || lo.killed != hi.killed,
+            excluded: excluded || unsure || kill_varies,
         })
     }
 }
@@ -155,12 +171,13 @@ fn set_coord(mesh: &Mesh, s: usize, v: usize) -> DVec4 {
     }
 }
 
-/// Which end of the GPU's texel range a run reads.
+/// Which end of the GPU's texel range a run reads: the exact texel, or a corner: channel
+/// k of stage s at its high end when bit k of the first number, flipped by bit min(s, 1)
+/// of the second, is set.
 #[derive(Clone, Copy)]
 enum End {
     Exact,
-    Low,
-    High,
+    Corner(u32, u32),
 }
 
 struct Texels<'a> {
@@ -180,11 +197,18 @@ impl PsTextures for Texels<'_> {
         let t = r.sample(uv, dx, dy);
         self.excluded |= t.excluded;
         match self.end {
-            End::Exact => t.value,
-            End::Low => t.lo,
-            End::High => t.hi,
+            End::Exact => t.value.to_array(),
+            End::Corner(channels, stages) => {
+                let flip = (stages >> stage.min(1)) & 1;
+                std::array::from_fn(|k| {
+                    if ((channels >> k) & 1) ^ flip != 0 {
+                        t.hi[k]
+                    } else {
+                        t.lo[k]
+                    }
+                })
+            }
         }
-        .to_array()
     }
 
     fn bump(&self, stage: usize) -> BumpEnv {
