@@ -59,6 +59,8 @@ pub struct Level {
     pub boat_textures: Textures,
     /// The light halos (`None` once stripped for the peer comparison).
     pub glows: Option<crate::glow::Glows>,
+    /// The sea drawn by the assembly pair instead (key P swaps them).
+    pub asm_sea: crate::sea_asm::AsmSea,
 }
 
 impl Level {
@@ -348,6 +350,9 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
             .insert(water, (stages,))
             .map_err(|e| e.to_string())?;
     }
+    // the beam is light 1 on the open sea (after the moonlight), light 0 in the cove
+    let beam_light = if number == 1 { 1 } else { 0 };
+    let asm_sea = crate::sea_asm::AsmSea::new(&mut scene, assets, &ripples, beam_light)?;
     // the lighthouse: an island, a tower and a lamp room
     let rock = Mesh::new(primitives::uv_sphere(1.0, 8, 14));
     let cube = Mesh::new(primitives::cube(1.0));
@@ -448,6 +453,7 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         number,
         scene,
         water,
+        asm_sea,
         beam,
         lamps,
         rocks,

@@ -9,4 +9,5 @@ pub mod level;
 pub mod lighthouse;
 pub mod rng;
 pub mod sea;
+pub mod sea_asm;
 pub mod sky;

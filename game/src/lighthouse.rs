@@ -431,6 +431,10 @@ impl Game for Lighthouse {
                 LightingMode::PerPixel => LightingMode::PerVertex,
             };
         }
+        if input.just_pressed(Key::Char('P')) {
+            let level = &mut self.level;
+            level.asm_sea.toggle(&mut level.scene, level.water);
+        }
         for (key, level) in [(Key::Char('1'), 1), (Key::Char('2'), 2)] {
             if input.just_pressed(key) {
                 self.restart(level);
@@ -506,7 +510,7 @@ impl Game for Lighthouse {
             [0.8, 0.85, 1.0, 1.0],
         );
         text.line(
-            "AIM MOUSE/ARROWS  STONE CLICK/SPACE  Q/E A/D R/F T/G BEAM  1/2 LEVEL  F3 FPS  F12 SHOT",
+            "AIM MOUSE/ARROWS  STONE CLICK/SPACE  Q/E A/D R/F T/G BEAM  1/2 LEVEL  P SEA  F3 FPS  F12 SHOT",
             (8.0 * s, size.1 as f32 - 14.0 * s),
             s,
             [0.7, 0.7, 0.75, 1.0],

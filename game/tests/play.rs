@@ -101,6 +101,48 @@ fn scripted_headless_play_guides_a_boat_deterministically() {
 }
 
 #[test]
+fn the_p_key_draws_the_sea_with_the_assembly_pair() {
+    let script = root().join("game/tests/scripts/asm_sea.txt");
+    let out = temp_dir("asm-sea");
+    let args = [
+        "--frames",
+        "300",
+        "--screenshot-every",
+        "300",
+        "--script",
+        script.to_str().unwrap(),
+    ];
+    let run = play_headless(&out, &args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let image = image::open(out.join("frame-00300.png")).unwrap().to_rgba8();
+    let golden = root().join("tests/golden/game-level1-asm-sea.png");
+    let tolerance = engine::golden::Tolerance::with_outlier_fraction(2, 0.002, 640, 360);
+    let report =
+        engine::golden::check(&image, &golden, tolerance).unwrap_or_else(|e| panic!("{e}"));
+    println!("{report}");
+    // the engine's water at the same step differs
+    let plain = temp_dir("plain-sea");
+    let run = play_headless(&plain, &args[..4]);
+    assert!(run.status.success());
+    let water = image::open(plain.join("frame-00300.png"))
+        .unwrap()
+        .to_rgba8();
+    let differing = image
+        .pixels()
+        .zip(water.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > 8))
+        .count();
+    assert!(
+        differing > 20_000,
+        "only {differing} pixels differ from the engine's water"
+    );
+}
+
+#[test]
 fn the_screenshot_key_writes_a_png_and_says_where() {
     let out = temp_dir("shot");
     let script = out.join("shot.txt");
