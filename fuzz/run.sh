@@ -16,9 +16,9 @@ seed_dirs() {
         gltf_import) echo "$root/assets/meshes" ;;
         input_script) echo "$root/game/tests/scripts" ;;
         texture_file) echo "$root/assets/textures" ;;
-        vs_asm) echo "$root/assets/shaders" ;;
+        vs_asm | ps_asm) echo "$root/assets/shaders" ;;
         scene_render) echo "" ;;
-        *) echo "unknown target $1 (scene_file, gltf_import, input_script, texture_file, vs_asm, scene_render)" >&2; exit 2 ;;
+        *) echo "unknown target $1 (scene_file, gltf_import, input_script, texture_file, vs_asm, ps_asm, scene_render)" >&2; exit 2 ;;
     esac
 }
 
@@ -33,7 +33,7 @@ run_one() {
     mkdir -p "$corpus" "artifacts/$target"
     for d in $(seed_dirs "$target") "regressions/$target"; do
         [ -d "$d" ] || continue
-        find "$d" -maxdepth 1 -type f \( -name '*.ron' -o -name '*.gltf' -o -name '*.glb' -o -name '*.txt' -o -name '*.png' -o -name '*.dds' -o -name '*.vsh' -o -name 'crash-*' -o -name '*.bin' \) \
+        find "$d" -maxdepth 1 -type f \( -name '*.ron' -o -name '*.gltf' -o -name '*.glb' -o -name '*.txt' -o -name '*.png' -o -name '*.dds' -o -name '*.vsh' -o -name '*.psh' -o -name 'crash-*' -o -name '*.bin' \) \
             -exec cp -n {} "$corpus/" \;
     done
     cargo fuzz run --sanitizer none --release "$target" "$corpus" -- \
@@ -43,7 +43,7 @@ run_one() {
 if [ "${1:-}" = ci ]; then
     seconds=${2:-60}
     cargo fuzz build --sanitizer none --release
-    for t in scene_file gltf_import input_script texture_file vs_asm; do
+    for t in scene_file gltf_import input_script texture_file vs_asm ps_asm; do
         echo "== fuzz $t for ${seconds} s"
         run_one "$t" -max_total_time="$seconds"
     done

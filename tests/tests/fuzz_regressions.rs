@@ -97,3 +97,27 @@ fn an_in_memory_gltf_with_an_external_buffer_is_an_error_not_a_read() {
     let e = engine::load_gltf_bytes(json, Path::new("mem.gltf"), None).unwrap_err();
     assert!(e.to_string().contains("external file \"data.bin\""), "{e}");
 }
+
+#[test]
+fn ps_asm_inputs_assemble_or_fail_with_a_located_error() {
+    let files = inputs(&["fuzz/regressions/ps_asm", "assets/shaders"]);
+    let mut assembled = 0;
+    for f in files.iter().filter(|f| {
+        f.parent().is_some_and(|d| d.ends_with("ps_asm"))
+            || f.extension().is_some_and(|e| e == "psh")
+    }) {
+        let text = String::from_utf8_lossy(&std::fs::read(f).unwrap()).into_owned();
+        match engine::ps_asm::assemble(&text, "fuzz.psh") {
+            Ok(program) => {
+                let asm = engine::ps_asm::PsAsm {
+                    program,
+                    constants: [[0.5; 4]; 8],
+                };
+                assert!(engine::ps_asm::wgsl::translate(&asm, 6, 0x3f).contains("fn pixel_shader"));
+                assembled += 1;
+            }
+            Err(e) => assert!(e.to_string().starts_with("fuzz.psh:"), "{e}"),
+        }
+    }
+    assert!(assembled >= 4, "the example .psh files assemble");
+}

@@ -245,12 +245,18 @@ fn register<'a>(t: Tok<'a>, at: &At<'_>) -> Result<(PsFile, u8, &'a str), AsmErr
         ('v', PsFile::Color),
         ('c', PsFile::Const),
     ];
-    let first = s.chars().next().map(|c| c.to_ascii_lowercase());
-    let file = files.iter().find(|(c, _)| Some(*c) == first).map(|f| f.1);
-    let digits = s[1.min(s.len())..]
+    // the register letter is one ASCII byte (anything else is refused below, and slicing
+    // after it stays on a character boundary)
+    let first = s
         .bytes()
-        .take_while(u8::is_ascii_digit)
-        .count();
+        .next()
+        .filter(u8::is_ascii)
+        .map(|c| c.to_ascii_lowercase() as char);
+    let file = files.iter().find(|(c, _)| Some(*c) == first).map(|f| f.1);
+    let digits = match first {
+        Some(_) => s[1..].bytes().take_while(u8::is_ascii_digit).count(),
+        None => 0,
+    };
     match file {
         Some(file) if digits > 0 && digits <= 3 => {
             let index = s[1..=digits].parse::<u16>().unwrap_or(u16::MAX);

@@ -190,6 +190,8 @@ fn errors_name_the_rule() {
         ("ps_1_1\nmul r0, v0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1", 10, "9 arithmetic instructions"),
         ("ps_1_1\ntex t0\ntex t1\ntex t2\ntex t3\ntexcoord t4\nmov r0, t0", 6, "t0..t3"),
         ("ps_1_1\nfoo r0, v0", 2, "unknown instruction"),
+        // fuzz: a multi-byte character where a register's letter goes
+        ("ps_1_1\ntex t0\ndp3_sat r1,\u{78b}0_bx2, v0_bx2", 3, "not a pixel shader register"),
     ];
     for (text, line, rule) in cases {
         let e = refused(text);
