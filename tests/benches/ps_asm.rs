@@ -54,9 +54,15 @@ fn main() {
         ("texbem water (ps_1_1)".into(), load("psh_texbem_water.ron")),
         ("DOT3 bump (stages)".into(), load("dot3_bump.ron")),
         ("DOT3 bump (ps_1_1)".into(), load("psh_dot3.ron")),
-        ("texbem water (ps_1_1), again".into(), load("psh_texbem_water.ron")),
+        (
+            "texbem water (ps_1_1), again".into(),
+            load("psh_texbem_water.ron"),
+        ),
         ("two-phase read (ps_1_4)".into(), load("psh_two_phase.ron")),
-        ("textured floor, MODULATE stage".into(), load("textured_floor.ron")),
+        (
+            "textured floor, MODULATE stage".into(),
+            load("textured_floor.ron"),
+        ),
         (
             "textured floor, tex + mul (ps_1_1)".into(),
             with_pixel_shader("textured_floor.ron", "ps_1_1\ntex t0\nmul r0, t0, v0"),
@@ -83,6 +89,10 @@ fn main() {
         series.push(point);
     }
     report.save("ps_asm.md");
-    let plots = vec![("ps_asm.png", "each pixel shader beside what it matches", series)];
+    let plots = vec![(
+        "ps_asm.png",
+        "each pixel shader beside what it matches",
+        series,
+    )];
     scene_tests::save_error_plots("ps_1_x assembly", (W, H), &adapter, plots);
 }

@@ -48,6 +48,12 @@ fn main() {
     for seed in 700_000..700_000 + 200 * scale {
         scene_tests::stress::fog::run(&mut r, seed, &mut fog);
     }
+    let start = Instant::now();
+    let mut pixel_shaders = Stats::default();
+    for seed in 800_000..800_000 + 40 * scale {
+        scene_tests::stress::pixel_shader::run(&mut r, seed, &mut pixel_shaders);
+    }
+    let ps_s = start.elapsed().as_secs_f64();
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());
@@ -60,6 +66,12 @@ fn main() {
     report.line(texcoords.edge_line());
     report.line(combiner.row("texture stage chains"));
     report.line(fog.row("fog"));
+    report.line(pixel_shaders.row("pixel shaders"));
+    report.line(pixel_shaders.edge_line());
+    report.line(format!(
+        "time: pixel shaders {:.2} us per pixel ({ps_s:.1} s)",
+        ps_s * 1e6 / pixel_shaders.cases.max(1) as f64
+    ));
     report.line(format!(
         "time: texture stage chains {:.2} us per pixel ({combiner_s:.1} s)",
         combiner_s * 1e6 / combiner.cases.max(1) as f64
@@ -85,5 +97,6 @@ fn main() {
     texcoords.assert_clean("texture coordinates");
     combiner.assert_clean("texture stage chains");
     fog.assert_clean("fog");
+    pixel_shaders.assert_clean("pixel shaders");
     assert!(rejected.is_empty(), "{rejected:#?}");
 }

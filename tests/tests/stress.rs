@@ -188,3 +188,20 @@ fn random_fog_stays_finite_in_range_and_within_its_bound() {
     assert!(stats.cases >= 20_000, "{} cases", stats.cases);
     stats.assert_clean("fog");
 }
+
+/// Random pixel shaders here (16 programs on a 64x64 G-buffer per seed); the bench runs
+/// more.
+const PIXEL_SHADER_SEEDS: u64 = 6;
+
+#[test]
+fn random_pixel_shaders_stay_finite_in_range_and_within_their_bound() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    for seed in 0..PIXEL_SHADER_SEEDS {
+        scene_tests::stress::pixel_shader::run(&mut r, seed, &mut stats);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("pixel shaders"));
+    assert!(stats.cases >= 20_000, "{} cases", stats.cases);
+    stats.assert_clean("pixel shaders");
+}

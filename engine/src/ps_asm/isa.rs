@@ -218,7 +218,10 @@ pub fn version_names(mask: u8) -> String {
 pub const CONSTANTS: u8 = 8;
 /// Arithmetic slots per program (1_1-1_3) or per phase (1_4).
 pub const ARITH_SLOTS: u32 = 8;
-/// The most an instruction's result (a temporary) may hold, PixelShader1xMaxValue: f32's
-/// range, as wined3d reports it (D3D9 requires at least 1; hardware of the day gave 1 to
-/// 8). Temporaries are not clamped; constants are, to [-1, 1].
-pub const MAX_VALUE: f32 = f32::MAX;
+/// PixelShader1xMaxValue: every instruction's result (a register written, texture
+/// instructions included) is clamped to [-MAX_VALUE, MAX_VALUE] = +-2^60. D3D9 requires at
+/// least 1 (the hardware of the day gave 1 to 8; wined3d reports FLT_MAX and does not
+/// clamp). 2^60 is far beyond any colour, yet every ps_1_x operation on operands within it
+/// stays finite in f32 (the largest, a dp4 of two _x2 sources with _x8, reaches 2^127), so
+/// no inf or NaN can arise inside a program. Constants are clamped to [-1, 1].
+pub const MAX_VALUE: f32 = (1u64 << 60) as f32;

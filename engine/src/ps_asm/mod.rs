@@ -6,7 +6,7 @@
 //!
 //! Semantics, as Wine's tests show them (`dlls/d3d9/tests/visual.c`):
 //! - constants, `def` included, are clamped to [-1, 1] (`constant_clamp_ps_test`);
-//!   temporaries are not: they hold f32's range ([`isa::MAX_VALUE`], wined3d's
+//!   temporaries are not clamped to [-1, 1]: they hold +-2^60 ([`isa::MAX_VALUE`],
 //!   PixelShader1xMaxValue; `test_color_clamping`'s 1 + 1 then x 0.25 gives 0x7f);
 //! - `texcoord` clamps to [0, 1], `texcrd` does not; `texkill` tests x, y and z;
 //! - cnd compares r0.a once in 1_1-1_3 and per component in 1_4 (`cnd_test`);

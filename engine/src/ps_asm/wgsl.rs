@@ -100,6 +100,7 @@ fn write(out: &mut String, d: &PsDst, value: &str, version: PsVersion) {
     if d.shift != 0 {
         v = format!("({v}) * {}", lit(2f64.powi(i32::from(d.shift))));
     }
+    v = format!("ps_clamp({v})");
     if d.saturate {
         v = format!("saturate({v})");
     }
@@ -134,7 +135,7 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
     let zero = "vec2<f32>(0.0)";
     let reg = register(d.file, n, version);
     let mut set = |e: String| {
-        let _ = writeln!(out, "    {reg} = {e};");
+        let _ = writeln!(out, "    {reg} = ps_clamp({e});");
     };
     match i.op {
         Op::Tex => set(sample(n, &c, zero)),
@@ -233,7 +234,7 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
                 _ => format!("vec4<f32>({raw}.{p}, {raw}.w)"),
             };
             if i.op == Op::Texcrd {
-                let _ = writeln!(out, "    {{\n        let w = {coord};");
+                let _ = writeln!(out, "    {{\n        let w = ps_clamp({coord});");
                 for (k, comp) in COMPONENTS.iter().enumerate() {
                     if d.mask & (1 << k) != 0 {
                         let _ = writeln!(out, "        {reg}.{comp} = w.{comp};");
@@ -296,6 +297,11 @@ pub fn translate(asm: &PsAsm, stages: u8, bound: u8) -> String {
     body(&mut out, p);
     out.push_str("    return saturate(r0);\n}\n");
     out.push_str(HELPERS);
+    let _ = writeln!(
+        out,
+        "const PS_MAX_VALUE: f32 = {};",
+        lit(f64::from(super::isa::MAX_VALUE))
+    );
     out.push_str(&output_function(p));
     out
 }
@@ -354,6 +360,10 @@ fn body(out: &mut String, p: &PixelProgram) {
 }
 
 const HELPERS: &str = "
+// PixelShader1xMaxValue: every result within +-2^60 (ps_asm::isa::MAX_VALUE)
+fn ps_clamp(v: vec4<f32>) -> vec4<f32> {
+    return clamp(v, vec4<f32>(-PS_MAX_VALUE), vec4<f32>(PS_MAX_VALUE));
+}
 // bem: a.rg + BUMPENVMAT b.rg (m = 00, 01, 10, 11)
 fn ps_bem(a: vec4<f32>, b: vec4<f32>, m: vec4<f32>) -> vec4<f32> {
     return vec4<f32>(a.x + m.x * b.x + m.z * b.y, a.y + m.y * b.x + m.w * b.y, 0.0, 0.0);

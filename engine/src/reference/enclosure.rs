@@ -54,6 +54,10 @@ pub enum Edge {
     /// wgpu's anisotropic filter (D3D9 ANISOTROPIC with MAXANISOTROPY > 1 and MIPFILTER
     /// LINEAR): implementation-defined, any value within the texture's range is accepted.
     Anisotropic,
+    /// A shader result that a 1e-6 relative change of its inputs moves by more than 1e-5
+    /// (cancellation, a cnd / cmp at its threshold): f32 and f64 may part ways, any value
+    /// within the output's range is accepted.
+    IllConditioned,
 }
 
 /// The f32 path's error in one vertex's camera-space inputs.

@@ -2,8 +2,9 @@
 //! translation (`ps_asm::wgsl`) is held to, instruction for instruction. Texture reads go
 //! through [`PsTextures`] (the f64 sampler in the raster). Semantics (Wine's tests,
 //! wined3d):
-//! - constants come clamped to [-1, 1] ([`crate::ps_asm::PsAsm::constant_file`]);
-//!   temporaries are not clamped; v0 and v1 arrive saturated; r0 saturates at the end;
+//! - constants come clamped to [-1, 1] ([`crate::ps_asm::PsAsm::constant_file`]); every
+//!   result to +-2^60 (PixelShader1xMaxValue, `ps_asm::isa::MAX_VALUE`); v0 and v1 arrive
+//!   saturated; r0 saturates at the end;
 //! - source modifiers, then negation: `1-s`, `s_bias` = s - 0.5, `s_bx2` = 2 s - 1,
 //!   `s_x2` = 2 s; the result is scaled by the instruction modifier (`_x2` ... `_d8`),
 //!   then `_sat` clamps it;
@@ -53,6 +54,8 @@ pub struct PsOutput {
 
 /// f32's largest finite value as f64 (a divide by 0 gives it, signed).
 const FLT_MAX: f64 = f32::MAX as f64;
+/// The range every result is clamped to ([`isa::MAX_VALUE`]).
+const MAX_VALUE: f64 = isa::MAX_VALUE as f64;
 
 #[derive(Clone, Copy)]
 struct Regs {
@@ -175,7 +178,8 @@ impl<T: PsTextures> Machine<'_, T> {
         };
         for (k, (slot, x)) in reg.iter_mut().zip(value).enumerate() {
             if d.mask & (1 << k) != 0 {
-                let y = x * scale;
+                // PixelShader1xMaxValue, then _sat
+                let y = (x * scale).clamp(-MAX_VALUE, MAX_VALUE);
                 *slot = if d.saturate { y.clamp(0.0, 1.0) } else { y };
             }
         }

@@ -13,6 +13,7 @@ pub mod combiner;
 pub mod draw;
 pub mod fog;
 pub mod lighting;
+pub mod pixel_shader;
 pub mod sampling;
 pub mod texcoords;
 pub mod water;

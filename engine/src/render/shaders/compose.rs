@@ -164,10 +164,16 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
     };
     let out = match ps {
         // the pixel shader replaces the texture stages in the colour pass
-        Some(_) => out.replace(
-            "d3d9_output(d3d9_apply_fog(@",
-            "d3d9_output_ps(d3d9_apply_fog(@PS_",
-        ),
+        // (and in the G-buffer's combined colour, fs_gbuffer5)
+        Some(_) => out
+            .replace(
+                "d3d9_output(d3d9_apply_fog(@",
+                "d3d9_output_ps(d3d9_apply_fog(@PS_",
+            )
+            .replace(
+                "GBufferTargets(d3d9_apply_fog(@PIXEL_CHAIN",
+                "GBufferTargets(d3d9_apply_fog(@PS_PIXEL_CHAIN",
+            ),
         None => out,
     };
     let out = if ps.is_some() {

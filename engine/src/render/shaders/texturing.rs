@@ -159,7 +159,7 @@ pub fn texcoord_probes(t: Texturing) -> String {
 
 /// The G-buffer's texture probes `texture_probe0` / `texture_probe1` (per-pixel variants of
 /// lit programs): the stage's interpolated texture coordinates and its sampled value,
-/// zeros where the stage is not bound.
+/// zeros where the stage is not bound (its coordinates still, when in the layout).
 pub fn texture_probes(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..2u8 {
@@ -169,6 +169,9 @@ pub fn texture_probes(t: Texturing) -> String {
                 "    return GBufferTargets(input.texcoord{s}, sample_stage{s}(input.texcoord{s}, \
                  input.instance));"
             )
+        } else if s < t.stages {
+            // a stage in the layout without a texture (a pixel shader reads its coordinate)
+            format!("    return GBufferTargets(input.texcoord{s}, vec4<f32>(0.0));")
         } else {
             "    return GBufferTargets(vec4<f32>(0.0), vec4<f32>(0.0));".to_string()
         };
