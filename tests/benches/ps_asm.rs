@@ -48,7 +48,6 @@ fn with_pixel_shader(file: &str, text: &str) -> Scene {
 
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
-    let adapter = r.gpu.describe();
     let rows: Vec<(String, Scene)> = vec![
         ("BUMPENVMAP water (stages)".into(), load("bump_water.ron")),
         ("texbem water (ps_1_1)".into(), load("psh_texbem_water.ron")),
@@ -68,31 +67,14 @@ fn main() {
             with_pixel_shader("textured_floor.ron", "ps_1_1\ntex t0\nmul r0, t0, v0"),
         ),
     ];
-    let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
-    let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
-    let mut report = scene_tests::BenchReport::default();
-    report.line(format!("adapter: {adapter}\n"));
-    report.line(format!(
-        "{W}x{H}; each second row against the one above it\n"
-    ));
-    report.line(
-        "| program | GPU frame ms | vs the row above | max LSB vs f64 raster | rms LSB |".into(),
+    scene_tests::paired_bench(
+        &mut r,
+        &rows,
+        (W, H),
+        ("ps_asm.md", "ps_asm.png"),
+        (
+            "ps_1_x assembly",
+            "each pixel shader beside what it matches",
+        ),
     );
-    report.line("|---|---|---|---|---|".into());
-    let mut series = Vec::new();
-    for (i, (name, s)) in rows.iter().enumerate() {
-        let base = times[i - i % 2];
-        let ms = times[i];
-        let (row, point) =
-            scene_tests::error_row(&mut r, (name, s), (W, H), (ms, base), (i, i % 2 == 1));
-        report.line(row);
-        series.push(point);
-    }
-    report.save("ps_asm.md");
-    let plots = vec![(
-        "ps_asm.png",
-        "each pixel shader beside what it matches",
-        series,
-    )];
-    scene_tests::save_error_plots("ps_1_x assembly", (W, H), &adapter, plots);
 }

@@ -129,7 +129,6 @@ fn sprites(shader: bool) -> Scene {
 
 fn main() {
     let mut r = Renderer::headless().expect("a wgpu adapter (lavapipe) is needed");
-    let adapter = r.gpu.describe();
     let mut rows = Vec::new();
     for cells in [64, 256] {
         rows.push((
@@ -157,27 +156,11 @@ fn main() {
     rows.push(("400 quads, ShaderConstants".into(), quads(true)));
     rows.push(("2,000 sprites, POINTSIZE".into(), sprites(false)));
     rows.push(("2,000 sprites, oPts".into(), sprites(true)));
-    let scenes: Vec<&Scene> = rows.iter().map(|(_, s)| s).collect();
-    let times = scene_tests::interleaved_frame_ms(&mut r, &scenes, W, H);
-    let mut report = scene_tests::BenchReport::default();
-    report.line(format!("adapter: {adapter}\n"));
-    report.line(format!(
-        "{W}x{H}; each second row against the one above it\n"
-    ));
-    report.line(
-        "| program | GPU frame ms | vs the row above | max LSB vs f64 raster | rms LSB |".into(),
+    scene_tests::paired_bench(
+        &mut r,
+        &rows,
+        (W, H),
+        ("vs_asm.md", "vs_asm.png"),
+        ("vs_1_1 assembly", "each program beside what it matches"),
     );
-    report.line("|---|---|---|---|---|".into());
-    let mut series = Vec::new();
-    for (i, (name, s)) in rows.iter().enumerate() {
-        let base = times[i - i % 2];
-        let ms = times[i];
-        let (row, point) =
-            scene_tests::error_row(&mut r, (name, s), (W, H), (ms, base), (i, i % 2 == 1));
-        report.line(row);
-        series.push(point);
-    }
-    report.save("vs_asm.md");
-    let plots = vec![("vs_asm.png", "each program beside what it matches", series)];
-    scene_tests::save_error_plots("vs_1_1 assembly", (W, H), &adapter, plots);
 }

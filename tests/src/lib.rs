@@ -12,6 +12,7 @@ pub mod raster_ps;
 mod raster_screen;
 pub mod raster_texture;
 pub mod stress;
+pub mod wine_ps;
 
 use engine::glam::{DVec4, Vec4};
 use engine::Renderer;
@@ -245,4 +246,40 @@ pub fn random_rgba8(texels: u32, seed: u32) -> Vec<u8> {
             (x >> 24) as u8
         })
         .collect()
+}
+
+/// A bench of paired rows (each second row against the one above it): GPU frame times
+/// interleaved over the rows, each image's error against the f64 raster, the table saved as
+/// `files.0` (markdown) and the time/error plot as `files.1`, titled `titles.0`, with
+/// `titles.1` under it.
+pub fn paired_bench(
+    r: &mut Renderer,
+    rows: &[(String, engine::Scene)],
+    (w, h): (u32, u32),
+    files: (&str, &str),
+    titles: (&str, &str),
+) {
+    let adapter = r.gpu.describe();
+    let scenes: Vec<&engine::Scene> = rows.iter().map(|(_, s)| s).collect();
+    let times = interleaved_frame_ms(r, &scenes, w, h);
+    let mut report = BenchReport::default();
+    report.line(format!("adapter: {adapter}\n"));
+    report.line(format!(
+        "{w}x{h}; each second row against the one above it\n"
+    ));
+    report.line(
+        "| program | GPU frame ms | vs the row above | max LSB vs f64 raster | rms LSB |".into(),
+    );
+    report.line("|---|---|---|---|---|".into());
+    let mut series = Vec::new();
+    for (i, (name, s)) in rows.iter().enumerate() {
+        let base = times[i - i % 2];
+        let ms = times[i];
+        let (row, point) = error_row(r, (name, s), (w, h), (ms, base), (i, i % 2 == 1));
+        report.line(row);
+        series.push(point);
+    }
+    report.save(files.0);
+    let plots = vec![(files.1, titles.1, series)];
+    save_error_plots(titles.0, (w, h), &adapter, plots);
 }

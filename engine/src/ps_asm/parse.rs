@@ -30,62 +30,8 @@ pub enum Statement {
     },
 }
 
-/// A token with its 1-based column.
-#[derive(Clone, Copy, Debug)]
-pub struct Tok<'a> {
-    /// The text.
-    pub text: &'a str,
-    /// 1-based column.
-    pub column: u32,
-}
-
-/// Where errors point.
-pub struct At<'a> {
-    /// The file (or the name given for a string).
-    pub file: &'a str,
-    /// 1-based line.
-    pub line: u32,
-}
-
-impl At<'_> {
-    /// An error at `tok`.
-    pub fn err(&self, tok: Tok<'_>, rule: impl Into<String>) -> AsmError {
-        AsmError {
-            file: self.file.to_string(),
-            line: self.line,
-            column: tok.column,
-            token: tok.text.to_string(),
-            rule: rule.into(),
-        }
-    }
-}
-
-/// The line without its comment.
-pub fn strip_comment(line: &str) -> &str {
-    let cut = [line.find(';'), line.find("//")]
-        .into_iter()
-        .flatten()
-        .min()
-        .unwrap_or(line.len());
-    &line[..cut]
-}
-
-fn operands(text: &str, base: usize) -> Vec<Tok<'_>> {
-    let mut out = Vec::new();
-    let mut start = 0;
-    for (i, c) in text.char_indices().chain([(text.len(), ',')]) {
-        if c == ',' {
-            let raw = &text[start..i];
-            let lead = raw.len() - raw.trim_start().len();
-            out.push(Tok {
-                text: raw.trim(),
-                column: (base + start + lead + 1) as u32,
-            });
-            start = i + 1;
-        }
-    }
-    out
-}
+use crate::vs_asm::parse::{expect_count, operands};
+pub(crate) use crate::vs_asm::parse::{strip_comment, At, Tok};
 
 const VERSIONS: [(&str, PsVersion); 8] = [
     ("ps_1_1", PsVersion::Ps11),
@@ -205,17 +151,6 @@ pub fn parse_line(
         src,
         coissue,
     }))
-}
-
-fn expect_count(ops: &[Tok<'_>], want: usize, name: Tok<'_>, at: &At<'_>) -> Result<(), AsmError> {
-    if ops.len() == want {
-        Ok(())
-    } else {
-        Err(at.err(
-            name,
-            format!("takes {want} operand(s), {} given", ops.len()),
-        ))
-    }
 }
 
 fn parse_def(ops: &[Tok<'_>], name: Tok<'_>, at: &At<'_>) -> Result<Statement, AsmError> {

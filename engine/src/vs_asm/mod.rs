@@ -12,7 +12,7 @@
 pub mod bindings;
 mod check;
 pub mod isa;
-mod parse;
+pub(crate) mod parse;
 pub mod program;
 pub mod wgsl;
 mod wgsl_constants;

@@ -27,21 +27,26 @@ pub enum Statement {
     },
 }
 
-/// A token with its 1-based column.
+/// A token with its 1-based column (shared with `ps_asm::parse`).
 #[derive(Clone, Copy, Debug)]
-struct Tok<'a> {
-    text: &'a str,
-    column: u32,
+pub(crate) struct Tok<'a> {
+    /// The text.
+    pub text: &'a str,
+    /// 1-based column.
+    pub column: u32,
 }
 
-/// Where errors point: the file and line being parsed.
-pub(super) struct At<'a> {
+/// Where errors point: the file and line being parsed (shared with `ps_asm::parse`).
+pub(crate) struct At<'a> {
+    /// The file (or the name given for a string).
     pub file: &'a str,
+    /// 1-based line.
     pub line: u32,
 }
 
 impl At<'_> {
-    fn err(&self, tok: Tok<'_>, rule: impl Into<String>) -> AsmError {
+    /// An error at `tok` breaking `rule`.
+    pub(crate) fn err(&self, tok: Tok<'_>, rule: impl Into<String>) -> AsmError {
         AsmError {
             file: self.file.to_string(),
             line: self.line,
@@ -53,7 +58,7 @@ impl At<'_> {
 }
 
 /// The line without its comment.
-pub(super) fn strip_comment(line: &str) -> &str {
+pub(crate) fn strip_comment(line: &str) -> &str {
     let cut = [line.find(';'), line.find("//")]
         .into_iter()
         .flatten()
@@ -64,7 +69,7 @@ pub(super) fn strip_comment(line: &str) -> &str {
 
 /// Splits `text` (starting at byte `base` of its line) into comma-separated operand
 /// tokens, trimmed, with their columns.
-fn operands(text: &str, base: usize) -> Vec<Tok<'_>> {
+pub(crate) fn operands(text: &str, base: usize) -> Vec<Tok<'_>> {
     let mut out = Vec::new();
     let mut start = 0;
     for (i, c) in text.char_indices().chain([(text.len(), ',')]) {
@@ -144,7 +149,13 @@ pub(super) fn parse_line(line: &str, at: &At<'_>) -> Result<Option<Statement>, A
     }))
 }
 
-fn expect_count(ops: &[Tok<'_>], want: usize, name: Tok<'_>, at: &At<'_>) -> Result<(), AsmError> {
+/// `ops` has `want` operands, else an error at the mnemonic `name`.
+pub(crate) fn expect_count(
+    ops: &[Tok<'_>],
+    want: usize,
+    name: Tok<'_>,
+    at: &At<'_>,
+) -> Result<(), AsmError> {
     if ops.len() == want {
         Ok(())
     } else {
