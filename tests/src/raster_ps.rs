@@ -2,7 +2,8 @@
 //! (`engine::reference::ps_interp`) with the interpolated colours and texture coordinates
 //! the WGSL translation (`engine::ps_asm::wgsl`) gets, its texels from the f64 sampler.
 //! A stage without a texture reads (0, 0, 0, 1). The texel ranges the GPU may return
-//! (`raster_texture`) are carried through by running the program on their corners too. Texture coordinates are the stage's set as stored or a vertex shader's oT[s]
+//! (`raster_texture`) are carried through by running the program on their corners too.
+//! Texture coordinates are the stage's set as stored or a vertex shader's oT[s]
 //! (generation, transforms and PROJECTED are not modelled: `covers` says so); the depth a
 //! program writes is not modelled either.
 
@@ -28,13 +29,34 @@ pub(crate) struct PsRaster {
     bump: Vec<BumpEnv>,
 }
 
-/// Whether the raster models `scene`'s pixel shaders (none writes depth).
+/// Whether the raster models `scene`'s pixel shaders: none writes depth, and every stage
+/// of an entity drawn by one reads its set as stored (no generation, transform or
+/// PROJECTED).
 pub fn covers(scene: &Scene) -> bool {
-    scene
+    let depth_free = scene
         .programs
         .iter()
         .filter_map(|(_, p)| p.pixel_asm.as_ref())
-        .all(|p| !p.program.writes_depth())
+        .all(|p| !p.program.writes_depth());
+    let plain = scene
+        .world
+        .query::<(&ShaderProgram, Option<&Textures>)>()
+        .iter()
+        .filter(|(p, _)| {
+            scene
+                .programs
+                .get(p.0)
+                .is_some_and(|s| s.pixel_asm.is_some())
+        })
+        .all(|(_, t)| {
+            t.is_none_or(|t| {
+                t.stages
+                    .iter()
+                    .flatten()
+                    .all(|s| s.coords == engine::StageCoords::default())
+            })
+        });
+    depth_free && plain
 }
 
 impl PsRaster {
@@ -68,7 +90,7 @@ impl PsRaster {
                 (0..mesh.vertices.len())
                     .map(|v| match (shader, &stages[s]) {
                         (Some(out), _) => out.tex[v][s],
-                        (None, Some(r)) => r.texcoord(mesh, v),
+                        (None, Some(r)) => set_coord(mesh, r.texcoord_index() as usize, v),
                         (None, None) => set_coord(mesh, s, v),
                     })
                     .collect()
@@ -160,15 +182,24 @@ impl PsRaster {
 /// (f32 perspective-correct interpolation, as `raster_texture`'s UV_RELATIVE_ERROR).
 const KILL_MARGIN: f64 = 1.0 / 65536.0;
 
-/// Texture-coordinate set `s` of vertex `v` (TEXCOORDINDEX at its default, `s`).
+/// Texture-coordinate set `s` of vertex `v` as the fixed-function vertex stage passes it
+/// without a transform (texcoord.wgsl's DISABLE): the set's own components, the rest
+/// (w included) 0; a set the mesh lacks reads (0, 0, 0, 0).
 fn set_coord(mesh: &Mesh, s: usize, v: usize) -> DVec4 {
-    match s {
-        0 => mesh.vertices[v].texcoord.as_dvec2().extend(0.0).extend(1.0),
-        k => mesh
-            .texcoord_sets
-            .get(k - 1)
-            .map_or(DVec4::new(0.0, 0.0, 0.0, 1.0), |set| set.read(v).as_dvec4()),
-    }
+    let (c, dims) = match s {
+        0 => (
+            mesh.vertices[v].texcoord.as_dvec2().extend(0.0).extend(0.0),
+            2,
+        ),
+        k => match mesh.texcoord_sets.get(k - 1) {
+            Some(set) => (
+                set.read(v).as_dvec4(),
+                usize::from(set.components.clamp(1, 4)),
+            ),
+            None => (DVec4::ZERO, 0),
+        },
+    };
+    DVec4::from_array(std::array::from_fn(|i| if i < dims { c[i] } else { 0.0 }))
 }
 
 /// Which end of the GPU's texel range a run reads: the exact texel, or a corner: channel

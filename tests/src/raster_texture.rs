@@ -115,6 +115,11 @@ impl StageRef {
         })
     }
 
+    /// The texture-coordinate set it reads (TEXCOORDINDEX).
+    pub fn texcoord_index(&self) -> u32 {
+        self.texcoord_index
+    }
+
     /// The texture coordinates vertex `v` of `mesh` gives this stage (x, y, z, w).
     pub fn texcoord(&self, mesh: &Mesh, v: usize) -> DVec4 {
         match self.texcoord_index {

@@ -55,6 +55,8 @@ impl Checker {
         }
         self.end_matrix()?;
         self.phase = 1;
+        // a co-issued pair does not span the phase marker
+        self.last = None;
         self.arith = 0;
         self.tex = 0;
         self.arith_seen = false;
@@ -94,6 +96,9 @@ impl Checker {
                 v.name(),
                 super::isa::version_names(info.versions)
             ));
+        }
+        if instr.coissue && (info.form != Form::Arith || info.op == Op::Nop) {
+            return Err("only arithmetic instructions co-issue (`+`)".into());
         }
         let Some(dst) = instr.dst else {
             return self.count(info, instr);

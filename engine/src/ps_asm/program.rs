@@ -77,7 +77,7 @@ pub enum SrcMod {
     Bx2,
     /// `s_x2` (1_4): 2 s.
     X2,
-    /// `s_dz` / `s_db` (1_4 texld, texcrd): (x / z, y / z, z, 1)... see the translation.
+    /// `s_dz` / `s_db` (1_4 texld, texcrd): (x / z, y / z, z / z, 1).
     Dz,
     /// `s_dw` / `s_da` (1_4 texld, texcrd): divided by w.
     Dw,
@@ -149,7 +149,16 @@ impl PixelProgram {
     pub fn stage_count(&self) -> u8 {
         let mut n = 0;
         for i in &self.instrs {
-            let stage = i.dst.filter(|_| is_texture_op(i.op)).map(|d| d.index);
+            // a texture instruction's stage is its destination's number (texkill's when it
+            // tests a coordinate t#), and so is bem's (it reads that stage's BUMPENVMAT);
+            // texcrd's and texdepth's destinations are only temporaries
+            let names_stage = |d: &PsDst| match i.op {
+                Op::Texcrd | Op::Texdepth => false,
+                Op::Texkill => d.file == PsFile::Texture,
+                Op::Bem => true,
+                op => is_texture_op(op),
+            };
+            let stage = i.dst.filter(names_stage).map(|d| d.index);
             let coords = i
                 .src
                 .iter()

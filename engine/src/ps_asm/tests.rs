@@ -190,6 +190,8 @@ fn errors_name_the_rule() {
         ("ps_1_1\nmul r0, v0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1\nmul r0, r0, v1", 10, "9 arithmetic instructions"),
         ("ps_1_1\ntex t0\ntex t1\ntex t2\ntex t3\ntexcoord t4\nmov r0, t0", 6, "t0..t3"),
         ("ps_1_1\nfoo r0, v0", 2, "unknown instruction"),
+        ("ps_1_1\ntex t0\n+texbem t1, t0\nmov r0, t1", 3, "only arithmetic instructions co-issue"),
+        ("ps_1_4\ntexld r1, t0\nmov r2.rgb, r1\nphase\n+mov r0.a, r1\nmov r0.rgb, r1", 5, "co-issues with an arithmetic instruction just before"),
         // fuzz: a multi-byte character where a register's letter goes
         ("ps_1_1\ntex t0\ndp3_sat r1,\u{78b}0_bx2, v0_bx2", 3, "not a pixel shader register"),
     ];
@@ -199,6 +201,18 @@ fn errors_name_the_rule() {
         assert!(e.rule.contains(rule), "{text}: {e}");
         assert_eq!(e.file, "bad.psh");
     }
+}
+
+#[test]
+fn every_stage_a_program_reads_is_in_its_layout() {
+    // bem names its stage (it reads that stage's BUMPENVMAT); texcrd's and texdepth's
+    // destinations and a texkill of a temporary do not
+    let p = asm("ps_1_4\ntexld r1, t0\ntexcrd r2.rgb, t1\nbem r4.rg, r1, r2\nphase\ntexld r3, r4\nmov r0, r3");
+    assert_eq!(p.stage_count(), 5);
+    let p = asm("ps_1_4\ntexcrd r5.rgb, t0\nphase\ntexkill r5\ntexdepth r5\nmov r0, v0");
+    assert_eq!(p.stage_count(), 1);
+    let p = asm("ps_1_1\ntexkill t2\nmov r0, v0");
+    assert_eq!(p.stage_count(), 3);
 }
 
 #[test]

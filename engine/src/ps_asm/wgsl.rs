@@ -5,8 +5,8 @@
 //! operation: the constants are compiled in (clamped to [-1, 1]); a stage is sampled with
 //! its `sample_stage{s}_at` (its sampler states and PROJECTED; 1_4 coordinates come with
 //! w = 1), a stage without a texture reads (0, 0, 0, 1). `texkill` sets `d3d9_killed` and
-//! the depth instructions `d3d9_shader_depth` (output.wgsl discards and writes them after
-//! every sample, where derivatives are still defined).
+//! the depth instructions `d3d9_shader_depth`; `d3d9_output_ps` (here) discards and writes
+//! them after every sample, where derivatives are still defined.
 
 use std::fmt::Write;
 
@@ -127,6 +127,8 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
     let Some(d) = i.dst else { return };
     let n = d.index;
     let c = format!("coord{n}");
+    // the coordinate as a dot product's operand: within MAX_VALUE, as every register
+    let cc = format!("ps_clamp(coord{n})");
     let from = i
         .src
         .first()
@@ -173,21 +175,21 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
             zero,
         )),
         Op::Texreg2rgb => set(sample(n, &format!("vec4<f32>({from}.xyz, 1.0)"), zero)),
-        Op::Texdp3 => set(format!("vec4<f32>(dot({c}.xyz, {from}.xyz))")),
+        Op::Texdp3 => set(format!("vec4<f32>(dot({cc}.xyz, {from}.xyz))")),
         Op::Texdp3tex => set(sample(
             n,
-            &format!("vec4<f32>(dot({c}.xyz, {from}.xyz), 0.0, 0.0, 1.0)"),
+            &format!("vec4<f32>(dot({cc}.xyz, {from}.xyz), 0.0, 0.0, 1.0)"),
             zero,
         )),
         Op::Texm3x2pad | Op::Texm3x3pad => {
-            let _ = writeln!(out, "    let row{} = dot({c}.xyz, {from}.xyz);", *rows);
+            let _ = writeln!(out, "    let row{} = dot({cc}.xyz, {from}.xyz);", *rows);
             *rows += 1;
         }
         Op::Texm3x2tex => {
             *rows = 0;
             set(sample(
                 n,
-                &format!("vec4<f32>(row0, dot({c}.xyz, {from}.xyz), 0.0, 1.0)"),
+                &format!("vec4<f32>(row0, dot({cc}.xyz, {from}.xyz), 0.0, 1.0)"),
                 zero,
             ));
         }
@@ -195,12 +197,12 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
             *rows = 0;
             let _ = writeln!(
                 out,
-                "    d3d9_shader_depth = ps_depth(row0, dot({c}.xyz, {from}.xyz));"
+                "    d3d9_shader_depth = ps_depth(row0, dot({cc}.xyz, {from}.xyz));"
             );
         }
         Op::Texm3x3 | Op::Texm3x3tex | Op::Texm3x3spec | Op::Texm3x3vspec => {
             *rows = 0;
-            let v = format!("vec3<f32>(row0, row1, dot({c}.xyz, {from}.xyz))");
+            let v = format!("vec3<f32>(row0, row1, dot({cc}.xyz, {from}.xyz))");
             match i.op {
                 Op::Texm3x3 => set(format!("vec4<f32>({v}, 1.0)")),
                 Op::Texm3x3tex => set(sample(n, &format!("vec4<f32>({v}, 1.0)"), zero)),
@@ -208,7 +210,11 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
                     let e = if i.op == Op::Texm3x3spec {
                         format!("{}.xyz", source(&i.src[1], version))
                     } else {
-                        format!("vec3<f32>(coord{}.w, coord{}.w, {c}.w)", n - 2, n - 1)
+                        format!(
+                            "ps_clamp(vec4<f32>(coord{}.w, coord{}.w, {c}.w, 0.0)).xyz",
+                            n - 2,
+                            n - 1
+                        )
                     };
                     set(sample(
                         n,

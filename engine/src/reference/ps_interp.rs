@@ -232,6 +232,8 @@ impl<T: PsTextures> Machine<'_, T> {
     fn texture(&mut self, instr: &PsInstr, dst: PsDst, regs: &Regs) -> Option<[f64; 4]> {
         let n = dst.index as usize;
         let c = self.coords[n];
+        // the coordinate as a dot product's operand: within MAX_VALUE, as every register
+        let cc = c.map(|x| x.clamp(-MAX_VALUE, MAX_VALUE));
         let from = instr.src.first().map(|s| self.read(s, regs));
         let from = from.unwrap_or([0.0; 4]);
         let sample = |m: &mut Self, coord: [f64; 4]| m.textures.sample(n, coord, [0.0; 2]);
@@ -264,11 +266,11 @@ impl<T: PsTextures> Machine<'_, T> {
             Op::Texreg2ar => sample(self, [from[3], from[0], 0.0, 1.0]),
             Op::Texreg2gb => sample(self, [from[1], from[2], 0.0, 1.0]),
             Op::Texreg2rgb => sample(self, [from[0], from[1], from[2], 1.0]),
-            Op::Texdp3 => [dot3(c, from); 4],
-            Op::Texdp3tex => sample(self, [dot3(c, from), 0.0, 0.0, 1.0]),
+            Op::Texdp3 => [dot3(cc, from); 4],
+            Op::Texdp3tex => sample(self, [dot3(cc, from), 0.0, 0.0, 1.0]),
             Op::Texm3x2pad | Op::Texm3x3pad => {
                 // the sequence's pads fill rows 0 (and 1) in order
-                self.rows[self.row.min(2)] = dot3(c, from);
+                self.rows[self.row.min(2)] = dot3(cc, from);
                 self.row += 1;
                 return None;
             }
@@ -283,13 +285,13 @@ impl<T: PsTextures> Machine<'_, T> {
                 self.row = 0;
                 return self.texture(instr, dst, regs);
             }
-            Op::Texm3x2tex => sample(self, [self.rows[0], dot3(c, from), 0.0, 1.0]),
+            Op::Texm3x2tex => sample(self, [self.rows[0], dot3(cc, from), 0.0, 1.0]),
             Op::Texm3x2depth => {
-                self.depth = Some(depth(self.rows[0], dot3(c, from)));
+                self.depth = Some(depth(self.rows[0], dot3(cc, from)));
                 return None;
             }
             Op::Texm3x3 | Op::Texm3x3tex | Op::Texm3x3spec | Op::Texm3x3vspec => {
-                let v = [self.rows[0], self.rows[1], dot3(c, from)];
+                let v = [self.rows[0], self.rows[1], dot3(cc, from)];
                 match instr.op {
                     Op::Texm3x3 => [v[0], v[1], v[2], 1.0],
                     Op::Texm3x3tex => sample(self, [v[0], v[1], v[2], 1.0]),
@@ -299,6 +301,7 @@ impl<T: PsTextures> Machine<'_, T> {
                             [e[0], e[1], e[2]]
                         } else {
                             [self.coords[n - 2][3], self.coords[n - 1][3], c[3]]
+                                .map(|x| x.clamp(-MAX_VALUE, MAX_VALUE))
                         };
                         let r = reflect(v, e);
                         sample(self, [r[0], r[1], r[2], 1.0])

@@ -69,6 +69,7 @@ pub(super) fn build_asm(
     let ps_text = ps
         .map(|p| read(p, "ps_1_x program", crate::ps_asm::MAX_TEXT))
         .transpose()?;
+    let declaration_given = declaration.is_some();
     let field = format!("objects[{i}].program.declaration");
     let declaration = crate::vs_asm::parse_declaration(declaration.unwrap_or(""), &field)
         .map_err(|e| err(e.to_string()))?;
@@ -90,6 +91,20 @@ pub(super) fn build_asm(
     });
     if vs_source.is_none() && ps_source.is_none() {
         return Err(err("an Asm program names a vs, a ps or both".into()));
+    }
+    // a half's settings without the half would be silently ignored: refuse them
+    let vs_settings = !constants.is_empty() || declaration_given || bindings != Default::default();
+    if vs_source.is_none() && vs_settings {
+        return Err(err(
+            "constants, declaration and bind_* set a vertex shader: this Asm has no vs".into(),
+        ));
+    }
+    if ps_source.is_none() && !ps_constants.is_empty() {
+        return Err(ctx.object_error(
+            i,
+            "program.ps_constants",
+            "ps_constants set a pixel shader: this Asm has no ps".into(),
+        ));
     }
     let (vs_name, ps_name) = (
         vs_text.as_ref().map_or("", |(p, _)| p.as_str()),

@@ -261,10 +261,13 @@ impl<'a> TextureSetInterner<'a> {
         textures: Option<&Textures>,
         min_stages: u32,
     ) -> Result<u32, BadSamplerStates> {
-        let empty = Textures::default();
+        let empty;
         let textures = match textures {
             Some(t) => t,
-            None if min_stages > 0 => &empty,
+            None if min_stages > 0 => {
+                empty = Textures::default();
+                &empty
+            }
             None => return Ok(0),
         };
         stage_keys(&mut self.key, textures);
