@@ -30,7 +30,7 @@ pub enum Statement {
     },
 }
 
-use crate::vs_asm::parse::{expect_count, operands};
+use crate::vs_asm::parse::{expect_count, split_statement};
 pub(crate) use crate::vs_asm::parse::{strip_comment, At, Tok};
 
 const VERSIONS: [(&str, PsVersion); 8] = [
@@ -75,17 +75,7 @@ pub fn parse_line(
         }
         None => (false, trimmed),
     };
-    let name_len = trimmed.find(char::is_whitespace).unwrap_or(trimmed.len());
-    let name = Tok {
-        text: &trimmed[..name_len],
-        column: lead as u32 + 1,
-    };
-    let rest = &trimmed[name_len..];
-    let ops = if rest.trim().is_empty() {
-        Vec::new()
-    } else {
-        operands(rest, lead + name_len)
-    };
+    let (name, ops) = split_statement(trimmed, lead);
     let lower = name.text.to_ascii_lowercase();
     let plain = |s: Statement| -> Result<Option<Statement>, AsmError> {
         if coissue {

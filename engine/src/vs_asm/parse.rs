@@ -86,14 +86,10 @@ pub(crate) fn operands(text: &str, base: usize) -> Vec<Tok<'_>> {
     out
 }
 
-/// Parses one line into its statement (`None` for a blank or comment line).
-pub(super) fn parse_line(line: &str, at: &At<'_>) -> Result<Option<Statement>, AsmError> {
-    let code = strip_comment(line);
-    let trimmed = code.trim_start();
-    if trimmed.trim().is_empty() {
-        return Ok(None);
-    }
-    let lead = code.len() - trimmed.len();
+/// A statement's mnemonic and its comma-separated operands: `trimmed` is the line's code
+/// from its first character on, which sits at byte `lead` of the line (shared with
+/// `ps_asm::parse`).
+pub(crate) fn split_statement(trimmed: &str, lead: usize) -> (Tok<'_>, Vec<Tok<'_>>) {
     let name_len = trimmed.find(char::is_whitespace).unwrap_or(trimmed.len());
     let name = Tok {
         text: &trimmed[..name_len],
@@ -105,6 +101,18 @@ pub(super) fn parse_line(line: &str, at: &At<'_>) -> Result<Option<Statement>, A
     } else {
         operands(rest, lead + name_len)
     };
+    (name, ops)
+}
+
+/// Parses one line into its statement (`None` for a blank or comment line).
+pub(super) fn parse_line(line: &str, at: &At<'_>) -> Result<Option<Statement>, AsmError> {
+    let code = strip_comment(line);
+    let trimmed = code.trim_start();
+    if trimmed.trim().is_empty() {
+        return Ok(None);
+    }
+    let lead = code.len() - trimmed.len();
+    let (name, ops) = split_statement(trimmed, lead);
     let lower = name.text.to_ascii_lowercase();
     if lower == "vs_1_1" || lower == "vs.1.1" {
         let version = if lower == "vs_1_1" {
