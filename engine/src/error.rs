@@ -105,6 +105,10 @@ pub enum RenderError {
     /// An internal invariant of the renderer did not hold (a bug: please report it).
     #[error("internal renderer error: {0}")]
     Internal(&'static str),
+    /// The shadow settings or maps are refused (a setting's range, a size past the
+    /// device's limits or the target memory budget).
+    #[error("shadow maps: {0}")]
+    ShadowMaps(String),
     /// The scene has no camera entity.
     #[error("the scene has no Camera")]
     NoCamera,

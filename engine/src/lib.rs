@@ -36,6 +36,7 @@ pub mod sampler;
 pub mod scene;
 pub mod shader_constants;
 pub mod shader_program;
+pub mod shadow;
 pub mod stage_ops;
 pub mod texcoord;
 pub mod texture;
@@ -68,6 +69,7 @@ pub use scene::{
 };
 pub use shader_constants::{ConstantError, ShaderConstants};
 pub use shader_program::{ProgramId, ShaderProgram};
+pub use shadow::{ShadowFilter, ShadowFlags, ShadowSettings};
 pub use stage_ops::{ArgSource, BumpEnv, ResultArg, StageOps, StageStates, TextureArg, TextureOp};
 pub use texcoord::{StageCoords, TexCoordGen, TextureTransform, TransformCount};
 pub use texture::{

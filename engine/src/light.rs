@@ -71,6 +71,10 @@ pub struct Light {
     /// Penumbra (outer cone) FULL angle in radians, `theta..=pi`. Default: 0.
     #[serde(deserialize_with = "checked::cone_angle")]
     pub phi: f32,
+    /// It casts shadows (the engine's extension, `crate::shadow`: spot and directional
+    /// lights; ignored for point lights). Default: off.
+    #[serde(default)]
+    pub casts_shadows: bool,
 }
 
 impl Light {
@@ -141,6 +145,7 @@ impl Default for Light {
             attenuation2: 0.0,
             theta: 0.0,
             phi: 0.0,
+            casts_shadows: false,
         }
     }
 }

@@ -149,6 +149,9 @@ pub struct RenderStates {
     pub sort_blended: bool,
     /// The point states (`D3DRS_POINTSIZE` and the rest: [`crate::points`]).
     pub points: crate::points::PointStates,
+    /// The shadow-map settings of the lights that cast shadows (an engine extension,
+    /// [`crate::shadow`]).
+    pub shadows: crate::shadow::ShadowSettings,
 }
 
 impl Default for RenderStates {
@@ -181,6 +184,7 @@ impl Default for RenderStates {
             range_fog_enable: false,
             sort_blended: false,
             points: crate::points::PointStates::default(),
+            shadows: crate::shadow::ShadowSettings::default(),
         }
     }
 }

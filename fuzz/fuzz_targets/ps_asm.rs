@@ -45,7 +45,7 @@ fuzz_target!(|data: &[u8]| {
                 std::array::from_fn(|k| pick(40 + i * 4 + k).clamp(-3e38, 3e38) as f32)
             });
             let asm = PsAsm { program, constants };
-            let c = asm.constant_file();
+            let c = asm.constant_file(None);
             assert!(c.iter().flatten().all(|x| (-1.0..=1.0).contains(x)));
             let mut textures = Edge([pick(72), pick(73), pick(74), pick(75)]);
             let out = ps_interp::run(&asm.program, &c, &inputs, &mut textures);
@@ -57,7 +57,7 @@ fuzz_target!(|data: &[u8]| {
             }
             // the translation never panics (naga validates translations in the engine's
             // unit tests: too slow per input here)
-            let wgsl = engine::ps_asm::wgsl::translate(&asm, 6, 0b10_1010);
+            let wgsl = engine::ps_asm::wgsl::translate(&asm, 6, 0b10_1010, Some(3));
             assert!(wgsl.contains("fn pixel_shader"));
         }
         Err(e) => {

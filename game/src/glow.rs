@@ -122,6 +122,11 @@ impl Glows {
             flicker_constants(at, scene.world.len(), colour),
             self.transform(at, size),
             glow_states(),
+            // light halos cast no shadow and are not shadowed
+            engine::ShadowFlags {
+                casts_shadow: false,
+                receives_shadow: false,
+            },
         ))
     }
 }

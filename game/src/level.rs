@@ -278,6 +278,8 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         theta: 0.25,
         phi: 0.55,
         falloff: 1.0,
+        // boats and rocks cast shadows on the water (the engine's shadow maps)
+        casts_shadows: true,
         ..Default::default()
     },));
     let mut lamps = Vec::new();
@@ -302,6 +304,7 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
                 theta: 0.6,
                 phi: 1.2,
                 falloff: 1.0,
+                casts_shadows: true,
                 ..Default::default()
             },));
             lamps.push((e, position, i as f32 * 2.1));
@@ -327,6 +330,11 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
         waves,
         material([0.08, 0.2, 0.32], 0.9, 60.0),
         Transform::default(),
+        // the sea receives the boats' and rocks' shadows; its own swell casts none
+        engine::ShadowFlags {
+            casts_shadow: false,
+            receives_shadow: true,
+        },
     ));
     if number == 2 {
         // the cove's calm water shows a planar reflection: a camera mirrored below the sea
@@ -352,7 +360,13 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
     }
     // the beam is light 1 on the open sea (after the moonlight), light 0 in the cove
     let beam_light = if number == 1 { 1 } else { 0 };
-    let asm_sea = crate::sea_asm::AsmSea::new(&mut scene, assets, &ripples, beam_light)?;
+    // the assembly sea's glow: moonlit on the open sea, warm under the cove's lamps
+    let glow = if number == 1 {
+        crate::sea_asm::MOONLIT_GLOW
+    } else {
+        [0.55, 0.38, 0.22, 0.0]
+    };
+    let asm_sea = crate::sea_asm::AsmSea::new(&mut scene, assets, &ripples, (beam_light, glow))?;
     // the lighthouse: an island, a tower and a lamp room
     let rock = Mesh::new(primitives::uv_sphere(1.0, 8, 14));
     let cube = Mesh::new(primitives::cube(1.0));
@@ -386,6 +400,11 @@ pub fn build(number: u32, rng: &mut Rng, assets: &Path) -> Result<Level, String>
             ..material([0.8, 0.2, 0.15], 0.5, 20.0)
         },
         Transform::from_scale_rotation_translation(Vec3::new(1.5, 1.0, 1.5), Quat::IDENTITY, LAMP),
+        // the beam shines out of the lamp room: its walls cast no shadow
+        engine::ShadowFlags {
+            casts_shadow: false,
+            receives_shadow: true,
+        },
     ));
     // harbour walls either side of the mouth
     for side in [-1.0f32, 1.0] {

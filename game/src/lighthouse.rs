@@ -91,6 +91,14 @@ impl Lighthouse {
         s.range_fog_enable = d.range_fog_enable;
     }
 
+    /// Turns every light's shadow maps off (the engine's extension): the peer comparison's
+    /// shared description has no shadows (Bevy's lights draw without theirs).
+    pub fn strip_shadows(&mut self) {
+        for l in self.level.scene.world.query_mut::<&mut engine::Light>() {
+            l.casts_shadows = false;
+        }
+    }
+
     /// A new night on `level` with a seeded random generator; assets from `assets`.
     pub fn new(level: u32, seed: u64, assets: &Path) -> Result<Self, String> {
         let mut rng = Rng::new(seed);

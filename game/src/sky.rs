@@ -90,8 +90,13 @@ pub fn fit(scene: &mut Scene, sky: &mut Option<Sky>, size: (u32, u32)) {
             s.size = size;
         }
         None => {
-            let entity = scene.world.spawn((sky_mesh(size),));
-            let stars = scene.world.spawn((star_mesh(size),));
+            // the sky neither casts nor receives shadows
+            let none = engine::ShadowFlags {
+                casts_shadow: false,
+                receives_shadow: false,
+            };
+            let entity = scene.world.spawn((sky_mesh(size), none));
+            let stars = scene.world.spawn((star_mesh(size), none));
             *sky = Some(Sky {
                 entity,
                 stars,

@@ -142,6 +142,63 @@ fn the_p_key_draws_the_sea_with_the_assembly_pair() {
     );
 }
 
+/// Plays headless with `args` into a fresh `name` directory and checks the frame of step
+/// `frame` against `golden` (the game's golden tolerance).
+fn frame_matches_golden(name: &str, args: &[&str], frame: u32, golden: &str) {
+    let out = temp_dir(name);
+    let run = play_headless(&out, args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let image = image::open(out.join(format!("frame-{frame:05}.png")))
+        .unwrap()
+        .to_rgba8();
+    let tolerance = engine::golden::Tolerance::with_outlier_fraction(2, 0.002, 640, 360);
+    let report = engine::golden::check(&image, root().join(golden), tolerance)
+        .unwrap_or_else(|e| panic!("{e}"));
+    println!("{report}");
+}
+
+/// The cove at step 300 with the engine's water: the three coloured spots and the beam
+/// cast the boats' and rocks' shadows on the sea (shadow maps).
+#[test]
+fn the_cove_matches_its_golden_with_the_spots_shadows() {
+    let args = [
+        "--level",
+        "2",
+        "--frames",
+        "300",
+        "--screenshot-every",
+        "300",
+    ];
+    frame_matches_golden("cove", &args, 300, "tests/golden/game-level2-00300.png");
+}
+
+/// The cove's assembly sea: the same registered pair with the level's warm glow as the
+/// water's pixel constant c0 (`ShaderConstants::set_pixel`).
+#[test]
+fn the_p_key_in_the_cove_draws_the_pair_with_the_coves_glow() {
+    let script = root().join("game/tests/scripts/asm_sea.txt");
+    let args = [
+        "--level",
+        "2",
+        "--frames",
+        "300",
+        "--screenshot-every",
+        "300",
+        "--script",
+        script.to_str().unwrap(),
+    ];
+    frame_matches_golden(
+        "asm-sea-cove",
+        &args,
+        300,
+        "tests/golden/game-level2-asm-sea.png",
+    );
+}
+
 #[test]
 fn the_screenshot_key_writes_a_png_and_says_where() {
     let out = temp_dir("shot");

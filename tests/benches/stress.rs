@@ -54,6 +54,10 @@ fn main() {
         scene_tests::stress::pixel_shader::run(&mut r, seed, &mut pixel_shaders);
     }
     let ps_s = start.elapsed().as_secs_f64();
+    let mut shadows = Stats::default();
+    for seed in 900_000..900_000 + 100 * scale {
+        scene_tests::stress::shadows::run(&mut r, seed, &mut shadows);
+    }
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());
@@ -68,6 +72,7 @@ fn main() {
     report.line(fog.row("fog"));
     report.line(pixel_shaders.row("pixel shaders"));
     report.line(pixel_shaders.edge_line());
+    report.line(shadows.row("shadows"));
     report.line(format!(
         "time: pixel shaders {:.2} us per pixel ({ps_s:.1} s)",
         ps_s * 1e6 / pixel_shaders.cases.max(1) as f64

@@ -11,6 +11,7 @@ mod raster_points;
 pub mod raster_ps;
 mod raster_screen;
 pub mod raster_texture;
+pub mod shadow_scenes;
 pub mod stress;
 pub mod wine_ps;
 
@@ -186,6 +187,27 @@ pub fn interleaved_frame_ms(
         }
     }
     times.into_iter().map(median).collect()
+}
+
+/// Whether a light of `s` casts shadows (the f64 raster and G-buffer references do not
+/// model shadow maps; `tests/tests/shadows.rs` checks them against the ray cast).
+pub fn casts_shadows(s: &engine::Scene) -> bool {
+    s.world
+        .query::<&engine::Light>()
+        .iter()
+        .any(|l| l.casts_shadows)
+}
+
+/// The drawn entities (those with a `Mesh`) of `s`, in entity order.
+pub fn drawn_entities(s: &engine::Scene) -> Vec<engine::hecs::Entity> {
+    let mut out: Vec<_> = s
+        .world
+        .query::<(engine::hecs::Entity, &engine::Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .collect();
+    out.sort_by_key(|e| e.id());
+    out
 }
 
 /// Median of a sample (benchmarks report medians).

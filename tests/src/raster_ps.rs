@@ -97,7 +97,13 @@ impl PsRaster {
             })
             .collect();
         Some(PsRaster {
-            constants: asm.constant_file(),
+            constants: asm.constant_file(
+                scene
+                    .world
+                    .get::<&engine::ShaderConstants>(e)
+                    .ok()
+                    .as_deref(),
+            ),
             asm,
             coords,
             stages,

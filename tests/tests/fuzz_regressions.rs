@@ -113,7 +113,8 @@ fn ps_asm_inputs_assemble_or_fail_with_a_located_error() {
                     program,
                     constants: [[0.5; 4]; 8],
                 };
-                assert!(engine::ps_asm::wgsl::translate(&asm, 6, 0x3f).contains("fn pixel_shader"));
+                assert!(engine::ps_asm::wgsl::translate(&asm, 6, 0x3f, None)
+                    .contains("fn pixel_shader"));
                 assembled += 1;
             }
             Err(e) => assert!(e.to_string().starts_with("fuzz.psh:"), "{e}"),

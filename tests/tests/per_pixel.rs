@@ -77,7 +77,7 @@ fn gbuffer_lighting_matches_f64_on_every_example_scene() {
     let mut checked = 0;
     for file in scene_files("assets/scenes") {
         let scene = per_pixel(load_scene_file(&file).unwrap().scene);
-        if !fixed_function_only(&scene) {
+        if !fixed_function_only(&scene) || scene_tests::casts_shadows(&scene) {
             continue;
         }
         let e = gbuffer_error(&mut r, &scene, 160, 120);
@@ -196,6 +196,13 @@ fn per_pixel_images_match_the_cpu_raster() {
     for file in scene_files("assets/scenes") {
         let loaded = load_scene_file(&file).unwrap();
         if loaded.scene.states.shade_mode != engine::ShadeMode::Gouraud {
+            continue;
+        }
+        if scene_tests::casts_shadows(&loaded.scene) {
+            println!(
+                "{:<24} not rastered (shadow maps: tests/tests/shadows.rs, the ray cast)",
+                file.display()
+            );
             continue;
         }
         if !scene_tests::raster_texture::raster_covers(&loaded.scene) {

@@ -205,3 +205,23 @@ fn random_pixel_shaders_stay_finite_in_range_and_within_their_bound() {
     assert!(stats.cases >= 20_000, "{} cases", stats.cases);
     stats.assert_clean("pixel shaders");
 }
+
+/// Random shadow-casting lights, degenerate casters and camera extremes here (a 48x48
+/// G-buffer with and without shadows per seed); the bench runs more.
+const SHADOW_SEEDS: u64 = 24;
+
+#[test]
+fn random_shadows_stay_finite_in_range_and_only_take_light_away() {
+    let Some(mut r) = renderer() else { return };
+    let mut stats = Stats::default();
+    let mut darkened = 0;
+    for seed in 0..SHADOW_SEEDS {
+        darkened += scene_tests::stress::shadows::run(&mut r, seed, &mut stats);
+    }
+    println!("{}", Stats::header());
+    println!("{}", stats.row("shadows"));
+    println!("pixels a shadow darkened: {darkened}");
+    assert!(darkened > 500, "{darkened}");
+    assert!(stats.cases >= 10_000, "{} cases", stats.cases);
+    stats.assert_clean("shadows");
+}

@@ -142,6 +142,13 @@ fn eight_bit_images_match_the_cpu_raster_of_the_reference() {
             );
             continue;
         }
+        if scene_tests::casts_shadows(&loaded.scene) {
+            println!(
+                "{:<24} not rastered (shadow maps: tests/tests/shadows.rs, the ray cast)",
+                file.display()
+            );
+            continue;
+        }
         let (w, h) = loaded.size.unwrap_or((320, 240));
         let img = r.render(&loaded.scene, w, h).unwrap();
         let d = scene_tests::raster::compare_with_reference(&loaded.scene, &img);

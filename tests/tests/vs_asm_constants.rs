@@ -130,7 +130,7 @@ fn a_changed_constant_is_drawn_next_frame_and_defs_and_bindings_win() {
     let asm = s.programs.get(p.0).unwrap().vertex_asm.clone().unwrap();
     let c = asm.constant_file(
         s.world
-            .get::<&ShaderConstants>(entities_of(&s)[0])
+            .get::<&ShaderConstants>(scene_tests::drawn_entities(&s)[0])
             .ok()
             .as_deref(),
         &engine::vs_asm::bindings::BoundValues {
@@ -139,18 +139,6 @@ fn a_changed_constant_is_drawn_next_frame_and_defs_and_bindings_win() {
         },
     );
     assert_eq!((c[9], c[0]), ([0.0, 1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0]));
-}
-
-/// The drawn entities of `s` in entity order.
-fn entities_of(s: &Scene) -> Vec<engine::hecs::Entity> {
-    let mut out: Vec<_> = s
-        .world
-        .query::<(engine::hecs::Entity, &Mesh)>()
-        .iter()
-        .map(|(e, _)| e)
-        .collect();
-    out.sort_by_key(|e| e.id());
-    out
 }
 
 #[test]

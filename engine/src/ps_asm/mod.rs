@@ -35,14 +35,34 @@ pub struct PsAsm {
 }
 
 impl PsAsm {
-    /// The constant file a draw sees: the host's values, the `def`s over them, each
-    /// clamped to [-1, 1] (as the WGSL's constants are).
-    pub fn constant_file(&self) -> [[f64; 4]; isa::CONSTANTS as usize] {
+    /// The constant file a draw sees: the host's values, the entity's pixel registers
+    /// (`ShaderConstants::set_pixel`) over them, the `def`s over those, each clamped to
+    /// [-1, 1] (as the WGSL reads them).
+    pub fn constant_file(
+        &self,
+        entity: Option<&crate::ShaderConstants>,
+    ) -> [[f64; 4]; isa::CONSTANTS as usize] {
         let mut c = self.constants;
+        for (r, v) in entity.into_iter().flat_map(|e| e.iter_pixel()) {
+            c[r as usize] = v;
+        }
         for (r, v) in &self.program.defs {
             c[*r as usize] = *v;
         }
         c.map(|v| v.map(|x| f64::from(x).clamp(-1.0, 1.0)))
+    }
+
+    /// The pixel part of `entity`'s constant block as the GPU reads it (after the vertex
+    /// part in `vs_constants`): c0..c7, the entity's value or the host's, unclamped (the
+    /// shader clamps; registers the program `def`s are not read).
+    pub fn entity_block(&self, entity: &crate::ShaderConstants) -> Vec<[f32; 4]> {
+        (0..isa::CONSTANTS)
+            .map(|r| {
+                entity
+                    .get_pixel(u16::from(r))
+                    .unwrap_or(self.constants[r as usize])
+            })
+            .collect()
     }
 }
 

@@ -36,7 +36,7 @@ fn run(text: &str, constants: [[f32; 4]; 8], inputs: PsInputs) -> ps_interp::PsO
         program: asm(text),
         constants,
     };
-    ps_interp::run(&a.program, &a.constant_file(), &inputs, &mut Coords)
+    ps_interp::run(&a.program, &a.constant_file(None), &inputs, &mut Coords)
 }
 
 fn inputs(u: f64, v: f64) -> PsInputs {
@@ -263,12 +263,13 @@ fn the_translation_validates_in_every_form() {
                 .unwrap_or_else(|e| panic!("{text}: {e}"));
             let source = lib.get(id.0).unwrap();
             for mut variant in Variant::all() {
-                for bound in [0u8, 0x3f] {
+                for (bound, entity_constants) in [(0u8, false), (0x3f, false), (0x3f, true)] {
                     variant.texturing = Texturing {
                         stages: 6,
                         bound,
                         ..Texturing::default()
                     };
+                    variant.entity_constants = entity_constants;
                     validate_variant(source, variant).unwrap_or_else(|e| panic!("{text}: {e}"));
                 }
             }

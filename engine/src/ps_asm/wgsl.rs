@@ -2,7 +2,9 @@
 //! called where the fixed-function texture stages would be (`render::shaders::compose`),
 //! so the fog, alpha test, blending and output stages follow it as in D3D9. Straight-line
 //! code, one statement per instruction, mirroring `reference::ps_interp` operation for
-//! operation: the constants are compiled in (clamped to [-1, 1]); a stage is sampled with
+//! operation. The constants are compiled in (clamped to [-1, 1]), or, for a draw with
+//! `ShaderConstants` (`ENTITY_CONSTANTS`), read from the instance's block and clamped
+//! there (a `def`'d register stays a literal); a stage is sampled with
 //! its `sample_stage{s}_at` (its sampler states and PROJECTED; 1_4 coordinates come with
 //! w = 1), a stage without a texture reads (0, 0, 0, 1). `texkill` sets `d3d9_killed` and
 //! the depth instructions `d3d9_shader_depth`; `d3d9_output_ps` (here) discards and writes
@@ -260,8 +262,10 @@ fn texture(out: &mut String, i: &PsInstr, version: PsVersion, rows: &mut u8) {
 
 /// `pixel_shader` and its helpers for `asm`, in a layout of `stages` stages whose bit `s`
 /// of `bound` has a texture. Stages the program reads must be in the layout (`stages` is at
-/// least [`PixelProgram::stage_count`]).
-pub fn translate(asm: &PsAsm, stages: u8, bound: u8) -> String {
+/// least [`PixelProgram::stage_count`]). `entity`: the constants are read from
+/// `vs_constants[constant_offset + entity ..]` (the pixel part of the instance's block,
+/// after `entity` vertex registers) instead of compiled in.
+pub fn translate(asm: &PsAsm, stages: u8, bound: u8, entity: Option<u32>) -> String {
     let p = &asm.program;
     let v = p.version;
     let mut out = String::new();
@@ -289,9 +293,7 @@ pub fn translate(asm: &PsAsm, stages: u8, bound: u8) -> String {
         "fn pixel_shader(v0_in: vec4<f32>, v1_in: vec4<f32>, instance: u32{params}) -> vec4<f32> {{"
     );
     out.push_str("    let v0 = saturate(v0_in);\n    let v1 = saturate(v1_in);\n");
-    for (k, c) in asm.constant_file().iter().enumerate() {
-        let _ = writeln!(out, "    let c{k} = {};", vec4(*c));
-    }
+    constant_lets(&mut out, asm, entity);
     for k in 0..v.temps() {
         let _ = writeln!(out, "    var r{k} = vec4<f32>(0.0);");
     }
@@ -310,6 +312,29 @@ pub fn translate(asm: &PsAsm, stages: u8, bound: u8) -> String {
     );
     out.push_str(&output_function(p));
     out
+}
+
+/// The `let c{k}` of c0..c7: literals, or the instance's block clamped to [-1, 1] with
+/// `entity` for the registers the program does not `def`.
+fn constant_lets(out: &mut String, asm: &PsAsm, entity: Option<u32>) {
+    let defined = |k: usize| asm.program.defs.iter().any(|(r, _)| *r as usize == k);
+    if entity.is_some() {
+        out.push_str("    let ps_block = instances[instance].constant_offset;\n");
+    }
+    for (k, c) in asm.constant_file(None).iter().enumerate() {
+        match entity {
+            Some(base) if !defined(k) => {
+                let _ = writeln!(
+                    out,
+                    "    let c{k} = clamp(vs_constants[ps_block + {}u], vec4<f32>(-1.0), vec4<f32>(1.0));",
+                    base + k as u32
+                );
+            }
+            _ => {
+                let _ = writeln!(out, "    let c{k} = {};", vec4(*c));
+            }
+        }
+    }
 }
 
 /// `d3d9_output_ps`, which the fragment entry point calls instead of `d3d9_output`

@@ -9,6 +9,7 @@ pub mod interval;
 pub mod lighting;
 pub mod ps_interp;
 pub mod sampler;
+pub mod shadow;
 pub mod sincos;
 pub mod texcoord;
 pub mod vs_interp;

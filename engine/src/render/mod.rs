@@ -1,7 +1,8 @@
 //! The render side, in the order a frame runs: `frame` (extract -> batch -> prepare),
 //! [`graph`] (passes ordered by the resources they read and write), `passes` (probe,
-//! G-buffer, present, readback), with `shaders` (WGSL, variants, naga validation, pipeline
-//! cache) and `resources` (device, mesh buffers, target pools) beside them. Nothing here
+//! G-buffer, present, readback) and [`shadow`] (the shadow maps' planning and passes), with
+//! `shaders` (WGSL, variants, naga validation, pipeline cache) and `resources` (device,
+//! mesh buffers, target pools) beside them. Nothing here
 //! is needed to describe a scene; game code uses the components and [`Renderer`].
 //!
 //! The public surface is [`Renderer`] and what it returns, the [`graph`] API, and the
@@ -14,6 +15,7 @@ pub(crate) mod passes;
 pub mod renderer;
 pub(crate) mod resources;
 pub mod shaders;
+pub mod shadow;
 
 pub use frame::batch::RenderOptions;
 pub use frame::prepared::PreparedFrame;

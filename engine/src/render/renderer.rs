@@ -30,6 +30,8 @@ pub struct FrameStats {
     pub draws: usize,
     /// Render-target views drawn before the main view (targets something sampled).
     pub target_views: usize,
+    /// Shadow maps drawn (lights whose map was kept: not culled).
+    pub shadow_maps: usize,
     /// Lights uploaded.
     pub lights: usize,
     /// Instances (entities drawn, after frustum culling).
@@ -64,7 +66,13 @@ pub struct Renderer {
     pub(crate) bindings: FrameBindings,
     pub(crate) staging: FrameStaging,
     /// The group-0 bind group and the mesh cache's relocation count it was built at.
-    pub(crate) bind_group: Option<(wgpu::BindGroup, usize)>,
+    pub(crate) bind_group: Option<(wgpu::BindGroup, (usize, u64))>,
+    /// The shadow maps (dummy, array, sampler).
+    pub(crate) shadow_maps: crate::render::shadow::ShadowMaps,
+    /// The shadow views' slots (one per kept map of a frame).
+    pub(crate) shadow_views: Vec<ViewSlot>,
+    /// The view being prepared binds the shadow array (the main view), else the dummy.
+    pub(crate) bind_shadow_maps: bool,
     pub(crate) stats: FrameStats,
     pub(crate) batcher: Batcher,
     frame_scratch: ExtractedFrame,
@@ -90,6 +98,7 @@ impl Renderer {
         let meshes = MeshCache::new(device, rotate_for_flat);
         let mut batcher = Batcher::default();
         batcher.border_native = textures.caps().border;
+        let shadow_maps = crate::render::shadow::ShadowMaps::new(device);
         Self {
             gpu,
             options: RenderOptions::default(),
@@ -101,6 +110,9 @@ impl Renderer {
             bindings,
             staging: FrameStaging::default(),
             bind_group: None,
+            shadow_maps,
+            shadow_views: Vec::new(),
+            bind_shadow_maps: false,
             stats: FrameStats::default(),
             batcher,
             frame_scratch: ExtractedFrame::default(),
@@ -276,12 +288,12 @@ impl Renderer {
         self.stats.extract_seconds = t0.elapsed().as_secs_f64();
         self.stats.target_views = 0;
         // render targets the main view samples first (own bindings, batcher), then the main
-        let views = self.prepare_views(scene, &frame);
+        let views = self.prepare_views(scene, &mut frame);
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
         let (clear_stencil, clear_depth) = (frame.clear_stencil, frame.clear_depth);
         let light_count = frame.lights.len();
         self.frame_scratch = frame;
-        let (targets, prepared) = views?;
+        let (shadows, targets, prepared) = views?;
         let device = self.gpu.device.clone();
         self.targets.begin_frame();
         self.readbacks.begin_frame();
@@ -292,7 +304,12 @@ impl Renderer {
         let mut present_error = None;
         let mut graph = RenderGraph::new();
         let depth = crate::render::shaders::pipelines::depth_format(&self.gpu.device);
-        let sampled_targets = target_passes(&mut graph, &self.textures, &targets, depth);
+        let mut sampled_targets = target_passes(&mut graph, &self.textures, &targets, depth);
+        sampled_targets.extend(crate::render::shadow::views::shadow_passes(
+            &mut graph,
+            &self.shadow_maps,
+            &shadows,
+        ));
         let outputs = main_graph(
             &mut graph,
             MainFrame {

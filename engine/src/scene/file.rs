@@ -387,4 +387,12 @@ pub struct ObjectFile {
     /// (`engine::ShaderConstants`, as SetVertexShaderConstantF before its draw).
     #[serde(default)]
     pub shader_constants: Vec<(u16, [f32; 4])>,
+    /// Its pixel-shader constants `(register 0..=7, (x, y, z, w))` over its `Asm` program's
+    /// `ps_constants` (`engine::ShaderConstants::set_pixel`, as SetPixelShaderConstantF
+    /// before its draw; the shader clamps them to [-1, 1]).
+    #[serde(default)]
+    pub pixel_constants: Vec<(u16, [f32; 4])>,
+    /// Whether it casts and receives shadows (`engine::ShadowFlags`; absent: both).
+    #[serde(default)]
+    pub shadows: Option<crate::ShadowFlags>,
 }

@@ -116,6 +116,14 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         let path = [Step::Field("states"), Step::Field("points")];
         ctx.error_at(&path, "states.points".into(), e)
     })?;
+    scene.states.shadows.check().map_err(|e| {
+        let path = [
+            Step::Field("states"),
+            Step::Field("shadows"),
+            Step::Field(e.field),
+        ];
+        ctx.error_at(&path, format!("states.shadows.{}", e.field), e.message)
+    })?;
     scene.clear_color = file.clear_color;
     scene.clear_stencil = file.clear_stencil;
     if let Some(z) = file.clear_depth {
@@ -202,6 +210,12 @@ fn check_light(
             "a spot or directional light needs a non-zero direction".into(),
         ));
     }
+    if light.kind == LightKind::Point && light.casts_shadows {
+        warnings.push(SceneWarning {
+            field: format!("lights[{i}].casts_shadows"),
+            message: "point lights cast no shadows yet (cube shadow maps): ignored".into(),
+        });
+    }
     if light.kind != LightKind::Directional && light.range == 0.0 {
         warnings.push(SceneWarning {
             field: format!("lights[{i}].range"),
@@ -242,18 +256,11 @@ fn spawn_object(
             .map_err(|e| ctx.object_error(i, "draw", e.to_string()))?;
         let _ = scene.world.insert_one(entity, draw);
     }
-    if !o.shader_constants.is_empty() {
-        let constants = crate::ShaderConstants::from_values(&o.shader_constants)
-            .map_err(|e| ctx.object_error(i, "shader_constants", e.to_string()))?;
-        if !matches!(o.program, ProgramFile::Asm { .. }) {
-            warnings.push(SceneWarning {
-                field: format!("objects[{i}].shader_constants"),
-                message: "only vertex-shader (Asm) programs read constants: this object's \
-                          program ignores them"
-                    .into(),
-            });
-        }
+    if let Some(constants) = object_constants(o, i, ctx, warnings)? {
         let _ = scene.world.insert_one(entity, constants);
+    }
+    if let Some(flags) = o.shadows {
+        let _ = scene.world.insert_one(entity, flags);
     }
     if !o.waves.is_empty() {
         let mut waves = WaterWaves::default();
@@ -263,6 +270,54 @@ fn spawn_object(
         let _ = scene.world.insert_one(entity, waves);
     }
     Ok(entity)
+}
+
+/// An object's `shader_constants` and `pixel_constants` (`None`: neither is set); a
+/// warning for each set for a half its program does not have.
+fn object_constants(
+    o: &ObjectFile,
+    i: usize,
+    ctx: &Ctx,
+    warnings: &mut Vec<SceneWarning>,
+) -> Result<Option<crate::ShaderConstants>, SceneError> {
+    if o.shader_constants.is_empty() && o.pixel_constants.is_empty() {
+        return Ok(None);
+    }
+    let mut constants = crate::ShaderConstants::from_values(&o.shader_constants)
+        .map_err(|e| ctx.object_error(i, "shader_constants", e.to_string()))?;
+    for &(r, v) in &o.pixel_constants {
+        constants
+            .set_pixel(r, v)
+            .map_err(|e| ctx.object_error(i, "pixel_constants", e.to_string()))?;
+    }
+    let (vs, ps) = match &o.program {
+        ProgramFile::Asm { vs, ps, .. } => (vs.is_some(), ps.is_some()),
+        _ => (false, false),
+    };
+    for (field, set, has, half) in [
+        (
+            "shader_constants",
+            &o.shader_constants,
+            vs,
+            "a vertex shader (Asm vs)",
+        ),
+        (
+            "pixel_constants",
+            &o.pixel_constants,
+            ps,
+            "a pixel shader (Asm ps)",
+        ),
+    ] {
+        if !set.is_empty() && !has {
+            warnings.push(SceneWarning {
+                field: format!("objects[{i}].{field}"),
+                message: format!(
+                    "only {half} reads these constants: this object's program ignores them"
+                ),
+            });
+        }
+    }
+    Ok(Some(constants))
 }
 
 fn build_program(

@@ -50,13 +50,15 @@ fn full_light() -> Light {
         attenuation2: 0.01,
         theta: 0.5,
         phi: 1.1,
+        casts_shadows: true,
     }
 }
 
 const FULL_LIGHT: &str = "(kind: Spot, diffuse: (0.5, 0.25, 0.125, 0.75),
     specular: (1.0, 0.5, 0.0, 1.0), ambient: (0.1, 0.2, 0.3, 0.4),
     position: (1.0, -2.0, 3.5), direction: (0.0, -1.0, 0.25), range: 20.0, falloff: 1.5,
-    attenuation0: 0.5, attenuation1: 0.1, attenuation2: 0.01, theta: 0.5, phi: 1.1)";
+    attenuation0: 0.5, attenuation1: 0.1, attenuation2: 0.01, theta: 0.5, phi: 1.1,
+    casts_shadows: true)";
 
 /// Render states with every field away from its default.
 fn full_states() -> RenderStates {
@@ -97,6 +99,12 @@ fn full_states() -> RenderStates {
             scale_b: 0.25,
             scale_c: 0.125,
         },
+        shadows: crate::shadow::ShadowSettings {
+            map_size: 2048,
+            depth_bias: 0.001,
+            normal_offset: 2.0,
+            filter: crate::shadow::ShadowFilter::Pcf { size: 5 },
+        },
     }
 }
 
@@ -108,7 +116,8 @@ const FULL_STATES: &str = "(lighting: false, ambient: (0.05, 0.1, 0.15, 1.0),
     fog_enable: true, fog_color: (0.1, 0.2, 0.3, 1.0), fog_vertex_mode: Exp, fog_table_mode: Linear,
     fog_start: 2.0, fog_end: 40.0, fog_density: 0.05, range_fog_enable: true,
     sort_blended: true, points: (size: 8.0, size_min: 2.0, size_max: 32.0, sprite_enable: true,
-    scale_enable: true, scale_a: 0.5, scale_b: 0.25, scale_c: 0.125))";
+    scale_enable: true, scale_a: 0.5, scale_b: 0.25, scale_c: 0.125),
+    shadows: (map_size: 2048, depth_bias: 0.001, normal_offset: 2.0, filter: Pcf(size: 5)))";
 
 #[test]
 fn every_field_given_equals_the_component_built_in_rust() {

@@ -37,6 +37,7 @@ fn light(l: &peer_scene::PeerLight) -> Light {
         theta: l.theta,
         phi: l.phi,
         falloff: l.falloff,
+        casts_shadows: false,
     }
 }
 

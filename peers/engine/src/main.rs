@@ -76,6 +76,7 @@ fn played_level_one(assets: &Path, steps: u64) -> Result<game::lighthouse::Light
     level.play_unattended(0..steps, &mut engine::audio::Audio::silent());
     level.strip_textures();
     level.strip_fog();
+    level.strip_shadows();
     Ok(level)
 }
 

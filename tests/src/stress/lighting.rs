@@ -70,6 +70,7 @@ fn light(d: &mut Draw) -> Light {
         },
         theta,
         phi,
+        casts_shadows: false,
     }
 }
 

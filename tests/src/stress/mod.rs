@@ -15,6 +15,7 @@ pub mod fog;
 pub mod lighting;
 pub mod pixel_shader;
 pub mod sampling;
+pub mod shadows;
 pub mod texcoords;
 pub mod water;
 

@@ -260,5 +260,5 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats) {
 }
 
 fn eval(asm: &PsAsm, inputs: &PsInputs) -> [f64; 4] {
-    ps_interp::run(&asm.program, &asm.constant_file(), inputs, &mut None_).color
+    ps_interp::run(&asm.program, &asm.constant_file(None), inputs, &mut None_).color
 }

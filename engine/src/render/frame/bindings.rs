@@ -4,7 +4,7 @@
 //! array is one line there (plus its `var<storage>` in `interface.wgsl`, which a test checks).
 
 use crate::render::frame::raw::{
-    FrameRaw, InstanceRaw, LightRaw, MaterialRaw, StageParamsRaw, WaveRaw,
+    FrameRaw, InstanceRaw, LightRaw, MaterialRaw, ShadowRaw, StageParamsRaw, WaveRaw,
 };
 use crate::render::frame::storage_array::{StorageArray, Upload};
 
@@ -91,11 +91,20 @@ frame_arrays! {
     stage_params: StageParamsRaw = binding 6, initial 8;
     /// The per-entity vertex-shader constants (`ShaderConstants`), one block per entity.
     vs_constants: [f32; 4] = binding 8, initial 16;
+    /// The shadow maps' blocks (`shadow.wgsl`, `SHADOWS` only).
+    shadows: ShadowRaw = binding 9, initial 1;
 }
 
 /// Binding of the meshes' extra texture-coordinate sets (1..=7): the mesh cache's storage
 /// buffer of `vec4<f32>`, uploaded once per mesh like the vertices (not a frame array).
 pub const MESH_TEXCOORDS_BINDING: u32 = 7;
+
+/// Binding of the shadow maps (`texture_depth_2d_array`, `shadow.wgsl`; a 1 x 1 dummy in
+/// views without shadows and in the shadow passes themselves).
+pub const SHADOW_MAPS_BINDING: u32 = 10;
+
+/// Binding of the shadow maps' comparison sampler (LESS_EQUAL, linear, clamped).
+pub const SHADOW_SAMPLER_BINDING: u32 = 11;
 
 /// The bind group layout of group 0 and the pipeline layouts: untextured (group 0 only)
 /// and one per texture stage count (group 1 from the texture cache).
@@ -201,19 +210,37 @@ impl FrameBindings {
                 wgpu::BufferBindingType::Storage { read_only: true },
             )
         }));
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: SHADOW_MAPS_BINDING,
+            visibility: vf,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Depth,
+                view_dimension: wgpu::TextureViewDimension::D2Array,
+                multisampled: false,
+            },
+            count: None,
+        });
+        entries.push(wgpu::BindGroupLayoutEntry {
+            binding: SHADOW_SAMPLER_BINDING,
+            visibility: vf,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+            count: None,
+        });
         device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("frame"),
             entries: &entries,
         })
     }
 
-    /// The bind group of the current buffers and the mesh cache's texture-coordinate
-    /// buffer (rebuild after any array grew or the mesh buffers were replaced).
+    /// The bind group of the current buffers, the mesh cache's texture-coordinate buffer
+    /// and the shadow maps' view and sampler (rebuild after any array grew, the mesh
+    /// buffers were replaced or the shadow maps changed).
     pub fn bind_group(
         &self,
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         mesh_texcoords: &wgpu::Buffer,
+        (shadow_maps, shadow_sampler): (&wgpu::TextureView, &wgpu::Sampler),
     ) -> wgpu::BindGroup {
         let mut entries = vec![
             wgpu::BindGroupEntry {
@@ -226,6 +253,14 @@ impl FrameBindings {
             },
         ];
         entries.extend(self.arrays.entries());
+        entries.push(wgpu::BindGroupEntry {
+            binding: SHADOW_MAPS_BINDING,
+            resource: wgpu::BindingResource::TextureView(shadow_maps),
+        });
+        entries.push(wgpu::BindGroupEntry {
+            binding: SHADOW_SAMPLER_BINDING,
+            resource: wgpu::BindingResource::Sampler(shadow_sampler),
+        });
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
             layout,
@@ -246,7 +281,18 @@ mod tests {
     fn table_matches_interface_wgsl() {
         let library = crate::ProgramLibrary::new();
         let source = library.get(crate::ShaderProgram::FIXED_FUNCTION.0).unwrap();
-        let module = validate_variant(source, Variant::default()).unwrap();
+        for shadows in [false, true] {
+            let variant = Variant {
+                shadows,
+                ..Variant::default()
+            };
+            check_bindings(&validate_variant(source, variant).unwrap(), shadows);
+        }
+    }
+
+    /// [`table_matches_interface_wgsl`] for one module (`shadows`: the `SHADOWS` variant,
+    /// which alone declares the shadow array, maps and sampler).
+    fn check_bindings(module: &naga::Module, shadows: bool) {
         let mut layouter = naga::proc::Layouter::default();
         layouter.update(module.to_ctx()).unwrap();
         let mut bound = 0;
@@ -275,6 +321,10 @@ mod tests {
                 assert_eq!(name, "texcoords");
                 continue;
             }
+            if binding.binding == SHADOW_MAPS_BINDING || binding.binding == SHADOW_SAMPLER_BINDING {
+                assert!(shadows, "{name} outside SHADOWS");
+                continue;
+            }
             let &(_, label, size) = FrameArrays::TABLE
                 .iter()
                 .find(|(b, _, _)| *b == binding.binding)
@@ -294,6 +344,12 @@ mod tests {
             };
             assert_eq!(stride as usize, size, "{name}: WGSL stride vs Rust size");
         }
-        assert_eq!(bound, 2 + FrameArrays::TABLE.len());
+        // without SHADOWS: no shadow array, maps or sampler
+        let expected = if shadows {
+            2 + FrameArrays::TABLE.len() + 2
+        } else {
+            2 + FrameArrays::TABLE.len() - 1
+        };
+        assert_eq!(bound, expected);
     }
 }

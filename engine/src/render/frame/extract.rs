@@ -48,6 +48,8 @@ pub struct ExtractedLight {
     pub cos_half_theta: f32,
     /// cos(phi / 2): the outer cone.
     pub cos_half_phi: f32,
+    /// 0: no shadow map this frame; else 1 + its index in [`ExtractedFrame::shadows`].
+    pub shadow: u32,
 }
 
 /// One wave source of a water entity, in its object space, evaluated at the frame's time.
@@ -91,9 +93,12 @@ pub struct ExtractedObject {
     pub bounds_growth: f32,
     /// Index of its draw states in [`ExtractedFrame::draws`] (0: D3D9's defaults).
     pub draw: u32,
-    /// First of its constant block in [`ExtractedFrame::vs_constants`]: a vertex shader
-    /// drawn with a `ShaderConstants` component (else `None`: the compiled-in constants).
+    /// First of its constant block in [`ExtractedFrame::vs_constants`]: an assembly
+    /// program (vertex registers, then pixel c0..c7) drawn with a `ShaderConstants`
+    /// component (else `None`: the compiled-in constants).
     pub constant_offset: Option<u32>,
+    /// Its `ShadowFlags` (both on without the component).
+    pub shadow_flags: crate::shadow::ShadowFlags,
 }
 
 pub use super::extracted_draw::ExtractedDraw;
@@ -115,8 +120,11 @@ pub struct ExtractedFrame {
     pub objects: Vec<ExtractedObject>,
     /// Wave sources of the water entities, in object space.
     pub waves: Vec<ExtractedWave>,
-    /// The vertex-shader constant blocks of the entities with `ShaderConstants`.
+    /// The shader constant blocks of the entities with `ShaderConstants` (each: the vertex
+    /// registers, then the pixel registers).
     pub vs_constants: Vec<[f32; 4]>,
+    /// The shadow maps the main view's lights read (`render::shadow`; empty elsewhere).
+    pub shadows: Vec<crate::render::frame::raw::ShadowRaw>,
     /// World from the instances' space (the inverse view in camera-space mode, the render
     /// origin's translation otherwise).
     pub world_from_instance: Mat4,
@@ -234,6 +242,7 @@ pub fn extract_light(
         attenuation: [light.attenuation0, light.attenuation1, light.attenuation2],
         cos_half_theta: (light.theta * 0.5).cos(),
         cos_half_phi: (light.phi * 0.5).cos(),
+        shadow: 0,
     }
 }
 
@@ -416,6 +425,7 @@ fn extract_objects(
     out.objects.clear();
     out.waves.clear();
     out.vs_constants.clear();
+    out.shadows.clear();
     let mut meshes = MeshInterner::new(&mut out.meshes, &mut out.mesh_index);
     let mut materials = MaterialInterner::new(&mut out.materials, &mut out.material_index);
     let mut texture_sets =
@@ -432,9 +442,21 @@ fn extract_objects(
         Option<&Textures>,
         Option<&crate::DrawStates>,
         Option<&crate::ShaderConstants>,
+        Option<&crate::ShadowFlags>,
     )>();
-    for (entity, mesh, transform, material, program, water, sincos, textures, draw, constants) in
-        query.iter()
+    for (
+        entity,
+        mesh,
+        transform,
+        material,
+        program,
+        water,
+        sincos,
+        textures,
+        draw,
+        constants,
+        shadow_flags,
+    ) in query.iter()
     {
         let draw = match draw {
             Some(d) => draws
@@ -447,21 +469,9 @@ fn extract_objects(
             world = (DMat4::from_translation(-origin) * world.as_dmat4()).as_mat4();
         }
         let program = program.copied().unwrap_or_default();
-        let (wave_offset, wave_count, mut bounds_growth) = match water {
-            Some(w) => super::extract_program_data::extract_waves(w, time, &mut out.waves),
-            None => (0, 0, 0.0),
-        };
-        if program == ShaderProgram::RIPPLE {
-            bounds_growth = bounds_growth.max(0.05); // Ripple.vsh's height scale c7.w
-        }
-        let source = scene.programs.get(program.0);
-        let min_stages = source
-            .and_then(|p| p.pixel_asm.as_ref())
-            .map_or(0, |ps| u32::from(ps.program.stage_count()));
-        if source.map(|p| p.kind) == Some(crate::ProgramKind::VertexShader) {
-            // a vertex shader's oPos is its own: no bounds (never culled, every light kept)
-            bounds_growth = f32::INFINITY;
-        }
+        let reach =
+            super::extract_program_data::program_reach(scene, program, water, time, &mut out.waves);
+        let (wave_offset, wave_count, bounds_growth, min_stages) = reach;
         out.objects.push(ExtractedObject {
             entity,
             mesh: meshes.index_of(mesh),
@@ -484,6 +494,7 @@ fn extract_objects(
                     &mut out.vs_constants,
                 )
             }),
+            shadow_flags: shadow_flags.copied().unwrap_or_default(),
         });
     }
     if out.materials.is_empty() {
@@ -498,21 +509,5 @@ fn extract_objects(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn far_lights_stay_finite_and_tiny_directions_normalise() {
-        let mut light = Light::directional(Vec3::new(0.0, 1e-30, 0.0), Vec4::ONE);
-        light.position = Vec3::new(3e38, 0.0, 0.0);
-        // The eye at -3e38: the light is 6e38 away, beyond f32.
-        let view = DMat4::from_translation(DVec3::new(3e38, 0.0, 0.0));
-        let e = extract_light(hecs::Entity::DANGLING, &light, &view);
-        assert!(e.position.is_finite(), "{}", e.position);
-        assert_eq!(e.position.x, f32::MAX);
-        assert_eq!(e.direction, Vec3::Y);
-        light.direction = Vec3::new(0.0, 3e38, 3e38);
-        let e = extract_light(hecs::Entity::DANGLING, &light, &DMat4::IDENTITY);
-        assert!((e.direction - Vec3::new(0.0, 1.0, 1.0).normalize()).length() < 1e-7);
-    }
-}
+#[path = "extract_tests.rs"]
+mod tests;

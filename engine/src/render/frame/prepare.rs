@@ -120,15 +120,19 @@ impl Renderer {
         // a group built before the shared mesh buffers were re-packed (by this view or
         // another: render targets' views share them) binds stale buffers
         let relocations = self.meshes.relocations();
+        let (shadow_view, shadow_sampler, shadow_key) =
+            self.shadow_maps.binding(self.bind_shadow_maps);
+        let built_for = (relocations, shadow_key);
         let bind_group = match &self.bind_group {
-            Some((group, built)) if !rebind && *built == relocations => group.clone(),
+            Some((group, built)) if !rebind && *built == built_for => group.clone(),
             _ => {
                 let group = self.bindings.bind_group(
                     &self.gpu.device,
                     &self.layouts.frame,
                     &self.meshes.texcoords.buffer,
+                    (shadow_view, shadow_sampler),
                 );
-                self.bind_group = Some((group.clone(), relocations));
+                self.bind_group = Some((group.clone(), built_for));
                 group
             }
         };

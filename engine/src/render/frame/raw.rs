@@ -153,7 +153,7 @@ pub struct MaterialRaw {
     pub _pad: [u32; 3],
 }
 
-/// Twin of WGSL `Light` (storage, 112 bytes).
+/// Twin of WGSL `Light` (storage, 128 bytes).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 #[repr(C)]
 pub struct LightRaw {
@@ -183,6 +183,37 @@ pub struct LightRaw {
     pub cos_half_phi: f32,
     /// 1 point, 2 spot, 3 directional (D3DLIGHTTYPE values).
     pub kind: u32,
+    /// 0: no shadow map; else 1 + its index in the frame's shadows ([`ShadowRaw`]).
+    pub shadow: u32,
+    /// Padding to 16 bytes.
+    pub _pad: [u32; 3],
+}
+
+/// GPU twin of `shadow.wgsl`'s `Shadow`: one light's shadow map (112 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct ShadowRaw {
+    /// The light's clip space from the main camera space (glam column form).
+    pub clip_from_view: [[f32; 4]; 4],
+    /// Layer of the map in the shadow array.
+    pub layer: u32,
+    /// The filter kernel: `ShadowFilter::code`.
+    pub kernel: u32,
+    /// 1: a perspective (spot) map, whose texel grows with the distance to the light.
+    pub perspective: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// 1 / map size (texture coordinates per texel).
+    pub texel: f32,
+    /// Normal offset in camera-space units: per unit distance from the light (perspective)
+    /// or absolute (orthographic).
+    pub normal_offset: f32,
+    /// Constant depth bias in map depth units.
+    pub depth_bias: f32,
+    /// Padding.
+    pub _pad1: f32,
+    /// The light's camera-space position (perspective maps; w 1).
+    pub light_position: [f32; 4],
 }
 
 /// GPU twin of [`crate::mesh::Vertex`] (64 bytes, locations 0..=4 in `interface.wgsl`).
@@ -220,13 +251,15 @@ mod tests {
     #[test]
     fn sizes_and_alignment_match_wgsl() {
         // WGSL sizes: Frame = 3*64 + 2*16 + 16 + 3*16 + 64 + 2*16; Instance = 2*64 + 64; Material = 4*16 + 16;
-        // Light = 5*16 + 8*4; StageParams = 2*16 + 4*4 + 64 + 4*16.
+        // Light = 5*16 + 8*4 + 4*4; StageParams = 2*16 + 4*4 + 64 + 4*16;
+        // Shadow = 64 + 4*4 + 4*4 + 16.
         assert_eq!(std::mem::size_of::<FrameRaw>(), 384);
         assert_eq!(std::mem::size_of::<InstanceRaw>(), 192);
         assert_eq!(std::mem::size_of::<StageParamsRaw>(), 176);
         assert_eq!(std::mem::size_of::<WaveRaw>(), 32);
         assert_eq!(std::mem::size_of::<MaterialRaw>(), 80);
-        assert_eq!(std::mem::size_of::<LightRaw>(), 112);
+        assert_eq!(std::mem::size_of::<LightRaw>(), 128);
+        assert_eq!(std::mem::size_of::<ShadowRaw>(), 112);
         assert_eq!(std::mem::size_of::<VertexRaw>(), 64);
         assert_eq!(std::mem::align_of::<FrameRaw>(), 4);
         assert_eq!(std::mem::size_of::<LightRaw>() % 16, 0);

@@ -29,6 +29,8 @@ pub struct FrameStaging {
     pub waves: Vec<WaveRaw>,
     /// The per-entity vertex-shader constant blocks.
     pub vs_constants: Vec<[f32; 4]>,
+    /// The shadow maps' blocks.
+    pub shadows: Vec<ShadowRaw>,
     /// The texture stages' blocks and where each draw's texturing data is.
     pub textures: TextureStaging,
 }
@@ -52,6 +54,8 @@ impl FrameStaging {
         self.waves.extend(frame.waves.iter().map(wave_raw));
         self.vs_constants.clear();
         self.vs_constants.extend_from_slice(&frame.vs_constants);
+        self.shadows.clear();
+        self.shadows.extend_from_slice(&frame.shadows);
         self.textures.build(frame, batch, &slot);
         let textures = &self.textures.draws;
         instance_raws(
@@ -71,6 +75,7 @@ impl FrameStaging {
             waves: &self.waves,
             stage_params: &self.textures.stage_params,
             vs_constants: &self.vs_constants,
+            shadows: &self.shadows,
         }
     }
 }
@@ -184,6 +189,8 @@ fn light_raw(light: &ExtractedLight) -> LightRaw {
             LightKind::Spot => 2,
             LightKind::Directional => 3,
         },
+        shadow: light.shadow,
+        _pad: [0; 3],
     }
 }
 
@@ -340,6 +347,7 @@ mod tests {
                 attenuation: [1.0, 0.5, 0.25],
                 cos_half_theta: 0.9,
                 cos_half_phi: 0.8,
+                shadow: 0,
             };
             let raw = light_raw(&light);
             assert_eq!(raw.kind, code);

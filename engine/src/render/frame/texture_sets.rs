@@ -117,6 +117,9 @@ pub struct Texturing {
     /// The run-time combiner: the chain is read from the stage blocks and every stage of
     /// the layout is sampled (the unspecialised "uber" shader, `RenderOptions::NAIVE`).
     pub dynamic_ops: bool,
+    /// The pixel stage reads the instance for another reason: a pixel shader reading its
+    /// constants from the instance's block (set by `compose` under `ENTITY_CONSTANTS`).
+    pub pixel_instance: bool,
 }
 
 /// A stage's address codes (u | v << 4 | w << 8) and filter codes (mag | min << 4 |
@@ -136,10 +139,12 @@ impl Texturing {
     }
 
     /// Whether the pixel stage reads the stage blocks (textures, the run-time chain or a
-    /// CONSTANT / bump state): its vertex outputs then carry the instance.
+    /// CONSTANT / bump state, a pixel shader's constant block): its vertex outputs then
+    /// carry the instance.
     pub fn reads_blocks(&self) -> bool {
         self.stages > 0
             || self.dynamic_ops
+            || self.pixel_instance
             || self
                 .chain
                 .0

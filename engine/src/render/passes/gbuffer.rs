@@ -63,7 +63,7 @@ impl Renderer {
         // a frame like any other: pipelines unused for a while are evicted (bounded memory
         // however many probes run)
         self.pipelines.begin_frame();
-        let frame = extract(scene, width, height, true)?;
+        let mut frame = extract(scene, width, height, true)?;
         // the texture probes (passes 3, 4, drawn last) only when something is textured
         let textured = frame.texture_sets.len() > 1;
         let all = [
@@ -75,7 +75,19 @@ impl Renderer {
             PassKind::GBuffer(4),
         ];
         let kinds = &all[..if textured { 6 } else { 4 }];
-        let prepared = self.prepare(scene, &frame, kinds, pipelines::per_pixel, None)?;
+        // the shadow maps first (as a frame's): the lit colours read them
+        let (mut shadows, assignments) = self.prepare_shadows(scene, &frame)?;
+        crate::render::shadow::views::assign_shadows(&mut frame, &assignments);
+        let relocations = self.meshes.relocations();
+        self.bind_shadow_maps = true;
+        let prepared = self.prepare(scene, &frame, kinds, pipelines::per_pixel, None);
+        self.bind_shadow_maps = false;
+        let prepared = prepared?;
+        if !shadows.is_empty() && self.meshes.relocations() != relocations {
+            let stats = self.stats.clone();
+            shadows = self.prepare_shadows(scene, &frame)?.0;
+            self.stats = stats;
+        }
         // position.w = -1 marks the background
         let clear = wgpu::Color {
             r: 0.0,
@@ -98,7 +110,11 @@ impl Renderer {
             pass(4, "gbuffer3", ["gbuffer3.0", "gbuffer3.1"]),
             pass(5, "gbuffer4", ["gbuffer4.0", "gbuffer4.1"]),
         ];
-        let out = self.float_frame((width, height), &prepared, &passes[..kinds.len()]);
+        let out = self.float_frame(
+            (width, height),
+            (&prepared, &shadows),
+            &passes[..kinds.len()],
+        );
         scopes.pop()?;
         let out = out?;
         let n = (width * height) as usize;

@@ -50,7 +50,10 @@ impl Renderer {
     pub(crate) fn float_frame(
         &mut self,
         (width, height): (u32, u32),
-        prepared: &PreparedFrame,
+        (prepared, shadows): (
+            &PreparedFrame,
+            &[crate::render::shadow::views::PreparedShadow],
+        ),
         passes: &[FloatPass],
     ) -> Result<Vec<[Readback; 2]>, RenderError> {
         let device = self.gpu.device.clone();
@@ -65,6 +68,8 @@ impl Renderer {
             .collect();
         let target = |name, format| TargetDesc::new(name, width, height, format);
         let mut graph = RenderGraph::new();
+        let maps =
+            crate::render::shadow::views::shadow_passes(&mut graph, &self.shadow_maps, shadows);
         let mut depth = graph.create_texture(target("float_depth", depth_format(&device)));
         let mut outputs = Vec::new();
         for (pass, rbs) in passes.iter().zip(&readbacks) {
@@ -72,6 +77,9 @@ impl Renderer {
                 .targets
                 .map(|name| graph.create_texture(target(name, PROBE_FORMAT)));
             let mut p = graph.add_pass(pass.label);
+            for &m in &maps {
+                p.read(m);
+            }
             let colors = [p.write(a), p.write(b)];
             let depth_used = pass.triangles.then(|| p.write(depth));
             if let Some(d) = depth_used {
@@ -154,7 +162,7 @@ impl Renderer {
             triangles: false,
             clear: wgpu::Color::TRANSPARENT,
         };
-        let out = self.float_frame((width, height), &prepared, &[probe]);
+        let out = self.float_frame((width, height), (&prepared, &[]), &[probe]);
         scopes.pop()?;
         let [a, b] = out?
             .pop()

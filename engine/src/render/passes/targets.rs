@@ -22,6 +22,13 @@ use crate::render::shaders::pipelines::PassKind;
 use crate::render_target::RenderTarget;
 use crate::scene::Scene;
 
+/// A frame's prepared views: the kept shadow maps, the render targets, the main view.
+pub(crate) type PreparedViews = (
+    Vec<crate::render::shadow::views::PreparedShadow>,
+    Vec<PreparedTarget>,
+    PreparedFrame,
+);
+
 /// One target view, prepared.
 pub(crate) struct PreparedTarget {
     /// The target texture's id.
@@ -37,9 +44,27 @@ pub(crate) struct PreparedTarget {
 #[derive(Default)]
 pub(crate) struct ViewSlot {
     bindings: Option<FrameBindings>,
-    bind_group: Option<(wgpu::BindGroup, usize)>,
+    bind_group: Option<(wgpu::BindGroup, (usize, u64))>,
     batcher: Batcher,
     frame: ExtractedFrame,
+}
+
+impl ViewSlot {
+    /// The view's extracted frame, to fill.
+    pub(crate) fn frame_mut(&mut self) -> &mut ExtractedFrame {
+        &mut self.frame
+    }
+
+    /// The view's extracted frame.
+    pub(crate) fn frame_ref(&self) -> &ExtractedFrame {
+        &self.frame
+    }
+
+    /// Creates the view's frame bindings on first use.
+    pub(crate) fn ensure_bindings(&mut self, device: &wgpu::Device) {
+        self.bindings
+            .get_or_insert_with(|| FrameBindings::new(device));
+    }
 }
 
 impl Renderer {
@@ -50,15 +75,32 @@ impl Renderer {
     pub(crate) fn prepare_views(
         &mut self,
         scene: &Scene,
-        main: &ExtractedFrame,
-    ) -> Result<(Vec<PreparedTarget>, PreparedFrame), RenderError> {
-        let mut targets = self.prepare_targets(scene, main)?;
+        main: &mut ExtractedFrame,
+    ) -> Result<PreparedViews, RenderError> {
+        // the shadow views first: the main frame's lights learn their maps
         let relocations = self.meshes.relocations();
-        let prepared = self.prepare(scene, main, &[PassKind::Main], |k| k, None)?;
-        if !targets.is_empty() && self.meshes.relocations() != relocations {
-            targets = self.prepare_targets(scene, main)?;
+        self.bind_shadow_maps = false;
+        let (mut shadows, assignments) = self.prepare_shadows(scene, main)?;
+        crate::render::shadow::views::assign_shadows(main, &assignments);
+        let mut targets = self.prepare_targets(scene, main)?;
+        // only the main view binds the shadow array (the shadow passes write it)
+        self.bind_shadow_maps = true;
+        let prepared = self.prepare(scene, main, &[PassKind::Main], |k| k, None);
+        self.bind_shadow_maps = false;
+        let prepared = prepared?;
+        if self.meshes.relocations() != relocations {
+            // the views prepared before a re-pack draw stale slots: again (the main view's
+            // statistics kept)
+            let stats = self.stats.clone();
+            if !targets.is_empty() {
+                targets = self.prepare_targets(scene, main)?;
+            }
+            if !shadows.is_empty() {
+                shadows = self.prepare_shadows(scene, main)?.0;
+            }
+            self.stats = stats;
         }
-        Ok((targets, prepared))
+        Ok((shadows, targets, prepared))
     }
 
     /// Prepares the view of every target camera whose texture `main` samples (entity
@@ -152,7 +194,7 @@ impl Renderer {
 impl Renderer {
     /// Exchanges the renderer's frame bindings, group-0 bind group and batcher with
     /// `slot`'s (twice restores them).
-    fn swap_view_state(&mut self, slot: &mut ViewSlot) {
+    pub(crate) fn swap_view_state(&mut self, slot: &mut ViewSlot) {
         if let Some(bindings) = slot.bindings.as_mut() {
             std::mem::swap(&mut self.bindings, bindings);
         }

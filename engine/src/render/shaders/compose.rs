@@ -14,7 +14,7 @@ use super::variant::{feature_names, Variant};
 use super::{templates, PRELUDE};
 use crate::program_library::ProgramKind;
 use crate::render::frame::texture_sets::Texturing;
-use crate::render_states::{LightingMode, ShadeMode};
+use crate::render_states::ShadeMode;
 use crate::shader_program::ProgramSource;
 
 /// Lines of the prelude that [`compose`] puts before a program body.
@@ -94,6 +94,8 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         if ps.program.writes_depth() && variant.depth_bias.is_none() {
             variant.depth_bias = Some((0, 0));
         }
+        // its constant block is found through the instance
+        variant.texturing.pixel_instance = variant.entity_constants;
     }
     let variant = variant;
     let interp = match variant.shade {
@@ -143,12 +145,21 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
         out.push_str(&chain_function(t));
     }
     if let Some(ps) = ps {
-        out.push_str(&crate::ps_asm::wgsl::translate(ps, t.stages, t.bound));
+        // with ENTITY_CONSTANTS the pixel registers follow the vertex block
+        let entity = variant.entity_constants.then(|| {
+            source
+                .vertex_asm
+                .as_ref()
+                .map_or(0, |vs| vs.entity_registers.len() as u32)
+        });
+        out.push_str(&crate::ps_asm::wgsl::translate(
+            ps, t.stages, t.bound, entity,
+        ));
     }
     if lit {
         out.push_str(&texcoord_probes(t));
     }
-    if lit && variant.lighting == LightingMode::PerPixel {
+    if lit && variant.per_pixel() {
         out.push_str(&texture_probes(t));
     }
     // the prelude's lit vertex outputs (unused by a vertex shader, whose fog is oFog): the
@@ -192,6 +203,11 @@ pub fn compose(source: &ProgramSource, variant: Variant) -> Result<String, Prepr
             &fog_field(fog, 2 + t.stages as u32 + u32::from(t.reads_blocks())),
         )
         .replace("@FOG_FIELD_PIXEL", &fog_field(fog, 5 + t.stages as u32))
+        // VERTEX_SUMS' three fields after the fog's location (at most 7 stages: the batch
+        // lights receivers with 8 per pixel)
+        .replace("@SUMS_LOCATION_0", &format!("@location({})", 6 + t.stages))
+        .replace("@SUMS_LOCATION_1", &format!("@location({})", 7 + t.stages))
+        .replace("@SUMS_LOCATION_2", &format!("@location({})", 8 + t.stages))
         .replace(
             "@LIT_FOG_ARG",
             &fog_arg(prelude_fog, "saturate(vertex_color2(input).a)"),

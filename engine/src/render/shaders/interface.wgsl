@@ -119,6 +119,11 @@ struct Light {
     cos_half_theta: f32,
     cos_half_phi: f32,
     kind: u32,
+    // 0: no shadow map; else 1 + its index in `shadows` (shadow.wgsl)
+    shadow: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 };
 
 // A read-only storage buffer, not a uniform buffer: see FRAME_BINDING in frame/bindings.rs

@@ -115,35 +115,36 @@ struct LitVertex {
     color1: vec4<f32>,
 };
 
-// Lights one vertex of `instance`. `v` camera-space position, `n` camera-space normal (as
-// transformed, not renormalised unless NORMALIZENORMALS), `c1`/`c2` the vertex colours
-// (already defaulted when absent).
-fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>) -> LitVertex {
-#if !LIT
-    return LitVertex(saturate(c1), saturate(c2));
-#else
-    if ((frame.flags & STATE_LIGHTING) == 0u) {
-        return LitVertex(saturate(c1), saturate(c2));
-    }
-    let inst = instances[instance];
-    let mat = materials[inst.material];
-    var n = n_in;
-    if ((frame.flags & STATE_NORMALIZE_NORMALS) != 0u) {
-        n = normalize_or_zero(n);
-    }
-    let sources = @SOURCES;
-    let cd = pick_source(sources & 3u, mat.diffuse, c1, c2);
-    let cs = pick_source((sources >> 2u) & 3u, mat.specular, c1, c2);
-    let ca = pick_source((sources >> 4u) & 3u, mat.ambient, c1, c2);
-    let ce = pick_source((sources >> 6u) & 3u, mat.emissive, c1, c2);
+// The three light sums of a vertex or pixel, before the material colours multiply them.
+struct LightSums {
+    ambient: vec4<f32>,
+    diffuse: vec4<f32>,
+    specular: vec4<f32>,
+};
+
+// Which lights d3d9_light_sums adds: all (no shadows, or per-pixel mode), those without a
+// shadow map (the vertex stage of per-vertex mode with shadows) or those with one (its
+// pixel stage; shadow.rs's module doc).
+const LIGHTS_ALL: u32 = 0u;
+const LIGHTS_UNSHADOWED: u32 = 1u;
+const LIGHTS_SHADOWED: u32 = 2u;
+
+// The ambient, diffuse and specular sums over `inst`'s lights `select`s (SHADOWS: a light
+// with a shadow map has its diffuse and specular terms times its shadow factor; its ambient
+// term is not shadowed). `v` camera-space position, `n` the normal as lit.
+fn d3d9_light_sums(inst: Instance, power: f32, v: vec3<f32>, n: vec3<f32>, select: u32) -> LightSums {
     let specular_enabled = (frame.flags & STATE_SPECULAR_ENABLE) != 0u;
     let local_viewer = (frame.flags & STATE_LOCAL_VIEWER) != 0u;
-
     var ambient = vec4<f32>(0.0);
     var diffuse = vec4<f32>(0.0);
     var specular = vec4<f32>(0.0);
     for (var k = 0u; k < inst.light_count; k = k + 1u) {
         let light = lights[light_indices[inst.light_offset + k]];
+#if SHADOWS
+        if ((select == LIGHTS_UNSHADOWED && light.shadow != 0u) || (select == LIGHTS_SHADOWED && light.shadow == 0u)) {
+            continue;
+        }
+#endif
         var l = -light.direction.xyz;
         var d = 0.0;
 #if ATTENUATION
@@ -161,6 +162,12 @@ fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>
         scale = scale * spot_factor(light, l);
 #endif
         ambient = finite4(ambient + finite4(light.ambient * scale));
+#if SHADOWS
+        // the shadow factor scales the diffuse and specular terms only
+        if (light.shadow != 0u && scale > 0.0) {
+            scale = scale * shadow_factor(light.shadow - 1u, v, n);
+        }
+#endif
         let n_dot_l = clamp(dot(n, l), 0.0, 1.0);
         diffuse = finite4(diffuse + finite4(light.diffuse * (n_dot_l * scale)));
 #if SPECULAR
@@ -173,17 +180,75 @@ fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>
             }
             let n_dot_h = clamp(dot(n, h), 0.0, 1.0);
             if (n_dot_h > 0.0) {
-                specular = finite4(specular + finite4(light.specular * (pow(n_dot_h, mat.power) * scale)));
+                specular = finite4(specular + finite4(light.specular * (pow(n_dot_h, power) * scale)));
             }
         }
 #endif
     }
+    return LightSums(ambient, diffuse, specular);
+}
+
+// The normal D3D9 lights with: as transformed, renormalised with NORMALIZENORMALS.
+fn lit_normal(n: vec3<f32>) -> vec3<f32> {
+    if ((frame.flags & STATE_NORMALIZE_NORMALS) != 0u) {
+        return normalize_or_zero(n);
+    }
+    return n;
+}
+
+// Lights one vertex of `instance`. `v` camera-space position, `n` camera-space normal (as
+// transformed, not renormalised unless NORMALIZENORMALS), `c1`/`c2` the vertex colours
+// (already defaulted when absent).
+fn d3d9_light_vertex(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>) -> LitVertex {
+    return d3d9_light_with(instance, v, n_in, c1, c2, LightSums(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0)), LIGHTS_ALL);
+}
+
+// d3d9_light_vertex over the lights `select`s, `before` (the interpolated per-vertex sums
+// of the other lights, VERTEX_SUMS) added to their sums; composed and saturated here.
+fn d3d9_light_with(instance: u32, v: vec3<f32>, n_in: vec3<f32>, c1: vec4<f32>, c2: vec4<f32>, before: LightSums, select: u32) -> LitVertex {
+#if !LIT
+    return LitVertex(saturate(c1), saturate(c2));
+#else
+    if ((frame.flags & STATE_LIGHTING) == 0u) {
+        return LitVertex(saturate(c1), saturate(c2));
+    }
+    let inst = instances[instance];
+    let mat = materials[inst.material];
+    let n = lit_normal(n_in);
+    let sources = @SOURCES;
+    let cd = pick_source(sources & 3u, mat.diffuse, c1, c2);
+    let cs = pick_source((sources >> 2u) & 3u, mat.specular, c1, c2);
+    let ca = pick_source((sources >> 4u) & 3u, mat.ambient, c1, c2);
+    let ce = pick_source((sources >> 6u) & 3u, mat.emissive, c1, c2);
+    var sums = d3d9_light_sums(inst, mat.power, v, n, select);
+#if VERTEX_SUMS
+    sums = LightSums(
+        finite4(before.ambient + sums.ambient),
+        finite4(before.diffuse + sums.diffuse),
+        finite4(before.specular + sums.specular),
+    );
+#endif
     var color0 = finite4(ce + finite4(ca * frame.global_ambient));
-    color0 = finite4(color0 + finite4(ca * ambient));
-    color0 = finite4(color0 + finite4(cd * diffuse));
+    color0 = finite4(color0 + finite4(ca * sums.ambient));
+    color0 = finite4(color0 + finite4(cd * sums.diffuse));
     color0.w = cd.w;
-    let color1 = finite4(cs * specular);
+    let color1 = finite4(cs * sums.specular);
     return LitVertex(saturate(color0), saturate(color1));
+#endif
+}
+
+// The unsaturated sums of the lights without a shadow map at a vertex (VERTEX_SUMS: per-
+// vertex mode with shadows; zero with lighting off).
+fn d3d9_vertex_sums(instance: u32, v: vec3<f32>, n_in: vec3<f32>) -> LightSums {
+    let zero = LightSums(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
+#if !LIT
+    return zero;
+#else
+    if ((frame.flags & STATE_LIGHTING) == 0u) {
+        return zero;
+    }
+    let inst = instances[instance];
+    return d3d9_light_sums(inst, materials[inst.material].power, v, lit_normal(n_in), LIGHTS_UNSHADOWED);
 #endif
 }
 
@@ -302,6 +367,12 @@ struct PixelVertex {
     @location(4) @interpolate(flat) instance: u32,
 @TEXCOORD_FIELDS_AT_5
 @FOG_FIELD_PIXEL
+#if VERTEX_SUMS
+    // per-vertex mode with shadows: the unshadowed lights' sums, interpolated
+    @SUMS_LOCATION_0 @COLOR_INTERP sum_ambient: vec4<f32>,
+    @SUMS_LOCATION_1 @COLOR_INTERP sum_diffuse: vec4<f32>,
+    @SUMS_LOCATION_2 @COLOR_INTERP sum_specular: vec4<f32>,
+#endif
 };
 
 // The per-pixel outputs of an object-space vertex `position` / `normal` of `input`'s instance.
@@ -320,6 +391,13 @@ fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> P
     let c1 = vertex_color1(input);
     let c2 = vertex_color2(input);
 #endif
+#if VERTEX_SUMS
+#if PRETRANSFORMED
+    let sums = LightSums(vec4<f32>(0.0), vec4<f32>(0.0), vec4<f32>(0.0));
+#else
+    let sums = d3d9_vertex_sums(input.instance, eye, n);
+#endif
+#endif
     return PixelVertex(
         clip,
         eye,
@@ -327,6 +405,9 @@ fn pixel_vertex(input: VertexInput, position: vec3<f32>, normal: vec3<f32>) -> P
         c1,
         c2,
         input.instance @PIXEL_TEXCOORD_ARGS @PIXEL_FOG_ARG
+#if VERTEX_SUMS
+        , sums.ambient, sums.diffuse, sums.specular
+#endif
     );
 }
 
@@ -336,7 +417,12 @@ fn lit_pixel(v: PixelVertex) -> LitVertex {
 #if PRETRANSFORMED
     return LitVertex(v.color1, v.color2);
 #else
+#if VERTEX_SUMS
+    let before = LightSums(v.sum_ambient, v.sum_diffuse, v.sum_specular);
+    return d3d9_light_with(v.instance, v.view_position, pixel_normal(v.view_normal), v.color1, v.color2, before, LIGHTS_SHADOWED);
+#else
     return d3d9_light_vertex(v.instance, v.view_position, pixel_normal(v.view_normal), v.color1, v.color2);
+#endif
 #endif
 }
 #endif

@@ -34,6 +34,8 @@ pub use variant::{
 pub const INTERFACE_WGSL: &str = include_str!("interface.wgsl");
 /// D3D9 fixed-function lighting helpers.
 pub const LIGHTING_WGSL: &str = include_str!("lighting.wgsl");
+/// Shadow-map lookups (`SHADOWS`).
+pub const SHADOW_WGSL: &str = include_str!("shadow.wgsl");
 /// sin/cos modes of the water programs (part of the prelude).
 pub const SINCOS_WGSL: &str = include_str!("sincos.wgsl");
 /// The manual texture sampler (BORDER with any colour, MIRRORONCE; part of the prelude).
@@ -49,9 +51,10 @@ pub const OUTPUT_WGSL: &str = include_str!("output.wgsl");
 /// D3D9 point lists: the POINTS variant's corner spread, sizes and sprite coordinates.
 pub const POINTS_WGSL: &str = include_str!("points.wgsl");
 /// The engine prelude, in the order [`compose`] joins it (one newline between files).
-pub const PRELUDE: [&str; 9] = [
+pub const PRELUDE: [&str; 10] = [
     INTERFACE_WGSL,
     LIGHTING_WGSL,
+    SHADOW_WGSL,
     SINCOS_WGSL,
     SAMPLING_WGSL,
     TEXCOORD_WGSL,
@@ -345,6 +348,7 @@ mod tests {
                     depth_bias: None,
                     entity_constants: false,
                     points: false,
+                    shadows: false,
                 },
             )
         };

@@ -40,6 +40,10 @@ pub enum PassKind {
     /// (0: camera-space position + draw id, normal + length; 1: colour1, colour2;
     /// 2: the lit colour0, colour1; 3 and 4: texture stage 0 / 1 coordinates and sample).
     GBuffer(u8),
+    /// A shadow map's depth pass: the program's vertex stage only, into a `Depth32Float`
+    /// layer (`render::shadow`; no fragment stage: alpha test and texkill do not cut
+    /// holes in shadows).
+    Shadow,
 }
 
 /// Which pipeline: everything that cannot change without rebuilding it.
@@ -86,6 +90,7 @@ impl PipelineKey {
                 depth_bias: None,
                 entity_constants: false,
                 points: false,
+                shadows: false,
             },
             pass: PassKind::Main,
             cull: states.cull_mode,
@@ -125,7 +130,17 @@ impl PipelineKey {
         if kind == Some(crate::ProgramKind::VertexShader) {
             // a vertex shader draws per vertex in either lighting mode: one pipeline
             key.variant.lighting = crate::render_states::LightingMode::PerVertex;
-            key.variant.entity_constants = id.entity_constants;
+        }
+        // only an entity with `ShaderConstants` drawn by an assembly half has a block
+        key.variant.entity_constants = id.entity_constants;
+        if kind == Some(crate::ProgramKind::Lit) && id.receives_shadow && !frame.shadows.is_empty()
+        {
+            // its shadowed lights per pixel (the others per vertex in per-vertex mode, in
+            // three more varyings: with 8 stages there is no room, and all go per pixel)
+            key.variant.shadows = true;
+            if key.variant.texturing.stages > 7 {
+                key.variant.lighting = crate::render_states::LightingMode::PerPixel;
+            }
         }
         let draw = frame
             .draws
@@ -200,29 +215,25 @@ pub fn build_pipeline(
             (&probe_targets, wgpu::PrimitiveTopology::PointList)
         }
         PassKind::GBuffer(_) => (&probe_targets, wgpu::PrimitiveTopology::TriangleList),
+        PassKind::Shadow => (&[], wgpu::PrimitiveTopology::TriangleList),
     };
+    let shadow = key.pass == PassKind::Shadow;
     let cull_mode = match key.cull {
         CullMode::None => None,
         CullMode::Ccw => Some(wgpu::Face::Back),
         CullMode::Cw => Some(wgpu::Face::Front),
     };
-    let main = key.pass == PassKind::Main;
-    let depth_stencil = (!probe).then(|| wgpu::DepthStencilState {
-        format: depth_format(device),
-        depth_write_enabled: Some(key.z_enable && key.z_write),
-        depth_compare: Some(if key.z_enable {
-            super::draw_key::compare(key.z_func)
-        } else {
-            wgpu::CompareFunction::Always
-        }),
-        // D3D9's depth bias is exact in the shader (output.wgsl), not wgpu's format-scaled one
-        stencil: if main {
-            key.draw.stencil_state()
-        } else {
-            wgpu::StencilState::default()
-        },
-        bias: wgpu::DepthBiasState::default(),
-    });
+    let depth_stencil = if shadow {
+        Some(wgpu::DepthStencilState {
+            format: crate::render::shadow::SHADOW_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        })
+    } else {
+        main_depth(device, &key, probe)
+    };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(label),
         layout: Some(layout),
@@ -241,7 +252,7 @@ pub fn build_pipeline(
         },
         depth_stencil,
         multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
+        fragment: (!shadow).then_some(wgpu::FragmentState {
             module,
             entry_point: Some(fs),
             compilation_options: Default::default(),
@@ -249,6 +260,31 @@ pub fn build_pipeline(
         }),
         multiview_mask: None,
         cache: None,
+    })
+}
+
+/// The depth-stencil state of the colour passes (none for the probes).
+fn main_depth(
+    device: &wgpu::Device,
+    key: &PipelineKey,
+    probe: bool,
+) -> Option<wgpu::DepthStencilState> {
+    let main = key.pass == PassKind::Main;
+    (!probe).then(|| wgpu::DepthStencilState {
+        format: depth_format(device),
+        depth_write_enabled: Some(key.z_enable && key.z_write),
+        depth_compare: Some(if key.z_enable {
+            super::draw_key::compare(key.z_func)
+        } else {
+            wgpu::CompareFunction::Always
+        }),
+        // D3D9's depth bias is exact in the shader (output.wgsl), not wgpu's format-scaled one
+        stencil: if main {
+            key.draw.stencil_state()
+        } else {
+            wgpu::StencilState::default()
+        },
+        bias: wgpu::DepthBiasState::default(),
     })
 }
 
@@ -263,6 +299,24 @@ pub fn entry_points(pass: PassKind) -> (&'static str, &'static str) {
             shaders::GBUFFER_ENTRY_POINTS
                 [(i as usize).min(shaders::GBUFFER_ENTRY_POINTS.len() - 1)],
         ),
+        PassKind::Shadow => ("vs_main", "fs_main"),
+    }
+}
+
+impl PipelineKey {
+    /// The shadow depth pass's key of a draw's main key (`render::shadow`): its vertex
+    /// stage into the map; no shadows read, and what only the fragment stage reads (fog,
+    /// alpha test, depth output, the colour and stencil states) normalised away so draws
+    /// differing only there share a pipeline.
+    pub fn for_shadow(mut key: PipelineKey) -> PipelineKey {
+        key.pass = PassKind::Shadow;
+        key.variant.shadows = false;
+        key.variant.fog = crate::fog::FogSource::Off;
+        key.variant.alpha_test = None;
+        key.variant.depth_bias = None;
+        key.draw = Default::default();
+        (key.z_enable, key.z_write, key.z_func) = (true, true, CompareFunc::LessEqual);
+        key
     }
 }
 

@@ -112,9 +112,17 @@ pub struct Variant {
     /// `POINTS`: the mesh is a point list (`MeshData::points`): its squares spread in the
     /// vertex stage.
     pub points: bool,
+    /// `SHADOWS`: a receiver in a frame with shadow maps: its shadowed lights are lit per
+    /// pixel (in per-vertex mode the others per vertex, `VERTEX_SUMS`; `crate::shadow`).
+    pub shadows: bool,
 }
 
 impl Variant {
+    /// Whether the pixel stage lights (`PER_PIXEL`): per-pixel mode, or a shadow receiver.
+    pub fn per_pixel(&self) -> bool {
+        self.lighting == LightingMode::PerPixel || self.shadows
+    }
+
     /// Every shade x lighting mode with all features: the variants any program is built in.
     pub fn all() -> impl Iterator<Item = Variant> {
         SHADE_MODES.into_iter().flat_map(|shade| {
@@ -129,6 +137,7 @@ impl Variant {
                 depth_bias: None,
                 entity_constants: false,
                 points: false,
+                shadows: false,
             })
         })
     }
@@ -212,6 +221,7 @@ impl Variant {
                                 cube: 0,
                                 chain: resolve_chain(&StageStates::default(), bound),
                                 dynamic_ops: false,
+                                pixel_instance: false,
                             },
                             ..base
                         });
@@ -292,6 +302,9 @@ impl Variant {
         if self.points {
             name.push_str("/points");
         }
+        if self.shadows {
+            name.push_str("/shadows");
+        }
         if let Some((func, reference)) = self.alpha_test {
             name.push_str(&format!("/atest:{func:?}{reference}"));
         }
@@ -331,7 +344,7 @@ const fn flag(name: &'static str, tag: &'static str, on: fn(&Variant) -> bool) -
 
 /// Every preprocessor feature name, in the order variant names list them.
 pub const FEATURE_TABLE: &[FeatureFlag] = &[
-    flag("PER_PIXEL", "", |v| v.lighting == LightingMode::PerPixel),
+    flag("PER_PIXEL", "", |v| v.per_pixel()),
     flag("FLAT", "", |v| v.shade == ShadeMode::Flat),
     flag("LIT", "lit", |v| v.features.lit),
     flag("SPECULAR", "spec", |v| v.features.specular),
@@ -346,6 +359,10 @@ pub const FEATURE_TABLE: &[FeatureFlag] = &[
     flag("DEPTH_BIAS", "", |v| v.depth_bias.is_some()),
     flag("ENTITY_CONSTANTS", "", |v| v.entity_constants),
     flag("POINTS", "", |v| v.points),
+    flag("SHADOWS", "", |v| v.shadows),
+    flag("VERTEX_SUMS", "", |v| {
+        v.shadows && v.lighting == LightingMode::PerVertex
+    }),
 ];
 
 /// The known `#if` names, comma separated (for error messages).

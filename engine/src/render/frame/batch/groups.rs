@@ -24,10 +24,12 @@ pub struct GroupId {
     pub draw: u32,
     /// Its texture stages' layout and sampling paths.
     pub texturing: Texturing,
-    /// It draws with its own vertex-shader constants (`ShaderConstants`).
+    /// It draws with its own shader constants (`ShaderConstants`: an assembly half).
     pub entity_constants: bool,
     /// The mesh is a point list.
     pub points: bool,
+    /// It receives shadows (`ShadowFlags`) in a frame with shadow maps.
+    pub receives_shadow: bool,
 }
 
 /// Makes the pipeline key of a new group from its id and its (specialised) features.

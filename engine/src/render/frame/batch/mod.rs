@@ -279,6 +279,13 @@ impl Batcher {
                 texturing,
                 entity_constants: object.constant_offset.is_some(),
                 points: mesh.points,
+                // only a receiver that a light with a map reaches draws the SHADOWS variant
+                receives_shadow: object.shadow_flags.receives_shadow
+                    && !frame.shadows.is_empty()
+                    && self.out.light_indices
+                        [light_offset as usize..(light_offset + light_count) as usize]
+                        .iter()
+                        .any(|&l| frame.lights.get(l as usize).is_some_and(|l| l.shadow != 0)),
             };
             let (group, sources) = self.groups.group_of(id, options.specialisation, main_key);
             let rank = self.groups.rank_of((mesh.id(), object.texture_set));
