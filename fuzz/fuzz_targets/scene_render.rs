@@ -81,6 +81,8 @@ fn light(l: &LightIn) -> Light {
         attenuation2: l.att[2].non_negative(),
         theta: a.min(b),
         phi: a.max(b),
+        // a bit above the kind's: spot and directional lights cast shadow maps
+        casts_shadows: l.kind & 4 != 0,
     }
 }
 
