@@ -12,6 +12,7 @@ pub mod app;
 pub mod audio;
 pub mod camera;
 pub mod d3d_matrix;
+pub mod debug_view;
 pub mod draw_states;
 pub mod error;
 pub mod file_input;
@@ -46,6 +47,7 @@ pub mod water;
 
 pub use camera::{Camera, CameraError, Projection};
 pub use d3d_matrix::{d3d_from_mat4, mat4_from_d3d, D3dMatrix};
+pub use debug_view::DebugView;
 pub use draw_states::{BlendFactor, BlendOp, DrawStates, DrawStatesError, StencilFace, StencilOp};
 pub use error::{RenderError, ShaderError};
 pub use fog::{FogMode, FogSource};

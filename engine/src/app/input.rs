@@ -23,6 +23,10 @@ pub enum Key {
     Up,
     /// Arrow down.
     Down,
+    /// Home.
+    Home,
+    /// Tab.
+    Tab,
     /// Function keys F1..F12.
     F(u8),
     /// A letter or digit (upper case letters).
@@ -31,7 +35,7 @@ pub enum Key {
 
 impl Key {
     /// Parses a key name as scripts write it: `Escape`, `Space`, `Enter`, `Left`, `Right`,
-    /// `Up`, `Down`, `F1`..`F12`, or a single letter or digit.
+    /// `Up`, `Down`, `Home`, `Tab`, `F1`..`F12`, or a single letter or digit.
     pub fn parse(name: &str) -> Option<Key> {
         Some(match name {
             "Escape" | "Esc" => Key::Escape,
@@ -41,6 +45,8 @@ impl Key {
             "Right" => Key::Right,
             "Up" => Key::Up,
             "Down" => Key::Down,
+            "Home" => Key::Home,
+            "Tab" => Key::Tab,
             f if f.len() >= 2 && f.starts_with('F') && f[1..].parse::<u8>().is_ok() => {
                 let n: u8 = f[1..].parse().ok()?;
                 if !(1..=12).contains(&n) {
@@ -84,6 +90,8 @@ pub enum InputEvent {
     MouseUp(MouseButton),
     /// The cursor moved to this position in window pixels (x right, y down).
     MouseMove(Vec2),
+    /// The mouse wheel turned by this many lines (positive: away from the user).
+    Wheel(f32),
     /// The window lost focus: everything held is released.
     FocusLost,
 }
@@ -101,6 +109,8 @@ pub struct Input {
     pub mouse: Vec2,
     /// Window size in pixels.
     pub window_size: (u32, u32),
+    /// Wheel lines turned during this step (positive: away from the user).
+    pub wheel: f32,
 }
 
 impl Input {
@@ -136,6 +146,11 @@ impl Input {
                 }
             }
             InputEvent::MouseMove(p) => self.mouse = p,
+            InputEvent::Wheel(lines) => {
+                if lines.is_finite() {
+                    self.wheel += lines;
+                }
+            }
             InputEvent::FocusLost => {
                 self.released.extend(self.down.drain());
                 self.buttons_released.extend(self.buttons_down.drain());
@@ -143,8 +158,9 @@ impl Input {
         }
     }
 
-    /// Ends a fixed step: `pressed` and `released` are cleared.
+    /// Ends a fixed step: `pressed`, `released` and the wheel are cleared.
     pub fn end_step(&mut self) {
+        self.wheel = 0.0;
         self.pressed.clear();
         self.released.clear();
         self.buttons_pressed.clear();

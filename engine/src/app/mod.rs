@@ -10,9 +10,11 @@ mod window;
 use std::path::{Path, PathBuf};
 
 use crate::audio::Audio;
+use crate::debug_view::DebugView;
 use crate::error::RenderError;
 use crate::image_io::save_png;
 use crate::overlay::{Font, OverlayText};
+use crate::render::FrameStats;
 use crate::scene::Scene;
 use crate::{FrameRequest, Renderer};
 
@@ -42,6 +44,20 @@ pub trait Game {
     fn scene(&self) -> &Scene;
     /// The game's overlay text for a target of `size` pixels.
     fn overlay(&self, text: &mut OverlayText, size: (u32, u32));
+    /// What frames show: the lit picture (the default) or a debug view of it.
+    fn debug_view(&self) -> DebugView {
+        DebugView::Off
+    }
+    /// Whether frames time each render-graph pass on the GPU (default off: a timed frame
+    /// waits for the GPU).
+    fn time_passes(&self) -> bool {
+        false
+    }
+    /// Called after each rendered frame with its statistics (passes that ran, their GPU
+    /// times when timed, draws, culling).
+    fn frame_done(&mut self, stats: &FrameStats) {
+        let _ = stats;
+    }
 }
 
 /// How the app runs.
@@ -259,10 +275,13 @@ pub fn run_headless<G: Game>(
                     FrameRequest {
                         overlay: Some((&driver.font, &text)),
                         read_back: true,
+                        debug_view: game.debug_view(),
+                        time_passes: game.time_passes(),
                         ..Default::default()
                     },
                 )?
                 .ok_or(RenderError::Internal("the readback pass did not run"))?;
+            game.frame_done(renderer.stats());
             if every {
                 let path = out.join(format!("frame-{:05}.png", driver.step));
                 save_png(&image, &path)?;

@@ -8,6 +8,7 @@
 //! 20 mouse_move 320 180
 //! 21 mouse_down left
 //! 22 mouse_up left
+//! 30 wheel -2
 //! 300 key_down Escape
 //! ```
 
@@ -138,6 +139,7 @@ fn parse_line(words: &[&str]) -> Result<(u64, InputEvent), String> {
         "mouse_up" => (InputEvent::MouseUp(button(2)?), 3),
         "mouse_move" => (InputEvent::MouseMove(Vec2::new(number(2)?, number(3)?)), 4),
         "focus_lost" => (InputEvent::FocusLost, 2),
+        "wheel" => (InputEvent::Wheel(number(2)?), 3),
         other => {
             return Err(format!(
                 "unknown action `{other}` (key_down, key_up, mouse_down, mouse_up, mouse_move, focus_lost)"

@@ -56,6 +56,8 @@ fn key_of(code: KeyCode) -> Option<Key> {
         ArrowRight => Key::Right,
         ArrowUp => Key::Up,
         ArrowDown => Key::Down,
+        Home => Key::Home,
+        Tab => Key::Tab,
         F1 => Key::F(1),
         F2 => Key::F(2),
         F3 => Key::F(3),
@@ -203,8 +205,11 @@ impl<G: Game> App<'_, G> {
                 overlay: Some((&self.driver.font, &text)),
                 present: Some((&view, g.config.format)),
                 read_back: self.screenshot,
+                debug_view: self.game.debug_view(),
+                time_passes: self.game.time_passes(),
             },
         )?;
+        self.game.frame_done(g.renderer.stats());
         g.renderer.gpu.queue.present(texture);
         if let Some(image) = image {
             self.screenshot = false;
@@ -256,6 +261,11 @@ impl<G: Game> ApplicationHandler for App<'_, G> {
                     ElementState::Released => InputEvent::MouseUp(b),
                 });
             }
+            WindowEvent::MouseWheel { delta, .. } => input.apply(InputEvent::Wheel(match delta {
+                winit::event::MouseScrollDelta::LineDelta(_, y) => y,
+                // a trackpad's pixels: about 40 per line
+                winit::event::MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
+            })),
             WindowEvent::CursorMoved { position, .. } => input.apply(InputEvent::MouseMove(
                 glam::Vec2::new(position.x as f32, position.y as f32),
             )),

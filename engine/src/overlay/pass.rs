@@ -34,7 +34,7 @@ impl OverlayPass {
             SimplePipeline {
                 label: "overlay",
                 wgsl: OVERLAY_WGSL,
-                entry: wgpu::BindGroupLayoutEntry {
+                entries: &[wgpu::BindGroupLayoutEntry {
                     binding: 0,
                     visibility: wgpu::ShaderStages::VERTEX,
                     ty: wgpu::BindingType::Buffer {
@@ -43,7 +43,7 @@ impl OverlayPass {
                         min_binding_size: None,
                     },
                     count: None,
-                },
+                }],
                 buffers: &[Some(wgpu::VertexBufferLayout {
                     array_stride: 24,
                     step_mode: wgpu::VertexStepMode::Vertex,

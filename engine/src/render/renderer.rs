@@ -2,6 +2,7 @@
 
 use glam::Vec4;
 
+use crate::debug_view::DebugView;
 use crate::error::RenderError;
 use crate::overlay::{Font, OverlayPass, OverlayText, PreparedOverlay};
 use crate::render::frame::batch::{Batcher, RenderOptions};
@@ -11,16 +12,18 @@ use crate::render::frame::prepared::PreparedFrame;
 use crate::render::frame::staging::FrameStaging;
 use crate::render::graph::RenderGraph;
 use crate::render::limits::{check_target_memory, ErrorScopes, TargetKind};
+use crate::render::passes::debug::{self, DebugCompose, DebugFrame};
 use crate::render::passes::main::{main_graph, main_targets, MainFrame};
 use crate::render::passes::present::PresentPass;
 use crate::render::passes::readback::{Readback, ReadbackBuffer, ReadbackPool};
 use crate::render::passes::targets::{target_passes, ViewSlot};
 use crate::render::resources::gpu::GpuContext;
+use crate::render::resources::gpu_timer::{self, GpuTimer, TIMER_FEATURES};
 use crate::render::resources::mesh_cache::MeshCache;
 use crate::render::resources::targets::TargetPool;
 use crate::render::resources::texture_cache::TextureCache;
 use crate::render::shaders::pipeline_cache::PipelineCache;
-use crate::render::shaders::pipelines::COLOR_FORMAT;
+use crate::render::shaders::pipelines::{self, COLOR_FORMAT};
 use crate::scene::Scene;
 
 /// What the last frame did.
@@ -44,6 +47,9 @@ pub struct FrameStats {
     pub light_refs: usize,
     /// Graph passes that ran, in order.
     pub passes: Vec<&'static str>,
+    /// GPU milliseconds of each pass in `passes` (frames asked with
+    /// [`FrameRequest::time_passes`] on a device with timestamp queries; else empty).
+    pub pass_gpu_ms: Vec<f64>,
     /// CPU seconds: extracting from the world.
     pub extract_seconds: f64,
     /// CPU seconds: batching (grouping, culling, instance data).
@@ -84,6 +90,12 @@ pub struct Renderer {
     pub(crate) views: Vec<ViewSlot>,
     pub(crate) keep_graph_dump: bool,
     pub(crate) graph_dump: Option<String>,
+    /// The debug views' compose pass, built on first use.
+    debug_compose: Option<DebugCompose>,
+    /// The pass timer (`None` inside: the device has no timestamp queries), made on first use.
+    timer: Option<Option<GpuTimer>>,
+    /// Draw the wireframe view with lines where the device can (else the edge overlay).
+    line_wireframe: bool,
 }
 
 impl Renderer {
@@ -123,7 +135,33 @@ impl Renderer {
             views: Vec::new(),
             keep_graph_dump: false,
             graph_dump: None,
+            debug_compose: None,
+            timer: None,
+            line_wireframe: true,
         }
+    }
+
+    /// Whether the wireframe view draws lines: the device has `POLYGON_MODE_LINE` and
+    /// [`Renderer::set_line_wireframe`] did not turn them off (else it is an edge overlay).
+    pub fn wireframe_lines(&self) -> bool {
+        self.line_wireframe
+            && self
+                .gpu
+                .device
+                .features()
+                .contains(wgpu::Features::POLYGON_MODE_LINE)
+    }
+
+    /// Lets the wireframe view draw lines where the device can (`true`, the default), or
+    /// always use the edge overlay that devices without `POLYGON_MODE_LINE` get.
+    pub fn set_line_wireframe(&mut self, on: bool) {
+        self.line_wireframe = on;
+    }
+
+    /// Whether [`FrameRequest::time_passes`] can time passes on this device (timestamp
+    /// queries inside command encoders).
+    pub fn pass_timing_supported(&self) -> bool {
+        self.gpu.device.features().contains(TIMER_FEATURES)
     }
 
     /// A renderer on a new headless device (see [`GpuContext::headless`]).
@@ -258,6 +296,28 @@ impl Renderer {
         .ok_or(RenderError::Internal("the readback pass did not run"))
     }
 
+    /// Renders a debug view of `scene` into a `width x height` RGBA8 image (see
+    /// [`DebugView`]; [`DebugView::Off`] is [`Renderer::render`]).
+    pub fn render_view(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        view: DebugView,
+    ) -> Result<image::RgbaImage, RenderError> {
+        self.render_frame(
+            scene,
+            width,
+            height,
+            FrameRequest {
+                read_back: true,
+                debug_view: view,
+                ..Default::default()
+            },
+        )?
+        .ok_or(RenderError::Internal("the readback pass did not run"))
+    }
+
     /// Renders `scene` into the offscreen target without reading it back, and returns once
     /// the GPU has finished (`device.poll` waits): the frame to time in benchmarks.
     pub fn render_and_wait(
@@ -288,7 +348,11 @@ impl Renderer {
         self.stats.extract_seconds = t0.elapsed().as_secs_f64();
         self.stats.target_views = 0;
         // render targets the main view samples first (own bindings, batcher), then the main
-        let views = self.prepare_views(scene, &mut frame);
+        let lines = self.wireframe_lines();
+        let kinds = debug::pass_kinds(request.debug_view, lines);
+        let views = self.prepare_views(scene, &mut frame, (kinds, pipelines::for_debug));
+        let debug_params = (request.debug_view != DebugView::Off)
+            .then(|| debug::DebugParamsRaw::new(request.debug_view, frame.clip_from_view, !lines));
         let clear = frame.clear_color.clamp(Vec4::ZERO, Vec4::ONE);
         let (clear_stencil, clear_depth) = (frame.clear_stencil, frame.clear_depth);
         let light_count = frame.lights.len();
@@ -301,6 +365,19 @@ impl Renderer {
             .read_back
             .then(|| self.readbacks.get(&device, "frame", width, height, 4));
         let overlay = self.prepare_overlay(request.overlay, width, height)?;
+        if let Some(params) = &debug_params {
+            if self.debug_compose.is_none() {
+                self.debug_compose = Some(DebugCompose::new(&device)?);
+            }
+            if let Some(c) = &self.debug_compose {
+                c.write_params(&self.gpu.queue, params);
+            }
+        }
+        if request.time_passes && self.timer.is_none() {
+            self.timer = Some(GpuTimer::new(&device));
+        }
+        let timer = self.timer.as_ref().and_then(|t| t.as_ref());
+        let timer = timer.filter(|_| request.time_passes);
         let mut present_error = None;
         let mut graph = RenderGraph::new();
         let depth = crate::render::shaders::pipelines::depth_format(&self.gpu.device);
@@ -326,6 +403,20 @@ impl Renderer {
                     .present
                     .map(|(view, format)| (view, format, &mut self.present_pass)),
                 present_error: &mut present_error,
+                debug: self
+                    .debug_compose
+                    .as_ref()
+                    .filter(|_| debug_params.is_some())
+                    .map(|compose| DebugFrame {
+                        device: &device,
+                        view: request.debug_view,
+                        lines,
+                        compose,
+                        prepared: &prepared,
+                        size: (width, height),
+                        clear: (clear, u32::from(clear_stencil), clear_depth),
+                        sampled: sampled_targets.clone(),
+                    }),
                 sampled_targets,
             },
         );
@@ -335,12 +426,22 @@ impl Renderer {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
-        let passes = graph.execute(&device, &mut self.targets, &mut encoder, &outputs)?;
+        let stamps = timer.map(|t| (&t.set, gpu_timer::MAX_TIMESTAMPS));
+        let passes =
+            graph.execute_timed(&device, &mut self.targets, &mut encoder, &outputs, stamps)?;
         if let Some(e) = present_error {
             return Err(e);
         }
+        let stamps = passes.len() as u32 + 1;
+        if let Some(t) = timer {
+            t.resolve(&mut encoder, stamps);
+        }
         self.gpu.queue.submit([encoder.finish()]);
         let pixels = self.wait_for_frame(readback.as_ref(), request.present.is_some());
+        self.stats.pass_gpu_ms = match timer {
+            Some(t) => t.read(&device, &self.gpu.queue, stamps)?,
+            None => Vec::new(),
+        };
         scopes.pop()?;
         let pixels = pixels?;
         self.stats.draws = prepared.draws.len();
@@ -419,4 +520,10 @@ pub struct FrameRequest<'a> {
     pub present: Option<(&'a wgpu::TextureView, wgpu::TextureFormat)>,
     /// Read the frame back as an image (includes the overlay).
     pub read_back: bool,
+    /// What the frame shows: the lit picture, or a debug view of it (`render::passes::debug`).
+    pub debug_view: DebugView,
+    /// Time each render-graph pass on the GPU into [`FrameStats::pass_gpu_ms`] (where the
+    /// device has timestamp queries, see [`Renderer::pass_timing_supported`]); the frame
+    /// then waits for the GPU.
+    pub time_passes: bool,
 }

@@ -32,7 +32,7 @@ use crate::shader_program::ProgramKind;
 
 impl Renderer {
     /// Batches and uploads `frame`, returning its draws with a pipeline for each of
-    /// `passes` (made from each draw's main key by `key_for`); `only` keeps just that
+    /// `passes` (each draw's main key with the pass set, then `key_for`); `only` keeps just that
     /// entity's instance (the vertex probe).
     pub(crate) fn prepare(
         &mut self,
@@ -231,18 +231,19 @@ impl Renderer {
                     None => continue,
                 },
             };
-            let main = key_for(d.key);
             for &pass in passes {
+                // `key_for` sees the pass (a debug view keys its passes apart)
+                let key = key_for(PipelineKey { pass, ..d.key });
                 pipelines.push(
                     self.pipelines.get(
                         &device,
                         self.layouts.for_texturing(
                             &device,
                             &mut self.textures,
-                            main.variant.texturing,
+                            key.variant.texturing,
                         ),
                         &scene.programs,
-                        PipelineKey { pass, ..main },
+                        key,
                     )?,
                 );
             }

@@ -233,11 +233,25 @@ impl<'a> RenderGraph<'a> {
     /// Compiles, takes the kept transient targets from `pool`, and records the scheduled
     /// passes in order into `encoder`; returns the names of the passes that ran.
     pub fn execute(
+        self,
+        device: &wgpu::Device,
+        pool: &mut TargetPool,
+        encoder: &mut wgpu::CommandEncoder,
+        outputs: &[Resource],
+    ) -> Result<Vec<&'static str>, GraphError> {
+        self.execute_timed(device, pool, encoder, outputs, None)
+    }
+
+    /// [`RenderGraph::execute`], writing a timestamp into `timestamps` (a timestamp query
+    /// set of `count` queries) before the first pass and after each pass, while they fit
+    /// (query `i + 1` follows pass `i`).
+    pub fn execute_timed(
         mut self,
         device: &wgpu::Device,
         pool: &mut TargetPool,
         encoder: &mut wgpu::CommandEncoder,
         outputs: &[Resource],
+        timestamps: Option<(&wgpu::QuerySet, u32)>,
     ) -> Result<Vec<&'static str>, GraphError> {
         let schedule = self.compile(outputs)?;
         let mut resolved: Vec<Option<Resolved>> = vec![None; self.resources.len()];
@@ -259,6 +273,11 @@ impl<'a> RenderGraph<'a> {
             });
         }
         let mut ran = Vec::with_capacity(schedule.order.len());
+        let stamp = |encoder: &mut wgpu::CommandEncoder, i: usize| match timestamps {
+            Some((set, count)) if (i as u32) < count => encoder.write_timestamp(set, i as u32),
+            _ => {}
+        };
+        stamp(encoder, 0);
         for &p in &schedule.order {
             let pass = &mut self.passes[p];
             if let Some(record) = pass.record.take() {
@@ -271,6 +290,7 @@ impl<'a> RenderGraph<'a> {
                 record(&mut ctx);
             }
             ran.push(pass.name);
+            stamp(encoder, ran.len());
         }
         Ok(ran)
     }

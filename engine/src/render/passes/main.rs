@@ -1,5 +1,6 @@
 //! The main frame's graph: main (the opaque phase) -> transparent (the blended draws, when
-//! there are any) -> overlay (when there is text) -> readback and/or present, and the
+//! there are any) -> a debug view's passes (when one is on) -> overlay (when there is
+//! text) -> readback and/or present, and the
 //! render-pass helpers every engine pass begins with.
 
 use glam::Vec4;
@@ -8,6 +9,7 @@ use crate::error::RenderError;
 use crate::overlay::{OverlayPass, PreparedOverlay};
 use crate::render::frame::prepared::PreparedFrame;
 use crate::render::graph::{PassContext, RenderGraph, Resource, TextureHandle};
+use crate::render::passes::debug::{debug_graph, DebugFrame};
 use crate::render::passes::present::PresentPass;
 use crate::render::passes::readback::{readback_pass, ReadbackBuffer};
 use crate::render::resources::targets::TargetDesc;
@@ -34,6 +36,8 @@ pub(crate) struct MainFrame<'a, 'e> {
     pub(crate) present_error: &'e mut Option<RenderError>,
     /// The render targets the main view samples (their passes run first).
     pub(crate) sampled_targets: Vec<TextureHandle>,
+    /// A debug view's passes, after the lit picture (`passes::debug`).
+    pub(crate) debug: Option<DebugFrame<'a>>,
 }
 
 /// Declares the main frame: main -> overlay (if any) -> readback and/or present. Returns
@@ -63,6 +67,9 @@ pub(crate) fn main_graph<'a>(graph: &mut RenderGraph<'a>, f: MainFrame<'a, 'a>) 
             let mut pass = continue_pass(ctx, "transparent", color_out, depth);
             prepared.record_range(&mut pass, 0, true, prepared.transparent());
         });
+    }
+    if let Some(debug) = f.debug {
+        color_out = debug_graph(graph, debug, color_out);
     }
     if let Some((overlay, pass)) = f.overlay {
         let mut p = graph.add_pass("overlay");

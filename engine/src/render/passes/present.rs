@@ -27,7 +27,7 @@ impl PresentPass {
                 SimplePipeline {
                     label: "present",
                     wgsl: PRESENT_WGSL,
-                    entry: wgpu::BindGroupLayoutEntry {
+                    entries: &[wgpu::BindGroupLayoutEntry {
                         binding: 0,
                         visibility: wgpu::ShaderStages::FRAGMENT,
                         ty: wgpu::BindingType::Texture {
@@ -36,7 +36,7 @@ impl PresentPass {
                             multisampled: false,
                         },
                         count: None,
-                    },
+                    }],
                     buffers: &[],
                     target: wgpu::ColorTargetState::from(format),
                 },

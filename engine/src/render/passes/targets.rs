@@ -18,7 +18,7 @@ use crate::render::passes::main::{begin_pass, clear_color};
 use crate::render::renderer::Renderer;
 use crate::render::resources::targets::TargetDesc;
 use crate::render::resources::texture_cache::TextureCache;
-use crate::render::shaders::pipelines::PassKind;
+use crate::render::shaders::pipelines::{PassKind, PipelineKey};
 use crate::render_target::RenderTarget;
 use crate::scene::Scene;
 
@@ -68,7 +68,8 @@ impl ViewSlot {
 }
 
 impl Renderer {
-    /// Prepares the target views `main` samples, then the main view itself. The views share
+    /// Prepares the target views `main` samples, then the main view itself with pipelines
+    /// for `passes` (`PassKind::Main` first; a debug view adds its own). The views share
     /// the mesh buffers: if preparing the main view re-packed them (a compaction moves
     /// slots in place), the target views are prepared again so their draws see the new
     /// slots (their meshes are then resident and packed: nothing moves again).
@@ -76,6 +77,7 @@ impl Renderer {
         &mut self,
         scene: &Scene,
         main: &mut ExtractedFrame,
+        (passes, key_for): (&[PassKind], fn(PipelineKey) -> PipelineKey),
     ) -> Result<PreparedViews, RenderError> {
         // the shadow views first: the main frame's lights learn their maps
         let relocations = self.meshes.relocations();
@@ -85,7 +87,7 @@ impl Renderer {
         let mut targets = self.prepare_targets(scene, main)?;
         // only the main view binds the shadow array (the shadow passes write it)
         self.bind_shadow_maps = true;
-        let prepared = self.prepare(scene, main, &[PassKind::Main], |k| k, None);
+        let prepared = self.prepare(scene, main, passes, key_for, None);
         self.bind_shadow_maps = false;
         let prepared = prepared?;
         if self.meshes.relocations() != relocations {

@@ -54,9 +54,12 @@ impl GpuContext {
             label: Some("engine device"),
             // BC textures, border colours and filtered f32 textures where the adapter has
             // them; 32-bit float depth with stencil (pipelines::depth_format)
+            // wireframe lines and pass timestamps (the debug views) where it has them
             required_features: adapter.features()
                 & (crate::render::resources::texture_cache::TextureCaps::WANTED
-                    | wgpu::Features::DEPTH32FLOAT_STENCIL8),
+                    | wgpu::Features::DEPTH32FLOAT_STENCIL8
+                    | wgpu::Features::POLYGON_MODE_LINE
+                    | crate::render::resources::gpu_timer::TIMER_FEATURES),
             required_limits: limits,
             ..Default::default()
         }))

@@ -3,6 +3,7 @@
 
 pub mod aged_cache;
 pub mod gpu;
+pub(crate) mod gpu_timer;
 pub mod grow_buffer;
 pub mod mesh_cache;
 pub mod targets;

@@ -86,27 +86,39 @@ pub const SHADED_TEMPLATE_WGSL: &str = include_str!("templates/shaded.wgsl");
 pub const SHADED_TEST_TEMPLATE_WGSL: &str = include_str!("templates/shaded_test.wgsl");
 /// The vertex probe's fragment stage, shared by lit and unlit programs.
 pub const PROBE_TEMPLATE_WGSL: &str = include_str!("templates/probe.wgsl");
+/// The debug views' entry points every program has (`render::debug`).
+pub const DEBUG_TEMPLATE_WGSL: &str = include_str!("templates/debug.wgsl");
+/// The debug data pass of the programs that light nothing.
+pub const DEBUG_ANY_TEMPLATE_WGSL: &str = include_str!("templates/debug_any.wgsl");
 
 /// What the engine appends to a body of each kind: (file name, WGSL), production entry
 /// points first, then the test-only ones.
 pub fn templates(kind: ProgramKind) -> &'static [(&'static str, &'static str)] {
     match kind {
         ProgramKind::Lit => &[
+            ("debug.wgsl", DEBUG_TEMPLATE_WGSL),
             ("lit.wgsl", LIT_TEMPLATE_WGSL),
             ("lit_test.wgsl", LIT_TEST_TEMPLATE_WGSL),
             ("probe.wgsl", PROBE_TEMPLATE_WGSL),
         ],
         ProgramKind::Unlit => &[
+            ("debug.wgsl", DEBUG_TEMPLATE_WGSL),
+            ("debug_any.wgsl", DEBUG_ANY_TEMPLATE_WGSL),
             ("unlit.wgsl", UNLIT_TEMPLATE_WGSL),
             ("unlit_test.wgsl", UNLIT_TEST_TEMPLATE_WGSL),
             ("probe.wgsl", PROBE_TEMPLATE_WGSL),
         ],
         ProgramKind::VertexShader => &[
+            ("debug.wgsl", DEBUG_TEMPLATE_WGSL),
+            ("debug_any.wgsl", DEBUG_ANY_TEMPLATE_WGSL),
             ("shaded.wgsl", SHADED_TEMPLATE_WGSL),
             ("shaded_test.wgsl", SHADED_TEST_TEMPLATE_WGSL),
             ("probe.wgsl", PROBE_TEMPLATE_WGSL),
         ],
-        ProgramKind::Raw => &[],
+        ProgramKind::Raw => &[
+            ("debug.wgsl", DEBUG_TEMPLATE_WGSL),
+            ("debug_any.wgsl", DEBUG_ANY_TEMPLATE_WGSL),
+        ],
     }
 }
 

@@ -44,6 +44,20 @@ pub enum PassKind {
     /// layer (`render::shadow`; no fragment stage: alpha test and texkill do not cut
     /// holes in shadows).
     Shadow,
+    /// A debug view's geometry pass (`render::debug`).
+    Debug(DebugPass),
+}
+
+/// The geometry passes of the debug views (`render::debug`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DebugPass {
+    /// `fs_debug_data` into two Rgba32Float targets with depth (normal; depth, lights).
+    Data,
+    /// The main pass's `fs_main` into an RGBA8 target, lit in the given mode (the
+    /// difference view draws both).
+    Lit(LightingMode),
+    /// `fs_debug_wire` with `PolygonMode::Line` into an RGBA8 target, no depth.
+    Wire,
 }
 
 /// Which pipeline: everything that cannot change without rebuilding it.
@@ -208,9 +222,15 @@ pub fn build_pipeline(
         Some(wgpu::ColorTargetState::from(PROBE_FORMAT)),
     ];
     let main_targets = [Some(key.draw.color_target(COLOR_FORMAT))];
+    let wire_targets = [Some(wgpu::ColorTargetState::from(COLOR_FORMAT))];
     let probe = matches!(key.pass, PassKind::Probe | PassKind::ProbeTexcoords);
+    let wire = key.pass == PassKind::Debug(DebugPass::Wire);
     let (targets, topology): (&[Option<wgpu::ColorTargetState>], _) = match key.pass {
-        PassKind::Main => (&main_targets, wgpu::PrimitiveTopology::TriangleList),
+        PassKind::Main | PassKind::Debug(DebugPass::Lit(_)) => {
+            (&main_targets, wgpu::PrimitiveTopology::TriangleList)
+        }
+        PassKind::Debug(DebugPass::Data) => (&probe_targets, wgpu::PrimitiveTopology::TriangleList),
+        PassKind::Debug(DebugPass::Wire) => (&wire_targets, wgpu::PrimitiveTopology::TriangleList),
         PassKind::Probe | PassKind::ProbeTexcoords => {
             (&probe_targets, wgpu::PrimitiveTopology::PointList)
         }
@@ -232,7 +252,7 @@ pub fn build_pipeline(
             bias: wgpu::DepthBiasState::default(),
         })
     } else {
-        main_depth(device, &key, probe)
+        main_depth(device, &key, probe || wire)
     };
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(label),
@@ -248,6 +268,11 @@ pub fn build_pipeline(
             // D3D9's front faces are clockwise.
             front_face: wgpu::FrontFace::Cw,
             cull_mode: if probe { None } else { cull_mode },
+            polygon_mode: if wire {
+                wgpu::PolygonMode::Line
+            } else {
+                wgpu::PolygonMode::Fill
+            },
             ..Default::default()
         },
         depth_stencil,
@@ -263,13 +288,16 @@ pub fn build_pipeline(
     })
 }
 
-/// The depth-stencil state of the colour passes (none for the probes).
+/// The depth-stencil state of the colour passes (none for the probes and the wireframe).
 fn main_depth(
     device: &wgpu::Device,
     key: &PipelineKey,
     probe: bool,
 ) -> Option<wgpu::DepthStencilState> {
-    let main = key.pass == PassKind::Main;
+    let main = matches!(
+        key.pass,
+        PassKind::Main | PassKind::Debug(DebugPass::Lit(_))
+    );
     (!probe).then(|| wgpu::DepthStencilState {
         format: depth_format(device),
         depth_write_enabled: Some(key.z_enable && key.z_write),
@@ -300,6 +328,9 @@ pub fn entry_points(pass: PassKind) -> (&'static str, &'static str) {
                 [(i as usize).min(shaders::GBUFFER_ENTRY_POINTS.len() - 1)],
         ),
         PassKind::Shadow => ("vs_main", "fs_main"),
+        PassKind::Debug(DebugPass::Data) => ("vs_main", "fs_debug_data"),
+        PassKind::Debug(DebugPass::Lit(_)) => ("vs_main", "fs_main"),
+        PassKind::Debug(DebugPass::Wire) => ("vs_main", "fs_debug_wire"),
     }
 }
 
@@ -324,4 +355,22 @@ impl PipelineKey {
 pub fn per_pixel(mut key: PipelineKey) -> PipelineKey {
     key.variant.lighting = LightingMode::PerPixel;
     key
+}
+
+/// The key of a debug view's pass from a draw's main key (`render::debug`): the data pass
+/// lights per pixel (its normal is the interpolated one); the difference view's passes in
+/// their mode, except where per-vertex mode has no room (shadows with 8 stages: per
+/// pixel in both, so the difference there is 0); the main pass and wireframe unchanged.
+pub fn for_debug(mut key: PipelineKey) -> PipelineKey {
+    match key.pass {
+        PassKind::Debug(DebugPass::Data) => per_pixel(key),
+        PassKind::Debug(DebugPass::Lit(mode)) => {
+            let full = key.variant.shadows && key.variant.texturing.stages > 7;
+            if !full && key.variant.lighting != mode {
+                key.variant.lighting = mode;
+            }
+            key
+        }
+        _ => key,
+    }
 }

@@ -1,17 +1,17 @@
-//! `simple_pipeline`: the engine's own full-screen and overlay passes (one bind group of one
-//! entry, no depth, one colour target), validated with naga before wgpu sees them.
+//! `simple_pipeline`: the engine's own full-screen and overlay passes (one bind group,
+//! no depth, one colour target), validated with naga before wgpu sees them.
 
 use crate::render::shaders::validate_wgsl;
 
 /// What [`simple_pipeline`] builds: a pass shader with `vs_main` / `fs_main`, one bind
-/// group of one entry, no depth, one colour target.
+/// group, no depth, one colour target.
 pub struct SimplePipeline<'a> {
     /// Label of the module, layouts and pipeline; also names the shader in errors.
     pub label: &'a str,
     /// The standalone WGSL module.
     pub wgsl: &'a str,
-    /// The one entry of bind group 0.
-    pub entry: wgpu::BindGroupLayoutEntry,
+    /// The entries of bind group 0.
+    pub entries: &'a [wgpu::BindGroupLayoutEntry],
     /// Vertex buffers.
     pub buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
     /// The colour target.
@@ -35,7 +35,7 @@ pub fn simple_pipeline(
     });
     let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label,
-        entries: &[desc.entry],
+        entries: desc.entries,
     });
     let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label,

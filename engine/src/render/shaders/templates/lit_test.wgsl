@@ -62,3 +62,43 @@ fn fs_gbuffer5(input: PixelVertex) -> GBufferTargets {
     return GBufferTargets(d3d9_apply_fog(@PIXEL_CHAIN, @FOG_FACTOR), vec4<f32>(@FOG_FACTOR, 0.0, 0.0, 0.0));
 }
 #endif
+
+// The debug data pass (`render::debug`): the interpolated camera-space normal and the
+// lights that reach the fragment; per-pixel variants only (the pass lights per pixel), the
+// others as an unlit program's.
+#if PER_PIXEL
+// The lights of the instance's list (after the engine's light culling) that reach the
+// fragment: directional lights, and point and spot lights within their range (spot lights
+// inside their outer cone, phi).
+fn debug_lights_reaching(input: PixelVertex) -> u32 {
+    let inst = instances[input.instance];
+    var count = 0u;
+    for (var k = 0u; k < inst.light_count; k += 1u) {
+        let light = lights[light_indices[inst.light_offset + k]];
+        if (light.kind == LIGHT_DIRECTIONAL) {
+            count += 1u;
+            continue;
+        }
+        let to_light = light.position.xyz - input.view_position;
+        let d = length(to_light);
+        if (d > light.range) {
+            continue;
+        }
+        if (light.kind == LIGHT_SPOT && d > 0.0 && spot_factor(light, to_light / d) == 0.0) {
+            continue;
+        }
+        count += 1u;
+    }
+    return count;
+}
+
+@fragment
+fn fs_debug_data(input: PixelVertex) -> DebugTargets {
+    return debug_targets(input.position, input.view_normal.xyz, debug_lights_reaching(input));
+}
+#else
+@fragment
+fn fs_debug_data(@builtin(position) position: vec4<f32>) -> DebugTargets {
+    return debug_targets(position, vec3<f32>(0.0), 0u);
+}
+#endif
