@@ -60,6 +60,8 @@ pub struct GltfPart {
 pub struct GltfModel {
     /// The parts, in node traversal order.
     pub parts: Vec<GltfPart>,
+    /// The external buffer files read besides the glTF itself (what a viewer watches).
+    pub buffer_files: Vec<std::path::PathBuf>,
 }
 
 impl GltfModel {
@@ -133,7 +135,11 @@ pub fn load_gltf_bytes(
     if parts.is_empty() {
         return Err(err("no meshes in the default scene".into()));
     }
-    Ok(GltfModel { parts })
+    let buffer_files = external_buffers(&gltf, buffer_dir);
+    Ok(GltfModel {
+        parts,
+        buffer_files,
+    })
 }
 
 /// Parses without the `gltf` crate's validation, checks what the import follows
@@ -246,6 +252,18 @@ fn check_world_positions(part: &GltfPart, node: usize, site: &str) -> Result<(),
     Err(format!(
         "node {node}: its world transform moves vertices of {site} beyond the f32 range"
     ))
+}
+
+/// The files of the buffers given by a (non-`data:`) URI, relative to `dir`.
+fn external_buffers(gltf: &gltf::Gltf, dir: Option<&Path>) -> Vec<std::path::PathBuf> {
+    let Some(dir) = dir else { return Vec::new() };
+    gltf.document
+        .buffers()
+        .filter_map(|b| match b.source() {
+            gltf::buffer::Source::Uri(uri) if !uri.starts_with("data:") => Some(dir.join(uri)),
+            _ => None,
+        })
+        .collect()
 }
 
 fn load_buffers(gltf: &gltf::Gltf, dir: Option<&Path>) -> Result<Vec<Vec<u8>>, String> {

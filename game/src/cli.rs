@@ -1,5 +1,5 @@
-//! The command line, declared with clap's derive API: `game [play] ...`, `game fps ...` and
-//! `game render ...`. Every value is typed and checked here (sizes, level, finite time), so a
+//! The command line, declared with clap's derive API: `game [play] ...`, `game fps ...`,
+//! `game render ...` and `game view ...`. Every value is typed and checked here (sizes, level, finite time), so a
 //! bad argument is a clap error (exit code 2, the usage, no panic) before any file, window or
 //! device opens.
 
@@ -57,6 +57,15 @@ pub enum Command {
     /// file is only replaced if it is a PNG (never a folder, FIFO, device or symbolic link);
     /// `--out -` writes the PNG to standard output.
     Render(RenderArgs),
+    /// Shows a scene file in a window and reloads it whenever it or a file it refers to is
+    /// saved.
+    ///
+    /// Mouse drag turns the camera, the wheel zooms, WASD / QE move, C toggles orbit and
+    /// fly, Home goes back to the scene's camera; Space pauses the scene clock, Left / Right
+    /// scrub it; 0-5 pick a debug view, T lists the frame's passes with GPU times, F1 lists
+    /// every key, F12 takes a screenshot, Esc quits. A broken edit keeps the last good scene
+    /// on screen, with the error (file:line:column) in the overlay.
+    View(ViewArgs),
 }
 
 /// Options of `game play` (also accepted without the `play` word). Numeric options take a
@@ -156,10 +165,54 @@ pub struct RenderArgs {
         allow_negative_numbers = true
     )]
     pub time: Option<f64>,
+    /// Render a debug view instead of the lit picture: lit, normals, depth, lights,
+    /// difference or wireframe (see `game view`'s keys 0-5).
+    #[arg(long, value_name = "NAME", default_value = "lit", value_parser = parse_view)]
+    pub view: engine::DebugView,
     /// Keep the render target's alpha in the PNG (by default it is written opaque, as a
     /// D3D9 back buffer is presented; the alpha is what the pixel stages wrote).
     #[arg(long)]
     pub keep_alpha: bool,
+}
+
+/// Arguments of `game view`.
+#[derive(Debug, Args)]
+pub struct ViewArgs {
+    /// The scene file to show (RON, see assets/scenes/).
+    #[arg(value_name = "SCENE.ron")]
+    pub scene: PathBuf,
+    /// Scene time to start at, seconds, any finite number [default: the scene's].
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        value_parser = parse_time,
+        allow_negative_numbers = true
+    )]
+    pub time: Option<f64>,
+    /// Start with the scene clock paused.
+    #[arg(long)]
+    pub paused: bool,
+    /// The debug view to start with: lit, normals, depth, lights, difference or wireframe.
+    #[arg(long, value_name = "NAME", default_value = "lit", value_parser = parse_view)]
+    pub view: engine::DebugView,
+    /// Window size in pixels, WIDTHxHEIGHT [default: the scene's size, else 960x540].
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    pub size: Option<Size>,
+    /// Scripted input (as `game play --script`), for tests and demos.
+    #[arg(long, value_name = "FILE")]
+    pub script: Option<PathBuf>,
+    /// Stop after N fixed steps of 1/60 s [default: until Esc or the window closes].
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_negative_numbers = true)]
+    pub frames: Option<u64>,
+    /// The assets folder (the overlay font) [default: ./assets if it exists, else the
+    /// repository's assets/].
+    #[arg(long, value_name = "DIR")]
+    pub assets: Option<PathBuf>,
+}
+
+/// Parses a debug view name (`normals`; see [`engine::DebugView::TABLE`]).
+pub fn parse_view(s: &str) -> Result<engine::DebugView, String> {
+    s.trim().parse()
 }
 
 /// `--lighting`: how a scene is lit (the engine's [`engine::LightingMode`]).
@@ -330,6 +383,30 @@ mod tests {
         );
         assert!(parse(&["render", "a.ron", "b.ron", "-o", "o.png"]).is_err());
         assert!(parse(&["render", "s.ron", "-o", "o.png", "--lighting", "flat"]).is_err());
+    }
+
+    #[test]
+    fn view_takes_a_scene_and_typed_options() {
+        let args = [
+            "view", "s.ron", "--time", "2", "--view", "Normals", "--paused",
+        ];
+        let Ok(Command::View(v)) = parse(&args) else {
+            panic!("view parses");
+        };
+        assert_eq!(v.scene, PathBuf::from("s.ron"));
+        assert_eq!((v.time, v.paused, v.size), (Some(2.0), true, None));
+        assert_eq!(v.view, engine::DebugView::Normals);
+        let e = parse(&["view", "s.ron", "--view", "x-ray"]).unwrap_err();
+        assert!(e.to_string().contains("normals"), "{e}");
+        assert!(parse(&["view"]).is_err(), "a scene is required");
+        let Ok(Command::Render(r)) = parse(&["render", "s.ron", "-o", "o.png"]) else {
+            panic!("render parses");
+        };
+        assert_eq!(
+            r.view,
+            engine::DebugView::Off,
+            "render draws the lit picture by default"
+        );
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The sample game *Lighthouse keeper* as a library: its levels and its game logic, for the
 //! `game` binary (`main.rs`) and for programs that measure the game's scenes (the peer
-//! comparison, `peers/engine`).
+//! comparison, `peers/engine`), and the scene viewer (`game view`).
 
 #![warn(missing_docs)]
 
@@ -11,3 +11,4 @@ pub mod rng;
 pub mod sea;
 pub mod sea_asm;
 pub mod sky;
+pub mod viewer;

@@ -1,5 +1,6 @@
 //! The sample game: "Lighthouse keeper" (see `lighthouse.rs`), plus `fps` (a frame-rate
-//! table) and the headless `render` subcommand for scene files. The command line is declared
+//! table), the headless `render` subcommand for scene files and the `view` window on them
+//! (see `viewer/`). The command line is declared
 //! in `cli.rs` (clap; `game help` or `game COMMAND --help` lists every option):
 //!
 //! ```text
@@ -7,7 +8,9 @@
 //!      [--size WxH] [--level 1|2] [--seed S] [--assets DIR]
 //! game fps [--size WxH] [--frames N]
 //! game render SCENE.ron --out FILE.png|- [--size WxH] [--lighting per-vertex|per-pixel]
-//!     [--time SECONDS]
+//!     [--time SECONDS] [--view lit|normals|depth|lights|difference|wireframe]
+//! game view SCENE.ron [--time SECONDS] [--paused] [--view NAME] [--size WxH]
+//!     [--script FILE] [--frames N]
 //! ```
 //!
 //! Without a command, or with play options only (`game --headless ...`), the game is played.
@@ -20,7 +23,7 @@ use std::process::ExitCode;
 use anyhow::{bail, Result};
 use clap::Parser;
 
-use cli::{Cli, Command, FpsArgs, PlayArgs, RenderArgs};
+use cli::{Cli, Command, FpsArgs, PlayArgs, RenderArgs, ViewArgs};
 
 mod cli;
 
@@ -55,9 +58,13 @@ fn render(args: RenderArgs) -> Result<()> {
     }
     let (width, height) = args.size.or(loaded.size).unwrap_or((640, 480));
     let mut renderer = engine::Renderer::headless()?;
-    let image = renderer.render(&loaded.scene, width, height)?;
+    let image = renderer.render_view(&loaded.scene, width, height, args.view)?;
+    let view = match args.view {
+        engine::DebugView::Off => String::new(),
+        v => format!(" (view {v})"),
+    };
     let done = format!(
-        "rendered {} at {width}x{height} on {}",
+        "rendered {}{view} at {width}x{height} on {}",
         args.scene.display(),
         renderer.gpu.describe()
     );
@@ -150,9 +157,7 @@ fn play(p: PlayArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let has_display =
-        std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some();
-    if !has_display {
+    if !has_display() {
         bail!(
             "no display (DISPLAY / WAYLAND_DISPLAY unset). Play headless instead:\n  \
              cargo run --release -p game -- play --headless --frames 600 --screenshot-every 120 --out out/play"
@@ -164,6 +169,57 @@ fn play(p: PlayArgs) -> Result<()> {
         report.frames,
         report.steps,
         game.summary()
+    );
+    Ok(())
+}
+
+/// Whether a window can open (X11 or Wayland).
+fn has_display() -> bool {
+    std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some()
+}
+
+/// `game view`: a window on a scene file that reloads it on save (see `game::viewer`).
+fn view(args: ViewArgs) -> Result<()> {
+    let assets = assets(args.assets.as_ref());
+    if !has_display() {
+        bail!(
+            "no display (DISPLAY / WAYLAND_DISPLAY unset); render the scene headless instead:\n  \
+             cargo run --release -p game -- render {} --out out/view.png [--view normals]",
+            args.scene.display()
+        );
+    }
+    let options = game::viewer::ViewOptions {
+        time: args.time,
+        view: args.view,
+        paused: args.paused,
+    };
+    let mut viewer = game::viewer::Viewer::open(&args.scene, options)
+        .map_err(anyhow::Error::msg)?
+        .with_log();
+    let size = args.size.or(viewer.scene_size()).unwrap_or((960, 540));
+    let config = engine::app::AppConfig {
+        title: format!("view {}", args.scene.display()),
+        size,
+        font: assets.join("fonts/font5x7.png"),
+        script: args
+            .script
+            .as_ref()
+            .map(engine::app::Script::load)
+            .transpose()?,
+        max_steps: args.frames,
+        ..Default::default()
+    };
+    println!(
+        "viewing {} ({} files watched; F1 lists the keys)",
+        args.scene.display(),
+        viewer.files().len()
+    );
+    let report = engine::app::run_windowed(&mut viewer, config)?;
+    println!(
+        "viewed {} frames in {} steps; {} reloads",
+        report.frames,
+        report.steps,
+        viewer.reloads()
     );
     Ok(())
 }
@@ -251,6 +307,7 @@ fn main() -> ExitCode {
         Command::Play(p) => play(p),
         Command::Fps(f) => fps(f),
         Command::Render(r) => render(r),
+        Command::View(v) => view(v),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

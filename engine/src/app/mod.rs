@@ -58,6 +58,13 @@ pub trait Game {
     fn frame_done(&mut self, stats: &FrameStats) {
         let _ = stats;
     }
+    /// Called when a frame of [`Game::scene`] failed to render. Return true when the game
+    /// handled it (it showed the error and switched to a scene that renders: the app skips
+    /// the frame and goes on); the default, false, ends the app with the error.
+    fn frame_failed(&mut self, error: &RenderError) -> bool {
+        let _ = error;
+        false
+    }
 }
 
 /// How the app runs.
@@ -267,20 +274,23 @@ pub fn run_headless<G: Game>(
         let every = screenshot_every.is_some_and(|k| k > 0 && driver.step % k == 0);
         if every || shot_key {
             let text = driver.overlay(game, (w, h), true);
-            let image = renderer
-                .render_frame(
-                    game.scene(),
-                    w,
-                    h,
-                    FrameRequest {
-                        overlay: Some((&driver.font, &text)),
-                        read_back: true,
-                        debug_view: game.debug_view(),
-                        time_passes: game.time_passes(),
-                        ..Default::default()
-                    },
-                )?
-                .ok_or(RenderError::Internal("the readback pass did not run"))?;
+            let frame = renderer.render_frame(
+                game.scene(),
+                w,
+                h,
+                FrameRequest {
+                    overlay: Some((&driver.font, &text)),
+                    read_back: true,
+                    debug_view: game.debug_view(),
+                    time_passes: game.time_passes(),
+                    ..Default::default()
+                },
+            );
+            let image = match frame {
+                Ok(image) => image.ok_or(RenderError::Internal("the readback pass did not run"))?,
+                Err(e) if game.frame_failed(&e) => continue,
+                Err(e) => return Err(e.into()),
+            };
             game.frame_done(renderer.stats());
             if every {
                 let path = out.join(format!("frame-{:05}.png", driver.step));

@@ -197,7 +197,7 @@ impl<G: Game> App<'_, G> {
         let (w, h) = (g.config.width, g.config.height);
         let view = texture.texture.create_view(&Default::default());
         let text = self.driver.overlay(&*self.game, (w, h), false);
-        let image = g.renderer.render_frame(
+        let frame = g.renderer.render_frame(
             self.game.scene(),
             w,
             h,
@@ -208,7 +208,13 @@ impl<G: Game> App<'_, G> {
                 debug_view: self.game.debug_view(),
                 time_passes: self.game.time_passes(),
             },
-        )?;
+        );
+        let image = match frame {
+            Ok(image) => image,
+            // The game switched to a scene that renders: the next frame shows it.
+            Err(e) if self.game.frame_failed(&e) => return Ok(()),
+            Err(e) => return Err(e.into()),
+        };
         self.game.frame_done(g.renderer.stats());
         g.renderer.gpu.queue.present(texture);
         if let Some(image) = image {

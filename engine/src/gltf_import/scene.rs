@@ -77,6 +77,9 @@ pub struct GltfScene {
     pub cameras: Vec<Camera>,
     /// The lights.
     pub lights: Vec<Light>,
+    /// The external files read besides the glTF itself: buffers, then images (what a
+    /// viewer watches).
+    pub files: Vec<std::path::PathBuf>,
 }
 
 impl GltfScene {
@@ -134,7 +137,18 @@ pub fn load_gltf_scene(path: impl AsRef<Path>) -> Result<GltfScene, GltfError> {
         name: path.display().to_string(),
         loaded: std::cell::RefCell::new(Default::default()),
     };
-    let mut scene = GltfScene::default();
+    let mut scene = GltfScene {
+        files: super::external_buffers(&gltf, Some(dir)),
+        ..Default::default()
+    };
+    scene
+        .files
+        .extend(gltf.document.images().filter_map(|i| match i.source() {
+            gltf::image::Source::Uri { uri, .. } if !uri.starts_with("data:") => {
+                Some(dir.join(uri))
+            }
+            _ => None,
+        }));
     let mirror = Mat4::from_scale(Vec3::new(1.0, 1.0, -1.0));
     walk_nodes(&gltf.document, |node, world_rh| {
         let world = mirror * world_rh * mirror;

@@ -27,6 +27,9 @@ pub struct LoadedScene {
     pub size: Option<(u32, u32)>,
     /// Warnings (the scene loads, but e.g. a light has range 0 and lights nothing).
     pub warnings: Vec<SceneWarning>,
+    /// The scene file, then every file it refers to (glTF, textures, WGSL and assembly
+    /// programs), as resolved against the scene's folder: what a viewer watches.
+    pub files: Vec<std::path::PathBuf>,
 }
 
 /// Loads a scene file. Errors name the file, line, column and field.
@@ -48,7 +51,11 @@ pub fn load_scene_str(src: &str, file: impl AsRef<Path>) -> Result<LoadedScene, 
     let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let file = file.as_ref().to_path_buf();
     let parsed = parse(src, &file)?;
-    let ctx = Ctx { src, file };
+    let ctx = Ctx {
+        src,
+        file: file.clone(),
+        files: std::cell::RefCell::new(vec![file]),
+    };
     build(parsed, &ctx)
 }
 
@@ -90,11 +97,13 @@ fn spawn_gltf_scenes(scene: &mut Scene, file: &SceneFile, ctx: &Ctx) -> Result<(
         let MeshFile::Gltf { path, scene: true } = &o.mesh else {
             continue;
         };
-        let base = ctx.file.parent().unwrap_or(Path::new(""));
-        let mut imported = crate::gltf_import::load_gltf_scene(base.join(path)).map_err(|e| {
+        let mut imported = crate::gltf_import::load_gltf_scene(ctx.path(path)).map_err(|e| {
             let at = [Step::Field("objects"), Step::Index(i), Step::Field("mesh")];
             ctx.error_at(&at, format!("objects[{i}].mesh"), e.to_string())
         })?;
+        for file in &imported.files {
+            ctx.record(file);
+        }
         let m = build_transform(&o.transform).world_from_object;
         if m != glam::Mat4::IDENTITY {
             imported.transform(&m);
@@ -180,6 +189,7 @@ fn build(file: SceneFile, ctx: &Ctx) -> Result<LoadedScene, SceneError> {
         scene,
         size: file.size,
         warnings,
+        files: ctx.files.take(),
     })
 }
 
@@ -338,8 +348,7 @@ fn build_program(
                 _ => ProgramKind::Raw,
             };
             let err = |message: String| ctx.object_error(i, "program", message);
-            let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
-            let path = base.join(rel);
+            let path = ctx.path(rel);
             let wgsl = read_text(&path, WGSL_LIMIT, "WGSL program")
                 .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
             scene

@@ -2,8 +2,6 @@
 //! `.psh` files read (capped), its host constants and DirectX 8 declaration checked,
 //! registered in the scene's library; errors located at the object's `program` field.
 
-use std::path::Path;
-
 use super::error::SceneError;
 use super::locate::Ctx;
 use crate::file_input::read_text;
@@ -56,9 +54,8 @@ pub(super) fn build_asm(
         }
         pc[n as usize] = v;
     }
-    let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
     let read = |rel: &str, what: &str, limit: usize| {
-        let path = base.join(rel);
+        let path = ctx.path(rel);
         read_text(&path, limit as u64, what)
             .map(|text| (path.display().to_string(), text))
             .map_err(|e| err(format!("cannot read {}: {e}", path.display())))

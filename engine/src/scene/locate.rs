@@ -293,9 +293,29 @@ pub(super) struct Ctx<'a> {
     pub(super) src: &'a str,
     /// Its path (names it in errors, resolves relative paths).
     pub(super) file: PathBuf,
+    /// Every file the scene refers to, as resolved (what a viewer watches).
+    pub(super) files: std::cell::RefCell<Vec<PathBuf>>,
 }
 
 impl Ctx<'_> {
+    /// The path of `rel`, a file the scene refers to, relative to the scene file's folder;
+    /// remembered for [`super::LoadedScene::files`].
+    pub(super) fn path(&self, rel: impl AsRef<std::path::Path>) -> PathBuf {
+        let base = self.file.parent().unwrap_or(std::path::Path::new(""));
+        let path = base.join(rel);
+        self.record(&path);
+        path
+    }
+
+    /// Remembers `path`, already resolved, as a file the scene depends on (a glTF's
+    /// external buffers).
+    pub(super) fn record(&self, path: &std::path::Path) {
+        let mut files = self.files.borrow_mut();
+        if !files.iter().any(|f| f == path) {
+            files.push(path.to_path_buf());
+        }
+    }
+
     /// An error at field `field` of object `i` (`objects[i].field`).
     pub(super) fn object_error(
         &self,

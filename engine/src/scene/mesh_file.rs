@@ -1,7 +1,5 @@
 //! Building an object's mesh from its scene-file description.
 
-use std::path::Path;
-
 use glam::{Vec3, Vec4};
 
 use super::error::SceneError;
@@ -90,10 +88,12 @@ pub(super) fn build_mesh(o: &ObjectFile, i: usize, ctx: &Ctx) -> Result<MeshData
             }
         }
         MeshFile::Gltf { path, .. } => {
-            let base = ctx.file.parent().unwrap_or(Path::new(""));
-            let mesh = crate::gltf_import::load_gltf(base.join(path))
-                .map_err(|e| err("mesh", e.to_string()))?
-                .merged();
+            let model = crate::gltf_import::load_gltf(ctx.path(path))
+                .map_err(|e| err("mesh", e.to_string()))?;
+            for buffer in &model.buffer_files {
+                ctx.record(buffer);
+            }
+            let mesh = model.merged();
             let size = (mesh.vertices.len() as u64, mesh.indices.len() as u64);
             check_mesh_budget(Some(size.0), Some(size.1))
                 .map_err(|e| budget_error(ctx, i, "path", e))?;

@@ -51,7 +51,6 @@ pub(super) fn build_textures(
             ),
         ));
     }
-    let base = ctx.file.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut textures = Textures::default();
     for (k, t) in o.textures.iter().enumerate() {
         let sampler = t.sampler();
@@ -80,7 +79,7 @@ pub(super) fn build_textures(
             continue; // a stage without a texture: its ops only
         }
         let texture =
-            load_stage_texture(t, &base, loaded).map_err(|(field, m)| err(Some(k), field, m))?;
+            load_stage_texture(t, ctx, loaded).map_err(|(field, m)| err(Some(k), field, m))?;
         if !t.coords().transform.is_finite() {
             return Err(err(Some(k), "transform", "the matrix is not finite".into()));
         }
@@ -98,7 +97,7 @@ pub(super) fn build_textures(
 /// `faces` of a cube, each file loaded once per scene. Errors: (field, message).
 fn load_stage_texture(
     t: &super::file::TextureFile,
-    base: &Path,
+    ctx: &Ctx<'_>,
     loaded: &mut LoadedTextures,
 ) -> Result<Texture, (&'static str, String)> {
     let options = TextureLoadOptions {
@@ -106,8 +105,8 @@ fn load_stage_texture(
     };
     // which files, and the field errors name
     let (paths, field): (Vec<PathBuf>, &'static str) = match (t.path.is_empty(), t.faces.len()) {
-        (false, 0) => (vec![base.join(&t.path)], "path"),
-        (true, 6) => (t.faces.iter().map(|f| base.join(f)).collect(), "faces"),
+        (false, 0) => (vec![ctx.path(&t.path)], "path"),
+        (true, 6) => (t.faces.iter().map(|f| ctx.path(f)).collect(), "faces"),
         (true, 0) => {
             let m = "give a file (`path`) or a cube's six `faces`";
             return Err(("path", m.into()));
