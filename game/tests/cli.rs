@@ -223,7 +223,7 @@ const PLAY_FLAGS: [&str; 9] = [
 fn every_command_has_help_listing_its_flags() {
     for args in [&["--help"][..], &["-h"], &["help"]] {
         let top = help(args);
-        for word in ["play", "fps", "render", "--headless"] {
+        for word in ["play", "fps", "render", "view", "--headless"] {
             assert!(top.contains(word), "{args:?} lists {word}: {top}");
         }
     }
@@ -248,6 +248,21 @@ fn every_command_has_help_listing_its_flags() {
         "per-pixel",
     ] {
         assert!(render.contains(flag), "render help lists {flag}: {render}");
+    }
+    assert!(
+        render.contains("--view") && render.contains("normals"),
+        "{render}"
+    );
+    let view = help(&["view", "--help"]);
+    for flag in [
+        "--time",
+        "--paused",
+        "--view",
+        "--size",
+        "--script",
+        "wireframe",
+    ] {
+        assert!(view.contains(flag), "view help lists {flag}: {view}");
     }
     let fps = help(&["fps", "--help"]);
     for flag in ["--size", "--frames", "120"] {
@@ -527,4 +542,54 @@ fn render_writes_opaque_pngs_unless_asked_to_keep_alpha() {
             assert_eq!(translucent, 0, "opaque by default");
         }
     }
+}
+
+#[test]
+fn render_view_writes_the_debug_views_golden() {
+    let dir = temp_dir("view");
+    let out = dir.join("normals.png");
+    let run = render(demo(), &out)
+        .args(["--view", "normals"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(stdout.contains("(view normals)"), "{stdout}");
+    // the golden of tests/tests/debug_views.rs, under its tolerance
+    let golden =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/golden/view-demo-normals.png");
+    let image = image::open(&out).unwrap().to_rgba8();
+    let tol =
+        engine::golden::Tolerance::with_outlier_fraction(2, 0.001, image.width(), image.height());
+    if let Err(e) = engine::golden::compare(&image, &golden, tol, false) {
+        panic!("{e}");
+    }
+    let bad = render(demo(), dir.join("x.png"))
+        .args(["--view", "x-ray"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("normals"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn view_without_a_display_says_how_to_render_headless() {
+    let run = game()
+        .args(["view"])
+        .arg(demo())
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("no display") && stderr.contains("render"),
+        "{stderr}"
+    );
 }

@@ -35,7 +35,10 @@ fn main() {
     line("| scene | resolution | mode | GPU frame ms | f64 reference ms | max err (LSB) | RMS err (LSB) |".into());
     line("|---|---|---|---|---|---|---|".into());
     let mut mode_gap = Vec::new();
-    for file in scene_files("assets/scenes") {
+    let files = scene_files("assets/scenes");
+    let mut progress = scene_tests::progress::Progress::new("accuracy bench", files.len() as u64);
+    for file in files {
+        progress.inc(1);
         let loaded = engine::load_scene_file(&file).unwrap();
         if loaded.scene.states.shade_mode != engine::ShadeMode::Gouraud {
             continue; // the CPU raster interpolates (Gouraud) only

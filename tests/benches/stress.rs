@@ -28,36 +28,48 @@ fn main() {
     let water_s = start.elapsed().as_secs_f64();
     let start = Instant::now();
     let mut sampling = Stats::default();
-    for seed in 400_000..400_000 + 1600 * scale {
-        scene_tests::stress::sampling::run(&mut r, seed, &mut sampling);
-    }
+    scene_tests::progress::each(
+        "stress: sampling",
+        400_000..400_000 + 1600 * scale,
+        |seed| {
+            scene_tests::stress::sampling::run(&mut r, seed, &mut sampling);
+        },
+    );
     let sampling_s = start.elapsed().as_secs_f64();
     let start = Instant::now();
     let mut texcoords = Stats::default();
-    for seed in 500_000..500_000 + 600 * scale {
-        scene_tests::stress::texcoords::run(&mut r, seed, &mut texcoords);
-    }
+    scene_tests::progress::each(
+        "stress: texcoords",
+        500_000..500_000 + 600 * scale,
+        |seed| {
+            scene_tests::stress::texcoords::run(&mut r, seed, &mut texcoords);
+        },
+    );
     let texcoords_s = start.elapsed().as_secs_f64();
     let start = Instant::now();
     let mut combiner = Stats::default();
-    for seed in 600_000..600_000 + 60 * scale {
+    scene_tests::progress::each("stress: combiner", 600_000..600_000 + 60 * scale, |seed| {
         scene_tests::stress::combiner::run(&mut r, seed, &mut combiner);
-    }
+    });
     let combiner_s = start.elapsed().as_secs_f64();
     let mut fog = Stats::default();
-    for seed in 700_000..700_000 + 200 * scale {
+    scene_tests::progress::each("stress: fog", 700_000..700_000 + 200 * scale, |seed| {
         scene_tests::stress::fog::run(&mut r, seed, &mut fog);
-    }
+    });
     let start = Instant::now();
     let mut pixel_shaders = Stats::default();
-    for seed in 800_000..800_000 + 40 * scale {
-        scene_tests::stress::pixel_shader::run(&mut r, seed, &mut pixel_shaders);
-    }
+    scene_tests::progress::each(
+        "stress: pixel shader",
+        800_000..800_000 + 40 * scale,
+        |seed| {
+            scene_tests::stress::pixel_shader::run(&mut r, seed, &mut pixel_shaders);
+        },
+    );
     let ps_s = start.elapsed().as_secs_f64();
     let mut shadows = Stats::default();
-    for seed in 900_000..900_000 + 100 * scale {
+    scene_tests::progress::each("stress: shadows", 900_000..900_000 + 100 * scale, |seed| {
         scene_tests::stress::shadows::run(&mut r, seed, &mut shadows);
-    }
+    });
     report.line(Stats::header());
     report.line(stats.row("lighting (per vertex)"));
     report.line(stats.edge_line());

@@ -110,9 +110,12 @@ fn main() {
     line("|---|---|---|---|---|---|---|---|---|".into());
     let mut rows = Vec::new();
     let mut points = Vec::new();
+    let configurations = (SinCos::ALL.len() * SIZES.len() * 2) as u64;
+    let mut progress = scene_tests::progress::Progress::new("water bench", configurations);
     for mode in SinCos::ALL {
         for cells in SIZES {
             for lighting in [LightingMode::PerVertex, LightingMode::PerPixel] {
+                progress.inc(1);
                 let (s, water) = scene(cells, mode, lighting);
                 for _ in 0..3 {
                     r.render_and_wait(&s, W, H).unwrap();

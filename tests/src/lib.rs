@@ -2,6 +2,7 @@
 
 pub mod bench_scenes;
 pub mod plot;
+pub mod progress;
 pub mod raster;
 mod raster_asm;
 pub mod raster_blend;

@@ -128,9 +128,9 @@ const SAMPLING_SEEDS: u64 = 160;
 fn texture_samples_at_any_coordinates_stay_within_their_bound() {
     let Some(mut r) = renderer() else { return };
     let mut stats = Stats::default();
-    for seed in 0..SAMPLING_SEEDS {
+    scene_tests::progress::each("stress: sampling", 0..SAMPLING_SEEDS, |seed| {
         scene_tests::stress::sampling::run(&mut r, seed, &mut stats);
-    }
+    });
     println!("{}", Stats::header());
     println!("{}", stats.row("texture sampling"));
     println!("{}", stats.edge_line());
@@ -146,9 +146,9 @@ const TEXCOORD_SEEDS: u64 = 60;
 fn texture_coordinates_stay_finite_and_within_their_bound() {
     let Some(mut r) = renderer() else { return };
     let mut stats = Stats::default();
-    for seed in 0..TEXCOORD_SEEDS {
+    scene_tests::progress::each("stress: texcoords", 0..TEXCOORD_SEEDS, |seed| {
         scene_tests::stress::texcoords::run(&mut r, seed, &mut stats);
-    }
+    });
     println!("{}", Stats::header());
     println!("{}", stats.row("texture coordinates"));
     assert!(stats.cases >= 5_000, "{} cases", stats.cases);
@@ -163,9 +163,9 @@ const COMBINER_SEEDS: u64 = 10;
 fn random_stage_chains_stay_finite_and_within_their_bound() {
     let Some(mut r) = renderer() else { return };
     let mut stats = Stats::default();
-    for seed in 0..COMBINER_SEEDS {
+    scene_tests::progress::each("stress: combiner", 0..COMBINER_SEEDS, |seed| {
         scene_tests::stress::combiner::run(&mut r, seed, &mut stats);
-    }
+    });
     println!("{}", Stats::header());
     println!("{}", stats.row("texture stage chains"));
     assert!(stats.cases >= 40_000, "{} cases", stats.cases);
@@ -180,9 +180,9 @@ const FOG_SEEDS: u64 = 40;
 fn random_fog_stays_finite_in_range_and_within_its_bound() {
     let Some(mut r) = renderer() else { return };
     let mut stats = Stats::default();
-    for seed in 0..FOG_SEEDS {
+    scene_tests::progress::each("stress: fog", 0..FOG_SEEDS, |seed| {
         scene_tests::stress::fog::run(&mut r, seed, &mut stats);
-    }
+    });
     println!("{}", Stats::header());
     println!("{}", stats.row("fog"));
     assert!(stats.cases >= 20_000, "{} cases", stats.cases);
@@ -197,9 +197,9 @@ const PIXEL_SHADER_SEEDS: u64 = 6;
 fn random_pixel_shaders_stay_finite_in_range_and_within_their_bound() {
     let Some(mut r) = renderer() else { return };
     let mut stats = Stats::default();
-    for seed in 0..PIXEL_SHADER_SEEDS {
+    scene_tests::progress::each("stress: pixel shader", 0..PIXEL_SHADER_SEEDS, |seed| {
         scene_tests::stress::pixel_shader::run(&mut r, seed, &mut stats);
-    }
+    });
     println!("{}", Stats::header());
     println!("{}", stats.row("pixel shaders"));
     assert!(stats.cases >= 20_000, "{} cases", stats.cases);
@@ -215,9 +215,9 @@ fn random_shadows_stay_finite_in_range_and_only_take_light_away() {
     let Some(mut r) = renderer() else { return };
     let mut stats = Stats::default();
     let mut darkened = 0;
-    for seed in 0..SHADOW_SEEDS {
+    scene_tests::progress::each("stress: shadows", 0..SHADOW_SEEDS, |seed| {
         darkened += scene_tests::stress::shadows::run(&mut r, seed, &mut stats);
-    }
+    });
     println!("{}", Stats::header());
     println!("{}", stats.row("shadows"));
     println!("pixels a shadow darkened: {darkened}");

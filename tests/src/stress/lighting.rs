@@ -302,8 +302,11 @@ pub fn run(r: &mut Renderer, seed: u64, stats: &mut Stats, rejected: &mut Vec<St
 pub fn run_scenes(r: &mut Renderer, seeds: std::ops::Range<u64>) -> (Stats, Vec<String>) {
     let mut stats = Stats::default();
     let mut rejected = Vec::new();
+    let mut progress =
+        crate::progress::Progress::new("stress: lighting", seeds.end.saturating_sub(seeds.start));
     for seed in seeds {
         run(r, seed, &mut stats, &mut rejected);
+        progress.inc(1);
     }
     (stats, rejected)
 }

@@ -269,9 +269,12 @@ impl WaterStats {
         ripple: std::ops::Range<u64>,
     ) -> Self {
         let mut s = Self::default();
+        let total = lit.end.saturating_sub(lit.start);
+        let mut progress = crate::progress::Progress::new("stress: water and ripple", total);
         for (a, b) in lit.zip(ripple) {
             run_lit(r, a, &mut s.surface, &mut s.lit);
             run_ripple(r, b, &mut s.model, &mut s.design);
+            progress.inc(1);
         }
         s
     }
