@@ -23,6 +23,10 @@ if ! command -v cargo >/dev/null; then
     exit 1
 fi
 
+# CI=true by default: a missing GPU adapter, GL or Xvfb then fails the tests instead of
+# skipping them quietly in captured output. CI=false lets them skip, each printing SKIPPED.
+export CI="${CI:-true}"
+
 # The Vulkan loader wants a runtime dir; a headless CI shell often has none.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/xdg-runtime-$(id -u)}"
 mkdir -p -m 700 "$XDG_RUNTIME_DIR"

@@ -66,8 +66,8 @@ pub use render_states::{CompareFunc, CullMode, LightingMode, RenderStates, Shade
 pub use render_target::RenderTarget;
 pub use sampler::{SamplerStates, TextureAddress, TextureFilter, TextureStage, Textures};
 pub use scene::{
-    load_scene_file, load_scene_str, LoadedScene, Scene, SceneError, SceneWarning, Time,
-    TimeRangeError,
+    load_scene_file, load_scene_file_tracked, load_scene_str, LoadedScene, Scene, SceneError,
+    SceneWarning, Time, TimeRangeError,
 };
 pub use shader_constants::{ConstantError, ShaderConstants};
 pub use shader_program::{ProgramId, ShaderProgram};

@@ -114,6 +114,7 @@ fn edits_reload_and_a_broken_edit_keeps_the_last_good_frame() {
     std::fs::write(&scene, scene_text("(0.0, \"green\", 0.0, 1.0)")).unwrap();
     let took = step_until(&mut viewer, "error", |v| v.error().is_some());
     println!("broken edit reported after {took:?}");
+    assert!(took < Duration::from_secs(1), "reported after {took:?}");
     let error = viewer.error().unwrap().to_string();
     let at = format!("{}:3:", scene.display());
     assert!(error.contains(&at), "`{error}` names {at}");
@@ -147,6 +148,41 @@ fn edits_reload_and_a_broken_edit_keeps_the_last_good_frame() {
     assert!(took < Duration::from_secs(1), "reloaded after {took:?}");
     let retextured = frame(&mut renderer, &viewer);
     assert_eq!(centre_and_corner(&retextured).0, [0, 0, 255, 255]);
+
+    // 5. a reference to a file that does not exist yet: an error; creating the file (the
+    // scene file untouched) reloads
+    let text = scene_text("(1.0, 1.0, 0.0, 1.0)").replace("tex.png", "new.png");
+    std::fs::write(&scene, text).unwrap();
+    step_until(&mut viewer, "error", |v| v.error().is_some());
+    assert!(
+        viewer.error().unwrap().contains("new.png"),
+        "{:?}",
+        viewer.error()
+    );
+    write_texture(&dir.join("new.png"), [0, 255, 0]);
+    step_until(&mut viewer, "reload", |v| v.reloads() == 4);
+    assert_eq!(viewer.error(), None);
+    let created = frame(&mut renderer, &viewer);
+    assert_eq!(centre_and_corner(&created).0, [0, 255, 0, 255]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_scene_camera_is_shown_exactly_until_it_is_moved() {
+    let dir = temp_dir("camera");
+    let scene = dir.join("scene.ron");
+    // rolled 90 degrees (up along +x) and looking straight down: neither is a yaw/pitch
+    let text = scene_text("(0.0, 0.0, 1.0, 1.0)").replace(
+        "camera: LookAt(eye: (0.0, 0.0, -4.0), target: (0.0, 0.0, 0.0), fov_y_deg: 60.0)",
+        "camera: LookAt(eye: (0.0, 4.0, 0.0), target: (0.0, 0.0, 0.0), up: (1.0, 0.0, 0.0), fov_y_deg: 60.0)",
+    );
+    std::fs::write(&scene, text).unwrap();
+    write_texture(&dir.join("tex.png"), [255, 0, 0]);
+    let file_camera = engine::Camera::active(&engine::load_scene_file(&scene).unwrap().scene.world);
+    let mut viewer = Viewer::open(&scene, ViewOptions::default()).unwrap();
+    step(&mut viewer, 0);
+    let shown = engine::Camera::active(&viewer.scene().world);
+    assert_eq!(shown, file_camera, "not moved: the file's camera as it is");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -188,13 +224,23 @@ fn the_start_options_set_the_clock_and_the_view() {
     assert_eq!(viewer.time(), 3.5, "paused: the clock stands");
     assert_eq!(viewer.scene().time.seconds, 3.5);
     assert_eq!(viewer.debug_view(), DebugView::Normals);
-    assert!(viewer.files().len() >= 1);
+    assert_eq!(viewer.files().len(), 1, "water.ron reads no other file");
     let bad = Viewer::open(dir_that_does_not_exist(), ViewOptions::default());
     assert!(bad.is_err());
 }
 
 fn dir_that_does_not_exist() -> PathBuf {
     std::env::temp_dir().join("engine-viewer-missing/none.ron")
+}
+
+/// Kills the child process when dropped (a failing test leaves no Xvfb or viewer behind).
+struct KillOnDrop(std::process::Child);
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
 }
 
 fn find_xvfb() -> Option<PathBuf> {
@@ -244,19 +290,21 @@ fn the_viewer_window_opens_reloads_once_and_quits_on_a_scripted_escape() {
         return;
     };
     let display = format!(":{}", 240 + std::process::id() % 200);
-    let mut server = Command::new(xvfb)
-        .args([
-            display.as_str(),
-            "-screen",
-            "0",
-            "800x600x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let _server = KillOnDrop(
+        Command::new(xvfb)
+            .args([
+                display.as_str(),
+                "-screen",
+                "0",
+                "800x600x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap(),
+    );
     std::thread::sleep(Duration::from_millis(800));
     let dir = temp_dir("xvfb");
     let scene = dir.join("scene.ron");
@@ -264,32 +312,38 @@ fn the_viewer_window_opens_reloads_once_and_quits_on_a_scripted_escape() {
     write_texture(&dir.join("tex.png"), [255, 0, 0]);
     // Esc after 20 s of steps: time to open, reload and show the reloaded scene.
     std::fs::write(dir.join("esc.txt"), "1200 key_down Escape\n").unwrap();
-    let mut viewer = Command::new(env!("CARGO_BIN_EXE_game"))
-        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(".."))
-        .arg("view")
-        .arg(&scene)
-        .arg("--script")
-        .arg(dir.join("esc.txt"))
-        .env("DISPLAY", &display)
-        .env_remove("WAYLAND_DISPLAY")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let rx = lines_of(&mut viewer);
+    let mut viewer = KillOnDrop(
+        Command::new(env!("CARGO_BIN_EXE_game"))
+            .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(".."))
+            .arg("view")
+            .arg(&scene)
+            .arg("--script")
+            .arg(dir.join("esc.txt"))
+            .env("DISPLAY", &display)
+            .env_remove("WAYLAND_DISPLAY")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap(),
+    );
+    let rx = lines_of(&mut viewer.0);
     let mut seen = Vec::new();
     wait_line(&rx, "viewing", &mut seen);
     std::thread::sleep(Duration::from_millis(500));
     std::fs::write(&scene, scene_text("(0.0, 1.0, 0.0, 1.0)")).unwrap();
     wait_line(&rx, "reloaded", &mut seen);
-    let run = viewer.wait_with_output();
-    let _ = server.kill();
-    let _ = server.wait();
-    let run = run.unwrap();
-    seen.extend(rx.try_iter());
-    let stderr = String::from_utf8_lossy(&run.stderr);
+    let status = viewer.0.wait().unwrap();
+    let mut stderr = String::new();
+    if let Some(mut e) = viewer.0.stderr.take() {
+        use std::io::Read;
+        let _ = e.read_to_string(&mut stderr);
+    }
+    // the reader thread ends at end of file: everything it read arrives before that
+    while let Ok(line) = rx.recv_timeout(Duration::from_secs(10)) {
+        seen.push(line);
+    }
     println!("{}", seen.join("\n"));
-    assert!(run.status.success(), "stdout: {seen:?}\nstderr: {stderr}");
+    assert!(status.success(), "stdout: {seen:?}\nstderr: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
     let last = seen.last().cloned().unwrap_or_default();
     assert!(

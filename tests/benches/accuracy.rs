@@ -65,6 +65,7 @@ fn main() {
     line("\nPer-vertex against per-pixel lighting (f64 references, [0, 1] units, rgb):\n".into());
     line("| scene | max | RMS |".into());
     line("|---|---|---|".into());
+    progress.finish();
     for (name, max, rms) in mode_gap {
         line(format!("| {name} | {max:.4} | {rms:.5} |"));
     }

@@ -157,6 +157,7 @@ fn main() {
         }
     }
     let front = pareto_front(&points);
+    progress.finish();
     for (i, (mode, cells, lighting, ms, max, rms, eh, en)) in rows.iter().enumerate() {
         line(format!(
             "| {mode:?} | {cells}x{cells} | {lighting:?} | {ms:.2} | {max} | {rms:.3} | {eh:.2e} | {en:.2e} | {} |",

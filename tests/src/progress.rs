@@ -124,8 +124,11 @@ impl Progress {
         }
     }
 
-    /// Ends the stage (the last line or the finished bar).
-    pub fn finish(self) {}
+    /// Ends the stage now (the last line or the finished bar), before the results print;
+    /// dropping a `Progress` does the same.
+    pub fn finish(self) {
+        drop(self);
+    }
 }
 
 impl Drop for Progress {

@@ -27,6 +27,12 @@ fn probe(scene: &Scene, e: hecs::Entity) -> Option<Vec<(Vec4, Vec4)>> {
     let mut r = renderer()?;
     let gpu = r.probe_vertices(scene, e).unwrap();
     let reference = engine::reference::light_entity(scene, e).unwrap();
+    assert_eq!(
+        gpu.len(),
+        reference.len(),
+        "one reference output per GPU vertex"
+    );
+    assert!(!gpu.is_empty(), "the mesh has vertices");
     for (g, (c0, c1)) in gpu.iter().zip(&reference) {
         assert!(
             g.color0.is_finite() && g.color1.is_finite(),
@@ -519,4 +525,42 @@ fn a_sheared_object_keeps_the_short_range_light_beside_its_far_corner() {
         (out[0].0.x - 0.5).abs() < 1e-6,
         "the corner keeps its light: {out:?}"
     );
+}
+
+#[test]
+fn the_cone_boundary_on_the_axis_of_a_zero_width_spot() {
+    // A spot at the eye pointing +z, a vertex on its axis facing it: l = -z exactly, so
+    // rho = 1 exactly. D3D9: full light when rho > cos(theta/2), none when
+    // rho <= cos(phi/2), the falloff curve between.
+    let material = Material {
+        diffuse: Vec4::ONE,
+        ..Default::default()
+    };
+    let v = facing(Vec3::new(0.0, 0.0, 1.0));
+    let cases = [
+        // theta == phi == 0: rho == cos(theta/2) == cos(phi/2) == 1 is not > 1, and is <= 1
+        (0.0, 0.0, 0.0),
+        // theta == 0 < phi: rho == cos(theta/2) is not > it; the curve at its inner end is 1
+        (0.0, 0.2, 1.0),
+        // theta > 0: rho = 1 > cos(theta/2)
+        (0.2, 0.2, 1.0),
+    ];
+    for (theta, phi, lit) in cases {
+        let spot = Light::spot(
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec4::ONE,
+            10.0,
+            [1.0, 0.0, 0.0],
+            theta,
+            phi,
+            1.0,
+        );
+        let (scene, e) = scene_with(vec![spot], vec![v, v, v], material);
+        let Some(out) = probe(&scene, e) else { return };
+        assert_eq!(out.len(), 3);
+        for (c0, _) in out {
+            assert_eq!(c0.x, lit, "theta {theta}, phi {phi}: {c0}");
+        }
+    }
 }

@@ -11,8 +11,20 @@ use scene_tests::{max_abs_diff, renderer, scene_files};
 
 const BOUND: f64 = 1e-4;
 
-/// Max |gpu - reference| over every vertex of every mesh entity of the scene.
-fn scene_error(r: &mut Renderer, scene: &Scene) -> f64 {
+/// Example scenes with no entity the vertex reference models, in file order (water and
+/// Ripple programs: tests/water.rs; vertex shader assembly: the vs_asm tests).
+const NOT_MODELLED: &[&str] = &[
+    "point_vsh.ron",
+    "ripple.ron",
+    "ripple_vsh.ron",
+    "vsh_stages.ron",
+    "water.ron",
+];
+
+/// Max |gpu - reference| over every vertex of every mesh entity of the scene, and the
+/// number of vertices compared (entities the reference does not model, the water programs,
+/// are skipped: tests/water.rs compares those).
+fn scene_error(r: &mut Renderer, scene: &Scene) -> (f64, usize) {
     let entities: Vec<hecs::Entity> = scene
         .world
         .query::<(hecs::Entity, &Mesh)>()
@@ -20,6 +32,7 @@ fn scene_error(r: &mut Renderer, scene: &Scene) -> f64 {
         .map(|(e, _)| e)
         .collect();
     let mut worst = 0.0f64;
+    let mut compared = 0;
     for e in entities {
         let gpu = r.probe_vertices(scene, e).unwrap();
         let Some(reference) = engine::reference::light_entity(scene, e) else {
@@ -34,9 +47,10 @@ fn scene_error(r: &mut Renderer, scene: &Scene) -> f64 {
             worst = worst
                 .max(max_abs_diff(g.color0, *c0))
                 .max(max_abs_diff(g.color1, *c1));
+            compared += 1;
         }
     }
-    worst
+    (worst, compared)
 }
 
 #[test]
@@ -46,13 +60,17 @@ fn example_and_wine_scenes_match_reference() {
     assert!(files.len() >= 5, "at least five example scenes");
     files.extend(scene_files("tests/scenes/wine"));
     let mut overall = 0.0f64;
+    let mut not_modelled = Vec::new();
     for file in files {
         let loaded = load_scene_file(&file).unwrap_or_else(|e| panic!("{e}"));
-        let err = scene_error(&mut r, &loaded.scene);
-        println!(
-            "{:<40} max |gpu - f64| = {err:.3e}",
-            file.file_name().unwrap().to_string_lossy()
-        );
+        let (err, compared) = scene_error(&mut r, &loaded.scene);
+        let name = file.file_name().unwrap().to_string_lossy().into_owned();
+        if compared == 0 {
+            println!("{name:<40} not modelled by the vertex reference");
+            not_modelled.push(name);
+            continue;
+        }
+        println!("{name:<40} max |gpu - f64| = {err:.3e} over {compared} vertices");
         assert!(
             err <= BOUND,
             "{}: max error {err:e} > {BOUND:e}",
@@ -61,6 +79,8 @@ fn example_and_wine_scenes_match_reference() {
         overall = overall.max(err);
     }
     println!("overall max error {overall:.3e} (bound {BOUND:e})");
+    // scenes drawn only by programs the reference does not model: exactly the known ones
+    assert_eq!(not_modelled, NOT_MODELLED, "scenes with no vertex compared");
 }
 
 /// A sphere lit by `n` mixed lights, with every state that changes the code path on.
@@ -117,8 +137,9 @@ fn one_eight_and_sixty_four_lights_match_reference() {
     let Some(mut r) = renderer() else { return };
     for n in [1, 8, 64] {
         let scene = many_lights_scene(n);
-        let err = scene_error(&mut r, &scene);
-        println!("{n:>2} lights: max |gpu - f64| = {err:.3e}");
+        let (err, compared) = scene_error(&mut r, &scene);
+        println!("{n:>2} lights: max |gpu - f64| = {err:.3e} over {compared} vertices");
+        assert!(compared > 0);
         assert!(err <= BOUND, "{n} lights: {err:e}");
         r.render(&scene, 64, 64).unwrap();
         assert_eq!(r.stats().lights, n);

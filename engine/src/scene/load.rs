@@ -1,14 +1,15 @@
 //! Loading scene files into a [`Scene`]: parse (with positions), check, spawn entities.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use glam::{EulerRot, Quat, Vec3};
 
-use super::error::{plain_message, SceneError, SceneWarning};
+use super::error::{SceneError, SceneWarning};
 use super::file::{CameraFile, MeshFile, ObjectFile, ProgramFile, SceneFile, TransformFile};
 use super::load_asm::{build_asm, AsmSource};
 use super::locate::{Ctx, Step};
 use super::mesh_file::build_mesh;
+use super::parse::parse;
 use super::texture_file::{build_textures, LoadedTextures};
 use crate::camera::{Camera, Projection};
 use crate::file_input::{read_text, SCENE_LIMIT, WGSL_LIMIT};
@@ -34,60 +35,62 @@ pub struct LoadedScene {
 
 /// Loads a scene file. Errors name the file, line, column and field.
 pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, SceneError> {
-    let path = path.as_ref();
-    let text = read_text(path, SCENE_LIMIT, "scene file").map_err(|e| SceneError {
+    load_scene_file_tracked(path).0
+}
+
+/// The text of the scene file at `path` (a regular file within [`SCENE_LIMIT`]).
+fn load_scene_file_text(path: &Path) -> Result<String, SceneError> {
+    read_text(path, SCENE_LIMIT, "scene file").map_err(|e| SceneError {
         file: path.to_path_buf(),
         line: 0,
         column: 0,
         field: String::new(),
         message: format!("cannot read: {e}"),
-    })?;
-    load_scene_str(&text, path)
+    })
 }
 
 /// Loads a scene from RON text; `file` names it in errors and resolves relative paths. A
 /// leading UTF-8 byte-order mark is ignored.
 pub fn load_scene_str(src: &str, file: impl AsRef<Path>) -> Result<LoadedScene, SceneError> {
+    load_scene_str_tracked(src, file.as_ref()).0
+}
+
+/// [`load_scene_file`] that also returns, whether the scene loaded or not, the files it
+/// read or tried to read (the scene file first; on failure, up to the one that failed):
+/// what a viewer watches while an edit is broken, so creating or fixing a newly referenced
+/// file reloads.
+pub fn load_scene_file_tracked(
+    path: impl AsRef<Path>,
+) -> (Result<LoadedScene, SceneError>, Vec<PathBuf>) {
+    let path = path.as_ref();
+    match load_scene_file_text(path) {
+        Ok(text) => load_scene_str_tracked(&text, path),
+        Err(e) => (Err(e), vec![path.to_path_buf()]),
+    }
+}
+
+fn load_scene_str_tracked(
+    src: &str,
+    file: &Path,
+) -> (Result<LoadedScene, SceneError>, Vec<PathBuf>) {
     let src = src.strip_prefix('\u{feff}').unwrap_or(src);
-    let file = file.as_ref().to_path_buf();
-    let parsed = parse(src, &file)?;
+    let file = file.to_path_buf();
+    let parsed = match parse(src, &file) {
+        Ok(p) => p,
+        Err(e) => return (Err(e), vec![file]),
+    };
     let ctx = Ctx {
         src,
         file: file.clone(),
         files: std::cell::RefCell::new(vec![file]),
     };
-    build(parsed, &ctx)
-}
-
-fn parse(src: &str, file: &Path) -> Result<SceneFile, SceneError> {
-    let spanned = |e: ron::error::SpannedError, field: String| SceneError {
-        file: file.to_path_buf(),
-        line: e.position.line,
-        column: e.position.col,
-        field,
-        message: plain_message(&e.code),
-    };
-    // `Some(..)` may be omitted around optional values (RON's implicit_some extension).
-    let options =
-        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let mut de = ron::Deserializer::from_str_with_options(src, &options)
-        .map_err(|e| spanned(e, String::new()))?;
-    let value: SceneFile = match serde_path_to_error::deserialize(&mut de) {
-        Ok(v) => v,
-        Err(e) => {
-            let field = e.path().to_string();
-            let field = if matches!(field.as_str(), "." | "?") {
-                String::new()
-            } else {
-                field
-            };
-            let inner = e.into_inner();
-            return Err(spanned(de.span_error(inner), field));
+    match build(parsed, &ctx) {
+        Ok(loaded) => {
+            let files = loaded.files.clone();
+            (Ok(loaded), files)
         }
-    };
-    de.end()
-        .map_err(|e| spanned(de.span_error(e), String::new()))?;
-    Ok(value)
+        Err(e) => (Err(e), ctx.files.into_inner()),
+    }
 }
 
 /// Spawns the whole glTF scene of every `Gltf(path, scene: true)` object, moved by the

@@ -7,6 +7,7 @@ pub mod load;
 mod load_asm;
 mod locate;
 mod mesh_file;
+mod parse;
 mod texture_file;
 pub mod world;
 
@@ -14,5 +15,5 @@ pub mod world;
 mod tests;
 
 pub use error::{SceneError, SceneWarning};
-pub use load::{load_scene_file, load_scene_str, LoadedScene};
+pub use load::{load_scene_file, load_scene_file_tracked, load_scene_str, LoadedScene};
 pub use world::{Scene, Time, TimeRangeError};

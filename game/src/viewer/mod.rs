@@ -49,24 +49,37 @@ pub struct ViewOptions {
 pub struct PassList {
     /// Pass names in the order they ran.
     pub names: Vec<&'static str>,
-    /// GPU milliseconds per pass (empty when the device has no timestamp queries).
+    /// GPU milliseconds per pass (empty when the frame was not timed or the device has no
+    /// timestamp queries).
     pub gpu_ms: Vec<f64>,
+    /// Whether the frame was asked to time its passes.
+    pub timed: bool,
+}
+
+/// What one load of the scene file gives the viewer.
+struct Shown {
+    scene: Scene,
+    /// The scene file's own camera (what `Home` goes back to).
+    scene_camera: Camera,
+    warnings: Vec<String>,
+    /// The scene file's `size`, if it gives one.
+    size: Option<(u32, u32)>,
 }
 
 /// The viewer, as a [`Game`] the engine's app loop runs (windowed or headless).
 pub struct Viewer {
     path: PathBuf,
-    scene: Scene,
-    /// The scene before the last reload, kept until the new one rendered once.
-    previous: Option<Scene>,
-    /// The scene file's own camera (what `Home` goes back to).
-    scene_camera: Camera,
+    shown: Shown,
+    /// The last scene that rendered, kept after a reload until the new one rendered once.
+    previous: Option<Shown>,
     camera: ViewCamera,
     watch: Option<FileWatch>,
     /// Watched files (the scene file first).
     files: Vec<PathBuf>,
+    /// The last load's or render's error (shown until a reload succeeds).
     error: Option<String>,
-    warnings: Vec<String>,
+    /// Problems of the viewer itself (a folder that cannot be watched).
+    notes: Vec<String>,
     reloads: u64,
     time: f64,
     paused: bool,
@@ -76,8 +89,6 @@ pub struct Viewer {
     passes: PassList,
     /// The lighting mode chosen with `L` (kept across reloads; None: the scene's).
     lighting: Option<LightingMode>,
-    /// The scene file's `size`, if it gives one.
-    size: Option<(u32, u32)>,
     /// Lines printed on standard output as things happen (reloads, errors), for logs and
     /// the tests that drive a viewer process.
     log: bool,
@@ -95,31 +106,51 @@ fn fallback_camera() -> Camera {
     )
 }
 
+/// What the viewer keeps of a loaded scene (a scene without a camera gets
+/// [`fallback_camera`]).
+fn shown(loaded: LoadedScene) -> Shown {
+    let LoadedScene {
+        mut scene,
+        warnings,
+        size,
+        ..
+    } = loaded;
+    let scene_camera = Camera::active(&scene.world).unwrap_or_else(|| {
+        scene.world.spawn((fallback_camera(),));
+        fallback_camera()
+    });
+    Shown {
+        scene,
+        scene_camera,
+        warnings: warnings.iter().map(|w| w.to_string()).collect(),
+        size,
+    }
+}
+
 impl Viewer {
     /// Loads `path` and starts watching it and what it refers to. A scene that does not
     /// load is an error here (there is no last good scene yet to show).
     pub fn open(path: impl AsRef<Path>, options: ViewOptions) -> Result<Self, String> {
         let path = path.as_ref().to_path_buf();
-        let loaded = engine::load_scene_file(&path).map_err(|e| e.to_string())?;
-        let scene_camera = Camera::active(&loaded.scene.world).unwrap_or_else(fallback_camera);
+        let (loaded, files) = engine::load_scene_file_tracked(&path);
+        let shown = shown(loaded.map_err(|e| e.to_string())?);
         let time = match options.time {
             Some(t) => engine::scene::Time::check_seconds(t).map_err(|e| e.to_string())?,
-            None => loaded.scene.time.seconds,
+            None => shown.scene.time.seconds,
         };
-        let (watch, error) = match FileWatch::new() {
-            Ok(w) => (Some(w), None),
-            Err(e) => (None, Some(format!("{e}; edits are not picked up"))),
+        let (watch, notes) = match FileWatch::new() {
+            Ok(w) => (Some(w), Vec::new()),
+            Err(e) => (None, vec![format!("{e}; edits are not picked up")]),
         };
         let mut viewer = Self {
             path,
-            scene: Scene::default(),
+            camera: ViewCamera::from_scene(&shown.scene_camera, CameraMode::Orbit),
+            shown,
             previous: None,
-            scene_camera,
-            camera: ViewCamera::from_scene(&scene_camera, CameraMode::Orbit),
             watch,
             files: Vec::new(),
-            error,
-            warnings: Vec::new(),
+            error: None,
+            notes,
             reloads: 0,
             time,
             paused: options.paused,
@@ -128,10 +159,10 @@ impl Viewer {
             show_help: false,
             passes: PassList::default(),
             lighting: None,
-            size: None,
             log: false,
         };
-        viewer.install(loaded);
+        viewer.watch_files(files);
+        viewer.apply_camera_and_time(0.0);
         Ok(viewer)
     }
 
@@ -141,47 +172,38 @@ impl Viewer {
         self
     }
 
-    /// Makes `loaded` the shown scene and watches its files.
-    fn install(&mut self, loaded: LoadedScene) {
-        let LoadedScene {
-            mut scene,
-            warnings,
-            files,
-            size,
-        } = loaded;
-        self.size = size;
-        if Camera::active(&scene.world).is_none() {
-            scene.world.spawn((fallback_camera(),));
-        }
-        if let Some(mode) = self.lighting {
-            scene.states.lighting_mode = mode;
-        }
-        self.warnings = warnings.iter().map(|w| w.to_string()).collect();
+    /// Watches `files` (the viewer's notes say which folders could not be watched).
+    fn watch_files(&mut self, files: Vec<PathBuf>) {
         self.files = files;
+        self.notes.retain(|n| !n.starts_with("not watched"));
         if let Some(watch) = &mut self.watch {
             for failed in watch.set_files(&self.files) {
-                self.warnings.push(format!("not watched: {failed}"));
+                self.notes.push(format!("not watched: {failed}"));
             }
         }
-        self.scene = scene;
-        self.apply_camera_and_time(0.0);
     }
 
     /// Loads the scene file again: on success the new scene replaces the shown one (a
     /// camera the user moved stays where it is; otherwise the new file's camera is taken);
-    /// on failure the shown scene stays and the error is kept for the overlay.
+    /// on failure the shown scene stays and the error is kept for the overlay. Either way
+    /// the files the load read, or tried to read, are watched from now on (so creating or
+    /// fixing a newly referenced file reloads).
     pub fn reload(&mut self) {
-        match engine::load_scene_file(&self.path) {
+        let (loaded, files) = engine::load_scene_file_tracked(&self.path);
+        match loaded {
             Ok(loaded) => {
-                let new_camera =
-                    Camera::active(&loaded.scene.world).unwrap_or_else(fallback_camera);
-                if !self.camera.moved {
-                    self.camera = ViewCamera::from_scene(&new_camera, self.camera.mode);
+                let mut new = shown(loaded);
+                if let Some(mode) = self.lighting {
+                    new.scene.states.lighting_mode = mode;
                 }
-                self.scene_camera = new_camera;
-                let old = std::mem::take(&mut self.scene);
-                self.previous = Some(old);
-                self.install(loaded);
+                if !self.camera.moved {
+                    self.camera = ViewCamera::from_scene(&new.scene_camera, self.camera.mode);
+                }
+                let old = std::mem::replace(&mut self.shown, new);
+                // Keep the last scene that rendered (not one that never got a frame).
+                self.previous.get_or_insert(old);
+                self.watch_files(files);
+                self.apply_camera_and_time(0.0);
                 self.error = None;
                 self.reloads += 1;
                 if self.log {
@@ -193,14 +215,9 @@ impl Viewer {
                 }
             }
             Err(e) => {
-                // A newly referenced file that is broken is watched too, so fixing it
-                // reloads.
-                if !self.files.contains(&e.file) {
-                    self.files.push(e.file.clone());
-                    if let Some(watch) = &mut self.watch {
-                        watch.set_files(&self.files);
-                    }
-                }
+                let mut watched = self.files.clone();
+                watched.extend(files.into_iter().filter(|f| !self.files.contains(f)));
+                self.watch_files(watched);
                 self.fail(e.to_string());
             }
         }
@@ -231,7 +248,7 @@ impl Viewer {
 
     /// The scene file's `size` (pixels), if it gives one.
     pub fn scene_size(&self) -> Option<(u32, u32)> {
-        self.size
+        self.shown.size
     }
 
     /// The scene clock, seconds.
@@ -249,11 +266,16 @@ impl Viewer {
         &self.passes
     }
 
-    /// Writes the viewer's camera and clock into the scene.
+    /// Writes the viewer's camera and clock into the scene. Until the camera is moved the
+    /// scene's own camera is shown as the file gives it (roll, any up vector, explicit
+    /// matrices).
     fn apply_camera_and_time(&mut self, dt: f64) {
-        let camera = self.camera.camera();
-        let active = self
-            .scene
+        let camera = match self.camera.moved {
+            true => self.camera.camera(),
+            false => self.shown.scene_camera,
+        };
+        let scene = &mut self.shown.scene;
+        let active = scene
             .world
             .query_mut::<(engine::hecs::Entity, &mut Camera)>()
             .without::<&RenderTarget>()
@@ -262,8 +284,8 @@ impl Viewer {
         if let Some((_, c)) = active {
             *c = camera;
         }
-        self.scene.time.seconds = self.time;
-        self.scene.time.delta = dt;
+        scene.time.seconds = self.time;
+        scene.time.delta = dt;
     }
 
     /// The viewer's own keys.
@@ -288,7 +310,7 @@ impl Viewer {
             };
         }
         if input.just_pressed(Key::Home) {
-            self.camera = ViewCamera::from_scene(&self.scene_camera, self.camera.mode);
+            self.camera = ViewCamera::from_scene(&self.shown.scene_camera, self.camera.mode);
         }
         if input.just_pressed(Key::Space) {
             self.paused = !self.paused;
@@ -300,20 +322,25 @@ impl Viewer {
             self.show_help = !self.show_help;
         }
         if input.just_pressed(Key::Char('L')) {
-            let mode = match self.scene.states.lighting_mode {
+            let mode = match self.shown.scene.states.lighting_mode {
                 LightingMode::PerVertex => LightingMode::PerPixel,
                 LightingMode::PerPixel => LightingMode::PerVertex,
             };
             self.lighting = Some(mode);
-            self.scene.states.lighting_mode = mode;
+            self.shown.scene.states.lighting_mode = mode;
         }
     }
 
-    /// Advances the scene clock by one step: running, or scrubbed with the arrow keys.
+    /// Advances the scene clock by one step: at 1 s/s while running, 0 while paused, and
+    /// at +-[`SCRUB_RATE`] while `Right` / `Left` is held (paused or not).
     fn advance_clock(&mut self, step: &Step<'_>) -> f64 {
         let scrub = f64::from(u8::from(step.input.is_down(Key::Right)))
             - f64::from(u8::from(step.input.is_down(Key::Left)));
-        let rate = if self.paused { 0.0 } else { 1.0 } + scrub * SCRUB_RATE;
+        let rate = match (scrub != 0.0, self.paused) {
+            (true, _) => scrub * SCRUB_RATE,
+            (false, true) => 0.0,
+            (false, false) => 1.0,
+        };
         let dt = rate * step.dt;
         let limit = engine::scene::Time::MAX_SECONDS;
         self.time = (self.time + dt).clamp(-limit, limit);
@@ -333,7 +360,7 @@ impl Game for Viewer {
     }
 
     fn scene(&self) -> &Scene {
-        &self.scene
+        &self.shown.scene
     }
 
     fn overlay(&self, text: &mut OverlayText, size: (u32, u32)) {
@@ -354,16 +381,29 @@ impl Game for Viewer {
         self.passes = PassList {
             names: stats.passes.clone(),
             gpu_ms: stats.pass_gpu_ms.clone(),
+            timed: self.show_passes,
         };
     }
 
     fn frame_failed(&mut self, error: &RenderError) -> bool {
-        let Some(previous) = self.previous.take() else {
-            return false; // the first scene fails: nothing to fall back to
-        };
-        self.scene = previous;
-        self.apply_camera_and_time(0.0);
-        self.fail(format!("{}: {error}", self.path.display()));
-        true
+        let message = format!("{}: {error}", self.path.display());
+        if let Some(previous) = self.previous.take() {
+            // The reloaded scene does not render: back to the last one that did.
+            self.shown = previous;
+            self.reloads = self.reloads.saturating_sub(1);
+            if !self.camera.moved {
+                self.camera = ViewCamera::from_scene(&self.shown.scene_camera, self.camera.mode);
+            }
+            self.apply_camera_and_time(0.0);
+            self.fail(message);
+            return true;
+        }
+        if self.view != DebugView::Off {
+            // The scene renders lit but not in this view: back to the lit picture.
+            self.view = DebugView::Off;
+            self.fail(message);
+            return true;
+        }
+        false // nothing rendered yet, or the lit scene itself fails: the app reports it
     }
 }

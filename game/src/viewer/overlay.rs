@@ -81,7 +81,7 @@ fn status(v: &Viewer) -> String {
             CameraMode::Fly => "FLY",
         },
         v.view,
-        match v.scene.states.lighting_mode {
+        match v.shown.scene.states.lighting_mode {
             LightingMode::PerVertex => "PER VERTEX",
             LightingMode::PerPixel => "PER PIXEL",
         },
@@ -113,7 +113,9 @@ fn passes(v: &Viewer) -> Vec<String> {
             None => name.to_string(),
         })
         .collect();
-    if p.gpu_ms.is_empty() && !p.names.is_empty() {
+    if !p.timed {
+        lines.push("GPU TIMES FROM THE NEXT FRAME".into());
+    } else if p.gpu_ms.is_empty() && !p.names.is_empty() {
         lines.push("GPU TIMES UNAVAILABLE: THIS DEVICE HAS NO TIMESTAMP QUERIES".into());
     } else if !p.gpu_ms.is_empty() {
         let total: f64 = p.gpu_ms.iter().sum();
@@ -142,7 +144,7 @@ pub fn draw(v: &Viewer, text: &mut OverlayText, size: (u32, u32)) {
             put(text, line, RED);
         }
     }
-    for w in v.warnings.iter().take(4) {
+    for w in v.notes.iter().chain(&v.shown.warnings).take(4) {
         for line in wrap(&drawable(&format!("WARNING: {w}")), columns) {
             put(text, line, YELLOW);
         }

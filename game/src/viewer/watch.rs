@@ -57,7 +57,8 @@ impl FileWatch {
     }
 
     /// Watches exactly `files` from now on (the folders no longer needed are released).
-    /// Returns the folders that could not be watched, with the reason.
+    /// Returns the folders that could not be watched, with the reason (a folder that does
+    /// not exist yet); they are tried again at the next call.
     pub fn set_files(&mut self, files: &[PathBuf]) -> Vec<String> {
         self.files = files.iter().map(|f| absolute(f)).collect();
         let folders: HashSet<PathBuf> = self
@@ -69,12 +70,14 @@ impl FileWatch {
             let _ = self.watcher.unwatch(gone);
         }
         let mut failed = Vec::new();
+        let mut watched = folders.clone();
         for folder in folders.difference(&self.folders) {
             if let Err(e) = self.watcher.watch(folder, RecursiveMode::NonRecursive) {
                 failed.push(format!("{}: {e}", folder.display()));
+                watched.remove(folder); // tried again at the next set_files
             }
         }
-        self.folders = folders;
+        self.folders = watched;
         failed
     }
 
