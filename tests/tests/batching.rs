@@ -249,3 +249,32 @@ fn a_light_culled_by_range_contributes_exactly_nothing() {
     assert_eq!(r.stats().light_refs, 2);
     assert_eq!(culled, all, "bit-identical");
 }
+
+#[test]
+fn a_light_that_partly_reaches_an_object_is_kept() {
+    let Some(mut r) = renderer() else { return };
+    let mut scene = small_scene();
+    // A second light whose range sphere covers the cube's near face (2.85 from the light)
+    // but not its centre (3.0): the bounding sphere (radius 0.2598) overlaps the range.
+    scene.world.spawn((Light {
+        kind: LightKind::Point,
+        diffuse: Vec4::new(0.0, 0.0, 1.0, 1.0),
+        position: Vec3::new(3.0, 0.0, 2.0),
+        range: 2.9,
+        attenuation0: 1.0,
+        ..Default::default()
+    },));
+    scene.world.spawn((
+        Mesh::new(primitives::cube(0.3)),
+        Material {
+            diffuse: Vec4::ONE,
+            ambient: Vec4::ONE,
+            ..Default::default()
+        },
+        Transform::from_translation(Vec3::new(0.0, 0.0, 2.0)),
+    ));
+    let culled = render_with(&mut r, &scene, RenderOptions::OPTIMISED);
+    assert_eq!(r.stats().light_refs, 2, "both lights kept for the cube");
+    let all = render_with(&mut r, &scene, RenderOptions::NAIVE);
+    assert_eq!(culled, all, "bit-identical");
+}

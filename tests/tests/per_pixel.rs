@@ -20,6 +20,8 @@ const BOUND: f64 = 1e-4;
 struct GBufferError {
     max: f64,
     pixels: usize,
+    /// Pixels whose error is over [`BOUND`].
+    over: usize,
 }
 
 /// Max |gpu - f64| of the per-pixel lit colours over every covered pixel.
@@ -29,6 +31,7 @@ fn gbuffer_error(r: &mut engine::Renderer, scene: &Scene, w: u32, h: u32) -> GBu
     let mut worst = GBufferError {
         max: 0.0,
         pixels: 0,
+        over: 0,
     };
     for i in 0..(w * h) as usize {
         let Some(entity) = g.entity[i] else { continue };
@@ -48,10 +51,9 @@ fn gbuffer_error(r: &mut engine::Renderer, scene: &Scene, w: u32, h: u32) -> GBu
             g.lit0[i].is_finite() && g.lit1[i].is_finite(),
             "non-finite output at pixel {i}"
         );
-        worst.max = worst
-            .max
-            .max(max_abs_diff(g.lit0[i], c0))
-            .max(max_abs_diff(g.lit1[i], c1));
+        let err = max_abs_diff(g.lit0[i], c0).max(max_abs_diff(g.lit1[i], c1));
+        worst.max = worst.max.max(err);
+        worst.over += usize::from(err > BOUND);
         worst.pixels += 1;
     }
     worst
@@ -180,10 +182,15 @@ fn gbuffer_edge_cases_stay_finite_and_match() {
     ];
     for (name, scene) in cases {
         let e = gbuffer_error(&mut r, &scene, 64, 64);
-        println!("{name:<42} max {:.2e} over {} px", e.max, e.pixels);
-        // theta == phi is a step: a pixel whose rho sits on the cone in f32 may fall on the
-        // other side in f64. Everything else is continuous.
+        println!(
+            "{name:<42} max {:.2e} over {} px, {} px over the bound",
+            e.max, e.pixels, e.over
+        );
+        assert!(e.pixels > 0, "{name}: no pixel compared");
         if name.starts_with("theta") {
+            // theta == phi is a step: only a pixel whose rho sits on the cone within f32
+            // rounding may fall on the other side in f64 (measured: none of 3025 at 64x64).
+            assert!(e.over <= 4, "{name}: {} px over the bound", e.over);
             continue;
         }
         assert!(e.max <= BOUND, "{name}: {:e}", e.max);

@@ -29,17 +29,36 @@ fn ripple_scene(time: f64, mode: SinCos) -> (Scene, hecs::Entity) {
     (scene, e)
 }
 
+/// (sin, cos) error bounds for the largest |theta| a probe saw.
+type SinCosBound = fn(f64) -> (f64, f64);
+
 #[test]
 fn every_sincos_mode_meets_its_bound_on_the_gpu() {
     let Some(mut r) = renderer() else { return };
     // d reaches sqrt(2): theta = d * 9 sweeps 0 .. 12.7 (the wrap is exercised twice).
-    let bounds = [
-        (SinCos::SeedTaylor, 0.0753, 0.2116),
-        (SinCos::RangeReduced, 4e-6, 4e-6),
-        (SinCos::Native, 1.0 / 2048.0, 1.0 / 2048.0),
+    // Bounds, measured on lavapipe then given a stated margin:
+    // - SeedTaylor: the series' own error on [-pi, pi) (0.0752 sin, 0.211 cos), exact.
+    // - RangeReduced: measured 3.4e-7 at every time; 1e-6 (3x). A wrong reduction
+    //   constant costs 8e-8 at small theta and 2.4e-5 at |theta| ~ 990.
+    // - Native: the GPU's sin/cos on the wrapped angle (measured 1.1e-6) plus the f32 wrap,
+    //   whose error grows with |theta| (one rounding of theta, ~|theta| * 2^-24, scaled
+    //   through (theta + pi) / 2pi and back; measured 0.6 |theta| eps at t = 700):
+    //   2e-6 + 1.5 |theta|max eps.
+    let bounds: [(SinCos, SinCosBound); 3] = [
+        (SinCos::SeedTaylor, |_| (0.0753, 0.2116)),
+        (SinCos::RangeReduced, |_| (1e-6, 1e-6)),
+        (SinCos::Native, |t| {
+            let b = 2e-6 + 1.5 * t * f32::EPSILON as f64;
+            (b, b)
+        }),
     ];
-    for (mode, sin_bound, cos_bound) in bounds {
-        let (scene, e) = ripple_scene(9.0, mode);
+    // t = 100 and 700 sweep theta to 141 and 990: a wrong reduction constant that costs
+    // 8e-8 at small theta grows with q and shows there.
+    for ((mode, bound), time) in bounds
+        .into_iter()
+        .flat_map(|b| [(b, 9.0), (b, 100.0), (b, 700.0)])
+    {
+        let (scene, e) = ripple_scene(time, mode);
         let out = r.probe_vertices(&scene, e).unwrap();
         let (mut es, mut ec) = (0.0f64, 0.0f64);
         for v in &out {
@@ -51,13 +70,16 @@ fn every_sincos_mode_meets_its_bound_on_the_gpu() {
                 "{mode:?}: NaN/inf"
             );
         }
+        let max_theta = out.iter().map(|v| v.color1.w.abs()).fold(0.0, f32::max);
         println!(
-            "{mode:?}: max sin error {es:.3e}, cos {ec:.3e} over {} vertices",
+            "{mode:?} t = {time}: max sin error {es:.3e}, cos {ec:.3e} over {} vertices \
+             (|theta| up to {max_theta:.0})",
             out.len()
         );
+        let (sin_bound, cos_bound) = bound(max_theta as f64);
         assert!(
             es <= sin_bound && ec <= cos_bound,
-            "{mode:?}: {es:e} {ec:e}"
+            "{mode:?} t = {time}: {es:e} {ec:e} (bounds {sin_bound:e} {cos_bound:e})"
         );
     }
 }
@@ -282,4 +304,47 @@ fn water_with_the_most_sources_renders_exactly() {
     let (sum_a, sum_ak) = (0.32, 0.01 * (2.0 + 8.0) / 2.0 * 32.0);
     assert!(h <= 2e-6 * sum_a / 0.2, "height {h:e}");
     assert!(n <= 2e-5 * sum_ak / 1.2, "normal {n:e}");
+}
+
+#[test]
+fn a_damped_late_wave_has_the_closed_form_height() {
+    // One source with both dampings, started at t = 2 and seen at t = 3.5, against the
+    // formula written out here (not the reference's code):
+    // h = A exp(-sd d - td age) sin(k d - w age + phase), age = t - start.
+    let Some(mut r) = renderer() else { return };
+    let (scene, e) = water_scene(3.5, SinCos::RangeReduced, Vec3::ZERO);
+    let (a, k, w, phase, sd, td, start) = (0.15, 5.0, 3.7, 0.3, 0.4, 0.5, 2.0);
+    let mut waves = WaterWaves::default();
+    waves.add(WaveSource {
+        position: Vec2::new(0.5, -0.25),
+        amplitude: a as f32,
+        wavenumber: k as f32,
+        angular_frequency: w as f32,
+        phase: phase as f32,
+        spatial_damping: sd as f32,
+        temporal_damping: td as f32,
+        start_time: start,
+    });
+    *scene.world.get::<&mut WaterWaves>(e).unwrap() = waves;
+    let out = r.probe_vertices(&scene, e).unwrap();
+    let mesh = scene.world.get::<&Mesh>(e).unwrap().clone();
+    assert_eq!(out.len(), mesh.vertices.len());
+    let age: f64 = 3.5 - start;
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
+    for (v, vtx) in out.iter().zip(&mesh.vertices) {
+        let (x, z) = (vtx.position.x as f64 - 0.5, vtx.position.z as f64 + 0.25);
+        let d = (x * x + z * z).sqrt();
+        let h = a * (-sd * d - td * age).exp() * (k * d - w * age + phase).sin();
+        worst = worst.max((v.color1.x as f64 - h).abs());
+        peak = peak.max(h.abs());
+    }
+    println!(
+        "damped wave: max |gpu - closed form| {worst:.2e} over {} vertices (peak {peak:.3})",
+        out.len()
+    );
+    // the damping is visible: the peak is below exp(-td age) = 0.47 of the amplitude
+    assert!(peak < a * (-td * age).exp() + 1e-6 && peak > 0.02, "{peak}");
+    // measured 3.5e-8 (f32 evaluation of A e^x sin(y) with the 3.4e-7 sin error scaled by
+    // A e^x <= 0.07); 2e-7 leaves 6x
+    assert!(worst <= 2e-7, "{worst:e}");
 }
