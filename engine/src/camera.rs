@@ -277,6 +277,28 @@ mod tests {
     }
 
     #[test]
+    fn the_active_camera_is_the_lowest_id_without_a_render_target() {
+        // hand-checked: three cameras, the first draws into a target, so the second is
+        // active; despawning it makes the third active; none left: no camera
+        let cam = |x: f32| Camera {
+            view_from_world: Mat4::from_translation(glam::Vec3::new(x, 0.0, 0.0)),
+            origin: glam::DVec3::ZERO,
+            projection: persp(),
+        };
+        let mut world = hecs::World::new();
+        let target = crate::RenderTarget::new(8, 8).unwrap();
+        world.spawn((cam(1.0), target));
+        let second = world.spawn((cam(2.0),));
+        let third = world.spawn((cam(3.0),));
+        let x = |w: &hecs::World| Camera::active(w).map(|c| c.view_from_world.w_axis.x);
+        assert_eq!(x(&world), Some(2.0));
+        world.despawn(second).unwrap();
+        assert_eq!(x(&world), Some(3.0));
+        world.despawn(third).unwrap();
+        assert_eq!(x(&world), None);
+    }
+
+    #[test]
     fn look_at_is_unchanged_for_ordinary_input() {
         // The power-of-two rescale is exact: the same bits as glam's look_at_lh.
         for (eye, target, up) in [

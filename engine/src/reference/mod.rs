@@ -1,4 +1,22 @@
 //! The f64 CPU reference of the engine's equations, independent of the GPU path.
+//!
+//! Independent in its arithmetic (f64, written from the D3D9 documentation and Wine's
+//! tests, not from the WGSL), it still shares a few pieces of the engine with the GPU path.
+//! A bug there would be in both and cancel out in a GPU-vs-reference test, so each shared
+//! piece is checked by a test that does not go through it:
+//!
+//! | shared piece | what the reference takes from it | checked independently by |
+//! |---|---|---|
+//! | `Camera::active` | which camera a frame renders from | `camera::tests::the_active_camera_is_the_lowest_id_without_a_render_target` (hand-checked ids) |
+//! | `Camera::view_from_world_f64`, `Camera::clip_from_view` | the view and projection | Wine's pixel positions: `wine_conformance::lighting_test_world_matrices`, `test_lighting_matrices`; `camera::tests::look_at_is_unchanged_for_ordinary_input` (bits of `look_at_lh`) |
+//! | `render::frame::extract::render_origin` | the f64 origin camera-relative positions use | `water::water_a_million_units_from_the_origin_does_not_jitter` (the exact surface, not the reference's origin) |
+//! | `MaterialSource::resolve` | where each material colour comes from | Wine's `test_color_vertex` table (`wine_conformance::test_color_vertex`) |
+//! | `WaveSource::amplitude_at`, `phase_at` | a wave's damped amplitude and phase at a time | `water::a_damped_late_wave_has_the_closed_form_height` (the formula written out) |
+//! | `fog::linear_scale` | LINEAR fog's 1 / (end - start) | Wine's fog tables (`wine_fog::fog_test_parts_1_to_5`, `test_table_fog_zw_all_rows`) |
+//! | `stage_ops::OP_TABLE` | what each texture op computes | Wine's `texop_test` (`wine_texops::texop_test_every_op`) |
+//! | `vs_asm::isa`, `ps_asm::isa` (the parsed program) | the instructions the interpreters run | Wine's shader tests (`wine_ps`, `vs_asm` tests with hand-derived outputs) |
+//! | the scene loader (`load_scene_file`) | the scene both sides see | `scene_errors` and `scene::tests` (fields round-trip to components built in Rust), the example goldens |
+//! | texture decoding (`texture::`) | texels the f64 sampler reads | `texture_formats::bc_textures_sample_the_same_compressed_and_decoded_on_the_cpu` (the GPU's own BC decode) |
 
 pub mod blend;
 pub mod combiner;
