@@ -277,3 +277,45 @@ fn pretransformed_fog_reads_the_interpolated_vertex_z_or_specular_alpha() {
         );
     }
 }
+
+/// LINEAR table fog with FOGSTART == FOGEND is a step (fog_special_test): unfogged before
+/// the start, fogged from it on. At the step itself (a pre-transformed quad at z = 0.5
+/// exactly, start = end = 0.5) the pixel is fogged; just before it (z = 0.4999) it is not.
+#[test]
+fn table_fog_with_start_equal_to_end_fogs_from_the_start_on() {
+    let Some(mut r) = renderer() else { return };
+    for (z, want_fog) in [(0.5f32, 0.0f32), (0.4999, 1.0)] {
+        let corner = |x: f32, y: f32| engine::PretransformedVertex {
+            position: Vec4::new(x, y, z, 1.0),
+            color1: Vec4::new(0.9, 0.3, 0.1, 1.0),
+            ..Default::default()
+        };
+        let (w, h) = (W as f32, H as f32);
+        let quad = [
+            corner(0.0, 0.0),
+            corner(w, 0.0),
+            corner(w, h),
+            corner(0.0, h),
+        ];
+        let mut s = Scene::new();
+        s.states = RenderStates {
+            fog_start: 0.5,
+            fog_end: 0.5,
+            ..states(FogMode::None, FogMode::Linear)
+        };
+        s.world.spawn((Camera::default(),));
+        let mesh = MeshData::pretransformed(&quad, vec![0, 1, 2, 2, 3, 0], true, false);
+        s.world.spawn((Mesh::new(mesh),));
+        let g = r.gbuffer(&s, W, H).unwrap();
+        let covered: Vec<f32> = (0..(W * H) as usize)
+            .filter(|&p| g.entity[p].is_some())
+            .map(|p| g.fog[p])
+            .collect();
+        assert!(covered.len() > (W * H * 9 / 10) as usize);
+        assert!(
+            covered.iter().all(|&f| f == want_fog),
+            "z = {z}: fog factors {:?}",
+            &covered[..4]
+        );
+    }
+}

@@ -105,6 +105,42 @@ fn alphatest_test_fixed_function_loop() {
 }
 
 #[test]
+fn the_alpha_test_rounds_alpha_to_eight_bits() {
+    // Not Wine's: hand-derived. ALPHAFUNC compares roundEven(alpha * 255) with ALPHAREF, so
+    // alpha = 127.8 / 255 counts as 128 (truncation would make it 127) and 127.3 / 255 as
+    // 127: GREATEREQUAL 128 keeps the first quad and drops the second.
+    let Some(mut r) = renderer() else { return };
+    const P: u32 = 0x00ff00;
+    const F: u32 = 0xff0000;
+    for (alpha, expect) in [(127.8f32, P), (127.3, F)] {
+        let mut s = scene(0x00ff0000, RenderStates::default());
+        let v: Vec<Vertex> = FULL
+            .iter()
+            .map(|&p| Vertex {
+                color1: engine::glam::Vec4::new(0.0, 1.0, 0.0, alpha / 255.0),
+                ..Vertex::new(Vec3::from_array(p), Vec3::ZERO)
+            })
+            .collect();
+        let quad = Mesh::new(MeshData::new(
+            v,
+            engine::mesh::strip_to_list(4),
+            true,
+            false,
+        ));
+        let draw = DrawStates {
+            alpha_test_enable: true,
+            alpha_func: CompareFunc::GreaterEqual,
+            alpha_ref: 0x80,
+            ..DrawStates::default()
+        };
+        s.world.spawn((quad, draw));
+        let img = r.render(&s, 64, 48).unwrap();
+        let case = format!("alpha {alpha} / 255, GREATEREQUAL 0x80");
+        check(&img, (32, 24), expect, 0, &case);
+    }
+}
+
+#[test]
 fn test_blend_both_halves() {
     let Some(mut r) = renderer() else { return };
     // The back buffer cleared with alpha 0x80 (DESTALPHA reads it), a 128x128 X8R8G8B8
