@@ -58,6 +58,10 @@ fn a_second_frame_after_changes_equals_a_fresh_render() {
     let before = r.render(&scene, W, H).unwrap();
     let stats = r.stats().clone();
     assert_eq!(stats.instances, 4, "{stats:?}");
+    assert_eq!(
+        stats.derived_recomputed, 4,
+        "a first frame derives every entity"
+    );
 
     // 0: rotated and scaled non-uniformly (stale normal matrix or bounding sphere shows)
     let t0 = Transform::from_scale_rotation_translation(
@@ -81,6 +85,11 @@ fn a_second_frame_after_changes_equals_a_fresh_render() {
 
     let second = r.render(&scene, W, H).unwrap();
     let uploaded = r.stats().instances_uploaded;
+    assert_eq!(
+        r.stats().derived_recomputed,
+        2,
+        "spheres 0 and 3 moved; the material swap keeps sphere 1's derived data"
+    );
     let mut fresh_renderer = renderer().unwrap();
     let fresh = fresh_renderer.render(&scene, W, H).unwrap();
     let diff = max_lsb_diff(&second, &fresh, 4);
@@ -99,5 +108,43 @@ fn a_second_frame_after_changes_equals_a_fresh_render() {
     // and a third frame with nothing changed uploads nothing and draws the same
     let third = r.render(&scene, W, H).unwrap();
     assert_eq!(r.stats().instances_uploaded, 0, "{:?}", r.stats());
+    assert_eq!(r.stats().derived_recomputed, 0, "{:?}", r.stats());
     assert_eq!(max_lsb_diff(&third, &second, 4), 0);
+}
+
+#[test]
+fn a_second_frame_after_the_camera_moved_equals_a_fresh_render() {
+    // Nothing in the world changes but the camera: derived data kept in camera space (the
+    // bounding spheres frustum and light culling read) must follow the view. The camera
+    // first looks left of the row, so the rightmost spheres are outside the frustum, then
+    // turns to them.
+    let Some(mut r) = renderer() else { return };
+    let (scene, _) = scene();
+    let look = |target: Vec3| {
+        Camera::look_at_perspective(Vec3::new(0.0, 1.5, -7.0), target, Vec3::Y, 0.5, 0.1, 50.0)
+    };
+    let camera = scene
+        .world
+        .query::<(engine::hecs::Entity, &Camera)>()
+        .iter()
+        .map(|(e, _)| e)
+        .next()
+        .unwrap();
+    *scene.world.get::<&mut Camera>(camera).unwrap() = look(Vec3::new(-6.0, 0.0, 0.0));
+    r.render(&scene, W, H).unwrap();
+    let culled_before = r.stats().frustum_culled;
+    *scene.world.get::<&mut Camera>(camera).unwrap() = look(Vec3::new(6.0, 0.0, 0.0));
+    let second = r.render(&scene, W, H).unwrap();
+    let stats = r.stats().clone();
+    let mut fresh_renderer = renderer().unwrap();
+    let fresh = fresh_renderer.render(&scene, W, H).unwrap();
+    let diff = max_lsb_diff(&second, &fresh, 4);
+    println!(
+        "camera turned: {diff} LSB; culled {culled_before} then {}",
+        stats.frustum_culled
+    );
+    assert!(culled_before > 0, "the first view leaves spheres out");
+    assert_eq!(stats.instances, fresh_renderer.stats().instances);
+    assert_eq!(stats.light_refs, fresh_renderer.stats().light_refs);
+    assert!(diff <= 1, "a stale camera-space cache: {diff} LSB");
 }

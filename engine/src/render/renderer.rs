@@ -41,6 +41,10 @@ pub struct FrameStats {
     pub instances: usize,
     /// Instances whose data was (re)written to the GPU this frame.
     pub instances_uploaded: usize,
+    /// Entities whose derived data (camera-space bounding sphere, normal matrix) was
+    /// recomputed this frame; the others came from the cache (their world matrix, mesh and
+    /// the view were unchanged).
+    pub derived_recomputed: usize,
     /// Objects skipped by frustum culling.
     pub frustum_culled: usize,
     /// Light-list entries over all instances (lights evaluated per vertex or pixel).

@@ -85,6 +85,7 @@ impl Renderer {
                 self.upload_batch(scene, frame, batch, (passes, key_for), only, t0)
             }
         };
+        self.stats.derived_recomputed = batcher.recomputed;
         self.batcher = batcher;
         result
     }
