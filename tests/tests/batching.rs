@@ -278,3 +278,46 @@ fn a_light_that_partly_reaches_an_object_is_kept() {
     let all = render_with(&mut r, &scene, RenderOptions::NAIVE);
     assert_eq!(culled, all, "bit-identical");
 }
+
+#[test]
+fn a_light_past_the_first_64_reaches_its_object() {
+    // The culler keeps a bit mask of lights, 64 to a word: light 69 sits in the second
+    // word. 69 point lights far off (reaching nothing), then a blue one beside the cube.
+    let Some(mut r) = renderer() else { return };
+    let mut scene = small_scene();
+    for i in 0..69 {
+        scene.world.spawn((Light {
+            kind: LightKind::Point,
+            diffuse: Vec4::new(1.0, 0.0, 0.0, 1.0),
+            position: Vec3::new(-50.0 - i as f32, 0.0, 2.0),
+            range: 1.0,
+            attenuation0: 1.0,
+            ..Default::default()
+        },));
+    }
+    scene.world.spawn((Light {
+        kind: LightKind::Point,
+        diffuse: Vec4::new(0.0, 0.0, 1.0, 1.0),
+        position: Vec3::new(0.0, 0.0, 1.0),
+        range: 5.0,
+        attenuation0: 1.0,
+        ..Default::default()
+    },));
+    scene.world.spawn((
+        Mesh::new(primitives::cube(0.3)),
+        Material {
+            diffuse: Vec4::ONE,
+            ambient: Vec4::ONE,
+            ..Default::default()
+        },
+        Transform::from_translation(Vec3::new(0.0, 0.0, 2.0)),
+    ));
+    let culled = render_with(&mut r, &scene, RenderOptions::OPTIMISED);
+    let refs = r.stats().light_refs;
+    let all = render_with(&mut r, &scene, RenderOptions::NAIVE);
+    assert_eq!(culled, all, "bit-identical");
+    assert!(
+        refs >= 2,
+        "the cube keeps the blue light: {refs} light refs"
+    );
+}
