@@ -564,3 +564,31 @@ fn the_cone_boundary_on_the_axis_of_a_zero_width_spot() {
         }
     }
 }
+
+#[test]
+fn colour0_is_composed_as_d3d9_documents_it() {
+    // Hand-derived, not mirrored: colour0 = emissive + global ambient * ambient
+    // + light ambient * ambient + light diffuse * diffuse * N.L, alpha the diffuse alpha.
+    // One directional light at N.L = 0.6 (light travelling along (0, -0.8, 0.6), a vertex
+    // facing the camera):
+    //   r = 0.1  + 0.3 * 0.5 + 0.2 * 0.5 + 0.8 * 0.5  * 0.6 = 0.59
+    //   g = 0.0  + 0.2 * 1.0 + 0.1 * 1.0 + 0.4 * 0.25 * 0.6 = 0.36
+    //   b = 0.05 + 0.1 * 0.2 + 0.4 * 0.2 + 0.2 * 1.0  * 0.6 = 0.27
+    //   a = 0.6
+    let mut l = Light::directional(Vec3::new(0.0, -0.8, 0.6), Vec4::new(0.8, 0.4, 0.2, 1.0));
+    l.ambient = Vec4::new(0.2, 0.1, 0.4, 1.0);
+    let material = Material {
+        emissive: Vec4::new(0.1, 0.0, 0.05, 0.0),
+        ambient: Vec4::new(0.5, 1.0, 0.2, 1.0),
+        diffuse: Vec4::new(0.5, 0.25, 1.0, 0.6),
+        ..Default::default()
+    };
+    let v = facing(Vec3::new(0.0, 0.0, 2.0));
+    let (mut scene, e) = scene_with(vec![l], vec![v, v, v], material);
+    scene.states.ambient = Vec4::new(0.3, 0.2, 0.1, 1.0);
+    let Some(out) = probe(&scene, e) else { return };
+    let want = Vec4::new(0.59, 0.36, 0.27, 0.6);
+    for (c0, _) in out {
+        assert!((c0 - want).abs().max_element() <= 1e-6, "{c0} vs {want}");
+    }
+}
