@@ -2,7 +2,9 @@
 //! and a golden screenshot), both levels, input errors, and the windowed game under Xvfb.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
+
+mod common;
 
 fn game() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_game"));
@@ -330,51 +332,21 @@ fn without_a_display_the_game_says_how_to_play_headless() {
     assert!(stderr.contains("--headless"), "{stderr}");
 }
 
-fn find_xvfb() -> Option<PathBuf> {
-    std::env::var_os("PATH").and_then(|paths| {
-        std::env::split_paths(&paths)
-            .map(|p| p.join("Xvfb"))
-            .find(|p| p.is_file())
-    })
-}
-
 #[test]
 fn windowed_game_under_xvfb_renders_and_quits_on_scripted_escape() {
-    let Some(xvfb) = find_xvfb() else {
-        assert_ne!(
-            std::env::var("CI").as_deref(),
-            Ok("true"),
-            "Xvfb is missing (tests/run-all.sh installs xvfb)"
-        );
-        eprintln!("SKIPPED: no Xvfb on this machine (apt install xvfb)");
+    let Some(xvfb) = common::Xvfb::start(40, "1280x720x24") else {
         return;
     };
-    let display = format!(":{}", 40 + std::process::id() % 200);
-    let mut server = Command::new(xvfb)
-        .args([
-            display.as_str(),
-            "-screen",
-            "0",
-            "1280x720x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(800));
     let dir = temp_dir("xvfb");
     let script = dir.join("esc.txt");
     std::fs::write(&script, "90 key_down Escape\n").unwrap();
     let run = game()
         .args(["play", "--size", "640x360", "--script"])
         .arg(&script)
-        .env("DISPLAY", &display)
+        .env("DISPLAY", &xvfb.display)
         .env_remove("WAYLAND_DISPLAY")
         .output();
-    let _ = server.kill();
-    let _ = server.wait();
+    drop(xvfb);
     let run = run.unwrap();
     let stdout = String::from_utf8_lossy(&run.stdout);
     let stderr = String::from_utf8_lossy(&run.stderr);

@@ -13,6 +13,9 @@ use engine::audio::Audio;
 use engine::{DebugView, Renderer};
 use game::viewer::{ViewOptions, Viewer};
 
+mod common;
+use common::KillOnDrop;
+
 /// How long a test waits for a reload before it fails (the issue asks for one second; the
 /// wait is longer so that a loaded CI machine reports the latency instead of timing out).
 const PATIENCE: Duration = Duration::from_secs(5);
@@ -233,24 +236,6 @@ fn dir_that_does_not_exist() -> PathBuf {
     std::env::temp_dir().join("engine-viewer-missing/none.ron")
 }
 
-/// Kills the child process when dropped (a failing test leaves no Xvfb or viewer behind).
-struct KillOnDrop(std::process::Child);
-
-impl Drop for KillOnDrop {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-fn find_xvfb() -> Option<PathBuf> {
-    std::env::var_os("PATH").and_then(|paths| {
-        std::env::split_paths(&paths)
-            .map(|p| p.join("Xvfb"))
-            .find(|p| p.is_file())
-    })
-}
-
 /// Reads `child`'s standard output line by line on a thread.
 fn lines_of(child: &mut std::process::Child) -> std::sync::mpsc::Receiver<String> {
     use std::io::BufRead;
@@ -280,32 +265,9 @@ fn wait_line(rx: &std::sync::mpsc::Receiver<String>, what: &str, seen: &mut Vec<
 
 #[test]
 fn the_viewer_window_opens_reloads_once_and_quits_on_a_scripted_escape() {
-    let Some(xvfb) = find_xvfb() else {
-        assert_ne!(
-            std::env::var("CI").as_deref(),
-            Ok("true"),
-            "Xvfb is missing (tests/run-all.sh installs xvfb)"
-        );
-        eprintln!("SKIPPED: no Xvfb on this machine (apt install xvfb)");
+    let Some(xvfb) = common::Xvfb::start(240, "800x600x24") else {
         return;
     };
-    let display = format!(":{}", 240 + std::process::id() % 200);
-    let _server = KillOnDrop(
-        Command::new(xvfb)
-            .args([
-                display.as_str(),
-                "-screen",
-                "0",
-                "800x600x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap(),
-    );
-    std::thread::sleep(Duration::from_millis(800));
     let dir = temp_dir("xvfb");
     let scene = dir.join("scene.ron");
     std::fs::write(&scene, scene_text("(0.0, 0.0, 1.0, 1.0)")).unwrap();
@@ -319,7 +281,7 @@ fn the_viewer_window_opens_reloads_once_and_quits_on_a_scripted_escape() {
             .arg(&scene)
             .arg("--script")
             .arg(dir.join("esc.txt"))
-            .env("DISPLAY", &display)
+            .env("DISPLAY", &xvfb.display)
             .env_remove("WAYLAND_DISPLAY")
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())

@@ -221,19 +221,22 @@ fn moving_changing_adding_and_removing_upload_only_what_changed() {
     );
 }
 
-#[test]
-fn a_light_culled_by_range_contributes_exactly_nothing() {
-    let Some(mut r) = renderer() else { return };
-    let mut scene = small_scene();
-    // A second light whose range ends just short of the cube's bounding sphere.
-    scene.world.spawn((Light {
+/// A point light of `colour` at `position` reaching `range`, unattenuated inside it (the
+/// light-culling tests' lights).
+fn point_light(colour: Vec4, position: Vec3, range: f32) -> Light {
+    Light {
         kind: LightKind::Point,
-        diffuse: Vec4::new(0.0, 0.0, 1.0, 1.0),
-        position: Vec3::new(3.0, 0.0, 2.0),
-        range: 3.0 - 0.26, // cube half-diagonal 0.2598
+        diffuse: colour,
+        position,
+        range,
         attenuation0: 1.0,
         ..Default::default()
-    },));
+    }
+}
+
+/// Spawns the light-culling tests' object: a white cube of edge 0.3 (bounding sphere radius
+/// 0.2598) at (0, 0, 2).
+fn spawn_cube(scene: &mut Scene) {
     scene.world.spawn((
         Mesh::new(primitives::cube(0.3)),
         Material {
@@ -243,6 +246,20 @@ fn a_light_culled_by_range_contributes_exactly_nothing() {
         },
         Transform::from_translation(Vec3::new(0.0, 0.0, 2.0)),
     ));
+}
+
+#[test]
+fn a_light_culled_by_range_contributes_exactly_nothing() {
+    let Some(mut r) = renderer() else { return };
+    let mut scene = small_scene();
+    // A second light whose range ends just short of the cube's bounding sphere (the
+    // cube's half-diagonal is 0.2598).
+    scene.world.spawn((point_light(
+        Vec4::new(0.0, 0.0, 1.0, 1.0),
+        Vec3::new(3.0, 0.0, 2.0),
+        3.0 - 0.26,
+    ),));
+    spawn_cube(&mut scene);
     let culled = render_with(&mut r, &scene, RenderOptions::OPTIMISED);
     assert_eq!(r.stats().light_refs, 1);
     let all = render_with(&mut r, &scene, RenderOptions::NAIVE);
@@ -256,23 +273,12 @@ fn a_light_that_partly_reaches_an_object_is_kept() {
     let mut scene = small_scene();
     // A second light whose range sphere covers the cube's near face (2.85 from the light)
     // but not its centre (3.0): the bounding sphere (radius 0.2598) overlaps the range.
-    scene.world.spawn((Light {
-        kind: LightKind::Point,
-        diffuse: Vec4::new(0.0, 0.0, 1.0, 1.0),
-        position: Vec3::new(3.0, 0.0, 2.0),
-        range: 2.9,
-        attenuation0: 1.0,
-        ..Default::default()
-    },));
-    scene.world.spawn((
-        Mesh::new(primitives::cube(0.3)),
-        Material {
-            diffuse: Vec4::ONE,
-            ambient: Vec4::ONE,
-            ..Default::default()
-        },
-        Transform::from_translation(Vec3::new(0.0, 0.0, 2.0)),
-    ));
+    scene.world.spawn((point_light(
+        Vec4::new(0.0, 0.0, 1.0, 1.0),
+        Vec3::new(3.0, 0.0, 2.0),
+        2.9,
+    ),));
+    spawn_cube(&mut scene);
     let culled = render_with(&mut r, &scene, RenderOptions::OPTIMISED);
     assert_eq!(r.stats().light_refs, 2, "both lights kept for the cube");
     let all = render_with(&mut r, &scene, RenderOptions::NAIVE);
@@ -286,32 +292,18 @@ fn a_light_past_the_first_64_reaches_its_object() {
     let Some(mut r) = renderer() else { return };
     let mut scene = small_scene();
     for i in 0..69 {
-        scene.world.spawn((Light {
-            kind: LightKind::Point,
-            diffuse: Vec4::new(1.0, 0.0, 0.0, 1.0),
-            position: Vec3::new(-50.0 - i as f32, 0.0, 2.0),
-            range: 1.0,
-            attenuation0: 1.0,
-            ..Default::default()
-        },));
+        scene.world.spawn((point_light(
+            Vec4::new(1.0, 0.0, 0.0, 1.0),
+            Vec3::new(-50.0 - i as f32, 0.0, 2.0),
+            1.0,
+        ),));
     }
-    scene.world.spawn((Light {
-        kind: LightKind::Point,
-        diffuse: Vec4::new(0.0, 0.0, 1.0, 1.0),
-        position: Vec3::new(0.0, 0.0, 1.0),
-        range: 5.0,
-        attenuation0: 1.0,
-        ..Default::default()
-    },));
-    scene.world.spawn((
-        Mesh::new(primitives::cube(0.3)),
-        Material {
-            diffuse: Vec4::ONE,
-            ambient: Vec4::ONE,
-            ..Default::default()
-        },
-        Transform::from_translation(Vec3::new(0.0, 0.0, 2.0)),
-    ));
+    scene.world.spawn((point_light(
+        Vec4::new(0.0, 0.0, 1.0, 1.0),
+        Vec3::new(0.0, 0.0, 1.0),
+        5.0,
+    ),));
+    spawn_cube(&mut scene);
     let culled = render_with(&mut r, &scene, RenderOptions::OPTIMISED);
     let refs = r.stats().light_refs;
     let all = render_with(&mut r, &scene, RenderOptions::NAIVE);

@@ -288,16 +288,7 @@ impl Renderer {
         width: u32,
         height: u32,
     ) -> Result<image::RgbaImage, RenderError> {
-        self.render_frame(
-            scene,
-            width,
-            height,
-            FrameRequest {
-                read_back: true,
-                ..Default::default()
-            },
-        )?
-        .ok_or(RenderError::Internal("the readback pass did not run"))
+        self.render_view(scene, width, height, DebugView::Off)
     }
 
     /// Renders a debug view of `scene` into a `width x height` RGBA8 image (see

@@ -92,23 +92,12 @@ pub(crate) struct DebugCompose {
     dummies: [wgpu::TextureView; 2],
 }
 
-fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Texture {
-            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-            view_dimension: wgpu::TextureViewDimension::D2,
-            multisampled: false,
-        },
-        count: None,
-    }
-}
-
 impl DebugCompose {
     /// Builds the pass (its shader validated with naga first).
     pub(crate) fn new(device: &wgpu::Device) -> Result<Self, RenderError> {
-        use crate::render::shaders::simple_pipeline::{simple_pipeline, SimplePipeline};
+        use crate::render::shaders::simple_pipeline::{
+            fragment_texture_entry, simple_pipeline, SimplePipeline,
+        };
         let uniform = wgpu::BindGroupLayoutEntry {
             binding: 0,
             visibility: wgpu::ShaderStages::FRAGMENT,
@@ -126,10 +115,10 @@ impl DebugCompose {
                 wgsl: DEBUG_WGSL,
                 entries: &[
                     uniform,
-                    texture_entry(1),
-                    texture_entry(2),
-                    texture_entry(3),
-                    texture_entry(4),
+                    fragment_texture_entry(1),
+                    fragment_texture_entry(2),
+                    fragment_texture_entry(3),
+                    fragment_texture_entry(4),
                 ],
                 buffers: &[],
                 target: wgpu::ColorTargetState::from(COLOR_FORMAT),

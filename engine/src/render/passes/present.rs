@@ -4,7 +4,9 @@
 use std::collections::HashMap;
 
 use crate::error::RenderError;
-use crate::render::shaders::simple_pipeline::{simple_pipeline, SimplePipeline};
+use crate::render::shaders::simple_pipeline::{
+    fragment_texture_entry, simple_pipeline, SimplePipeline,
+};
 
 /// The present shader.
 pub const PRESENT_WGSL: &str = include_str!("present.wgsl");
@@ -27,16 +29,7 @@ impl PresentPass {
                 SimplePipeline {
                     label: "present",
                     wgsl: PRESENT_WGSL,
-                    entries: &[wgpu::BindGroupLayoutEntry {
-                        binding: 0,
-                        visibility: wgpu::ShaderStages::FRAGMENT,
-                        ty: wgpu::BindingType::Texture {
-                            sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                            view_dimension: wgpu::TextureViewDimension::D2,
-                            multisampled: false,
-                        },
-                        count: None,
-                    }],
+                    entries: &[fragment_texture_entry(0)],
                     buffers: &[],
                     target: wgpu::ColorTargetState::from(format),
                 },

@@ -18,6 +18,21 @@ pub struct SimplePipeline<'a> {
     pub target: wgpu::ColorTargetState,
 }
 
+/// A bind group entry for a non-filterable 2D float texture read by the fragment stage
+/// (what the full-screen passes sample with `textureLoad`).
+pub fn fragment_texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: false },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
 /// Validates `desc.wgsl` with naga, then builds its pipeline and bind group layout (the
 /// engine's overlay and present passes).
 pub fn simple_pipeline(
