@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+"""cargo-mutants on the engine, one area of files at a time, each judged by its own tests.
+
+The areas and their tests are in areas.toml beside this script; the mutants' filters
+(which files, which functions are skipped) are in .cargo/mutants.toml. cargo-mutants runs
+in place (the tree's own target/ and incremental build), so do not edit the tree while it
+runs; every mutated file is restored when it stops.
+
+    python3 tests/mutants/mutate.py list                  # areas, files and mutant counts
+    python3 tests/mutants/mutate.py run FILE...           # every mutant of these files
+    python3 tests/mutants/mutate.py run --area fog        # every mutant of an area
+    python3 tests/mutants/mutate.py diff BASE [--seconds N] [--skip-baseline]
+                                                          # the mutants in `git diff BASE`
+
+`run` and `diff` print a table (caught, missed, unviable, timeouts per file) and each
+missed mutant; the full logs are in target/mutants/<area>/mutants.out/. `diff` exits 2
+when a mutant was missed and 0 otherwise, also when it stopped at its time bound (the
+mutants it did not reach are counted). Missed mutants are killed by a new test or argued
+in equivalent.md; an argued one is skipped by an `exclude_re` line in .cargo/mutants.toml.
+"""
+
+import argparse
+import fnmatch
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import time
+import tomllib
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+AREAS = ROOT / "tests/mutants/areas.toml"
+CONFIG = ROOT / ".cargo/mutants.toml"
+OUT = ROOT / "target/mutants"
+# A mutant whose tests run past this is a timeout (an endless loop): the slowest area's
+# tests take about 90 s in a debug build on 2 cores.
+TEST_TIMEOUT_S = 240
+BUILD_TIMEOUT_S = 600
+
+
+def load():
+    areas = tomllib.loads(AREAS.read_text())
+    config = tomllib.loads(CONFIG.read_text())
+    return areas, config
+
+
+def matches(path, globs):
+    return any(fnmatch.fnmatchcase(path, g) or fnmatch.fnmatchcase(path, g.replace("**/", ""))
+               for g in globs)
+
+
+def area_of(path, areas):
+    for area in areas["area"]:
+        if matches(path, area["files"]):
+            return area["name"], area["tests"]
+    return "default", areas["default"]["tests"]
+
+
+def examined(path, config):
+    return matches(path, config["examine_globs"]) and not matches(path, config["exclude_globs"])
+
+
+def group(files, areas, config):
+    """Files grouped by area, the ones .cargo/mutants.toml does not examine dropped."""
+    groups = {}
+    for f in files:
+        if examined(f, config):
+            name, tests = area_of(f, areas)
+            groups.setdefault(name, (tests, []))[1].append(f)
+    return groups
+
+
+def cargo_mutants(name, tests, files, config, extra, deadline):
+    out = OUT / name
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = ["cargo", "mutants", "--no-config", "--in-place", "--no-shuffle",
+           "--timeout", str(TEST_TIMEOUT_S), "--build-timeout", str(BUILD_TIMEOUT_S),
+           "--output", str(out)]
+    for f in files:
+        cmd += ["--file", f]
+    for r in config.get("exclude_re", []):
+        cmd += ["--exclude-re", r]
+    cmd += extra
+    # cargo-mutants 27 tests the mutated file's own package; the scene tests are named here.
+    cmd += ["--", "--package", "scene-tests"]
+    for t in tests:
+        cmd += ["--test", t]
+    print("+", " ".join(cmd), flush=True)
+    remaining = None if deadline is None else max(1, int(deadline - time.time()))
+    try:
+        subprocess.run(cmd, cwd=ROOT, timeout=remaining, check=False)
+    except subprocess.TimeoutExpired:
+        print(f"mutants: area {name} stopped at the time bound", flush=True)
+    return read_outcomes(out / "mutants.out" / "outcomes.json")
+
+
+def read_outcomes(path):
+    """[(file, line, name, summary)] for the mutants that finished."""
+    if not path.exists():
+        return []
+    data = json.loads(path.read_text())
+    rows = []
+    for o in data.get("outcomes", []):
+        scenario = o.get("scenario")
+        if not isinstance(scenario, dict) or "Mutant" not in scenario:
+            continue
+        m = scenario["Mutant"]
+        line = m.get("span", {}).get("start", {}).get("line", 0)
+        rows.append((m["file"], line, m.get("name", ""), o["summary"]))
+    return rows
+
+
+KINDS = [("CaughtMutant", "caught"), ("MissedMutant", "missed"), ("Unviable", "unviable"),
+         ("Timeout", "timeout")]
+
+
+def report(rows, listed):
+    """Prints the per-file table and the missed mutants; returns the number missed."""
+    print("\n| file | mutants | caught | missed | unviable | timeout | not reached |")
+    print("|---|---|---|---|---|---|---|")
+    total = {k: 0 for _, k in KINDS}
+    for f in sorted(listed):
+        done = [r for r in rows if r[0] == f]
+        counts = {k: sum(1 for r in done if r[3] == s) for s, k in KINDS}
+        for k in counts:
+            total[k] += counts[k]
+        print(f"| {f} | {listed[f]} | " + " | ".join(str(counts[k]) for _, k in KINDS)
+              + f" | {listed[f] - len(done)} |")
+    missed = [r for r in rows if r[3] == "MissedMutant"]
+    for f, line, name, _ in sorted(missed):
+        print(f"MISSED {f}:{line}: {name}")
+    print("total: " + ", ".join(f"{v} {k}" for k, v in total.items()), flush=True)
+    return len(missed)
+
+
+def listed_counts(files, config, extra):
+    cmd = ["cargo", "mutants", "--no-config", "--list", "--json"]
+    for f in files:
+        cmd += ["--file", f]
+    for r in config.get("exclude_re", []):
+        cmd += ["--exclude-re", r]
+    cmd += extra
+    text = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    counts = {}
+    for m in json.loads(text):
+        counts[m["file"]] = counts.get(m["file"], 0) + 1
+    return counts
+
+
+def all_files(config):
+    files = subprocess.run(["git", "ls-files", "engine/src"], cwd=ROOT, capture_output=True,
+                           text=True, check=True).stdout.split()
+    return [f for f in files if f.endswith(".rs") and examined(f, config)]
+
+
+def run_groups(groups, config, extra, deadline):
+    rows, listed = [], {}
+    for name, (tests, files) in sorted(groups.items()):
+        counts = listed_counts(files, config, extra)
+        if not counts:
+            continue
+        listed.update(counts)
+        if deadline is not None and time.time() >= deadline:
+            print(f"mutants: area {name} not reached before the time bound", flush=True)
+            continue
+        rows += cargo_mutants(name, tests, files, config, extra, deadline)
+    return rows, listed
+
+
+def cmd_list(areas, config):
+    counts = listed_counts(all_files(config), config, [])
+    per_area = {}
+    for f, n in counts.items():
+        per_area.setdefault(area_of(f, areas)[0], []).append((f, n))
+    for name, files in sorted(per_area.items()):
+        print(f"{name}: {sum(n for _, n in files)} mutants, tests: "
+              + " ".join(area_of(files[0][0], areas)[1]))
+        for f, n in sorted(files):
+            print(f"    {n:5} {f}")
+    print(f"total: {sum(counts.values())} mutants in {len(counts)} files")
+
+
+def cmd_run(args, areas, config):
+    files = list(args.files)
+    if args.area:
+        files += [f for f in all_files(config) if area_of(f, areas)[0] == args.area]
+    if not files:
+        sys.exit("mutants: name files or an --area (see `mutate.py list`)")
+    rows, listed = run_groups(group(files, areas, config), config, [], None)
+    report(rows, listed)
+
+
+def cmd_diff(args, areas, config):
+    OUT.mkdir(parents=True, exist_ok=True)
+    patch = OUT / "diff.patch"
+    diff = subprocess.run(["git", "diff", args.base, "--", "engine/src"], cwd=ROOT,
+                          capture_output=True, text=True, check=True).stdout
+    patch.write_text(diff)
+    changed = subprocess.run(["git", "diff", "--name-only", args.base, "--", "engine/src"],
+                             cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    groups = group([f for f in changed if (ROOT / f).exists()], areas, config)
+    if not groups:
+        print(f"mutants: no examined engine file changed since {args.base}")
+        return
+    extra = ["--in-diff", str(patch)]
+    if args.skip_baseline:
+        extra += ["--baseline", "skip"]
+    deadline = time.time() + args.seconds
+    rows, listed = run_groups(groups, config, extra, deadline)
+    if not listed:
+        print(f"mutants: the change since {args.base} makes no mutants")
+        return
+    if report(rows, listed):
+        print("mutants: kill each missed mutant with a test, or argue it in "
+              "tests/mutants/equivalent.md and exclude it in .cargo/mutants.toml")
+        sys.exit(2)
+
+
+def main():
+    os.environ.setdefault("XDG_RUNTIME_DIR", f"/tmp/xdg-runtime-{os.getuid()}")
+    os.makedirs(os.environ["XDG_RUNTIME_DIR"], mode=0o700, exist_ok=True)
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("list", help="areas, files and mutant counts")
+    run = sub.add_parser("run", help="every mutant of some files or an area")
+    run.add_argument("files", nargs="*")
+    run.add_argument("--area")
+    diff = sub.add_parser("diff", help="the mutants in the diff from BASE to the tree")
+    diff.add_argument("base")
+    diff.add_argument("--seconds", type=int, default=1800, help="time bound, s (default 1800)")
+    diff.add_argument("--skip-baseline", action="store_true",
+                      help="skip the unmutated test run (the suite just passed)")
+    args = parser.parse_args()
+    areas, config = load()
+    if args.command == "list":
+        cmd_list(areas, config)
+    elif args.command == "run":
+        cmd_run(args, areas, config)
+    else:
+        cmd_diff(args, areas, config)
+
+
+if __name__ == "__main__":
+    main()
