@@ -47,3 +47,15 @@ if ! command -v cargo-fuzz >/dev/null; then
     cargo install cargo-fuzz --version 0.13.2 --locked
 fi
 bash fuzz/run.sh ci "${FUZZ_SECONDS:-60}"
+
+# Mutation testing of the change (tests/mutants/mutate.py): the mutants cargo-mutants makes
+# in the engine lines changed since the last landed commit (tests/mutants/landed), each
+# built and judged by its area's tests, cut after MUTANTS_SECONDS (default 1200 s; 0 skips).
+# A missed mutant fails the run. The build is incremental (one engine file changes per
+# mutant); the suite above just passed, so the unmutated baseline is not run again.
+if [ "${MUTANTS_SECONDS:-1200}" != "0" ]; then
+    if ! command -v cargo-mutants >/dev/null; then
+        cargo install cargo-mutants --version 27.0.0 --locked
+    fi
+    CARGO_INCREMENTAL=1 python3 tests/mutants/mutate.py diff --seconds "${MUTANTS_SECONDS:-1200}" --skip-baseline
+fi

@@ -9,8 +9,11 @@ runs; every mutated file is restored when it stops.
     python3 tests/mutants/mutate.py list                  # areas, files and mutant counts
     python3 tests/mutants/mutate.py run FILE...           # every mutant of these files
     python3 tests/mutants/mutate.py run --area fog        # every mutant of an area
-    python3 tests/mutants/mutate.py diff BASE [--seconds N] [--skip-baseline]
+    python3 tests/mutants/mutate.py diff [BASE] [--seconds N] [--skip-baseline]
                                                           # the mutants in `git diff BASE`
+
+BASE defaults to the commit in tests/mutants/landed: the last one CI passed, so `diff` with
+no BASE tests what a submission changed. Update that file when a submission lands.
 
 `run` and `diff` print a table (caught, missed, unviable, timeouts per file) and each
 missed mutant; the full logs are in target/mutants/<area>/mutants.out/. `diff` exits 2
@@ -32,6 +35,7 @@ import tomllib
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 AREAS = ROOT / "tests/mutants/areas.toml"
 CONFIG = ROOT / ".cargo/mutants.toml"
+LANDED = ROOT / "tests/mutants/landed"
 OUT = ROOT / "target/mutants"
 # A mutant whose tests run past this is a timeout (an endless loop): the slowest area's
 # tests take about 90 s in a debug build on 2 cores.
@@ -128,8 +132,8 @@ def report(rows, listed):
         print(f"| {f} | {listed[f]} | " + " | ".join(str(counts[k]) for _, k in KINDS)
               + f" | {listed[f] - len(done)} |")
     missed = [r for r in rows if r[3] == "MissedMutant"]
-    for f, line, name, _ in sorted(missed):
-        print(f"MISSED {f}:{line}: {name}")
+    for _, _, name, _ in sorted(missed):
+        print(f"MISSED {name}")
     print("total: " + ", ".join(f"{v} {k}" for k, v in total.items()), flush=True)
     return len(missed)
 
@@ -191,7 +195,25 @@ def cmd_run(args, areas, config):
     report(rows, listed)
 
 
+def landed_base():
+    """The commit in tests/mutants/landed (its first word that is not a comment)."""
+    for line in LANDED.read_text().splitlines():
+        line = line.split("#")[0].strip()
+        if line:
+            return line
+    sys.exit(f"mutants: {LANDED} names no commit")
+
+
 def cmd_diff(args, areas, config):
+    if args.base is None:
+        args.base = landed_base()
+    known = subprocess.run(["git", "rev-parse", "--verify", "--quiet", args.base + "^{commit}"],
+                           cwd=ROOT, capture_output=True, check=False).returncode == 0
+    if not known:
+        sys.exit(f"mutants: {args.base} is not a commit of this clone")
+    if args.seconds <= 0:
+        print("mutants: skipped (--seconds 0)")
+        return
     OUT.mkdir(parents=True, exist_ok=True)
     patch = OUT / "diff.patch"
     diff = subprocess.run(["git", "diff", args.base, "--", "engine/src"], cwd=ROOT,
@@ -227,7 +249,7 @@ def main():
     run.add_argument("files", nargs="*")
     run.add_argument("--area")
     diff = sub.add_parser("diff", help="the mutants in the diff from BASE to the tree")
-    diff.add_argument("base")
+    diff.add_argument("base", nargs="?", help="a commit (default: tests/mutants/landed)")
     diff.add_argument("--seconds", type=int, default=1800, help="time bound, s (default 1800)")
     diff.add_argument("--skip-baseline", action="store_true",
                       help="skip the unmutated test run (the suite just passed)")

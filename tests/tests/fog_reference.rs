@@ -319,3 +319,27 @@ fn table_fog_with_start_equal_to_end_fogs_from_the_start_on() {
         );
     }
 }
+
+/// The f64 reference's LINEAR factor with FOGSTART == FOGEND, against D3D9's step (Wine's
+/// fog_special_test): table fog is 1 before the start and 0 from it on; vertex fog is 0
+/// everywhere (the CPU's scale is 0, so the vertex factor is its clamped 0).
+#[test]
+fn the_reference_steps_table_fog_at_start_equal_to_end_and_zeroes_vertex_fog() {
+    let states = RenderStates {
+        fog_start: 0.5,
+        fog_end: 0.5,
+        ..states(FogMode::None, FogMode::Linear)
+    };
+    for (d, table, want) in [
+        (0.25, true, 1.0),
+        (0.4999, true, 1.0),
+        (0.5, true, 0.0),
+        (0.75, true, 0.0),
+        (0.25, false, 0.0),
+        (0.5, false, 0.0),
+        (0.75, false, 0.0),
+    ] {
+        let f = fog_factor(&states, FogMode::Linear, d, table);
+        assert_eq!(f, want, "d = {d}, table = {table}");
+    }
+}
