@@ -27,6 +27,7 @@ import fnmatch
 import json
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 import time
@@ -91,12 +92,31 @@ def cargo_mutants(name, tests, files, config, extra, deadline):
     for t in tests:
         cmd += ["--test", t]
     print("+", " ".join(cmd), flush=True)
+    originals = {f: (ROOT / f).read_bytes() for f in files}
     remaining = None if deadline is None else max(1, int(deadline - time.time()))
+    proc = subprocess.Popen(cmd, cwd=ROOT)
     try:
-        subprocess.run(cmd, cwd=ROOT, timeout=remaining, check=False)
+        proc.wait(timeout=remaining)
     except subprocess.TimeoutExpired:
         print(f"mutants: area {name} stopped at the time bound", flush=True)
+        # cargo-mutants restores the mutated file on an interrupt
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    finally:
+        restore(originals)
     return read_outcomes(out / "mutants.out" / "outcomes.json")
+
+
+def restore(originals):
+    """Puts back any file a stopped run left mutated (the in-place tree is the user's)."""
+    for f, text in originals.items():
+        if (ROOT / f).read_bytes() != text:
+            (ROOT / f).write_bytes(text)
+            print(f"mutants: restored {f}, left mutated by a stopped run", flush=True)
 
 
 def read_outcomes(path):
