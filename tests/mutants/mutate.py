@@ -56,10 +56,13 @@ def matches(path, globs):
 
 
 def area_of(path, areas):
+    """(name, test targets, skip list) of the area owning `path`; the skip list is None
+    when the area does not run the unit tests."""
+    skip = areas["unit"]["skip"]
     for area in areas["area"]:
         if matches(path, area["files"]):
-            return area["name"], area["tests"]
-    return "default", areas["default"]["tests"]
+            return area["name"], area["tests"], skip if area.get("unit_tests") else None
+    return "default", areas["default"]["tests"], skip if areas["default"].get("unit_tests") else None
 
 
 def examined(path, config):
@@ -71,8 +74,8 @@ def group(files, areas, config):
     groups = {}
     for f in files:
         if examined(f, config):
-            name, tests = area_of(f, areas)
-            groups.setdefault(name, (tests, []))[1].append(f)
+            name, tests, skip = area_of(f, areas)
+            groups.setdefault(name, ((tests, skip), []))[1].append(f)
     return groups
 
 
@@ -88,9 +91,14 @@ def cargo_mutants(name, tests, files, config, extra, deadline):
         cmd += ["--exclude-re", r]
     cmd += extra
     # cargo-mutants 27 tests the mutated file's own package; the scene tests are named here.
+    tests, skip = tests
     cmd += ["--", "--package", "scene-tests"]
     for t in tests:
         cmd += ["--test", t]
+    if skip is not None:
+        cmd += ["--lib", "--"]
+        for t in skip:
+            cmd += ["--skip", t]
     print("+", " ".join(cmd), flush=True)
     originals = {f: (ROOT / f).read_bytes() for f in files}
     remaining = None if deadline is None else max(1, int(deadline - time.time()))
@@ -198,8 +206,9 @@ def cmd_list(areas, config):
     for f, n in counts.items():
         per_area.setdefault(area_of(f, areas)[0], []).append((f, n))
     for name, files in sorted(per_area.items()):
-        print(f"{name}: {sum(n for _, n in files)} mutants, tests: "
-              + " ".join(area_of(files[0][0], areas)[1]))
+        _, tests, skip = area_of(files[0][0], areas)
+        print(f"{name}: {sum(n for _, n in files)} mutants, tests: " + " ".join(tests)
+              + (" + unit tests" if skip is not None else ""))
         for f, n in sorted(files):
             print(f"    {n:5} {f}")
     print(f"total: {sum(counts.values())} mutants in {len(counts)} files")
