@@ -463,3 +463,28 @@ fn order_dependent_opaque_draws_keep_entity_order() {
     let p = images[0].get_pixel(W / 2, H / 2).0;
     assert!(p[1] > 200, "the test passed with stencil 1: {p:?}");
 }
+
+/// The f64 biased depth against D3D9's formula worked by hand: z + DEPTHBIAS +
+/// SLOPESCALEDEPTHBIAS * max(|dz/dx|, |dz/dy|), saturated.
+#[test]
+fn the_reference_biased_depth_adds_the_constant_and_the_steeper_slope() {
+    let states = |bias: f32, slope: f32| DrawStates {
+        depth_bias: bias,
+        slope_scale_depth_bias: slope,
+        ..DrawStates::default()
+    };
+    // (bias, slope scale, z, dz/dx, dz/dy, want); the steeper slope is |dz/dy| = 0.03 first
+    for (bias, slope, z, dx, dy, want) in [
+        (0.125, 2.0, 0.5, 0.01, -0.03, 0.5 + 0.125 + 2.0 * 0.03),
+        (0.0, 4.0, 0.25, -0.0625, 0.03125, 0.25 + 4.0 * 0.0625),
+        (-0.125, 0.0, 0.75, 0.5, 0.5, 0.625),
+        (0.25, 0.0, 0.875, 0.0, 0.0, 1.0),
+        (-0.25, 0.0, 0.125, 0.0, 0.0, 0.0),
+    ] {
+        let got = engine::reference::blend::biased_depth(&states(bias, slope), z, dx, dy);
+        assert!(
+            (got - want).abs() < 1e-12,
+            "bias {bias}, slope {slope}, z {z}: {got} != {want}"
+        );
+    }
+}
