@@ -56,13 +56,13 @@ def matches(path, globs):
 
 
 def area_of(path, areas):
-    """(name, test targets, skip list) of the area owning `path`; the skip list is None
-    when the area does not run the unit tests."""
-    skip = areas["unit"]["skip"]
-    for area in areas["area"]:
-        if matches(path, area["files"]):
-            return area["name"], area["tests"], skip if area.get("unit_tests") else None
-    return "default", areas["default"]["tests"], skip if areas["default"].get("unit_tests") else None
+    """(name, test targets, skip list, slow test targets) of the area owning `path`; the
+    skip list is None when the area does not run the unit tests."""
+    owner = next((a for a in areas["area"] if matches(path, a["files"])), None)
+    name = owner["name"] if owner else "default"
+    owner = owner or areas["default"]
+    skip = areas["unit"]["skip"] if owner.get("unit_tests") else None
+    return name, owner["tests"], skip, owner.get("slow_tests", [])
 
 
 def examined(path, config):
@@ -74,8 +74,8 @@ def group(files, areas, config):
     groups = {}
     for f in files:
         if examined(f, config):
-            name, tests, skip = area_of(f, areas)
-            groups.setdefault(name, ((tests, skip), []))[1].append(f)
+            name, tests, skip, slow = area_of(f, areas)
+            groups.setdefault(name, ((tests, skip, slow), []))[1].append(f)
     return groups
 
 
@@ -155,10 +155,13 @@ def report(rows, listed):
     for f in sorted(listed):
         done = [r for r in rows if r[0] == f]
         counts = {k: sum(1 for r in done if r[3] == s) for s, k in KINDS}
+        slow = sum(1 for r in done if r[3] == "CaughtMutant" and len(r) > 4)
         for k in counts:
             total[k] += counts[k]
-        print(f"| {f} | {listed[f]} | " + " | ".join(str(counts[k]) for _, k in KINDS)
-              + f" | {listed[f] - len(done)} |")
+        cells = [str(counts[k]) for _, k in KINDS]
+        if slow:
+            cells[0] += f" ({slow} by the slow tests)"
+        print(f"| {f} | {listed[f]} | " + " | ".join(cells) + f" | {listed[f] - len(done)} |")
     missed = [r for r in rows if r[3] == "MissedMutant"]
     for _, _, name, _ in sorted(missed):
         print(f"MISSED {name}")
@@ -196,8 +199,32 @@ def run_groups(groups, config, extra, deadline):
         if deadline is not None and time.time() >= deadline:
             print(f"mutants: area {name} not reached before the time bound", flush=True)
             continue
-        rows += cargo_mutants(name, tests, files, config, extra, deadline)
+        (tests, skip, slow) = tests
+        found = cargo_mutants(name, (tests, skip), files, config, extra, deadline)
+        rows += slow_pass(name, slow, files, config, extra, deadline, found)
     return rows, listed
+
+
+def rust_regex(name):
+    """`name` as a Rust regex matching itself (the metacharacters escaped)."""
+    return "".join("\\" + c if c in "\\.+*?()|[]{}^$" else c for c in name)
+
+
+def slow_pass(name, slow, files, config, extra, deadline, found):
+    """The missed mutants of `found` run again against the area's slow tests; a mutant
+    they catch becomes ("CaughtMutant", by the slow tests)."""
+    missed = [r[2] for r in found if r[3] == "MissedMutant"]
+    if not slow or not missed or (deadline is not None and time.time() >= deadline):
+        return found
+    print(f"mutants: {len(missed)} missed in {name}, run again against " + " ".join(slow),
+          flush=True)
+    again = ["--baseline", "skip"] + [x for x in extra if x not in ("--baseline", "skip")]
+    for m in missed:
+        again += ["--re", rust_regex(m)]
+    second = {r[2]: r[3] for r in cargo_mutants(name + "-slow", (slow, None), files, config,
+                                                again, deadline)}
+    return [r[:3] + ("CaughtMutant", "slow") if second.get(r[2]) == "CaughtMutant" else r
+            for r in found]
 
 
 def cmd_list(areas, config):
@@ -206,9 +233,10 @@ def cmd_list(areas, config):
     for f, n in counts.items():
         per_area.setdefault(area_of(f, areas)[0], []).append((f, n))
     for name, files in sorted(per_area.items()):
-        _, tests, skip = area_of(files[0][0], areas)
+        _, tests, skip, slow = area_of(files[0][0], areas)
         print(f"{name}: {sum(n for _, n in files)} mutants, tests: " + " ".join(tests)
-              + (" + unit tests" if skip is not None else ""))
+              + (" + unit tests" if skip is not None else "")
+              + (", missed ones again: " + " ".join(slow) if slow else ""))
         for f, n in sorted(files):
             print(f"    {n:5} {f}")
     print(f"total: {sum(counts.values())} mutants in {len(counts)} files")
