@@ -98,3 +98,122 @@ fn cube_samples_match_the_f64_cube_sampler() {
     println!("{compared} cube samples compared, {excluded} at face or texel edges excluded");
     assert!(compared > 5000, "{compared} compared");
 }
+
+/// A cube whose six faces are the same chain of uniform levels: 8x8 red, 4x4 green, 2x2
+/// blue, 1x1 white (so any sample on a level is that level's colour exactly).
+fn level_coloured_cube() -> [TextureData; 6] {
+    use engine::texture::{MipLevel, TexelFormat};
+    let colours = [
+        [255, 0, 0, 255],
+        [0, 255, 0, 255],
+        [0, 0, 255, 255],
+        [255; 4],
+    ];
+    std::array::from_fn(|_| {
+        let levels: Vec<MipLevel> = (0..4)
+            .map(|k| {
+                let side = 8u32 >> k;
+                MipLevel {
+                    width: side,
+                    height: side,
+                    data: colours[k].repeat((side * side) as usize),
+                }
+            })
+            .collect();
+        TextureData::from_levels(TexelFormat::Rgba8Unorm, levels, "pixels", "rgba8").unwrap()
+    })
+}
+
+/// The cube footprint and the ignored address modes against values worked by hand on the
+/// +z face (s = (x/z + 1)/2, t = (-y/z + 1)/2, 8 texels at level 0, MIPFILTER POINT: the
+/// nearest level to log2 of the footprint in texels).
+#[test]
+fn the_cube_footprint_is_measured_on_the_selected_face() {
+    let faces = level_coloured_cube();
+    let states = SamplerStates {
+        mip_filter: TextureFilter::Point,
+        ..SamplerStates::default()
+    };
+    let (red, green, blue, white) = (
+        DVec3::new(1.0, 0.0, 0.0),
+        DVec3::new(0.0, 1.0, 0.0),
+        DVec3::new(0.0, 0.0, 1.0),
+        DVec3::ONE,
+    );
+    let z = DVec3::ZERO;
+    // (direction, ddx, ddy, the level's colour)
+    for (dir, ddx, ddy, want) in [
+        // s 0.75 -> (0.5/1.5 + 1)/2 = 2/3: 2/3 of a texel, LOD -0.58: level 0
+        (DVec3::new(0.5, 0.0, 1.0), DVec3::new(0.0, 0.0, 0.5), z, red),
+        // s 0.75 -> 1.25: 4 texels, LOD 2
+        (
+            DVec3::new(0.5, 0.0, 1.0),
+            DVec3::new(1.0, 0.0, 0.0),
+            z,
+            blue,
+        ),
+        // s 0.75 -> 1.0: 2 texels, LOD 1
+        (
+            DVec3::new(0.5, 0.0, 1.0),
+            DVec3::new(0.5, 0.0, 0.0),
+            z,
+            green,
+        ),
+        // t 0.25 -> (-0.5/1.5 + 1)/2 = 1/3 along ddy: 2/3 of a texel, level 0
+        (DVec3::new(0.0, 0.5, 1.0), z, DVec3::new(0.0, 0.0, 0.5), red),
+        // t 0.25 -> 0 along ddy: 2 texels, LOD 1
+        (
+            DVec3::new(0.0, 0.5, 1.0),
+            z,
+            DVec3::new(0.0, 0.5, 0.0),
+            green,
+        ),
+        // s 0.5 -> 3.5 along ddx: 24 texels, LOD 4.6, the last level
+        (
+            DVec3::new(0.0, 0.0, 1.0),
+            DVec3::new(6.0, 0.0, 0.0),
+            z,
+            white,
+        ),
+    ] {
+        let got = sample_cube(&faces, &states, dir, ddx, ddy).unwrap();
+        assert_eq!(got.face, CubeFace::PositiveZ);
+        let rgb = got.sample.value.truncate();
+        assert!(
+            (rgb - want).abs().max_element() < 1e-12,
+            "{dir:?} ddx {ddx:?} ddy {ddy:?}: {rgb:?}, want {want:?} (LOD {})",
+            got.sample.lod
+        );
+    }
+}
+
+/// Address modes do not apply to cube maps (Wine's `test_cube_wrap`): with BORDER asked for
+/// in u and v and LINEAR filtering, a sample half a texel from a face edge still reads only
+/// the face (CLAMP), never the border colour.
+#[test]
+fn the_cube_sampler_clamps_whatever_the_address_modes() {
+    use engine::TextureAddress;
+    let faces = level_coloured_cube();
+    let states = SamplerStates {
+        address_u: TextureAddress::Border,
+        address_v: TextureAddress::Border,
+        address_w: TextureAddress::Border,
+        border_color: engine::glam::Vec4::new(0.0, 0.0, 0.0, 0.0),
+        mag_filter: TextureFilter::Linear,
+        min_filter: TextureFilter::Linear,
+        ..SamplerStates::default()
+    };
+    // s or t = 0.995 (texel coordinate 7.96: LINEAR weighs texel 7 and the one past the edge)
+    for dir in [DVec3::new(0.99, 0.0, 1.0), DVec3::new(0.0, -0.99, 1.0)] {
+        let got = sample_cube(&faces, &states, dir, DVec3::ZERO, DVec3::ZERO).unwrap();
+        assert!(
+            (got.sample.value - engine::glam::DVec4::new(1.0, 0.0, 0.0, 1.0))
+                .abs()
+                .max_element()
+                < 1e-12,
+            "{dir:?} at {:?}: {:?}",
+            got.st,
+            got.sample.value
+        );
+    }
+}
