@@ -279,3 +279,49 @@ fn interpolated_linear_coordinates_match_f64_per_pixel() {
     println!("{compared} pixels compared, worst error / bound = {worst:.3}");
     assert!(compared > 3000);
 }
+
+/// The f64 reflection vector `R = I - 2 (N.I) N` against values worked by hand: the
+/// non-local eye direction (0, 0, 1), LOCALVIEWER's unit direction to the vertex, a vertex
+/// at the eye (I = 0, so R = 0, as the shader's `normalize_or_zero`), an unnormalised
+/// normal, and a normal so long that 2 (N.I) and R clamp to f32's range.
+#[test]
+fn the_reference_reflection_vector_matches_hand_worked_values() {
+    use engine::glam::DVec3;
+    use engine::reference::texcoord::reflection_vector;
+    let max = f64::from(f32::MAX);
+    for (eye, normal, local, want) in [
+        (
+            DVec3::new(0.3, -2.0, 5.0),
+            DVec3::NEG_Z,
+            false,
+            DVec3::NEG_Z,
+        ),
+        // I = (0.6, 0, 0.8), N.I = -0.8: I + 1.6 N
+        (
+            DVec3::new(3.0, 0.0, 4.0),
+            DVec3::NEG_Z,
+            true,
+            DVec3::new(0.6, 0.0, -0.8),
+        ),
+        (DVec3::ZERO, DVec3::new(0.0, 0.6, -0.8), true, DVec3::ZERO),
+        (
+            DVec3::new(1.0, 1.0, 1.0),
+            DVec3::new(0.0, 2.0, 0.0),
+            false,
+            DVec3::Z,
+        ),
+        // 2 N.I = -6e38 clamps to -FLT_MAX; 1 - FLT_MAX * 3e38 clamps to -FLT_MAX
+        (
+            DVec3::ONE,
+            DVec3::new(0.0, 0.0, -3e38),
+            false,
+            DVec3::new(0.0, 0.0, -max),
+        ),
+    ] {
+        let r = reflection_vector(eye, normal, local);
+        assert!(
+            (r - want).abs().max_element() <= 1e-15 * want.abs().max_element().max(1.0),
+            "eye {eye:?} normal {normal:?} LOCALVIEWER {local}: {r:?}, want {want:?}"
+        );
+    }
+}

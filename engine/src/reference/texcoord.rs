@@ -5,6 +5,7 @@
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
+use super::lighting::normalize_or_zero;
 use crate::texcoord::{StageCoords, TexCoordGen};
 use crate::texture::CubeFace;
 
@@ -44,19 +45,6 @@ pub fn padded(c: DVec4, dims: u32) -> DVec4 {
 
 fn finite3(v: DVec3) -> DVec3 {
     v.clamp(DVec3::splat(-FLT_MAX), DVec3::splat(FLT_MAX))
-}
-
-fn normalize_or_zero(v: DVec3) -> DVec3 {
-    let len = v.length();
-    if len > 0.0 && len.is_finite() {
-        v / len
-    } else if len > 0.0 {
-        // beyond f64 (not reached from f32 inputs): scale first
-        let m = v.abs().max_element();
-        (v / m).normalize_or_zero()
-    } else {
-        DVec3::ZERO
-    }
 }
 
 /// The camera-space reflection vector `R = I - 2 (N.I) N` (WGSL: `reflection_vector`):
