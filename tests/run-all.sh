@@ -53,9 +53,5 @@ bash fuzz/run.sh ci "${FUZZ_SECONDS:-60}"
 # built and judged by its area's tests, cut after MUTANTS_SECONDS (default 1200 s; 0 skips).
 # A missed mutant fails the run. The build is incremental (one engine file changes per
 # mutant); the suite above just passed, so the unmutated baseline is not run again.
-if [ "${MUTANTS_SECONDS:-1200}" != "0" ]; then
-    if ! command -v cargo-mutants >/dev/null; then
-        cargo install cargo-mutants --version 27.0.0 --locked
-    fi
-    CARGO_INCREMENTAL=1 python3 tests/mutants/mutate.py diff --seconds "${MUTANTS_SECONDS:-1200}" --skip-baseline
-fi
+# cargo-mutants is installed (cargo install) only when the change touches that code.
+CARGO_INCREMENTAL=1 python3 tests/mutants/mutate.py diff --seconds "${MUTANTS_SECONDS:-1200}" --skip-baseline

@@ -44,6 +44,20 @@ TEST_TIMEOUT_S = 240
 BUILD_TIMEOUT_S = 600
 
 
+CARGO_MUTANTS_VERSION = "27.0.0"
+
+
+def ensure_cargo_mutants():
+    """Installs cargo-mutants (the version these options were written for) when missing."""
+    found = subprocess.run(["cargo", "mutants", "--version"], cwd=ROOT, capture_output=True,
+                           text=True, check=False)
+    if found.returncode == 0:
+        return
+    print(f"mutants: installing cargo-mutants {CARGO_MUTANTS_VERSION}", flush=True)
+    subprocess.run(["cargo", "install", "cargo-mutants", "--version", CARGO_MUTANTS_VERSION,
+                    "--locked"], check=True)
+
+
 def load():
     areas = tomllib.loads(AREAS.read_text())
     config = tomllib.loads(CONFIG.read_text())
@@ -178,7 +192,8 @@ def listed_counts(files, config, extra):
     cmd += extra
     text = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=True).stdout
     counts = {}
-    for m in json.loads(text):
+    # with --in-diff and nothing to mutate, cargo-mutants prints no JSON at all
+    for m in json.loads(text) if text.strip() else []:
         counts[m["file"]] = counts.get(m["file"], 0) + 1
     return counts
 
@@ -282,6 +297,7 @@ def cmd_diff(args, areas, config):
     if not groups:
         print(f"mutants: no examined engine file changed since {args.base}")
         return
+    ensure_cargo_mutants()
     extra = ["--in-diff", str(patch)]
     if args.skip_baseline:
         extra += ["--baseline", "skip"]
@@ -312,6 +328,8 @@ def main():
                       help="skip the unmutated test run (the suite just passed)")
     args = parser.parse_args()
     areas, config = load()
+    if args.command != "diff":
+        ensure_cargo_mutants()
     if args.command == "list":
         cmd_list(areas, config)
     elif args.command == "run":
