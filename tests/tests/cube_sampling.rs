@@ -217,3 +217,24 @@ fn the_cube_sampler_clamps_whatever_the_address_modes() {
         );
     }
 }
+
+/// No API defines the sample of a zero or non-finite direction: the f64 cube sampler gives
+/// none (and the GPU comparison skips those pixels); a finite non-zero one selects a face.
+#[test]
+fn a_zero_or_non_finite_direction_selects_no_face() {
+    use engine::reference::texcoord::cube_face;
+    for d in [
+        DVec3::ZERO,
+        DVec3::new(f64::INFINITY, 0.0, 0.0),
+        DVec3::new(0.0, f64::NAN, 1.0),
+    ] {
+        assert!(cube_face(d).is_none(), "{d:?}");
+    }
+    let faces = level_coloured_cube();
+    let z = DVec3::ZERO;
+    assert!(sample_cube(&faces, &SamplerStates::default(), z, z, z).is_none());
+    assert_eq!(
+        cube_face(DVec3::new(0.0, -1e-300, 0.0)).unwrap().0,
+        CubeFace::NegativeY
+    );
+}

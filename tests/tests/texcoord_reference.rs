@@ -325,3 +325,47 @@ fn the_reference_reflection_vector_matches_hand_worked_values() {
         );
     }
 }
+
+/// The f64 per-pixel projective divide against values worked by hand: off leaves the
+/// coordinate as it is; on divides x, y, z by w and sets w = 1; w = 0 sends each non-zero
+/// component to the largest finite f32 of its sign and keeps a zero one 0; quotients past
+/// f32's range clamp to it.
+#[test]
+fn the_reference_projective_divide_matches_hand_worked_values() {
+    use engine::glam::DVec4;
+    use engine::reference::texcoord::projected;
+    let max = f64::from(f32::MAX);
+    for (c, on, want) in [
+        (
+            DVec4::new(2.0, 4.0, 6.0, 2.0),
+            false,
+            DVec4::new(2.0, 4.0, 6.0, 2.0),
+        ),
+        (
+            DVec4::new(2.0, 4.0, 6.0, 2.0),
+            true,
+            DVec4::new(1.0, 2.0, 3.0, 1.0),
+        ),
+        (
+            DVec4::new(-1.0, 0.5, 0.0, -0.25),
+            true,
+            DVec4::new(4.0, -2.0, 0.0, 1.0),
+        ),
+        (
+            DVec4::new(3.0, -2.0, 0.0, 0.0),
+            true,
+            DVec4::new(max, -max, 0.0, 1.0),
+        ),
+        (
+            DVec4::new(3e38, -3e38, 1.0, 1e-3),
+            true,
+            DVec4::new(max, -max, 1e3, 1.0),
+        ),
+    ] {
+        let got = projected(c, on);
+        assert!(
+            (got - want).abs().max_element() <= 1e-12 * want.abs().max_element(),
+            "{c:?} PROJECTED {on}: {got:?}, want {want:?}"
+        );
+    }
+}

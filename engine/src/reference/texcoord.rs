@@ -112,7 +112,8 @@ pub fn transformed(c: DVec4, dims: u32, matrix: &DMat4, count: u32, projected: b
     }
     let m = (*matrix * padded(c, dims)).clamp(DVec4::splat(-FLT_MAX), DVec4::splat(FLT_MAX));
     let mut t = first_components(m, count);
-    if projected && count < 4 {
+    if projected {
+        // the divisor is the last counted component (with four, w already is)
         t.w = t[count as usize - 1];
     }
     t
