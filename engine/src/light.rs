@@ -149,3 +149,48 @@ impl Default for Light {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The constructors set every D3DLIGHT9 member they take, field by field, and leave
+    /// the rest at the defaults.
+    #[test]
+    fn the_constructors_fill_every_member_they_take() {
+        let (p, d, c) = (
+            Vec3::new(1.0, 2.0, 3.0),
+            Vec3::new(0.0, -1.0, 0.0),
+            Vec4::ONE,
+        );
+        let point = Light::point(p, c, 7.0, [0.5, 0.25, 0.125]);
+        let want = Light {
+            kind: LightKind::Point,
+            position: p,
+            diffuse: c,
+            range: 7.0,
+            attenuation0: 0.5,
+            attenuation1: 0.25,
+            attenuation2: 0.125,
+            ..Light::default()
+        };
+        assert_eq!(point, want);
+        let spot = Light::spot(p, d, c, 7.0, [0.5, 0.25, 0.125], 0.5, 1.0, 2.0);
+        assert_eq!(
+            spot,
+            Light {
+                kind: LightKind::Spot,
+                direction: d,
+                theta: 0.5,
+                phi: 1.0,
+                falloff: 2.0,
+                ..want
+            }
+        );
+        let sun = Light::directional(d, c);
+        assert_eq!(
+            (sun.kind, sun.direction, sun.diffuse),
+            (LightKind::Directional, d, c)
+        );
+    }
+}

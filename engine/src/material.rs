@@ -73,3 +73,35 @@ impl MaterialSource {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Black means all four colours zero: any one of them non-zero is not black.
+    #[test]
+    fn a_material_is_black_only_with_every_colour_zero() {
+        assert!(Material::default().is_black());
+        let c = Vec4::new(0.0, 0.0, 0.0, 0.5);
+        for m in [
+            Material {
+                diffuse: c,
+                ..Material::default()
+            },
+            Material {
+                ambient: c,
+                ..Material::default()
+            },
+            Material {
+                specular: c,
+                ..Material::default()
+            },
+            Material {
+                emissive: c,
+                ..Material::default()
+            },
+        ] {
+            assert!(!m.is_black(), "{m:?}");
+        }
+    }
+}
