@@ -1,0 +1,92 @@
+//! Small pieces of the f64 reference that the GPU comparisons reach only through minutes of
+//! tests (`vertex_reference`, `per_pixel`), checked here against values worked by hand: the
+//! camera-space position's divide by w, the default texture stages' colour sums and the
+//! per-pixel normal's renormalisation. No GPU.
+
+use engine::glam::{DMat4, DVec3, DVec4, Vec3, Vec4};
+use engine::reference::lighting::{light_to_view, RefVertex};
+use engine::reference::EntityInputs;
+use engine::reference::{light_pixel, pixel_color, textured_pixel_color, view_position};
+use engine::{Light, Material, RenderStates, ShaderProgram};
+
+fn close(a: DVec4, b: DVec4) -> bool {
+    (a - b).abs().max_element() < 1e-12
+}
+
+/// `view_from_object * (p, 1)`, divided by w unless w is 0.
+#[test]
+fn the_camera_space_position_divides_by_w_unless_it_is_zero() {
+    let p = DVec3::new(1.0, 2.0, 3.0);
+    let cases = [
+        (
+            DMat4::from_translation(DVec3::new(5.0, 0.0, 0.0)),
+            DVec3::new(6.0, 2.0, 3.0),
+        ),
+        // (2x, 2y, 2z, 2): w = 2 divides back to p
+        (DMat4::from_diagonal(DVec4::splat(2.0)), p),
+        // (x, y, z, 0): w = 0 leaves xyz as they are
+        (DMat4::from_diagonal(DVec4::new(1.0, 1.0, 1.0, 0.0)), p),
+    ];
+    for (m, want) in cases {
+        let got = view_position(&m, p);
+        assert!(
+            (got - want).abs().max_element() < 1e-12,
+            "{m:?}: {got:?}, want {want:?}"
+        );
+    }
+}
+
+/// rgb = saturate(colour0 + colour1) with SPECULARENABLE, else colour0's; alpha colour0's.
+#[test]
+fn the_default_stages_add_the_specular_colour_and_saturate() {
+    let (c0, c1) = (
+        DVec4::new(0.5, 0.25, 1.0, 0.3),
+        DVec4::new(0.25, 0.5, 0.5, 0.9),
+    );
+    assert!(close(
+        pixel_color(c0, c1, true),
+        DVec4::new(0.75, 0.75, 1.0, 0.3)
+    ));
+    assert!(close(pixel_color(c0, c1, false), c0));
+}
+
+/// MODULATE(TEXTURE, saturated diffuse), alpha the texel's, then + specular, saturated.
+#[test]
+fn the_textured_default_stages_modulate_then_add_the_specular_colour() {
+    let c0 = DVec4::new(2.0, 0.5, 0.5, 0.7);
+    let c1 = DVec4::new(0.1, 0.1, 0.1, 1.0);
+    let texel = DVec4::new(0.5, 0.5, 0.25, 0.6);
+    // diffuse saturated to (1, 0.5, 0.5); times the texel (0.5, 0.25, 0.125); + 0.1
+    let want = DVec4::new(0.6, 0.35, 0.225, 0.6);
+    assert!(close(textured_pixel_color(c0, c1, texel, true), want));
+    let unlit = DVec4::new(0.5, 0.25, 0.125, 0.6);
+    assert!(close(textured_pixel_color(c0, c1, texel, false), unlit));
+}
+
+/// Per-pixel lighting renormalises the interpolated normal to the interpolated length of
+/// the vertex normals: a directional light straight at a surface facing the camera
+/// (N.L = 1 for a unit normal) gives diffuse 0.5 x 0.8 with an interpolated length 0.8,
+/// whatever the length of the interpolated normal itself (here 0.5).
+#[test]
+fn per_pixel_lighting_takes_the_interpolated_normal_length() {
+    let light = Light::directional(Vec3::Z, Vec4::ONE);
+    let inputs = EntityInputs {
+        program: ShaderProgram::FIXED_FUNCTION,
+        material: Material {
+            diffuse: Vec4::new(0.5, 0.5, 0.5, 1.0),
+            ..Material::default()
+        },
+        lights: vec![light_to_view(&light, &DMat4::IDENTITY)],
+        vertices: Vec::new(),
+    };
+    let vertex = RefVertex {
+        position: DVec3::new(0.0, 0.0, 5.0),
+        normal: DVec3::new(0.0, 0.0, -0.5),
+        color1: DVec4::ONE,
+        color2: DVec4::ZERO,
+        has_color1: false,
+        has_color2: false,
+    };
+    let (c0, _) = light_pixel(&inputs, &RenderStates::default(), &vertex, 0.8);
+    assert!(close(c0, DVec4::new(0.4, 0.4, 0.4, 1.0)), "{c0:?}");
+}
