@@ -90,3 +90,36 @@ fn per_pixel_lighting_takes_the_interpolated_normal_length() {
     let (c0, _) = light_pixel(&inputs, &RenderStates::default(), &vertex, 0.8);
     assert!(close(c0, DVec4::new(0.4, 0.4, 0.4, 1.0)), "{c0:?}");
 }
+
+/// D3D9's fixed-function vertex stage runs for the built-in fixed-function program and for
+/// a pixel shader registered without a vertex shader; the other built-ins (the unlit
+/// program, the ripple and the lit water) have their own vertex code.
+#[test]
+fn the_fixed_function_vertex_stage_runs_for_the_built_in_and_pixel_shader_only_programs() {
+    use engine::program_library::PsSource;
+    use engine::reference::fixed_function_vertex;
+    let mut scene = engine::Scene::new();
+    let ps = PsSource {
+        text: "ps_1_1\nmov r0, v0\n",
+        constants: &[[0.0; 4]; 8],
+    };
+    let ps_only = scene
+        .programs
+        .register_assembly("ps only", None, Some(ps))
+        .unwrap();
+    for (program, want) in [
+        (ShaderProgram::FIXED_FUNCTION, true),
+        (ps_only, true),
+        (ShaderProgram::UNLIT, false),
+        (ShaderProgram::RIPPLE, false),
+        (ShaderProgram::WATER, false),
+    ] {
+        assert_eq!(fixed_function_vertex(&scene, program), want, "{program:?}");
+    }
+    let water = scene.programs.get(ShaderProgram::WATER.0).unwrap();
+    assert_eq!(
+        water.kind,
+        engine::ProgramKind::Lit,
+        "the lit water is a Lit program"
+    );
+}
