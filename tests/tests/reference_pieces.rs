@@ -123,3 +123,30 @@ fn the_fixed_function_vertex_stage_runs_for_the_built_in_and_pixel_shader_only_p
         "the lit water is a Lit program"
     );
 }
+
+/// Attenuation 1 / (att0 + att1 d + att2 d^2) for d <= range, 0 beyond; a denominator
+/// below f32's smallest normal gives FLT_MAX (the shader's guard against 1/0), one at
+/// exactly that value its reciprocal.
+#[test]
+fn attenuation_matches_hand_worked_values() {
+    use engine::reference::lighting::attenuation;
+    let min = f64::from(f32::MIN_POSITIVE);
+    let point = |att: [f32; 3]| {
+        light_to_view(
+            &Light::point(Vec3::ZERO, Vec4::ONE, 2.0, att),
+            &DMat4::IDENTITY,
+        )
+    };
+    let sun = light_to_view(&Light::directional(Vec3::Z, Vec4::ONE), &DMat4::IDENTITY);
+    assert_eq!(attenuation(&sun, 1e30), 1.0);
+    assert_eq!(attenuation(&point([1.0, 0.5, 0.25]), 2.0), 1.0 / 3.0);
+    assert_eq!(attenuation(&point([1.0, 0.5, 0.25]), 2.0001), 0.0);
+    assert_eq!(
+        attenuation(&point([f32::MIN_POSITIVE, 0.0, 0.0]), 1.0),
+        1.0 / min
+    );
+    assert_eq!(
+        attenuation(&point([0.0, 0.0, 0.0]), 1.0),
+        f64::from(f32::MAX)
+    );
+}
