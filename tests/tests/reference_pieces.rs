@@ -197,3 +197,35 @@ fn the_specular_term_is_gated_by_specularenable_n_dot_l_and_n_dot_h() {
         );
     }
 }
+
+/// The specular term carries the light's attenuation: a point light 5 away on the axis
+/// with att0 = 2 (scale 1/2) straight at a surface facing the camera (N.H = 1): 0.5.
+#[test]
+fn the_specular_term_is_attenuated() {
+    use engine::reference::lighting::light_vertex;
+    let material = Material {
+        specular: Vec4::ONE,
+        power: 3.0,
+        ..Material::default()
+    };
+    let light = Light {
+        specular: Vec4::ONE,
+        ..Light::point(Vec3::ZERO, Vec4::ZERO, 10.0, [2.0, 0.0, 0.0])
+    };
+    let states = RenderStates {
+        specular_enable: true,
+        local_viewer: false,
+        ..RenderStates::default()
+    };
+    let vertex = RefVertex {
+        position: DVec3::new(0.0, 0.0, 5.0),
+        normal: DVec3::NEG_Z,
+        color1: DVec4::ONE,
+        color2: DVec4::ONE,
+        has_color1: false,
+        has_color2: false,
+    };
+    let lights = [light_to_view(&light, &DMat4::IDENTITY)];
+    let (_, c1) = light_vertex(&vertex, &material, &states, &lights);
+    assert!(close(c1, DVec4::new(0.5, 0.5, 0.5, 0.5)), "{c1:?}");
+}
