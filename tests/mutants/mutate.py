@@ -235,7 +235,7 @@ def slow_pass(name, slow, files, config, extra, deadline, found):
           flush=True)
     again = ["--baseline", "skip"] + [x for x in extra if x not in ("--baseline", "skip")]
     for m in missed:
-        again += ["--re", rust_regex(m)]
+        again += ["--re", "^" + rust_regex(m) + "$"]
     second = {r[2]: r[3] for r in cargo_mutants(name + "-slow", (slow, None), files, config,
                                                 again, deadline)}
     return [r[:3] + ("CaughtMutant", "slow") if second.get(r[2]) == "CaughtMutant" else r
