@@ -93,7 +93,9 @@ def group(files, areas, config):
     return groups
 
 
-def cargo_mutants(name, tests, files, config, extra, deadline):
+def cargo_mutants(name, judges, files, config, extra, deadline):
+    """Runs cargo-mutants on `files`, judged by `judges` = (test targets, unit-test skip
+    list or None); returns the finished mutants (`read_outcomes`)."""
     out = OUT / name
     out.mkdir(parents=True, exist_ok=True)
     cmd = ["cargo", "mutants", "--no-config", "--in-place", "--no-shuffle",
@@ -105,7 +107,7 @@ def cargo_mutants(name, tests, files, config, extra, deadline):
         cmd += ["--exclude-re", r]
     cmd += extra
     # cargo-mutants 27 tests the mutated file's own package; the scene tests are named here.
-    tests, skip = tests
+    tests, skip = judges
     cmd += ["--", "--package", "scene-tests"]
     for t in tests:
         cmd += ["--test", t]

@@ -151,12 +151,41 @@ fn attenuation_matches_hand_worked_values() {
     );
 }
 
+/// Colour1 of a vertex at (0, 0, 5) with `normal`, lit by `light` given a white specular
+/// colour, on a white specular material of `power` (non-local viewer).
+fn specular_colour(light: Light, power: f32, enable: bool, normal: DVec3) -> DVec4 {
+    use engine::reference::lighting::light_vertex;
+    let material = Material {
+        specular: Vec4::ONE,
+        power,
+        ..Material::default()
+    };
+    let light = Light {
+        specular: Vec4::ONE,
+        ..light
+    };
+    let states = RenderStates {
+        specular_enable: enable,
+        local_viewer: false,
+        ..RenderStates::default()
+    };
+    let vertex = RefVertex {
+        position: DVec3::new(0.0, 0.0, 5.0),
+        normal,
+        color1: DVec4::ONE,
+        color2: DVec4::ONE,
+        has_color1: false,
+        has_color2: false,
+    };
+    let lights = [light_to_view(&light, &DMat4::IDENTITY)];
+    light_vertex(&vertex, &material, &states, &lights).1
+}
+
 /// The specular term by hand (non-local viewer, so H = normalize(L + (0, 0, -1))): off
 /// without SPECULARENABLE; none where N.L = 0 even though N.H > 0; none where N.H = 0
 /// even with power 0 (where pow(0, 0) would be 1); full where N = L = H.
 #[test]
 fn the_specular_term_is_gated_by_specularenable_n_dot_l_and_n_dot_h() {
-    use engine::reference::lighting::light_vertex;
     let s = std::f64::consts::FRAC_1_SQRT_2;
     // (SPECULARENABLE, power, normal, light direction (L = -direction), colour1's rgb)
     for (enable, power, normal, direction, want) in [
@@ -167,30 +196,8 @@ fn the_specular_term_is_gated_by_specularenable_n_dot_l_and_n_dot_h() {
         // N = (1, 0, 1)/sqrt 2, L = +x: N.L = 1/sqrt 2, H = (1, 0, -1)/sqrt 2, N.H = 0
         (true, 0.0, DVec3::new(s, 0.0, s), Vec3::NEG_X, 0.0),
     ] {
-        let material = Material {
-            specular: Vec4::ONE,
-            power,
-            ..Material::default()
-        };
-        let light = Light {
-            specular: Vec4::ONE,
-            ..Light::directional(direction, Vec4::ZERO)
-        };
-        let states = RenderStates {
-            specular_enable: enable,
-            local_viewer: false,
-            ..RenderStates::default()
-        };
-        let vertex = RefVertex {
-            position: DVec3::new(0.0, 0.0, 5.0),
-            normal,
-            color1: DVec4::ONE,
-            color2: DVec4::ONE,
-            has_color1: false,
-            has_color2: false,
-        };
-        let lights = [light_to_view(&light, &DMat4::IDENTITY)];
-        let (_, c1) = light_vertex(&vertex, &material, &states, &lights);
+        let light = Light::directional(direction, Vec4::ZERO);
+        let c1 = specular_colour(light, power, enable, normal);
         assert!(
             (c1.truncate() - DVec3::splat(want)).abs().max_element() < 1e-12,
             "SPECULARENABLE {enable}, power {power}, N {normal:?}, direction {direction:?}: {c1:?}"
@@ -202,30 +209,7 @@ fn the_specular_term_is_gated_by_specularenable_n_dot_l_and_n_dot_h() {
 /// with att0 = 2 (scale 1/2) straight at a surface facing the camera (N.H = 1): 0.5.
 #[test]
 fn the_specular_term_is_attenuated() {
-    use engine::reference::lighting::light_vertex;
-    let material = Material {
-        specular: Vec4::ONE,
-        power: 3.0,
-        ..Material::default()
-    };
-    let light = Light {
-        specular: Vec4::ONE,
-        ..Light::point(Vec3::ZERO, Vec4::ZERO, 10.0, [2.0, 0.0, 0.0])
-    };
-    let states = RenderStates {
-        specular_enable: true,
-        local_viewer: false,
-        ..RenderStates::default()
-    };
-    let vertex = RefVertex {
-        position: DVec3::new(0.0, 0.0, 5.0),
-        normal: DVec3::NEG_Z,
-        color1: DVec4::ONE,
-        color2: DVec4::ONE,
-        has_color1: false,
-        has_color2: false,
-    };
-    let lights = [light_to_view(&light, &DMat4::IDENTITY)];
-    let (_, c1) = light_vertex(&vertex, &material, &states, &lights);
+    let light = Light::point(Vec3::ZERO, Vec4::ZERO, 10.0, [2.0, 0.0, 0.0]);
+    let c1 = specular_colour(light, 3.0, true, DVec3::NEG_Z);
     assert!(close(c1, DVec4::new(0.5, 0.5, 0.5, 0.5)), "{c1:?}");
 }
