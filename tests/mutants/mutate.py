@@ -106,13 +106,15 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
     for r in config.get("exclude_re", []):
         cmd += ["--exclude-re", r]
     cmd += extra
-    # cargo-mutants 27 tests the mutated file's own package; the scene tests are named here.
+    # The judges go to every cargo call (`-C`), the build phase's included: left to
+    # itself cargo-mutants 27 builds all of the mutated package's tests first, which
+    # doubled the cost of a mutant judged by one scene test (3 s of build against 7 s).
     tests, skip = judges
-    cmd += ["--", "--package", "scene-tests"]
+    cmd += ["--test-package", "scene-tests"]
     for t in tests:
-        cmd += ["--test", t]
+        cmd += ["-C", f"--test={t}"]
     if skip is not None:
-        cmd += ["--lib", "--"]
+        cmd += ["-C", "--package=engine", "-C", "--lib", "--", "--"]
         for t in skip:
             cmd += ["--skip", t]
     print("+", " ".join(cmd), flush=True)
