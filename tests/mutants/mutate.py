@@ -105,18 +105,24 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
         cmd += ["--file", f]
     for r in config.get("exclude_re", []):
         cmd += ["--exclude-re", r]
-    cmd += extra
     # The judges go to every cargo call (`-C`), the build phase's included: left to
     # itself cargo-mutants 27 builds all of the mutated package's tests first, which
     # doubled the cost of a mutant judged by one scene test (3 s of build against 7 s).
+    # Its own baseline ignores `--test-package` (it tests the engine package, where the
+    # scene tests are not), so the baseline is run here and cargo-mutants skips its own.
     tests, skip = judges
-    cmd += ["--test-package", "scene-tests"]
-    for t in tests:
-        cmd += ["-C", f"--test={t}"]
+    args = ["--package=scene-tests"] + [f"--test={t}" for t in tests]
+    trailing = []
     if skip is not None:
-        cmd += ["-C", "--package=engine", "-C", "--lib", "--", "--"]
-        for t in skip:
-            cmd += ["--skip", t]
+        args += ["--package=engine", "--lib"]
+        trailing = ["--"] + [a for t in skip for a in ("--skip", t)]
+    if "--baseline" not in extra:
+        baseline(name, args + trailing)
+    cmd += [x for x in extra if x not in ("--baseline", "skip")] + ["--baseline", "skip"]
+    cmd += ["--test-package", "scene-tests"]
+    cmd += [a for x in args[1:] for a in ("-C", x)]
+    if trailing:
+        cmd += ["--", *trailing]
     print("+", " ".join(cmd), flush=True)
     originals = {f: (ROOT / f).read_bytes() for f in files}
     remaining = None if deadline is None else max(1, int(deadline - time.time()))
@@ -135,6 +141,16 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
     finally:
         restore(originals)
     return read_outcomes(out / "mutants.out" / "outcomes.json")
+
+
+def baseline(name, args):
+    """The area's tests on the unmutated tree: a mutant is only judged by tests that pass."""
+    cmd = ["cargo", "test", *args]
+    print("+ baseline:", " ".join(cmd), flush=True)
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        sys.stderr.write(done.stdout[-4000:] + done.stderr[-4000:])
+        sys.exit(f"mutants: area {name}: the unmutated tree fails its tests ({' '.join(cmd)})")
 
 
 def restore(originals):
