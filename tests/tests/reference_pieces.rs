@@ -3,11 +3,13 @@
 //! camera-space position's divide by w, the default texture stages' colour sums and the
 //! per-pixel normal's renormalisation. No GPU.
 
-use engine::glam::{DMat4, DVec3, DVec4, Vec3, Vec4};
+use engine::glam::{DMat4, DVec3, DVec4, Mat4, Quat, Vec3, Vec4};
 use engine::reference::lighting::{light_to_view, RefVertex};
 use engine::reference::EntityInputs;
-use engine::reference::{light_pixel, pixel_color, textured_pixel_color, view_position};
-use engine::{Light, Material, RenderStates, ShaderProgram};
+use engine::reference::{
+    gpu_matrices, light_pixel, pixel_color, textured_pixel_color, view_position,
+};
+use engine::{Camera, Light, Material, RenderStates, Scene, ShaderProgram, Transform};
 
 fn close(a: DVec4, b: DVec4) -> bool {
     (a - b).abs().max_element() < 1e-12
@@ -212,4 +214,46 @@ fn the_specular_term_is_attenuated() {
     let light = Light::point(Vec3::ZERO, Vec4::ZERO, 10.0, [2.0, 0.0, 0.0]);
     let c1 = specular_colour(light, 3.0, true, DVec3::NEG_Z);
     assert!(close(c1, DVec4::new(0.5, 0.5, 0.5, 0.5)), "{c1:?}");
+}
+
+/// The matrices that size a vertex's f32 error (`gpu_matrices`) are the ones the GPU path
+/// applies: for a camera 3,000 units out, the view and world relative to the render origin
+/// (the 1,024-unit corner nearest the eye, here (3072, 0, -2048)), whose product is the f64
+/// view * world to f32 rounding (entries up to ~3e3, so ~1e-3); for a non-rigid view, the
+/// CPU's f32 product view * world and an identity view.
+#[test]
+fn the_gpu_matrices_are_relative_to_the_render_origin_and_multiply_to_the_view() {
+    let eye = Vec3::new(3000.5, 10.0, -2000.0);
+    let world = Mat4::from_scale_rotation_translation(
+        Vec3::new(2.0, 1.0, 0.5),
+        Quat::from_rotation_y(0.3),
+        Vec3::new(3001.0, 0.0, -1990.0),
+    );
+    let rigid = Camera::look_at_perspective(eye, eye + Vec3::Z, Vec3::Y, 1.0, 0.1, 100.0);
+    let mut non_rigid = rigid;
+    non_rigid.view_from_world = Mat4::from_scale(Vec3::splat(2.0)) * rigid.view_from_world;
+    for (camera, relative) in [(rigid, true), (non_rigid, false)] {
+        let mut scene = Scene::new();
+        scene.world.spawn((camera,));
+        let e = scene.world.spawn((Transform {
+            world_from_object: world,
+        },));
+        let m = gpu_matrices(&scene, e).expect("a camera");
+        let want = camera.view_from_world_f64() * world.as_dmat4();
+        let got = m.frame_view * m.instance;
+        let err = (got - want)
+            .to_cols_array()
+            .iter()
+            .map(|d| d.abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-2, "relative {relative}: product off by {err}");
+        if relative {
+            let t = m.instance.w_axis.truncate();
+            assert_eq!(t, DVec3::new(3001.0 - 3072.0, 0.0, -1990.0 + 2048.0));
+            assert_eq!((m.view, m.world), (m.frame_view, m.instance));
+        } else {
+            assert_eq!(m.frame_view, DMat4::IDENTITY);
+            assert_eq!(m.world, world.as_dmat4());
+        }
+    }
 }
