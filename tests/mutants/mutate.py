@@ -79,6 +79,16 @@ def area_of(path, areas):
     return name, owner["tests"], skip, owner.get("slow_tests", [])
 
 
+def area_env(name):
+    """The environment an area's tests run in: `golden_scenes` narrows the golden test to
+    the scenes that use the area's code (ENGINE_GOLDEN_SCENES)."""
+    env = dict(os.environ)
+    owner = next((a for a in load()[0]["area"] if a["name"] == name), {})
+    if owner.get("golden_scenes"):
+        env["ENGINE_GOLDEN_SCENES"] = ",".join(owner["golden_scenes"])
+    return env
+
+
 def examined(path, config):
     return matches(path, config["examine_globs"]) and not matches(path, config["exclude_globs"])
 
@@ -116,8 +126,9 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
     if skip is not None:
         args += ["--package=engine", "--lib"]
         trailing = ["--"] + [a for t in skip for a in ("--skip", t)]
+    env = area_env(name.removesuffix("-slow"))
     if "--baseline" not in extra:
-        baseline(name, args + trailing)
+        baseline(name, args + trailing, env)
     cmd += [x for x in extra if x not in ("--baseline", "skip")] + ["--baseline", "skip"]
     cmd += ["--test-package", "scene-tests"]
     cmd += [a for x in args[1:] for a in ("-C", x)]
@@ -126,7 +137,7 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
     print("+", " ".join(cmd), flush=True)
     originals = {f: (ROOT / f).read_bytes() for f in files}
     remaining = None if deadline is None else max(1, int(deadline - time.time()))
-    proc = subprocess.Popen(cmd, cwd=ROOT)
+    proc = subprocess.Popen(cmd, cwd=ROOT, env=env)
     try:
         proc.wait(timeout=remaining)
     except subprocess.TimeoutExpired:
@@ -143,11 +154,12 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
     return read_outcomes(out / "mutants.out" / "outcomes.json")
 
 
-def baseline(name, args):
+def baseline(name, args, env):
     """The area's tests on the unmutated tree: a mutant is only judged by tests that pass."""
     cmd = ["cargo", "test", *args]
     print("+ baseline:", " ".join(cmd), flush=True)
-    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False)
+    done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True,
+                          check=False)
     if done.returncode != 0:
         sys.stderr.write(done.stdout[-4000:] + done.stderr[-4000:])
         sys.exit(f"mutants: area {name}: the unmutated tree fails its tests ({' '.join(cmd)})")

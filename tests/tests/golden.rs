@@ -4,6 +4,10 @@
 //! whose coverage rounds differently on another rasteriser). The goldens were made on
 //! llvmpipe (Mesa 22.3.6, LLVM 15.0.6) through Vulkan; see tests/golden/README.md.
 //! Regenerate with `ENGINE_UPDATE_GOLDEN=1 cargo test -p scene-tests --test golden`.
+//!
+//! `ENGINE_GOLDEN_SCENES=ripple,water` checks only the scenes with those file stems (a
+//! mutation run judging water code need not render all 33 scenes); a stem with no scene
+//! file fails the test.
 
 use engine::golden::{self, Tolerance};
 use engine::LightingMode;
@@ -13,11 +17,31 @@ use scene_tests::{renderer, root, scene_files};
 fn every_example_scene_matches_its_golden_image() {
     let Some(mut r) = renderer() else { return };
     println!("adapter: {}", r.gpu.describe());
+    let only = std::env::var("ENGINE_GOLDEN_SCENES").ok();
+    let only: Option<Vec<&str>> = only
+        .as_deref()
+        .map(|s| s.split(',').map(str::trim).collect());
+    let files = scene_files("assets/scenes");
+    let stem_of = |f: &std::path::Path| f.file_stem().unwrap().to_string_lossy().into_owned();
+    if let Some(only) = &only {
+        let stems: Vec<String> = files.iter().map(|f| stem_of(f)).collect();
+        let unknown: Vec<&&str> = only
+            .iter()
+            .filter(|s| !stems.iter().any(|t| t == *s))
+            .collect();
+        assert!(
+            unknown.is_empty(),
+            "ENGINE_GOLDEN_SCENES names no scene file: {unknown:?}"
+        );
+    }
     let mut failures = Vec::new();
     let mut checked = 0;
-    for file in scene_files("assets/scenes") {
+    for file in files {
+        let stem = stem_of(&file);
+        if only.as_ref().is_some_and(|o| !o.contains(&stem.as_str())) {
+            continue;
+        }
         let loaded = engine::load_scene_file(&file).unwrap();
-        let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
         let (w, h) = loaded.size.unwrap_or((320, 240));
         let mut variants = vec![(stem.clone(), LightingMode::PerVertex)];
         if stem.starts_with("pixel_") || stem == "water" {
@@ -35,6 +59,7 @@ fn every_example_scene_matches_its_golden_image() {
             checked += 1;
         }
     }
-    assert!(checked >= 11, "only {checked} goldens checked");
+    let least = only.as_ref().map_or(11, Vec::len);
+    assert!(checked >= least, "only {checked} goldens checked");
     assert!(failures.is_empty(), "\n{}", failures.join("\n"));
 }
