@@ -487,7 +487,7 @@ fn combined_pixel(
 type EdgeCounts = HashMap<(usize, usize), u32>;
 
 /// The triangles of `mesh` that are drawn (in front of the eye, not culled by `cull`, not
-/// degenerate on screen) and how many drawn triangles share each edge (a silhouette edge
+/// degenerate or non-finite on screen) and how many drawn triangles share each edge (a silhouette edge
 /// has one).
 fn drawn_triangles(
     mesh: &Mesh,
@@ -508,7 +508,10 @@ fn drawn_triangles(
             CullMode::Ccw => area < 0.0,
             CullMode::Cw => area > 0.0,
         };
-        if !culled && area != 0.0 {
+        // a vertex the program put at NaN or infinity has no place on screen (the GPU
+        // drops such a triangle; here its NaN bounding box would cover the whole target
+        // for every triangle, minutes per frame): not drawn, so the comparison fails fast
+        if !culled && area != 0.0 && area.is_finite() {
             drawn.push([a, b, c]);
         }
     }
