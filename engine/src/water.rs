@@ -128,10 +128,8 @@ impl WaterWaves {
     /// Adds a source, dropping the oldest beyond [`WaterWaves::MAX_SOURCES`].
     pub fn add(&mut self, source: WaveSource) {
         self.sources.push(source);
-        if self.sources.len() > Self::MAX_SOURCES {
-            let excess = self.sources.len() - Self::MAX_SOURCES;
-            self.sources.drain(..excess);
-        }
+        let excess = self.sources.len().saturating_sub(Self::MAX_SOURCES);
+        self.sources.drain(..excess);
     }
 
     /// Drops sources whose amplitude at `time` is below `threshold` everywhere.
@@ -174,5 +172,22 @@ mod tests {
         }
         assert_eq!(w.sources.len(), WaterWaves::MAX_SOURCES);
         assert_eq!(w.sources[0].start_time, 8.0);
+    }
+
+    /// `sources` is public: a list a game filled past the limit is cut to the newest 32
+    /// by the next `add` (40 + 1 sources: the first 9 go).
+    #[test]
+    fn adding_to_an_overfull_list_keeps_the_newest() {
+        let source = |t: f64| WaveSource {
+            start_time: t,
+            ..Default::default()
+        };
+        let mut w = WaterWaves {
+            sources: (0..40).map(|i| source(i as f64)).collect(),
+        };
+        w.add(source(40.0));
+        assert_eq!(w.sources.len(), WaterWaves::MAX_SOURCES);
+        assert_eq!(w.sources[0].start_time, 9.0);
+        assert_eq!(w.sources[31].start_time, 40.0);
     }
 }
