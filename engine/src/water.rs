@@ -174,6 +174,23 @@ mod tests {
         assert_eq!(w.sources[0].start_time, 8.0);
     }
 
+    /// `prune` keeps a source whose amplitude at `time` is at least the threshold: 0.5
+    /// undamped (exactly 0.5 at any time) stays, 1.0 damped by 1/s for 2 s (0.135) goes.
+    #[test]
+    fn prune_drops_the_sources_below_the_threshold() {
+        let mut w = WaterWaves::default();
+        for (amplitude, temporal_damping) in [(0.5, 0.0), (1.0, 1.0), (0.25, 0.0)] {
+            w.add(WaveSource {
+                amplitude,
+                temporal_damping,
+                ..Default::default()
+            });
+        }
+        w.prune(2.0, 0.5);
+        let kept: Vec<f32> = w.sources.iter().map(|s| s.amplitude).collect();
+        assert_eq!(kept, [0.5]);
+    }
+
     /// `sources` is public: a list a game filled past the limit is cut to the newest 32
     /// by the next `add` (40 + 1 sources: the first 9 go).
     #[test]
