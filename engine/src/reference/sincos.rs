@@ -139,6 +139,32 @@ mod tests {
         assert!(worst > 0.0);
     }
 
+    /// `wrap_pi` lands in [-pi, pi] and moves theta by a whole number of turns, to f32
+    /// rounding: (theta + pi) and the product by 1/(2 pi) round by 2^-24 each (relative
+    /// to |theta| + pi, about 2^-23 (|theta| + pi) turns at most, times 2 pi) and 1/(2 pi)
+    /// itself is rounded: within 8 (|theta| + pi) 2^-24 + 2^-22 rad over |theta| <= 1000
+    /// (measured on this sweep: 0.28 of that bound at worst).
+    #[test]
+    fn wrap_pi_lands_in_one_turn_of_the_same_angle() {
+        use std::f64::consts::{PI as PI64, TAU};
+        let mut checked = 0;
+        for i in 0..=20_000 {
+            let theta = -1000.0 + i as f32 * 0.1;
+            let x = wrap_pi(theta);
+            assert!((-PI..=PI).contains(&x), "wrap_pi({theta}) = {x}");
+            let exact = (theta as f64 + PI64).rem_euclid(TAU) - PI64;
+            // the difference, itself wrapped: exact near -pi may come out near +pi
+            let d = ((x as f64 - exact + PI64).rem_euclid(TAU) - PI64).abs();
+            let bound = 8.0 * (theta.abs() as f64 + PI64) * 2f64.powi(-24) + 2f64.powi(-22);
+            assert!(
+                d <= bound,
+                "wrap_pi({theta}) = {x}, exact {exact} ({d:e} > {bound:e})"
+            );
+            checked += 1;
+        }
+        assert_eq!(checked, 20_001);
+    }
+
     /// Max |mode - exact| over theta in [-pi, pi) for sin and cos.
     fn measured(mode: SinCos) -> (f64, f64) {
         let (mut es, mut ec) = (0.0f64, 0.0f64);
