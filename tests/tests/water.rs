@@ -325,19 +325,30 @@ fn a_damped_late_wave_has_the_closed_form_height() {
         temporal_damping: td as f32,
         start_time: start,
     });
-    *scene.world.get::<&mut WaterWaves>(e).unwrap() = waves;
+    *scene.world.get::<&mut WaterWaves>(e).unwrap() = waves.clone();
     let out = r.probe_vertices(&scene, e).unwrap();
     let mesh = scene.world.get::<&Mesh>(e).unwrap().clone();
     assert_eq!(out.len(), mesh.vertices.len());
     let age: f64 = 3.5 - start;
-    let (mut worst, mut peak) = (0.0f64, 0.0f64);
+    let closed_form = |(a, k, w, phase, sd, td): (f64, f64, f64, f64, f64, f64), d: f64| {
+        a * (-sd * d - td * age).exp() * (k * d - w * age + phase).sin()
+    };
+    // the f64 reference reads the source's f32 parameters
+    let f32s = [a, k, w, phase, sd, td].map(|x: f64| x as f32 as f64);
+    let (mut worst, mut peak, mut reference) = (0.0f64, 0.0f64, 0.0f64);
     for (v, vtx) in out.iter().zip(&mesh.vertices) {
         let (x, z) = (vtx.position.x as f64 - 0.5, vtx.position.z as f64 + 0.25);
         let d = (x * x + z * z).sqrt();
-        let h = a * (-sd * d - td * age).exp() * (k * d - w * age + phase).sin();
+        let h = closed_form((a, k, w, phase, sd, td), d);
         worst = worst.max((v.color1.x as f64 - h).abs());
         peak = peak.max(h.abs());
+        let at = vtx.position.as_dvec3();
+        let (p, _) = water_surface(&waves, 3.5, at, true);
+        let [a, k, w, phase, sd, td] = f32s;
+        reference = reference.max((p.y - at.y - closed_form((a, k, w, phase, sd, td), d)).abs());
     }
+    // the f64 reference's surface is the same formula (both in f64: rounding only)
+    assert!(reference <= 1e-12, "reference {reference:e}");
     println!(
         "damped wave: max |gpu - closed form| {worst:.2e} over {} vertices (peak {peak:.3})",
         out.len()
