@@ -359,3 +359,21 @@ fn a_damped_late_wave_has_the_closed_form_height() {
     // A e^x <= 0.07); 2e-7 leaves 6x
     assert!(worst <= 2e-7, "{worst:e}");
 }
+
+/// At a source's centre (d = 0) the cone of k d has no gradient: the f64 surface leaves
+/// that source out of the normal (straight up with one source) and keeps its height,
+/// A sin(phase) at age 0, rather than dividing by d = 0.
+#[test]
+fn the_reference_surface_at_a_source_centre_is_finite() {
+    let mut waves = WaterWaves::default();
+    waves.add(WaveSource {
+        position: Vec2::new(0.5, -0.25),
+        amplitude: 0.25,
+        phase: 0.5,
+        start_time: 1.0,
+        ..Default::default()
+    });
+    let (p, n) = water_surface(&waves, 1.0, DVec3::new(0.5, 0.0, -0.25), true);
+    assert_eq!(n, DVec3::Y);
+    assert!((p.y - 0.25 * 0.5f64.sin()).abs() < 1e-12, "{p:?}");
+}
