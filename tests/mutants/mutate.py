@@ -9,6 +9,7 @@ runs; every mutated file is restored when it stops.
     python3 tests/mutants/mutate.py list                  # areas, files and mutant counts
     python3 tests/mutants/mutate.py run FILE...           # every mutant of these files
     python3 tests/mutants/mutate.py run --area fog        # every mutant of an area
+                                          [--seconds N]   # stopped after N s
     python3 tests/mutants/mutate.py diff [BASE] [--seconds N] [--skip-baseline]
                                                           # the mutants in `git diff BASE`
 
@@ -295,7 +296,8 @@ def cmd_run(args, areas, config):
         files += [f for f in all_files(config) if area_of(f, areas)[0] == args.area]
     if not files:
         sys.exit("mutants: name files or an --area (see `mutate.py list`)")
-    rows, listed = run_groups(group(files, areas, config), config, [], None)
+    deadline = None if args.seconds is None else time.time() + args.seconds
+    rows, listed = run_groups(group(files, areas, config), config, [], deadline)
     report(rows, listed)
 
 
@@ -353,6 +355,7 @@ def main():
     run = sub.add_parser("run", help="every mutant of some files or an area")
     run.add_argument("files", nargs="*")
     run.add_argument("--area")
+    run.add_argument("--seconds", type=int, help="time bound, s (default none)")
     diff = sub.add_parser("diff", help="the mutants in the diff from BASE to the tree")
     diff.add_argument("base", nargs="?", help="a commit (default: tests/mutants/landed)")
     diff.add_argument("--seconds", type=int, default=1800, help="time bound, s (default 1800)")
