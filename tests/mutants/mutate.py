@@ -84,6 +84,9 @@ def area_env(name):
     """The environment an area's tests run in: `golden_scenes` narrows the golden test to
     the scenes that use the area's code (ENGINE_GOLDEN_SCENES)."""
     env = dict(os.environ)
+    # a stray export must not narrow the goldens, nor let them be rewritten from a mutant
+    env.pop("ENGINE_GOLDEN_SCENES", None)
+    env.pop("ENGINE_UPDATE_GOLDEN", None)
     owner = next((a for a in load()[0]["area"] if a["name"] == name), {})
     if owner.get("golden_scenes"):
         env["ENGINE_GOLDEN_SCENES"] = ",".join(owner["golden_scenes"])
@@ -104,9 +107,10 @@ def group(files, areas, config):
     return groups
 
 
-def cargo_mutants(name, judges, files, config, extra, deadline):
+def cargo_mutants(name, judges, files, config, extra, deadline, first_baseline):
     """Runs cargo-mutants on `files`, judged by `judges` = (test targets, unit-test skip
-    list or None); returns the finished mutants (`read_outcomes`)."""
+    list or None), after the judges' baseline when `first_baseline`; returns the finished
+    mutants (`read_outcomes`)."""
     out = OUT / name
     out.mkdir(parents=True, exist_ok=True)
     cmd = ["cargo", "mutants", "--no-config", "--in-place", "--no-shuffle",
@@ -128,9 +132,9 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
         args += ["--package=engine", "--lib"]
         trailing = ["--"] + [a for t in skip for a in ("--skip", t)]
     env = area_env(name.removesuffix("-slow"))
-    if "--baseline" not in extra:
-        baseline(name, args + trailing, env)
-    cmd += [x for x in extra if x not in ("--baseline", "skip")] + ["--baseline", "skip"]
+    if first_baseline and not baseline(name, args + trailing, env, deadline, out):
+        return []
+    cmd += extra + ["--baseline", "skip"]
     cmd += ["--test-package", "scene-tests"]
     cmd += [a for x in args[1:] for a in ("-C", x)]
     if trailing:
@@ -155,15 +159,23 @@ def cargo_mutants(name, judges, files, config, extra, deadline):
     return read_outcomes(out / "mutants.out" / "outcomes.json")
 
 
-def baseline(name, args, env):
-    """The area's tests on the unmutated tree: a mutant is only judged by tests that pass."""
+def baseline(name, args, env, deadline, out):
+    """The area's tests on the unmutated tree, logged to `out`/baseline.log: a mutant is
+    only judged by tests that pass. False when the time bound came first."""
     cmd = ["cargo", "test", *args]
     print("+ baseline:", " ".join(cmd), flush=True)
-    done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True,
-                          check=False)
+    remaining = None if deadline is None else deadline - time.time()
+    try:
+        done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True,
+                              check=False, timeout=remaining)
+    except subprocess.TimeoutExpired:
+        print(f"mutants: area {name}: its baseline did not finish before the time bound")
+        return False
+    (out / "baseline.log").write_text(done.stdout + done.stderr)
     if done.returncode != 0:
         sys.stderr.write(done.stdout[-4000:] + done.stderr[-4000:])
         sys.exit(f"mutants: area {name}: the unmutated tree fails its tests ({' '.join(cmd)})")
+    return True
 
 
 def restore(originals):
@@ -237,7 +249,7 @@ def all_files(config):
     return [f for f in files if f.endswith(".rs") and examined(f, config)]
 
 
-def run_groups(groups, config, extra, deadline):
+def run_groups(groups, config, extra, deadline, first_baseline=True):
     rows, listed = [], {}
     for name, (tests, files) in sorted(groups.items()):
         counts = listed_counts(files, config, extra)
@@ -248,8 +260,9 @@ def run_groups(groups, config, extra, deadline):
             print(f"mutants: area {name} not reached before the time bound", flush=True)
             continue
         (tests, skip, slow) = tests
-        found = cargo_mutants(name, (tests, skip), files, config, extra, deadline)
-        rows += slow_pass(name, slow, files, config, extra, deadline, found)
+        found = cargo_mutants(name, (tests, skip), files, config, extra, deadline,
+                              first_baseline)
+        rows += slow_pass(name, slow, files, config, (extra, deadline, first_baseline), found)
     return rows, listed
 
 
@@ -258,19 +271,21 @@ def rust_regex(name):
     return "".join("\\" + c if c in "\\.+*?()|[]{}^$" else c for c in name)
 
 
-def slow_pass(name, slow, files, config, extra, deadline, found):
-    """The missed mutants of `found` run again against the area's slow tests; a mutant
-    they catch becomes ("CaughtMutant", by the slow tests)."""
+def slow_pass(name, slow, files, config, how, found):
+    """The missed mutants of `found` run again against the area's slow tests (`how` =
+    (extra cargo-mutants arguments, deadline, first_baseline)); a mutant they catch
+    becomes ("CaughtMutant", by the slow tests)."""
+    extra, deadline, first_baseline = how
     missed = [r[2] for r in found if r[3] == "MissedMutant"]
     if not slow or not missed or (deadline is not None and time.time() >= deadline):
         return found
     print(f"mutants: {len(missed)} missed in {name}, run again against " + " ".join(slow),
           flush=True)
-    again = ["--baseline", "skip"] + [x for x in extra if x not in ("--baseline", "skip")]
+    again = list(extra)
     for m in missed:
         again += ["--re", "^" + rust_regex(m) + "$"]
     second = {r[2]: r[3] for r in cargo_mutants(name + "-slow", (slow, None), files, config,
-                                                again, deadline)}
+                                                again, deadline, first_baseline)}
     return [r[:3] + ("CaughtMutant", "slow") if second.get(r[2]) == "CaughtMutant" else r
             for r in found]
 
@@ -333,10 +348,8 @@ def cmd_diff(args, areas, config):
         return
     ensure_cargo_mutants()
     extra = ["--in-diff", str(patch)]
-    if args.skip_baseline:
-        extra += ["--baseline", "skip"]
     deadline = time.time() + args.seconds
-    rows, listed = run_groups(groups, config, extra, deadline)
+    rows, listed = run_groups(groups, config, extra, deadline, not args.skip_baseline)
     if not listed:
         print(f"mutants: the change since {args.base} makes no mutants")
         return

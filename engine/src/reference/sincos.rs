@@ -140,14 +140,15 @@ mod tests {
     }
 
     /// `wrap_pi` lands in [-pi, pi] and moves theta by a whole number of turns, to f32
-    /// rounding: (theta + pi) and the product by 1/(2 pi) round by 2^-24 each (relative
-    /// to |theta| + pi, about 2^-23 (|theta| + pi) turns at most, times 2 pi) and 1/(2 pi)
-    /// itself is rounded: within 8 (|theta| + pi) 2^-24 + 2^-22 rad over |theta| <= 1000
-    /// (measured on this sweep: 0.28 of that bound at worst).
+    /// rounding. t = (theta + pi) / (2 pi) carries three roundings relative to |t| (the
+    /// sum, the product, 1/(2 pi) itself): 3 (|theta| + pi) 2^-24 rad scaled back by 2 pi;
+    /// t - floor(t) is exact; then 2 pi's own rounding (1.8e-7), the product by it
+    /// (2.4e-7) and the final - pi (1.2e-7) add under 2^-20 rad. The test allows
+    /// 4 (|theta| + pi) 2^-24 + 2^-20 rad over |theta| <= 1000.
     #[test]
     fn wrap_pi_lands_in_one_turn_of_the_same_angle() {
         use std::f64::consts::{PI as PI64, TAU};
-        let mut checked = 0;
+        let mut worst = 0.0f64;
         for i in 0..=20_000 {
             let theta = -1000.0 + i as f32 * 0.1;
             let x = wrap_pi(theta);
@@ -155,14 +156,20 @@ mod tests {
             let exact = (theta as f64 + PI64).rem_euclid(TAU) - PI64;
             // the difference, itself wrapped: exact near -pi may come out near +pi
             let d = ((x as f64 - exact + PI64).rem_euclid(TAU) - PI64).abs();
-            let bound = 8.0 * (theta.abs() as f64 + PI64) * 2f64.powi(-24) + 2f64.powi(-22);
+            let bound = 4.0 * (theta.abs() as f64 + PI64) * 2f64.powi(-24) + 2f64.powi(-20);
             assert!(
                 d <= bound,
                 "wrap_pi({theta}) = {x}, exact {exact} ({d:e} > {bound:e})"
             );
-            checked += 1;
+            worst = worst.max(d / bound);
         }
-        assert_eq!(checked, 20_001);
+        // measured: 0.54 of the bound at worst
+        assert!(worst > 0.1 && worst < 0.75, "{worst}");
+        // and the mirror's bits are the WGSL's operation order: each step rounded to f32
+        // (worked apart from this code, in Python with struct's f32 rounding after each
+        // operation): wrap_pi(10) = -2.566371 (0xc0243f6c), wrap_pi(3) = 3.0000002
+        assert_eq!(wrap_pi(10.0).to_bits(), 0xc024_3f6c);
+        assert_eq!(wrap_pi(3.0).to_bits(), 0x4040_0001);
     }
 
     /// Max |mode - exact| over theta in [-pi, pi) for sin and cos.
