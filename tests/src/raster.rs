@@ -36,8 +36,8 @@ pub fn rasterize(scene: &Scene, w: usize, h: usize) -> RefImage {
 }
 
 /// Clip positions and shading of one entity (and a vertex shader's other outputs), or
-/// `None` for a program without a reference. `exact`: the water programs use the true sin/cos (the ideal surface) instead of the seed's
-/// series.
+/// `None` for a program without a reference. `exact`: the water programs use the true
+/// sin/cos (the ideal surface) instead of the seed's series.
 fn entity_raster_inputs(
     scene: &Scene,
     e: hecs::Entity,
@@ -487,8 +487,8 @@ fn combined_pixel(
 type EdgeCounts = HashMap<(usize, usize), u32>;
 
 /// The triangles of `mesh` that are drawn (in front of the eye, not culled by `cull`, not
-/// degenerate or non-finite on screen) and how many drawn triangles share each edge (a silhouette edge
-/// has one).
+/// degenerate or non-finite on screen) and how many drawn triangles share each edge (a
+/// silhouette edge has one).
 fn drawn_triangles(
     mesh: &Mesh,
     clip: &[DVec4],
@@ -508,9 +508,10 @@ fn drawn_triangles(
             CullMode::Ccw => area < 0.0,
             CullMode::Cw => area > 0.0,
         };
-        // a vertex the program put at NaN or infinity has no place on screen (the GPU
-        // drops such a triangle; here its NaN bounding box would cover the whole target
-        // for every triangle, minutes per frame): not drawn, so the comparison fails fast
+        // a vertex the program put at NaN or infinity has no place on screen (Vulkan
+        // leaves such a triangle undefined, lavapipe drops it; here its NaN bounding box
+        // would cover the whole target for every triangle, minutes per frame): not drawn,
+        // so the comparison fails fast
         if !culled && area != 0.0 && area.is_finite() {
             drawn.push([a, b, c]);
         }

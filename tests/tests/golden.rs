@@ -17,28 +17,14 @@ use scene_tests::{renderer, root, scene_files};
 fn every_example_scene_matches_its_golden_image() {
     let Some(mut r) = renderer() else { return };
     println!("adapter: {}", r.gpu.describe());
-    let only = std::env::var("ENGINE_GOLDEN_SCENES").ok();
-    let only: Option<Vec<&str>> = only
-        .as_deref()
-        .map(|s| s.split(',').map(str::trim).collect());
     let files = scene_files("assets/scenes");
     let stem_of = |f: &std::path::Path| f.file_stem().unwrap().to_string_lossy().into_owned();
-    if let Some(only) = &only {
-        let stems: Vec<String> = files.iter().map(|f| stem_of(f)).collect();
-        let unknown: Vec<&&str> = only
-            .iter()
-            .filter(|s| !stems.iter().any(|t| t == *s))
-            .collect();
-        assert!(
-            unknown.is_empty(),
-            "ENGINE_GOLDEN_SCENES names no scene file: {unknown:?}"
-        );
-    }
+    let only = only_scenes(&files.iter().map(|f| stem_of(f)).collect::<Vec<_>>());
     let mut failures = Vec::new();
     let mut checked = 0;
     for file in files {
         let stem = stem_of(&file);
-        if only.as_ref().is_some_and(|o| !o.contains(&stem.as_str())) {
+        if only.as_ref().is_some_and(|o| !o.contains(&stem)) {
             continue;
         }
         let loaded = engine::load_scene_file(&file).unwrap();
@@ -62,4 +48,25 @@ fn every_example_scene_matches_its_golden_image() {
     let least = only.as_ref().map_or(11, Vec::len);
     assert!(checked >= least, "only {checked} goldens checked");
     assert!(failures.is_empty(), "\n{}", failures.join("\n"));
+}
+
+/// The stems ENGINE_GOLDEN_SCENES names (distinct, empty entries dropped), each one of
+/// `stems`; `None` when it is unset (every scene).
+fn only_scenes(stems: &[String]) -> Option<Vec<String>> {
+    let only = std::env::var("ENGINE_GOLDEN_SCENES").ok()?;
+    let mut named: Vec<String> = only
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(str::to_owned)
+        .collect();
+    named.sort();
+    named.dedup();
+    let unknown: Vec<&String> = named.iter().filter(|s| !stems.contains(s)).collect();
+    assert!(
+        unknown.is_empty(),
+        "ENGINE_GOLDEN_SCENES names no scene file: {unknown:?}"
+    );
+    println!("ENGINE_GOLDEN_SCENES: only {}", named.join(", "));
+    Some(named)
 }

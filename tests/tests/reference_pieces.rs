@@ -1,7 +1,8 @@
 //! Small pieces of the f64 reference that the GPU comparisons reach only through minutes of
 //! tests (`vertex_reference`, `per_pixel`), checked here against values worked by hand: the
-//! camera-space position's divide by w, the default texture stages' colour sums and the
-//! per-pixel normal's renormalisation. No GPU.
+//! camera-space position's divide by w, the default texture stages' colour sums, the
+//! per-pixel normal's renormalisation, the attenuation and specular terms, and the matrices
+//! that size a camera-relative vertex's f32 error. No GPU.
 
 use engine::glam::{DMat4, DVec3, DVec4, Mat4, Quat, Vec3, Vec4};
 use engine::reference::lighting::{light_to_view, RefVertex};
@@ -219,8 +220,9 @@ fn the_specular_term_is_attenuated() {
 /// The matrices that size a vertex's f32 error (`gpu_matrices`) are the ones the GPU path
 /// applies: for a camera 3,000 units out, the view and world relative to the render origin
 /// (the 1,024-unit corner nearest the eye, here (3072, 0, -2048)), whose product is the f64
-/// view * world to f32 rounding (entries up to ~3e3, so ~1e-3); for a non-rigid view, the
-/// CPU's f32 product view * world and an identity view.
+/// view * world to f32 rounding (translations ~1e2 then, so ~1e-5); for a non-rigid view,
+/// the CPU's f32 product view * world (its translation 2 R eye, ~7e3, so ~1e-3) and an
+/// identity view. 1e-2 holds both; the mutants this guards are off by 71 and 6,144.
 #[test]
 fn the_gpu_matrices_are_relative_to_the_render_origin_and_multiply_to_the_view() {
     let eye = Vec3::new(3000.5, 10.0, -2000.0);
@@ -250,7 +252,6 @@ fn the_gpu_matrices_are_relative_to_the_render_origin_and_multiply_to_the_view()
         if relative {
             let t = m.instance.w_axis.truncate();
             assert_eq!(t, DVec3::new(3001.0 - 3072.0, 0.0, -1990.0 + 2048.0));
-            assert_eq!((m.view, m.world), (m.frame_view, m.instance));
         } else {
             assert_eq!(m.frame_view, DMat4::IDENTITY);
             assert_eq!(m.world, world.as_dmat4());

@@ -325,30 +325,19 @@ fn a_damped_late_wave_has_the_closed_form_height() {
         temporal_damping: td as f32,
         start_time: start,
     });
-    *scene.world.get::<&mut WaterWaves>(e).unwrap() = waves.clone();
+    *scene.world.get::<&mut WaterWaves>(e).unwrap() = waves;
     let out = r.probe_vertices(&scene, e).unwrap();
     let mesh = scene.world.get::<&Mesh>(e).unwrap().clone();
     assert_eq!(out.len(), mesh.vertices.len());
     let age: f64 = 3.5 - start;
-    let closed_form = |(a, k, w, phase, sd, td): (f64, f64, f64, f64, f64, f64), d: f64| {
-        a * (-sd * d - td * age).exp() * (k * d - w * age + phase).sin()
-    };
-    // the f64 reference reads the source's f32 parameters
-    let f32s = [a, k, w, phase, sd, td].map(|x: f64| x as f32 as f64);
-    let (mut worst, mut peak, mut reference) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
     for (v, vtx) in out.iter().zip(&mesh.vertices) {
         let (x, z) = (vtx.position.x as f64 - 0.5, vtx.position.z as f64 + 0.25);
         let d = (x * x + z * z).sqrt();
-        let h = closed_form((a, k, w, phase, sd, td), d);
+        let h = a * (-sd * d - td * age).exp() * (k * d - w * age + phase).sin();
         worst = worst.max((v.color1.x as f64 - h).abs());
         peak = peak.max(h.abs());
-        let at = vtx.position.as_dvec3();
-        let (p, _) = water_surface(&waves, 3.5, at, true);
-        let [a, k, w, phase, sd, td] = f32s;
-        reference = reference.max((p.y - at.y - closed_form((a, k, w, phase, sd, td), d)).abs());
     }
-    // the f64 reference's surface is the same formula (both in f64: rounding only)
-    assert!(reference <= 1e-12, "reference {reference:e}");
     println!(
         "damped wave: max |gpu - closed form| {worst:.2e} over {} vertices (peak {peak:.3})",
         out.len()
@@ -376,4 +365,47 @@ fn the_reference_surface_at_a_source_centre_is_finite() {
     let (p, n) = water_surface(&waves, 1.0, DVec3::new(0.5, 0.0, -0.25), true);
     assert_eq!(n, DVec3::Y);
     assert!((p.y - 0.25 * 0.5f64.sin()).abs() < 1e-12, "{p:?}");
+}
+
+/// The f64 reference's surface (`water_surface`, no GPU) for one source with both
+/// dampings, started at t = 2 and seen at t = 3.5, against the same formula written out:
+/// h = A exp(-sd d - td age) sin(k d - w age + phase), age = t - start. Both in f64 from
+/// the source's f32 parameters, so rounding only (~1e-17 here); 1e-12 is that with room.
+#[test]
+fn the_reference_surface_of_a_damped_late_wave_has_the_closed_form_height() {
+    let source = WaveSource {
+        position: Vec2::new(0.5, -0.25),
+        amplitude: 0.15,
+        wavenumber: 5.0,
+        angular_frequency: 3.7,
+        phase: 0.3,
+        spatial_damping: 0.4,
+        temporal_damping: 0.5,
+        start_time: 2.0,
+    };
+    let mut waves = WaterWaves::default();
+    waves.add(source);
+    let f = |x: f32| x as f64;
+    let age = 3.5 - source.start_time;
+    let mut compared = 0;
+    for i in 0..=20 {
+        let p = DVec3::new(-1.0 + 0.1 * i as f64, 0.0, 0.3 - 0.05 * i as f64);
+        let (x, z) = (p.x - 0.5, p.z + 0.25);
+        let d = (x * x + z * z).sqrt();
+        let h = f(source.amplitude)
+            * (-f(source.spatial_damping) * d - f(source.temporal_damping) * age).exp()
+            * (f(source.wavenumber) * d - f(source.angular_frequency) * age + f(source.phase))
+                .sin();
+        let (surface, _) = water_surface(&waves, 3.5, p, true);
+        assert!(
+            (surface.y - h).abs() <= 1e-12,
+            "at {p:?}: {} vs {h}",
+            surface.y
+        );
+        compared += usize::from(h.abs() > 1e-3);
+    }
+    assert!(
+        compared > 10,
+        "only {compared} points off the zero crossings"
+    );
 }
