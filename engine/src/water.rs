@@ -117,7 +117,9 @@ impl WaveSource {
 /// The waves on a water entity (drawn with [`crate::ShaderProgram::WATER`]).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct WaterWaves {
-    /// Active sources, at most [`WaterWaves::MAX_SOURCES`].
+    /// Active sources, oldest first. [`WaterWaves::add`] keeps at most
+    /// [`WaterWaves::MAX_SOURCES`]; a list filled past that directly is drawn by its newest
+    /// ones ([`WaterWaves::drawn`]).
     pub sources: Vec<WaveSource>,
 }
 
@@ -132,14 +134,22 @@ impl WaterWaves {
         self.sources.drain(..excess);
     }
 
+    /// The sources that are drawn: the newest [`WaterWaves::MAX_SOURCES`] (all of them
+    /// when there are no more), what the GPU path and the f64 reference both sum.
+    pub fn drawn(&self) -> &[WaveSource] {
+        let excess = self.sources.len().saturating_sub(Self::MAX_SOURCES);
+        &self.sources[excess..]
+    }
+
     /// Drops sources whose amplitude at `time` is below `threshold` everywhere.
     pub fn prune(&mut self, time: f64, threshold: f64) {
         self.sources.retain(|s| s.amplitude_at(time) >= threshold);
     }
 
-    /// Largest possible displacement at `time` (sum of amplitudes): culling bounds grow by it.
+    /// Largest possible displacement at `time` (sum of the drawn sources' amplitudes, world
+    /// units): culling bounds grow by it.
     pub fn max_displacement(&self, time: f64) -> f32 {
-        self.sources
+        self.drawn()
             .iter()
             .map(|s| s.amplitude_at(time).abs())
             .sum::<f64>() as f32
@@ -202,8 +212,12 @@ mod tests {
         let mut w = WaterWaves {
             sources: (0..40).map(|i| source(i as f64)).collect(),
         };
+        // drawn before the add: the newest 32 (8..=39), as `add` would keep
+        assert_eq!(w.drawn().len(), WaterWaves::MAX_SOURCES);
+        assert_eq!(w.drawn()[0].start_time, 8.0);
         w.add(source(40.0));
         assert_eq!(w.sources.len(), WaterWaves::MAX_SOURCES);
+        assert_eq!(w.drawn(), &w.sources[..]);
         assert_eq!(w.sources[0].start_time, 9.0);
         assert_eq!(w.sources[31].start_time, 40.0);
     }

@@ -304,6 +304,21 @@ fn water_with_the_most_sources_renders_exactly() {
     let (sum_a, sum_ak) = (0.32, 0.01 * (2.0 + 8.0) / 2.0 * 32.0);
     assert!(h <= 2e-6 * sum_a / 0.2, "height {h:e}");
     assert!(n <= 2e-5 * sum_ak / 1.2, "normal {n:e}");
+    // a list a game filled past the limit (8 older, 20x taller sources in front): the GPU
+    // and the reference both draw the newest 32 (`WaterWaves::drawn`), so the same bound
+    {
+        let mut waves = scene.world.get::<&mut WaterWaves>(e).unwrap();
+        let old = WaveSource {
+            amplitude: 0.2,
+            temporal_damping: 0.0,
+            ..Default::default()
+        };
+        waves.sources.splice(0..0, [old; 8]);
+        assert_eq!(waves.sources.len(), WaterWaves::MAX_SOURCES + 8);
+    }
+    let (h, n) = surface_error(&mut r, &scene, e);
+    assert!(h <= 2e-6 * sum_a / 0.2, "over-full list: height {h:e}");
+    assert!(n <= 2e-5 * sum_ak / 1.2, "over-full list: normal {n:e}");
 }
 
 #[test]

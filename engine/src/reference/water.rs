@@ -27,7 +27,7 @@ pub fn ripple_vertex(x: f64, z: f64, time: f64, exact: bool) -> (f64, f64, f64) 
 /// the GPU's default mode computes).
 pub fn water_surface(waves: &WaterWaves, time: f64, p: DVec3, exact: bool) -> (DVec3, DVec3) {
     let (mut h, mut gx, mut gz) = (0.0, 0.0, 0.0);
-    for s in &waves.sources {
+    for s in waves.drawn() {
         let (dx, dz) = (p.x - s.position.x as f64, p.z - s.position.y as f64);
         let d = (dx * dx + dz * dz).sqrt();
         let age = (time - s.start_time).max(0.0);

@@ -58,7 +58,7 @@ pub(super) fn program_reach(
     (wave_offset, wave_count, bounds_growth, min_stages)
 }
 
-/// Appends the (at most [`WaterWaves::MAX_SOURCES`]) wave sources of a water entity at
+/// Appends the drawn wave sources ([`WaterWaves::drawn`]) of a water entity at
 /// `time`; returns their offset, their count and how far they displace the surface.
 pub(super) fn extract_waves(
     water: &WaterWaves,
@@ -66,19 +66,13 @@ pub(super) fn extract_waves(
     waves: &mut Vec<ExtractedWave>,
 ) -> (u32, u32, f32) {
     let offset = waves.len() as u32;
-    waves.extend(
-        water
-            .sources
-            .iter()
-            .take(WaterWaves::MAX_SOURCES)
-            .map(|s| ExtractedWave {
-                position: s.position,
-                amplitude: s.amplitude_at(time) as f32,
-                wavenumber: s.wavenumber,
-                phase: s.phase_at(time) as f32,
-                spatial_damping: s.spatial_damping,
-            }),
-    );
+    waves.extend(water.drawn().iter().map(|s| ExtractedWave {
+        position: s.position,
+        amplitude: s.amplitude_at(time) as f32,
+        wavenumber: s.wavenumber,
+        phase: s.phase_at(time) as f32,
+        spatial_damping: s.spatial_damping,
+    }));
     (
         offset,
         waves.len() as u32 - offset,
