@@ -401,4 +401,70 @@ mod tests {
         // Documented: an orthographic near plane behind the eye is allowed (D3DX's too).
         o(2.0, -10.0, 10.0).validate().unwrap();
     }
+
+    /// `from_d3d` takes D3D9's row-vector matrices as Wine's tests write them: the view's
+    /// translation in the fourth row, so p * V = p + (1, 2, 3); the projection as given.
+    #[test]
+    fn from_d3d_takes_row_vector_matrices() {
+        #[rustfmt::skip]
+        let view: D3dMatrix = [
+            1.0, 0.0, 0.0, 0.0,
+            0.0, 1.0, 0.0, 0.0,
+            0.0, 0.0, 1.0, 0.0,
+            1.0, 2.0, 3.0, 1.0,
+        ];
+        let mut proj: D3dMatrix = [0.0; 16];
+        proj[0] = 2.0; // x * 2
+        proj[5] = 0.5; // y / 2
+        proj[10] = 1.0;
+        proj[15] = 1.0;
+        let c = Camera::from_d3d(&view, &proj);
+        let p = c.view_from_world_f64() * glam::DVec4::new(1.0, 1.0, 1.0, 1.0);
+        assert_eq!(p, glam::DVec4::new(2.0, 3.0, 4.0, 1.0));
+        let q = c.clip_from_view(4.0 / 3.0) * glam::Vec4::new(1.0, 1.0, 1.0, 1.0);
+        assert_eq!(q, glam::Vec4::new(2.0, 0.5, 1.0, 1.0));
+        assert_eq!(c.origin, DVec3::ZERO);
+    }
+
+    /// `view_matrix` is the f64 view rounded once: a camera 1000.5 units out maps its
+    /// eye to the camera-space origin and a point 1 ahead to (0, 0, 1), to f32 rounding.
+    #[test]
+    fn view_matrix_is_the_complete_view_in_f32() {
+        let eye = Vec3::new(1000.5, 2.0, 3.0);
+        let c = Camera::look_at(eye, eye + Vec3::Z, Vec3::Y, persp());
+        let m = c.view_matrix();
+        assert!(m.transform_point3(eye).length() < 1e-3, "{m:?}");
+        let ahead = m.transform_point3(eye + Vec3::Z);
+        assert!((ahead - Vec3::Z).length() < 1e-3, "{ahead}");
+    }
+
+    /// An orthographic camera's volume is `height` tall and `height * aspect` wide:
+    /// height 2, aspect 2 puts (2, 1) at the top-right corner (1, 1) of NDC.
+    #[test]
+    fn the_orthographic_width_is_the_height_times_the_aspect() {
+        let c = Camera {
+            view_from_world: Mat4::IDENTITY,
+            origin: DVec3::ZERO,
+            projection: Projection::Orthographic {
+                height: 2.0,
+                near: 0.0,
+                far: 10.0,
+            },
+        };
+        let corner = c.clip_from_view(2.0) * glam::Vec4::new(2.0, 1.0, 5.0, 1.0);
+        assert!(
+            (corner - glam::Vec4::new(1.0, 1.0, 0.5, 1.0)).length() < 1e-6,
+            "{corner}"
+        );
+    }
+
+    /// A camera error reads "field: message" (what scene files and `try_look_at` report).
+    #[test]
+    fn a_camera_error_names_its_field() {
+        let e = CameraError {
+            field: "up",
+            message: "up must be non-zero".into(),
+        };
+        assert_eq!(e.to_string(), "up: up must be non-zero");
+    }
 }
