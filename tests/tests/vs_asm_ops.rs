@@ -126,9 +126,12 @@ const MATRIX: [[f32; 4]; 4] = [
 fn bound(op: Op, k: usize, r: f64, s: &[[f64; 4]], m: f64) -> f64 {
     let ulp = |v: f64| v.abs() * 2.0 * U;
     let x = s.first().map_or(0.0, |s| s[0]);
-    // log2's error at y: 2^-21 absolute in [0.5, 2], else 3 ulp
+    // log2's error at y: 2^-21 absolute in [0.5, 2], else 3 ulp; none at 0, whose log is
+    // exactly -FLT_MAX (3 ulp of log2(0) = -inf would accept anything)
     let log_error = |y: f64| {
-        if (0.5..=2.0).contains(&y.abs()) {
+        if y == 0.0 {
+            0.0
+        } else if (0.5..=2.0).contains(&y.abs()) {
             2f64.powi(-21)
         } else {
             3.0 * ulp(y.abs().log2())
@@ -264,6 +267,11 @@ fn every_instruction_and_modifier_matches_the_interpreter_on_the_gpu() {
                     let want = out.tex[t][k];
                     let m = magnitude(info.op, k, &sources, &matrix);
                     let b = bound(info.op, k, want, &sources, m);
+                    assert!(
+                        want.abs() > FLT_MAX || b.is_finite(),
+                        "{} (oT{t}[{k}]) of {case:?}: no finite bound for {want}",
+                        info.name
+                    );
                     assert!(
                         matches(gv[k], want, b),
                         "{} (oT{t}[{k}]) of {case:?}: GPU {} vs {want} (bound {b:e})",
