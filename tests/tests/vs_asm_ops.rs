@@ -337,3 +337,18 @@ fn relative_addressing_floors_and_reads_zero_outside_the_file() {
     }
     assert!(gpu.len() == cases.len() && outside > 50, "{outside}");
 }
+
+/// The interpreter's special cases against D3D9's definitions, worked by hand (no GPU):
+/// `lit` writes pow(N.H, power) only when N.L > 0 and N.H > 0 (so N.H = 0 with power 0
+/// gives 0, not pow(0, 0) = 1), with the power clamped to +-(128 - 1/256); `log` of 0
+/// is -FLT_MAX and of -8 is log2(8) = 3.
+#[test]
+fn the_interpreter_special_cases_are_d3d9_s() {
+    assert_eq!(vs_interp::lit([0.5, 0.0, 0.0, 0.0]), [1.0, 0.5, 0.0, 1.0]);
+    assert_eq!(vs_interp::lit([0.5, 0.5, 0.0, 2.0]), [1.0, 0.5, 0.25, 1.0]);
+    assert_eq!(vs_interp::lit([-0.5, 0.5, 0.0, 2.0]), [1.0, 0.0, 0.0, 1.0]);
+    let clamped = vs_interp::lit([1.0, 0.5, 0.0, 1000.0])[2];
+    assert_eq!(clamped, 0.5f64.powf(128.0 - 1.0 / 256.0));
+    assert_eq!(vs_interp::log(0.0), -FLT_MAX);
+    assert_eq!(vs_interp::log(-8.0), 3.0);
+}
