@@ -348,3 +348,60 @@ fn shadow_settings_out_of_range_are_errors_naming_the_field() {
         .iter()
         .any(|w| w.field == "lights[0].casts_shadows"));
 }
+
+/// The f64 ray cast's triangle test by hand (no GPU): the triangle (0,1,0), (2,1,0),
+/// (0,1,2) above rays going up from (x, 0, z) gives u = x/2, v = z/2, t = 1 and a
+/// determinant of 4 (not 1, so a dropped `1 / det` shows). The triangle is closed (its
+/// edges count) and the segment open (a hit exactly at either end does not), all in
+/// dyadic values, exact in f64.
+#[test]
+fn the_reference_ray_cast_counts_a_triangle_s_edges_but_not_the_segment_s_ends() {
+    use engine::glam::DVec3;
+    use engine::reference::shadow::hit;
+    let tri = [
+        DVec3::new(0.0, 1.0, 0.0),
+        DVec3::new(2.0, 1.0, 0.0),
+        DVec3::new(0.0, 1.0, 2.0),
+    ];
+    let up = |x: f64, z: f64, ends: (f64, f64)| hit(DVec3::new(x, 0.0, z), DVec3::Y, ends, &tri);
+    let open = (0.0, 2.0);
+    for (x, z, want) in [
+        (0.5, 0.5, Some(1.0)), // inside
+        (1.0, 0.0, Some(1.0)), // on the edge v = 0
+        (0.0, 1.0, Some(1.0)), // on the edge u = 0
+        (1.0, 1.0, Some(1.0)), // on the edge u + v = 1
+        (0.5, 1.4, Some(1.0)), // u + v = 0.95: inside only with v = (s x e1) . dir / det
+        (1.5, 1.0, None),      // u + v = 1.25
+        (-0.5, 0.5, None),     // u < 0
+    ] {
+        assert_eq!(up(x, z, open), want, "ray from ({x}, 0, {z})");
+    }
+    assert_eq!(up(0.5, 0.5, (1.0, 2.0)), None, "a hit at t_min");
+    assert_eq!(up(0.5, 0.5, (0.0, 1.0)), None, "a hit at t_max");
+}
+
+/// Casters are the meshes whose `ShadowFlags` cast, less pre-transformed and point
+/// meshes (by hand: four one-triangle meshes, only the first counts).
+#[test]
+fn the_reference_casters_are_the_casting_transformed_triangle_meshes() {
+    use engine::{Mesh, MeshData, Vertex};
+    let triangle = || {
+        let v = |x: f32| Vertex::new(Vec3::new(x, 0.0, 1.0), Vec3::Z);
+        MeshData::new(vec![v(0.0), v(1.0), v(2.0)], vec![0, 1, 2], false, false)
+    };
+    let no_cast = ShadowFlags {
+        casts_shadow: false,
+        receives_shadow: true,
+    };
+    let mut scene = Scene::new();
+    scene.world.spawn((Mesh::new(triangle()),));
+    scene.world.spawn((Mesh::new(triangle()), no_cast));
+    for pretransformed in [true, false] {
+        let mut data = triangle();
+        data.pretransformed = pretransformed;
+        data.points = !pretransformed;
+        scene.world.spawn((Mesh::new(data), ShadowFlags::default()));
+    }
+    let casters = engine::reference::shadow::caster_triangles(&scene);
+    assert_eq!(casters.len(), 1, "{casters:?}");
+}
