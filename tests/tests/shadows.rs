@@ -405,3 +405,31 @@ fn the_reference_casters_are_the_casting_transformed_triangle_meshes() {
     let casters = engine::reference::shadow::caster_triangles(&scene);
     assert_eq!(casters.len(), 1, "{casters:?}");
 }
+
+/// A spot light's segment runs from the point to the light and no further: with the light
+/// 2 above the point, a caster 1 above shadows it and one 3 above (beyond the light) does
+/// not (by hand, no GPU).
+#[test]
+fn the_reference_spot_segment_ends_at_the_light() {
+    use engine::glam::DVec3;
+    use engine::reference::shadow::shadow_factor;
+    let at = |y: f64| {
+        [
+            DVec3::new(-1.0, y, -1.0),
+            DVec3::new(1.0, y, -1.0),
+            DVec3::new(0.0, y, 1.0),
+        ]
+    };
+    let light = Light::spot(
+        Vec3::new(0.0, 2.0, 0.0),
+        Vec3::NEG_Y,
+        Vec4::ONE,
+        10.0,
+        [1.0, 0.0, 0.0],
+        0.5,
+        1.0,
+        1.0,
+    );
+    assert_eq!(shadow_factor(DVec3::ZERO, &light, &[at(1.0)], 1e-6), 0.0);
+    assert_eq!(shadow_factor(DVec3::ZERO, &light, &[at(3.0)], 1e-6), 1.0);
+}
