@@ -433,3 +433,47 @@ fn the_reference_spot_segment_ends_at_the_light() {
     assert_eq!(shadow_factor(DVec3::ZERO, &light, &[at(1.0)], 1e-6), 0.0);
     assert_eq!(shadow_factor(DVec3::ZERO, &light, &[at(3.0)], 1e-6), 1.0);
 }
+
+/// Shadow maps are checked against the device's limits before anything is allocated: on
+/// a device lowered to 256 texels per side and 2 array layers, two maps of 256 render
+/// (exactly at both limits), a third spot light (4 layers, the array grows by powers of
+/// two) and a map of 512 are errors that name the maps and the limits.
+#[test]
+fn shadow_maps_past_the_device_limits_are_errors_before_allocating() {
+    let Some(gpu) = renderer().map(|r| r.gpu) else {
+        return;
+    };
+    let mut limits = gpu.adapter.limits();
+    limits.max_texture_dimension_2d = 256;
+    limits.max_texture_array_layers = 2;
+    let gpu = engine::GpuContext::from_adapter_with_limits(gpu.adapter.clone(), limits).unwrap();
+    let mut r = engine::Renderer::new(gpu);
+    let scene_with = |lights: usize, map_size: u32| {
+        let settings = ShadowSettings {
+            map_size,
+            ..ShadowSettings::default()
+        };
+        let mut s = scene(spot(), settings);
+        for _ in 1..lights {
+            s.world.spawn((spot(),));
+        }
+        s
+    };
+    r.render(&scene_with(2, 256), 64, 64).unwrap();
+    let e = r
+        .render(&scene_with(3, 256), 64, 64)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("4 shadow maps of 256 x 256") && e.contains("2 layers"),
+        "{e}"
+    );
+    let e = r
+        .render(&scene_with(1, 512), 64, 64)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("of 512 x 512") && e.contains("max 256 texels"),
+        "{e}"
+    );
+}
