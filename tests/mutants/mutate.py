@@ -28,6 +28,7 @@ import fnmatch
 import json
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -156,7 +157,17 @@ def cargo_mutants(name, judges, files, config, extra, deadline, first_baseline):
             proc.wait()
     finally:
         restore(originals)
-    return read_outcomes(out / "mutants.out" / "outcomes.json")
+    return mark_argued(read_outcomes(out / "mutants.out" / "outcomes.json"), config)
+
+
+def mark_argued(rows, config):
+    """Missed mutants that an `exclude_re` names become ("Argued"): cargo-mutants 27.0.0
+    applies neither `--exclude-re` nor `--re` to its struct-field deletions, so an argued
+    `delete field ...` mutant is still made and run."""
+    argued = [re.compile(r) for r in config.get("exclude_re", [])]
+    return [r[:3] + ("Argued",) + r[4:]
+            if r[3] == "MissedMutant" and any(a.search(r[2]) for a in argued) else r
+            for r in rows]
 
 
 def baseline(name, args, env, deadline, out):
@@ -203,13 +214,13 @@ def read_outcomes(path):
 
 
 KINDS = [("CaughtMutant", "caught"), ("MissedMutant", "missed"), ("Unviable", "unviable"),
-         ("Timeout", "timeout")]
+         ("Timeout", "timeout"), ("Argued", "argued")]
 
 
 def report(rows, listed):
     """Prints the per-file table and the missed mutants; returns the number missed."""
-    print("\n| file | mutants | caught | missed | unviable | timeout | not reached |")
-    print("|---|---|---|---|---|---|---|")
+    print("\n| file | mutants | caught | missed | unviable | timeout | argued | not reached |")
+    print("|---|---|---|---|---|---|---|---|")
     total = {k: 0 for _, k in KINDS}
     for f in sorted(listed):
         done = [r for r in rows if r[0] == f]
