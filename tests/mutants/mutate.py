@@ -72,25 +72,24 @@ def matches(path, globs):
 
 
 def area_of(path, areas):
-    """(name, test targets, skip list, slow test targets) of the area owning `path`; the
-    skip list is None when the area does not run the unit tests."""
+    """(name, test targets, skip list, slow test targets, golden scenes) of the area owning
+    `path`; the skip list is None when the area does not run the unit tests."""
     owner = next((a for a in areas["area"] if matches(path, a["files"])), None)
     name = owner["name"] if owner else "default"
     owner = owner or areas["default"]
     skip = areas["unit"]["skip"] if owner.get("unit_tests") else None
-    return name, owner["tests"], skip, owner.get("slow_tests", [])
+    return name, owner["tests"], skip, owner.get("slow_tests", []), owner.get("golden_scenes")
 
 
-def area_env(name):
-    """The environment an area's tests run in: `golden_scenes` narrows the golden test to
-    the scenes that use the area's code (ENGINE_GOLDEN_SCENES)."""
+def area_env(scenes):
+    """The environment an area's tests run in: its `golden_scenes` (None: all) narrow the
+    golden test to the scenes that use the area's code (ENGINE_GOLDEN_SCENES)."""
     env = dict(os.environ)
     # a stray export must not narrow the goldens, nor let them be rewritten from a mutant
     env.pop("ENGINE_GOLDEN_SCENES", None)
     env.pop("ENGINE_UPDATE_GOLDEN", None)
-    owner = next((a for a in load()[0]["area"] if a["name"] == name), {})
-    if owner.get("golden_scenes"):
-        env["ENGINE_GOLDEN_SCENES"] = ",".join(owner["golden_scenes"])
+    if scenes:
+        env["ENGINE_GOLDEN_SCENES"] = ",".join(scenes)
     return env
 
 
@@ -103,15 +102,15 @@ def group(files, areas, config):
     groups = {}
     for f in files:
         if examined(f, config):
-            name, tests, skip, slow = area_of(f, areas)
-            groups.setdefault(name, ((tests, skip, slow), []))[1].append(f)
+            name, *judges = area_of(f, areas)
+            groups.setdefault(name, (tuple(judges), []))[1].append(f)
     return groups
 
 
 def cargo_mutants(name, judges, files, config, extra, deadline, first_baseline):
     """Runs cargo-mutants on `files`, judged by `judges` = (test targets, unit-test skip
-    list or None), after the judges' baseline when `first_baseline`; returns the finished
-    mutants (`read_outcomes`)."""
+    list or None, golden scenes or None), after the judges' baseline when
+    `first_baseline`; returns the finished mutants (`read_outcomes`)."""
     out = OUT / name
     out.mkdir(parents=True, exist_ok=True)
     cmd = ["cargo", "mutants", "--no-config", "--in-place", "--no-shuffle",
@@ -126,13 +125,13 @@ def cargo_mutants(name, judges, files, config, extra, deadline, first_baseline):
     # doubled the cost of a mutant judged by one scene test (3 s of build against 7 s).
     # Its own baseline ignores `--test-package` (it tests the engine package, where the
     # scene tests are not), so the baseline is run here and cargo-mutants skips its own.
-    tests, skip = judges
+    tests, skip, scenes = judges
     args = ["--package=scene-tests"] + [f"--test={t}" for t in tests]
     trailing = []
     if skip is not None:
         args += ["--package=engine", "--lib"]
         trailing = ["--"] + [a for t in skip for a in ("--skip", t)]
-    env = area_env(name.removesuffix("-slow"))
+    env = area_env(scenes)
     if first_baseline and not baseline(name, args + trailing, env, deadline, out):
         return []
     cmd += extra + ["--baseline", "skip"]
@@ -270,10 +269,11 @@ def run_groups(groups, config, extra, deadline, first_baseline=True):
         if deadline is not None and time.time() >= deadline:
             print(f"mutants: area {name} not reached before the time bound", flush=True)
             continue
-        (tests, skip, slow) = tests
-        found = cargo_mutants(name, (tests, skip), files, config, extra, deadline,
+        (tests, skip, slow, scenes) = tests
+        found = cargo_mutants(name, (tests, skip, scenes), files, config, extra, deadline,
                               first_baseline)
-        rows += slow_pass(name, slow, files, config, (extra, deadline, first_baseline), found)
+        rows += slow_pass(name, (slow, None, scenes), files, config,
+                          (extra, deadline, first_baseline), found)
     return rows, listed
 
 
@@ -282,11 +282,13 @@ def rust_regex(name):
     return "".join("\\" + c if c in "\\.+*?()|[]{}^$" else c for c in name)
 
 
-def slow_pass(name, slow, files, config, how, found):
-    """The missed mutants of `found` run again against the area's slow tests (`how` =
+def slow_pass(name, judges, files, config, how, found):
+    """The missed mutants of `found` run again against the area's slow tests (`judges`,
+    as `cargo_mutants`'; `how` =
     (extra cargo-mutants arguments, deadline, first_baseline)); a mutant they catch
     becomes ("CaughtMutant", by the slow tests)."""
     extra, deadline, first_baseline = how
+    slow = judges[0]
     missed = [r[2] for r in found if r[3] == "MissedMutant"]
     if not slow or not missed or (deadline is not None and time.time() >= deadline):
         return found
@@ -295,7 +297,7 @@ def slow_pass(name, slow, files, config, how, found):
     again = list(extra)
     for m in missed:
         again += ["--re", "^" + rust_regex(m) + "$"]
-    second = {r[2]: r[3] for r in cargo_mutants(name + "-slow", (slow, None), files, config,
+    second = {r[2]: r[3] for r in cargo_mutants(name + "-slow", judges, files, config,
                                                 again, deadline, first_baseline)}
     return [r[:3] + ("CaughtMutant", "slow") if second.get(r[2]) == "CaughtMutant" else r
             for r in found]
@@ -307,7 +309,7 @@ def cmd_list(areas, config):
     for f, n in counts.items():
         per_area.setdefault(area_of(f, areas)[0], []).append((f, n))
     for name, files in sorted(per_area.items()):
-        _, tests, skip, slow = area_of(files[0][0], areas)
+        _, tests, skip, slow, _ = area_of(files[0][0], areas)
         print(f"{name}: {sum(n for _, n in files)} mutants, tests: " + " ".join(tests)
               + (" + unit tests" if skip is not None else "")
               + (", missed ones again: " + " ".join(slow) if slow else ""))
