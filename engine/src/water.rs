@@ -130,15 +130,18 @@ impl WaterWaves {
     /// Adds a source, dropping the oldest beyond [`WaterWaves::MAX_SOURCES`].
     pub fn add(&mut self, source: WaveSource) {
         self.sources.push(source);
-        let excess = self.sources.len().saturating_sub(Self::MAX_SOURCES);
-        self.sources.drain(..excess);
+        self.sources.drain(..self.excess());
+    }
+
+    /// How many of the oldest sources are past [`WaterWaves::MAX_SOURCES`].
+    fn excess(&self) -> usize {
+        self.sources.len().saturating_sub(Self::MAX_SOURCES)
     }
 
     /// The sources that are drawn: the newest [`WaterWaves::MAX_SOURCES`] (all of them
     /// when there are no more), what the GPU path and the f64 reference both sum.
     pub fn drawn(&self) -> &[WaveSource] {
-        let excess = self.sources.len().saturating_sub(Self::MAX_SOURCES);
-        &self.sources[excess..]
+        &self.sources[self.excess()..]
     }
 
     /// Drops sources whose amplitude at `time` is below `threshold` everywhere.
