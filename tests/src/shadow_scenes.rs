@@ -152,9 +152,22 @@ fn factor(img: &image::RgbaImage, lit: &image::RgbaImage, x: u32, y: u32) -> Opt
 /// the picture without shadows.
 pub fn compare(
     s: &Scene,
+    imgs: (&image::RgbaImage, &image::RgbaImage),
+    light: &Light,
+    band: f64,
+) -> Comparison {
+    compare_lifted(s, imgs, light, band, 1e-6)
+}
+
+/// [`compare`] with the ray cast's segments starting `lift` world units along the light
+/// from the floor (a caster nearer than that does not count: what a depth bias of `lift`
+/// world units does).
+pub fn compare_lifted(
+    s: &Scene,
     (img, lit): (&image::RgbaImage, &image::RgbaImage),
     light: &Light,
     band: f64,
+    lift: f64,
 ) -> Comparison {
     let casters = caster_triangles(s);
     let c = camera();
@@ -182,13 +195,13 @@ pub fn compare(
             let Some(gpu) = factor(img, lit, x, y) else {
                 continue;
             };
-            let reference = shadow_factor(p, light, &casters, 1e-6);
+            let reference = shadow_factor(p, light, &casters, lift);
             sum += (gpu - reference).abs();
             all += 1;
             let near_edge = [(band, 0.0), (-band, 0.0), (0.0, band), (0.0, -band)]
                 .iter()
                 .any(|(dx, dz)| {
-                    shadow_factor(p + DVec3::new(*dx, 0.0, *dz), light, &casters, 1e-6) != reference
+                    shadow_factor(p + DVec3::new(*dx, 0.0, *dz), light, &casters, lift) != reference
                 });
             if near_edge {
                 continue;

@@ -13,6 +13,17 @@ use crate::error::RenderError;
 /// The shadow maps' depth format (sampled with comparisons).
 pub const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
+/// Bytes of the largest array the settings allow: [`crate::shadow::MAX_SHADOWED_LIGHTS`]
+/// layers (a power of two) of the largest map, 4 bytes a texel (8 x 4096^2 x 4 = 512 MiB).
+pub const LARGEST_ARRAY_BYTES: u64 = (crate::shadow::MAX_SHADOWED_LIGHTS as u64)
+    .next_power_of_two()
+    * (*crate::shadow::MAP_SIZES.end() as u64).pow(2)
+    * 4;
+
+// The shadow maps never outgrow the target memory budget, so [`ShadowMaps::ensure`] checks
+// only the device's limits at run time.
+const _: () = assert!(LARGEST_ARRAY_BYTES <= crate::render::TARGET_MEMORY_BUDGET);
+
 /// The array of maps of the kept lights.
 struct ShadowArray {
     size: u32,
@@ -58,13 +69,21 @@ impl ShadowMaps {
     }
 
     /// Makes room for `count` maps of `size` texels per side, checked against the device's
-    /// limits and the target memory budget before anything is allocated.
+    /// limits before anything is allocated. The callers check the settings first, so
+    /// `size` is within [`crate::shadow::MAP_SIZES`] and `count` at most
+    /// [`crate::shadow::MAX_SHADOWED_LIGHTS`]: the array then fits the target memory budget
+    /// ([`LARGEST_ARRAY_BYTES`]).
     pub(crate) fn ensure(
         &mut self,
         device: &wgpu::Device,
         size: u32,
         count: u32,
     ) -> Result<(), RenderError> {
+        debug_assert!(
+            crate::shadow::MAP_SIZES.contains(&size)
+                && count as usize <= crate::shadow::MAX_SHADOWED_LIGHTS,
+            "{count} maps of {size}"
+        );
         if self
             .array
             .as_ref()
@@ -74,19 +93,11 @@ impl ShadowMaps {
         }
         let layers = count.next_power_of_two();
         let limits = device.limits();
-        let bytes = u64::from(size) * u64::from(size) * 4 * u64::from(layers);
-        if size > limits.max_texture_dimension_2d
-            || layers > limits.max_texture_array_layers
-            || bytes > crate::render::TARGET_MEMORY_BUDGET
-        {
+        if size > limits.max_texture_dimension_2d || layers > limits.max_texture_array_layers {
             return Err(RenderError::ShadowMaps(format!(
-                "{layers} shadow maps of {size} x {size} ({} MiB) exceed the device's \
-                 limits (max {} texels per side, {} layers) or the target memory budget \
-                 ({} MiB)",
-                bytes >> 20,
-                limits.max_texture_dimension_2d,
-                limits.max_texture_array_layers,
-                crate::render::TARGET_MEMORY_BUDGET >> 20
+                "{layers} shadow maps of {size} x {size} exceed the device's limits (max {} \
+                 texels per side, {} layers)",
+                limits.max_texture_dimension_2d, limits.max_texture_array_layers,
             )));
         }
         let texture = device.create_texture(&array_desc("shadow maps", size, layers));

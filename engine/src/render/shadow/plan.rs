@@ -170,9 +170,9 @@ pub fn plan(
         out.push(PlannedShadow {
             light: entity,
             camera: light_camera,
+            // layer 0 (the default) until the views keep the pass
             raw: ShadowRaw {
                 clip_from_view: light_clip.as_mat4().to_cols_array_2d(),
-                layer: 0,
                 kernel: settings.filter.code(),
                 perspective: u32::from(light.kind == LightKind::Spot),
                 texel: 1.0 / settings.map_size as f32,

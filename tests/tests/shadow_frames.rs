@@ -1,0 +1,117 @@
+//! Shadow maps across frames and the constant depth bias, on the GPU: a renderer whose map
+//! array grows (more lights, a larger or smaller map) draws what a fresh renderer draws; a
+//! depth bias of `b` map depth units lights every receiver within `b` times the map's
+//! depth range of its caster, as the ray cast with its segments shortened by that much.
+
+use engine::glam::{Vec3, Vec4};
+use engine::render::shadow::plan::plan;
+use engine::{Light, Projection, ShadowSettings};
+use scene_tests::renderer;
+use scene_tests::shadow_scenes::*;
+
+/// The spot of `spot()` mirrored to the right of the box.
+fn right_spot() -> Light {
+    let mut l = spot();
+    l.position.x = -l.position.x;
+    l.direction.x = -l.direction.x;
+    l
+}
+
+/// One frame with one map, then three maps (the array grows from 1 to 4 layers), then
+/// three of half the size (a new array of the same layers): each later frame equals the
+/// same scene drawn by a fresh renderer, so no bind group keeps the array it replaced.
+#[test]
+fn a_second_frame_with_more_or_larger_maps_equals_a_fresh_render() {
+    let Some(mut r) = renderer() else { return };
+    let one = scene(spot(), ShadowSettings::default());
+    r.render(&one, W, H).unwrap();
+    assert_eq!(r.stats().shadow_maps, 1);
+    // a third of white each, so one light's shadow shows under the other two
+    let dim = |l: Light| Light {
+        diffuse: Vec4::splat(0.3),
+        ..l
+    };
+    let three = |map_size| {
+        let settings = ShadowSettings {
+            map_size,
+            ..ShadowSettings::default()
+        };
+        let mut s = scene(dim(spot()), settings);
+        s.world.spawn((dim(right_spot()),));
+        s.world.spawn((dim(sun(35.0)),));
+        s
+    };
+    for (what, map_size) in [("three maps", 1024), ("smaller maps", 512)] {
+        let mut s = three(map_size);
+        let second = r.render(&s, W, H).unwrap();
+        assert_eq!(r.stats().shadow_maps, 3, "{what}");
+        let mut fresh = renderer().unwrap();
+        let want = fresh.render(&s, W, H).unwrap();
+        assert!(scene_tests::max_lsb_diff(&second, &want, 4) <= 1, "{what}");
+        // and the three lights' shadows are in the picture
+        let lit = render_unshadowed(&mut fresh, &mut s);
+        let shadowed = second
+            .pixels()
+            .zip(lit.pixels())
+            .filter(|(a, b)| i32::from(b.0[0]) - i32::from(a.0[0]) > 20)
+            .count();
+        assert!(shadowed > 200, "{what}: {shadowed}");
+    }
+}
+
+/// Sun maps with a depth bias of 0.07 and of 0.1 (of a depth range of about 14 world
+/// units): the floor within the bias times the range of the box, along the light, is lit,
+/// as the ray cast whose segments start that far from the floor says. The ray from a floor
+/// point under the box's shadow leaves the box through its top, 1 / cos(35 deg) = 1.22
+/// world units on (sun(35)'s direction has |y| / |d| = 0.807), so the shadow stays at 0.07
+/// (0.99 units) but for the strips where rays leave through a side, and is gone at 0.1
+/// (1.42 units), where the unbiased ray cast disagrees with most of the ~100 pixels of the shadow.
+#[test]
+fn a_depth_bias_lights_the_receivers_within_it_of_their_caster() {
+    let Some(mut r) = renderer() else { return };
+    let light = sun(35.0);
+    for depth_bias in [0.07, 0.1] {
+        let settings = ShadowSettings {
+            depth_bias,
+            ..ShadowSettings::default()
+        };
+        let s = scene(light, settings);
+        let planned = plan(&s, &camera(), W as f32 / H as f32, &settings);
+        assert_eq!(planned.len(), 1);
+        let Projection::Orthographic { near, far, .. } = planned[0].camera.projection else {
+            panic!("a sun's map is orthographic: {:?}", planned[0].camera);
+        };
+        let lift = f64::from(depth_bias) * f64::from(far - near);
+        assert!((10.0..20.0).contains(&(far - near)), "{near}..{far}");
+        let lit = r
+            .render(&scene(not_casting(light), settings), W, H)
+            .unwrap();
+        let img = r.render(&s, W, H).unwrap();
+        assert_eq!(r.stats().shadow_maps, 1);
+        let band = texel_world(&settings) * 3.5;
+        let c = compare_lifted(&s, (&img, &lit), &light, band, lift);
+        let unbiased = compare(&s, (&img, &lit), &light, band);
+        println!("bias {depth_bias} (lift {lift:.3}): {c:?}, unbiased {unbiased:?}");
+        assert!(c.compared > 5000, "{c:?}");
+        assert!(c.disagree * 1000 <= c.compared * 5, "{c:?}");
+        assert_eq!(c.lit_error, 0.0, "{c:?}");
+        if depth_bias == 0.1 {
+            assert!(unbiased.disagree > 60, "{unbiased:?}");
+        }
+    }
+}
+
+/// A light moved between frames moves its shadow: the second frame of a renderer equals a
+/// fresh render of the moved light.
+#[test]
+fn a_moved_light_s_map_is_redrawn() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = scene(spot(), ShadowSettings::default());
+    r.render(&s, W, H).unwrap();
+    for l in s.world.query_mut::<&mut Light>() {
+        l.position += Vec3::new(1.0, 0.0, 0.5);
+    }
+    let second = r.render(&s, W, H).unwrap();
+    let want = renderer().unwrap().render(&s, W, H).unwrap();
+    assert!(scene_tests::max_lsb_diff(&second, &want, 4) <= 1);
+}

@@ -1,0 +1,225 @@
+//! The shadow plan on the CPU (`engine::render::shadow::plan`), no GPU: the world bounding
+//! spheres and effective flags every map is planned from, the culling of receivers to the
+//! main camera's six planes, and the spot lights that get no map. The numbers are derived
+//! by hand: a unit cube's bounding sphere has radius sqrt(3) / 2 (its corners at +-0.5),
+//! scaled by the largest axis scale; the test camera's frustum is a 90 degree square
+//! pyramid along +z from z = 1 to z = 20, so a point at depth z is inside when |x|, |y| < z.
+
+use engine::glam::{DVec3, Quat, Vec3, Vec4};
+use engine::render::shadow::plan::{plan, spheres, Sphere};
+use engine::{
+    Camera, Light, LightKind, Mesh, MeshData, Scene, ShaderProgram, ShadowFlags, ShadowSettings,
+    Transform,
+};
+
+const HALF_DIAGONAL: f64 = 0.866_025_403_784_438_6; // sqrt(3) / 2
+
+fn cube() -> Mesh {
+    Mesh::new(engine::primitives::cube(1.0))
+}
+
+fn at(x: f32) -> Transform {
+    Transform::from_translation(Vec3::new(x, 0.0, 0.0))
+}
+
+/// The sphere (and flags) of the entity whose centre has this x, if `spheres` kept it.
+fn find(all: &[(Sphere, ShadowFlags)], x: f64) -> Option<(Sphere, ShadowFlags)> {
+    all.iter()
+        .find(|(s, _)| (s.centre.x - x).abs() < 1e-9)
+        .copied()
+}
+
+fn flags(casts_shadow: bool, receives_shadow: bool) -> ShadowFlags {
+    ShadowFlags {
+        casts_shadow,
+        receives_shadow,
+    }
+}
+
+#[test]
+fn spheres_are_world_bounds_with_the_effective_flags() {
+    let mut s = Scene::new();
+    let scaled = Transform::from_scale_rotation_translation(
+        Vec3::new(3.0, 1.0, 2.0),
+        Quat::IDENTITY,
+        Vec3::new(0.0, 2.0, 3.0),
+    );
+    s.world.spawn((cube(), scaled));
+    s.world.spawn((cube(), at(10.0), ShaderProgram::UNLIT));
+    s.world.spawn((cube(), at(20.0), flags(false, false)));
+    s.world.spawn((cube(), at(30.0), flags(true, false)));
+    let point = engine::Vertex::new(Vec3::ZERO, Vec3::Y);
+    let points = Mesh::new(MeshData::points(&[point], false, false).unwrap());
+    s.world.spawn((points, at(40.0)));
+    let screen = engine::mesh::PretransformedVertex {
+        position: Vec4::new(1.0, 1.0, 0.5, 1.0),
+        ..Default::default()
+    };
+    let pretransformed = MeshData::pretransformed(&[screen; 3], vec![0, 1, 2], false, false);
+    s.world.spawn((Mesh::new(pretransformed), at(50.0)));
+    let empty = MeshData::new(Vec::new(), Vec::new(), false, false);
+    s.world.spawn((Mesh::new(empty), at(60.0)));
+    // a centre at infinity with a finite radius (the translation is infinite)
+    s.world.spawn((cube(), at(f32::INFINITY)));
+
+    let all = spheres(&s);
+    assert_eq!(all.len(), 5, "{all:?}");
+    let (scaled, f) = find(&all, 0.0).unwrap();
+    assert_eq!(scaled.centre, DVec3::new(0.0, 2.0, 3.0));
+    assert!(
+        (scaled.radius - 3.0 * HALF_DIAGONAL).abs() < 1e-6,
+        "{scaled:?}"
+    );
+    assert_eq!(f, flags(true, true), "the fixed-function program is lit");
+    assert_eq!(find(&all, 10.0).unwrap().1, flags(true, false), "unlit");
+    assert_eq!(find(&all, 20.0).unwrap().1, flags(false, false));
+    assert_eq!(find(&all, 30.0).unwrap().1, flags(true, false));
+    let (sprite, f) = find(&all, 40.0).unwrap();
+    assert_eq!(
+        f,
+        flags(false, true),
+        "point sprites receive but do not cast"
+    );
+    assert_eq!(sprite.radius, 0.0);
+    for gone in [50.0, 60.0] {
+        assert!(find(&all, gone).is_none(), "{gone}: {all:?}");
+    }
+
+    // with lighting off nothing is lit, so nothing receives
+    s.states.lighting = false;
+    let all = spheres(&s);
+    assert_eq!(all.len(), 5);
+    assert!(all.iter().all(|(_, f)| !f.receives_shadow), "{all:?}");
+    assert_eq!(find(&all, 0.0).unwrap().1, flags(true, false));
+}
+
+/// A casting spot at the camera with a range that reaches everything (a map is planned as
+/// soon as a visible receiver lies within its range, whatever its cone).
+fn spot_at_the_camera() -> Light {
+    Light {
+        kind: LightKind::Spot,
+        position: Vec3::new(0.0, 0.0, 0.5),
+        direction: Vec3::Z,
+        range: 100.0,
+        attenuation0: 1.0,
+        theta: 0.5,
+        phi: 1.0,
+        casts_shadows: true,
+        ..Light::default()
+    }
+}
+
+/// The camera at the origin looking along +z: 90 degrees, square, z from 1 to 20.
+fn square_camera() -> Camera {
+    Camera::look_at_perspective(
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::Y,
+        std::f32::consts::FRAC_PI_2,
+        1.0,
+        20.0,
+    )
+}
+
+#[test]
+fn a_receiver_outside_any_of_the_camera_s_six_planes_plans_no_map() {
+    let camera = square_camera();
+    let settings = ShadowSettings::default();
+    let planned = |centre: Vec3| {
+        let mut s = Scene::new();
+        s.world.spawn((spot_at_the_camera(),));
+        let small =
+            Transform::from_scale_rotation_translation(Vec3::splat(0.2), Quat::IDENTITY, centre);
+        s.world.spawn((cube(), small));
+        plan(&s, &camera, 1.0, &settings).len()
+    };
+    // the cube's sphere has radius 0.17: at depth 10 the side planes are at |x|, |y| = 10
+    assert_eq!(planned(Vec3::new(0.0, 0.0, 10.0)), 1);
+    for inside in [
+        Vec3::new(-9.9, 0.0, 10.0),
+        Vec3::new(9.9, 0.0, 10.0),
+        Vec3::new(0.0, 9.9, 10.0),
+        Vec3::new(0.0, -9.9, 10.0),
+        Vec3::new(0.0, 0.0, 1.1),
+        Vec3::new(0.0, 0.0, 19.9),
+    ] {
+        assert_eq!(planned(inside), 1, "{inside}");
+    }
+    for outside in [
+        Vec3::new(-10.5, 0.0, 10.0),
+        Vec3::new(10.5, 0.0, 10.0),
+        Vec3::new(0.0, 10.5, 10.0),
+        Vec3::new(0.0, -10.5, 10.0),
+        Vec3::new(0.0, 0.0, 0.7),
+        Vec3::new(0.0, 0.0, 20.3),
+    ] {
+        assert_eq!(planned(outside), 0, "{outside}");
+    }
+}
+
+#[test]
+fn a_spot_light_without_range_or_direction_plans_no_map() {
+    // the light sits inside the floor's bounding sphere (radius 5 sqrt 2), so every range
+    // test against the receiver passes
+    let camera = Camera::look_at_perspective(
+        Vec3::new(0.0, 8.0, -6.0),
+        Vec3::ZERO,
+        Vec3::Y,
+        1.0,
+        0.5,
+        50.0,
+    );
+    let planned = |light: Light| {
+        let mut s = Scene::new();
+        s.world.spawn((light,));
+        let floor = Transform::from_scale_rotation_translation(
+            Vec3::ONE,
+            Quat::from_rotation_x(std::f32::consts::FRAC_PI_2),
+            Vec3::ZERO,
+        );
+        let grid = engine::primitives::grid(2, 2, 10.0, 10.0);
+        s.world.spawn((Mesh::new(grid), floor));
+        plan(&s, &camera, 1.0, &ShadowSettings::default())
+    };
+    let light = Light {
+        position: Vec3::new(0.0, 1.0, 0.0),
+        direction: Vec3::NEG_Y,
+        range: 10.0,
+        ..spot_at_the_camera()
+    };
+    let kept = planned(light);
+    assert_eq!(kept.len(), 1);
+    assert!(engine::render::shadow::plan::is_finite(&kept[0]));
+    for (what, light) in [
+        (
+            "range 0",
+            Light {
+                range: 0.0,
+                ..light
+            },
+        ),
+        (
+            "negative range",
+            Light {
+                range: -1.0,
+                ..light
+            },
+        ),
+        (
+            "NaN range",
+            Light {
+                range: f32::NAN,
+                ..light
+            },
+        ),
+        (
+            "zero direction",
+            Light {
+                direction: Vec3::ZERO,
+                ..light
+            },
+        ),
+    ] {
+        assert!(planned(light).is_empty(), "{what}");
+    }
+}
