@@ -223,3 +223,16 @@ fn a_spot_light_without_range_or_direction_plans_no_map() {
         assert!(planned(light).is_empty(), "{what}");
     }
 }
+
+/// The largest map array the settings allow, by hand: 8 lights' maps of 4096 x 4096
+/// `Depth32Float` texels (4 bytes) is 512 MiB, which the target memory budget (4 GiB)
+/// holds, so only the device's limits are checked when the array grows.
+#[test]
+fn the_largest_shadow_map_array_is_512_mib() {
+    use engine::render::shadow::LARGEST_ARRAY_BYTES;
+    assert_eq!(LARGEST_ARRAY_BYTES, 8 * 4096 * 4096 * 4);
+    assert_eq!(LARGEST_ARRAY_BYTES, 512 << 20);
+    assert_eq!(engine::shadow::MAX_SHADOWED_LIGHTS, 8);
+    assert_eq!(*engine::shadow::MAP_SIZES.end(), 4096);
+    assert_eq!(engine::render::TARGET_MEMORY_BUDGET, 8 * LARGEST_ARRAY_BYTES);
+}
