@@ -134,6 +134,8 @@ pub struct Comparison {
     pub compared: usize,
     /// Of those, where the GPU and the ray cast disagree by more than 0.5.
     pub disagree: usize,
+    /// Of those, where the ray cast says shadowed.
+    pub shadowed: usize,
     /// The largest |S - 1| where the ray cast says lit (outside the band).
     pub lit_error: f64,
     /// The mean |S_gpu - S_ref| over every floor pixel, edges included.
@@ -175,6 +177,7 @@ pub fn compare_lifted(
     let mut out = Comparison {
         compared: 0,
         disagree: 0,
+        shadowed: 0,
         lit_error: 0.0,
         mean_error: 0.0,
     };
@@ -207,6 +210,7 @@ pub fn compare_lifted(
                 continue;
             }
             out.compared += 1;
+            out.shadowed += usize::from(reference == 0.0);
             if (gpu - reference).abs() > 0.5 {
                 out.disagree += 1;
             }

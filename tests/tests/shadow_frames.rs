@@ -47,30 +47,42 @@ fn a_second_frame_with_more_or_larger_maps_equals_a_fresh_render() {
         assert_eq!(r.stats().shadow_maps, 3, "{what}");
         let mut fresh = renderer().unwrap();
         let want = fresh.render(&s, W, H).unwrap();
-        assert!(scene_tests::max_lsb_diff(&second, &want, 4) <= 1, "{what}");
-        // and the three lights' shadows are in the picture
-        let lit = render_unshadowed(&mut fresh, &mut s);
-        let shadowed = second
-            .pixels()
-            .zip(lit.pixels())
-            .filter(|(a, b)| i32::from(b.0[0]) - i32::from(a.0[0]) > 20)
-            .count();
-        assert!(shadowed > 200, "{what}: {shadowed}");
+        // the same device and input draw the same bytes
+        assert_eq!(scene_tests::max_lsb_diff(&second, &want, 4), 0, "{what}");
+        // and each light's map is in the picture: without it, other pixels are lit
+        let lights: Vec<_> = s
+            .world
+            .query::<(engine::hecs::Entity, &Light)>()
+            .iter()
+            .map(|(e, _)| e)
+            .collect();
+        for e in lights {
+            s.world.get::<&mut Light>(e).unwrap().casts_shadows = false;
+            let without = fresh.render(&s, W, H).unwrap();
+            s.world.get::<&mut Light>(e).unwrap().casts_shadows = true;
+            let lit_more = second
+                .pixels()
+                .zip(without.pixels())
+                .filter(|(a, b)| i32::from(b.0[0]) - i32::from(a.0[0]) > 20)
+                .count();
+            assert!(lit_more > 50, "{what}: {lit_more}");
+        }
     }
 }
 
 /// Sun maps with a depth bias of 0.07 and of 0.1 (of a depth range of about 14 world
 /// units): the floor within the bias times the range of the box, along the light, is lit,
 /// as the ray cast whose segments start that far from the floor says. The ray from a floor
-/// point under the box's shadow leaves the box through its top, 1 / cos(35 deg) = 1.22
-/// world units on (sun(35)'s direction has |y| / |d| = 0.807), so the shadow stays at 0.07
-/// (0.99 units) but for the strips where rays leave through a side, and is gone at 0.1
-/// (1.42 units), where the unbiased ray cast disagrees with most of the ~100 pixels of the shadow.
+/// point under the box's shadow leaves the box through its top 1 / 0.807 = 1.24 world
+/// units on (sun(35)'s direction has |y| / |d| = 0.807), so the shadow stays at 0.07 (0.99
+/// units) but for the strips where rays leave through a side, and is gone at 0.1 (1.42
+/// units), where the unbiased ray cast disagrees with most of the ~100 pixels of the
+/// shadow. (The range must lie in 1.24 / 0.1 = 12.4 .. 1.24 / 0.07 = 17.7 for that.)
 #[test]
 fn a_depth_bias_lights_the_receivers_within_it_of_their_caster() {
     let Some(mut r) = renderer() else { return };
     let light = sun(35.0);
-    for depth_bias in [0.07, 0.1] {
+    for (depth_bias, gone) in [(0.07, false), (0.1, true)] {
         let settings = ShadowSettings {
             depth_bias,
             ..ShadowSettings::default()
@@ -82,7 +94,7 @@ fn a_depth_bias_lights_the_receivers_within_it_of_their_caster() {
             panic!("a sun's map is orthographic: {:?}", planned[0].camera);
         };
         let lift = f64::from(depth_bias) * f64::from(far - near);
-        assert!((10.0..20.0).contains(&(far - near)), "{near}..{far}");
+        assert!((12.5..17.5).contains(&(far - near)), "{near}..{far}");
         let lit = r
             .render(&scene(not_casting(light), settings), W, H)
             .unwrap();
@@ -93,10 +105,14 @@ fn a_depth_bias_lights_the_receivers_within_it_of_their_caster() {
         let unbiased = compare(&s, (&img, &lit), &light, band);
         println!("bias {depth_bias} (lift {lift:.3}): {c:?}, unbiased {unbiased:?}");
         assert!(c.compared > 5000, "{c:?}");
-        assert!(c.disagree * 1000 <= c.compared * 5, "{c:?}");
+        // against a shadow of about 100 pixels, an absolute count
+        assert!(c.disagree <= 10, "{c:?}");
         assert_eq!(c.lit_error, 0.0, "{c:?}");
-        if depth_bias == 0.1 {
+        if gone {
+            assert_eq!(c.shadowed, 0, "{c:?}");
             assert!(unbiased.disagree > 60, "{unbiased:?}");
+        } else {
+            assert!(c.shadowed > 50, "{c:?}");
         }
     }
 }

@@ -159,8 +159,8 @@ fn a_receiver_outside_any_of_the_camera_s_six_planes_plans_no_map() {
 
 #[test]
 fn a_spot_light_without_range_or_direction_plans_no_map() {
-    // the light sits inside the floor's bounding sphere (radius 5 sqrt 2), so every range
-    // test against the receiver passes
+    // the light sits inside the floor's bounding sphere (radius 5 sqrt 2), so the receiver
+    // is within any range >= 0 (a NaN range reaches nothing: every comparison is false)
     let camera = Camera::look_at_perspective(
         Vec3::new(0.0, 8.0, -6.0),
         Vec3::ZERO,
@@ -225,8 +225,8 @@ fn a_spot_light_without_range_or_direction_plans_no_map() {
 }
 
 /// The largest map array the settings allow, by hand: 8 lights' maps of 4096 x 4096
-/// `Depth32Float` texels (4 bytes) is 512 MiB, which the target memory budget (4 GiB)
-/// holds, so only the device's limits are checked when the array grows.
+/// `Depth32Float` texels (4 bytes) is 512 MiB (a compile-time assertion holds it to the
+/// target memory budget), so only the device's limits are checked when the array grows.
 #[test]
 fn the_largest_shadow_map_array_is_512_mib() {
     use engine::render::shadow::LARGEST_ARRAY_BYTES;
@@ -234,5 +234,4 @@ fn the_largest_shadow_map_array_is_512_mib() {
     assert_eq!(LARGEST_ARRAY_BYTES, 512 << 20);
     assert_eq!(engine::shadow::MAX_SHADOWED_LIGHTS, 8);
     assert_eq!(*engine::shadow::MAP_SIZES.end(), 4096);
-    assert_eq!(engine::render::TARGET_MEMORY_BUDGET, 8 * LARGEST_ARRAY_BYTES);
 }

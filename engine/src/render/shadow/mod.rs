@@ -20,8 +20,9 @@ pub const LARGEST_ARRAY_BYTES: u64 = (crate::shadow::MAX_SHADOWED_LIGHTS as u64)
     * (*crate::shadow::MAP_SIZES.end() as u64).pow(2)
     * 4;
 
-// The shadow maps never outgrow the target memory budget, so [`ShadowMaps::ensure`] checks
-// only the device's limits at run time.
+// The largest array alone fits the target memory budget (which bounds one frame's
+// transient targets; the array persists apart), so [`ShadowMaps::ensure`] checks only the
+// device's limits at run time.
 const _: () = assert!(LARGEST_ARRAY_BYTES <= crate::render::TARGET_MEMORY_BUDGET);
 
 /// The array of maps of the kept lights.

@@ -198,7 +198,8 @@ fn spot_camera(
     let range = f64::from(light.range);
     let p = light.position.as_dvec3();
     let dir = light.direction.as_dvec3();
-    if range <= 0.0 || range.is_nan() || dir == DVec3::ZERO {
+    // a NaN range reaches no receiver below (every comparison with it is false)
+    if range <= 0.0 || dir == DVec3::ZERO {
         return None;
     }
     if !receivers
