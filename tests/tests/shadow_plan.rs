@@ -235,3 +235,64 @@ fn the_largest_shadow_map_array_is_512_mib() {
     assert_eq!(engine::shadow::MAX_SHADOWED_LIGHTS, 8);
     assert_eq!(*engine::shadow::MAP_SIZES.end(), 4096);
 }
+
+/// A spot map's near plane by hand: 0.9 of the distance from the light to the nearest
+/// caster's bounding sphere, within 0.002 and 0.5 of the range (`SPOT_NEAR_SHARE`); its far
+/// plane the range. The receiver (visible, not casting) sits at depth 10; the caster (not
+/// receiving, anywhere) is a cube scaled by 0.2 (radius 0.2 sqrt 3 / 2) or 0.02.
+#[test]
+fn a_spot_map_s_near_plane_is_nine_tenths_of_the_way_to_the_nearest_caster() {
+    let camera = square_camera();
+    let near_with = |caster_z: f32, scale: f32| {
+        let mut s = Scene::new();
+        s.world.spawn((spot_at_the_camera(),));
+        let receiver = Transform::from_translation(Vec3::new(0.0, 0.0, 10.0));
+        s.world.spawn((cube(), receiver, flags(false, true)));
+        let caster = Transform::from_scale_rotation_translation(
+            Vec3::splat(scale),
+            Quat::IDENTITY,
+            Vec3::new(0.0, 0.0, caster_z),
+        );
+        s.world.spawn((cube(), caster, flags(true, false)));
+        let planned = plan(&s, &camera, 1.0, &ShadowSettings::default());
+        assert_eq!(planned.len(), 1);
+        match planned[0].camera.projection {
+            engine::Projection::Perspective { near, far, .. } => {
+                assert_eq!(far, 100.0);
+                f64::from(near)
+            }
+            other => panic!("{other:?}"),
+        }
+    };
+    // the light is at z = 0.5: a caster at 10.5 of radius 0.2 sqrt 3 / 2 is 9.827 away
+    let want = 0.9 * (10.0 - 0.2 * HALF_DIAGONAL);
+    assert!((near_with(10.5, 0.2) - want).abs() < 1e-5, "{}", near_with(10.5, 0.2));
+    // farther than 0.5 x 100 / 0.9: the upper bound
+    assert_eq!(near_with(70.5, 0.2), 50.0);
+    // nearer than 0.002 x 100 / 0.9: the lower bound
+    assert!((near_with(0.6, 0.02) - 0.2).abs() < 1e-7);
+}
+
+/// A receiver is within a spot's range when the nearest point of its bounding sphere is:
+/// a cube centred 10.1 from a spot of range 10 (its sphere reaching to 9.927) gets a map,
+/// one centred 10.3 (reaching to 10.127) none.
+#[test]
+fn a_receiver_whose_bounds_reach_into_the_spot_s_range_gets_a_map() {
+    let camera = square_camera();
+    let planned = |z: f32| {
+        let mut s = Scene::new();
+        s.world.spawn((Light {
+            range: 10.0,
+            ..spot_at_the_camera()
+        },));
+        let small = Transform::from_scale_rotation_translation(
+            Vec3::splat(0.2),
+            Quat::IDENTITY,
+            Vec3::new(0.0, 0.0, z + 0.5),
+        );
+        s.world.spawn((cube(), small));
+        plan(&s, &camera, 1.0, &ShadowSettings::default()).len()
+    };
+    assert_eq!(planned(10.1), 1);
+    assert_eq!(planned(10.3), 0);
+}
