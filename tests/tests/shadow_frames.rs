@@ -131,3 +131,70 @@ fn a_moved_light_s_map_is_redrawn() {
     let want = renderer().unwrap().render(&s, W, H).unwrap();
     assert!(scene_tests::max_lsb_diff(&second, &want, 4) <= 1);
 }
+
+/// What does not cast draws no map: the floor and the box with `casts_shadow` off, and a
+/// point sprite of 40 pixels above the floor (point sprites never cast), leave the light's
+/// frustum without a caster, so the pass is culled and the picture is the unshadowed one.
+#[test]
+fn meshes_that_do_not_cast_and_point_sprites_draw_no_shadow() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = scene(sun(35.0), ShadowSettings::default());
+    let meshes: Vec<_> = s
+        .world
+        .query::<(engine::hecs::Entity, &engine::Mesh)>()
+        .iter()
+        .map(|(e, _)| e)
+        .collect();
+    for e in meshes {
+        let receives = engine::ShadowFlags {
+            casts_shadow: false,
+            receives_shadow: true,
+        };
+        s.world.insert_one(e, receives).unwrap();
+    }
+    s.states.points.size = 40.0;
+    let sprite = engine::Vertex::new(Vec3::new(1.0, 1.5, 0.0), Vec3::Y);
+    let points = engine::MeshData::points(&[sprite], false, false).unwrap();
+    s.world.spawn((engine::Mesh::new(points), white()));
+    let img = r.render(&s, W, H).unwrap();
+    assert_eq!(r.stats().shadow_maps, 0);
+    let lit = render_unshadowed(&mut r, &mut s);
+    assert_eq!(scene_tests::max_lsb_diff(&img, &lit, 4), 0);
+}
+
+/// The receivers a map is planned for are those the picture shows, at its aspect: a 90
+/// degree camera over a 4:3 picture sees x up to 4/3 of the depth: a cube at depth 10 and
+/// x = 12.5 (outside a square picture's x <= z) gets a map, and one at x = 15.5 none (its
+/// bounding sphere, radius 0.866, reaches the plane x = 4/3 z only from x = 14.78).
+#[test]
+fn a_receiver_beside_a_wide_picture_s_edge_gets_a_map_only_when_in_it() {
+    let Some(mut r) = renderer() else { return };
+    for (x, maps) in [(12.5, 1), (15.5, 0)] {
+        let mut s = engine::Scene::new();
+        s.world.spawn((engine::Camera::look_at_perspective(
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec3::Y,
+            std::f32::consts::FRAC_PI_2,
+            1.0,
+            20.0,
+        ),));
+        let at = Vec3::new(x, 0.0, 10.0);
+        s.world.spawn((Light {
+            kind: engine::LightKind::Spot,
+            position: Vec3::ZERO,
+            direction: at,
+            range: 100.0,
+            attenuation0: 1.0,
+            theta: 0.3,
+            phi: 0.6,
+            casts_shadows: true,
+            ..Light::default()
+        },));
+        let cube = engine::Mesh::new(engine::primitives::cube(1.0));
+        s.world
+            .spawn((cube, white(), engine::Transform::from_translation(at)));
+        r.render(&s, 160, 120).unwrap();
+        assert_eq!(r.stats().shadow_maps, maps, "x = {x}");
+    }
+}

@@ -266,7 +266,11 @@ fn a_spot_map_s_near_plane_is_nine_tenths_of_the_way_to_the_nearest_caster() {
     };
     // the light is at z = 0.5: a caster at 10.5 of radius 0.2 sqrt 3 / 2 is 9.827 away
     let want = 0.9 * (10.0 - 0.2 * HALF_DIAGONAL);
-    assert!((near_with(10.5, 0.2) - want).abs() < 1e-5, "{}", near_with(10.5, 0.2));
+    assert!(
+        (near_with(10.5, 0.2) - want).abs() < 1e-5,
+        "{}",
+        near_with(10.5, 0.2)
+    );
     // farther than 0.5 x 100 / 0.9: the upper bound
     assert_eq!(near_with(70.5, 0.2), 50.0);
     // nearer than 0.002 x 100 / 0.9: the lower bound
@@ -295,4 +299,152 @@ fn a_receiver_whose_bounds_reach_into_the_spot_s_range_gets_a_map() {
     };
     assert_eq!(planned(10.1), 1);
     assert_eq!(planned(10.3), 0);
+}
+
+/// A sun along +z (its light space is world space: `look_along(+z)` is the identity) over
+/// one receiver cube at (3.3, 2.2, 8), radius sqrt 3 / 2, seen by the square camera.
+fn sun_plan(casters: &[Vec3]) -> engine::render::shadow::plan::PlannedShadow {
+    let mut s = Scene::new();
+    s.world.spawn((Light {
+        casts_shadows: true,
+        ..Light::directional(Vec3::Z, Vec4::ONE)
+    },));
+    s.world.spawn((
+        cube(),
+        Transform::from_translation(Vec3::new(3.3, 2.2, 8.0)),
+    ));
+    for c in casters {
+        s.world
+            .spawn((cube(), Transform::from_translation(*c), flags(true, false)));
+    }
+    let planned = plan(&s, &square_camera(), 1.0, &ShadowSettings::default());
+    assert_eq!(planned.len(), 1, "{casters:?}");
+    planned[0]
+}
+
+/// The sun's map by hand: the receiver's half extent 0.866 rounds up to the step 2^0 = 1
+/// (a map 2 wide, texel 2 / 1024 = 1 / 512); the map's centre is the receiver's on whole
+/// texels (within half a texel); its near plane lies 2 to 3 texels before the nearest of
+/// the receiver's bounds (z = 8 - 0.866) and the casters in its footprint (x and y within
+/// 1 + 0.866 of the centre), on whole texels; its far plane 2 to 3 texels past the
+/// receiver (z = 8.866); the normal offset 1.5 texels.
+#[test]
+fn a_sun_map_is_fitted_to_the_receivers_and_reaches_back_to_the_casters_over_them() {
+    let texel = 1.0 / 512.0;
+    let whole = |z: f64| ((z / texel) - (z / texel).round()).abs() < 1e-6;
+    let check = |p: engine::render::shadow::plan::PlannedShadow, z_near: f64| {
+        let Camera {
+            origin,
+            projection,
+            view_from_world,
+        } = p.camera;
+        assert_eq!(view_from_world, engine::glam::Mat4::IDENTITY);
+        let engine::Projection::Orthographic { height, near, far } = projection else {
+            panic!("{projection:?}");
+        };
+        assert_eq!((height, near), (2.0, 0.0));
+        assert!(
+            whole(origin.x) && (origin.x - 3.3).abs() <= texel / 2.0,
+            "{origin}"
+        );
+        assert!(
+            whole(origin.y) && (origin.y - 2.2).abs() <= texel / 2.0,
+            "{origin}"
+        );
+        let z0 = origin.z;
+        assert!(whole(z0), "{z0}");
+        assert!(
+            z0 <= z_near - 2.0 * texel && z0 > z_near - 3.0 * texel,
+            "{z0} {z_near}"
+        );
+        let z1 = z0 + f64::from(far);
+        assert!(whole(z1), "{z1}");
+        let hi = 8.0 + HALF_DIAGONAL;
+        assert!(
+            z1 >= hi + 2.0 * texel - 1e-6 && z1 < hi + 3.0 * texel,
+            "{z1}"
+        );
+        assert!((f64::from(p.raw.normal_offset) - 1.5 * texel).abs() < 1e-9);
+    };
+    let receiver_near = 8.0 - HALF_DIAGONAL;
+    check(sun_plan(&[]), receiver_near);
+    // casters at z = 1 (their bounds reach to 1 - 0.866), dx and dy from the centre
+    let caster = |dx: f32, dy: f32| Vec3::new(3.3 + dx, 2.2 + dy, 1.0);
+    let caster_near = 1.0 - HALF_DIAGONAL;
+    for (dx, dy) in [(1.5, 0.0), (-1.5, 0.0), (0.0, 1.5), (0.0, -1.5), (1.5, 1.5)] {
+        check(sun_plan(&[caster(dx, dy)]), caster_near);
+    }
+    for (dx, dy) in [(2.0, 0.0), (0.0, -2.0), (1.5, 2.0), (2.0, 1.5)] {
+        check(sun_plan(&[caster(dx, dy)]), receiver_near);
+    }
+}
+
+/// A sun without a direction, or whose receivers are all out of view, plans no map.
+#[test]
+fn a_sun_without_direction_or_visible_receivers_plans_no_map() {
+    let planned = |direction: Vec3, receiver: Vec3| {
+        let mut s = Scene::new();
+        s.world.spawn((Light {
+            casts_shadows: true,
+            ..Light::directional(direction, Vec4::ONE)
+        },));
+        s.world
+            .spawn((cube(), Transform::from_translation(receiver)));
+        plan(&s, &square_camera(), 1.0, &ShadowSettings::default()).len()
+    };
+    let seen = Vec3::new(0.0, 0.0, 8.0);
+    assert_eq!(planned(Vec3::Z, seen), 1);
+    assert_eq!(planned(Vec3::ZERO, seen), 0);
+    assert_eq!(planned(Vec3::Z, Vec3::new(0.0, 0.0, -8.0)), 0);
+}
+
+/// Two receivers 3 apart along x (or y): the map's half extent (3 + 2 x 0.866) / 2 = 2.366
+/// rounds up to the step 2^(5/4) = 2.378, a map 4.757 wide.
+#[test]
+fn a_sun_map_s_extent_is_its_receivers_widest_spread_rounded_up_to_a_quarter_octave() {
+    for apart in [Vec3::X, Vec3::Y] {
+        let mut s = Scene::new();
+        s.world.spawn((Light {
+            casts_shadows: true,
+            ..Light::directional(Vec3::Z, Vec4::ONE)
+        },));
+        let at = Vec3::new(0.3, 0.2, 8.0);
+        s.world.spawn((cube(), Transform::from_translation(at)));
+        s.world
+            .spawn((cube(), Transform::from_translation(at + 3.0 * apart)));
+        let planned = plan(&s, &square_camera(), 1.0, &ShadowSettings::default());
+        let engine::Projection::Orthographic { height, .. } = planned[0].camera.projection else {
+            panic!("{planned:?}");
+        };
+        let want = 2.0 * 2f64.powf(5.0 / 4.0);
+        assert!((f64::from(height) - want).abs() < 1e-6, "{apart}: {height}");
+    }
+}
+
+/// A plan is finite only when all of its camera, its clip matrix, its light position and
+/// its normal offset are: each one alone non-finite makes it not.
+#[test]
+fn a_plan_with_any_non_finite_part_is_not_finite() {
+    use engine::render::shadow::plan::is_finite;
+    let good = sun_plan(&[]);
+    assert!(is_finite(&good));
+    let mut bad = Vec::new();
+    let mut p = good;
+    p.camera.view_from_world.z_axis.y = f32::NAN;
+    bad.push(("view", p));
+    let mut p = good;
+    p.camera.origin.x = f64::INFINITY;
+    bad.push(("origin", p));
+    let mut p = good;
+    p.raw.clip_from_view[3][2] = f32::NAN;
+    bad.push(("clip", p));
+    let mut p = good;
+    p.raw.light_position[1] = f32::NEG_INFINITY;
+    bad.push(("light position", p));
+    let mut p = good;
+    p.raw.normal_offset = f32::NAN;
+    bad.push(("normal offset", p));
+    for (what, p) in bad {
+        assert!(!is_finite(&p), "{what}");
+    }
 }
