@@ -42,7 +42,7 @@ fn a_second_frame_with_more_or_larger_maps_equals_a_fresh_render() {
         s
     };
     for (what, map_size) in [("three maps", 1024), ("smaller maps", 512)] {
-        let mut s = three(map_size);
+        let s = three(map_size);
         let second = r.render(&s, W, H).unwrap();
         assert_eq!(r.stats().shadow_maps, 3, "{what}");
         let mut fresh = renderer().unwrap();
