@@ -111,6 +111,17 @@ fn cases() -> Vec<(StageStates, bool, bool)> {
         numbers(&mut st);
         out.push((st, true, true));
     }
+    // a bump stage and the stage it perturbs, read (in the op loop the perturbed stage is
+    // itself a bump stage, which writes nothing)
+    for op in [TextureOp::BumpEnvMap, TextureOp::BumpEnvMapLuminance] {
+        let mut st = StageStates::default();
+        st.0[0] = st.0[0].color(op, arg(A::Texture), arg(A::Current));
+        st.0[1] = st.0[1]
+            .color(TextureOp::Modulate, arg(A::Texture), arg(A::Current))
+            .alpha(TextureOp::SelectArg1, arg(A::Texture), arg(A::Current));
+        numbers(&mut st);
+        out.push((st, true, true));
+    }
     // no texture at all; stage 0 unbound below a bound stage 1 (its dummy reads white)
     let mut st = StageStates::default();
     st.0[0] = st.0[0]
