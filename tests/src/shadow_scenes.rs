@@ -69,6 +69,19 @@ pub fn camera() -> Camera {
     )
 }
 
+/// A camera at the origin looking along +z: 90 degrees vertically, z from 1 to 20 (the
+/// shadow plan's culling tests).
+pub fn forward_camera() -> Camera {
+    Camera::look_at_perspective(
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::Y,
+        std::f32::consts::FRAC_PI_2,
+        1.0,
+        20.0,
+    )
+}
+
 /// The floor (one entity) and the box, per-pixel mode, lit by `light` with `settings`.
 pub fn scene(light: Light, settings: ShadowSettings) -> Scene {
     let mut s = Scene::new();

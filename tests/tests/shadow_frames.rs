@@ -171,14 +171,7 @@ fn a_receiver_beside_a_wide_picture_s_edge_gets_a_map_only_when_in_it() {
     let Some(mut r) = renderer() else { return };
     for (x, maps) in [(12.5, 1), (15.5, 0)] {
         let mut s = engine::Scene::new();
-        s.world.spawn((engine::Camera::look_at_perspective(
-            Vec3::ZERO,
-            Vec3::Z,
-            Vec3::Y,
-            std::f32::consts::FRAC_PI_2,
-            1.0,
-            20.0,
-        ),));
+        s.world.spawn((forward_camera(),));
         let at = Vec3::new(x, 0.0, 10.0);
         s.world.spawn((Light {
             kind: engine::LightKind::Spot,

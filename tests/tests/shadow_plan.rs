@@ -109,16 +109,10 @@ fn spot_at_the_camera() -> Light {
     }
 }
 
-/// The camera at the origin looking along +z: 90 degrees, square, z from 1 to 20.
+/// The camera at the origin looking along +z: 90 degrees, z from 1 to 20 (planned for a
+/// square picture here).
 fn square_camera() -> Camera {
-    Camera::look_at_perspective(
-        Vec3::ZERO,
-        Vec3::Z,
-        Vec3::Y,
-        std::f32::consts::FRAC_PI_2,
-        1.0,
-        20.0,
-    )
+    scene_tests::shadow_scenes::forward_camera()
 }
 
 #[test]
