@@ -56,10 +56,12 @@ fn every_arg() -> Vec<TextureArg> {
 fn numbers(st: &mut StageStates) {
     for (s, o) in st.0.iter_mut().enumerate() {
         o.constant = Vec4::new(0.2 + 0.1 * s as f32, 0.7, 0.35, 0.6 - 0.05 * s as f32);
-        o.bump_env.matrix = [0.3, -0.2, 0.1, 0.25];
+        // per stage, so a stage reading another's bump states shows
+        let k = s as f32;
+        o.bump_env.matrix = [0.3, -0.2 + 0.05 * k, 0.1, 0.25 - 0.03 * k];
         // L = saturate(0.2 - 0.8 blue): the linear part and the lower clamp
-        o.bump_env.lscale = -0.8;
-        o.bump_env.loffset = 0.2;
+        o.bump_env.lscale = -0.8 + 0.1 * k;
+        o.bump_env.loffset = 0.2 + 0.02 * k;
     }
 }
 
@@ -282,4 +284,40 @@ fn specialised_combiner_matches_f64_per_op_and_argument() {
 #[test]
 fn run_time_combiner_matches_f64_per_op_and_argument() {
     check(false);
+}
+
+/// The f64 combiner reads white for a stage at or past the layout (no texture binding),
+/// whatever the texel source says, and asks it only for stages below the layout: stage 0
+/// selects its texel (0.5), stage 1 (past a layout of 1) modulates CURRENT by its texture,
+/// so the result is 0.5, not 0.25.
+#[test]
+fn the_reference_reads_white_past_the_layout() {
+    let mut st = StageStates::default();
+    st.0[0] = st.0[0]
+        .color(TextureOp::SelectArg1, arg(A::Texture), arg(A::Current))
+        .alpha(TextureOp::SelectArg1, arg(A::Texture), arg(A::Current));
+    st.0[1] = st.0[1]
+        .color(TextureOp::Modulate, arg(A::Texture), arg(A::Current))
+        .alpha(TextureOp::Modulate, arg(A::Texture), arg(A::Current));
+    let mut t = Textures {
+        ops: st,
+        ..Textures::default()
+    };
+    let grey = engine::Texture::from_rgba8(1, 1, vec![128; 4]).unwrap();
+    t.set(0, grey.clone(), SamplerStates::default());
+    t.set(1, grey, SamplerStates::default());
+    let input = CombinerInput {
+        diffuse: DVec4::ONE,
+        specular: DVec4::ZERO,
+        tfactor: DVec4::ONE,
+        specular_enable: false,
+    };
+    let mut asked = Vec::new();
+    let mut texel = |s: usize, _: DVec2| {
+        asked.push(s);
+        DVec4::splat(0.5)
+    };
+    let got = combine(&t.chain(), 1, &t.ops, &input, &mut texel);
+    assert_eq!(got, DVec4::splat(0.5));
+    assert_eq!(asked, [0]);
 }
