@@ -6,7 +6,7 @@
 //! pyramid along +z from z = 1 to z = 20, so a point at depth z is inside when |x|, |y| < z.
 
 use engine::glam::{DVec3, Quat, Vec3, Vec4};
-use engine::render::shadow::plan::{plan, spheres, Sphere};
+use engine::render::shadow::plan::{plan, spheres, PlannedShadow, Sphere};
 use engine::{
     Camera, Light, LightKind, Mesh, MeshData, Scene, ShaderProgram, ShadowFlags, ShadowSettings,
     Transform,
@@ -27,6 +27,19 @@ fn find(all: &[(Sphere, ShadowFlags)], x: f64) -> Option<(Sphere, ShadowFlags)> 
     all.iter()
         .find(|(s, _)| (s.centre.x - x).abs() < 1e-9)
         .copied()
+}
+
+/// A unit cube scaled by `scale` about its centre, placed at `centre`.
+fn scaled_cube_at(scale: f32, centre: Vec3) -> Transform {
+    Transform::from_scale_rotation_translation(Vec3::splat(scale), Quat::IDENTITY, centre)
+}
+
+/// A white directional light along `direction` that casts shadows.
+fn casting_sun(direction: Vec3) -> Light {
+    Light {
+        casts_shadows: true,
+        ..Light::directional(direction, Vec4::ONE)
+    }
 }
 
 fn flags(casts_shadow: bool, receives_shadow: bool) -> ShadowFlags {
@@ -122,9 +135,7 @@ fn a_receiver_outside_any_of_the_camera_s_six_planes_plans_no_map() {
     let planned = |centre: Vec3| {
         let mut s = Scene::new();
         s.world.spawn((spot_at_the_camera(),));
-        let small =
-            Transform::from_scale_rotation_translation(Vec3::splat(0.2), Quat::IDENTITY, centre);
-        s.world.spawn((cube(), small));
+        s.world.spawn((cube(), scaled_cube_at(0.2, centre)));
         plan(&s, &camera, 1.0, &settings).len()
     };
     // the cube's sphere has radius 0.17: at depth 10 the side planes are at |x|, |y| = 10
@@ -242,11 +253,7 @@ fn a_spot_map_s_near_plane_is_nine_tenths_of_the_way_to_the_nearest_caster() {
         s.world.spawn((spot_at_the_camera(),));
         let receiver = Transform::from_translation(Vec3::new(0.0, 0.0, 10.0));
         s.world.spawn((cube(), receiver, flags(false, true)));
-        let caster = Transform::from_scale_rotation_translation(
-            Vec3::splat(scale),
-            Quat::IDENTITY,
-            Vec3::new(0.0, 0.0, caster_z),
-        );
+        let caster = scaled_cube_at(scale, Vec3::new(0.0, 0.0, caster_z));
         s.world.spawn((cube(), caster, flags(true, false)));
         let planned = plan(&s, &camera, 1.0, &ShadowSettings::default());
         assert_eq!(planned.len(), 1);
@@ -283,12 +290,8 @@ fn a_receiver_whose_bounds_reach_into_the_spot_s_range_gets_a_map() {
             range: 10.0,
             ..spot_at_the_camera()
         },));
-        let small = Transform::from_scale_rotation_translation(
-            Vec3::splat(0.2),
-            Quat::IDENTITY,
-            Vec3::new(0.0, 0.0, z + 0.5),
-        );
-        s.world.spawn((cube(), small));
+        s.world
+            .spawn((cube(), scaled_cube_at(0.2, Vec3::new(0.0, 0.0, z + 0.5))));
         plan(&s, &camera, 1.0, &ShadowSettings::default()).len()
     };
     assert_eq!(planned(10.1), 1);
@@ -297,12 +300,9 @@ fn a_receiver_whose_bounds_reach_into_the_spot_s_range_gets_a_map() {
 
 /// A sun along +z (its light space is world space: `look_along(+z)` is the identity) over
 /// one receiver cube at (3.3, 2.2, 8), radius sqrt 3 / 2, seen by the square camera.
-fn sun_plan(casters: &[Vec3]) -> engine::render::shadow::plan::PlannedShadow {
+fn sun_plan(casters: &[Vec3]) -> PlannedShadow {
     let mut s = Scene::new();
-    s.world.spawn((Light {
-        casts_shadows: true,
-        ..Light::directional(Vec3::Z, Vec4::ONE)
-    },));
+    s.world.spawn((casting_sun(Vec3::Z),));
     s.world.spawn((
         cube(),
         Transform::from_translation(Vec3::new(3.3, 2.2, 8.0)),
@@ -326,7 +326,7 @@ fn sun_plan(casters: &[Vec3]) -> engine::render::shadow::plan::PlannedShadow {
 fn a_sun_map_is_fitted_to_the_receivers_and_reaches_back_to_the_casters_over_them() {
     let texel = 1.0 / 512.0;
     let whole = |z: f64| ((z / texel) - (z / texel).round()).abs() < 1e-6;
-    let check = |p: engine::render::shadow::plan::PlannedShadow, z_near: f64| {
+    let check = |p: PlannedShadow, z_near: f64| {
         let Camera {
             origin,
             projection,
@@ -378,10 +378,7 @@ fn a_sun_map_is_fitted_to_the_receivers_and_reaches_back_to_the_casters_over_the
 fn a_sun_without_direction_or_visible_receivers_plans_no_map() {
     let planned = |direction: Vec3, receiver: Vec3| {
         let mut s = Scene::new();
-        s.world.spawn((Light {
-            casts_shadows: true,
-            ..Light::directional(direction, Vec4::ONE)
-        },));
+        s.world.spawn((casting_sun(direction),));
         s.world
             .spawn((cube(), Transform::from_translation(receiver)));
         plan(&s, &square_camera(), 1.0, &ShadowSettings::default()).len()
@@ -398,10 +395,7 @@ fn a_sun_without_direction_or_visible_receivers_plans_no_map() {
 fn a_sun_map_s_extent_is_its_receivers_widest_spread_rounded_up_to_a_quarter_octave() {
     for apart in [Vec3::X, Vec3::Y] {
         let mut s = Scene::new();
-        s.world.spawn((Light {
-            casts_shadows: true,
-            ..Light::directional(Vec3::Z, Vec4::ONE)
-        },));
+        s.world.spawn((casting_sun(Vec3::Z),));
         let at = Vec3::new(0.3, 0.2, 8.0);
         s.world.spawn((cube(), Transform::from_translation(at)));
         s.world
@@ -422,23 +416,19 @@ fn a_plan_with_any_non_finite_part_is_not_finite() {
     use engine::render::shadow::plan::is_finite;
     let good = sun_plan(&[]);
     assert!(is_finite(&good));
-    let mut bad = Vec::new();
-    let mut p = good;
-    p.camera.view_from_world.z_axis.y = f32::NAN;
-    bad.push(("view", p));
-    let mut p = good;
-    p.camera.origin.x = f64::INFINITY;
-    bad.push(("origin", p));
-    let mut p = good;
-    p.raw.clip_from_view[3][2] = f32::NAN;
-    bad.push(("clip", p));
-    let mut p = good;
-    p.raw.light_position[1] = f32::NEG_INFINITY;
-    bad.push(("light position", p));
-    let mut p = good;
-    p.raw.normal_offset = f32::NAN;
-    bad.push(("normal offset", p));
-    for (what, p) in bad {
+    type Break = fn(&mut PlannedShadow);
+    let breaks: [(&str, Break); 5] = [
+        ("view", |p| p.camera.view_from_world.z_axis.y = f32::NAN),
+        ("origin", |p| p.camera.origin.x = f64::INFINITY),
+        ("clip", |p| p.raw.clip_from_view[3][2] = f32::NAN),
+        ("light position", |p| {
+            p.raw.light_position[1] = f32::NEG_INFINITY
+        }),
+        ("normal offset", |p| p.raw.normal_offset = f32::NAN),
+    ];
+    for (what, break_it) in breaks {
+        let mut p = good;
+        break_it(&mut p);
         assert!(!is_finite(&p), "{what}");
     }
 }
