@@ -141,6 +141,26 @@ fn cases() -> Vec<(StageStates, bool, bool)> {
     st.0[1] = st.0[1].color(TextureOp::Modulate, arg(A::Texture), arg(A::Current));
     numbers(&mut st);
     out.push((st, false, true));
+    // stages past a layout of one that still read their (dummy, white) texel: an op that
+    // reads it implicitly (BLENDTEXTUREALPHA; an argument that reads TEXTURE there is
+    // rewritten to SELECTARG1(CURRENT)) and CURRENT after a PREMODULATE
+    let mut st = StageStates::default();
+    st.0[0] = st.0[0]
+        .color(TextureOp::Modulate, arg(A::Texture), arg(A::Diffuse))
+        .alpha(TextureOp::Modulate, arg(A::Texture), arg(A::Diffuse));
+    st.0[1] = st.0[1]
+        .color(
+            TextureOp::BlendTextureAlpha,
+            arg(A::TFactor),
+            arg(A::Current),
+        )
+        .alpha(TextureOp::SelectArg1, arg(A::Current), arg(A::Diffuse));
+    st.0[2] = st.0[2]
+        .color(TextureOp::PreModulate, arg(A::Current), arg(A::Diffuse))
+        .alpha(TextureOp::SelectArg1, arg(A::Current), arg(A::Diffuse));
+    st.0[3] = st.0[3].color(TextureOp::AddSigned, arg(A::Current), arg(A::Specular));
+    numbers(&mut st);
+    out.push((st, true, false));
     out
 }
 
