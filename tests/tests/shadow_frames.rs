@@ -129,7 +129,7 @@ fn a_moved_light_s_map_is_redrawn() {
     }
     let second = r.render(&s, W, H).unwrap();
     let want = renderer().unwrap().render(&s, W, H).unwrap();
-    assert!(scene_tests::max_lsb_diff(&second, &want, 4) <= 1);
+    assert_eq!(scene_tests::max_lsb_diff(&second, &want, 4), 0);
 }
 
 /// What does not cast draws no map: the floor and the box with `casts_shadow` off, and a
