@@ -8,6 +8,7 @@ mod raster_asm;
 pub mod raster_blend;
 pub mod raster_fog;
 mod raster_image;
+mod raster_pixel;
 mod raster_points;
 pub mod raster_ps;
 mod raster_screen;

@@ -8,11 +8,15 @@
 
 use std::collections::HashMap;
 
-use engine::glam::{DMat4, DVec2, DVec3, DVec4, Mat4};
-use engine::reference::{self, water, RefVertex};
+use engine::glam::{DMat4, DVec2, DVec4, Mat4};
+use engine::reference::{self, water};
 
 use crate::raster_asm::AsmVaryings;
-use crate::raster_texture::{EntityStages, StageRef};
+use crate::raster_blend::RasterOutput;
+use crate::raster_fog::RasterFog;
+use crate::raster_pixel::{combined_pixel, lit_colours, stage_coords, stage_texcoords, Tri};
+use crate::raster_ps::PsRaster;
+use crate::raster_texture::{EntityStages, TexelRef};
 use engine::{CullMode, LightingMode, Mesh, Scene, ShaderProgram, Transform};
 
 /// Depths closer than this (a few f32 steps of a 0..1 depth) are a tie the GPU may break
@@ -123,25 +127,17 @@ fn entity_raster_inputs(
     };
     plain((clip, shading))
 }
-
 /// [`rasterize`], choosing exact (`true`) or seed sin/cos for the water programs.
 pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImage {
-    fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-        let ab = b - a;
-        let t = ((p - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
-        (a + ab * t - p).length()
-    }
-
     let camera = engine::Camera::active(&scene.world).unwrap();
-    let clip_from_world =
-        camera.clip_from_view(w as f32 / h as f32).as_dmat4() * camera.view_from_world_f64();
+    let view = View {
+        clip_from_view: camera.clip_from_view(w as f32 / h as f32).as_dmat4(),
+        view_from_world: camera.view_from_world_f64(),
+        size: (w, h),
+        exact,
+    };
     let clear = scene.clear_color.as_dvec4().clamp(DVec4::ZERO, DVec4::ONE);
-    let mut colour = vec![clear; w * h];
-    let mut depth = vec![1.0f64; w * h];
-    let mut near_silhouette = vec![false; w * h];
-    let mut range = vec![(clear, clear); w * h];
-    let mut excluded = vec![false; w * h];
-    let mut uncertain = vec![false; w * h];
+    let mut target = Target::new(w, h, clear);
     let mut entities: Vec<(hecs::Entity, Mesh, Mat4)> = scene
         .world
         .query::<(hecs::Entity, &Mesh, Option<&Transform>)>()
@@ -155,169 +151,292 @@ pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImag
         })
         .collect();
     entities.sort_by_key(|(e, _, _)| e.id());
-    let entities = crate::raster_blend::draw_order(scene, &camera.view_from_world_f64(), entities);
+    let entities = crate::raster_blend::draw_order(scene, &view.view_from_world, entities);
     for (e, mesh, world) in entities {
-        let output = crate::raster_blend::RasterOutput::of(scene, e);
-        let Some((mut clip, shading, shader)) =
-            entity_raster_inputs(scene, e, &mesh, world, &clip_from_world, exact, (w, h))
-        else {
-            continue;
-        };
+        if let Some(draw) = EntityDraw::new(scene, &view, e, mesh, world) {
+            draw.draw(&mut target);
+        }
+    }
+    target.finish()
+}
+
+/// The camera the raster draws through, the target's size (pixels) and the water
+/// programs' sin/cos (`exact`: the true ones).
+struct View {
+    clip_from_view: DMat4,
+    view_from_world: DMat4,
+    size: (usize, usize),
+    exact: bool,
+}
+
+/// The reference image being drawn: colour and depth per pixel, and each pixel's doubts.
+struct Target {
+    w: usize,
+    h: usize,
+    colour: Vec<DVec4>,
+    depth: Vec<f64>,
+    near_silhouette: Vec<bool>,
+    /// The range the pixel's colour may take on the GPU (low, high).
+    range: Vec<(DVec4, DVec4)>,
+    excluded: Vec<bool>,
+    /// An alpha test at its threshold left the pixel (and its depth) open.
+    uncertain: Vec<bool>,
+}
+
+impl Target {
+    fn new(w: usize, h: usize, clear: DVec4) -> Target {
+        Target {
+            w,
+            h,
+            colour: vec![clear; w * h],
+            depth: vec![1.0; w * h],
+            near_silhouette: vec![false; w * h],
+            range: vec![(clear, clear); w * h],
+            excluded: vec![false; w * h],
+            uncertain: vec![false; w * h],
+        }
+    }
+
+    fn finish(mut self) -> RefImage {
+        for (e, u) in self.excluded.iter_mut().zip(&self.uncertain) {
+            *e |= *u;
+        }
+        RefImage {
+            width: self.w,
+            height: self.h,
+            colour: self.colour,
+            near_silhouette: self.near_silhouette,
+            range: self.range,
+            excluded: self.excluded,
+        }
+    }
+}
+
+/// Pixel coordinates of clip position `c` on a `(w, h)` target (D3D9 centres on integers).
+fn screen(c: DVec4, (w, h): (usize, usize)) -> DVec2 {
+    DVec2::new(
+        (c.x / c.w + 1.0) * 0.5 * w as f64,
+        (1.0 - c.y / c.w) * 0.5 * h as f64,
+    )
+}
+
+/// The distance (pixels) from point `p` to the segment `a`..`b`.
+fn edge_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let t = ((p - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
+    (a + ab * t - p).length()
+}
+
+/// One entity's draw: its clip positions and everything its pixels are shaded from.
+struct EntityDraw<'a> {
+    scene: &'a Scene,
+    mesh: Mesh,
+    clip: Vec<DVec4>,
+    shading: Shading,
+    output: RasterOutput,
+    stages: Option<EntityStages>,
+    fog: RasterFog,
+    texcoords: Vec<Vec<DVec4>>,
+    pixel_shader: Option<PsRaster>,
+}
+
+impl<'a> EntityDraw<'a> {
+    /// `None` for an entity whose program has no reference.
+    fn new(
+        scene: &'a Scene,
+        view: &View,
+        e: hecs::Entity,
+        mesh: Mesh,
+        world: Mat4,
+    ) -> Option<EntityDraw<'a>> {
+        let clip_from_world = view.clip_from_view * view.view_from_world;
+        let (mut clip, shading, shader) = entity_raster_inputs(
+            scene,
+            e,
+            &mesh,
+            world,
+            &clip_from_world,
+            view.exact,
+            view.size,
+        )?;
         if mesh.points {
-            let view_from_object = camera.view_from_world_f64() * world.as_dmat4();
+            let view_from_object = view.view_from_world * world.as_dmat4();
             let out = shader.as_ref();
-            crate::raster_points::spread(scene, &mesh, &view_from_object, &mut clip, out, (w, h));
+            crate::raster_points::spread(
+                scene,
+                &mesh,
+                &view_from_object,
+                &mut clip,
+                out,
+                view.size,
+            );
         }
         let stages = EntityStages::of(scene, e);
-        let clip_from_view = camera.clip_from_view(w as f32 / h as f32).as_dmat4();
         let shader_fog = shader.as_ref().map(|s| s.fog.as_slice());
-        let fog =
-            crate::raster_fog::RasterFog::new(scene, &clip_from_view, &clip, &mesh, shader_fog);
+        let fog = RasterFog::new(scene, &view.clip_from_view, &clip, &mesh, shader_fog);
         let texcoords = stage_texcoords(scene, &mesh, stages.as_ref(), shader.as_ref());
-        let pixel_shader = crate::raster_ps::PsRaster::of(scene, e, &mesh, shader.as_ref());
-        let screen = |c: DVec4| {
-            DVec2::new(
-                (c.x / c.w + 1.0) * 0.5 * w as f64,
-                (1.0 - c.y / c.w) * 0.5 * h as f64,
-            )
-        };
+        let pixel_shader = PsRaster::of(scene, e, &mesh, shader.as_ref());
+        Some(EntityDraw {
+            scene,
+            output: RasterOutput::of(scene, e),
+            mesh,
+            clip,
+            shading,
+            stages,
+            fog,
+            texcoords,
+            pixel_shader,
+        })
+    }
+
+    /// Every pixel centre the entity's drawn triangles cover, in triangle order.
+    fn draw(&self, target: &mut Target) {
+        let size = (target.w, target.h);
+        let states = &self.output.states;
         // a pixel on an edge two of the mesh's triangles share is one fragment (the GPU's
         // fill rule): blending it twice would double it. The owner of each pixel's fragment:
         // the mesh (1), or for a point list the point (its number + 1), whose squares may
         // overlap and then each blends
         let mut covered = vec![
             0u32;
-            if output.states.alpha_blend_enable {
-                w * h
+            if states.alpha_blend_enable {
+                size.0 * size.1
             } else {
                 0
             }
         ];
-        let (drawn, edge_count) = drawn_triangles(
-            &mesh,
-            &clip,
-            &screen,
-            // D3D9 never culls points
-            match mesh.points {
-                true => CullMode::None,
-                false => output.states.cull_mode.unwrap_or(scene.states.cull_mode),
-            },
-        );
+        // D3D9 never culls points
+        let cull = match self.mesh.points {
+            true => CullMode::None,
+            false => states.cull_mode.unwrap_or(self.scene.states.cull_mode),
+        };
+        let (drawn, edge_count) =
+            drawn_triangles(&self.mesh, &self.clip, &|c| screen(c, size), cull);
         for t in &drawn {
-            let p = t.map(|i| screen(clip[i]));
-            let area = (p[1] - p[0]).perp_dot(p[2] - p[0]);
+            let p = t.map(|i| screen(self.clip[i], size));
+            let tri = Tri {
+                p,
+                area: (p[1] - p[0]).perp_dot(p[2] - p[0]),
+                t: *t,
+                clip: &self.clip,
+            };
             let min = p[0].min(p[1]).min(p[2]).floor().max(DVec2::ZERO);
             let max = p[0]
                 .max(p[1])
                 .max(p[2])
                 .ceil()
-                .min(DVec2::new(w as f64 - 1.0, h as f64 - 1.0));
+                .min(DVec2::new(size.0 as f64 - 1.0, size.1 as f64 - 1.0));
             for y in min.y as usize..=max.y as usize {
                 for x in min.x as usize..=max.x as usize {
                     let q = DVec2::new(x as f64, y as f64);
                     for (i, j) in [(0, 1), (1, 2), (2, 0)] {
                         let key = (t[i].min(t[j]), t[i].max(t[j]));
                         if edge_count[&key] == 1 && edge_distance(q, p[i], p[j]) < 1.0 {
-                            near_silhouette[y * w + x] = true;
+                            target.near_silhouette[y * size.0 + x] = true;
                         }
                     }
-                    let tri = Tri {
-                        p,
-                        area,
-                        t: *t,
-                        clip: &clip,
-                    };
                     let ls = tri.bary(q);
                     // a centre on a shared edge belongs to some triangle: f64 rounding must
                     // not leave it to none
-                    if ls.iter().any(|l| *l < -1e-12) {
-                        continue;
+                    if ls.iter().all(|l| *l >= -1e-12) {
+                        self.fragment(target, &mut covered, &tri, ls, (x, y));
                     }
-                    // NDC depth is linear on screen: no perspective division
-                    let z: f64 = ls
-                        .iter()
-                        .zip(t)
-                        .map(|(l, &v)| l * clip[v].z / clip[v].w)
-                        .sum();
-                    let z = output.depth(z, p, t.map(|v| clip[v].z / clip[v].w));
-                    let idx = y * w + x;
-                    let owner = if mesh.points { t[0] as u32 / 4 + 1 } else { 1 };
-                    if let Some(seen) = covered.get_mut(idx) {
-                        if std::mem::replace(seen, owner) == owner {
-                            continue;
-                        }
-                    }
-                    // a depth tie (crossing surfaces) within f32 depth precision: either
-                    // side may win on the GPU, so the pixel is not compared
-                    let tie = scene.states.z_enable && (z - depth[idx]).abs() < DEPTH_TIE;
-                    let z_func = output.states.z_func.unwrap_or(scene.states.z_func);
-                    if scene.states.z_enable && !depth_passes(z_func, z, depth[idx]) {
-                        excluded[idx] |= tie;
-                        continue;
-                    }
-                    let (c0, c1) = lit_colours(&shading, scene, &tri, ls);
-                    let spec = scene.states.specular_enable;
-                    let px = match (&pixel_shader, &stages) {
-                        (Some(ps), _) => {
-                            let interp = |f: &dyn Fn(usize) -> DVec4| tri.interp(ls, f);
-                            let coords_at = |c: &[DVec4]| stage_coords(&tri, c, (x, y));
-                            match ps.pixel(&interp, &coords_at, (c0, c1)) {
-                                Some(px) => px,
-                                None => continue, // texkill
-                            }
-                        }
-                        (None, None) => {
-                            let c = reference::pixel_color(c0, c1, spec);
-                            crate::raster_texture::TexelRef {
-                                value: c,
-                                lo: c,
-                                hi: c,
-                                excluded: false,
-                            }
-                        }
-                        (None, Some(st)) => {
-                            let input =
-                                reference::combiner::CombinerInput::new(c0, c1, &scene.states);
-                            combined_pixel(st, &input, &tri, &texcoords, (x, y))
-                        }
-                    };
-                    let per_vertex = tri.interp(ls, |v| DVec4::splat(fog.per_vertex[v])).x;
-                    let clip_w = tri.interp(ls, |v| DVec4::splat(clip[v].w)).x;
-                    let f = fog.factor(scene, per_vertex, z, clip_w);
-                    let value = fog.apply(scene, px.value, f);
-                    let px_range = (fog.apply(scene, px.lo, f), fog.apply(scene, px.hi, f));
-                    let Some(pass) = output.alpha_test(value.w, px_range.0.w, px_range.1.w) else {
-                        // the GPU may have kept it (and its depth): the pixel stays
-                        // uncertain whatever comes later
-                        uncertain[idx] = true;
-                        continue;
-                    };
-                    if !pass {
-                        continue;
-                    }
-                    let z_write = output.states.z_write_enable.unwrap_or(scene.states.z_write);
-                    if scene.states.z_enable && z_write {
-                        depth[idx] = z;
-                    }
-                    (colour[idx], range[idx]) =
-                        output.write(value, px_range, (colour[idx], range[idx]));
-                    // a blended pixel keeps what it blends over (and its doubts)
-                    excluded[idx] =
-                        px.excluded || tie || (output.states.alpha_blend_enable && excluded[idx]);
                 }
             }
         }
     }
-    for (e, u) in excluded.iter_mut().zip(&uncertain) {
-        *e |= *u;
+
+    /// The fragment of triangle `tri` at pixel `(x, y)` (barycentrics `ls`): the depth
+    /// test, shading, fog, the alpha test, then the depth and colour writes.
+    fn fragment(
+        &self,
+        target: &mut Target,
+        covered: &mut [u32],
+        tri: &Tri,
+        ls: [f64; 3],
+        (x, y): (usize, usize),
+    ) {
+        let (scene, output, clip, t) = (self.scene, &self.output, &self.clip, tri.t);
+        // NDC depth is linear on screen: no perspective division
+        let z: f64 = ls
+            .iter()
+            .zip(t)
+            .map(|(l, v)| l * clip[v].z / clip[v].w)
+            .sum();
+        let z = output.depth(z, tri.p, t.map(|v| clip[v].z / clip[v].w));
+        let idx = y * target.w + x;
+        let owner = if self.mesh.points {
+            t[0] as u32 / 4 + 1
+        } else {
+            1
+        };
+        if let Some(seen) = covered.get_mut(idx) {
+            if std::mem::replace(seen, owner) == owner {
+                return;
+            }
+        }
+        // a depth tie (crossing surfaces) within f32 depth precision: either side may win
+        // on the GPU, so the pixel is not compared
+        let tie = scene.states.z_enable && (z - target.depth[idx]).abs() < DEPTH_TIE;
+        let z_func = output.states.z_func.unwrap_or(scene.states.z_func);
+        if scene.states.z_enable && !depth_passes(z_func, z, target.depth[idx]) {
+            target.excluded[idx] |= tie;
+            return;
+        }
+        let Some(px) = self.shade(tri, ls, (x, y)) else {
+            return; // texkill
+        };
+        let fog = &self.fog;
+        let per_vertex = tri.interp(ls, |v| DVec4::splat(fog.per_vertex[v])).x;
+        let clip_w = tri.interp(ls, |v| DVec4::splat(clip[v].w)).x;
+        let f = fog.factor(scene, per_vertex, z, clip_w);
+        let value = fog.apply(scene, px.value, f);
+        let px_range = (fog.apply(scene, px.lo, f), fog.apply(scene, px.hi, f));
+        let Some(pass) = output.alpha_test(value.w, px_range.0.w, px_range.1.w) else {
+            // the GPU may have kept it (and its depth): the pixel stays uncertain whatever
+            // comes later
+            target.uncertain[idx] = true;
+            return;
+        };
+        if !pass {
+            return;
+        }
+        let z_write = output.states.z_write_enable.unwrap_or(scene.states.z_write);
+        if scene.states.z_enable && z_write {
+            target.depth[idx] = z;
+        }
+        (target.colour[idx], target.range[idx]) =
+            output.write(value, px_range, (target.colour[idx], target.range[idx]));
+        // a blended pixel keeps what it blends over (and its doubts)
+        target.excluded[idx] =
+            px.excluded || tie || (output.states.alpha_blend_enable && target.excluded[idx]);
     }
-    RefImage {
-        width: w,
-        height: h,
-        colour,
-        near_silhouette,
-        range,
-        excluded,
+
+    /// The pixel's colour before fog: the pixel shader (`None`: texkill), the texture
+    /// stages, or the lit colours summed; with the range it may take on the GPU.
+    fn shade(&self, tri: &Tri, ls: [f64; 3], xy: (usize, usize)) -> Option<TexelRef> {
+        let (c0, c1) = lit_colours(&self.shading, self.scene, tri, ls);
+        let states = &self.scene.states;
+        Some(match (&self.pixel_shader, &self.stages) {
+            (Some(ps), _) => {
+                let interp = |f: &dyn Fn(usize) -> DVec4| tri.interp(ls, f);
+                let coords_at = |c: &[DVec4]| stage_coords(tri, c, xy);
+                ps.pixel(&interp, &coords_at, (c0, c1))?
+            }
+            (None, None) => {
+                let c = reference::pixel_color(c0, c1, states.specular_enable);
+                TexelRef {
+                    value: c,
+                    lo: c,
+                    hi: c,
+                    excluded: false,
+                }
+            }
+            (None, Some(st)) => {
+                let input = reference::combiner::CombinerInput::new(c0, c1, states);
+                combined_pixel(st, &input, tri, &self.texcoords, xy)
+            }
+        })
     }
 }
 
@@ -333,153 +452,6 @@ fn depth_passes(f: engine::CompareFunc, z: f64, stored: f64) -> bool {
         C::NotEqual => z != stored,
         C::GreaterEqual => z >= stored,
         C::Always => true,
-    }
-}
-
-/// Each bound stage's texture coordinates per vertex of `mesh`: its set, a vertex shader's
-/// oT[stage] (TEXCOORDINDEX stays at its default with a vertex shader), or a point
-/// sprite's corner.
-fn stage_texcoords(
-    scene: &Scene,
-    mesh: &Mesh,
-    stages: Option<&EntityStages>,
-    shader: Option<&AsmVaryings>,
-) -> Vec<Vec<DVec4>> {
-    let Some(st) = stages else {
-        return Vec::new();
-    };
-    let sprites = mesh.points && scene.states.points.sprite_enable;
-    st.stages
-        .iter()
-        .enumerate()
-        .map(|(stage, s)| {
-            s.as_ref().map_or(Vec::new(), |s| {
-                (0..mesh.vertices.len())
-                    .map(|v| match shader {
-                        _ if sprites => crate::raster_points::sprite_coord(v),
-                        Some(out) => out.tex[v][stage],
-                        None => s.texcoord(mesh, v),
-                    })
-                    .collect()
-            })
-        })
-        .collect()
-}
-
-/// One drawn triangle on screen: its vertices' pixel positions, signed area, indices and
-/// clip positions.
-struct Tri<'a> {
-    p: [DVec2; 3],
-    area: f64,
-    t: [usize; 3],
-    clip: &'a [DVec4],
-}
-
-impl Tri<'_> {
-    /// Barycentric coordinates of pixel point `q` (on the triangle's plane anywhere).
-    fn bary(&self, q: DVec2) -> [f64; 3] {
-        let p = &self.p;
-        let l0 = (p[2] - p[1]).perp_dot(q - p[1]) / self.area;
-        let l1 = (p[0] - p[2]).perp_dot(q - p[2]) / self.area;
-        [l0, l1, 1.0 - l0 - l1]
-    }
-
-    /// The perspective-correct interpolation of a per-vertex value at barycentrics `ls`.
-    fn interp(&self, ls: [f64; 3], f: impl Fn(usize) -> DVec4) -> DVec4 {
-        let w = |v: usize| self.clip[v].w;
-        let inv_w: f64 = ls.iter().zip(self.t).map(|(l, v)| l / w(v)).sum();
-        ls.iter()
-            .zip(self.t)
-            .map(|(l, v)| f(v) * (l / w(v)))
-            .sum::<DVec4>()
-            / inv_w
-    }
-}
-
-/// The two lit colours at barycentrics `ls`: interpolated per-vertex colours, or the
-/// per-pixel lighting of the interpolated inputs.
-fn lit_colours(shading: &Shading, scene: &Scene, tri: &Tri, ls: [f64; 3]) -> (DVec4, DVec4) {
-    match shading {
-        Shading::PerVertex(lit) => (tri.interp(ls, |v| lit[v].0), tri.interp(ls, |v| lit[v].1)),
-        Shading::PerPixel(inputs) => {
-            let vx = &inputs.vertices;
-            let p = tri.interp(ls, |v| vx[v].position.extend(0.0)).truncate();
-            let n = tri.interp(ls, |v| vx[v].normal.extend(vx[v].normal.length()));
-            let pixel = RefVertex {
-                position: p,
-                normal: DVec3::new(n.x, n.y, n.z),
-                color1: tri.interp(ls, |v| vx[v].color1),
-                color2: tri.interp(ls, |v| vx[v].color2),
-                ..vx[0]
-            };
-            reference::light_pixel(inputs, &scene.states, &pixel, n.w)
-        }
-    }
-}
-
-/// A stage's texture coordinates at pixel (x, y) (perspective-correct) and lavapipe's
-/// derivatives (per 2x2 quad, forward differences at its top-left pixel: coarse).
-fn stage_coords(tri: &Tri, texcoords: &[DVec4], (x, y): (usize, usize)) -> [DVec2; 3] {
-    let uv_at = |q: DVec2| {
-        tri.interp(tri.bary(q), |v| texcoords[v])
-            .truncate()
-            .truncate()
-    };
-    let q = DVec2::new(x as f64, y as f64);
-    let q0 = DVec2::new((x & !1) as f64, (y & !1) as f64);
-    [
-        uv_at(q),
-        uv_at(q0 + DVec2::X) - uv_at(q0),
-        uv_at(q0 + DVec2::Y) - uv_at(q0),
-    ]
-}
-
-/// One pixel through the texture stages: the f64 combiner on the exact samples, and the
-/// range it spans over every corner of the samples' GPU ranges (each sampled stage at its
-/// low or high end; 2^stages evaluations); excluded if any sample is at a texel edge or a
-/// mip switch.
-fn combined_pixel(
-    st: &EntityStages,
-    input: &reference::combiner::CombinerInput,
-    tri: &Tri,
-    texcoords: &[Vec<DVec4>],
-    xy: (usize, usize),
-) -> crate::raster_texture::TexelRef {
-    let coords: Vec<Option<[DVec2; 3]>> = st
-        .stages
-        .iter()
-        .enumerate()
-        .map(|(s, r)| r.as_ref().map(|_| stage_coords(tri, &texcoords[s], xy)))
-        .collect();
-    let mut excluded = false;
-    // corner None: the exact samples; Some(mask): bit s picks stage s's high end
-    let mut eval = |corner: Option<u32>| {
-        let mut texel = |s: usize, offset: DVec2| -> DVec4 {
-            let (Some(r), Some([uv, dx, dy])) = (&st.stages[s], coords[s]) else {
-                return DVec4::ONE; // the dummy texture of an empty stage
-            };
-            let t: crate::raster_texture::TexelRef = StageRef::sample(r, uv + offset, dx, dy);
-            excluded |= t.excluded;
-            match corner {
-                None => t.value,
-                Some(mask) if mask & (1 << s) != 0 => t.hi,
-                Some(_) => t.lo,
-            }
-        };
-        reference::combiner::combine(&st.chain, st.stages.len(), &st.ops, input, &mut texel)
-    };
-    let value = eval(None);
-    let (mut lo, mut hi) = (value, value);
-    for mask in 0..1u32 << st.stages.len() {
-        let v = eval(Some(mask));
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    crate::raster_texture::TexelRef {
-        value,
-        lo,
-        hi,
-        excluded,
     }
 }
 
