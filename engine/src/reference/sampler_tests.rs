@@ -473,9 +473,10 @@ fn guards_keep_coordinates_in_range() {
     assert!((zero - (LOD_ZERO_FOOTPRINT + 0.5)).abs() <= EPS);
     let (nan, inf) = (DVec2::new(f64::NAN, 0.0), DVec2::new(0.0, f64::INFINITY));
     for (ddx, ddy) in [(nan, NO_FOOTPRINT), (NO_FOOTPRINT, nan), (inf, DVec2::ONE)] {
-        let lod = texture_lod(ddx, ddy, DVec2::ONE, 0.0);
+        // the bias still applies (LODBIAS past an infinite footprint: 1000 + 0.5)
+        let lod = texture_lod(ddx, ddy, DVec2::ONE, 0.5);
         assert!(
-            (lod - LOD_INFINITE_FOOTPRINT).abs() <= EPS,
+            (lod - (LOD_INFINITE_FOOTPRINT + 0.5)).abs() <= EPS,
             "{ddx} {ddy}: {lod}"
         );
     }
