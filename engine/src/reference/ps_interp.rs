@@ -9,7 +9,8 @@
 //!   `s_x2` = 2 s; the result is scaled by the instruction modifier (`_x2` ... `_d8`),
 //!   then `_sat` clamps it;
 //! - a co-issued pair reads the registers as they were before the pair;
-//! - `cnd`: 1_1-1_3 compare r0.a once (> 0.5 picks the first choice), 1_4 per component;
+//! - `cnd`: > 0.5 picks the first choice, per component (1_1-1_3 compare r0.a once: the
+//!   assembler admits no other first source);
 //!   `cmp`: >= 0 picks the first choice;
 //! - `texcoord`: (u, v, w, 1) clamped to [0, 1]; `texcrd`: the coordinate as it is (with
 //!   `_dz`/`_dw`: x, y, z divided, alpha 1); `texld` samples (x, y, z) after the divide;
@@ -189,8 +190,8 @@ impl<T: PsTextures> Machine<'_, T> {
         let Some(dst) = instr.dst else { return };
         let s: Vec<[f64; 4]> = instr.src.iter().map(|s| self.read(s, regs)).collect();
         let per = |f: &dyn Fn(usize) -> f64| -> [f64; 4] { std::array::from_fn(f) };
+        // (`nop` has no destination)
         let value = match instr.op {
-            Op::Nop => return,
             Op::Add => per(&|k| s[0][k] + s[1][k]),
             Op::Sub => per(&|k| s[0][k] - s[1][k]),
             Op::Mul => per(&|k| s[0][k] * s[1][k]),
@@ -200,16 +201,9 @@ impl<T: PsTextures> Machine<'_, T> {
             Op::Dp3 => [dot3(s[0], s[1]); 4],
             Op::Dp4 => [dot3(s[0], s[1]) + s[0][3] * s[1][3]; 4],
             Op::Cmp => per(&|k| if s[0][k] >= 0.0 { s[1][k] } else { s[2][k] }),
-            Op::Cnd if self.version == PsVersion::Ps14 => {
-                per(&|k| if s[0][k] > 0.5 { s[1][k] } else { s[2][k] })
-            }
-            Op::Cnd => {
-                if s[0][3] > 0.5 {
-                    s[1]
-                } else {
-                    s[2]
-                }
-            }
+            // per component; in 1_1-1_3 the assembler admits only r0.a (replicated) as the
+            // first source, so that is the one compare of r0.a
+            Op::Cnd => per(&|k| if s[0][k] > 0.5 { s[1][k] } else { s[2][k] }),
             Op::Bem => {
                 let m = self.textures.bump(dst.index as usize).matrix.map(f64::from);
                 let (a, b) = (s[0], s[1]);
