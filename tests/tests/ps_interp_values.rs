@@ -306,7 +306,7 @@ fn projective_divides_match_hand_values() {
 }
 
 const PRE1X: &str =
-    "def c1, 1, 0, 0, 1\ndef c6, 0.25, 0.25, 0.25, 0.25\ndef c7, 0.5, 0.5, 0.5, 0.5\ntex t0";
+    "def c1, 1, 0, 1, 1\ndef c6, 0.25, 0.25, 0.25, 0.25\ndef c7, 0.5, 0.5, 0.5, 0.5\ntex t0";
 
 /// ps_1_1-1_3 texture instructions after `tex t0` (t0 = the sample at (0.5, 0.25, 1, 1):
 /// (0.5, 0.25, 1, 0.125)): each one's samples and its register, by hand.
@@ -411,7 +411,7 @@ fn ps_1_x_texture_instructions_match_hand_values() {
 
 /// The 3x3 sequences with t1..t3 = (1, 2, 0.25, 0), (-1, 1, 0.5, 1), (0.5, -2, 1, 0):
 /// n = (1.25, 0.25, 0.75) (n . n = 2.1875), the eye (0, 1, 0) from their w for vspec
-/// and c1 = (1, 0, 0) for spec; reflections 2 (n . e) / (n . n) n - e.
+/// and c1 = (1, 0, 1) for spec; reflections 2 (n . e) / (n . n) n - e.
 #[test]
 fn ps_1_x_matrix_sequences_match_hand_values() {
     let mut i = inputs();
@@ -424,11 +424,11 @@ fn ps_1_x_matrix_sequences_match_hand_values() {
     let (e7, e35) = (1.0 / 7.0, 1.0 / 35.0);
     let cases = [
         ("1_1", "texm3x3tex t3, t0", [1.25, 0.25, 0.75]),
-        // k = 2.5 / 2.1875 = 8/7: (10/7 - 1, 2/7, 6/7)
+        // n . e = 1.25 + 0.75, k = 4 / 2.1875 = 64/35: (80/35 - 1, 16/35, 48/35 - 1)
         (
             "1_1",
             "texm3x3spec t3, t0, c1",
-            [3.0 * e7, 2.0 * e7, 6.0 * e7],
+            [9.0 * e7, 16.0 * e35, 13.0 * e35],
         ),
         // k = 0.5 / 2.1875 = 8/35: (2/7, 2/35 - 1, 6/35)
         (

@@ -263,21 +263,12 @@ impl<T: PsTextures> Machine<'_, T> {
             Op::Texdp3 => [dot3(cc, from); 4],
             Op::Texdp3tex => sample(self, [dot3(cc, from), 0.0, 0.0, 1.0]),
             Op::Texm3x2pad | Op::Texm3x3pad => {
-                // the sequence's pads fill rows 0 (and 1) in order
+                // the sequence's pads fill rows 0 (and 1) in order; a program holds one
+                // sequence at most (the assembler checks each; two need more than the
+                // four texture registers of 1_1-1_3), so the rows are never reset
                 self.rows[self.row.min(2)] = dot3(cc, from);
                 self.row += 1;
                 return None;
-            }
-            Op::Texm3x2tex
-            | Op::Texm3x2depth
-            | Op::Texm3x3
-            | Op::Texm3x3tex
-            | Op::Texm3x3spec
-            | Op::Texm3x3vspec
-                if self.row != 0 =>
-            {
-                self.row = 0;
-                return self.texture(instr, dst, regs);
             }
             Op::Texm3x2tex => sample(self, [self.rows[0], dot3(cc, from), 0.0, 1.0]),
             Op::Texm3x2depth => {
