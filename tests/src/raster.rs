@@ -127,6 +127,7 @@ fn entity_raster_inputs(
     };
     plain((clip, shading))
 }
+
 /// [`rasterize`], choosing exact (`true`) or seed sin/cos for the water programs.
 pub fn rasterize_with(scene: &Scene, w: usize, h: usize, exact: bool) -> RefImage {
     let camera = engine::Camera::active(&scene.world).unwrap();
@@ -338,9 +339,10 @@ impl<'a> EntityDraw<'a> {
                     let ls = tri.bary(q);
                     // a centre on a shared edge belongs to some triangle: f64 rounding must
                     // not leave it to none
-                    if ls.iter().all(|l| *l >= -1e-12) {
-                        self.fragment(target, &mut covered, &tri, ls, (x, y));
+                    if ls.iter().any(|l| *l < -1e-12) {
+                        continue;
                     }
+                    self.fragment(target, &mut covered, &tri, ls, (x, y));
                 }
             }
         }

@@ -226,11 +226,12 @@ fn ps_1_4_arithmetic_matches_hand_values() {
 #[test]
 fn co_issue_and_bem_match_hand_values() {
     let cases: [(&str, &str, [f64; 4]); 3] = [
-        // pre-pair r3 = r4: (r1 r2 .rgb, r4.a + r1.a = 1)
+        // .rgb = r1 r2; .a reads the pre-pair r3.r = r4.r = 1 (not the pair's 0.125):
+        // 1 + r1.a = 1.75
         (
             "co-issue",
-            "mov r3, r4\nmul r3.rgb, r1, r2\n+add r3.a, r3, r1",
-            [0.53125, 0.46875, 0.125, 0.75],
+            "mov r3, r4\nmul r3.rgb, r1, r2\n+add r3.a, r3.r, r1",
+            [0.53125, 0.46875, 0.125, 0.9375],
         ),
         // .a reads the pre-pair r3.r = r1.r = 0.5, not the pair's 0.75
         (
@@ -267,13 +268,13 @@ fn inputs_saturate_and_results_are_held_to_2_pow_60() {
         [0.75, 0.625, 0.8125, 0.8125],
     );
     let big = 2f64.powi(60);
-    let i = with_t(5, [1e30, big, -1e30, 0.0]);
-    // r3 = (2^60, 2^60, -2^60, 0): .r - 2^60 = 0, .b + 2^60 = 0
+    let i = with_t(5, [1e30, big, -1e30, 0.5]);
+    // r3 = (2^60, 2^60, -2^60, 0.5): .r - 2^60 = 0, .b + 2^60 = 0, .g = c6
     let text = format!(
         "{PRE14}\ntexcrd r3, t5\ntexcrd r5, t5\nsub r3.r, r3, r5.g\nadd r3.b, r3, r5.g\n\
-         mov r3.g, c5\n{OUT}"
+         mov r3.g, c6\n{OUT}"
     );
-    assert_r0("held to 2^60", &text, &i, [0.5; 4]);
+    assert_r0("held to 2^60", &text, &i, [0.5, 0.5625, 0.5, 0.625]);
 }
 
 /// `texcrd` and `texld` with `_dz` / `_dw`: x, y, z divided, alpha 1; a zero divisor gives
@@ -460,15 +461,18 @@ fn ps_1_x_matrix_sequences_match_hand_values() {
 }
 
 /// The coordinate a texture dot product reads is held to 2^60 as every register is: t1 .
-/// t0 with t1.x = 10^30 equals t2 . t0 with t2.x = 2^60 (both 2^59), so their difference
-/// is 0.
+/// t0 with t1.x = 10^30 equals t2 . t0 with t2.x = 2^60 (both 2^59): their difference is 0
+/// (r0.rgb = 0 + 0.5), and t2 itself is positive and large (r0.a saturates to 1).
 #[test]
 fn a_texture_dot_product_reads_its_coordinate_held_to_2_pow_60() {
     let mut i = inputs();
     i.texcoord[1] = [1e30, 0.0, 0.0, 1.0];
     i.texcoord[2] = [2f64.powi(60), 0.0, 0.0, 1.0];
-    let text = format!("ps_1_2\n{PRE1X}\ntexdp3 t1, t0\ntexdp3 t2, t0\nsub r0, t1, t2");
-    assert_r0("held dp3", &text, &i, [0.0; 4]);
+    let text = format!(
+        "ps_1_2\n{PRE1X}\ntexdp3 t1, t0\ntexdp3 t2, t0\nsub r1, t1, t2\nadd r0.rgb, r1, c7\n\
+         +mov r0.a, t2"
+    );
+    assert_r0("held dp3", &text, &i, [0.5, 0.5, 0.5, 1.0]);
 }
 
 /// ps_1_1-1_3 `cnd` compares r0.a once: greater than 0.5 picks the first choice.
@@ -544,7 +548,7 @@ fn depth_instructions_match_hand_values() {
         assert_eq!(out.color, [0.75, 0.25, 0.5, 1.0]);
         assert!(calls.is_empty() && !out.killed);
     }
-    // t1 . t0 = 1.6875; t2 . t0 = 0.25 + 0.25 + 2 = 2.5, 0, 1
+    // t1 . t0 = 1.6875; t2 . t0 = 0.25 + 0.25 + 2 = 2.5, 0, 2 x 0.5 = 1, -1
     for (t2, want) in [
         ([0.5, 1.0, 2.0, 0.0], 1.6875 / 2.5),
         ([0.0; 4], 1.0),

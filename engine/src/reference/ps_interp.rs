@@ -285,7 +285,10 @@ impl<T: PsTextures> Machine<'_, T> {
                             let e = self.read(&instr.src[1], regs);
                             [e[0], e[1], e[2]]
                         } else {
-                            [self.coords[n - 2][3], self.coords[n - 1][3], c[3]]
+                            // the sequence is t1, t2 (the pads, from t0) and t3: the only
+                            // 3x3 sequence four texture registers hold
+                            debug_assert_eq!(n, 3);
+                            [self.coords[1][3], self.coords[2][3], c[3]]
                                 .map(|x| x.clamp(-MAX_VALUE, MAX_VALUE))
                         };
                         let r = reflect(v, e);
