@@ -198,7 +198,8 @@ pub fn address_index(i: i64, n: i64, mode: TextureAddress) -> Option<u32> {
                 return None;
             }
         }
-        TextureAddress::MirrorOnce => (if i < 0 { -1 - i } else { i }).max(0).min(n - 1),
+        // -1 - i >= 0 for i < 0: no lower clamp
+        TextureAddress::MirrorOnce => (if i < 0 { -1 - i } else { i }).min(n - 1),
     };
     u32::try_from(index).ok()
 }
@@ -212,7 +213,9 @@ fn load_texel(
     border: DVec4,
 ) -> DVec4 {
     match (i, j, texture.levels.get(level as usize)) {
-        (Some(i), Some(j), Some(l)) if i < l.width && j < l.height => {
+        (Some(i), Some(j), Some(l)) => {
+            // `address_index` keeps every index below the level's size
+            debug_assert!(i < l.width && j < l.height, "({i}, {j}) outside the level");
             texel_value(texture.format, l, i, j)
         }
         _ => border,

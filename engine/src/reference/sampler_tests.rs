@@ -457,6 +457,10 @@ fn guards_keep_coordinates_in_range() {
     }
     let cases = [
         (-0.5, TextureAddress::Wrap, 2.5),
+        // the reduction rounds onto the period (-1e-20 + 3 = 3) or below 0 (x - 5666463924446333
+        // x 3 = -2 in f64): both back to 0
+        (-1e-20, TextureAddress::Wrap, 0.0),
+        (1.699_939_177_333_899_8e16, TextureAddress::Wrap, 0.0),
         (-0.5, TextureAddress::Mirror, 5.5),
         (7.25, TextureAddress::Mirror, 1.25),
         (f64::NAN, TextureAddress::Clamp, 0.0),

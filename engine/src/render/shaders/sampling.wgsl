@@ -158,7 +158,8 @@ fn address_index(i: i32, n: i32, mode: u32) -> i32 {
         return select(-1, i, i >= 0 && i < n);
     }
     if (mode == ADDRESS_MIRRORONCE) {
-        return clamp(select(i, -1 - i, i < 0), 0, n - 1);
+        // -1 - i >= 0 for i < 0: no lower clamp
+        return min(select(i, -1 - i, i < 0), n - 1);
     }
     return ((i % n) + n) % n;
 }
