@@ -260,6 +260,9 @@ mod tests {
     #[test]
     fn compares_within_tolerance_and_writes_actual_and_diff() {
         let dir = std::env::temp_dir().join(format!("engine-golden-{}", std::process::id()));
+        // a process id comes round again (thousands of test runs under cargo-mutants): a
+        // directory left by an earlier process would hold the golden this test expects missing
+        let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         let golden = dir.join("g.png");
         assert!(matches!(
@@ -303,5 +306,6 @@ mod tests {
                 .max_lsb,
             0
         );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

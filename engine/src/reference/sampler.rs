@@ -317,8 +317,8 @@ fn mip_edge(lod: f64, states: &SamplerStates, level_count: u32) -> f64 {
             edge = edge.min((lod - (f64::from(k) + 0.5)).abs());
         }
     }
-    let linear = |f: TextureFilter| manual_filter(f) == TextureFilter::Linear;
-    let filters_differ = linear(states.mag_filter) != linear(states.min_filter);
+    let filters_differ = (manual_filter(states.mag_filter) == TextureFilter::Linear)
+        != (manual_filter(states.min_filter) == TextureFilter::Linear);
     // max(λ, m) crosses 0 only when m = 0 (always with mip NONE).
     let crosses = first == 0;
     if filters_differ && crosses {

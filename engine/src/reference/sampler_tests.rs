@@ -369,6 +369,9 @@ fn edge_distances() {
     // x = 1.25, y = 2.4: 0.25 from the edge at x = 1, 0.4 from y = 2.
     let s = at(&t, &point, 1.25 / 4.0, 2.4 / 4.0);
     assert!((s.point_edge - 0.25).abs() <= EPS, "{s:?}");
+    // x = 1.875, y = 2.5: 0.125 below the edge at x = 2 (the nearer edge is above)
+    let s = at(&t, &point, 1.875 / 4.0, 2.5 / 4.0);
+    assert!((s.point_edge - 0.125).abs() <= EPS, "{s:?}");
     assert_eq!(
         s.mip_edge,
         f64::INFINITY,
@@ -383,6 +386,19 @@ fn edge_distances() {
     // mip POINT at λ = 1.2: 0.3 from the switch at 1.5.
     let s = mip_at(&mip_states(TextureFilter::Point), 2f64.powf(1.2));
     assert!((s.mip_edge - 0.3).abs() <= EPS, "{s:?}");
+    // mip LINEAR at λ = 1 exactly reads level 1 alone (level 2 at weight 0): only its
+    // POINT edge counts, 0.5 at x = 4 x 0.375 = 1.5, not level 2's 0.25 at x = 0.75.
+    let uv = DVec2::splat(0.375);
+    let s = sample(
+        &mips(),
+        &mip_states(TextureFilter::Linear),
+        uv,
+        DVec2::new(0.25, 0.0),
+        NO_FOOTPRINT,
+    );
+    assert_eq!(s.level, (1, 2, 0.0), "{s:?}");
+    assert!((s.point_edge - 0.5).abs() <= EPS, "{s:?}");
+    assert!((s.value.x - red(1)).abs() <= EPS, "{s:?}");
     // Trilinear (equal filters, mip LINEAR) never switches and has no POINT edge.
     let s = mip_at(&SamplerStates::trilinear(), 3.0);
     assert_eq!((s.mip_edge, s.point_edge), (f64::INFINITY, f64::INFINITY));
