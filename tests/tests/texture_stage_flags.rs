@@ -1,0 +1,122 @@
+//! A texture reads the same at stage 1 as at stage 0: the per-stage facts a texture set
+//! hands the shader (the stage is bound, needs the manual sampler, holds a cube map) hold
+//! for every stage, not only the first. Each scene renders with its texture at stage 0
+//! (SELECTARG1 TEXTURE) and again at stage 1 behind a stage 0 that selects DIFFUSE (the
+//! same coordinates: set 0, or the same generation); the two images are equal byte for
+//! byte.
+
+use engine::glam::{Vec2, Vec3};
+use engine::stage_ops::{ArgSource, StageStates, TextureArg, TextureOp};
+use engine::texture::Texture;
+use engine::{
+    Camera, Mesh, SamplerStates, Scene, StageCoords, TexCoordGen, TextureAddress, TextureData,
+    Textures,
+};
+use scene_tests::{random_rgba8, renderer, screen_quad};
+
+const SIZE: u32 = 48;
+
+fn select(source: ArgSource) -> engine::stage_ops::StageOps {
+    let a = TextureArg::new(source);
+    let c = TextureArg::new(ArgSource::Current);
+    StageStates::default().0[0]
+        .color(TextureOp::SelectArg1, a, c)
+        .alpha(TextureOp::SelectArg1, a, c)
+}
+
+/// `texture` with `states` (and `coords`) at `stage` (0 or 1); stage 0 selects DIFFUSE
+/// when the texture is at stage 1.
+fn textures_at(
+    stage: usize,
+    texture: &Texture,
+    states: SamplerStates,
+    coords: StageCoords,
+) -> Textures {
+    let mut ops = StageStates::default();
+    ops.0[0] = select(ArgSource::Diffuse);
+    ops.0[stage] = select(ArgSource::Texture);
+    let mut t = Textures {
+        ops,
+        ..Textures::default()
+    };
+    t.set(stage, texture.clone(), states);
+    t.stages[stage].as_mut().unwrap().texcoord_index = 0;
+    t.set_coords(stage, coords);
+    t
+}
+
+/// Renders `scene` with `mesh` textured at stage 0 and at stage 1; asserts the images are
+/// equal and that the texture shows (the stage-0 image is not the untextured one).
+fn assert_same_at_both_stages(
+    scene: impl Fn() -> Scene,
+    mesh: &Mesh,
+    texture: &Texture,
+    states: SamplerStates,
+    coords: StageCoords,
+) {
+    let Some(mut r) = renderer() else { return };
+    let images: Vec<_> = [0, 1]
+        .into_iter()
+        .map(|stage| {
+            let mut s = scene();
+            s.world
+                .spawn((mesh.clone(), textures_at(stage, texture, states, coords)));
+            r.render(&s, SIZE, SIZE).unwrap()
+        })
+        .collect();
+    let mut plain = scene();
+    plain.world.spawn((mesh.clone(),));
+    let untextured = r.render(&plain, SIZE, SIZE).unwrap();
+    assert_ne!(images[0].as_raw(), untextured.as_raw(), "the texture shows");
+    let lsb = scene_tests::max_lsb_diff(&images[1], &images[0], 4);
+    assert_eq!(lsb, 0, "stage 1 against stage 0: {lsb} LSB ({states:?})");
+}
+
+/// Unlit, unculled, identity matrices (the screen quad's clip space).
+fn flat_scene() -> Scene {
+    engine::load_scene_str(
+        "(states: (lighting: false, cull_mode: None))",
+        "texture_stage_flags.ron",
+    )
+    .unwrap()
+    .scene
+}
+
+/// WRAP (the hardware sampler) and MIRRORONCE (the manual one) over uv -1.5..2.5.
+#[test]
+fn a_2d_texture_reads_the_same_at_stage_1() {
+    let texture = Texture::new(TextureData::from_rgba8(8, 8, random_rgba8(64, 5)).unwrap());
+    let mesh = Mesh::new(screen_quad(Vec2::splat(-1.5), Vec2::splat(2.5), 0.0, SIZE));
+    for mode in [TextureAddress::Wrap, TextureAddress::MirrorOnce] {
+        let states = SamplerStates::default().with_address(mode);
+        assert_same_at_both_stages(flat_scene, &mesh, &texture, states, StageCoords::default());
+    }
+}
+
+/// A cube map read by the camera-space reflection vector of a sphere.
+#[test]
+fn a_cube_map_reads_the_same_at_stage_1() {
+    let faces = std::array::from_fn(|f| {
+        TextureData::from_rgba8_levels(8, 8, random_rgba8(64, 20 + f as u32), 1).unwrap()
+    });
+    let texture = Texture::new(TextureData::cube(faces, "pixels").unwrap());
+    let scene = || {
+        let mut s = Scene::new();
+        s.states.lighting = false;
+        s.world.spawn((Camera::look_at_perspective(
+            Vec3::new(0.3, 0.4, -2.6),
+            Vec3::ZERO,
+            Vec3::Y,
+            50f32.to_radians(),
+            0.1,
+            100.0,
+        ),));
+        s
+    };
+    let mesh = Mesh::new(engine::primitives::uv_sphere(1.0, 16, 32));
+    let coords = StageCoords {
+        generate: TexCoordGen::CameraSpaceReflectionVector,
+        ..StageCoords::default()
+    };
+    assert_same_at_both_stages(scene, &mesh, &texture, SamplerStates::default(), coords);
+}
