@@ -370,3 +370,7 @@ fn check_set(entity: hecs::Entity, textures: &Textures) -> Result<(), BadSampler
     }
     Ok(())
 }
+
+#[cfg(test)]
+#[path = "texture_sets_tests.rs"]
+mod tests;
