@@ -5,12 +5,13 @@
 //! same coordinates: set 0, or the same generation); the two images are equal byte for
 //! byte.
 
+use engine::glam::Mat4;
 use engine::glam::{Vec2, Vec3};
 use engine::stage_ops::{ArgSource, StageStates, TextureArg, TextureOp};
 use engine::texture::Texture;
 use engine::{
     Camera, Mesh, SamplerStates, Scene, StageCoords, TexCoordGen, TextureAddress, TextureData,
-    Textures,
+    TextureTransform, Textures, TransformCount,
 };
 use scene_tests::{random_rgba8, renderer, screen_quad};
 
@@ -119,4 +120,44 @@ fn a_cube_map_reads_the_same_at_stage_1() {
         ..StageCoords::default()
     };
     assert_same_at_both_stages(scene, &mesh, &texture, SamplerStates::default(), coords);
+}
+
+/// Two entities with one texture and sampler but different coordinate processing (an
+/// identity and a 2x texture transform) keep their own: the frame equals one where the
+/// second entity's texture is a separate copy, which no texture set can share.
+#[test]
+fn entities_that_differ_only_in_their_coordinates_keep_their_own() {
+    let Some(mut r) = renderer() else { return };
+    let data = || TextureData::from_rgba8(8, 8, random_rgba8(64, 9)).unwrap();
+    let (texture, copy) = (Texture::new(data()), Texture::new(data()));
+    let half = |x0: f32| {
+        let mut m = screen_quad(Vec2::ZERO, Vec2::ONE, 0.0, SIZE);
+        for v in &mut m.vertices {
+            v.position.x = x0 + 0.5 * (v.position.x + 1.0);
+        }
+        Mesh::new(m)
+    };
+    let scaled = StageCoords {
+        transform: TextureTransform::new(
+            Mat4::from_scale(Vec3::new(2.0, 2.0, 1.0)),
+            TransformCount::Count2,
+        ),
+        ..StageCoords::default()
+    };
+    let states = SamplerStates::default();
+    let mut frame = |second: &Texture| {
+        let mut s = flat_scene();
+        s.world.spawn((
+            half(-1.0),
+            textures_at(0, &texture, states, StageCoords::default()),
+        ));
+        s.world
+            .spawn((half(0.0), textures_at(0, second, states, scaled)));
+        r.render(&s, SIZE, SIZE).unwrap()
+    };
+    let (shared, apart) = (frame(&texture), frame(&copy));
+    assert_eq!(scene_tests::max_lsb_diff(&shared, &apart, 4), 0);
+    // the halves differ: the transform shows
+    let half_of = |x0: u32| image::imageops::crop_imm(&shared, x0, 0, SIZE / 2, SIZE).to_image();
+    assert_ne!(half_of(0).as_raw(), half_of(SIZE / 2).as_raw());
 }
