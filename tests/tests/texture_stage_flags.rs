@@ -161,3 +161,36 @@ fn entities_that_differ_only_in_their_coordinates_keep_their_own() {
     let half_of = |x0: u32| image::imageops::crop_imm(&shared, x0, 0, SIZE / 2, SIZE).to_image();
     assert_ne!(half_of(0).as_raw(), half_of(SIZE / 2).as_raw());
 }
+
+/// A pixel shader that reads stage 1 on an entity without `Textures`: its layout still
+/// holds stages 0 and 1 (each reads (0, 0, 0, 1), a stage without a texture), so `mad r0,
+/// t1, c0, c1` draws c1 + (0, 0, 0, c0.a) = (0.25, 0.5, 0.75, 1).
+#[test]
+fn a_pixel_shader_s_stages_exist_without_textures() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = flat_scene();
+    let c = [[0.0f32; 4]; 8];
+    let program = s
+        .programs
+        .register_assembly(
+            "stages.psh",
+            None,
+            Some(engine::PsSource {
+                text: "ps_1_1\ndef c0, 0.5, 0.5, 0.5, 1\ndef c1, 0.25, 0.5, 0.75, 0\n\
+                       tex t0\ntex t1\nmad r0, t1, c0, c1",
+                constants: &c,
+            }),
+        )
+        .unwrap();
+    let quad = Mesh::new(screen_quad(Vec2::ZERO, Vec2::ONE, 0.0, SIZE));
+    s.world.spawn((quad, program));
+    let img = r.render(&s, SIZE, SIZE).unwrap();
+    let want = [64, 128, 191, 255];
+    for p in img.pixels() {
+        assert!(
+            p.0.iter().zip(want).all(|(g, w)| g.abs_diff(w) <= 1),
+            "{:?}, want {want:?}",
+            p.0
+        );
+    }
+}
