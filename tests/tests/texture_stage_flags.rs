@@ -123,10 +123,11 @@ fn a_cube_map_reads_the_same_at_stage_1() {
 }
 
 /// Two entities with one texture and sampler but different coordinate processing (an
-/// identity and a 2x texture transform) keep their own: the frame equals one where the
-/// second entity's texture is a separate copy, which no texture set can share.
+/// identity and a 2x texture transform) or different stage ops (SELECTARG1 TEXTURE and
+/// MODULATE TEXTURE, DIFFUSE with a grey diffuse) keep their own: each frame equals one
+/// where the second entity's texture is a separate copy, which no texture set can share.
 #[test]
-fn entities_that_differ_only_in_their_coordinates_keep_their_own() {
+fn entities_that_differ_only_in_their_coordinates_or_ops_keep_their_own() {
     let Some(mut r) = renderer() else { return };
     let data = || TextureData::from_rgba8(8, 8, random_rgba8(64, 9)).unwrap();
     let (texture, copy) = (Texture::new(data()), Texture::new(data()));
@@ -134,6 +135,7 @@ fn entities_that_differ_only_in_their_coordinates_keep_their_own() {
         let mut m = screen_quad(Vec2::ZERO, Vec2::ONE, 0.0, SIZE);
         for v in &mut m.vertices {
             v.position.x = x0 + 0.5 * (v.position.x + 1.0);
+            v.color1 = engine::glam::Vec4::new(0.5, 0.5, 0.5, 1.0);
         }
         Mesh::new(m)
     };
@@ -145,21 +147,32 @@ fn entities_that_differ_only_in_their_coordinates_keep_their_own() {
         ..StageCoords::default()
     };
     let states = SamplerStates::default();
-    let mut frame = |second: &Texture| {
-        let mut s = flat_scene();
-        s.world.spawn((
-            half(-1.0),
-            textures_at(0, &texture, states, StageCoords::default()),
-        ));
-        s.world
-            .spawn((half(0.0), textures_at(0, second, states, scaled)));
-        r.render(&s, SIZE, SIZE).unwrap()
+    let modulate = |t: &Texture| {
+        let mut x = textures_at(0, t, states, StageCoords::default());
+        x.ops.0[0] = x.ops.0[0].color(
+            TextureOp::Modulate,
+            TextureArg::new(ArgSource::Texture),
+            TextureArg::new(ArgSource::Diffuse),
+        );
+        x
     };
-    let (shared, apart) = (frame(&texture), frame(&copy));
-    assert_eq!(scene_tests::max_lsb_diff(&shared, &apart, 4), 0);
-    // the halves differ: the transform shows
-    let half_of = |x0: u32| image::imageops::crop_imm(&shared, x0, 0, SIZE / 2, SIZE).to_image();
-    assert_ne!(half_of(0).as_raw(), half_of(SIZE / 2).as_raw());
+    let seconds: [&dyn Fn(&Texture) -> Textures; 2] =
+        [&|t| textures_at(0, t, states, scaled), &modulate];
+    for second in seconds {
+        let mut frame = |t: &Texture| {
+            let mut s = flat_scene();
+            let first = textures_at(0, &texture, states, StageCoords::default());
+            s.world.spawn((half(-1.0), first));
+            s.world.spawn((half(0.0), second(t)));
+            r.render(&s, SIZE, SIZE).unwrap()
+        };
+        let (shared, apart) = (frame(&texture), frame(&copy));
+        assert_eq!(scene_tests::max_lsb_diff(&shared, &apart, 4), 0);
+        // the halves differ: the transform or the op shows
+        let half_of =
+            |x0: u32| image::imageops::crop_imm(&shared, x0, 0, SIZE / 2, SIZE).to_image();
+        assert_ne!(half_of(0).as_raw(), half_of(SIZE / 2).as_raw());
+    }
 }
 
 /// A pixel shader that reads stage 1 on an entity without `Textures`: its layout still
