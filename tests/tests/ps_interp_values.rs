@@ -105,6 +105,15 @@ const PRE14: &str = "ps_1_4\ndef c6, 0.25, 0.25, 0.25, 0.25\ndef c7, 0.5, 0.5, 0
                      texcrd r1, t1\ntexcrd r2, t2\ntexcrd r4, t3";
 const OUT: &str = "mad r0, r3, c6, c7";
 
+/// Each (name, body, r0 by hand) between [`PRE14`] and [`OUT`], on [`inputs`].
+#[track_caller]
+fn check_14(cases: &[(&str, &str, [f64; 4])]) {
+    for &(name, body, want) in cases {
+        let text = format!("{PRE14}\n{body}\n{OUT}");
+        assert_r0(name, &text, &inputs(), want);
+    }
+}
+
 /// r1 = t1 = (0.5, -0.25, 1.5, 0.75), r2 = t2 = (0.25, 0.5, -1, 2), r4 = t3 = (1, -1.5,
 /// 0.5, 0.25); each case's r3 by hand, then r0 = 0.25 r3 + 0.5, saturated.
 #[test]
@@ -215,10 +224,7 @@ fn ps_1_4_arithmetic_matches_hand_values() {
             [0.6875, 0.5625, 0.125, 0.1875],
         ),
     ];
-    for (name, body, want) in cases {
-        let text = format!("{PRE14}\n{body}\n{OUT}");
-        assert_r0(name, &text, &inputs(), want);
-    }
+    check_14(&cases);
 }
 
 /// A co-issued pair reads the registers as they were before the pair, and `bem` moves
@@ -247,10 +253,7 @@ fn co_issue_and_bem_match_hand_values() {
             [0.765625, 0.46875, 0.625, 0.5625],
         ),
     ];
-    for (name, body, want) in cases {
-        let text = format!("{PRE14}\n{body}\n{OUT}");
-        assert_r0(name, &text, &inputs(), want);
-    }
+    check_14(&cases);
 }
 
 /// v0 and v1 arrive saturated; every written value is held to +-2^60
