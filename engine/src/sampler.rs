@@ -44,7 +44,8 @@ impl TextureAddress {
         TextureAddress::MirrorOnce,
     ];
 
-    /// Its code in the shader's stage block (0..4, the order of [`TextureAddress::ALL`]).
+    /// Its code in the manual sampler's `address` constant and the texture set's key (0..4,
+    /// the order of [`TextureAddress::ALL`]).
     pub fn code(self) -> u32 {
         TextureAddress::ALL
             .iter()
@@ -69,7 +70,8 @@ pub enum TextureFilter {
 }
 
 impl TextureFilter {
-    /// Its code in the shader's stage block: 0 none, 1 point, 2 linear, 3 anisotropic.
+    /// Its code in the manual sampler's `filters` constant and the texture set's key: 0 none,
+    /// 1 point, 2 linear, 3 anisotropic.
     pub fn code(self) -> u32 {
         match self {
             TextureFilter::None => 0,

@@ -138,6 +138,24 @@ fn a_target_view_runs_first_and_only_when_sampled() {
     ));
 }
 
+/// A target whose one sampler is frustum-culled in the main view is still drawn, on a
+/// renderer that never made it resident: the target views the stats count are the passes
+/// that ran (its content stays current for the frame the sampler comes back into view).
+#[test]
+fn a_target_sampled_by_a_culled_entity_is_drawn_all_the_same() {
+    let Some(mut r) = renderer() else { return };
+    r.keep_graph_dump(true);
+    let mut scene = example::build_scene();
+    let m = monitor(&scene);
+    let far = engine::Transform::from_translation(engine::glam::Vec3::new(1.0e4, 0.0, 0.0));
+    scene.world.insert_one(m, far).unwrap();
+    r.render(&scene, 320, 240).unwrap();
+    assert_eq!(r.stats().target_views, 1);
+    assert!(r.stats().frustum_culled >= 1, "the monitor is culled");
+    let dump = r.last_graph_dump().unwrap().to_string();
+    assert!(dump.contains("order: render target -> main"), "{dump}");
+}
+
 /// The views share the mesh buffers: new meshes (with extra texture-coordinate sets, which
 /// grow the shared texcoord buffer) arriving after both views cached their bind groups
 /// render exactly as a fresh renderer draws them, in the main view and the target.

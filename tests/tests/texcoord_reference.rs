@@ -191,6 +191,37 @@ fn generated_and_transformed_coordinates_match_f64_per_vertex() {
     println!("{compared} coordinates compared, worst error / bound = {worst_ratio:.3}");
 }
 
+/// A stage without a texture below a bound one (stage 0 of a set binding stage 1 alone,
+/// inside the layout) probes zeros, as the f64 reference has it; stage 1 its coordinates.
+#[test]
+fn a_stage_without_a_texture_probes_zeros() {
+    let Some(mut r) = renderer() else { return };
+    let mut rng = Rng(7);
+    let coords = StageCoords {
+        generate: TexCoordGen::CameraSpacePosition,
+        ..StageCoords::default()
+    };
+    let (scene, e) = scene(&mut rng, [(coords, 0), (coords, 1)], (false, false));
+    scene.world.get::<&mut Textures>(e).unwrap().stages[0] = None;
+    let gpu = r.probe_texcoords(&scene, e).unwrap();
+    let reference = texcoord_entity(&scene, e).unwrap();
+    assert!(!gpu.is_empty());
+    assert_eq!(gpu.len(), reference.len());
+    for (v, (g, f)) in gpu.iter().zip(&reference).enumerate() {
+        assert_eq!(g.color0, Vec4::ZERO, "vertex {v}: stage 0 has no texture");
+        assert_eq!(
+            f[0],
+            engine::glam::DVec4::ZERO,
+            "vertex {v}: the reference agrees"
+        );
+        let err = (g.color1.as_dvec4() - f[1]).abs().max_element();
+        assert!(
+            f[1] != engine::glam::DVec4::ZERO && err <= 1e-5,
+            "vertex {v}: {g:?} {f:?}"
+        );
+    }
+}
+
 /// m = 2 |R - (0, 0, 1)| of vertex `v` (the sphere map's divisor), in f64.
 fn sphere_divisor(scene: &Scene, e: hecs::Entity, v: usize) -> f64 {
     use engine::reference::texcoord::reflection_vector;

@@ -100,3 +100,41 @@ fn textures_are_freed_with_their_last_handle() {
         "textures no handle holds are freed"
     );
 }
+
+/// A texture set's bind group is made once and reused by every frame that binds it. One
+/// that no frame used for `KEEP_BIND_GROUPS` (120) frames is freed at the next (the 121st
+/// idle one), and one whose texture lost its last handle at the next frame.
+#[test]
+fn bind_groups_are_reused_and_freed_when_idle_or_orphaned() {
+    let Some(mut r) = renderer() else { return };
+    let (a, b) = (
+        flat_texture([200, 0, 0, 255]),
+        flat_texture([0, 200, 0, 255]),
+    );
+    let (scene_a, scene_b) = (
+        grid_scene(4, std::slice::from_ref(&a), 0),
+        grid_scene(4, &[b], 0),
+    );
+    let mut render = |s: &Scene| {
+        r.render(s, 16, 16).unwrap();
+        (r.texture_bind_groups(), r.texture_bind_groups_made())
+    };
+    assert_eq!(render(&scene_a), (1, 1), "frame 1: a's group");
+    for frame in 2..=121 {
+        // a's group last used 1..=120 frames ago: kept; b's made once
+        assert_eq!(render(&scene_b), (2, 2), "frame {frame}");
+    }
+    assert_eq!(
+        render(&scene_b),
+        (1, 2),
+        "frame 122: a's group idle 121 frames, freed"
+    );
+    assert_eq!(render(&scene_a), (2, 3), "a's group made again");
+    drop(scene_a);
+    drop(a);
+    assert_eq!(
+        render(&scene_b),
+        (1, 3),
+        "a's texture has no handle: its group goes"
+    );
+}

@@ -195,6 +195,46 @@ fn every_address_mode_and_filter_matches_the_f64_sampler() {
     );
 }
 
+/// BORDER with the three colours wgpu's ClampToBorder has (transparent black, opaque
+/// black, opaque white), the border read where both mappings leave the texture: wgpu's
+/// sampler on a device with ADDRESS_MODE_CLAMP_TO_BORDER (lavapipe; the test's `manual`
+/// asks the engine's rule, not the renderer), the manual one elsewhere, both against the
+/// f64 sampler.
+#[test]
+fn native_border_colours_match_the_f64_sampler() {
+    let Some(mut r) = renderer() else { return };
+    let texture = random_texture(32, 32, 8);
+    let black = engine::glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
+    for border_color in [engine::glam::Vec4::ZERO, black, engine::glam::Vec4::ONE] {
+        for (filter, mip) in [
+            (TextureFilter::Point, TextureFilter::None),
+            (TextureFilter::Linear, TextureFilter::None),
+            (TextureFilter::Linear, TextureFilter::Linear),
+        ] {
+            for (name, m) in MAPPINGS {
+                let states = SamplerStates {
+                    mag_filter: filter,
+                    min_filter: filter,
+                    mip_filter: mip,
+                    border_color,
+                    ..SamplerStates::default().with_address(TextureAddress::Border)
+                };
+                assert!(!manual(&states), "{border_color}: wgpu's sampler");
+                let uv = (Vec2::new(m[0], m[1]), Vec2::new(m[2], m[3]));
+                let c = compare(&mut r, &texture, states, uv);
+                let label = format!("{border_color} {filter:?} {mip:?} {name}");
+                assert!(c.compared > (SIZE * SIZE / 2) as usize, "{label}: {c:?}");
+                let bound = bound(&states);
+                assert!(
+                    c.max_error <= bound,
+                    "{label}: max error {} > {bound}",
+                    c.max_error
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn lod_bias_and_max_mip_level_match_the_f64_sampler() {
     let Some(mut r) = renderer() else { return };

@@ -137,6 +137,9 @@ fn entities_that_differ_only_in_their_coordinates_or_ops_keep_their_own() {
             v.position.x = x0 + 0.5 * (v.position.x + 1.0);
             v.color1 = engine::glam::Vec4::new(0.5, 0.5, 0.5, 1.0);
         }
+        // the diffuse colour is in the stream (else it reads as white, and MODULATE
+        // TEXTURE, DIFFUSE would draw what SELECTARG1 TEXTURE draws)
+        m.has_color1 = true;
         Mesh::new(m)
     };
     let scaled = StageCoords {
@@ -158,21 +161,113 @@ fn entities_that_differ_only_in_their_coordinates_or_ops_keep_their_own() {
     };
     let seconds: [&dyn Fn(&Texture) -> Textures; 2] =
         [&|t| textures_at(0, t, states, scaled), &modulate];
+    // the left half SELECTARG1 TEXTURE, the right half `second`
+    let mut frame = |second: Textures| {
+        let mut s = flat_scene();
+        let first = textures_at(0, &texture, states, StageCoords::default());
+        s.world.spawn((half(-1.0), first));
+        s.world.spawn((half(0.0), second));
+        r.render(&s, SIZE, SIZE).unwrap()
+    };
     for second in seconds {
-        let mut frame = |t: &Texture| {
-            let mut s = flat_scene();
-            let first = textures_at(0, &texture, states, StageCoords::default());
-            s.world.spawn((half(-1.0), first));
-            s.world.spawn((half(0.0), second(t)));
-            r.render(&s, SIZE, SIZE).unwrap()
-        };
-        let (shared, apart) = (frame(&texture), frame(&copy));
+        let (shared, apart) = (frame(second(&texture)), frame(second(&copy)));
         assert_eq!(scene_tests::max_lsb_diff(&shared, &apart, 4), 0);
         // the halves differ: the transform or the op shows
         let half_of =
             |x0: u32| image::imageops::crop_imm(&shared, x0, 0, SIZE / 2, SIZE).to_image();
         assert_ne!(half_of(0).as_raw(), half_of(SIZE / 2).as_raw());
     }
+    // MODULATE by the grey diffuse halves each texel SELECTARG1 draws there (within 1 LSB)
+    let selected = frame(textures_at(0, &texture, states, StageCoords::default()));
+    let modulated = frame(modulate(&texture));
+    for (x, y) in (SIZE / 2..SIZE).flat_map(|x| (0..SIZE).map(move |y| (x, y))) {
+        let (full, halved) = (selected.get_pixel(x, y).0, modulated.get_pixel(x, y).0);
+        for c in 0..3 {
+            let want = f32::from(full[c]) * 0.5;
+            assert!(
+                (f32::from(halved[c]) - want).abs() <= 1.0,
+                "({x}, {y}) channel {c}: {} against {full:?} / 2",
+                halved[c]
+            );
+        }
+    }
+}
+
+/// Set 0 (0.875, 0.125) and set 1 (0.25, 0.5, 0.75) on a screen quad's left or right half.
+fn two_set_half(x0: f32) -> Mesh {
+    let mut m = screen_quad(Vec2::new(0.875, 0.125), Vec2::new(0.875, 0.125), 0.0, SIZE);
+    for v in &mut m.vertices {
+        v.position.x = x0 + 0.5 * (v.position.x + 1.0);
+    }
+    let values = vec![engine::glam::Vec4::new(0.25, 0.5, 0.75, 1.0); m.vertices.len()];
+    let set = engine::TexcoordSet {
+        components: 3,
+        values,
+    };
+    Mesh::new(m.with_texcoord_set(set).unwrap())
+}
+
+/// `texcoord t1; mov r0, t1`: stage 1's coordinate, set 1 by its default TEXCOORDINDEX.
+fn texcoord_t1(s: &mut Scene) -> engine::ShaderProgram {
+    let c = [[0.0f32; 4]; 8];
+    let ps = "ps_1_1\ntexcoord t1\nmov r0, t1";
+    s.programs
+        .register_assembly(
+            "t1.psh",
+            None,
+            Some(engine::PsSource {
+                text: ps,
+                constants: &c,
+            }),
+        )
+        .unwrap()
+}
+
+/// Asserts every pixel of columns `x0..x0 + SIZE / 2` is set 1's (0.25, 0.5, 0.75) in 8 bits.
+fn assert_set_1(img: &image::RgbaImage, x0: u32) {
+    let want = [64, 128, 191];
+    for (x, y) in (x0..x0 + SIZE / 2).flat_map(|x| (0..SIZE).map(move |y| (x, y))) {
+        let p = img.get_pixel(x, y).0;
+        assert!(
+            p.iter().zip(want).all(|(g, w)| g.abs_diff(w) <= 1),
+            "({x}, {y}): {p:?}, want {want:?} (set 1, not set 0's (223, 32, 0))"
+        );
+    }
+}
+
+/// A pixel shader's `texcoord t1` on an entity without `Textures` reads set 1: its stage 1
+/// exists, block and all (TEXCOORDINDEX 1), though nothing is bound.
+#[test]
+fn a_pixel_shader_s_stage_1_coordinate_exists_without_textures() {
+    let Some(mut r) = renderer() else { return };
+    let mut s = flat_scene();
+    let program = texcoord_t1(&mut s);
+    s.world.spawn((two_set_half(-1.0), program));
+    s.world.spawn((two_set_half(0.0), program));
+    let img = r.render(&s, SIZE, SIZE).unwrap();
+    assert_set_1(&img, 0);
+    assert_set_1(&img, SIZE / 2);
+}
+
+/// An entity drawn by the fixed-function stages and one drawn by a pixel shader that reads
+/// stage 1 share a `Textures` with stage 0 alone: the first is drawn first, and the second
+/// still has its own stage 1 (a set of two stages, not the first's of one).
+#[test]
+fn a_pixel_shader_s_stages_are_its_own_when_it_shares_textures() {
+    let Some(mut r) = renderer() else { return };
+    let texture = Texture::new(TextureData::from_rgba8(8, 8, random_rgba8(64, 11)).unwrap());
+    let textures = textures_at(
+        0,
+        &texture,
+        SamplerStates::default(),
+        StageCoords::default(),
+    );
+    let mut s = flat_scene();
+    let program = texcoord_t1(&mut s);
+    s.world.spawn((two_set_half(-1.0), textures.clone()));
+    s.world.spawn((two_set_half(0.0), textures, program));
+    let img = r.render(&s, SIZE, SIZE).unwrap();
+    assert_set_1(&img, SIZE / 2);
 }
 
 /// A pixel shader that reads stage 1 on an entity without `Textures`: its layout still
@@ -206,4 +301,35 @@ fn a_pixel_shader_s_stages_exist_without_textures() {
             p.0
         );
     }
+}
+
+/// The G-buffer's texture probes: a texture at stage 1 alone reads at stage 1 (its
+/// coordinates and a texel), and stage 0, in the layout without a texture, probes its
+/// coordinates and a zero sample (not its white dummy's texel).
+#[test]
+fn the_gbuffer_probes_an_unbound_stage_as_zero() {
+    let Some(mut r) = renderer() else { return };
+    let texture = Texture::new(TextureData::from_rgba8(8, 8, random_rgba8(64, 13)).unwrap());
+    let mut s = flat_scene();
+    let mesh = Mesh::new(screen_quad(Vec2::ZERO, Vec2::ONE, 0.0, SIZE));
+    let coords = StageCoords::default();
+    s.world.spawn((
+        mesh,
+        textures_at(1, &texture, SamplerStates::default(), coords),
+    ));
+    let g = r.gbuffer(&s, SIZE, SIZE).unwrap();
+    assert!(
+        g.entity.iter().all(Option::is_some),
+        "the quad covers the target"
+    );
+    assert!(g.sample[0].iter().all(|v| *v == engine::glam::Vec4::ZERO));
+    assert!(
+        g.sample[1].iter().any(|v| *v != engine::glam::Vec4::ZERO),
+        "stage 1's texels"
+    );
+    assert_eq!(g.texcoord[0], g.texcoord[1], "both stages read set 0");
+    assert!(
+        g.texcoord[0].iter().any(|t| t.x > 0.5 && t.y > 0.5),
+        "and it is not zero"
+    );
 }

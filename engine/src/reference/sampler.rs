@@ -65,8 +65,8 @@ pub fn manual_filter(filter: TextureFilter) -> TextureFilter {
     }
 }
 
-/// The `max_level` of the shader's stage block: MAXMIPLEVEL capped at `level_count - 1`, 0
-/// with MIPFILTER NONE.
+/// MAXMIPLEVEL as `choose_levels` uses it: the stage block's `max_level` (0 with MIPFILTER
+/// NONE) capped at `level_count - 1`.
 pub fn stage_max_level(states: &SamplerStates, level_count: u32) -> u32 {
     if states.mip_filter == TextureFilter::None {
         0

@@ -3,13 +3,14 @@
 
 use super::*;
 
-/// `sampling.wgsl` with a fragment entry point that calls it as a pipeline would, parsed and
-/// validated with naga's default flags and capabilities.
+/// `sampling.wgsl` with a fragment entry point that calls it as a pipeline would (MIRRORONCE
+/// both ways, LINEAR filters: its modes as constants), parsed and validated with naga's
+/// default flags and capabilities.
 fn wgsl_module() -> Result<naga::Module, String> {
     let harness = "@group(1) @binding(0) var t: texture_2d<f32>;
 @group(0) @binding(0) var<storage, read> params: array<StageParams>;
 @fragment fn fs(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {
-    return sample_manual(t, uv, dpdx(uv), dpdy(uv), params[0]);
+    return sample_manual(t, uv, dpdx(uv), dpdy(uv), params[0], 0x44u, 0x222u);
 }";
     let text = format!(
         "{}\n{harness}\n",

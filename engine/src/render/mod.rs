@@ -16,6 +16,7 @@ pub mod renderer;
 pub(crate) mod resources;
 pub mod shaders;
 pub mod shadow;
+pub mod stats;
 
 pub use frame::batch::RenderOptions;
 pub use frame::prepared::PreparedFrame;

@@ -24,43 +24,8 @@ use crate::render::resources::targets::TargetPool;
 use crate::render::resources::texture_cache::TextureCache;
 use crate::render::shaders::pipeline_cache::PipelineCache;
 use crate::render::shaders::pipelines::{self, COLOR_FORMAT};
+pub use crate::render::stats::FrameStats;
 use crate::scene::Scene;
-
-/// What the last frame did.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct FrameStats {
-    /// Draw calls recorded (the main view's).
-    pub draws: usize,
-    /// Render-target views drawn before the main view (targets something sampled).
-    pub target_views: usize,
-    /// Shadow maps drawn (lights whose map was kept: not culled).
-    pub shadow_maps: usize,
-    /// Lights uploaded.
-    pub lights: usize,
-    /// Instances (entities drawn, after frustum culling).
-    pub instances: usize,
-    /// Instances whose data was (re)written to the GPU this frame.
-    pub instances_uploaded: usize,
-    /// Entities whose derived data (camera-space bounding sphere, normal matrix) was
-    /// recomputed this frame; the others came from the cache (their world matrix, mesh and
-    /// the view were unchanged).
-    pub derived_recomputed: usize,
-    /// Objects skipped by frustum culling.
-    pub frustum_culled: usize,
-    /// Light-list entries over all instances (lights evaluated per vertex or pixel).
-    pub light_refs: usize,
-    /// Graph passes that ran, in order.
-    pub passes: Vec<&'static str>,
-    /// GPU milliseconds of each pass in `passes` (frames asked with
-    /// [`FrameRequest::time_passes`] on a device with timestamp queries; else empty).
-    pub pass_gpu_ms: Vec<f64>,
-    /// CPU seconds: extracting from the world.
-    pub extract_seconds: f64,
-    /// CPU seconds: batching (grouping, culling, instance data).
-    pub batch_seconds: f64,
-    /// CPU seconds: uploading changes and building pipelines/draws.
-    pub upload_seconds: f64,
-}
 
 /// Renders scenes headless into images (and probes vertex outputs for tests).
 pub struct Renderer {
@@ -181,6 +146,18 @@ impl Renderer {
     /// Textures resident on the GPU now (those no handle holds are freed at the next frame).
     pub fn textures_resident(&self) -> usize {
         self.textures.resident()
+    }
+
+    /// Texture bind groups held now: one per distinct binding of stages that this frame or
+    /// one of the 120 before it (`KEEP_BIND_GROUPS`) used and whose textures are all still
+    /// held.
+    pub fn texture_bind_groups(&self) -> usize {
+        self.textures.bind_groups()
+    }
+
+    /// Texture bind groups made so far (flat while frames reuse theirs).
+    pub fn texture_bind_groups_made(&self) -> usize {
+        self.textures.bind_groups_made()
     }
 
     /// Decode BC1/2/3 textures on the CPU (to RGBA8) even where the device samples them

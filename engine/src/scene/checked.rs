@@ -122,15 +122,6 @@ pub fn unit_vec4<'de, D: Deserializer<'de>>(d: D) -> Result<Vec4, D::Error> {
     Ok(Vec4::from_array(v))
 }
 
-/// A finite f64 (times in seconds).
-pub fn finite64<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-    let x = f64::deserialize(d)?;
-    if !x.is_finite() {
-        return Err(D::Error::custom(format!("{x} is not finite")));
-    }
-    Ok(x)
-}
-
 /// An optional image size `(width, height)` in pixels, each side at least 1.
 pub fn size_opt<'de, D: Deserializer<'de>>(d: D) -> Result<Option<(u32, u32)>, D::Error> {
     let size = Option::<(u32, u32)>::deserialize(d)?;

@@ -318,4 +318,11 @@ fn locator_walks_tokens() {
     );
     assert_eq!(at(&[Step::Field("a"), Step::Index(7)]), (2, 2));
     assert_eq!(at(&[Step::Field("zz")]), (2, 1));
+    // block comments, nested, end where their last `*/` does: the comma written in one
+    // (just before it) separates no elements
+    let src = "(a: [1, /* 2, /* 3, */ 4,*/ 5], b: 6)";
+    let loc = Locator::new(src);
+    let at = |path: &[Step]| line_col(src, loc.locate(path));
+    assert_eq!(at(&[Step::Field("a"), Step::Index(1)]), (1, 29));
+    assert_eq!(at(&[Step::Field("b")]), (1, 33));
 }

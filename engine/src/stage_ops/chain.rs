@@ -101,7 +101,7 @@ impl StageCode {
                 || implicit(self.alpha_op()))
     }
 
-    /// The two halves of the code, as the stage block's `ops` holds them (the run-time
+    /// The two halves of the code, as the stage block's `chain` holds them (the run-time
     /// shader decodes them).
     pub fn halves(self) -> [u32; 2] {
         [self.0 as u32, (self.0 >> 32) as u32]

@@ -106,12 +106,12 @@ pub struct StageParamsRaw {
     pub size: [f32; 4],
     /// Texture-coordinate set.
     pub texcoord: u32,
-    /// Address codes: u | v << 4 | w << 8.
-    pub address: u32,
-    /// Filter codes: mag | min << 4 | mip << 8.
-    pub filters: u32,
-    /// MAXMIPLEVEL capped at the last level (0 with MIPFILTER NONE).
+    /// MAXMIPLEVEL past the stage's texture LOD (0 with MIPFILTER NONE); the manual sampler
+    /// caps it at the last level. (The address and filter modes are constants of the
+    /// stage's pipeline, not in the block.)
     pub max_level: u32,
+    /// Padding to the 16-byte alignment of `transform`.
+    pub _pad: [u32; 2],
     /// `D3DTS_TEXTUREn` as a glam matrix (columns; `transform * c` is D3D9's `c * M`).
     pub transform: [[f32; 4]; 4],
     /// `D3DTSS_CONSTANT`, RGBA.

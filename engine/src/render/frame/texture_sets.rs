@@ -102,7 +102,7 @@ pub struct Texturing {
     pub bound: u8,
     /// Bit `s`: stage `s` samples manually.
     pub manual: u8,
-    /// Per manually sampled stage: its address codes (u | v << 4 | w << 8) and filter codes
+    /// Per manually sampled stage: its address codes (u | v << 4) and filter codes
     /// (mag | min << 4 | mip << 8) << 12, compiled into its code as constants so the
     /// manual sampler's branches on them fold away (0 for other stages).
     pub manual_codes: [u32; 8],
@@ -122,10 +122,11 @@ pub struct Texturing {
     pub pixel_instance: bool,
 }
 
-/// A stage's address codes (u | v << 4 | w << 8) and filter codes (mag | min << 4 |
-/// mip << 8) << 12: the shader's stage block fields and [`Texturing::manual_codes`].
+/// A stage's address codes (u | v << 4) and filter codes (mag | min << 4 | mip << 8) << 12:
+/// [`Texturing::manual_codes`], the manual sampler's `address` and `filters` constants.
+/// ADDRESSW is not among them: the manual sampler is 2D only (cube maps take wgpu's).
 pub fn manual_codes(s: &SamplerStates) -> u32 {
-    let address = s.address_u.code() | s.address_v.code() << 4 | s.address_w.code() << 8;
+    let address = s.address_u.code() | s.address_v.code() << 4;
     let filters = s.mag_filter.code() | s.min_filter.code() << 4 | s.mip_filter.code() << 8;
     address | filters << 12
 }

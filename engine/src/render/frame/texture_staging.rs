@@ -6,9 +6,9 @@ use crate::mesh::TexcoordSet;
 use crate::render::frame::batch::Batch;
 use crate::render::frame::extract::ExtractedFrame;
 use crate::render::frame::raw::StageParamsRaw;
-use crate::render::frame::texture_sets::{manual_codes, ExtractedStage};
+use crate::render::frame::texture_sets::ExtractedStage;
 use crate::render::resources::mesh_cache::MeshSlot;
-use crate::sampler::{SamplerStates, TextureFilter, MAX_TEXCOORD_SETS};
+use crate::sampler::{TextureFilter, MAX_TEXCOORD_SETS};
 
 /// Where a draw's instances find their texturing data.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -86,19 +86,11 @@ pub fn texcoord_dims(sets: &[TexcoordSet]) -> u32 {
     })
 }
 
-/// Address codes u | v << 4 | w << 8 and filter codes mag | min << 4 | mip << 8.
-fn codes(s: &SamplerStates) -> (u32, u32) {
-    let c = manual_codes(s);
-    (c & 0xfff, c >> 12)
-}
-
-/// The stage block of a bound stage.
 /// The block of a bound stage. Sizes, level counts and MAXMIPLEVEL are those of the levels
 /// the stage sees (from its texture LOD on: the GPU binds a view starting there).
 pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
     let t = &stage.texture;
     let s = &stage.sampler;
-    let (address, filter) = codes(s);
     let levels = t.level_count().saturating_sub(stage.lod).max(1);
     // (0, 0) for a texture whose levels code emptied: it fails its check at upload
     let (width, height) = t
@@ -106,7 +98,6 @@ pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
         .get(stage.lod as usize)
         .or(t.levels.last())
         .map_or((0, 0), |l| (l.width, l.height));
-    let last = levels - 1;
     StageParamsRaw {
         border: s.border_color.to_array(),
         size: [
@@ -116,30 +107,23 @@ pub fn stage_params_raw(stage: &ExtractedStage) -> StageParamsRaw {
             s.effective_bias(),
         ],
         texcoord: stage.texcoord_index,
-        address,
-        filters: filter,
         max_level: if s.mip_filter == TextureFilter::None {
             0
         } else {
-            s.max_mip_level.saturating_sub(stage.lod).min(last)
+            s.max_mip_level.saturating_sub(stage.lod)
         },
         transform: stage.coords.transform.matrix.to_cols_array_2d(),
         ..StageParamsRaw::default()
     }
 }
 
-/// The block of an unbound stage below the last bound one (its 1x1 dummy, default states,
-/// its own texture-coordinate set).
+/// The block of a stage without a texture in the layout: its own texture-coordinate set
+/// (TEXCOORDINDEX's default, which a pixel shader reads). The rest stays zero and unread:
+/// its 1x1 dummy samples through wgpu's sampler at LOD bias 0, and its coordinate takes no
+/// transform (code 0).
 fn unbound_stage(stage: u32) -> StageParamsRaw {
-    let (address, filter) = codes(&SamplerStates::default());
     StageParamsRaw {
-        border: [0.0; 4],
-        size: [1.0, 1.0, 1.0, 0.0],
         texcoord: stage,
-        address,
-        filters: filter,
-        max_level: 0,
-        transform: glam::Mat4::IDENTITY.to_cols_array_2d(),
         ..StageParamsRaw::default()
     }
 }

@@ -33,9 +33,9 @@ pub struct GBuffer {
     pub lit0: Vec<Vec4>,
     /// The lit colour1 (specular) the fragment computed (saturated).
     pub lit1: Vec<Vec4>,
-    /// Texture stages 0 and 1: the interpolated texture coordinates the stage reads
-    /// (zero where the stage is not bound; all zero, and not rendered, when nothing in the
-    /// frame is textured).
+    /// Texture stages 0 and 1: the interpolated texture coordinates the stage reads (zero
+    /// past the entity's layout, where a stage in it without a texture still has its
+    /// coordinates; all zero, and not rendered, when nothing in the frame is textured).
     pub texcoord: [Vec<Vec4>; 2],
     /// Texture stages 0 and 1: the value the stage sampled, before its operation (zero
     /// where the stage is not bound).

@@ -100,6 +100,7 @@ pub struct TextureCache {
     layouts: FxHashMap<(u8, u8), wgpu::BindGroupLayout>,
     dummy: wgpu::TextureView,
     uploads: usize,
+    bind_groups_made: usize,
 }
 
 impl TextureCache {
@@ -129,6 +130,7 @@ impl TextureCache {
             layouts: FxHashMap::default(),
             dummy,
             uploads: 0,
+            bind_groups_made: 0,
         }
     }
 
@@ -159,6 +161,16 @@ impl TextureCache {
     /// Textures resident now.
     pub fn resident(&self) -> usize {
         self.textures.len()
+    }
+
+    /// Bind groups held now.
+    pub fn bind_groups(&self) -> usize {
+        self.bind_groups.len()
+    }
+
+    /// Bind groups made so far.
+    pub fn bind_groups_made(&self) -> usize {
+        self.bind_groups_made
     }
 
     /// Forgets every resident texture and bind group (they upload again on next use).
@@ -248,6 +260,7 @@ impl TextureCache {
             entries: &entries,
         });
         self.bind_groups.insert(key, (group.clone(), self.frame));
+        self.bind_groups_made += 1;
         Ok(group)
     }
 
@@ -282,15 +295,7 @@ impl TextureCache {
             return Ok(());
         }
         texture.check()?;
-        let (w, h) = (texture.width(), texture.height());
-        if w > self.caps.max_side || h > self.caps.max_side {
-            return Err(RenderError::TextureTooLarge {
-                source_name: texture.source.clone(),
-                width: w,
-                height: h,
-                limit: self.caps.max_side,
-            });
-        }
+        fits_device(texture, self.caps.max_side)?;
         let (format, levels) = gpu_levels(texture, self.caps, self.force_cpu_decode)?;
         let faces = texture.shape.faces();
         let target = texture.is_render_target();
@@ -314,6 +319,21 @@ impl TextureCache {
         self.uploads += 1;
         Ok(())
     }
+}
+
+/// Whether `texture`'s level 0 fits a device of `max_side` texels a side
+/// (`max_texture_dimension_2d`); else the error naming its source.
+fn fits_device(texture: &TextureData, max_side: u32) -> Result<(), RenderError> {
+    let (w, h) = (texture.width(), texture.height());
+    if w > max_side || h > max_side {
+        return Err(RenderError::TextureTooLarge {
+            source_name: texture.source.clone(),
+            width: w,
+            height: h,
+            limit: max_side,
+        });
+    }
+    Ok(())
 }
 
 /// The group-1 layout of `n` stages, those in `cube` (bit `s`) with cube textures.
@@ -414,4 +434,127 @@ fn make_sampler(device: &wgpu::Device, k: &SamplerKey) -> wgpu::Sampler {
         anisotropy_clamp: k.anisotropy,
         border_color: k.border,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A texture of `w` x `h` texels.
+    fn sized(w: u32, h: u32) -> TextureData {
+        TextureData::from_rgba8(w, h, vec![0; (4 * w * h) as usize]).unwrap()
+    }
+
+    #[test]
+    fn a_texture_fits_a_device_up_to_its_limit_on_either_side() {
+        for (w, h) in [(8, 8), (8, 1), (1, 8), (3, 5)] {
+            assert!(fits_device(&sized(w, h), 8).is_ok(), "{w}x{h} on 8");
+        }
+        for (w, h) in [(9, 1), (1, 9), (9, 9)] {
+            match fits_device(&sized(w, h), 8) {
+                Err(RenderError::TextureTooLarge {
+                    width,
+                    height,
+                    limit,
+                    source_name,
+                }) => {
+                    assert_eq!((width, height, limit), (w, h, 8));
+                    assert_eq!(source_name, "pixels");
+                }
+                other => panic!("{w}x{h} on 8: {other:?}"),
+            }
+        }
+    }
+
+    /// ANISOTROPIC takes wgpu's anisotropy only with MAXANISOTROPY > 1 and MIPFILTER
+    /// LINEAR, and then turns every filter LINEAR (wgpu's rule); otherwise it is LINEAR
+    /// and POINT stays nearest. The clamp is MAXANISOTROPY, at most 16.
+    #[test]
+    fn anisotropy_follows_d3d9_s_conditions_by_hand() {
+        use wgpu::FilterMode::{Linear as L, Nearest as N};
+        use TextureFilter::{Anisotropic as A, Linear, None as No, Point as P};
+        let cases = [
+            // (mag, min, mip, MAXANISOTROPY) -> (mag, min, anisotropy)
+            ((A, A, Linear, 16), (L, L, 16)),
+            ((P, A, Linear, 4), (L, L, 4)),
+            ((A, P, Linear, 2), (L, L, 2)),
+            ((A, A, Linear, 1), (L, L, 1)),
+            ((P, A, Linear, 1), (N, L, 1)),
+            ((P, A, P, 8), (N, L, 1)),
+            ((P, A, No, 8), (N, L, 1)),
+            ((P, P, Linear, 8), (N, N, 1)),
+            ((A, A, Linear, 64), (L, L, 16)),
+        ];
+        for ((mag, min, mip, max_anisotropy), want) in cases {
+            let s = SamplerStates {
+                mag_filter: mag,
+                min_filter: min,
+                mip_filter: mip,
+                max_anisotropy,
+                ..SamplerStates::default()
+            };
+            let k = sampler_key(&s, (4, 0), true);
+            assert_eq!(
+                (k.mag, k.min, k.anisotropy),
+                want,
+                "{mag:?} {min:?} {mip:?} {max_anisotropy}"
+            );
+        }
+    }
+
+    /// BORDER binds ClampToBorder only with a colour wgpu has and the device's feature;
+    /// otherwise the stage samples manually and its sampler clamps to the edge.
+    #[test]
+    fn border_modes_by_hand() {
+        use wgpu::AddressMode::{ClampToBorder as B, ClampToEdge as E, Repeat as R};
+        use wgpu::SamplerBorderColor as C;
+        let black = glam::Vec4::new(0.0, 0.0, 0.0, 1.0);
+        let cyan = glam::Vec4::new(0.0, 1.0, 1.0, 1.0);
+        let cases = [
+            (black, true, [B, R, R], Some(C::OpaqueBlack)),
+            (glam::Vec4::ONE, true, [B, R, R], Some(C::OpaqueWhite)),
+            (glam::Vec4::ZERO, true, [B, R, R], Some(C::TransparentBlack)),
+            (black, false, [E, R, R], None),
+            (cyan, true, [E, R, R], None),
+        ];
+        for (border_color, border_ok, address, border) in cases {
+            let s = SamplerStates {
+                address_u: TextureAddress::Border,
+                border_color,
+                ..SamplerStates::default()
+            };
+            let k = sampler_key(&s, (1, 0), border_ok);
+            assert_eq!(
+                (k.address, k.border),
+                (address, border),
+                "{border_color} {border_ok}"
+            );
+        }
+        // no BORDER mode: no border colour, whatever BORDERCOLOR holds
+        let k = sampler_key(&SamplerStates::default(), (1, 0), true);
+        assert_eq!((k.address, k.border), ([R, R, R], None));
+    }
+
+    /// The LOD clamp: MIPFILTER NONE is level 0 ([0, 0.25]); else MAXMIPLEVEL counted from
+    /// the view's first level (texture LOD `lod`), capped at its last level, to 32.
+    #[test]
+    fn lod_clamps_by_hand() {
+        let states = |mip_filter, max_mip_level| SamplerStates {
+            mip_filter,
+            max_mip_level,
+            ..SamplerStates::default()
+        };
+        let cases = [
+            (states(TextureFilter::None, 3), (4, 0), [0.0, 0.25]),
+            (states(TextureFilter::Point, 0), (4, 0), [0.0, 32.0]),
+            (states(TextureFilter::Point, 2), (4, 0), [2.0, 32.0]),
+            (states(TextureFilter::Linear, 3), (3, 1), [2.0, 32.0]),
+            (states(TextureFilter::Linear, 1), (3, 2), [0.0, 32.0]),
+            (states(TextureFilter::Linear, 9), (4, 0), [3.0, 32.0]),
+        ];
+        for (s, view, want) in cases {
+            let k = sampler_key(&s, view, true);
+            assert_eq!(k.lod, want.map(f32::to_bits), "{s:?} on {view:?}");
+        }
+    }
 }

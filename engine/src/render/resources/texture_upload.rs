@@ -58,10 +58,13 @@ pub(super) fn half_levels(t: &TextureData) -> Vec<MipLevel> {
 }
 
 /// A view of `texture` from level `lod` to its last (a cube view of a six-layer texture).
+/// `lod` is a level of the texture: `Texture::with_lod` caps it at the last one, and the
+/// upload keeps every level.
 pub(super) fn view_from(texture: &wgpu::Texture, lod: u32) -> wgpu::TextureView {
+    debug_assert!(lod < texture.mip_level_count(), "LOD {lod} past the levels");
     let cube = texture.depth_or_array_layers() == 6;
     texture.create_view(&wgpu::TextureViewDescriptor {
-        base_mip_level: lod.min(texture.mip_level_count() - 1),
+        base_mip_level: lod,
         dimension: cube.then_some(wgpu::TextureViewDimension::Cube),
         ..Default::default()
     })
@@ -122,4 +125,92 @@ pub(super) fn upload(
         );
     }
     texture
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wgpu::TextureFormat as F;
+
+    /// One level of `format`, `w` x `h`, zero-filled.
+    fn texture(format: TexelFormat, w: u32, h: u32, data: Vec<u8>) -> TextureData {
+        let data = if data.is_empty() {
+            vec![0; format.level_bytes(w, h) as usize]
+        } else {
+            data
+        };
+        let level = MipLevel {
+            width: w,
+            height: h,
+            data,
+        };
+        TextureData::from_levels(format, vec![level], "pixels", "test").unwrap()
+    }
+
+    fn caps(bc: bool, float32_filterable: bool) -> TextureCaps {
+        TextureCaps {
+            bc,
+            border: true,
+            float32_filterable,
+            max_side: 16384,
+        }
+    }
+
+    /// Each format's upload form by hand: RGBA8 as it is; RGBA32F as it is where the
+    /// device filters it, else RGBA16F rounded; BC compressed only with the device's
+    /// feature, without the forced decode and with level 0 whole blocks on both sides.
+    #[test]
+    fn formats_upload_as_the_device_allows() {
+        let all = caps(true, true);
+        for (format, want) in [
+            (TexelFormat::Rgba8Unorm, F::Rgba8Unorm),
+            (TexelFormat::Rgba8Snorm, F::Rgba8Snorm),
+            (TexelFormat::Rgba32Float, F::Rgba32Float),
+            (TexelFormat::Bc1, F::Bc1RgbaUnorm),
+            (TexelFormat::Bc2, F::Bc2RgbaUnorm),
+            (TexelFormat::Bc3, F::Bc3RgbaUnorm),
+        ] {
+            let t = texture(format, 8, 8, Vec::new());
+            let (f, levels) = gpu_levels(&t, all, false).unwrap();
+            assert_eq!(f, want, "{format:?}");
+            assert!(
+                matches!(levels, Cow::Borrowed(_)),
+                "{format:?}: its own levels"
+            );
+        }
+        for (w, h, bc, force, want) in [
+            (8, 8, false, false, F::Rgba8Unorm),
+            (8, 8, true, true, F::Rgba8Unorm),
+            (8, 6, true, false, F::Rgba8Unorm),
+            (6, 8, true, false, F::Rgba8Unorm),
+            (4, 4, true, false, F::Bc1RgbaUnorm),
+        ] {
+            let t = texture(TexelFormat::Bc1, w, h, Vec::new());
+            let (f, levels) = gpu_levels(&t, caps(bc, true), force).unwrap();
+            assert_eq!(f, want, "BC1 {w}x{h} bc {bc} forced {force}");
+            if want == F::Rgba8Unorm {
+                assert_eq!(levels[0].data.len() as u32, 4 * w * h, "decoded");
+            }
+        }
+    }
+
+    /// RGBA32F without FLOAT32_FILTERABLE: RGBA16F, round to nearest even: 1 + 3 x 2^-11
+    /// lies halfway between 0x3c01 and 0x3c02 and goes to the even one (truncation gives
+    /// 0x3c01); 1/3 to 0x3555 = 0.333251953125.
+    #[test]
+    fn float_texels_become_half_floats_without_float32_filtering() {
+        let texels: Vec<u8> = [1.0f32, -2.0, 1.0 + 3.0 / 2048.0, 1.0 / 3.0]
+            .iter()
+            .flat_map(|f| f.to_le_bytes())
+            .collect();
+        let t = texture(TexelFormat::Rgba32Float, 1, 1, texels);
+        let (f, levels) = gpu_levels(&t, caps(true, false), false).unwrap();
+        assert_eq!(f, F::Rgba16Float);
+        let want: Vec<u8> = [0x3c00u16, 0xc000, 0x3c02, 0x3555]
+            .iter()
+            .flat_map(|h| h.to_le_bytes())
+            .collect();
+        assert_eq!(levels[0].data, want);
+        assert_eq!((levels[0].width, levels[0].height), (1, 1));
+    }
 }

@@ -8,14 +8,16 @@
 // anisotropy: ANISOTROPIC filters as LINEAR.
 
 // One texture stage's block (a storage-buffer element, 176 bytes; its Rust twin
-// StageParamsRaw is filled from SamplerStates, StageCoords and StageOps).
+// StageParamsRaw is filled from SamplerStates, StageCoords and StageOps). The address and
+// filter modes are not in it: the pipeline is specialised to them, and `sample_manual`
+// takes them as constants.
 struct StageParams {
     border: vec4<f32>,      // BORDERCOLOR, RGBA
     size: vec4<f32>,        // x, y: level-0 width, height (texels); z: level count; w: effective LOD bias (levels)
     texcoord: u32,          // texture-coordinate set (read by the caller)
-    address: u32,           // address_u | address_v << 4u | address_w << 8u (ADDRESS_*)
-    filters: u32,           // mag | min << 4u | mip << 8u (FILTER_*; `filter` is a reserved word)
-    max_level: u32,         // MAXMIPLEVEL capped at level count - 1 (0 with mip NONE)
+    max_level: u32,         // MAXMIPLEVEL past the stage's texture LOD (0 with mip NONE); choose_levels caps it at the last level
+    pad0: u32,
+    pad1: u32,
     transform: mat4x4<f32>, // D3DTS_TEXTUREn (texcoord.wgsl)
     constant: vec4<f32>,    // D3DTSS_CONSTANT
     bump_matrix: vec4<f32>, // BUMPENVMAT00, 01, 10, 11
@@ -87,11 +89,12 @@ struct LevelChoice {
     within: u32,    // FILTER_POINT or FILTER_LINEAR within the levels
 };
 
-// Step 2, reference `choose_levels`: the level(s) and the filter within them, from λ.
-fn choose_levels(lod: f32, p: StageParams) -> LevelChoice {
-    let mag = manual_filter(p.filters & 15u);
-    let min_filter = manual_filter((p.filters >> 4u) & 15u);
-    let mip = manual_filter((p.filters >> 8u) & 15u);
+// Step 2, reference `choose_levels`: the level(s) and the filter within them, from λ
+// (`filters`: mag | min << 4u | mip << 8u, FILTER_*; `filter` is a reserved word).
+fn choose_levels(lod: f32, p: StageParams, filters: u32) -> LevelChoice {
+    let mag = manual_filter(filters & 15u);
+    let min_filter = manual_filter((filters >> 4u) & 15u);
+    let mip = manual_filter((filters >> 8u) & 15u);
     let last = max(p.size.z - 1.0, 0.0); // q
     let first = select(min(f32(p.max_level), last), 0.0, mip == FILTER_NONE); // m
     var c: LevelChoice;
@@ -172,15 +175,16 @@ fn load_texel(t: texture_2d<f32>, level: i32, i: i32, j: i32, border: vec4<f32>)
     return textureLoad(t, vec2<i32>(i, j), level);
 }
 
-// Step 3, reference `sample_level`: one level, POINT or LINEAR (`within`), addressed per axis.
-fn sample_level(t: texture_2d<f32>, level: i32, uv: vec2<f32>, within: u32, p: StageParams) -> vec4<f32> {
+// Step 3, reference `sample_level`: one level, POINT or LINEAR (`within`), addressed per axis
+// (`address`: u | v << 4u, ADDRESS_*).
+fn sample_level(t: texture_2d<f32>, level: i32, uv: vec2<f32>, within: u32, p: StageParams, address: u32) -> vec4<f32> {
     // The level's size from level 0's by the mip-chain rule, not textureDimensions(t, level):
     // lavapipe answers a size query for the whole 2x2 quad from its first lane, which at a
     // triangle's edge may be a lane that never chose this level.
     let n = max(vec2<i32>(p.size.xy) >> vec2<u32>(u32(level)), vec2<i32>(1));
     let size = vec2<f32>(n);
-    let mode_u = p.address & 15u;
-    let mode_v = (p.address >> 4u) & 15u;
+    let mode_u = address & 15u;
+    let mode_v = (address >> 4u) & 15u;
     if (within == FILTER_LINEAR) {
         let x = guard_coord(uv.x * size.x - 0.5, size.x, mode_u);
         let y = guard_coord(uv.y * size.y - 0.5, size.y, mode_v);
@@ -206,14 +210,16 @@ fn sample_level(t: texture_2d<f32>, level: i32, uv: vec2<f32>, within: u32, p: S
     return load_texel(t, level, i, j, p.border);
 }
 
-// Reference `sample`: D3D9 sampling of `t` at uv with screen-space derivatives ddx, ddy.
-fn sample_manual(t: texture_2d<f32>, uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>, p: StageParams) -> vec4<f32> {
+// Reference `sample`: D3D9 sampling of `t` at uv with screen-space derivatives ddx, ddy, in
+// the stage's address and filter modes (constants of the caller's pipeline, so the branches
+// on them fold away).
+fn sample_manual(t: texture_2d<f32>, uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>, p: StageParams, address: u32, filters: u32) -> vec4<f32> {
     let lod = texture_lod(ddx, ddy, p.size.xy, p.size.w);
-    let c = choose_levels(lod, p);
-    let first = sample_level(t, c.level0, uv, c.within, p);
+    let c = choose_levels(lod, p, filters);
+    let first = sample_level(t, c.level0, uv, c.within, p, address);
     if (c.weight <= 0.0 || c.level1 == c.level0) {
         return first;
     }
-    let second = sample_level(t, c.level1, uv, c.within, p);
+    let second = sample_level(t, c.level1, uv, c.within, p, address);
     return mix(first, second, c.weight);
 }

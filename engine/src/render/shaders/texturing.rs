@@ -122,9 +122,9 @@ fn sample_stage{s}_at(texcoord: vec4<f32>, offset: vec2<f32>, instance: u32) -> 
             body = if manual {
                 let codes = t.manual_codes[s as usize];
                 format!(
-                    "    // the stage's modes as constants (the pipeline is specialised to them)\n    \
-                     var q = p;\n    q.address = {}u;\n    q.filters = {}u;\n    \
-                     return sample_manual(stage{s}_texture, uv, ddx, ddy, q);\n",
+                    "    // the stage's address and filter modes as constants (the pipeline is specialised \
+                     to them)\n    \
+                     return sample_manual(stage{s}_texture, uv, ddx, ddy, p, {}u, {}u);\n",
                     codes & 0xfff,
                     codes >> 12
                 )
@@ -139,12 +139,13 @@ fn sample_stage{s}_at(texcoord: vec4<f32>, offset: vec2<f32>, instance: u32) -> 
     out
 }
 
-/// `probe_texcoord0` / `probe_texcoord1` for the texture-coordinate probe: the stage's
-/// vertex coordinates, zeros past the layout.
+/// `probe_texcoord0` / `probe_texcoord1` for the texture-coordinate probe: a bound
+/// stage's vertex coordinates (a bound stage is in the layout), zeros for a stage without a
+/// texture (as `reference::texcoord::texcoord_entity` has it).
 pub fn texcoord_probes(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..2u8 {
-        let body = if s < t.stages && t.bound & (1 << s) != 0 {
+        let body = if t.bound & (1 << s) != 0 {
             format!("stage{s}_coords(input, eye, n)")
         } else {
             "vec4<f32>(0.0)".to_string()
@@ -163,8 +164,8 @@ pub fn texcoord_probes(t: Texturing) -> String {
 pub fn texture_probes(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..2u8 {
-        let bound = s < t.stages && t.bound & (1 << s) != 0;
-        let body = if bound {
+        // a bound stage is in the layout
+        let body = if t.bound & (1 << s) != 0 {
             format!(
                 "    return GBufferTargets(input.texcoord{s}, sample_stage{s}(input.texcoord{s}, \
                  input.instance));"
