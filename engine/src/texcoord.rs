@@ -135,6 +135,27 @@ impl TextureTransform {
         self
     }
 
+    /// `matrix` with D3D9's `D3DTSS_TEXTURETRANSFORMFLAGS` value `flags` as D3D9 draws it:
+    /// DISABLE (0) or `D3DTTFF_COUNT1..4` (1..=4), with or without `D3DTTFF_PROJECTED`
+    /// (0x100). A value outside that enumeration (0xffffffff, 0xffffff03, 0xfffffeff) draws
+    /// like DISABLE with its PROJECTED bit, as Wine's `test_texture_transform_flags` and
+    /// `projected_textures_test` record (D3D9 stores such a value; it does not refuse it).
+    pub fn from_d3d9_flags(matrix: Mat4, flags: u32) -> Self {
+        const PROJECTED: u32 = 0x100;
+        let count = match flags & !PROJECTED {
+            1 => TransformCount::Count1,
+            2 => TransformCount::Count2,
+            3 => TransformCount::Count3,
+            4 => TransformCount::Count4,
+            _ => TransformCount::Disable,
+        };
+        Self {
+            matrix,
+            count,
+            projected: flags & PROJECTED != 0,
+        }
+    }
+
     /// Whether the matrix is applied (COUNT2..4).
     pub fn applies_matrix(&self) -> bool {
         self.count.count() >= 2

@@ -1,11 +1,13 @@
 //! A vertex shader's oT0 at the fixed-function texture stages: of TEXTURETRANSFORMFLAGS
-//! only PROJECTED and the COUNT it divides by still apply (the matrix does not: the
-//! shader computes the coordinate). COUNT3 | PROJECTED divides by z, COUNT4 | PROJECTED by
-//! w, COUNT3 alone not at all. The shader writes oT0 = (0.625, 1.375, 2, 4) everywhere, and
-//! the stage reads a 4x4 texture with POINT (WRAP): texel (1, 2), (0, 1) and (2, 1) (uv
-//! (0.3125, 0.6875), (0.15625, 0.34375) and (0.625, 0.375): each inside its texel). Without
-//! PROJECTED the shader's w stays its own: a ps_1_4 `texcrd r0.rgb, t0_dw.xyw` divides by
-//! 4, not by z.
+//! only PROJECTED still applies (neither the matrix nor COUNT: the shader computes the
+//! coordinate), and it divides by w whatever COUNT says (COUNT3 | PROJECTED included, as
+//! Windows draws it and Wine's `test_texture_transform_flags` expects; wined3d divides
+//! COUNT3 by z there, the test's `todo_wine`). The shader writes oT0 = (0.625, 1.375, 2, 4)
+//! everywhere, and the stage reads a 4x4 texture with POINT (WRAP): texel (0, 1) divided by
+//! w (uv (0.15625, 0.34375)), texel (2, 1) not divided (uv (0.625, 0.375) after WRAP); by z
+//! it would be texel (1, 2) (uv (0.3125, 0.6875)): each inside its texel. A ps_1_4 ignores
+//! PROJECTED: its `texld r0, t0` under COUNT4 | PROJECTED reads texel (2, 1), and its
+//! `texcrd r0.rgb, t0_dw.xyw` divides by the shader's own w.
 
 use engine::glam::{Mat4, Vec2};
 use engine::stage_ops::{ArgSource, StageStates, TextureArg, TextureOp};
@@ -78,16 +80,35 @@ fn count_and_projected_divide_a_vertex_shader_s_coordinate() {
     let texels = random_rgba8(16, 3);
     let texture = Texture::new(TextureData::from_rgba8(4, 4, texels.clone()).unwrap());
     let texel = |i: usize, j: usize| &texels[(j * 4 + i) * 4..(j * 4 + i) * 4 + 3];
+    let (by_w, undivided) = (texel(0, 1), texel(2, 1));
+    assert!(
+        by_w != undivided && texel(1, 2) != by_w,
+        "the texels tell the divisors apart"
+    );
     let cases = [
-        (TransformCount::Count3, true, texel(1, 2)),
-        (TransformCount::Count4, true, texel(0, 1)),
-        (TransformCount::Count3, false, texel(2, 1)),
+        (TransformCount::Disable, true, by_w),
+        (TransformCount::Count2, true, by_w),
+        (TransformCount::Count3, true, by_w),
+        (TransformCount::Count4, true, by_w),
+        (TransformCount::Count3, false, undivided),
+        (TransformCount::Count4, false, undivided),
     ];
     for (count, projected, want) in cases {
         let img = r.render(&scene(stage0(&texture, count, projected), None), SIZE, SIZE);
         for p in img.unwrap().pixels() {
             assert_eq!(&p.0[..3], want, "{count:?} projected {projected}");
         }
+    }
+    // ps_1_4 samples its own coordinate, PROJECTED or not
+    let textures = stage0(&texture, TransformCount::Count4, true);
+    let ps = "ps_1_4\ntexld r0, t0";
+    let img = r.render(&scene(textures, Some(ps)), SIZE, SIZE).unwrap();
+    for p in img.pixels() {
+        assert_eq!(
+            &p.0[..3],
+            undivided,
+            "ps_1_4 texld under COUNT4 | PROJECTED"
+        );
     }
     // ps_1_4 divides by the shader's own w: (0.625, 1.375) / 4 = (0.15625, 0.34375), b 1
     let ps = "ps_1_4\ntexcrd r0.rgb, t0_dw.xyw\nmov r0.a, c0.a";

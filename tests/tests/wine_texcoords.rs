@@ -7,9 +7,9 @@
 //!
 //! Every vertex of Wine's quads has the same coordinate, so each pixel shows the same value:
 //! the targets are smaller than Wine's 640x480 (the probed pixel keeps its NDC position).
-//! Not covered: the vertex-shader, pre-transformed (RHW) and ps_1_x / ps_2_0 modes (shader
-//! assembly is a later issue), and the flag values outside D3D9's enumeration (0xfffffeff,
-//! 0xffffffff, 0xffffff03: `TransformCount` cannot hold them).
+//! The vertex-shader rows (and the flag values outside D3D9's enumeration, 0xfffffeff,
+//! 0xffffffff, 0xffffff03) are in `wine_projected.rs`. Not covered: the pre-transformed
+//! (RHW) mode, and ps_2_0 (which this engine does not take).
 
 use engine::glam::{Mat4, Vec2, Vec3, Vec4};
 use engine::texture::Texture;

@@ -47,15 +47,15 @@ pub fn texcoord_args(t: Texturing, instance: bool) -> String {
     out
 }
 
-/// [`texcoord_args`] of a vertex-shader program (`templates/shaded.wgsl`): stage s's oT[s]
-/// from the shader's outputs `v` (TEXCOORDINDEX stays at its default with a vertex
-/// shader), its COUNT and PROJECTED as constants.
+/// [`texcoord_args`] of a vertex-shader program (`templates/shaded.wgsl`): stage s reads
+/// oT[s] as the shader wrote it (TEXCOORDINDEX stays at its default with a vertex shader,
+/// and neither COUNT nor the matrix applies: D3D9 divides by w under every PROJECTED flag,
+/// COUNT3 | PROJECTED included; Wine's `test_texture_transform_flags` and
+/// `projected_textures_test`).
 pub fn shaded_texcoord_args(t: Texturing) -> String {
     let mut out = String::new();
     for s in 0..t.stages {
-        let code = u32::from(t.coords[s as usize]);
-        let (count, projected) = ((code >> 3) & 7, code & 64 != 0);
-        let _ = write!(out, ", shaded_texcoord(v.tex, {s}u, {count}u, {projected})");
+        let _ = write!(out, ", v.tex[{s}]");
     }
     if t.reads_blocks() {
         out.push_str(", input.instance");

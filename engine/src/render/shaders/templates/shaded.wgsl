@@ -26,18 +26,6 @@ struct ShadedOutput {
 @FOG_FIELD_LIT
 };
 
-// Stage `stage`'s coordinate after a vertex shader: oT[stage] as written (D3D9 requires
-// TEXCOORDINDEX at its default with a vertex shader; no generation and no texture matrix
-// apply to its outputs); PROJECTED divides by w, with COUNT3 by z (wined3d).
-fn shaded_texcoord(tex: array<vec4<f32>, 8>, stage: u32, count: u32, projected: bool) -> vec4<f32> {
-    var all = tex;
-    var t = all[stage & 7u];
-    if (projected && count == 3u) {
-        t.w = t.z;
-    }
-    return t;
-}
-
 @vertex
 fn vs_main(input: VertexInput) -> ShadedOutput {
     let v = shader_vertex(input);
