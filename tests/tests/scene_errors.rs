@@ -111,6 +111,61 @@ fn faithful_black_defaults_load_with_warnings() {
 }
 
 #[test]
+fn the_black_material_warning_needs_lighting_the_fixed_function_and_no_vertex_colour() {
+    // (states, object fields, warned): the object is a unit cube
+    let cases = [
+        ("", "", true),
+        ("lighting: false", "", false),
+        ("", "program: Unlit", false),
+        ("", "material: (diffuse: (1.0, 1.0, 1.0, 1.0))", false),
+        ("", "color1: (1.0, 0.5, 0.25, 1.0)", false),
+        ("", "color2: (1.0, 0.5, 0.25, 1.0)", false),
+        ("color_vertex: false", "color1: (1.0, 0.5, 0.25, 1.0)", true),
+    ];
+    for (states, fields, warned) in cases {
+        let src = format!("(states: ({states}), objects: [(mesh: Cube(size: 1.0), {fields})])");
+        let loaded = load_scene_str(&src, "w.ron").unwrap();
+        let warnings: Vec<String> = loaded.warnings.iter().map(|w| w.to_string()).collect();
+        let want = if warned {
+            vec![
+                "warning: field `objects[0].material`: all material colours are 0 (the D3D9 \
+                  default): this object renders black"
+                    .to_string(),
+            ]
+        } else {
+            vec![]
+        };
+        assert_eq!(warnings, want, "{src}");
+    }
+}
+
+#[test]
+fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
+    let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
+    let loaded = load_scene_str(src, "camera.ron").unwrap();
+    let camera = engine::Camera::active(&loaded.scene.world).unwrap();
+    let want = engine::Projection::Perspective {
+        fov_y: 60f32.to_radians(),
+        near: 0.1,
+        far: 100.0,
+    };
+    assert_eq!(camera.projection, want);
+}
+
+#[test]
+fn clear_depth_in_range_loads_and_outside_it_is_a_located_error() {
+    for z in [0.0, 0.25, 1.0] {
+        let loaded = load_scene_str(&format!("(clear_depth: {z:?})"), "z.ron").unwrap();
+        assert_eq!(loaded.scene.clear_depth, z);
+    }
+    for z in ["-0.5", "1.5"] {
+        let e = err(&format!("(\n  clear_depth: {z},\n)"));
+        assert_eq!((e.field.as_str(), e.line), ("clear_depth", 2), "{e}");
+        assert!(e.message.contains("outside the depth range 0..=1"), "{e}");
+    }
+}
+
+#[test]
 fn missing_file_is_an_error_naming_it() {
     let e = engine::load_scene_file("does/not/exist.ron").err().unwrap();
     assert!(e.to_string().starts_with("does/not/exist.ron"), "{e}");
