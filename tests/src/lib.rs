@@ -307,3 +307,16 @@ pub fn paired_bench(
     let plots = vec![(files.1, titles.1, series)];
     save_error_plots(titles.0, (w, h), &adapter, plots);
 }
+
+/// D3D9's texture stage states with stage 0 SELECTARG1(TEXTURE) for colour and alpha (the
+/// texel as sampled), the other stages at their defaults.
+pub fn select_texture_ops() -> engine::stage_ops::StageStates {
+    use engine::stage_ops::{ArgSource, StageStates, TextureArg, TextureOp};
+    let select = TextureArg::new(ArgSource::Texture);
+    let current = TextureArg::new(ArgSource::Current);
+    let mut ops = StageStates::default();
+    ops.0[0] = ops.0[0]
+        .color(TextureOp::SelectArg1, select, current)
+        .alpha(TextureOp::SelectArg1, select, current);
+    ops
+}

@@ -10,7 +10,6 @@
 //! `texcrd r0.rgb, t0_dw.xyw` divides by the shader's own w.
 
 use engine::glam::{Mat4, Vec2};
-use engine::stage_ops::{ArgSource, StageStates, TextureArg, TextureOp};
 use engine::texture::Texture;
 use engine::{
     Mesh, SamplerStates, StageCoords, TextureData, TextureTransform, Textures, TransformCount,
@@ -55,12 +54,7 @@ fn scene(textures: Textures, ps: Option<&str>) -> engine::Scene {
 /// a matrix that a vertex shader's coordinate ignores (a scale that would move every texel).
 fn stage0(texture: &Texture, count: TransformCount, projected: bool) -> Textures {
     let mut textures = Textures::single(texture.clone(), SamplerStates::default());
-    let select = TextureArg::new(ArgSource::Texture);
-    let current = TextureArg::new(ArgSource::Current);
-    textures.ops = StageStates::default();
-    textures.ops.0[0] = textures.ops.0[0]
-        .color(TextureOp::SelectArg1, select, current)
-        .alpha(TextureOp::SelectArg1, select, current);
+    textures.ops = scene_tests::select_texture_ops();
     let transform = TextureTransform {
         matrix: Mat4::from_scale(engine::glam::Vec3::splat(3.0)),
         count,

@@ -19,7 +19,6 @@
 //! D3D9's enumeration are [`TextureTransform::from_d3d9_flags`]'s.
 
 use engine::glam::{Mat4, Vec2, Vec4};
-use engine::stage_ops::{ArgSource, StageStates, TextureArg, TextureOp};
 use engine::texture::Texture;
 use engine::{
     Mesh, PsSource, SamplerStates, Scene, StageCoords, TexcoordSet, TextureAddress, TextureData,
@@ -37,12 +36,7 @@ const PROJECTED: u32 = 0x100;
 /// coordinate, the texture matrix `matrix` and TEXTURETRANSFORMFLAGS `flags`.
 fn stage0(texture: &Texture, sampler: SamplerStates, matrix: Mat4, flags: u32) -> Textures {
     let mut textures = Textures::single(texture.clone(), sampler);
-    let select = TextureArg::new(ArgSource::Texture);
-    let current = TextureArg::new(ArgSource::Current);
-    textures.ops = StageStates::default();
-    textures.ops.0[0] = textures.ops.0[0]
-        .color(TextureOp::SelectArg1, select, current)
-        .alpha(TextureOp::SelectArg1, select, current);
+    textures.ops = scene_tests::select_texture_ops();
     let stage = textures.stages[0].as_mut().unwrap();
     stage.texcoord_index = 1;
     stage.coords = StageCoords {
@@ -83,108 +77,26 @@ const COUNT4: u32 = 4;
 /// `projected_tests_1` .. `_3`: quad i of each set is run i (bottom left, bottom right, top
 /// left, top right). Set 3's first message names COUNT3, but its flags are PROJECTED alone
 /// (as in Wine).
+// one run a line, as Wine's table reads (rustfmt would spread each over eight lines)
+#[rustfmt::skip]
 const SETS: [[Run; 4]; 3] = [
     [
-        (
-            "COUNT4 | PROJECTED - bottom left",
-            COUNT4 | PROJECTED,
-            4,
-            false,
-            true,
-            [120, 300, 240, 390],
-        ),
-        (
-            "COUNT3 | PROJECTED - bottom right",
-            COUNT3 | PROJECTED,
-            4,
-            false,
-            true,
-            [400, 360, 480, 420],
-        ),
-        (
-            "0xffffffff (draws like COUNT4 | PROJECTED) - top left",
-            0xffff_ffff,
-            4,
-            false,
-            true,
-            [120, 60, 240, 150],
-        ),
-        (
-            "COUNT3 | PROJECTED (draws non-projected) - top right",
-            COUNT3 | PROJECTED,
-            2,
-            false,
-            true,
-            [340, 210, 360, 225],
-        ),
+        ("COUNT4 | PROJECTED - bottom left", COUNT4 | PROJECTED, 4, false, true, [120, 300, 240, 390]),
+        ("COUNT3 | PROJECTED - bottom right", COUNT3 | PROJECTED, 4, false, true, [400, 360, 480, 420]),
+        ("0xffffffff (draws like COUNT4 | PROJECTED) - top left", 0xffff_ffff, 4, false, true, [120, 60, 240, 150]),
+        ("COUNT3 | PROJECTED (draws non-projected) - top right", COUNT3 | PROJECTED, 2, false, true, [340, 210, 360, 225]),
     ],
     [
-        (
-            "PROJECTED (like COUNT4 | PROJECTED, texcoord has 4 components) - bottom left",
-            PROJECTED,
-            4,
-            false,
-            true,
-            [120, 300, 240, 390],
-        ),
-        (
-            "PROJECTED (like COUNT3 | PROJECTED, texcoord has only 3 components) - bottom right",
-            PROJECTED,
-            3,
-            false,
-            true,
-            [400, 360, 480, 420],
-        ),
-        (
-            "0xffffffff (like COUNT3 | PROJECTED, texcoord has only 3 components) - top left",
-            0xffff_ffff,
-            3,
-            false,
-            true,
-            [80, 120, 160, 180],
-        ),
-        (
-            "COUNT1 (draws non-projected) - top right",
-            1,
-            2,
-            false,
-            true,
-            [340, 210, 360, 225],
-        ),
+        ("PROJECTED (like COUNT4 | PROJECTED, texcoord has 4 components) - bottom left", PROJECTED, 4, false, true, [120, 300, 240, 390]),
+        ("PROJECTED (like COUNT3 | PROJECTED, texcoord has only 3 components) - bottom right", PROJECTED, 3, false, true, [400, 360, 480, 420]),
+        ("0xffffffff (like COUNT3 | PROJECTED, texcoord has only 3 components) - top left", 0xffff_ffff, 3, false, true, [80, 120, 160, 180]),
+        ("COUNT1 (draws non-projected) - top right", 1, 2, false, true, [340, 210, 360, 225]),
     ],
     [
-        (
-            "COUNT3 | PROJECTED (like COUNT4 | PROJECTED) - bottom left",
-            PROJECTED,
-            4,
-            true,
-            false,
-            [120, 300, 240, 390],
-        ),
-        (
-            "COUNT3 | PROJECTED (like COUNT4 | PROJECTED) - bottom right",
-            COUNT3 | PROJECTED,
-            4,
-            true,
-            true,
-            [440, 300, 560, 390],
-        ),
-        (
-            "0xffffffff (like COUNT4 | PROJECTED) - top left",
-            0xffff_ffff,
-            4,
-            true,
-            true,
-            [120, 60, 240, 150],
-        ),
-        (
-            "PROJECTED (like COUNT4 | PROJECTED) - top right",
-            PROJECTED,
-            4,
-            false,
-            false,
-            [440, 60, 560, 150],
-        ),
+        ("COUNT3 | PROJECTED (like COUNT4 | PROJECTED) - bottom left", PROJECTED, 4, true, false, [120, 300, 240, 390]),
+        ("COUNT3 | PROJECTED (like COUNT4 | PROJECTED) - bottom right", COUNT3 | PROJECTED, 4, true, true, [440, 300, 560, 390]),
+        ("0xffffffff (like COUNT4 | PROJECTED) - top left", 0xffff_ffff, 4, true, true, [120, 60, 240, 150]),
+        ("PROJECTED (like COUNT4 | PROJECTED) - top right", PROJECTED, 4, false, false, [440, 60, 560, 150]),
     ],
 ];
 
