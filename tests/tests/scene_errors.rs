@@ -140,6 +140,49 @@ fn the_black_material_warning_needs_lighting_the_fixed_function_and_no_vertex_co
 }
 
 #[test]
+fn constants_for_a_half_the_program_lacks_are_warned_about() {
+    let dir = std::env::temp_dir().join(format!("scene-constants-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("t.vsh"), "vs_1_1\ndcl_position v0\nmov oPos, v0").unwrap();
+    std::fs::write(dir.join("t.psh"), "ps_1_1\nmov r0, v0").unwrap();
+    let (vc, pc) = (
+        "shader_constants: [(0, (1.0, 0.0, 0.0, 0.0))]",
+        "pixel_constants: [(0, (1.0, 0.0, 0.0, 0.0))]",
+    );
+    let both = format!("{vc}, {pc}");
+    let (vs, ps, pair) = (
+        "Asm(vs: \"t.vsh\")",
+        "Asm(ps: \"t.psh\")",
+        "Asm(vs: \"t.vsh\", ps: \"t.psh\")",
+    );
+    // (program, constants, the fields warned about)
+    let cases: [(&str, &str, &[&str]); 7] = [
+        ("FixedFunction", vc, &["shader_constants"]),
+        (
+            "FixedFunction",
+            &both,
+            &["shader_constants", "pixel_constants"],
+        ),
+        (vs, vc, &[]),
+        (ps, vc, &["shader_constants"]),
+        (ps, pc, &[]),
+        (vs, pc, &["pixel_constants"]),
+        (pair, &both, &[]),
+    ];
+    for (program, constants, warned) in cases {
+        let src = format!(
+            "(states: (lighting: false), objects: [(mesh: Cube(size: 1.0), program: {program}, \
+             {constants})])"
+        );
+        let loaded = load_scene_str(&src, dir.join("s.ron")).unwrap();
+        let fields: Vec<&str> = loaded.warnings.iter().map(|w| w.field.as_str()).collect();
+        let want: Vec<String> = warned.iter().map(|f| format!("objects[0].{f}")).collect();
+        assert_eq!(fields, want, "{src}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();
