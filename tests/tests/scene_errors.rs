@@ -183,6 +183,30 @@ fn constants_for_a_half_the_program_lacks_are_warned_about() {
 }
 
 #[test]
+fn a_lit_wgsl_body_is_registered_as_lit() {
+    let dir = std::env::temp_dir().join(format!("scene-lit-wgsl-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let body = "fn object_surface(input: VertexInput) -> ObjectSurface {
+    return ObjectSurface(input.position, input.normal);
+}
+fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32> {
+    return l.color1;
+}
+";
+    std::fs::write(dir.join("lit.wgsl"), body).unwrap();
+    let src = "(objects: [(mesh: Cube(size: 1.0), program: LitWgsl(\"lit.wgsl\"), \
+               material: (diffuse: (1.0, 1.0, 1.0, 1.0)))])";
+    let loaded = load_scene_str(src, dir.join("s.ron")).unwrap();
+    let scene = &loaded.scene;
+    let mut programs = scene.world.query::<&engine::ShaderProgram>();
+    let program = programs.iter().next().copied().unwrap();
+    let source = scene.programs.get(program.0).unwrap();
+    assert_eq!(source.kind, engine::ProgramKind::Lit);
+    assert!(source.name.ends_with("lit.wgsl"), "{}", source.name);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();
