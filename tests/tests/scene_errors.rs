@@ -183,26 +183,44 @@ fn constants_for_a_half_the_program_lacks_are_warned_about() {
 }
 
 #[test]
-fn a_lit_wgsl_body_is_registered_as_lit() {
-    let dir = std::env::temp_dir().join(format!("scene-lit-wgsl-{}", std::process::id()));
+fn wgsl_bodies_are_registered_as_their_kind() {
+    let dir = std::env::temp_dir().join(format!("scene-wgsl-kinds-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let body = "fn object_surface(input: VertexInput) -> ObjectSurface {
+    let lit = "fn object_surface(input: VertexInput) -> ObjectSurface {
     return ObjectSurface(input.position, input.normal);
 }
 fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32> {
     return l.color1;
 }
 ";
-    std::fs::write(dir.join("lit.wgsl"), body).unwrap();
-    let src = "(objects: [(mesh: Cube(size: 1.0), program: LitWgsl(\"lit.wgsl\"), \
-               material: (diffuse: (1.0, 1.0, 1.0, 1.0)))])";
-    let loaded = load_scene_str(src, dir.join("s.ron")).unwrap();
-    let scene = &loaded.scene;
-    let mut programs = scene.world.query::<&engine::ShaderProgram>();
-    let program = programs.iter().next().copied().unwrap();
-    let source = scene.programs.get(program.0).unwrap();
-    assert_eq!(source.kind, engine::ProgramKind::Lit);
-    assert!(source.name.ends_with("lit.wgsl"), "{}", source.name);
+    let unlit = "fn unlit_vertex(input: VertexInput) -> UnlitVertex {
+    return UnlitVertex(clip_position(input.instance, input.position), vec4<f32>(1.0), vec4<f32>(0.0));
+}
+";
+    let raw = "@vertex fn vs_main(input: VertexInput) -> @builtin(position) vec4<f32> {
+    return clip_position(input.instance, input.position);
+}
+@fragment fn fs_main() -> @location(0) vec4<f32> { return vec4<f32>(1.0); }
+";
+    let cases = [
+        ("LitWgsl", "lit.wgsl", lit, engine::ProgramKind::Lit),
+        ("UnlitWgsl", "unlit.wgsl", unlit, engine::ProgramKind::Unlit),
+        ("Wgsl", "raw.wgsl", raw, engine::ProgramKind::Raw),
+    ];
+    for (variant, file, body, kind) in cases {
+        std::fs::write(dir.join(file), body).unwrap();
+        let src = format!(
+            "(states: (lighting: false), objects: [(mesh: Cube(size: 1.0), \
+             program: {variant}(\"{file}\"))])"
+        );
+        let loaded = load_scene_str(&src, dir.join("s.ron")).unwrap();
+        let scene = &loaded.scene;
+        let mut programs = scene.world.query::<&engine::ShaderProgram>();
+        let program = programs.iter().next().copied().unwrap();
+        let source = scene.programs.get(program.0).unwrap();
+        assert_eq!(source.kind, kind, "{variant}");
+        assert!(source.name.ends_with(file), "{}", source.name);
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
