@@ -225,6 +225,60 @@ fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32>
 }
 
 #[test]
+fn asm_constants_past_the_last_register_or_not_finite_are_errors() {
+    let dir = std::env::temp_dir().join(format!("scene-asm-constants-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("t.vsh"), "vs_1_1\ndcl_position v0\nmov oPos, v0").unwrap();
+    std::fs::write(dir.join("t.psh"), "ps_1_1\nmov r0, v0").unwrap();
+    let load = |constants: &str| {
+        let src = format!(
+            "(objects: [(mesh: Cube(size: 1.0), program: Asm(vs: \"t.vsh\", ps: \"t.psh\", \
+             {constants}))])"
+        );
+        load_scene_str(&src, dir.join("s.ron"))
+    };
+    for ok in [
+        "constants: [(95, (1.0, 2.0, 3.0, 4.0))]",
+        "ps_constants: [(7, (1.0, 0.0, 0.0, 1.0))]",
+    ] {
+        assert!(load(ok).is_ok(), "{ok}");
+    }
+    let cases = [
+        (
+            "constants: [(96, (0.0, 0.0, 0.0, 0.0))]",
+            "objects[0].program",
+            "c96",
+        ),
+        (
+            "constants: [(0, (0.0, inf, 0.0, 0.0))]",
+            "objects[0].program",
+            "c0",
+        ),
+        (
+            "ps_constants: [(8, (0.0, 0.0, 0.0, 0.0))]",
+            "objects[0].program.ps_constants",
+            "c8",
+        ),
+        (
+            "ps_constants: [(1, (NaN, 0.0, 0.0, 0.0))]",
+            "objects[0].program.ps_constants",
+            "c1",
+        ),
+    ];
+    for (constants, field, register) in cases {
+        let e = load(constants)
+            .err()
+            .unwrap_or_else(|| panic!("{constants} loads"));
+        assert_eq!(e.field, field, "{e}");
+        assert!(
+            e.message.contains(register) && e.message.contains("finite"),
+            "{e}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();

@@ -420,7 +420,6 @@ fn build_camera(camera: &CameraFile, ctx: &Ctx) -> Result<Camera, SceneError> {
             near,
             far,
         } => {
-            check_camera(ctx, eye, target, near, far)?;
             if fov_y_deg >= 180.0 {
                 return Err(camera_error(
                     ctx,
@@ -444,7 +443,6 @@ fn build_camera(camera: &CameraFile, ctx: &Ctx) -> Result<Camera, SceneError> {
             near,
             far,
         } => {
-            check_camera(ctx, eye, target, near, far)?;
             let projection = Projection::Orthographic { height, near, far };
             Camera::try_look_at(v3(eye), v3(target), v3(up), projection)
                 .map_err(|e| look_at_error(ctx, e, "height"))?
@@ -477,28 +475,4 @@ fn look_at_error(ctx: &Ctx, e: crate::camera::CameraError, projection_field: &st
         other => other,
     };
     camera_error(ctx, field, e.message)
-}
-
-fn check_camera(
-    ctx: &Ctx,
-    eye: [f32; 3],
-    target: [f32; 3],
-    near: f32,
-    far: f32,
-) -> Result<(), SceneError> {
-    if eye == target {
-        return Err(camera_error(
-            ctx,
-            "target",
-            "target must differ from eye".into(),
-        ));
-    }
-    if near >= far {
-        return Err(camera_error(
-            ctx,
-            "far",
-            format!("far ({far}) must exceed near ({near})"),
-        ));
-    }
-    Ok(())
 }
