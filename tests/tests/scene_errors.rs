@@ -275,6 +275,19 @@ fn asm_constants_past_the_last_register_or_not_finite_are_errors() {
             "{e}"
         );
     }
+    // each vertex-shader setting alone, on an Asm without a vs, is refused
+    for setting in [
+        "constants: [(0, (1.0, 0.0, 0.0, 0.0))]",
+        "declaration: Some(\"dcl_position v0\")",
+        "bind_time: Some(4)",
+    ] {
+        let src =
+            format!("(objects: [(mesh: Cube(size: 1.0), program: Asm(ps: \"t.psh\", {setting}))])");
+        let e = load_scene_str(&src, dir.join("s.ron")).err();
+        let e = e.unwrap_or_else(|| panic!("{setting} loads without a vs"));
+        assert_eq!(e.field, "objects[0].program", "{e}");
+        assert!(e.message.contains("this Asm has no vs"), "{e}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
