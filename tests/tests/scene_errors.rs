@@ -292,6 +292,42 @@ fn asm_constants_past_the_last_register_or_not_finite_are_errors() {
 }
 
 #[test]
+fn a_primitive_with_a_degenerate_count_is_an_error_and_its_least_counts_load() {
+    let bad = [
+        (
+            "Grid(columns: 0, rows: 4, width: 1.0, height: 1.0)",
+            "columns >= 1",
+        ),
+        (
+            "Grid(columns: 4, rows: 0, width: 1.0, height: 1.0)",
+            "columns >= 1",
+        ),
+        ("Sphere(radius: 1.0, rings: 1, segments: 8)", "rings >= 2"),
+        ("Sphere(radius: 1.0, rings: 8, segments: 2)", "rings >= 2"),
+        ("RippleGrid(cells: 0, size: 1.0)", "1..=2048 cells"),
+        ("WaterGrid(cells: 2049, size: 1.0)", "1..=2048 cells"),
+    ];
+    for (mesh, message) in bad {
+        let e = err(&format!("(objects: [(mesh: {mesh})])"));
+        assert_eq!(e.field, "objects[0].mesh", "{mesh}: {e}");
+        assert!(e.message.contains(message), "{mesh}: {e}");
+    }
+    let least = [
+        ("Grid(columns: 1, rows: 1, width: 1.0, height: 1.0)", 4),
+        ("Sphere(radius: 1.0, rings: 2, segments: 3)", 12),
+        ("RippleGrid(cells: 1, size: 1.0)", 4),
+        ("WaterGrid(cells: 1, size: 1.0)", 4),
+    ];
+    for (mesh, vertices) in least {
+        let src = format!("(states: (lighting: false), objects: [(mesh: {mesh})])");
+        let loaded = load_scene_str(&src, "least.ron").unwrap();
+        let mut meshes = loaded.scene.world.query::<&engine::Mesh>();
+        let m = meshes.iter().next().unwrap();
+        assert_eq!(m.vertices.len(), vertices, "{mesh}");
+    }
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();
