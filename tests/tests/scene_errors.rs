@@ -328,6 +328,55 @@ fn a_primitive_with_a_degenerate_count_is_an_error_and_its_least_counts_load() {
 }
 
 #[test]
+fn every_stream_of_a_vertices_mesh_must_be_finite() {
+    let p = "positions: [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)]";
+    // (streams, the field blamed): one non-finite value in one stream each
+    let cases = [
+        (
+            "positions: [(0.0, 0.0, 0.0), (NaN, 0.0, 0.0), (0.0, 1.0, 0.0)]",
+            "positions",
+        ),
+        (&format!("{p}, rhw: [1.0, inf, 1.0]") as &str, "rhw"),
+        (
+            &format!("{p}, normals: [(0.0, 0.0, 1.0), (0.0, NaN, 1.0), (0.0, 0.0, 1.0)]"),
+            "mesh",
+        ),
+        (
+            &format!(
+                "{p}, color1: [(1.0, 1.0, 1.0, 1.0), (1.0, 1.0, 1.0, 1.0), (inf, 1.0, 1.0, 1.0)]"
+            ),
+            "mesh",
+        ),
+        (
+            &format!(
+                "{p}, color2: [(1.0, 1.0, 1.0, 1.0), (1.0, NaN, 1.0, 1.0), (1.0, 1.0, 1.0, 1.0)]"
+            ),
+            "mesh",
+        ),
+        (
+            &format!("{p}, texcoords: [(0.0, 0.0), (1.0, 0.0), (0.0, -inf)]"),
+            "mesh",
+        ),
+    ];
+    for (streams, field) in cases {
+        let e = err(&format!("(objects: [(mesh: Vertices({streams}))])"));
+        assert_eq!(e.field, format!("objects[0].{field}"), "{streams}: {e}");
+        assert!(e.message.contains("finite"), "{streams}: {e}");
+    }
+    let all = format!(
+        "{p}, normals: [(0.0, 0.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 1.0)], \
+         color1: [(1.0, 1.0, 1.0, 1.0), (1.0, 1.0, 1.0, 1.0), (1.0, 1.0, 1.0, 1.0)], \
+         color2: [(0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0)], \
+         texcoords: [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]"
+    );
+    load_scene_str(
+        &format!("(objects: [(mesh: Vertices({all}))])"),
+        "finite.ron",
+    )
+    .unwrap();
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();
