@@ -292,7 +292,7 @@ fn asm_constants_past_the_last_register_or_not_finite_are_errors() {
 }
 
 #[test]
-fn a_primitive_with_a_degenerate_count_is_an_error_and_its_least_counts_load() {
+fn a_primitive_with_a_degenerate_count_is_an_error_and_its_extreme_counts_load() {
     let bad = [
         (
             "Grid(columns: 0, rows: 4, width: 1.0, height: 1.0)",
@@ -317,6 +317,8 @@ fn a_primitive_with_a_degenerate_count_is_an_error_and_its_least_counts_load() {
         ("Sphere(radius: 1.0, rings: 2, segments: 3)", 12),
         ("RippleGrid(cells: 1, size: 1.0)", 4),
         ("WaterGrid(cells: 1, size: 1.0)", 4),
+        // the most cells a side (4.2 M vertices, ~0.3 GB while the test holds it)
+        ("RippleGrid(cells: 2048, size: 1.0)", 2049 * 2049),
     ];
     for (mesh, vertices) in least {
         let src = format!("(states: (lighting: false), objects: [(mesh: {mesh})])");
