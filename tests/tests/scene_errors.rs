@@ -379,6 +379,53 @@ fn every_stream_of_a_vertices_mesh_must_be_finite() {
 }
 
 #[test]
+fn texcoord_sets_of_a_vertices_mesh_are_checked_and_filled_as_d3d9_fills_them() {
+    let p = "positions: [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)]";
+    let set = "(components: 2, values: [[0.5, 0.25], [1.0, 0.0], [0.0, 1.0]])";
+    let mesh = |sets: &str| format!("(objects: [(mesh: Vertices({p}, texcoord_sets: [{sets}]))])");
+    let seven = vec![set; 7].join(", ");
+    let loaded = load_scene_str(&mesh(&seven), "sets.ron").unwrap();
+    let mut meshes = loaded.scene.world.query::<&engine::Mesh>();
+    let m = meshes.iter().next().unwrap();
+    assert_eq!(m.texcoord_sets.len(), 7);
+    // the components a set lacks read as D3D9's defaults, (u, v, 0, 1)
+    let first = &m.texcoord_sets[0];
+    assert_eq!(
+        (first.components, first.values[0]),
+        (2, engine::glam::Vec4::new(0.5, 0.25, 0.0, 1.0))
+    );
+    let bad = [
+        (vec![set; 8].join(", "), "8 sets, but a mesh has at most 7"),
+        (
+            "(components: 0, values: [[], [], []])".to_string(),
+            "set 1: components must be 1..=4, not 0",
+        ),
+        (
+            "(components: 5, values: [[0, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0]])"
+                .to_string(),
+            "not 5",
+        ),
+        (
+            "(components: 1, values: [[0.0], [0.0]])".to_string(),
+            "set 1: 2 values for 3 vertices",
+        ),
+        (
+            "(components: 2, values: [[0.0, 0.0], [0.0], [0.0, 0.0]])".to_string(),
+            "vertex 1: needs 2 finite numbers",
+        ),
+        (
+            "(components: 2, values: [[0.0, 0.0], [0.0, 0.0], [NaN, 0.0]])".to_string(),
+            "vertex 2: needs 2 finite numbers",
+        ),
+    ];
+    for (sets, message) in bad {
+        let e = err(&mesh(&sets));
+        assert_eq!(e.field, "objects[0].texcoord_sets", "{sets}: {e}");
+        assert!(e.message.contains(message), "{sets}: {e}");
+    }
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();
