@@ -389,3 +389,19 @@ fn sprite_textures() -> Textures {
     );
     textures
 }
+
+/// A point list is 4 vertices a point: one point past a quarter of the vertex budget is
+/// refused before anything is built (the scene loader reports it at the positions).
+#[test]
+fn a_point_list_past_the_mesh_budget_is_refused() {
+    let n = (engine::mesh::MAX_MESH_VERTICES / 4 + 1) as usize;
+    let v = engine::Vertex::new(Vec3::ZERO, Vec3::ZERO);
+    assert!(engine::MeshData::points(&vec![v; n], false, false).is_none());
+    let p = engine::PretransformedVertex {
+        position: engine::glam::Vec4::new(0.0, 0.0, 0.5, 1.0),
+        color1: engine::glam::Vec4::ONE,
+        color2: engine::glam::Vec4::ZERO,
+        texcoord: engine::glam::Vec2::ZERO,
+    };
+    assert!(engine::MeshData::pretransformed_points(&vec![p; n], false, false).is_none());
+}

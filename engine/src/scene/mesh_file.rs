@@ -5,7 +5,9 @@ use glam::{Vec3, Vec4};
 use super::error::SceneError;
 use super::file::{MeshFile, ObjectFile, Topology};
 use super::locate::{Ctx, Step};
-use crate::mesh::{check_mesh_budget, strip_to_list, MeshBudgetError, MeshData, Vertex};
+use crate::mesh::{
+    check_mesh_budget, strip_to_list, MeshBudgetError, MeshData, Vertex, MAX_MESH_VERTICES,
+};
 use crate::primitives;
 
 /// A mesh-budget error located at the mesh's field `name`, reported as
@@ -210,8 +212,13 @@ fn vertex_mesh(mesh: &MeshFile, i: usize, ctx: &Ctx) -> Result<MeshData, SceneEr
                 "a PointList takes texture-coordinate set 0 only".into(),
             ));
         }
-        return point_mesh(&vertices, rhw.as_deref(), (c1, c2))
-            .ok_or_else(|| err("positions", "too many points for the mesh budget".into()));
+        return point_mesh(&vertices, rhw.as_deref(), (c1, c2)).ok_or_else(|| {
+            let message = format!(
+                "{n} points of 4 vertices each are more than the mesh budget of \
+                 {MAX_MESH_VERTICES} vertices (MAX_MESH_VERTICES)"
+            );
+            err("positions", message)
+        });
     }
     let mut mesh = MeshData::new(vertices, indices, c1, c2);
     if let Some(rhw) = rhw {
@@ -312,13 +319,15 @@ fn vertex_indices(
 ) -> Result<Vec<u32>, SceneError> {
     let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
     let count = match (topology, indices) {
-        (Topology::PointList, None) => 6 * n,
         (Topology::PointList, Some(_)) => {
             return Err(err(
                 "indices",
                 "a PointList draws every vertex once, in order; omit indices".into(),
             ))
         }
+        // MeshData::points makes 4 vertices and 6 indices a point, after checking them
+        // against the budget (`point_mesh`'s error names the positions)
+        (Topology::PointList, None) => return Ok(Vec::new()),
         (Topology::TriangleStrip, None) => 3 * n.saturating_sub(2),
         (Topology::TriangleStrip, Some(_)) => {
             return Err(err(
@@ -329,17 +338,8 @@ fn vertex_indices(
         (Topology::TriangleList, Some(ix)) => ix.len(),
         (Topology::TriangleList, None) => n,
     };
-    let vertices = if topology == Topology::PointList {
-        4 * n
-    } else {
-        n
-    };
-    check_mesh_budget(Some(vertices as u64), Some(count as u64))
+    check_mesh_budget(Some(n as u64), Some(count as u64))
         .map_err(|e| budget_error(ctx, i, "indices", e))?;
-    if topology == Topology::PointList {
-        // built by MeshData::points
-        return Ok(Vec::new());
-    }
     // Without indices the positions themselves make the triangles: blame them, not the
     // indices the file does not have.
     match (topology, indices) {
