@@ -318,7 +318,7 @@ fn vertex_indices(
     ctx: &Ctx,
 ) -> Result<Vec<u32>, SceneError> {
     let err = |name: &str, msg: String| field_error(ctx, i, name, msg);
-    let count = match (topology, indices) {
+    match (topology, indices) {
         (Topology::PointList, Some(_)) => {
             return Err(err(
                 "indices",
@@ -328,18 +328,20 @@ fn vertex_indices(
         // MeshData::points makes 4 vertices and 6 indices a point, after checking them
         // against the budget (`point_mesh`'s error names the positions)
         (Topology::PointList, None) => return Ok(Vec::new()),
-        (Topology::TriangleStrip, None) => 3 * n.saturating_sub(2),
         (Topology::TriangleStrip, Some(_)) => {
             return Err(err(
                 "indices",
                 "a TriangleStrip takes its vertices in order; omit indices".into(),
             ))
         }
-        (Topology::TriangleList, Some(ix)) => ix.len(),
-        (Topology::TriangleList, None) => n,
-    };
-    check_mesh_budget(Some(n as u64), Some(count as u64))
-        .map_err(|e| budget_error(ctx, i, "indices", e))?;
+        (Topology::TriangleList, Some(ix)) => {
+            check_mesh_budget(Some(n as u64), Some(ix.len() as u64))
+                .map_err(|e| budget_error(ctx, i, "indices", e))?;
+        }
+        // without indices at most 3 a vertex: within the index budget (6 a vertex)
+        // whenever the vertices are within theirs (`vertex_mesh` checked them)
+        (Topology::TriangleStrip | Topology::TriangleList, None) => {}
+    }
     // Without indices the positions themselves make the triangles: blame them, not the
     // indices the file does not have.
     match (topology, indices) {
