@@ -426,6 +426,69 @@ fn texcoord_sets_of_a_vertices_mesh_are_checked_and_filled_as_d3d9_fills_them() 
 }
 
 #[test]
+fn eight_texture_stages_load_and_a_ninth_is_an_error() {
+    let stages = |n: usize| {
+        format!(
+            "(objects: [(mesh: Cube(size: 1.0), textures: [{}])])",
+            vec!["()"; n].join(", ")
+        )
+    };
+    let loaded = load_scene_str(&stages(8), "stages.ron").unwrap();
+    let mut textures = loaded.scene.world.query::<&engine::Textures>();
+    assert!(textures.iter().next().is_some());
+    let e = err(&stages(9));
+    assert_eq!(e.field, "objects[0].textures", "{e}");
+    assert!(e.message.contains("9 stages, but D3D9 has 8"), "{e}");
+    // a stage's MAGFILTER and MINFILTER default to POINT, its MIPFILTER to NONE
+    let dir = std::env::temp_dir().join(format!("scene-stage-filters-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    image::RgbaImage::new(1, 1).save(dir.join("t.png")).unwrap();
+    let src = "(objects: [(mesh: Cube(size: 1.0), textures: [(path: \"t.png\")])])";
+    let loaded = load_scene_str(src, dir.join("s.ron")).unwrap();
+    let mut textures = loaded.scene.world.query::<&engine::Textures>();
+    let stage = textures.iter().next().unwrap().stages[0].clone().unwrap();
+    let s = stage.sampler;
+    let none = engine::TextureFilter::None;
+    let point = engine::TextureFilter::Point;
+    assert_eq!(
+        (s.mag_filter, s.min_filter, s.mip_filter),
+        (point, point, none)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_vertices_mesh_without_indices_draws_its_positions_as_a_list_or_a_strip() {
+    let p = |n: usize| {
+        (0..n)
+            .map(|k| format!("({k}.0, {}.0, 0.0)", k % 2))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let indices = |src: String| {
+        let loaded = load_scene_str(&src, "topology.ron").unwrap();
+        let mut meshes = loaded.scene.world.query::<&engine::Mesh>();
+        meshes.iter().next().unwrap().indices.clone()
+    };
+    let list = indices(format!(
+        "(objects: [(mesh: Vertices(positions: [{}]))])",
+        p(6)
+    ));
+    assert_eq!(list, vec![0, 1, 2, 3, 4, 5]);
+    let strip = format!(
+        "(objects: [(mesh: Vertices(positions: [{}], topology: TriangleStrip))])",
+        p(4)
+    );
+    assert_eq!(indices(strip), engine::mesh::strip_to_list(4));
+    // the least strip, 3 positions, is one triangle
+    let strip = format!(
+        "(objects: [(mesh: Vertices(positions: [{}], topology: TriangleStrip))])",
+        p(3)
+    );
+    assert_eq!(indices(strip), vec![0, 1, 2]);
+}
+
+#[test]
 fn a_look_at_camera_s_omitted_lens_fields_are_60_degrees_0_1_and_100() {
     let src = "(camera: LookAt(eye: (0.0, 0.0, -5.0), target: (0.0, 0.0, 0.0)))";
     let loaded = load_scene_str(src, "camera.ron").unwrap();

@@ -52,10 +52,10 @@ pub struct TextureFile {
     #[serde(default, deserialize_with = "checked::finite_vec4")]
     pub border_color: Vec4,
     /// MAGFILTER (default Point).
-    #[serde(default = "point")]
+    #[serde(default)]
     pub mag_filter: TextureFilter,
     /// MINFILTER (default Point).
-    #[serde(default = "point")]
+    #[serde(default)]
     pub min_filter: TextureFilter,
     /// MIPFILTER (default None).
     #[serde(default = "none")]
@@ -104,9 +104,6 @@ pub struct TextureFile {
     pub bump_env: BumpEnv,
 }
 
-fn point() -> TextureFilter {
-    TextureFilter::Point
-}
 fn none() -> TextureFilter {
     TextureFilter::None
 }
