@@ -383,7 +383,7 @@ fn texcoord_sets_of_a_vertices_mesh_are_checked_and_filled_as_d3d9_fills_them() 
     let p = "positions: [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)]";
     let set = "(components: 2, values: [[0.5, 0.25], [1.0, 0.0], [0.0, 1.0]])";
     let mesh = |sets: &str| format!("(objects: [(mesh: Vertices({p}, texcoord_sets: [{sets}]))])");
-    let seven = vec![set; 7].join(", ");
+    let seven = [set; 7].join(", ");
     let loaded = load_scene_str(&mesh(&seven), "sets.ron").unwrap();
     let mut meshes = loaded.scene.world.query::<&engine::Mesh>();
     let m = meshes.iter().next().unwrap();
@@ -395,7 +395,7 @@ fn texcoord_sets_of_a_vertices_mesh_are_checked_and_filled_as_d3d9_fills_them() 
         (2, engine::glam::Vec4::new(0.5, 0.25, 0.0, 1.0))
     );
     let bad = [
-        (vec![set; 8].join(", "), "8 sets, but a mesh has at most 7"),
+        ([set; 8].join(", "), "8 sets, but a mesh has at most 7"),
         (
             "(components: 0, values: [[], [], []])".to_string(),
             "set 1: components must be 1..=4, not 0",
