@@ -426,7 +426,7 @@ fn texcoord_sets_of_a_vertices_mesh_are_checked_and_filled_as_d3d9_fills_them() 
 }
 
 #[test]
-fn eight_texture_stages_load_and_a_ninth_is_an_error() {
+fn eight_texture_stages_load_a_ninth_is_an_error_and_omitted_states_are_d3d9_s() {
     let stages = |n: usize| {
         format!(
             "(objects: [(mesh: Cube(size: 1.0), textures: [{}])])",
@@ -454,6 +454,15 @@ fn eight_texture_stages_load_and_a_ninth_is_an_error() {
         (s.mag_filter, s.min_filter, s.mip_filter),
         (point, point, none)
     );
+    // a transform without a matrix is the identity
+    let src = "(objects: [(mesh: Cube(size: 1.0), textures: [(path: \"t.png\", \
+               transform: Some((count: Count2, projected: true)))])])";
+    let loaded = load_scene_str(src, dir.join("s.ron")).unwrap();
+    let mut textures = loaded.scene.world.query::<&engine::Textures>();
+    let stage = textures.iter().next().unwrap().stages[0].clone().unwrap();
+    let identity = engine::glam::Mat4::IDENTITY;
+    let want = engine::TextureTransform::new(identity, engine::TransformCount::Count2);
+    assert_eq!(stage.coords.transform, want.projected());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
