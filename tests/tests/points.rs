@@ -391,7 +391,8 @@ fn sprite_textures() -> Textures {
 }
 
 /// A point list is 4 vertices a point: one point past a quarter of the vertex budget is
-/// refused before anything is built (the scene loader reports it at the positions).
+/// refused before its 4 vertices a point are built (the scene loader reports it at the
+/// positions).
 #[test]
 fn a_point_list_past_the_mesh_budget_is_refused() {
     let n = (engine::mesh::MAX_MESH_VERTICES / 4 + 1) as usize;

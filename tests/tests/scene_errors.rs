@@ -250,9 +250,9 @@ fn asm_constants_past_the_last_register_or_not_finite_are_errors() {
             "c96",
         ),
         (
-            "constants: [(0, (0.0, inf, 0.0, 0.0))]",
+            "constants: [(5, (0.0, inf, 0.0, 0.0))]",
             "objects[0].program",
-            "c0",
+            "constant c5",
         ),
         (
             "ps_constants: [(8, (0.0, 0.0, 0.0, 0.0))]",

@@ -32,13 +32,20 @@ const PS_1_3: &str = "ps_1_3\ntex t0\nmov r0, t0";
 const PS_1_1: &str = "ps_1_1\ntex t0\nmov r0, t0";
 const PROJECTED: u32 = 0x100;
 
-/// Stage 0 SELECTARG1(TEXTURE) for colour and alpha over `texture` with `sampler`, set 1's
-/// coordinate, the texture matrix `matrix` and TEXTURETRANSFORMFLAGS `flags`.
-fn stage0(texture: &Texture, sampler: SamplerStates, matrix: Mat4, flags: u32) -> Textures {
+/// Stage 0 SELECTARG1(TEXTURE) for colour and alpha over `texture` with `sampler`, the
+/// texture matrix `matrix` and TEXTURETRANSFORMFLAGS `flags`; the fixed-function vertex
+/// stage (`vs` false) reads set 1 by TEXCOORDINDEX 1, a vertex shader's oT0 is read at
+/// D3D9's default TEXCOORDINDEX (its `dcl_texcoord1` reads set 1).
+fn stage0(
+    texture: &Texture,
+    sampler: SamplerStates,
+    (matrix, flags): (Mat4, u32),
+    vs: bool,
+) -> Textures {
     let mut textures = Textures::single(texture.clone(), sampler);
     textures.ops = scene_tests::select_texture_ops();
     let stage = textures.stages[0].as_mut().unwrap();
-    stage.texcoord_index = 1;
+    stage.texcoord_index = if vs { 0 } else { 1 };
     stage.coords = StageCoords {
         transform: TextureTransform::from_d3d9_flags(matrix, flags),
         ..StageCoords::default()
@@ -157,7 +164,7 @@ fn wine_projected_textures_test() {
     for set in SETS {
         let mut scene = wine_scene(0xff203040, "lighting: false");
         for (i, &(_, flags, components, vs, ps, _)) in set.iter().enumerate() {
-            let textures = stage0(&texture, sampler, Mat4::IDENTITY, flags);
+            let textures = stage0(&texture, sampler, (Mat4::IDENTITY, flags), vs);
             let entity = scene.world.spawn((projected_quad(i, components), textures));
             if let Some(p) = program(&mut scene, vs, ps.then_some(PS_1_3)) {
                 scene.world.insert_one(entity, p).unwrap();
@@ -236,7 +243,7 @@ fn wine_texture_transform_flags_after_a_vertex_shader() {
         for flags in TRANSFORM_FLAGS {
             for ps in [None, Some(PS_1_1)] {
                 let mut scene = wine_scene(0, "lighting: false");
-                let textures = stage0(&texture, SamplerStates::default(), swapped, flags);
+                let textures = stage0(&texture, SamplerStates::default(), (swapped, flags), true);
                 let p = program(&mut scene, true, ps).unwrap();
                 scene.world.spawn((mesh.clone(), textures, p));
                 let img = r.render(&scene, 8, 8).unwrap();

@@ -7,15 +7,16 @@
 //!
 //! Every vertex of Wine's quads has the same coordinate, so each pixel shows the same value:
 //! the targets are smaller than Wine's 640x480 (the probed pixel keeps its NDC position).
-//! The vertex-shader rows (and the flag values outside D3D9's enumeration, 0xfffffeff,
-//! 0xffffffff, 0xffffff03) are in `wine_projected.rs`. Not covered: the pre-transformed
-//! (RHW) mode, and ps_2_0 (which this engine does not take).
+//! Every flag value of the test runs, those outside D3D9's enumeration (0xfffffeff,
+//! 0xffffffff, 0xffffff03) included, through `TextureTransform::from_d3d9_flags`. The
+//! vertex-shader rows are in `wine_projected.rs`. Not covered: the pre-transformed (RHW)
+//! mode, and ps_2_0 (which this engine does not take).
 
 use engine::glam::{Mat4, Vec2, Vec3, Vec4};
 use engine::texture::Texture;
 use engine::{
     load_scene_str, Mesh, MeshData, SamplerStates, Scene, StageCoords, TexCoordGen, TexcoordSet,
-    TextureData, TextureTransform, Textures, TransformCount, Vertex,
+    TextureData, TextureTransform, Textures, Vertex,
 };
 use scene_tests::renderer;
 
@@ -103,15 +104,30 @@ fn wine_expectation(attrib_count: usize, flags: (u32, bool), normal: bool) -> (V
     (Vec4::from_array(t), sample)
 }
 
-/// test_texture_transform_flags' cases this engine can express: DISABLE and COUNT1..4,
-/// without and with PROJECTED.
-const FLAGS: [(TransformCount, u32); 5] = [
-    (TransformCount::Disable, 0),
-    (TransformCount::Count1, 1),
-    (TransformCount::Count2, 2),
-    (TransformCount::Count3, 3),
-    (TransformCount::Count4, 4),
+/// test_texture_transform_flags' flag values: DISABLE, COUNT1..4, each with PROJECTED, and
+/// three outside D3D9's enumeration, which draw like DISABLE with their PROJECTED bit.
+const FLAGS: [u32; 13] = [
+    0,
+    1,
+    2,
+    3,
+    4,
+    0x100,
+    0x101,
+    0x102,
+    0x103,
+    0x104,
+    0xffff_feff,
+    0xffff_ffff,
+    0xffff_ff03,
 ];
+
+/// Wine's reading of a flag value: the count its expectations apply (0 = no matrix for
+/// the values outside the enumeration) and PROJECTED.
+fn wine_flags(flags: u32) -> (u32, bool) {
+    let count = flags & !0x100;
+    (if count <= 4 { count } else { 0 }, flags & 0x100 != 0)
+}
 
 fn matches(got: Vec4, want: Vec4) -> bool {
     (got.x - want.x).abs() <= WINE_TOLERANCE
@@ -128,54 +144,48 @@ fn wine_texture_transform_flags() {
     let mut checked = 0;
     for attrib_count in 1..=4u8 {
         for normal in [false, true] {
-            for (count, n) in FLAGS {
-                for projected in [false, true] {
-                    let mut scene: Scene =
-                        load_scene_str("(states: (lighting: false))", "transform_flags.ron")
-                            .unwrap()
-                            .scene;
-                    let mut textures = Textures::single(texture.clone(), SamplerStates::default());
-                    let stage = textures.stages[0].as_mut().unwrap();
-                    stage.texcoord_index = 1;
-                    stage.coords = StageCoords {
-                        generate: if normal {
-                            TexCoordGen::CameraSpaceNormal
-                        } else {
-                            TexCoordGen::PassThru
-                        },
-                        transform: TextureTransform {
-                            matrix: swapped_identity(),
-                            count,
-                            projected,
-                        },
-                    };
-                    scene.world.spawn((transform_quad(attrib_count), textures));
-                    let g = r.gbuffer(&scene, 8, 8).unwrap();
-                    let (want_t, want_sample) =
-                        wine_expectation(attrib_count as usize, (n, projected), normal);
-                    let (t, sample) = (g.texcoord[0][0], g.sample[0][0]);
-                    checked += 2;
-                    let case = format!(
-                        "attrib_count {attrib_count}, {}, {count:?}{}",
-                        if normal {
-                            "CAMERASPACENORMAL"
-                        } else {
-                            "PASSTHRU"
-                        },
-                        if projected { " | PROJECTED" } else { "" }
-                    );
-                    if !matches(t, want_t) {
-                        failures.push(format!("{case}: texcoord {t:?}, Wine expects {want_t:?}"));
+            for flags in FLAGS {
+                let mut scene: Scene =
+                    load_scene_str("(states: (lighting: false))", "transform_flags.ron")
+                        .unwrap()
+                        .scene;
+                let mut textures = Textures::single(texture.clone(), SamplerStates::default());
+                let stage = textures.stages[0].as_mut().unwrap();
+                stage.texcoord_index = 1;
+                stage.coords = StageCoords {
+                    generate: if normal {
+                        TexCoordGen::CameraSpaceNormal
+                    } else {
+                        TexCoordGen::PassThru
+                    },
+                    transform: TextureTransform::from_d3d9_flags(swapped_identity(), flags),
+                };
+                scene.world.spawn((transform_quad(attrib_count), textures));
+                let g = r.gbuffer(&scene, 8, 8).unwrap();
+                let (want_t, want_sample) =
+                    wine_expectation(attrib_count as usize, wine_flags(flags), normal);
+                let (t, sample) = (g.texcoord[0][0], g.sample[0][0]);
+                checked += 2;
+                let case = format!(
+                    "attrib_count {attrib_count}, {}, flags 0x{flags:x}",
+                    if normal {
+                        "CAMERASPACENORMAL"
+                    } else {
+                        "PASSTHRU"
                     }
-                    if !matches(sample, want_sample) {
-                        failures.push(format!(
-                            "{case}: sample {sample:?}, Wine expects {want_sample:?}"
-                        ));
-                    }
+                );
+                if !matches(t, want_t) {
+                    failures.push(format!("{case}: texcoord {t:?}, Wine expects {want_t:?}"));
+                }
+                if !matches(sample, want_sample) {
+                    failures.push(format!(
+                        "{case}: sample {sample:?}, Wine expects {want_sample:?}"
+                    ));
                 }
             }
         }
     }
+    assert_eq!(checked, 4 * 2 * 13 * 2);
     assert!(
         failures.is_empty(),
         "{} of {checked} checks fail:\n{}",

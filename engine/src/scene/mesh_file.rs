@@ -308,8 +308,9 @@ fn texcoord_set_values(
     Ok(out)
 }
 
-/// The triangle-list indices of a `Vertices` mesh of `n` vertices: counted against the mesh
-/// budget before they are built or copied, then checked (multiple of 3, in range).
+/// The triangle-list indices of a `Vertices` mesh of `n` vertices (none for a point list,
+/// whose squares `MeshData::points` builds): a file's own indices counted against the mesh
+/// budget before they are copied, then checked (multiple of 3, in range).
 fn vertex_indices(
     topology: Topology,
     indices: Option<&[u32]>,
