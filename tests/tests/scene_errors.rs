@@ -139,12 +139,19 @@ fn the_black_material_warning_needs_lighting_the_fixed_function_and_no_vertex_co
     }
 }
 
-#[test]
-fn constants_for_a_half_the_program_lacks_are_warned_about() {
-    let dir = std::env::temp_dir().join(format!("scene-constants-{}", std::process::id()));
+/// A fresh temporary folder `name`-pid holding the smallest programs: `t.vsh` (vs_1_1,
+/// position only) and `t.psh` (ps_1_1, the diffuse colour).
+fn asm_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("t.vsh"), "vs_1_1\ndcl_position v0\nmov oPos, v0").unwrap();
     std::fs::write(dir.join("t.psh"), "ps_1_1\nmov r0, v0").unwrap();
+    dir
+}
+
+#[test]
+fn constants_for_a_half_the_program_lacks_are_warned_about() {
+    let dir = asm_dir("scene-constants");
     let (vc, pc) = (
         "shader_constants: [(0, (1.0, 0.0, 0.0, 0.0))]",
         "pixel_constants: [(0, (1.0, 0.0, 0.0, 0.0))]",
@@ -226,10 +233,7 @@ fn probe_color1(input: VertexInput, s: ObjectSurface, l: LitVertex) -> vec4<f32>
 
 #[test]
 fn asm_constants_past_the_last_register_or_not_finite_are_errors() {
-    let dir = std::env::temp_dir().join(format!("scene-asm-constants-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("t.vsh"), "vs_1_1\ndcl_position v0\nmov oPos, v0").unwrap();
-    std::fs::write(dir.join("t.psh"), "ps_1_1\nmov r0, v0").unwrap();
+    let dir = asm_dir("scene-asm-constants");
     let load = |constants: &str| {
         let src = format!(
             "(objects: [(mesh: Cube(size: 1.0), program: Asm(vs: \"t.vsh\", ps: \"t.psh\", \
