@@ -16,6 +16,7 @@ pub mod raster_texture;
 pub mod shadow_scenes;
 pub mod stress;
 pub mod wine_ps;
+pub mod wine_transform_flags;
 
 use engine::glam::{DVec4, Vec4};
 use engine::Renderer;

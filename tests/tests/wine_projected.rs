@@ -25,12 +25,12 @@ use engine::{
     TextureTransform, Textures, TransformCount, VsSource,
 };
 use scene_tests::wine_ps::{quad, wine_scene};
+use scene_tests::wine_transform_flags::{coordinate_texture, swapped_identity, FLAGS, PROJECTED};
 use scene_tests::{pixel, renderer};
 
 const VS: &str = "vs_1_1\ndcl_position v0\ndcl_texcoord1 v1\nmov oPos, v0\nmov oT0, v1";
 const PS_1_3: &str = "ps_1_3\ntex t0\nmov r0, t0";
 const PS_1_1: &str = "ps_1_1\ntex t0\nmov r0, t0";
-const PROJECTED: u32 = 0x100;
 
 /// Stage 0 SELECTARG1(TEXTURE) for colour and alpha over `texture` with `sampler`, the
 /// texture matrix `matrix` and TEXTURETRANSFORMFLAGS `flags`; the fixed-function vertex
@@ -178,24 +178,6 @@ fn wine_projected_textures_test() {
     assert_eq!(checked, 3 * 4 * 16);
 }
 
-/// test_texture_transform_flags' flag values: DISABLE, COUNT1..4, each with PROJECTED, and
-/// three outside D3D9's enumeration.
-const TRANSFORM_FLAGS: [u32; 13] = [
-    0,
-    1,
-    2,
-    3,
-    4,
-    PROJECTED,
-    1 | PROJECTED,
-    2 | PROJECTED,
-    3 | PROJECTED,
-    4 | PROJECTED,
-    0xffff_feff,
-    0xffff_ffff,
-    0xffff_ff03,
-];
-
 /// Wine's expected sample after a vertex shader: the coordinate is the first
 /// `attrib_count` of (0.8, 0.2, 0.4, 0.5) filled as D3D9 fills a declaration's missing
 /// components, (x, 0, 0, 1); under any PROJECTED flag x and y are divided by its w (0 for
@@ -216,16 +198,9 @@ fn vs_expectation(attrib_count: usize, flags: u32) -> Vec2 {
 #[test]
 fn wine_texture_transform_flags_after_a_vertex_shader() {
     let Some(mut r) = renderer() else { return };
-    let mut data = Vec::with_capacity(200 * 200 * 4);
-    for y in 0..200 {
-        for x in 0..200 {
-            data.extend([x as f32 / 200.0, y as f32 / 200.0, 0.0, 0.0]);
-        }
-    }
-    let texture = Texture::new(TextureData::from_rgba32f_levels(200, 200, data, 1).unwrap());
-    // the swapped identity, (x, y, z, w) -> (w, z, y, x): a vertex shader's coordinate
-    // ignores it
-    let swapped = Mat4::from_cols(Vec4::W, Vec4::Z, Vec4::Y, Vec4::X);
+    let texture = coordinate_texture();
+    // a vertex shader's coordinate ignores the texture matrix
+    let swapped = swapped_identity();
     // Wine's 0.006 on x and y, plus half a step of this UNORM8 target: 2 LSB; z, w exact
     let tolerance = (0.006f32 * 255.0 + 0.5).floor() as i32;
     let mut failures = Vec::new();
@@ -240,7 +215,7 @@ fn wine_texture_transform_flags_after_a_vertex_shader() {
         };
         let mesh = quad([-1.0, -1.0, 1.0, 1.0], [0.5; 4], |_| Vec2::ZERO);
         let mesh = Mesh::new(mesh.with_texcoord_set(set).unwrap());
-        for flags in TRANSFORM_FLAGS {
+        for flags in FLAGS {
             for ps in [None, Some(PS_1_1)] {
                 let mut scene = wine_scene(0, "lighting: false");
                 let textures = stage0(&texture, SamplerStates::default(), (swapped, flags), true);

@@ -12,32 +12,17 @@
 //! vertex-shader rows are in `wine_projected.rs`. Not covered: the pre-transformed (RHW)
 //! mode, and ps_2_0 (which this engine does not take).
 
-use engine::glam::{Mat4, Vec2, Vec3, Vec4};
+use engine::glam::{Vec2, Vec3, Vec4};
 use engine::texture::Texture;
 use engine::{
     load_scene_str, Mesh, MeshData, SamplerStates, Scene, StageCoords, TexCoordGen, TexcoordSet,
-    TextureData, TextureTransform, Textures, Vertex,
+    TextureTransform, Textures, Vertex,
 };
 use scene_tests::renderer;
+use scene_tests::wine_transform_flags::{coordinate_texture, swapped_identity, FLAGS, PROJECTED};
 
 /// Wine's tolerance on the first two channels; the last two must match exactly.
 const WINE_TOLERANCE: f32 = 0.006;
-
-/// The swapped identity of test_texture_transform_flags: (x, y, z, w) -> (w, z, y, x).
-fn swapped_identity() -> Mat4 {
-    Mat4::from_cols(Vec4::W, Vec4::Z, Vec4::Y, Vec4::X)
-}
-
-/// The 200x200 A32B32G32R32F texture whose texel (x, y) is (x / 200, y / 200, 0, 0).
-fn coordinate_texture() -> Texture {
-    let mut data = Vec::with_capacity(200 * 200 * 4);
-    for y in 0..200 {
-        for x in 0..200 {
-            data.extend([x as f32 / 200.0, y as f32 / 200.0, 0.0, 0.0]);
-        }
-    }
-    Texture::new(TextureData::from_rgba32f_levels(200, 200, data, 1).unwrap())
-}
 
 /// Wine's quad: a full-screen strip at z = 0.5, normal (0.1, 0.3, 0.6), texture coordinate
 /// set 1 = the first `attrib_count` of (0.8, 0.2, 0.4, 0.5) on every vertex.
@@ -104,29 +89,11 @@ fn wine_expectation(attrib_count: usize, flags: (u32, bool), normal: bool) -> (V
     (Vec4::from_array(t), sample)
 }
 
-/// test_texture_transform_flags' flag values: DISABLE, COUNT1..4, each with PROJECTED, and
-/// three outside D3D9's enumeration, which draw like DISABLE with their PROJECTED bit.
-const FLAGS: [u32; 13] = [
-    0,
-    1,
-    2,
-    3,
-    4,
-    0x100,
-    0x101,
-    0x102,
-    0x103,
-    0x104,
-    0xffff_feff,
-    0xffff_ffff,
-    0xffff_ff03,
-];
-
 /// Wine's reading of a flag value: the count its expectations apply (0 = no matrix for
 /// the values outside the enumeration) and PROJECTED.
 fn wine_flags(flags: u32) -> (u32, bool) {
-    let count = flags & !0x100;
-    (if count <= 4 { count } else { 0 }, flags & 0x100 != 0)
+    let count = flags & !PROJECTED;
+    (if count <= 4 { count } else { 0 }, flags & PROJECTED != 0)
 }
 
 fn matches(got: Vec4, want: Vec4) -> bool {
